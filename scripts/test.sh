@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Runs every test: Rust unit and integration tests, the FMU checks and the Python-side tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup-venv.sh
+export BEARING_PYTHON="$PWD/venv/bin/python"
+cargo build --release --workspace
+cargo run --release -p fmu_build
+cargo test --release --workspace
+venv/bin/python -m pytest -q tests/python

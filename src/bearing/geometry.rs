@@ -1,0 +1,153 @@
+//! Bearing geometry and the kinematic characteristic frequencies (MODEL.md §2, §6).
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Shape of the outer raceway across the rolling direction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum OuterRaceway {
+    /// Self-aligning bearing (the chapter's 1204): a sphere of radius D_p/(2 cos α) + D_b/2.
+    Spherical,
+    /// Deep-groove bearing: a groove of radius f_o · D_b.
+    Groove,
+}
+
+/// The macro-geometry of a single-row ball bearing. Lengths in metres, angles in radians.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BearingGeometry {
+    pub n_balls: usize,
+    pub pitch_diameter_m: f64,
+    pub ball_diameter_m: f64,
+    pub contact_angle_rad: f64,
+}
+
+/// Characteristic defect frequencies in Hz (or as orders when the shaft rate is 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DefectFrequencies {
+    /// Fundamental train (cage) frequency.
+    pub ftf: f64,
+    /// Ball pass frequency, outer race.
+    pub bpfo: f64,
+    /// Ball pass frequency, inner race.
+    pub bpfi: f64,
+    /// Ball spin frequency (a ball spall strikes the races at 2·BSF).
+    pub bsf: f64,
+}
+
+impl BearingGeometry {
+    /// The chapter's 1204 self-aligning bearing (Table 3.1).
+    pub const CHAPTER_1204: BearingGeometry = BearingGeometry {
+        n_balls: 12,
+        pitch_diameter_m: 34.44e-3,
+        ball_diameter_m: 7.12e-3,
+        contact_angle_rad: 0.0,
+    };
+
+    /// γ = D_b cos α / D_p, the ratio every kinematic formula is built on.
+    pub fn gamma(&self) -> f64 {
+        self.ball_diameter_m * self.contact_angle_rad.cos() / self.pitch_diameter_m
+    }
+
+    pub fn ball_radius_m(&self) -> f64 {
+        0.5 * self.ball_diameter_m
+    }
+
+    /// Radius of the outer raceway at the ball contact: r_o = (D_p + D_b)/2.
+    pub fn outer_race_radius_m(&self) -> f64 {
+        0.5 * (self.pitch_diameter_m + self.ball_diameter_m)
+    }
+
+    /// Radius of the inner raceway at the ball contact: r_i = (D_p − D_b)/2.
+    pub fn inner_race_radius_m(&self) -> f64 {
+        0.5 * (self.pitch_diameter_m - self.ball_diameter_m)
+    }
+
+    /// Cage angular speed per unit shaft speed: ω_c/ω_s = (1 − γ)/2.
+    pub fn cage_ratio(&self) -> f64 {
+        0.5 * (1.0 - self.gamma())
+    }
+
+    /// Ball spin speed (relative to the cage) per unit shaft speed (eq. 3.18).
+    pub fn spin_ratio(&self) -> f64 {
+        let g = self.gamma();
+        self.pitch_diameter_m / (2.0 * self.ball_diameter_m) * (1.0 - g * g)
+    }
+
+    /// Characteristic frequencies at shaft rotation frequency `shaft_hz`.
+    pub fn defect_frequencies(&self, shaft_hz: f64) -> DefectFrequencies {
+        let g = self.gamma();
+        let n = self.n_balls as f64;
+        DefectFrequencies {
+            ftf: self.cage_ratio() * shaft_hz,
+            bpfo: 0.5 * n * (1.0 - g) * shaft_hz,
+            bpfi: 0.5 * n * (1.0 + g) * shaft_hz,
+            bsf: self.spin_ratio() * shaft_hz,
+        }
+    }
+
+    /// Checks the invariants every formula relies on; the message names the offending quantity.
+    pub fn validate(&self) -> Result<(), String> {
+        let (db, dp) = (self.ball_diameter_m, self.pitch_diameter_m);
+        if self.n_balls < 3 {
+            return Err(format!("bearing.n_balls = {} must be at least 3", self.n_balls));
+        }
+        if !(db.is_finite() && db > 0.0) {
+            return Err(format!("bearing.ball_diameter = {db} must be finite and > 0"));
+        }
+        if !(dp.is_finite() && dp > db) {
+            return Err(format!(
+                "bearing.pitch_diameter = {dp} must be finite and > bearing.ball_diameter ({db})"
+            ));
+        }
+        let a = self.contact_angle_rad;
+        if !(a.is_finite() && (0.0..PI / 2.0).contains(&a)) {
+            return Err(format!("bearing.contact_angle = {a} must be in [0, pi/2)"));
+        }
+        if self.n_balls as f64 * db >= PI * dp {
+            return Err(format!(
+                "bearing.n_balls = {} balls of {db} m do not fit on pitch diameter {dp} m (need n_balls*ball_diameter < pi*pitch_diameter)",
+                self.n_balls
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Wraps an angle to [0, 2π).
+pub fn wrap_2pi(angle: f64) -> f64 {
+    let w = angle.rem_euclid(2.0 * PI);
+    // rem_euclid can return exactly 2π for tiny negative inputs.
+    if w >= 2.0 * PI { 0.0 } else { w }
+}
+
+/// Wraps an angle to [−π, π).
+pub fn wrap_pi(angle: f64) -> f64 {
+    wrap_2pi(angle + PI) - PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chapter_bearing_frequencies_at_25_hz_match_model_md() {
+        let f = BearingGeometry::CHAPTER_1204.defect_frequencies(25.0);
+        assert!((f.ftf - 9.916).abs() < 0.01, "{f:?}");
+        assert!((f.bpfo - 118.99).abs() < 0.01, "{f:?}");
+        assert!((f.bpfi - 181.01).abs() < 0.01, "{f:?}");
+        assert!((f.bsf - 57.88).abs() < 0.01, "{f:?}");
+    }
+
+    #[test]
+    fn bpfo_plus_bpfi_is_n_times_shaft_rate() {
+        // The balls pass each race point at the rates whose sum is N·f_s for any geometry.
+        let f = BearingGeometry::CHAPTER_1204.defect_frequencies(1.0);
+        assert!((f.bpfo + f.bpfi - 12.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn overlapping_balls_are_rejected() {
+        let g = BearingGeometry { n_balls: 16, ..BearingGeometry::CHAPTER_1204 };
+        assert!(g.validate().unwrap_err().contains("n_balls"));
+    }
+}

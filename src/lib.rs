@@ -1,0 +1,14 @@
+//! # bearing-fmu
+//!
+//! A non-linear rolling-element bearing vibration model (MODEL.md), exported as FMI 2.0
+//! Co-Simulation FMUs, with signal-analysis tools for the vibration it produces.
+//!
+//! - [`bearing`]: the physics, plain Rust in SI units: geometry, Hertz contact, kinematics,
+//!   faults, contact forces and the equations of motion.
+//! - [`solver`]: the adaptive Dormand–Prince integrator with breakpoints and snapshot-able state.
+//! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
+//!   [`model::Simulation`] that both the FMI layer and the CLI drive.
+
+pub mod bearing;
+pub mod model;
+pub mod solver;
