@@ -10,5 +10,6 @@
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 
 pub mod bearing;
+pub mod cli;
 pub mod model;
 pub mod solver;
