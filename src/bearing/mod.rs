@@ -1,4 +1,10 @@
 //! Bearing physics: plain Rust, SI units, no FMI, no I/O.
 
+pub mod contact;
+pub mod dynamics;
+pub mod equilibrium;
+pub mod fault;
 pub mod geometry;
 pub mod hertz;
+pub mod kinematics;
+pub mod slip;

@@ -1,7 +1,12 @@
 //! The two models as sets of named variables, and the simulation that advances them.
 
+pub mod cases;
+pub mod config;
 pub mod params;
+pub mod simulation;
 pub mod variables;
 
+pub use config::ModelError;
 pub use params::{Inputs, Outputs, Params};
+pub use simulation::{Simulation, StepError};
 pub use variables::{ModelKind, Values};

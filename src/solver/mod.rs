@@ -1,1 +1,29 @@
-//! Time integration.
+//! Time integration, generic over a small [`System`] trait.
+
+pub mod dopri5;
+
+pub use dopri5::{Dopri5, SolverStats, StepFailure};
+
+/// A first-order ODE system ẏ = f(t, y) of fixed size N.
+pub trait System<const N: usize> {
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+}
+
+/// Serde support for fixed-size arrays of any length (serde's own impls stop at 32 and are not
+/// generic over the length).
+pub mod array_serde {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer, const N: usize>(a: &[f64; N], s: S) -> Result<S::Ok, S::Error> {
+        a.as_slice().serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<[f64; N], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        v.try_into().map_err(|v: Vec<f64>| {
+            serde::de::Error::invalid_length(v.len(), &"an array of the state's length")
+        })
+    }
+}

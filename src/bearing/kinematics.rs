@@ -1,0 +1,165 @@
+//! Shaft, cage and ball-spin angles, integrated exactly from the shaft speed (MODEL.md §2).
+//!
+//! Speeds are inputs held constant between communication points, so within a span of constant
+//! speed every angle is linear in time: θ(t) = θ(t_ref) + ω (t − t_ref). The angles are kept as
+//! whole turns plus a fraction in [0, 2π) so that hours of rotation lose no precision.
+
+use super::geometry::{BearingGeometry, wrap_2pi};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// An unbounded angle: `turns` whole revolutions plus `frac` in [0, 2π).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Angle {
+    pub turns: i64,
+    pub frac: f64,
+}
+
+impl Angle {
+    /// Adds `delta` radians, renormalising the fraction.
+    pub fn advanced(self, delta: f64) -> Angle {
+        let raw = self.frac + delta;
+        let whole = (raw / TAU).floor();
+        let mut frac = raw - whole * TAU;
+        let mut turns = self.turns + whole as i64;
+        if frac >= TAU {
+            frac -= TAU;
+            turns += 1;
+        }
+        if frac < 0.0 {
+            frac += TAU;
+            turns -= 1;
+        }
+        Angle { turns, frac }
+    }
+
+    /// The total angle as one f64 (loses precision after many turns: for diagnostics only).
+    pub fn total(self) -> f64 {
+        self.turns as f64 * TAU + self.frac
+    }
+}
+
+/// Angles at a reference time and the constant speeds since then.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Kinematics {
+    pub t_ref: f64,
+    pub shaft: Angle,
+    pub cage: Angle,
+    pub spin: Angle,
+    pub shaft_speed: f64,
+    pub cage_speed: f64,
+    pub spin_speed: f64,
+    cage_ratio: f64,
+    spin_ratio: f64,
+}
+
+/// Re-reference once the fraction has grown by this much, to keep the linear form precise.
+const REBASE_RADIANS: f64 = 64.0 * TAU;
+
+impl Kinematics {
+    /// All angles zero at `t0` (MODEL.md §2 initial conditions).
+    pub fn new(geometry: &BearingGeometry, t0: f64, shaft_speed: f64) -> Kinematics {
+        let (cage_ratio, spin_ratio) = (geometry.cage_ratio(), geometry.spin_ratio());
+        Kinematics {
+            t_ref: t0,
+            shaft: Angle::default(),
+            cage: Angle::default(),
+            spin: Angle::default(),
+            shaft_speed,
+            cage_speed: cage_ratio * shaft_speed,
+            spin_speed: spin_ratio * shaft_speed,
+            cage_ratio,
+            spin_ratio,
+        }
+    }
+
+    /// Cage angle fraction at t (not wrapped: fraction at t_ref plus the linear advance).
+    #[inline]
+    pub fn cage_at(&self, t: f64) -> f64 {
+        self.cage.frac + self.cage_speed * (t - self.t_ref)
+    }
+
+    #[inline]
+    pub fn shaft_at(&self, t: f64) -> f64 {
+        self.shaft.frac + self.shaft_speed * (t - self.t_ref)
+    }
+
+    #[inline]
+    pub fn spin_at(&self, t: f64) -> f64 {
+        self.spin.frac + self.spin_speed * (t - self.t_ref)
+    }
+
+    /// Moves the reference to `t` with the current speeds, then switches to `shaft_speed`.
+    pub fn rebase(&mut self, t: f64, shaft_speed: f64) {
+        let dt = t - self.t_ref;
+        self.shaft = self.shaft.advanced(self.shaft_speed * dt);
+        self.cage = self.cage.advanced(self.cage_speed * dt);
+        self.spin = self.spin.advanced(self.spin_speed * dt);
+        self.t_ref = t;
+        self.shaft_speed = shaft_speed;
+        self.cage_speed = self.cage_ratio * shaft_speed;
+        self.spin_speed = self.spin_ratio * shaft_speed;
+    }
+
+    /// Whether the linear form has run long enough that a rebase would keep precision.
+    pub fn wants_rebase(&self, t: f64) -> bool {
+        (self.shaft_speed * (t - self.t_ref)).abs() > REBASE_RADIANS
+    }
+
+    /// Cage angle at t wrapped to [0, 2π).
+    pub fn cage_wrapped(&self, t: f64) -> f64 {
+        wrap_2pi(self.cage_at(t))
+    }
+}
+
+/// The first time after `t` at which an angle moving as `angle_now + rate·(τ − t)` reaches
+/// `target` (mod 2π), or ∞ if it does not move. A crossing closer than `min_gap` radians
+/// ahead counts as the one just passed and is skipped.
+#[inline]
+pub fn next_crossing(t: f64, angle_now: f64, rate: f64, target: f64, min_gap: f64) -> f64 {
+    if rate == 0.0 {
+        return f64::INFINITY;
+    }
+    let ahead = if rate > 0.0 {
+        wrap_2pi(target - angle_now)
+    } else {
+        wrap_2pi(angle_now - target)
+    };
+    let ahead = if ahead < min_gap { ahead + TAU } else { ahead };
+    t + ahead / rate.abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ten_hours_of_rotation_keep_the_fraction_precise() {
+        let g = BearingGeometry::CHAPTER_1204;
+        let w = TAU * 25.0;
+        let mut k = Kinematics::new(&g, 0.0, w);
+        // Rebase every second for ten hours; the exact cage angle is a whole number of turns
+        // plus (1−γ)/2 · 25 · 36000 turns.
+        for s in 1..=36_000 {
+            k.rebase(s as f64, w);
+        }
+        let turns_exact = g.cage_ratio() * 25.0 * 36_000.0;
+        let frac_exact = (turns_exact - turns_exact.floor()) * TAU;
+        assert!(
+            (k.cage.frac - frac_exact).abs() < 1e-6,
+            "{} vs {}",
+            k.cage.frac,
+            frac_exact
+        );
+        assert_eq!(k.cage.turns, turns_exact.floor() as i64);
+    }
+
+    #[test]
+    fn crossing_ahead_in_either_direction() {
+        assert!((next_crossing(0.0, 0.0, 1.0, 1.0, 1e-12) - 1.0).abs() < 1e-15);
+        assert!((next_crossing(0.0, 0.0, -1.0, 1.0, 1e-12) - (TAU - 1.0)).abs() < 1e-12);
+        assert!(next_crossing(0.0, 0.0, 0.0, 1.0, 1e-12).is_infinite());
+        // A crossing just passed is not repeated.
+        assert!((next_crossing(0.0, 1.0, 1.0, 1.0, 1e-9) - TAU).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,96 @@
+//! Seeded slip jitter (MODEL.md §2, eqs. 3.4–3.6): each ball's angle carries a random offset
+//! ε_j that is redrawn whenever its jitter-free angle crosses ψ_W + π, the unloaded side, so a
+//! redraw never puts a jump into a force. Draws happen between integration segments, never
+//! inside the right-hand side.
+
+use super::contact::BallSet;
+use super::kinematics::{Kinematics, next_crossing};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{PI, TAU};
+
+/// Angular gap below which a ball counts as exactly on the redraw line (no redraw at t = 0,
+/// no second redraw right after one).
+const ON_LINE_RAD: f64 = 1e-9;
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SlipJitter {
+    amplitude_rad: f64,
+    rng: ChaCha8Rng,
+    /// ψ_W + π.
+    redraw_angle: f64,
+    /// ε_j.
+    jitter: Vec<f64>,
+    /// Next redraw time of each ball under the current speed.
+    next_redraw: Vec<f64>,
+}
+
+impl SlipJitter {
+    pub fn new(amplitude_rad: f64, seed: i32, load_zone_centre: f64, n_balls: usize) -> SlipJitter {
+        SlipJitter {
+            amplitude_rad,
+            rng: ChaCha8Rng::seed_from_u64(seed as i64 as u64),
+            redraw_angle: load_zone_centre + PI,
+            jitter: vec![0.0; n_balls],
+            next_redraw: vec![f64::INFINITY; n_balls],
+        }
+    }
+
+    pub fn enabled(&self) -> bool {
+        self.amplitude_rad > 0.0
+    }
+
+    /// The jitter-free angle of ball j at t.
+    fn jitter_free(kin: &Kinematics, j: usize, n: usize, t: f64) -> f64 {
+        kin.cage_at(t) + TAU * j as f64 / n as f64
+    }
+
+    /// Recomputes every ball's next redraw after the kinematics changed at `t`.
+    pub fn schedule_all(&mut self, kin: &Kinematics, t: f64) {
+        if !self.enabled() {
+            return;
+        }
+        let n = self.jitter.len();
+        for j in 0..n {
+            self.next_redraw[j] = next_crossing(
+                t,
+                Self::jitter_free(kin, j, n, t),
+                kin.cage_speed,
+                self.redraw_angle,
+                ON_LINE_RAD,
+            );
+        }
+    }
+
+    /// The earliest pending redraw: (time, ball).
+    pub fn next(&self) -> (f64, usize) {
+        self.next_redraw
+            .iter()
+            .copied()
+            .enumerate()
+            .fold(
+                (f64::INFINITY, 0),
+                |best, (j, t)| if t < best.0 { (t, j) } else { best },
+            )
+    }
+
+    /// Performs ball j's redraw at time t (= its scheduled time) and schedules its next one.
+    pub fn redraw(&mut self, j: usize, kin: &Kinematics, t: f64, balls: &mut BallSet) {
+        let u: f64 = self.rng.random();
+        self.jitter[j] = (u - 0.5) * self.amplitude_rad;
+        let n = self.jitter.len();
+        balls.set_offset(j, TAU * j as f64 / n as f64 + self.jitter[j]);
+        self.next_redraw[j] = next_crossing(
+            t,
+            Self::jitter_free(kin, j, n, t),
+            kin.cage_speed,
+            self.redraw_angle,
+            ON_LINE_RAD,
+        );
+    }
+
+    pub fn jitter(&self) -> &[f64] {
+        &self.jitter
+    }
+}

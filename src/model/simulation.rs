@@ -1,0 +1,470 @@
+//! One running model: the integrator, the discrete bearing state between integration segments,
+//! and the event loop that steps exactly onto spall edges and slip redraws. Both the FMI layer
+//! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
+
+use super::config::{Config, ModelError, check_inputs};
+use super::params::{Inputs, Outputs, Params};
+use super::variables::ModelKind;
+use crate::bearing::contact::{BallSet, ContactModel};
+use crate::bearing::dynamics::{
+    Drive, ELEMENT_STATES, ElementRhs, RIG_STATES, Rhs, RigRhs, Structure, resonator_acceleration,
+};
+use crate::bearing::equilibrium::{element_equilibrium, rig_equilibrium};
+use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
+use crate::bearing::kinematics::Kinematics;
+use crate::bearing::slip::SlipJitter;
+use crate::solver::{Dopri5, SolverStats, StepFailure};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+use std::fmt;
+
+/// Why a communication step could not be completed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// A bad argument or input; the simulation is unchanged.
+    Rejected(String),
+    /// The physics could not continue (the integrator failed); the state is no longer usable.
+    Failed(String),
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::Rejected(m) | StepError::Failed(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+enum Integrator {
+    Rig(Dopri5<RIG_STATES>),
+    Element(Dopri5<ELEMENT_STATES>),
+}
+
+/// Gaussian measurement noise on the sensor outputs, drawn once per communication point.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct SensorNoise {
+    rms: f64,
+    rng: ChaCha8Rng,
+    ax: f64,
+    ay: f64,
+}
+
+impl SensorNoise {
+    fn draw(&mut self) {
+        if self.rms > 0.0 {
+            use rand_distr::{Distribution, StandardNormal};
+            let ax: f64 = StandardNormal.sample(&mut self.rng);
+            let ay: f64 = StandardNormal.sample(&mut self.rng);
+            self.ax = self.rms * ax;
+            self.ay = self.rms * ay;
+        }
+    }
+}
+
+/// A running RollingBearing or BearingElement.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Simulation {
+    kind: ModelKind,
+    geometry: BearingGeometry,
+    structure: Structure,
+    kin: Kinematics,
+    balls: BallSet,
+    slip: SlipJitter,
+    drive: Drive,
+    integrator: Integrator,
+    /// Communication time (the integrator may be up to one step ahead of it).
+    time: f64,
+    /// The inputs in force since the kinematics were last re-referenced.
+    inputs: Inputs,
+    next_edge: f64,
+    next_rebase: f64,
+    noise: SensorNoise,
+    defect_per_hz: DefectFrequencies,
+}
+
+/// Rebase the angle reference every this many shaft turns (keeps θ(t_ref) + ω·Δt precise).
+const REBASE_TURNS: f64 = 64.0;
+
+impl Simulation {
+    /// Validates the parameters, computes K and starts at rest in static equilibrium at `start_time`.
+    pub fn new(
+        kind: ModelKind,
+        params: &Params,
+        inputs: &Inputs,
+        start_time: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Simulation, ModelError> {
+        if !start_time.is_finite() {
+            return Err(ModelError(format!(
+                "start time {start_time} is invalid: must be finite"
+            )));
+        }
+        let cfg = Config::new(kind, params, inputs, tolerance)?;
+        let n = cfg.geometry.n_balls;
+        let kin = Kinematics::new(&cfg.geometry, start_time, inputs.shaft_speed_rad_s);
+        let rtol = cfg.rel_tol;
+        // Absolute tolerances per component (MODEL.md §7): 1e-6 m and 1e-2 m/s times rtol.
+        let (atol_x, atol_v) = (1e-6 * rtol, 1e-2 * rtol);
+        let placeholder = Integrator::Element(Dopri5::new(
+            start_time,
+            [0.0; ELEMENT_STATES],
+            rtol,
+            [atol_x; ELEMENT_STATES],
+            cfg.max_step_s,
+        ));
+        let mut sim = Simulation {
+            kind,
+            geometry: cfg.geometry,
+            structure: cfg.structure,
+            kin,
+            balls: BallSet::new(n),
+            slip: SlipJitter::new(
+                cfg.slip_amplitude_rad,
+                cfg.slip_seed,
+                cfg.load_zone_centre,
+                n,
+            ),
+            drive: Drive::default(),
+            integrator: placeholder,
+            time: start_time,
+            inputs: *inputs,
+            next_edge: f64::INFINITY,
+            next_rebase: f64::INFINITY,
+            noise: SensorNoise {
+                rms: cfg.noise_rms,
+                rng: ChaCha8Rng::seed_from_u64(cfg.noise_seed as i64 as u64),
+                ax: 0.0,
+                ay: 0.0,
+            },
+            defect_per_hz: cfg.geometry.defect_frequencies(1.0),
+        };
+        sim.apply_inputs(start_time, inputs);
+        let contact = ContactModel {
+            law: &sim.structure.law,
+            balls: &sim.balls,
+            spall: sim.structure.spall.as_ref(),
+            kin: &sim.kin,
+        };
+        sim.integrator = match kind {
+            ModelKind::RollingBearing => {
+                let eq = rig_equilibrium(
+                    &contact,
+                    start_time,
+                    &sim.structure.inner,
+                    &sim.structure.outer,
+                    (inputs.load_x_n, inputs.load_y_n),
+                )
+                .map_err(ModelError)?;
+                let mut y = [0.0; RIG_STATES];
+                y[..6].copy_from_slice(&[
+                    eq.inner.0, eq.inner.1, eq.outer.0, eq.outer.1, eq.outer.0, eq.outer.1,
+                ]);
+                let mut atol = [atol_v; RIG_STATES];
+                atol[..6].fill(atol_x);
+                Integrator::Rig(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+            }
+            ModelKind::BearingElement => {
+                let o = element_equilibrium(
+                    &contact,
+                    start_time,
+                    &sim.structure.outer,
+                    (inputs.journal_x_m, inputs.journal_y_m),
+                )
+                .map_err(ModelError)?;
+                let mut y = [0.0; ELEMENT_STATES];
+                y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
+                let mut atol = [atol_v; ELEMENT_STATES];
+                atol[..4].fill(atol_x);
+                Integrator::Element(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+            }
+        };
+        sim.noise.draw();
+        Ok(sim)
+    }
+
+    pub fn kind(&self) -> ModelKind {
+        self.kind
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn geometry(&self) -> &BearingGeometry {
+        &self.geometry
+    }
+
+    /// The load–deflection constant in use (N/m^n).
+    pub fn contact_stiffness(&self) -> f64 {
+        self.structure.law.stiffness
+    }
+
+    pub fn solver_stats(&self) -> SolverStats {
+        match &self.integrator {
+            Integrator::Rig(s) => s.stats(),
+            Integrator::Element(s) => s.stats(),
+        }
+    }
+
+    /// Re-references the kinematics and the drive at `t` for new inputs, and reschedules events.
+    fn apply_inputs(&mut self, t: f64, inputs: &Inputs) {
+        self.kin.rebase(t, inputs.shaft_speed_rad_s);
+        self.drive = Drive {
+            load_x: inputs.load_x_n,
+            load_y: inputs.load_y_n,
+            journal_t: t,
+            journal_x: inputs.journal_x_m,
+            journal_y: inputs.journal_y_m,
+            journal_vx: inputs.journal_vx_m_s,
+            journal_vy: inputs.journal_vy_m_s,
+        };
+        self.inputs = *inputs;
+        self.slip.schedule_all(&self.kin, t);
+        self.schedule_rebase(t);
+        self.begin_segment(t);
+    }
+
+    fn schedule_rebase(&mut self, t: f64) {
+        let w = self.kin.shaft_speed.abs();
+        self.next_rebase = if w > 0.0 {
+            t + REBASE_TURNS * TAU / w
+        } else {
+            f64::INFINITY
+        };
+    }
+
+    fn next_event(&self) -> f64 {
+        self.next_edge.min(self.slip.next().0).min(self.next_rebase)
+    }
+
+    /// Starts an integration segment at `t`: finds the next spall edge and decides which balls
+    /// are over the spall until the next event, looking at the segment's midpoint.
+    fn begin_segment(&mut self, t: f64) {
+        self.next_edge = match &self.structure.spall {
+            None => f64::INFINITY,
+            Some(sp) => match sp.location {
+                crate::bearing::fault::FaultLocation::Ball(k) => {
+                    sp.next_edge(&self.kin, self.balls.offset[k], t)
+                }
+                _ => self
+                    .balls
+                    .offset
+                    .iter()
+                    .map(|&o| sp.next_edge(&self.kin, o, t))
+                    .fold(f64::INFINITY, f64::min),
+            },
+        };
+        let t_next = self.next_event();
+        let probe = if t_next.is_finite() {
+            0.5 * (t + t_next)
+        } else {
+            t
+        };
+        self.balls
+            .classify(self.structure.spall.as_ref(), &self.kin, probe);
+        match &mut self.integrator {
+            Integrator::Rig(s) => s.invalidate_derivative(),
+            Integrator::Element(s) => s.invalidate_derivative(),
+        }
+    }
+
+    /// Handles every event due at `t` (the integrator stands exactly there).
+    fn process_events(&mut self, t: f64) {
+        loop {
+            let (tr, j) = self.slip.next();
+            if tr > t {
+                break;
+            }
+            self.slip.redraw(j, &self.kin, tr, &mut self.balls);
+        }
+        if self.next_rebase <= t {
+            self.kin.rebase(t, self.kin.shaft_speed);
+            self.schedule_rebase(t);
+        }
+        self.begin_segment(t);
+    }
+
+    fn integrator_time(&self) -> f64 {
+        match &self.integrator {
+            Integrator::Rig(s) => s.time(),
+            Integrator::Element(s) => s.time(),
+        }
+    }
+
+    /// Integrates until `t_target`, never past `t_stop`.
+    fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), StepFailure> {
+        let rhs = Rhs {
+            structure: &self.structure,
+            kin: &self.kin,
+            balls: &self.balls,
+            drive: &self.drive,
+        };
+        match &mut self.integrator {
+            Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
+            Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
+        }
+    }
+
+    /// One communication step [t, t + h] with `inputs` held (BearingElement: the journal moves
+    /// linearly with journal.vx, journal.vy from its position at t).
+    pub fn do_step(&mut self, inputs: &Inputs, step_size: f64) -> Result<(), StepError> {
+        check_inputs(self.kind, inputs).map_err(|e| StepError::Rejected(e.0))?;
+        if !(step_size.is_finite() && step_size > 0.0) {
+            return Err(StepError::Rejected(format!(
+                "communication step size {step_size} is invalid: must be > 0 and finite"
+            )));
+        }
+        let (t0, t1) = (self.time, self.time + step_size);
+        if t1 == t0 {
+            return Err(StepError::Rejected(format!(
+                "communication step size {step_size} is below the time resolution at t = {t0}"
+            )));
+        }
+        let moving_journal = self.kind == ModelKind::BearingElement
+            && (inputs.journal_vx_m_s != 0.0 || inputs.journal_vy_m_s != 0.0);
+        if *inputs != self.inputs || moving_journal {
+            // The integrator may have stepped past t0 with the old inputs: go back to t0.
+            match &mut self.integrator {
+                Integrator::Rig(s) => s.rewind_to(t0),
+                Integrator::Element(s) => s.rewind_to(t0),
+            }
+            self.apply_inputs(t0, inputs);
+        }
+        while self.integrator_time() < t1 {
+            let t_event = self.next_event();
+            let result = if t_event <= t1 {
+                self.advance(t_event, t_event)
+                    .map(|_| self.process_events(t_event))
+            } else {
+                self.advance(t1, t_event)
+            };
+            result.map_err(|e| StepError::Failed(e.to_string()))?;
+        }
+        self.time = t1;
+        self.noise.draw();
+        Ok(())
+    }
+
+    /// The mechanical state at the communication time: (positions, velocities) of
+    /// [inner, outer, resonator] as (x, y) pairs.
+    fn bodies(&self, inputs: &Inputs) -> ([(f64, f64); 3], [(f64, f64); 3]) {
+        match &self.integrator {
+            Integrator::Rig(s) => {
+                let y = s.interpolate(self.time);
+                (
+                    [(y[0], y[1]), (y[2], y[3]), (y[4], y[5])],
+                    [(y[6], y[7]), (y[8], y[9]), (y[10], y[11])],
+                )
+            }
+            Integrator::Element(s) => {
+                let y = s.interpolate(self.time);
+                // Direct feedthrough: the journal is where the host says it is now.
+                let j = (inputs.journal_x_m, inputs.journal_y_m);
+                (
+                    [j, (y[0], y[1]), (y[2], y[3])],
+                    [
+                        (inputs.journal_vx_m_s, inputs.journal_vy_m_s),
+                        (y[4], y[5]),
+                        (y[6], y[7]),
+                    ],
+                )
+            }
+        }
+    }
+
+    fn contact(&self) -> ContactModel<'_> {
+        ContactModel {
+            law: &self.structure.law,
+            balls: &self.balls,
+            spall: self.structure.spall.as_ref(),
+            kin: &self.kin,
+        }
+    }
+
+    /// Outputs at the communication time for these inputs.
+    pub fn outputs(&self, inputs: &Inputs) -> Outputs {
+        let (pos, vel) = self.bodies(inputs);
+        let c = self
+            .contact()
+            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+        let (ax, ay) =
+            resonator_acceleration(&self.structure.resonator, pos[1], pos[2], vel[1], vel[2]);
+        let shaft_hz = inputs.shaft_speed_rad_s / TAU;
+        let f = &self.defect_per_hz;
+        Outputs {
+            inner_x: pos[0].0,
+            inner_y: pos[0].1,
+            outer_x: pos[1].0,
+            outer_y: pos[1].1,
+            resonator_x: pos[2].0,
+            resonator_y: pos[2].1,
+            sensor_ax: ax + self.noise.ax,
+            sensor_ay: ay + self.noise.ay,
+            contact_fx: c.fx,
+            contact_fy: c.fy,
+            max_ball_load: c.max_ball_load,
+            loaded_balls: c.loaded_balls as i32,
+            cage_angle: self.kin.cage_wrapped(self.time),
+            ftf_hz: f.ftf * shaft_hz,
+            bpfo_hz: f.bpfo * shaft_hz,
+            bpfi_hz: f.bpfi * shaft_hz,
+            bsf_hz: f.bsf * shaft_hz,
+            journal_fx: -c.fx,
+            journal_fy: -c.fy,
+            contact_stiffness_used: self.structure.law.stiffness,
+        }
+    }
+
+    /// ∂(journal.fx, journal.fy)/∂(journal.x, journal.y) at the communication time: the negative
+    /// of the bearing's tangent stiffness (the journal force opposes the contact force).
+    pub fn journal_stiffness(&self, inputs: &Inputs) -> [[f64; 2]; 2] {
+        let (pos, _) = self.bodies(inputs);
+        let k = self
+            .contact()
+            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .stiffness;
+        [[-k[0][0], -k[0][1]], [-k[1][0], -k[1][1]]]
+    }
+
+    /// Per-ball loads Q_j (N) at the communication time (ball 1 first).
+    pub fn ball_loads(&self, inputs: &Inputs) -> Vec<f64> {
+        let (pos, _) = self.bodies(inputs);
+        let mut d = Vec::new();
+        self.contact().ball_deflections(
+            self.time,
+            pos[0].0 - pos[1].0,
+            pos[0].1 - pos[1].1,
+            &mut d,
+        );
+        d.iter()
+            .map(|&x| {
+                if x > 0.0 {
+                    self.structure.law.load(x)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+
+    /// Linearised natural frequencies about the current contact state (undamped, damped), Hz.
+    pub fn linear_modes(&self, inputs: &Inputs) -> (Vec<f64>, Vec<f64>) {
+        let (pos, _) = self.bodies(inputs);
+        let k = self
+            .contact()
+            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .stiffness;
+        let s = &self.structure;
+        crate::bearing::equilibrium::rig_modes(&s.inner, &s.outer, &s.resonator, k)
+    }
+
+    /// Slip jitter currently applied to each ball (rad).
+    pub fn slip_jitter(&self) -> &[f64] {
+        self.slip.jitter()
+    }
+}

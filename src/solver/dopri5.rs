@@ -1,0 +1,489 @@
+//! Dormand–Prince 5(4) with PI step-size control, FSAL, per-component absolute tolerances,
+//! a step cap, dense output, and exact stops at caller-given breakpoints.
+//!
+//! The integrator is a plain value (a few hundred bytes): cloning it is a snapshot, so an FMU
+//! state is just a copy, and advancing again from a restored copy repeats the run bit for bit.
+
+use super::{System, array_serde};
+use serde::{Deserialize, Serialize};
+
+// Butcher tableau (Dormand & Prince 1980; Hairer, Nørsett & Wanner, Table 5.2).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error coefficients: 5th-order minus 4th-order weights.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+// Dense output (Hairer's CONTD5 coefficients).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// PI controller (Hairer's DOPRI5 defaults): β = 0.04, α = 1/5 − 0.75 β.
+const BETA: f64 = 0.04;
+const ALPHA: f64 = 0.2 - 0.75 * BETA;
+const SAFETY: f64 = 0.9;
+const MAX_SHRINK: f64 = 0.2;
+const MAX_GROW: f64 = 10.0;
+
+/// Counters for benchmarks and diagnostics.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SolverStats {
+    pub rhs_evaluations: u64,
+    pub accepted_steps: u64,
+    pub rejected_steps: u64,
+}
+
+/// Why the integrator could not go on.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepFailure {
+    /// The step size fell below what the time's precision can represent.
+    StepSizeUnderflow { t: f64, h: f64 },
+    /// The right-hand side or the solution stopped being finite.
+    NonFinite { t: f64 },
+    /// Too many rejected steps in a row (the problem changed beyond what the tolerances allow).
+    TooManyRejections { t: f64 },
+}
+
+impl std::fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepFailure::StepSizeUnderflow { t, h } => write!(
+                f,
+                "integrator step size underflow (h = {h:e} s at t = {t} s)"
+            ),
+            StepFailure::NonFinite { t } => write!(f, "the state became non-finite at t = {t} s"),
+            StepFailure::TooManyRejections { t } => write!(
+                f,
+                "the integrator rejected too many steps in a row at t = {t} s"
+            ),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Dopri5<const N: usize> {
+    t: f64,
+    #[serde(with = "array_serde")]
+    y: [f64; N],
+    /// f(t, y): the first stage of the next step (FSAL). Valid when `derivative_valid`.
+    #[serde(with = "array_serde")]
+    k1: [f64; N],
+    derivative_valid: bool,
+    /// Proposed size of the next step (0: not chosen yet).
+    h: f64,
+    err_prev: f64,
+    rel_tol: f64,
+    #[serde(with = "array_serde")]
+    abs_tol: [f64; N],
+    max_step: f64,
+    /// Dense-output polynomial of the last accepted step over [t_prev, t].
+    t_prev: f64,
+    #[serde(with = "dense_serde")]
+    dense: [[f64; N]; 5],
+    stats: SolverStats,
+}
+
+mod dense_serde {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer, const N: usize>(
+        a: &[[f64; N]; 5],
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
+        a.iter()
+            .flat_map(|r| r.iter().copied())
+            .collect::<Vec<f64>>()
+            .serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<[[f64; N]; 5], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        if v.len() != 5 * N {
+            return Err(serde::de::Error::invalid_length(
+                v.len(),
+                &"5 x state length",
+            ));
+        }
+        let mut out = [[0.0; N]; 5];
+        for (i, row) in out.iter_mut().enumerate() {
+            row.copy_from_slice(&v[i * N..(i + 1) * N]);
+        }
+        Ok(out)
+    }
+}
+
+impl<const N: usize> Dopri5<N> {
+    pub fn new(t0: f64, y0: [f64; N], rel_tol: f64, abs_tol: [f64; N], max_step: f64) -> Self {
+        Dopri5 {
+            t: t0,
+            y: y0,
+            k1: [0.0; N],
+            derivative_valid: false,
+            h: 0.0,
+            err_prev: 1e-4,
+            rel_tol,
+            abs_tol,
+            max_step,
+            t_prev: t0,
+            dense: [y0, [0.0; N], [0.0; N], [0.0; N], [0.0; N]],
+            stats: SolverStats::default(),
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    pub fn state(&self) -> &[f64; N] {
+        &self.y
+    }
+
+    pub fn stats(&self) -> SolverStats {
+        self.stats
+    }
+
+    /// The right-hand side changed at the current time (a breakpoint was processed): the FSAL
+    /// derivative must be evaluated afresh before the next step.
+    pub fn invalidate_derivative(&mut self) {
+        self.derivative_valid = false;
+    }
+
+    /// Moves the integrator back to `t` inside the last accepted step, taking the interpolated
+    /// state (used when inputs change at a communication point the integrator has passed).
+    pub fn rewind_to(&mut self, t: f64) {
+        if t != self.t {
+            self.y = self.interpolate(t);
+            self.t = t;
+            self.t_prev = t;
+            self.dense = [self.y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]];
+            self.derivative_valid = false;
+        }
+    }
+
+    /// The solution at `t` in [t_prev, t] by the 4th-order dense output of the last step.
+    pub fn interpolate(&self, t: f64) -> [f64; N] {
+        if t == self.t {
+            return self.y;
+        }
+        let h = self.t - self.t_prev;
+        let s = if h > 0.0 { (t - self.t_prev) / h } else { 1.0 };
+        let s1 = 1.0 - s;
+        let d = &self.dense;
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = d[0][i] + s * (d[1][i] + s1 * (d[2][i] + s * (d[3][i] + s1 * d[4][i])));
+        }
+        out
+    }
+
+    /// Takes accepted steps until the time reaches at least `t_target`, never stepping past
+    /// `t_stop` (≥ t_target): stops exactly on `t_stop` when it gets there. With
+    /// `t_stop == t_target` the integrator ends exactly on the target.
+    pub fn advance<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_target: f64,
+        t_stop: f64,
+    ) -> Result<(), StepFailure> {
+        debug_assert!(t_stop >= t_target);
+        if !self.derivative_valid {
+            sys.rhs(self.t, &self.y, &mut self.k1);
+            self.stats.rhs_evaluations += 1;
+            self.derivative_valid = true;
+        }
+        if self.h <= 0.0 {
+            self.h = self.initial_step(sys, t_stop - self.t);
+        }
+        let mut rejections_in_a_row = 0u32;
+        while self.t < t_target {
+            let remaining = t_stop - self.t;
+            let proposed = self.h.min(self.max_step);
+            // Land exactly on the stop, and avoid a sliver step just before it.
+            let (h, clipped) = if proposed >= remaining * (1.0 - 1e-9) {
+                (remaining, true)
+            } else if proposed > 0.5 * remaining && remaining <= self.max_step {
+                (0.5 * remaining, true)
+            } else {
+                (proposed, false)
+            };
+            if !(h > f64::EPSILON * 8.0 * self.t.abs().max(1e-300)) {
+                return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
+            }
+            let (y_new, k7, err, stages) = self.try_step(sys, h);
+            if !err.is_finite() {
+                // A non-finite stage: shrink hard; a finite state can still be reached.
+                if !y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
+                    return Err(StepFailure::NonFinite { t: self.t });
+                }
+                self.h = h * MAX_SHRINK;
+                self.stats.rejected_steps += 1;
+                rejections_in_a_row += 1;
+            } else if err <= 1.0 {
+                self.accept(h, y_new, k7, &stages, clipped && h == remaining, t_stop);
+                let fac = (err.max(1e-10).powf(ALPHA) / self.err_prev.powf(BETA) / SAFETY)
+                    .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
+                let h_new = h / fac;
+                self.err_prev = err.max(1e-4);
+                // A step shortened to meet a stop says nothing against the longer proposal.
+                self.h = if clipped { h_new.max(self.h) } else { h_new };
+                rejections_in_a_row = 0;
+            } else {
+                let fac = (err.powf(ALPHA) / SAFETY).min(1.0 / MAX_SHRINK);
+                self.h = h / fac;
+                self.stats.rejected_steps += 1;
+                rejections_in_a_row += 1;
+            }
+            if rejections_in_a_row > 60 {
+                return Err(StepFailure::TooManyRejections { t: self.t });
+            }
+        }
+        Ok(())
+    }
+
+    fn accept(
+        &mut self,
+        h: f64,
+        y_new: [f64; N],
+        k7: [f64; N],
+        st: &Stages<N>,
+        exact_stop: bool,
+        t_stop: f64,
+    ) {
+        let y0 = self.y;
+        for i in 0..N {
+            let dy = y_new[i] - y0[i];
+            let bspl = h * self.k1[i] - dy;
+            self.dense[0][i] = y0[i];
+            self.dense[1][i] = dy;
+            self.dense[2][i] = bspl;
+            self.dense[3][i] = dy - h * k7[i] - bspl;
+            self.dense[4][i] = h
+                * (D1 * self.k1[i]
+                    + D3 * st.k3[i]
+                    + D4 * st.k4[i]
+                    + D5 * st.k5[i]
+                    + D6 * st.k6[i]
+                    + D7 * k7[i]);
+        }
+        self.t_prev = self.t;
+        self.t = if exact_stop { t_stop } else { self.t + h };
+        self.y = y_new;
+        self.k1 = k7;
+        self.stats.accepted_steps += 1;
+    }
+
+    fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> ([f64; N], [f64; N], f64, Stages<N>) {
+        let (t, y, k1) = (self.t, &self.y, &self.k1);
+        let mut st = Stages {
+            k3: [0.0; N],
+            k4: [0.0; N],
+            k5: [0.0; N],
+            k6: [0.0; N],
+        };
+        let mut k2 = [0.0; N];
+        let mut k7 = [0.0; N];
+        let mut yt = [0.0; N];
+        for i in 0..N {
+            yt[i] = y[i] + h * A21 * k1[i];
+        }
+        sys.rhs(t + C2 * h, &yt, &mut k2);
+        for i in 0..N {
+            yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+        }
+        sys.rhs(t + C3 * h, &yt, &mut st.k3);
+        for i in 0..N {
+            yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * st.k3[i]);
+        }
+        sys.rhs(t + C4 * h, &yt, &mut st.k4);
+        for i in 0..N {
+            yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * st.k3[i] + A54 * st.k4[i]);
+        }
+        sys.rhs(t + C5 * h, &yt, &mut st.k5);
+        for i in 0..N {
+            yt[i] = y[i]
+                + h * (A61 * k1[i]
+                    + A62 * k2[i]
+                    + A63 * st.k3[i]
+                    + A64 * st.k4[i]
+                    + A65 * st.k5[i]);
+        }
+        sys.rhs(t + h, &yt, &mut st.k6);
+        let mut y_new = [0.0; N];
+        for i in 0..N {
+            y_new[i] = y[i]
+                + h * (A71 * k1[i]
+                    + A73 * st.k3[i]
+                    + A74 * st.k4[i]
+                    + A75 * st.k5[i]
+                    + A76 * st.k6[i]);
+        }
+        sys.rhs(t + h, &y_new, &mut k7);
+        self.stats.rhs_evaluations += 6;
+        let mut sum = 0.0;
+        for i in 0..N {
+            let e = h
+                * (E1 * k1[i]
+                    + E3 * st.k3[i]
+                    + E4 * st.k4[i]
+                    + E5 * st.k5[i]
+                    + E6 * st.k6[i]
+                    + E7 * k7[i]);
+            let scale = self.abs_tol[i] + self.rel_tol * y[i].abs().max(y_new[i].abs());
+            sum += (e / scale) * (e / scale);
+        }
+        (y_new, k7, (sum / N as f64).sqrt(), st)
+    }
+
+    /// Hairer's starting-step heuristic, bounded by the cap and the span.
+    fn initial_step<S: System<N>>(&mut self, sys: &S, span: f64) -> f64 {
+        let scale = |i: usize, y: &[f64; N]| self.abs_tol[i] + self.rel_tol * y[i].abs();
+        let norm = |v: &[f64; N], y: &[f64; N]| {
+            ((0..N).map(|i| (v[i] / scale(i, y)).powi(2)).sum::<f64>() / N as f64).sqrt()
+        };
+        let d0 = norm(&self.y, &self.y);
+        let d1 = norm(&self.k1, &self.y);
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        let h0 = h0.min(self.max_step).min(span.max(f64::MIN_POSITIVE));
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = self.y[i] + h0 * self.k1[i];
+        }
+        let mut f1 = [0.0; N];
+        sys.rhs(self.t + h0, &y1, &mut f1);
+        self.stats.rhs_evaluations += 1;
+        let mut diff = [0.0; N];
+        for i in 0..N {
+            diff[i] = f1[i] - self.k1[i];
+        }
+        let d2 = norm(&diff, &self.y) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
+        (100.0 * h0).min(h1).min(self.max_step)
+    }
+}
+
+struct Stages<const N: usize> {
+    k3: [f64; N],
+    k4: [f64; N],
+    k5: [f64; N],
+    k6: [f64; N],
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Undamped oscillator ẍ = −ω² x: exact solution cos(ωt).
+    struct Oscillator(f64);
+    impl System<2> for Oscillator {
+        fn rhs(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+            dy[0] = y[1];
+            dy[1] = -self.0 * self.0 * y[0];
+        }
+    }
+
+    fn solver(rtol: f64) -> Dopri5<2> {
+        Dopri5::new(0.0, [1.0, 0.0], rtol, [rtol * 1e-3; 2], 1.0)
+    }
+
+    #[test]
+    fn oscillator_error_shrinks_with_tolerance() {
+        let w = 2.0 * std::f64::consts::PI;
+        let mut errs = vec![];
+        for rtol in [1e-4, 1e-7, 1e-10] {
+            let mut s = solver(rtol);
+            s.advance(&Oscillator(w), 3.0, 3.0).unwrap();
+            assert_eq!(s.time(), 3.0);
+            errs.push((s.state()[0] - (w * 3.0).cos()).abs());
+        }
+        assert!(
+            errs[1] < errs[0] * 0.05 && errs[2] < errs[1] * 0.05,
+            "{errs:?}"
+        );
+        assert!(errs[2] < 1e-8, "{errs:?}");
+    }
+
+    #[test]
+    fn repeated_advances_equal_one_advance_when_stops_are_free() {
+        // Advancing to intermediate targets with a free stop must not change the step sequence.
+        let sys = Oscillator(5.0);
+        let mut once = solver(1e-8);
+        once.advance(&sys, 2.0, 2.0).unwrap();
+        let mut many = solver(1e-8);
+        for k in 1..=40 {
+            let t = k as f64 * 0.05;
+            many.advance(&sys, t, if k == 40 { 2.0 } else { f64::INFINITY })
+                .unwrap();
+        }
+        assert_eq!(once.stats().accepted_steps, many.stats().accepted_steps);
+        assert!((once.state()[0] - many.state()[0]).abs() < 1e-15);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_a_step() {
+        let w = 3.0;
+        let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-9, [1e-12; 2], 0.5);
+        s.advance(&Oscillator(w), 1.0, f64::INFINITY).unwrap();
+        let (a, b) = (s.t_prev, s.time());
+        let tm = 0.5 * (a + b);
+        assert!((s.interpolate(tm)[0] - (w * tm).cos()).abs() < 1e-8);
+    }
+
+    #[test]
+    fn step_cap_bounds_every_step() {
+        let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-3, [1e-3; 2], 0.01);
+        s.advance(&Oscillator(1.0), 1.0, 1.0).unwrap();
+        assert!(s.stats().accepted_steps >= 100);
+    }
+
+    #[test]
+    fn a_restored_clone_repeats_the_run_bit_for_bit() {
+        let sys = Oscillator(7.0);
+        let mut a = solver(1e-6);
+        a.advance(&sys, 0.3, f64::INFINITY).unwrap();
+        let snapshot: Dopri5<2> =
+            serde_json::from_str(&serde_json::to_string(&a).unwrap()).unwrap();
+        a.advance(&sys, 1.0, 1.0).unwrap();
+        let mut b = snapshot;
+        b.advance(&sys, 1.0, 1.0).unwrap();
+        assert_eq!(a.state(), b.state());
+    }
+}
