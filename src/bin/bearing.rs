@@ -1,6 +1,6 @@
 //! `bearing`: simulate the bearing model and analyse vibration signals.
 
-use bearing_fmu::cli::CliResult;
+use bearing_fmu::cli::{self, CliResult};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -16,11 +16,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    // One variant per subcommand module in src/cli/.
+    /// Simulate the bearing rig and write its outputs as CSV
+    Simulate(cli::simulate::Args),
 }
 
 fn run(command: Command) -> CliResult {
-    match command {}
+    match command {
+        Command::Simulate(a) => cli::simulate::run(a),
+    }
 }
 
 fn main() {

@@ -2,6 +2,7 @@
 
 pub mod cases;
 pub mod config;
+pub mod driver;
 pub mod params;
 pub mod simulation;
 pub mod variables;
