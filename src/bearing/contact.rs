@@ -5,6 +5,7 @@
 
 use super::fault::{Facing, Spall, SpallProfile};
 use super::kinematics::Kinematics;
+use super::trig;
 use serde::{Deserialize, Serialize};
 
 /// Load–deflection law Q = K δⁿ of one ball with radial clearance g.
@@ -31,34 +32,52 @@ impl ContactLaw {
     /// dQ/dδ for δ > 0.
     #[inline]
     pub fn load_slope(&self, delta: f64) -> f64 {
-        self.exponent * self.stiffness * delta.powf(self.exponent - 1.0)
+        if self.exponent == 1.5 {
+            1.5 * self.stiffness * delta.sqrt()
+        } else {
+            self.exponent * self.stiffness * delta.powf(self.exponent - 1.0)
+        }
     }
 }
+
+/// Two balls side by side: the right-hand side's loop works on pairs so that it vectorises
+/// (SSE2 is in every x86-64: sqrtpd, mulpd). An odd ball count is padded with a ball that can
+/// never touch (zero direction, huge depth).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct BallPair {
+    cos: [f64; 2],
+    sin: [f64; 2],
+    depth: [f64; 2],
+}
+
+/// Depth of the padding ball: it never reaches the race.
+const NEVER_TOUCHES: f64 = 1.0;
 
 /// Every ball's angular offset from the cage angle, φ_j − θ_c = 2π(j−1)/N + ε_j, with its
 /// cosine and sine, and what the spall does to it in the current integration segment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BallSet {
     pub offset: Vec<f64>,
-    cos_offset: Vec<f64>,
-    sin_offset: Vec<f64>,
-    /// Depth felt by each ball (constant over a segment for the rectangular profile).
-    depth: Vec<f64>,
+    pairs: Vec<BallPair>,
     /// Balls inside the spall window during the current segment, and what they face.
     windowed: Vec<(usize, Facing)>,
 }
 
 impl BallSet {
     pub fn new(n_balls: usize) -> BallSet {
+        let pad = BallPair {
+            cos: [0.0; 2],
+            sin: [0.0; 2],
+            depth: [NEVER_TOUCHES; 2],
+        };
         let mut b = BallSet {
             offset: vec![0.0; n_balls],
-            cos_offset: vec![1.0; n_balls],
-            sin_offset: vec![0.0; n_balls],
-            depth: vec![0.0; n_balls],
+            pairs: vec![pad; n_balls.div_ceil(2)],
             windowed: Vec::with_capacity(4),
         };
         for j in 0..n_balls {
             b.set_offset(j, std::f64::consts::TAU * j as f64 / n_balls as f64);
+            b.set_depth(j, 0.0);
         }
         b
     }
@@ -74,15 +93,28 @@ impl BallSet {
     pub fn set_offset(&mut self, j: usize, offset: f64) {
         self.offset[j] = offset;
         let (s, c) = offset.sin_cos();
-        self.sin_offset[j] = s;
-        self.cos_offset[j] = c;
+        self.pairs[j / 2].sin[j % 2] = s;
+        self.pairs[j / 2].cos[j % 2] = c;
+    }
+
+    fn set_depth(&mut self, j: usize, depth: f64) {
+        self.pairs[j / 2].depth[j % 2] = depth;
+    }
+
+    /// (cos, sin, segment depth) of ball j.
+    #[inline]
+    fn ball(&self, j: usize) -> (f64, f64, f64) {
+        let p = &self.pairs[j / 2];
+        (p.cos[j % 2], p.sin[j % 2], p.depth[j % 2])
     }
 
     /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
     /// (the segment's midpoint: never ambiguous at an edge).
     pub fn classify(&mut self, spall: Option<&Spall>, kin: &Kinematics, t_probe: f64) {
         self.windowed.clear();
-        self.depth.iter_mut().for_each(|d| *d = 0.0);
+        for j in 0..self.len() {
+            self.set_depth(j, 0.0);
+        }
         let Some(sp) = spall else { return };
         for j in 0..self.len() {
             if let super::fault::FaultLocation::Ball(k) = sp.location
@@ -93,7 +125,7 @@ impl BallSet {
             let rel = sp.relative_angle(kin, self.offset[j], t_probe);
             if let Some(facing) = sp.window(rel) {
                 self.windowed.push((j, facing));
-                self.depth[j] = sp.depth(facing, rel);
+                self.set_depth(j, sp.depth(facing, rel));
             }
         }
     }
@@ -122,37 +154,54 @@ impl ContactModel<'_> {
     /// (fx, fy) only: the right-hand side's call.
     #[inline]
     pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
-        let b = self.balls;
-        let (s, c) = self.kin.cage_at(t).sin_cos();
-        let path_depths = self.path_depths(t);
+        if self.uses_path_profile() {
+            let c = self.detail(t, dx, dy);
+            return (c.fx, c.fy);
+        }
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
+        // Rotate the displacement into the cage frame once; each ball then needs two products.
+        let (u, v) = (dx * c + dy * s, dy * c - dx * s);
         let g = self.law.clearance_m;
-        let (mut fx, mut fy) = (0.0, 0.0);
-        for j in 0..b.len() {
-            let cj = c * b.cos_offset[j] - s * b.sin_offset[j];
-            let sj = s * b.cos_offset[j] + c * b.sin_offset[j];
-            let depth = if path_depths.is_some() {
-                self.depth_at(j, t)
-            } else {
-                b.depth[j]
-            };
-            let delta = dx * cj + dy * sj - g - depth;
-            if delta > 0.0 {
-                let q = self.law.load(delta);
-                fx += q * cj;
-                fy += q * sj;
+        let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+        if self.law.exponent == 1.5 {
+            // Branch-free (an unloaded ball contributes 0·√0): no mispredictions at the
+            // load-zone boundary, and the pair loop vectorises.
+            for p in &self.balls.pairs {
+                for l in 0..2 {
+                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+                    let d = if delta > 0.0 { delta } else { 0.0 };
+                    let q = d * d.sqrt();
+                    fu[l] += q * p.cos[l];
+                    fv[l] += q * p.sin[l];
+                }
+            }
+            fu = fu.map(|f| f * self.law.stiffness);
+            fv = fv.map(|f| f * self.law.stiffness);
+        } else {
+            for p in &self.balls.pairs {
+                for l in 0..2 {
+                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+                    if delta > 0.0 {
+                        let q = self.law.load(delta);
+                        fu[l] += q * p.cos[l];
+                        fv[l] += q * p.sin[l];
+                    }
+                }
             }
         }
-        (fx, fy)
+        let (fu, fv) = (fu[0] + fu[1], fv[0] + fv[1]);
+        // Back from the cage frame to x, y.
+        (fu * c - fv * s, fu * s + fv * c)
     }
 
     /// Forces plus ball-load statistics and the tangent stiffness (outputs, equilibrium, FMI).
     pub fn detail(&self, t: f64, dx: f64, dy: f64) -> ContactForce {
-        let b = self.balls;
-        let (s, c) = self.kin.cage_at(t).sin_cos();
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
         let mut out = ContactForce::default();
-        for j in 0..b.len() {
-            let cj = c * b.cos_offset[j] - s * b.sin_offset[j];
-            let sj = s * b.cos_offset[j] + c * b.sin_offset[j];
+        for j in 0..self.balls.len() {
+            let (cos_off, sin_off, _) = self.balls.ball(j);
+            let cj = c * cos_off - s * sin_off;
+            let sj = s * cos_off + c * sin_off;
             let delta = dx * cj + dy * sj - self.law.clearance_m - self.depth_at(j, t);
             if delta > 0.0 {
                 let q = self.law.load(delta);
@@ -172,24 +221,19 @@ impl ContactModel<'_> {
 
     /// Deflection of every ball (for per-ball output).
     pub fn ball_deflections(&self, t: f64, dx: f64, dy: f64, out: &mut Vec<f64>) {
-        let b = self.balls;
-        let (s, c) = self.kin.cage_at(t).sin_cos();
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
         out.clear();
-        for j in 0..b.len() {
-            let cj = c * b.cos_offset[j] - s * b.sin_offset[j];
-            let sj = s * b.cos_offset[j] + c * b.sin_offset[j];
+        for j in 0..self.balls.len() {
+            let (cos_off, sin_off, _) = self.balls.ball(j);
+            let cj = c * cos_off - s * sin_off;
+            let sj = s * cos_off + c * sin_off;
             out.push(dx * cj + dy * sj - self.law.clearance_m - self.depth_at(j, t));
         }
     }
 
-    #[inline]
-    fn path_depths(&self, _t: f64) -> Option<()> {
-        match self.spall {
-            Some(sp) if sp.profile == SpallProfile::BallPath && !self.balls.windowed.is_empty() => {
-                Some(())
-            }
-            _ => None,
-        }
+    fn uses_path_profile(&self) -> bool {
+        matches!(self.spall, Some(sp) if sp.profile == SpallProfile::BallPath)
+            && !self.balls.windowed.is_empty()
     }
 
     /// Depth felt by ball j at time t: the segment's constant, or the ball-path profile.
@@ -204,7 +248,7 @@ impl ContactModel<'_> {
                     None => 0.0,
                 }
             }
-            _ => self.balls.depth[j],
+            _ => self.balls.ball(j).2,
         }
     }
 }

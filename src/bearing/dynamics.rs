@@ -94,7 +94,7 @@ impl Rhs<'_> {
             return (self.drive.load_x, self.drive.load_y);
         }
         let w = self.kin.shaft_speed;
-        let (s, c) = self.kin.shaft_at(t).sin_cos();
+        let (s, c) = super::trig::sin_cos(self.kin.shaft_at(t));
         (
             self.drive.load_x + u * w * w * c,
             self.drive.load_y + u * w * w * s,

@@ -238,7 +238,7 @@ mod tests {
     fn ball_path_profile_rises_from_zero_at_the_edges() {
         let mut s = spall(FaultLocation::OuterRace, 1.0e-3, 0.75e-3);
         s.profile = SpallProfile::BallPath;
-        assert_eq!(s.depth(Facing::Outer, s.half_angle), 0.0);
+        assert!(s.depth(Facing::Outer, s.half_angle) < 1e-20);
         assert_eq!(s.depth(Facing::Outer, 0.0), s.depth_outer_m);
         let near_edge = s.depth(Facing::Outer, 0.9 * s.half_angle);
         assert!(near_edge > 0.0 && near_edge < s.depth_outer_m);

@@ -8,3 +8,4 @@ pub mod geometry;
 pub mod hertz;
 pub mod kinematics;
 pub mod slip;
+pub mod trig;

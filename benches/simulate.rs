@@ -1,0 +1,80 @@
+//! Speed of the physics core: simulated seconds per CPU second for the chapter's cases at the
+//! default tolerance, RHS evaluations per simulated second, and the cost of one right-hand side
+//! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run.
+//!
+//! Run: `cargo bench --bench simulate` (add `-- --quick` for one repetition).
+
+use bearing_fmu::model::cases;
+use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
+use std::time::Instant;
+
+fn cpu_seconds() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+fn params(case: &str) -> Params {
+    let mut p = Params::default();
+    cases::case(case).unwrap().apply(&mut p);
+    p
+}
+
+/// One simulated second at 51.2 kHz communication, outputs read at every step as a host would.
+fn run_once(p: &Params) -> (f64, u64, u64, u64) {
+    let inputs = Inputs::default();
+    let start = cpu_seconds();
+    let mut sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
+    let h = 1.0 / 51200.0;
+    let mut acc = 0.0;
+    for _ in 0..51200 {
+        sim.do_step(&inputs, h).unwrap();
+        acc += sim.outputs(&inputs).sensor_ay;
+    }
+    let cpu = cpu_seconds() - start;
+    std::hint::black_box(acc);
+    let s = sim.solver_stats();
+    (cpu, s.rhs_evaluations, s.accepted_steps, s.rejected_steps)
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let reps = if quick { 1 } else { 7 };
+    println!(
+        "bearing-fmu simulate benchmark: 1 s simulated, 51.2 kHz communication, default tolerance, best of {reps}"
+    );
+    println!(
+        "{:<8} {:>10} {:>12} {:>12} {:>10} {:>10} {:>10}",
+        "case", "ms CPU", "x real time", "RHS evals", "accepted", "rejected", "ns/eval"
+    );
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
+    for case in ["healthy", "OR3", "IR3", "BALL"] {
+        if !only.is_empty() && !only.iter().any(|o| o == case) {
+            continue;
+        }
+        let p = params(case);
+        let mut best = f64::INFINITY;
+        let mut stats = (0, 0, 0);
+        for _ in 0..reps {
+            let (cpu, e, a, r) = run_once(&p);
+            best = best.min(cpu);
+            stats = (e, a, r);
+        }
+        println!(
+            "{case:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1}",
+            best * 1e3,
+            1.0 / best,
+            stats.0,
+            stats.1,
+            stats.2,
+            best * 1e9 / stats.0 as f64
+        );
+    }
+}
