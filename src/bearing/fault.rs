@@ -239,7 +239,8 @@ mod tests {
         let mut s = spall(FaultLocation::OuterRace, 1.0e-3, 0.75e-3);
         s.profile = SpallProfile::BallPath;
         assert!(s.depth(Facing::Outer, s.half_angle) < 1e-20);
-        assert_eq!(s.depth(Facing::Outer, 0.0), s.depth_outer_m);
+        // At the centre the parabola u²/2·(1/R_b − 1/r_o) is the sagitta difference to 1 %.
+        assert!((s.depth(Facing::Outer, 0.0) - s.depth_outer_m).abs() < 0.01 * s.depth_outer_m);
         let near_edge = s.depth(Facing::Outer, 0.9 * s.half_angle);
         assert!(near_edge > 0.0 && near_edge < s.depth_outer_m);
     }
