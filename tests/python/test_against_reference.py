@@ -85,6 +85,16 @@ def test_sensor_ay_matches_reference(case, cli_dir):
             scale = np.sqrt(np.mean((v - v.mean()) ** 2)) or 1.0
             notes.append(f"{name} {np.sqrt(np.mean((u - v) ** 2)) / scale:.2e}")
     print(f"{case}: sensor.ay rel RMS error {err:.3e}; " + ", ".join(notes))
+    if err > MAX_REL_RMS and case[:2] in ("OR", "IR"):
+        # a common cause: the race spall placed to *start* at fault.angle (the chapter's
+        # beta_j) instead of being *centred* there (MODEL.md §2/§4). Say so if that fits.
+        p = rm.case_params(case)
+        r = (p.pitch_diameter + p.ball_diameter) / 2 if case[:2] == "OR" else \
+            (p.pitch_diameter - p.ball_diameter) / 2
+        _, alt, _ = rm.cached_run(case, DURATION, fault_angle=p.fault_angle + p.fault_width / (2 * r))
+        c = alt["sensor.ay"][i_ref]
+        alt_err = float(np.sqrt(np.mean((a - c) ** 2)) / np.sqrt(np.mean(c ** 2)))
+        notes.append(f"[vs a spall starting (not centred) at fault.angle: {alt_err:.2e}]")
     assert err <= MAX_REL_RMS, (f"{case}: sensor.ay relative RMS error {err:.3e} > {MAX_REL_RMS} "
                                 f"(rms ref {np.sqrt(np.mean(b ** 2)):.4g}, cli {np.sqrt(np.mean(a ** 2)):.4g} "
                                 f"m/s^2); other outputs (rms diff / rms of ref's AC part): "

@@ -113,14 +113,16 @@ def test_entry_exit_interval_from_sensor_bursts(case, duration, ms):
     assert abs(np.median(gaps) * 1e3 - ms) < 0.01, np.median(gaps) * 1e3
 
 
-# MODEL.md's references are RMS after 50 ms; ours over the window given (see docs/reference-model.md
-# for the 1 s values). Outer-race cases are stationary per ball pass; inner-race cases need whole
-# shaft turns (40 ms), hence [0.05, 0.13) = 2 turns for IR1 and [0.05, 0.17) = 3 turns for IR3.
+# MODEL.md's references are RMS after 50 ms (over 1 s, we assume); here over the window given, to
+# stay fast (docs/reference-model.md has the 1 s values). Outer-race cases are stationary per ball
+# pass; inner-race cases need whole shaft turns (40 ms): [0.05, 0.13) = 2 turns for IR1 and
+# [0.05, 0.17) = 3 turns for IR3. Measured: OR1 3.838, OR3 6.690, IR1 1.891 (-2.0 %),
+# IR3 3.314, healthy 5.08e-5 (-2.2 %).
 @pytest.mark.parametrize("case,duration,t_to,want,tol", [
-    ("OR1", 0.15, None, 3.84, 0.02),
-    ("OR3", 0.2, None, 6.65, 0.02),
-    ("IR1", 0.13, 0.13, 1.93, 0.05),
-    ("IR3", 0.2, 0.17, 3.30, 0.05),
+    ("OR1", 0.15, None, 3.84, 0.015),
+    ("OR3", 0.2, None, 6.65, 0.015),
+    ("IR1", 0.13, 0.13, 1.93, 0.03),
+    ("IR3", 0.2, 0.17, 3.30, 0.03),
 ])
 def test_sensor_rms_fault_cases(case, duration, t_to, want, tol):
     t, out, _ = rm.cached_run(case, duration)
@@ -131,7 +133,7 @@ def test_sensor_rms_fault_cases(case, duration, t_to, want, tol):
 def test_sensor_rms_healthy():
     t, out, _ = rm.cached_run("healthy", 0.2)
     r = rm.sensor_rms(t, out["sensor.ay"], 0.05)
-    assert 3e-5 < r < 8e-5, r  # reference 5.2e-5 m/s² (over 1 s)
+    assert rel(r, 5.2e-5) < 0.05, r  # reference 5.2e-5 m/s²; ours 5.06e-5 over [0.05, 1]
 
 
 def test_dynamic_start_is_at_rest_in_equilibrium():
@@ -139,3 +141,48 @@ def test_dynamic_start_is_at_rest_in_equilibrium():
     t, out, _ = rm.cached_run("healthy", 0.2)
     assert abs(out["sensor.ay"][0]) < 1e-9
     assert abs(out["contact.fy"][0] - 0.993 * 50) < 0.05
+
+
+def test_drivers_and_tolerances_agree():
+    # the oracle's own error: step-to-sample stepper vs solve_ivp dense output, and 100x tighter
+    # tolerances (OR1, 0.065 s; judged after 50 ms like the comparisons)
+    t, base, _ = rm.cached_run("OR1", 0.065)
+    _, ivp, _ = rm.cached_run("OR1", 0.065, sim_driver="solve_ivp")
+    _, tight, _ = rm.cached_run("OR1", 0.065, sim_rtol=1e-11, sim_atol_pos=1e-17, sim_atol_vel=1e-13)
+    s = t >= 0.05
+    ref = base["sensor.ay"][s]
+    for other in (ivp, tight):
+        d = other["sensor.ay"][s] - ref
+        assert np.sqrt(np.mean(d ** 2)) / np.sqrt(np.mean(ref ** 2)) < 1e-5
+
+
+def test_ball_path_profile_is_continuous_and_runs():
+    p = rm.case_params("OR3", fault_profile="ball_path")
+    fm = rm.FaultModel(p)
+    bp = fm.breakpoints(0.0, 0.02)
+    t_in = bp[1]  # an entry edge (bp[0] is ball 4 leaving the spall it starts in)
+    for t_edge in (t_in, bp[2]):
+        before = fm.depth_function(*fm.state(t_edge - 1e-6))[0](t_edge)
+        after = fm.depth_function(*fm.state(t_edge + 1e-6))[0](t_edge)
+        np.testing.assert_allclose(before, after, atol=1e-18)
+    mid = 0.5 * (bp[1] + bp[2])
+    d = fm.depth_function(*fm.state(mid))[0](mid)
+    # in the middle u = W/2: the parabolic ball-path depth, just under the exact sagitta difference
+    x = p.fault_width / 2
+    assert abs(d.max() - 0.5 * x * x * fm.g.curv_out) < 1e-15
+    assert 0.99 * fm.g.depth < d.max() <= fm.g.depth
+    t, out, _ = rm.cached_run("OR3", 0.03, fault_profile="ball_path")
+    assert np.isfinite(out["sensor.ay"]).all()
+
+
+def test_command_line_writes_interface_columns(tmp_path):
+    f = tmp_path / "ref.csv"
+    rm.main(["--case", "BALL", "--duration", "0.002", "--out", str(f)])
+    header = f.read_text().splitlines()[0].split(",")
+    assert header[:3] == ["time", "sensor.ay", "sensor.ax"]
+    for name in ("inner.x", "inner.y", "outer.x", "outer.y", "resonator.x", "resonator.y",
+                 "contact.fx", "contact.fy"):
+        assert name in header
+    data = np.loadtxt(f, delimiter=",", skiprows=1)
+    assert data.shape == (int(0.002 * 51200) + 1, len(header))
+    np.testing.assert_allclose(np.diff(data[:, 0]), 1 / 51200, rtol=1e-9)
