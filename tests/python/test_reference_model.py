@@ -104,7 +104,8 @@ def test_entry_exit_interval_exact(case, ms):
 
 # ---------------------------------------------------------------------------- dynamics
 @pytest.mark.parametrize("case,duration,ms", [("OR1", 0.15, 0.386), ("OR2", 0.1, 0.579),
-                                              ("OR3", 0.2, 0.772)])
+                                              ("OR3", 0.2, 0.772), ("IR1", 0.13, 0.386),
+                                              ("IR3", 0.2, 0.772)])
 def test_entry_exit_interval_from_sensor_bursts(case, duration, ms):
     t, out, _ = rm.cached_run(case, duration)
     gaps = rm.burst_intervals(t, out["sensor.ay"])
@@ -186,3 +187,16 @@ def test_command_line_writes_interface_columns(tmp_path):
     data = np.loadtxt(f, delimiter=",", skiprows=1)
     assert data.shape == (int(0.002 * 51200) + 1, len(header))
     np.testing.assert_allclose(np.diff(data[:, 0]), 1 / 51200, rtol=1e-9)
+
+
+@pytest.mark.parametrize("case", ["healthy", "OR3", "IR3", "BALL"])
+def test_initial_state_is_an_equilibrium_with_the_fault(case):
+    m = rm.RollingBearing(rm.case_params(case))
+    y0, info = m.static_equilibrium(0.0)
+    fn, varying = m.fault.depth_function(*m.fault.state(1e-9))
+    fn.varying = varying
+    acc = m.make_rhs(fn)(0.0, y0)
+    assert np.abs(acc).max() < 1e-9  # m/s², against gravity-free loads of ~50 N / 1 kg
+    if case in ("OR3", "IR3"):
+        # ball 4 (at pi/2) sits in the spall and carries nothing; balls 3 and 5 take it up
+        assert info["Q"][3] == 0 and info["Q"][2] > 20
