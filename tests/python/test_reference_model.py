@@ -200,3 +200,21 @@ def test_initial_state_is_an_equilibrium_with_the_fault(case):
     if case in ("OR3", "IR3"):
         # ball 4 (at pi/2) sits in the spall and carries nothing; balls 3 and 5 take it up
         assert info["Q"][3] == 0 and info["Q"][2] > 20
+
+
+@pytest.mark.parametrize("case,line", [("OR3", "bpfo"), ("IR3", "bpfi")])
+def test_envelope_spectrum_line(case, line):
+    # MODEL.md §6: the fault shows in the envelope of the resonance band
+    from scipy.signal import butter, hilbert, sosfiltfilt
+    t, out, _ = rm.cached_run(case, 0.2)
+    y = out["sensor.ay"][t >= 0.05]
+    sos = butter(4, [8000, 22000], btype="band", fs=51200, output="sos")
+    e = np.abs(hilbert(sosfiltfilt(sos, y)))
+    e -= e.mean()
+    n = 8 * len(e)  # zero-padded: 0.15 s of data
+    A = np.abs(np.fft.rfft(e * np.hanning(len(e)), n))
+    f = np.fft.rfftfreq(n, 1 / 51200)
+    s = (f > 50) & (f < 300)
+    peak = f[s][np.argmax(A[s])]
+    want = rm.frequencies(rm.case_params(case))[line]
+    assert abs(peak - want) < 3.0, peak
