@@ -457,8 +457,7 @@ class RollingBearing:
         else:
             # guess: Stribeck peak load on the ball closest to the load direction
             dir_ = np.array([Fx, Fy]) / Fm if Fm > 0 else np.array([0.0, 1.0])
-            d = dir_ * ((4.37 * Fm / p.n_balls / K) ** (1.0 / n) + self.g + float(np.max(depth)) * 0)
-            d = d + dir_ * 1e-9
+            d = dir_ * ((4.37 * Fm / p.n_balls / K) ** (1.0 / n) + self.g + 1e-9)
         for it in range(200):
             r, J, f = res_jac(d)
             step = np.linalg.solve(J, r)
