@@ -6,7 +6,6 @@
 
 use bearing_fmu::model::cases;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
-use std::time::Instant;
 
 fn cpu_seconds() -> f64 {
     let mut ts = libc::timespec {

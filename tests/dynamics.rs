@@ -42,7 +42,10 @@ fn outer_spall_passage_lasts_w_over_r_o_omega_c() {
     for (case, w) in [("OR1", 0.5e-3), ("OR2", 0.75e-3), ("OR3", 1.0e-3)] {
         let expected = w / (g.outer_race_radius_m() * omega_c);
         let measured = outer_spall_passage_s(case);
-        assert!((measured - expected).abs() / expected < 0.05, "{case}: {measured} s vs {expected} s");
+        assert!(
+            (measured - expected).abs() / expected < 0.05,
+            "{case}: {measured} s vs {expected} s"
+        );
     }
 }
 
@@ -50,27 +53,37 @@ fn outer_spall_passage_lasts_w_over_r_o_omega_c() {
 fn sensor_rms_grows_with_spall_width_and_matches_the_reference() {
     // MODEL.md §4 reference (slip 0, after 50 ms): OR1 3.84 → OR3 6.65, IR1 1.93 → IR3 3.30 m/s².
     // The references come from an independent implementation over 1 s; 0.5 s here, so 5 %.
-    let level = |case: &str| rms(&sensor_signal(&case_params(case, false), 0.5, FS)[(0.05 * FS) as usize..]);
+    let level = |case: &str| {
+        rms(&sensor_signal(&case_params(case, false), 0.5, FS)[(0.05 * FS) as usize..])
+    };
     let or = [level("OR1"), level("OR2"), level("OR3")];
     let ir = [level("IR1"), level("IR2"), level("IR3")];
     assert!(or[0] < or[1] && or[1] < or[2], "{or:?}");
     assert!(ir[0] < ir[1] && ir[1] < ir[2], "{ir:?}");
     for (got, want) in [(or[0], 3.84), (or[2], 6.65), (ir[0], 1.93), (ir[2], 3.30)] {
-        assert!((got - want).abs() / want < 0.05, "{got} vs {want}: OR {or:?} IR {ir:?}");
+        assert!(
+            (got - want).abs() / want < 0.05,
+            "{got} vs {want}: OR {or:?} IR {ir:?}"
+        );
     }
 }
 
 #[test]
 fn healthy_bearing_vibrates_five_orders_below_a_faulty_one() {
     // MODEL.md §6: healthy sensor RMS ≈ 5.2e-5 m/s² (varying compliance only).
-    let healthy = rms(&sensor_signal(&case_params("healthy", false), 0.3, FS)[(0.05 * FS) as usize..]);
+    let healthy =
+        rms(&sensor_signal(&case_params("healthy", false), 0.3, FS)[(0.05 * FS) as usize..]);
     assert!(healthy > 2e-5 && healthy < 1e-4, "healthy RMS {healthy}");
 }
 
 /// Relative RMS difference after the 50 ms start-up transient.
 fn relative_rms_error(a: &[f64], reference: &[f64]) -> f64 {
     let skip = (0.05 * FS) as usize;
-    let diff: Vec<f64> = a[skip..].iter().zip(&reference[skip..]).map(|(x, y)| x - y).collect();
+    let diff: Vec<f64> = a[skip..]
+        .iter()
+        .zip(&reference[skip..])
+        .map(|(x, y)| x - y)
+        .collect();
     rms(&diff) / rms(&reference[skip..])
 }
 
@@ -121,7 +134,11 @@ fn slip_jitter_stays_within_half_the_amplitude_and_is_redrawn() {
         sim.do_step(&inputs, 1.0 / FS).unwrap();
     }
     let eps = sim.slip_jitter();
-    assert!(eps.iter().all(|&e| e != 0.0 && e.abs() <= 0.5 * p.slip_amplitude_rad), "{eps:?}");
+    assert!(
+        eps.iter()
+            .all(|&e| e != 0.0 && e.abs() <= 0.5 * p.slip_amplitude_rad),
+        "{eps:?}"
+    );
 }
 
 #[test]
@@ -134,11 +151,19 @@ fn the_ball_on_the_redraw_line_at_start_waits_a_full_cage_turn() {
     for _ in 0..((0.99 * cage_period) * FS) as usize {
         sim.do_step(&inputs, 1.0 / FS).unwrap();
     }
-    assert_eq!(sim.slip_jitter()[9], 0.0, "ball 10 redrew before a full turn");
+    assert_eq!(
+        sim.slip_jitter()[9],
+        0.0,
+        "ball 10 redrew before a full turn"
+    );
     for _ in 0..((0.02 * cage_period) * FS) as usize {
         sim.do_step(&inputs, 1.0 / FS).unwrap();
     }
-    assert_ne!(sim.slip_jitter()[9], 0.0, "ball 10 did not redraw after a full turn");
+    assert_ne!(
+        sim.slip_jitter()[9],
+        0.0,
+        "ball 10 did not redraw after a full turn"
+    );
 }
 
 #[test]
@@ -169,6 +194,11 @@ fn communication_step_size_does_not_change_the_physics() {
     let fine = sensor_signal(&p, 0.1, FS);
     let coarse = sensor_signal(&p, 0.1, FS / 4.0);
     let fine_at_coarse: Vec<f64> = fine.iter().step_by(4).copied().collect();
-    let err = rms(&fine_at_coarse.iter().zip(&coarse).map(|(a, b)| a - b).collect::<Vec<_>>()) / rms(&coarse);
+    let err = rms(&fine_at_coarse
+        .iter()
+        .zip(&coarse)
+        .map(|(a, b)| a - b)
+        .collect::<Vec<_>>())
+        / rms(&coarse);
     assert!(err < 1e-3, "relative difference {err:e}");
 }

@@ -5,7 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn bearing(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bearing")).args(args).output().expect("run bearing")
+    Command::new(env!("CARGO_BIN_EXE_bearing"))
+        .args(args)
+        .output()
+        .expect("run bearing")
 }
 
 fn temp_dir() -> tempfile::TempDir {
@@ -31,18 +34,27 @@ fn assert_rejected(dir: &Path, extra: &[&str], needles: &[&str]) {
     let o = simulate(dir, extra);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{extra:?}: not one line: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{extra:?}: not one line: {err}"
+    );
     for n in needles {
         assert!(err.contains(n), "{extra:?}: '{err}' lacks '{n}'");
     }
-    assert!(std::fs::read_dir(dir).unwrap().next().is_none(), "{extra:?}: left a file behind");
+    assert!(
+        std::fs::read_dir(dir).unwrap().next().is_none(),
+        "{extra:?}: left a file behind"
+    );
 }
 
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
     (header, rows)
 }
 
@@ -61,7 +73,11 @@ fn writes_time_and_every_output_at_the_sample_rate() {
 #[test]
 fn outputs_option_keeps_only_the_named_columns() {
     let d = temp_dir();
-    assert!(simulate(d.path(), &["--outputs", "sensor.ay,contact.loaded_balls"]).status.success());
+    assert!(
+        simulate(d.path(), &["--outputs", "sensor.ay,contact.loaded_balls"])
+            .status
+            .success()
+    );
     let (header, rows) = read_csv(&out_path(d.path()));
     assert_eq!(header, ["time", "sensor.ay", "contact.loaded_balls"]);
     assert!(rows.iter().all(|r| r[2] >= 1.0 && r[2].fract() == 0.0));
@@ -70,13 +86,32 @@ fn outputs_option_keeps_only_the_named_columns() {
 #[test]
 fn per_ball_loads_add_up_to_the_contact_force() {
     let d = temp_dir();
-    assert!(simulate(d.path(), &["--per-ball", "--set", "slip.amplitude=0", "--outputs", "contact.fy,cage.angle"]).status.success());
+    assert!(
+        simulate(
+            d.path(),
+            &[
+                "--per-ball",
+                "--set",
+                "slip.amplitude=0",
+                "--outputs",
+                "contact.fy,cage.angle"
+            ]
+        )
+        .status
+        .success()
+    );
     let (header, rows) = read_csv(&out_path(d.path()));
     assert_eq!(header.len(), 3 + 12);
     for r in &rows {
         // f_y = Σ Q_j sin φ_j with φ_j = θ_c + 2π(j−1)/12 (slip off).
-        let fy: f64 = (0..12).map(|j| r[3 + j] * (r[2] + std::f64::consts::TAU * j as f64 / 12.0).sin()).sum();
-        assert!((fy - r[1]).abs() < 1e-9 * r[1].abs().max(1.0), "{fy} vs {}", r[1]);
+        let fy: f64 = (0..12)
+            .map(|j| r[3 + j] * (r[2] + std::f64::consts::TAU * j as f64 / 12.0).sin())
+            .sum();
+        assert!(
+            (fy - r[1]).abs() < 1e-9 * r[1].abs().max(1.0),
+            "{fy} vs {}",
+            r[1]
+        );
     }
 }
 
@@ -84,86 +119,179 @@ fn per_ball_loads_add_up_to_the_contact_force() {
 fn same_arguments_give_byte_identical_files() {
     let (a, b) = (temp_dir(), temp_dir());
     for d in [&a, &b] {
-        assert!(simulate(d.path(), &["--case", "IR3", "--set", "slip.seed=3"]).status.success());
+        assert!(
+            simulate(d.path(), &["--case", "IR3", "--set", "slip.seed=3"])
+                .status
+                .success()
+        );
     }
-    assert_eq!(std::fs::read(out_path(a.path())).unwrap(), std::fs::read(out_path(b.path())).unwrap());
+    assert_eq!(
+        std::fs::read(out_path(a.path())).unwrap(),
+        std::fs::read(out_path(b.path())).unwrap()
+    );
 }
 
 #[test]
 fn input_table_rows_are_held_until_the_next_row() {
     let d = temp_dir();
     let table = d.path().join("in.csv");
-    std::fs::write(&table, "time,load.y,shaft.speed\n0,50,157.07963267948966\n0.005,100,100\n").unwrap();
+    std::fs::write(
+        &table,
+        "time,load.y,shaft.speed\n0,50,157.07963267948966\n0.005,100,100\n",
+    )
+    .unwrap();
     let out = d.path().join("o.csv");
-    let o = bearing(&["simulate", "--duration", "0.01", "--input", table.to_str().unwrap(), "--outputs", "freq.bpfo", "--out", out.to_str().unwrap()]);
+    let o = bearing(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--input",
+        table.to_str().unwrap(),
+        "--outputs",
+        "freq.bpfo",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (_, rows) = read_csv(&out);
     let bpfo_per_rad_s = 118.98954703832754 / 157.07963267948966;
     // Outputs at t report the inputs held over the step that ended at t: the new row takes
     // effect at t = 0.005 (sample 256) and shows from the next sample on.
     assert!((rows[256][1] - 118.98954703832754).abs() < 1e-9);
-    assert!((rows[257][1] - 100.0 * bpfo_per_rad_s).abs() < 1e-9, "{}", rows[257][1]);
+    assert!(
+        (rows[257][1] - 100.0 * bpfo_per_rad_s).abs() < 1e-9,
+        "{}",
+        rows[257][1]
+    );
 }
 
 #[test]
 fn speed_ramp_moves_the_characteristic_frequencies() {
     let d = temp_dir();
-    assert!(simulate(d.path(), &["--speed-profile", "ramp:10:30:0.01", "--outputs", "freq.bpfi"]).status.success());
+    assert!(
+        simulate(
+            d.path(),
+            &[
+                "--speed-profile",
+                "ramp:10:30:0.01",
+                "--outputs",
+                "freq.bpfi"
+            ]
+        )
+        .status
+        .success()
+    );
     let (_, rows) = read_csv(&out_path(d.path()));
     let per_hz = 181.01045296167248 / 25.0;
     assert!((rows[1][1] - 10.0 * per_hz).abs() < 1e-9);
-    assert!((rows[512][1] - (10.0 + 20.0 * 511.0 / 512.0) * per_hz).abs() < 1e-6, "{}", rows[512][1]);
+    assert!(
+        (rows[512][1] - (10.0 + 20.0 * 511.0 / 512.0) * per_hz).abs() < 1e-6,
+        "{}",
+        rows[512][1]
+    );
 }
 
 #[test]
 fn unknown_variable_is_rejected_by_name() {
-    assert_rejected(temp_dir().path(), &["--set", "bearing.balls=12"], &["bearing.balls", "unknown"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "bearing.balls=12"],
+        &["bearing.balls", "unknown"],
+    );
 }
 
 #[test]
 fn non_numeric_value_is_rejected() {
-    assert_rejected(temp_dir().path(), &["--set", "fault.width=wide"], &["fault.width", "not a number"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "fault.width=wide"],
+        &["fault.width", "not a number"],
+    );
 }
 
 #[test]
 fn negative_size_is_rejected_with_its_range() {
-    assert_rejected(temp_dir().path(), &["--set", "bearing.ball_diameter=-1e-3"], &["bearing.ball_diameter", "> 0"]);
-    assert_rejected(temp_dir().path(), &["--case", "OR1", "--set", "fault.depth=-1"], &["fault.depth", "> 0"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "bearing.ball_diameter=-1e-3"],
+        &["bearing.ball_diameter", "> 0"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--case", "OR1", "--set", "fault.depth=-1"],
+        &["fault.depth", "> 0"],
+    );
 }
 
 #[test]
 fn ball_larger_than_pitch_diameter_is_rejected() {
-    assert_rejected(temp_dir().path(), &["--set", "bearing.ball_diameter=0.04"], &["bearing.pitch_diameter", "ball_diameter"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "bearing.ball_diameter=0.04"],
+        &["bearing.pitch_diameter", "ball_diameter"],
+    );
 }
 
 #[test]
 fn fewer_than_three_balls_are_rejected() {
-    assert_rejected(temp_dir().path(), &["--set", "bearing.n_balls=2"], &["bearing.n_balls", ">= 3"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "bearing.n_balls=2"],
+        &["bearing.n_balls", ">= 3"],
+    );
 }
 
 #[test]
 fn zero_or_negative_tolerance_is_rejected() {
-    assert_rejected(temp_dir().path(), &["--set", "solver.rel_tol=0"], &["solver.rel_tol", "(0, 1)"]);
-    assert_rejected(temp_dir().path(), &["--set", "solver.rel_tol=-1e-6"], &["solver.rel_tol"]);
-    assert_rejected(temp_dir().path(), &["--set", "solver.max_step=0"], &["solver.max_step"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "solver.rel_tol=0"],
+        &["solver.rel_tol", "(0, 1)"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "solver.rel_tol=-1e-6"],
+        &["solver.rel_tol"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "solver.max_step=0"],
+        &["solver.max_step"],
+    );
 }
 
 #[test]
 fn spall_wider_than_the_ball_is_rejected() {
-    assert_rejected(temp_dir().path(), &["--case", "OR3", "--set", "fault.width=0.01"], &["fault.width", "ball_diameter"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--case", "OR3", "--set", "fault.width=0.01"],
+        &["fault.width", "ball_diameter"],
+    );
 }
 
 #[test]
 fn unknown_case_preset_and_profile_are_rejected() {
     assert_rejected(temp_dir().path(), &["--case", "OR9"], &["--case", "OR9"]);
     assert_rejected(temp_dir().path(), &["--preset", "fast"], &["--preset"]);
-    assert_rejected(temp_dir().path(), &["--speed-profile", "ramp:1:2"], &["--speed-profile"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--speed-profile", "ramp:1:2"],
+        &["--speed-profile"],
+    );
 }
 
 #[test]
 fn outputs_cannot_be_set_and_unknown_outputs_are_named() {
-    assert_rejected(temp_dir().path(), &["--set", "sensor.ay=1"], &["sensor.ay", "output"]);
-    assert_rejected(temp_dir().path(), &["--outputs", "sensor.az"], &["sensor.az"]);
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "sensor.ay=1"],
+        &["sensor.ay", "output"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--outputs", "sensor.az"],
+        &["sensor.az"],
+    );
 }
 
 #[test]
@@ -172,7 +300,13 @@ fn malformed_input_table_names_file_and_line() {
     let table = d.path().join("bad.csv");
     std::fs::write(&table, "time,load.y\n0,50\n0.001,abc\n").unwrap();
     let out = d.path().join("o.csv");
-    let o = bearing(&["simulate", "--input", table.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let o = bearing(&[
+        "simulate",
+        "--input",
+        table.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2));
     assert!(err.contains("bad.csv:3") && err.contains("abc"), "{err}");

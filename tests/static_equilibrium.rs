@@ -3,8 +3,10 @@
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
 
 fn healthy_at_rest() -> (Simulation, Inputs) {
-    let mut p = Params::default();
-    p.slip_amplitude_rad = 0.0;
+    let p = Params {
+        slip_amplitude_rad: 0.0,
+        ..Params::default()
+    };
     let inputs = Inputs::default();
     (
         Simulation::new(ModelKind::RollingBearing, &p, &inputs, 0.0, None).unwrap(),
@@ -53,8 +55,10 @@ fn equilibrium_balances_every_body() {
 #[test]
 fn two_balls_straddling_the_load_centre_share_a_lower_peak() {
     // Half a ball spacing later (cage turned by π/12) balls 3 and 4 straddle π/2: 17.18 N.
-    let mut p = Params::default();
-    p.slip_amplitude_rad = 0.0;
+    let p = Params {
+        slip_amplitude_rad: 0.0,
+        ..Params::default()
+    };
     let inputs = Inputs {
         load_x_n: 0.0,
         load_y_n: 50.0,

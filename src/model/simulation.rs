@@ -39,6 +39,8 @@ impl fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
+/// Both variants are a few hundred bytes and live inside one `Simulation`: boxing buys nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum Integrator {
     Rig(Dopri5<RIG_STATES>),
@@ -65,6 +67,9 @@ impl SensorNoise {
         }
     }
 }
+
+/// (x, y) of inner race, housing and resonator.
+type BodyPairs = [(f64, f64); 3];
 
 /// A running RollingBearing or BearingElement.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -352,7 +357,7 @@ impl Simulation {
 
     /// The mechanical state at the communication time: (positions, velocities) of
     /// [inner, outer, resonator] as (x, y) pairs.
-    fn bodies(&self, inputs: &Inputs) -> ([(f64, f64); 3], [(f64, f64); 3]) {
+    fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
                 let y = s.interpolate(self.time);

@@ -4,6 +4,9 @@
 //! The integrator is a plain value (a few hundred bytes): cloning it is a snapshot, so an FMU
 //! state is just a copy, and advancing again from a restored copy repeats the run bit for bit.
 
+// Index loops over the stages read like the tableau they implement.
+#![allow(clippy::needless_range_loop)]
+
 use super::{System, array_serde};
 use serde::{Deserialize, Serialize};
 
@@ -237,7 +240,7 @@ impl<const N: usize> Dopri5<N> {
             } else {
                 (proposed, false)
             };
-            if !(h > f64::EPSILON * 8.0 * self.t.abs().max(1e-300)) {
+            if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(1e-300) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
             let (y_new, k7, err, stages) = self.try_step(sys, h);
