@@ -131,6 +131,58 @@ impl BallSet {
     }
 }
 
+/// Σ max(δ,0)^{3/2} (cos, sin) over all balls for a cage-frame displacement (u, v), branch-free:
+/// an unloaded ball contributes 0·√0, so there is no misprediction at the load-zone boundary.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE2 is part of the x86-64 baseline; loads are unaligned loads of [f64; 2] fields.
+    unsafe {
+        let (uu, vv, gg, zero) = (
+            _mm_set1_pd(u),
+            _mm_set1_pd(v),
+            _mm_set1_pd(g),
+            _mm_setzero_pd(),
+        );
+        let (mut fu, mut fv) = (zero, zero);
+        for p in pairs {
+            let c = _mm_loadu_pd(p.cos.as_ptr());
+            let s = _mm_loadu_pd(p.sin.as_ptr());
+            let depth = _mm_loadu_pd(p.depth.as_ptr());
+            let delta = _mm_sub_pd(
+                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(uu, c), _mm_mul_pd(vv, s)), gg),
+                depth,
+            );
+            let d = _mm_max_pd(delta, zero);
+            let q = _mm_mul_pd(d, _mm_sqrt_pd(d));
+            fu = _mm_add_pd(fu, _mm_mul_pd(q, c));
+            fv = _mm_add_pd(fv, _mm_mul_pd(q, s));
+        }
+        let mut out = [0.0; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), fu);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), fv);
+        (out[0] + out[1], out[2] + out[3])
+    }
+}
+
+/// Portable version of the same sum, in the same order.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline]
+fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
+    let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+    for p in pairs {
+        for l in 0..2 {
+            let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+            let d = if delta > 0.0 { delta } else { 0.0 };
+            let q = d * d.sqrt();
+            fu[l] += q * p.cos[l];
+            fv[l] += q * p.sin[l];
+        }
+    }
+    (fu[0] + fu[1], fv[0] + fv[1])
+}
+
 /// Total force of the balls on the outer race, and what else callers may want.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactForce {
@@ -164,19 +216,9 @@ impl ContactModel<'_> {
         let g = self.law.clearance_m;
         let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
         if self.law.exponent == 1.5 {
-            // Branch-free (an unloaded ball contributes 0·√0): no mispredictions at the
-            // load-zone boundary, and the pair loop vectorises.
-            for p in &self.balls.pairs {
-                for l in 0..2 {
-                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
-                    let d = if delta > 0.0 { delta } else { 0.0 };
-                    let q = d * d.sqrt();
-                    fu[l] += q * p.cos[l];
-                    fv[l] += q * p.sin[l];
-                }
-            }
-            fu = fu.map(|f| f * self.law.stiffness);
-            fv = fv.map(|f| f * self.law.stiffness);
+            let (su, sv) = hertz_sum_pairs(&self.balls.pairs, u, v, g);
+            fu = [su * self.law.stiffness, 0.0];
+            fv = [sv * self.law.stiffness, 0.0];
         } else {
             for p in &self.balls.pairs {
                 for l in 0..2 {

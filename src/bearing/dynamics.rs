@@ -15,6 +15,14 @@ pub struct BodyProps {
     pub damping: f64,
 }
 
+impl BodyProps {
+    /// 1/m: the right-hand side multiplies (a division costs ~15 cycles of latency).
+    #[inline(always)]
+    pub fn inv_mass(&self) -> f64 {
+        1.0 / self.mass
+    }
+}
+
 /// The constant physical description shared by both models.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Structure {
@@ -57,9 +65,31 @@ pub struct Rhs<'a> {
     pub kin: &'a Kinematics,
     pub balls: &'a BallSet,
     pub drive: &'a Drive,
+    /// 1/m of inner race, housing and resonator.
+    inv_mass: [f64; 3],
 }
 
-impl Rhs<'_> {
+impl<'a> Rhs<'a> {
+    pub fn new(
+        structure: &'a Structure,
+        kin: &'a Kinematics,
+        balls: &'a BallSet,
+        drive: &'a Drive,
+    ) -> Rhs<'a> {
+        let inv_mass = [
+            structure.inner.inv_mass(),
+            structure.outer.inv_mass(),
+            structure.resonator.inv_mass(),
+        ];
+        Rhs {
+            structure,
+            kin,
+            balls,
+            drive,
+            inv_mass,
+        }
+    }
+
     #[inline]
     pub fn contact(&self) -> ContactModel<'_> {
         ContactModel {
@@ -79,10 +109,10 @@ impl Rhs<'_> {
             |k: usize| r.damping * (vel[k + 2] - vel[k]) + r.stiffness * (pos[k + 2] - pos[k]);
         let (rx, ry) = (rel(0), rel(1));
         [
-            (f.0 - o.damping * vel[0] - o.stiffness * pos[0] + rx) / o.mass,
-            (f.1 - o.damping * vel[1] - o.stiffness * pos[1] + ry) / o.mass,
-            -rx / r.mass,
-            -ry / r.mass,
+            (f.0 - o.damping * vel[0] - o.stiffness * pos[0] + rx) * self.inv_mass[1],
+            (f.1 - o.damping * vel[1] - o.stiffness * pos[1] + ry) * self.inv_mass[1],
+            -rx * self.inv_mass[2],
+            -ry * self.inv_mass[2],
         ]
     }
 
@@ -118,8 +148,8 @@ impl System<RIG_STATES> for RigRhs<'_> {
         let (fx_ext, fy_ext) = s.shaft_load(t);
         let i = &s.structure.inner;
         dy[..6].copy_from_slice(&y[6..]);
-        dy[6] = (fx_ext - i.damping * y[6] - i.stiffness * y[0] - f.0) / i.mass;
-        dy[7] = (fy_ext - i.damping * y[7] - i.stiffness * y[1] - f.1) / i.mass;
+        dy[6] = (fx_ext - i.damping * y[6] - i.stiffness * y[0] - f.0) * s.inv_mass[0];
+        dy[7] = (fy_ext - i.damping * y[7] - i.stiffness * y[1] - f.1) * s.inv_mass[0];
         let a = s.housing([y[2], y[3], y[4], y[5]], [y[8], y[9], y[10], y[11]], f);
         dy[8..12].copy_from_slice(&a);
     }

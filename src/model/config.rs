@@ -76,37 +76,28 @@ fn body(prefix: &str, b: &super::params::Body) -> Result<BodyProps, ModelError> 
     })
 }
 
-/// Validates inputs (all must be finite).
+/// Validates inputs (those the model uses must be finite). Called on every step: the common,
+/// all-finite case is a handful of comparisons.
 pub fn check_inputs(kind: ModelKind, inputs: &Inputs) -> Result<(), ModelError> {
-    let named = [
+    let rig = kind == ModelKind::RollingBearing;
+    let used = [
         ("shaft.speed", inputs.shaft_speed_rad_s, true),
-        ("load.x", inputs.load_x_n, kind == ModelKind::RollingBearing),
-        ("load.y", inputs.load_y_n, kind == ModelKind::RollingBearing),
-        (
-            "journal.x",
-            inputs.journal_x_m,
-            kind == ModelKind::BearingElement,
-        ),
-        (
-            "journal.y",
-            inputs.journal_y_m,
-            kind == ModelKind::BearingElement,
-        ),
-        (
-            "journal.vx",
-            inputs.journal_vx_m_s,
-            kind == ModelKind::BearingElement,
-        ),
-        (
-            "journal.vy",
-            inputs.journal_vy_m_s,
-            kind == ModelKind::BearingElement,
-        ),
+        ("load.x", inputs.load_x_n, rig),
+        ("load.y", inputs.load_y_n, rig),
+        ("journal.x", inputs.journal_x_m, !rig),
+        ("journal.y", inputs.journal_y_m, !rig),
+        ("journal.vx", inputs.journal_vx_m_s, !rig),
+        ("journal.vy", inputs.journal_vy_m_s, !rig),
     ];
-    for (name, v, used) in named {
-        check(!used || v.is_finite(), name, v, "finite")?;
+    match used
+        .iter()
+        .find(|(_, v, is_used)| *is_used && !v.is_finite())
+    {
+        None => Ok(()),
+        Some((name, v, _)) => Err(ModelError(format!(
+            "{name} = {v} is invalid: valid range finite"
+        ))),
     }
-    Ok(())
 }
 
 impl Config {

@@ -303,12 +303,7 @@ impl Simulation {
 
     /// Integrates until `t_target`, never past `t_stop`.
     fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), StepFailure> {
-        let rhs = Rhs {
-            structure: &self.structure,
-            kin: &self.kin,
-            balls: &self.balls,
-            drive: &self.drive,
-        };
+        let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
             Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
             Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
