@@ -10,6 +10,7 @@
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 
 pub mod bearing;
+pub mod analysis;
 pub mod cli;
 pub mod model;
 pub mod solver;

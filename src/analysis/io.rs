@@ -1,0 +1,405 @@
+//! Reading signals (CSV with or without a header, WAV) and writing result files atomically.
+//!
+//! CSV with a header: the column is chosen by name (default: the first column that is not
+//! `time`); the sampling rate comes from a `time` column (uniform within 1e-6 relative, which
+//! tolerates fmpy's ulp jitter) unless `fs` is given. fmpy's result CSV (`"time","name",…`, quoted
+//! names) reads as it is. A headerless CSV has one numeric column and needs `fs`.
+//! WAV: 8/16/24/32-bit integer samples are scaled to [−1, 1) by 2^(bits−1), 32-bit float as is;
+//! the channel is chosen by `column` as a 1-based number (default 1).
+//!
+//! Every error is one line naming the file and, for text files, the line.
+
+use super::{AnalysisError, AnalysisResult, Signal};
+use std::io::Write;
+use std::path::Path;
+
+/// How to read a signal file.
+#[derive(Debug, Clone, Default)]
+pub struct ReadOptions {
+    /// Column name (CSV with header) or 1-based channel number (WAV).
+    pub column: Option<String>,
+    /// Sampling rate in Hz; required for headerless CSV and CSV without a `time` column.
+    pub fs: Option<f64>,
+    /// Fewest samples the caller's analysis can work with.
+    pub min_samples: usize,
+}
+
+/// Reads a signal from a CSV or WAV file (WAV recognised by its RIFF/WAVE header).
+pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+    if let Some(fs) = opts.fs {
+        if !(fs.is_finite() && fs > 0.0) {
+            return Err(AnalysisError(format!("--fs {fs}: the sampling rate must be a positive number")));
+        }
+    }
+    let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
+        read_wav(&name, &bytes, opts)?
+    } else {
+        let text = String::from_utf8(bytes)
+            .map_err(|_| AnalysisError(format!("{name}: not a text (CSV) file nor a WAV file")))?;
+        read_csv_text(&name, &text, opts)?
+    };
+    let min = opts.min_samples.max(2);
+    if signal.samples.len() < min {
+        return Err(AnalysisError(format!(
+            "{name}: only {} samples, the analysis needs at least {min}",
+            signal.samples.len()
+        )));
+    }
+    Ok(signal)
+}
+
+fn unquote(s: &str) -> &str {
+    let t = s.trim();
+    if t.len() >= 2 && t.starts_with('"') && t.ends_with('"') { &t[1..t.len() - 1] } else { t }
+}
+
+fn parse_cell(name: &str, line_no: usize, col_name: &str, cell: &str) -> AnalysisResult<f64> {
+    let c = unquote(cell);
+    match c.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(v) => Err(AnalysisError(format!(
+            "{name}:{line_no}: {col_name} is {v}: every value must be a finite number"
+        ))),
+        Err(_) => Err(AnalysisError(format!(
+            "{name}:{line_no}: {col_name} = {c:?} is not a number"
+        ))),
+    }
+}
+
+/// Parses CSV text (see the module documentation); `name` is used in messages.
+pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResult<Signal> {
+    // Lines with their 1-based numbers; trailing blank lines are ignored, inner ones are errors.
+    let mut lines: Vec<(usize, &str)> =
+        text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r'))).collect();
+    while lines.last().is_some_and(|(_, l)| l.trim().is_empty()) {
+        lines.pop();
+    }
+    if lines.is_empty() {
+        return Err(AnalysisError(format!("{name}: the file is empty")));
+    }
+    let (first_no, first) = lines[0];
+    let first_fields: Vec<&str> = first.split(',').collect();
+    let headerless = first_fields.iter().all(|f| unquote(f).parse::<f64>().is_ok());
+
+    if headerless {
+        if first_fields.len() != 1 {
+            return Err(AnalysisError(format!(
+                "{name}:{first_no}: a CSV without a header must have one column (found {}); add a header line to choose a column",
+                first_fields.len()
+            )));
+        }
+        if let Some(c) = &opts.column {
+            return Err(AnalysisError(format!("{name}: has no header, so there is no column {c:?}")));
+        }
+        let fs = opts.fs.ok_or_else(|| {
+            AnalysisError(format!("{name}: a CSV without a header has no time column: give --fs HZ"))
+        })?;
+        let mut samples = Vec::with_capacity(lines.len());
+        for &(no, l) in &lines {
+            if l.contains(',') {
+                return Err(AnalysisError(format!(
+                    "{name}:{no}: ragged row: {} fields, expected 1",
+                    l.split(',').count()
+                )));
+            }
+            if l.trim().is_empty() {
+                return Err(AnalysisError(format!("{name}:{no}: empty line inside the data")));
+            }
+            samples.push(parse_cell(name, no, "the value", l)?);
+        }
+        return Ok(Signal::new(samples, fs));
+    }
+
+    let header: Vec<String> = first_fields.iter().map(|f| unquote(f).to_string()).collect();
+    let time_col = header.iter().position(|h| h.eq_ignore_ascii_case("time"));
+    let col = match &opts.column {
+        Some(c) => header.iter().position(|h| h == c).ok_or_else(|| {
+            AnalysisError(format!("{name}: no column {c:?} (columns: {})", header.join(", ")))
+        })?,
+        None => (0..header.len()).find(|&i| Some(i) != time_col).ok_or_else(|| {
+            AnalysisError(format!("{name}: no signal column besides time"))
+        })?,
+    };
+    if lines.len() < 2 {
+        return Err(AnalysisError(format!("{name}: a header but no data rows")));
+    }
+    let mut samples = Vec::with_capacity(lines.len() - 1);
+    let mut times = Vec::with_capacity(if time_col.is_some() { lines.len() - 1 } else { 0 });
+    for &(no, l) in &lines[1..] {
+        let fields: Vec<&str> = l.split(',').collect();
+        if fields.len() != header.len() {
+            return Err(AnalysisError(format!(
+                "{name}:{no}: ragged row: {} fields, the header has {}",
+                fields.len(),
+                header.len()
+            )));
+        }
+        samples.push(parse_cell(name, no, &header[col], fields[col])?);
+        if let Some(t) = time_col {
+            times.push((no, parse_cell(name, no, "time", fields[t])?));
+        }
+    }
+    let fs = match (opts.fs, time_col) {
+        (Some(fs), _) => fs,
+        (None, Some(_)) => fs_from_time(name, &times)?,
+        (None, None) => {
+            return Err(AnalysisError(format!("{name}: no time column: give --fs HZ")));
+        }
+    };
+    Ok(Signal::new(samples, fs))
+}
+
+/// Sampling rate from a time column: uniform steps within 1e-6 of the mean step.
+fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
+    if times.len() < 2 {
+        return Err(AnalysisError(format!("{name}: one time value cannot give a sampling rate: give --fs HZ")));
+    }
+    let (t0, tn) = (times[0].1, times[times.len() - 1].1);
+    let dt = (tn - t0) / (times.len() - 1) as f64;
+    if !(dt > 0.0) {
+        return Err(AnalysisError(format!("{name}: the time column does not increase")));
+    }
+    for w in times.windows(2) {
+        let step = w[1].1 - w[0].1;
+        if (step - dt).abs() > 1e-6 * dt {
+            return Err(AnalysisError(format!(
+                "{name}:{}: time step {step} differs from the mean step {dt}: the signal must be uniformly sampled",
+                w[1].0
+            )));
+        }
+    }
+    Ok(1.0 / dt)
+}
+
+fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Signal> {
+    let bad = |e: hound::Error| AnalysisError(format!("{name}: not a readable WAV file: {e}"));
+    let mut reader = hound::WavReader::new(std::io::Cursor::new(bytes)).map_err(bad)?;
+    let spec = reader.spec();
+    let channels = spec.channels as usize;
+    let channel = match &opts.column {
+        None => 0,
+        Some(c) => match c.parse::<usize>() {
+            Ok(k) if (1..=channels).contains(&k) => k - 1,
+            _ => {
+                return Err(AnalysisError(format!(
+                    "{name}: --column {c:?}: a WAV file takes a channel number 1..{channels}"
+                )));
+            }
+        },
+    };
+    let fs = opts.fs.unwrap_or(spec.sample_rate as f64);
+    let mut samples = Vec::with_capacity(reader.len() as usize / channels.max(1));
+    match spec.sample_format {
+        hound::SampleFormat::Float => {
+            if spec.bits_per_sample != 32 {
+                return Err(AnalysisError(format!("{name}: {}-bit float WAV is not supported", spec.bits_per_sample)));
+            }
+            for (i, s) in reader.samples::<f32>().enumerate() {
+                let v = s.map_err(bad)? as f64;
+                if i % channels == channel {
+                    if !v.is_finite() {
+                        return Err(AnalysisError(format!("{name}: sample {} is {v}", i / channels)));
+                    }
+                    samples.push(v);
+                }
+            }
+        }
+        hound::SampleFormat::Int => {
+            let bits = spec.bits_per_sample;
+            if !(matches!(bits, 8 | 16 | 24 | 32)) {
+                return Err(AnalysisError(format!("{name}: {bits}-bit integer WAV is not supported")));
+            }
+            let scale = 1.0 / 2f64.powi(bits as i32 - 1);
+            for (i, s) in reader.samples::<i32>().enumerate() {
+                let v = s.map_err(bad)?;
+                if i % channels == channel {
+                    samples.push(v as f64 * scale);
+                }
+            }
+        }
+    }
+    Ok(Signal::new(samples, fs))
+}
+
+/// Writes `contents` to `path` through a temporary file in the same folder and a rename, so that
+/// a failure never leaves a partial output file behind.
+pub fn write_atomic(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> AnalysisResult<()> {
+    let name = path.display().to_string();
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let file_name = path.file_name().ok_or_else(|| AnalysisError(format!("{name}: not a file name")))?;
+    let tmp = dir.join(format!(".{}.tmp{}", file_name.to_string_lossy(), std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let f = std::fs::File::create(&tmp)?;
+        let mut w = std::io::BufWriter::new(f);
+        write(&mut w)?;
+        w.flush()?;
+        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(AnalysisError(format!("{name}: cannot write: {e}")));
+    }
+    Ok(())
+}
+
+/// Shortest round-trip text of a float (ryu), `NaN`/`inf` spelled as Python reads them.
+pub fn fmt_f64(v: f64) -> String {
+    if v.is_finite() {
+        let mut b = ryu::Buffer::new();
+        b.format_finite(v).to_string()
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Writes `frequency_hz,amplitude` rows.
+pub fn write_spectrum_csv(path: &Path, s: &super::Spectrum) -> AnalysisResult<()> {
+    write_atomic(path, |w| {
+        writeln!(w, "frequency_hz,amplitude")?;
+        for (f, a) in s.frequency_hz.iter().zip(&s.amplitude) {
+            writeln!(w, "{},{}", fmt_f64(*f), fmt_f64(*a))?;
+        }
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts() -> ReadOptions {
+        ReadOptions::default()
+    }
+
+    #[test]
+    fn fmpy_result_csv_reads_as_it_is_with_fs_from_the_time_column() {
+        // fmpy quotes the names and its time column carries ulp jitter (t = start + n·h).
+        let text = "\"time\",\"sensor.ay\",\"sensor.ax\"\n0,1.5,0\n1.953125e-05,-2,0\n3.9062500000000001e-05,3,0\n";
+        let s = read_csv_text("r.csv", text, &opts()).unwrap();
+        assert_eq!(s.samples, vec![1.5, -2.0, 3.0]);
+        assert!((s.fs - 51200.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn column_is_chosen_by_name() {
+        let text = "time,a,b\n0,1,10\n0.5,2,20\n";
+        let o = ReadOptions { column: Some("b".into()), ..opts() };
+        let s = read_csv_text("r.csv", text, &o).unwrap();
+        assert_eq!(s.samples, vec![10.0, 20.0]);
+        assert_eq!(s.fs, 2.0);
+    }
+
+    #[test]
+    fn unknown_column_names_the_file_and_the_columns() {
+        let o = ReadOptions { column: Some("c".into()), ..opts() };
+        let e = read_csv_text("r.csv", "time,a\n0,1\n1,2\n", &o).unwrap_err();
+        assert!(e.0.contains("r.csv") && e.0.contains("\"c\"") && e.0.contains("time, a"), "{e}");
+    }
+
+    #[test]
+    fn headerless_csv_needs_fs() {
+        let e = read_csv_text("x.csv", "1\n2\n", &opts()).unwrap_err();
+        assert!(e.0.contains("--fs"), "{e}");
+        let s = read_csv_text("x.csv", "1\n2\n\n", &ReadOptions { fs: Some(100.0), ..opts() }).unwrap();
+        assert_eq!(s.samples, vec![1.0, 2.0]);
+    }
+
+    #[test]
+    fn bad_cells_name_file_and_line() {
+        let o = ReadOptions { fs: Some(10.0), ..opts() };
+        let cases = [
+            ("1\n2\nabc\n", ":3:", "not a number"),
+            ("1\nNaN\n", ":2:", "finite"),
+            ("1\n2,3\n", ":2:", "ragged"),
+            ("1\n\n3\n", ":2:", "empty line"),
+        ];
+        for (text, line, what) in cases {
+            let e = read_csv_text("bad.csv", text, &o).unwrap_err();
+            assert!(e.0.starts_with("bad.csv") && e.0.contains(line) && e.0.contains(what), "{text:?}: {e}");
+        }
+        let e = read_csv_text("h.csv", "time,a\n0,1\n1,2,3\n", &opts()).unwrap_err();
+        assert!(e.0.contains("h.csv:3: ragged row"), "{e}");
+        let e = read_csv_text("h.csv", "time,a\n0,1\n1,inf\n", &opts()).unwrap_err();
+        assert!(e.0.contains("h.csv:3: a is inf"), "{e}");
+    }
+
+    #[test]
+    fn empty_file_is_an_error() {
+        let e = read_csv_text("e.csv", "\n\n", &opts()).unwrap_err();
+        assert!(e.0.contains("e.csv: the file is empty"), "{e}");
+    }
+
+    #[test]
+    fn non_uniform_time_is_rejected_with_its_line() {
+        let e = read_csv_text("t.csv", "time,a\n0,1\n1,2\n3,3\n", &opts()).unwrap_err();
+        assert!(e.0.contains("t.csv:3:"), "{e}");
+    }
+
+    fn wav_roundtrip(spec: hound::WavSpec, write: impl Fn(&mut hound::WavWriter<std::io::BufWriter<std::fs::File>>)) -> Signal {
+        let dir = std::env::temp_dir().join(format!("bearing-io-{}-{}", std::process::id(), spec.bits_per_sample));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(format!("{:?}{}.wav", spec.sample_format, spec.bits_per_sample));
+        let mut w = hound::WavWriter::create(&p, spec).unwrap();
+        write(&mut w);
+        w.finalize().unwrap();
+        let s = read_signal(&p, &ReadOptions { column: Some("2".into()), ..opts() }).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        s
+    }
+
+    #[test]
+    fn wav_integer_samples_are_scaled_by_full_scale_and_channels_are_chosen() {
+        for bits in [16u16, 24, 32] {
+            let spec = hound::WavSpec { channels: 2, sample_rate: 12000, bits_per_sample: bits, sample_format: hound::SampleFormat::Int };
+            let full = 1i64 << (bits - 1);
+            let s = wav_roundtrip(spec, |w| {
+                for v in [0i64, -full / 2, full / 4] {
+                    w.write_sample(7i32).unwrap(); // channel 1: ignored
+                    w.write_sample(v as i32).unwrap();
+                }
+            });
+            assert_eq!(s.fs, 12000.0);
+            assert_eq!(s.samples, vec![0.0, -0.5, 0.25], "{bits} bits");
+        }
+    }
+
+    #[test]
+    fn wav_float_samples_are_read_as_they_are() {
+        let spec = hound::WavSpec { channels: 2, sample_rate: 48000, bits_per_sample: 32, sample_format: hound::SampleFormat::Float };
+        let s = wav_roundtrip(spec, |w| {
+            for v in [0.125f32, -3.5] {
+                w.write_sample(0.0f32).unwrap();
+                w.write_sample(v).unwrap();
+            }
+        });
+        assert_eq!(s.samples, vec![0.125, -3.5]);
+    }
+
+    #[test]
+    fn too_short_signal_is_rejected() {
+        let dir = std::env::temp_dir().join(format!("bearing-io-short-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("s.csv");
+        std::fs::write(&p, "1\n2\n3\n").unwrap();
+        let e = read_signal(&p, &ReadOptions { fs: Some(1.0), min_samples: 8, ..opts() }).unwrap_err();
+        assert!(e.0.contains("only 3 samples") && e.0.contains("s.csv"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn atomic_write_leaves_no_file_when_writing_fails() {
+        let dir = std::env::temp_dir().join(format!("bearing-io-atomic-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("out.csv");
+        let r = write_atomic(&p, |w| {
+            writeln!(w, "partial")?;
+            Err(std::io::Error::other("boom"))
+        });
+        assert!(r.is_err());
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

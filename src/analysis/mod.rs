@@ -1,0 +1,177 @@
+//! Signal processing for vibration analysis: plain Rust, no FMI, no knowledge of the model.
+//!
+//! - [`io`]: read a signal from CSV (with or without header, fmpy's result files as they are) or WAV.
+//! - [`spectrum`]: windowed, amplitude-correct spectra (optionally Welch-averaged).
+//! - [`envelope`]: analytic signal, band-pass envelope and its spectrum, cepstral pre-whitening.
+//! - [`kurtogram`]: the fast kurtogram (Antoni 2007) that picks the demodulation band.
+//! - [`wavelet`]: the continuous wavelet transform with `sym12` (cascade algorithm + the
+//!   integrate-then-differentiate CWT of PyWavelets / MATLAB's legacy `cwt`) and `morl`.
+//! - [`diagnose`]: fault frequencies, line search, verdict with evidence.
+//! - [`indicators`]: RMS, peak, crest factor, kurtosis, band energies.
+//! - [`plot`]: PNG/SVG figures with an embedded font (no system fonts needed).
+//!
+//! Every FFT goes through `rustfft`/`realfft`; planners are created per call (plans are cached by
+//! the planner within a call). All frequencies are in Hz, times in seconds.
+
+// pub mod diagnose;
+pub mod envelope;
+pub mod indicators;
+pub mod io;
+pub mod kurtogram;
+// pub mod plot;
+pub mod spectrum;
+pub mod wavelet;
+
+use std::fmt;
+
+/// A failure of an analysis step, with a message meant for the user (one line).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisError(pub String);
+
+impl fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+impl From<String> for AnalysisError {
+    fn from(s: String) -> Self {
+        AnalysisError(s)
+    }
+}
+
+pub type AnalysisResult<T> = Result<T, AnalysisError>;
+
+/// A uniformly sampled real signal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signal {
+    pub samples: Vec<f64>,
+    /// Sampling rate in Hz.
+    pub fs: f64,
+}
+
+impl Signal {
+    pub fn new(samples: Vec<f64>, fs: f64) -> Self {
+        Signal { samples, fs }
+    }
+
+    pub fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty()
+    }
+
+    pub fn duration_s(&self) -> f64 {
+        self.samples.len() as f64 / self.fs
+    }
+}
+
+/// A one-sided amplitude spectrum on a uniform frequency grid `frequency_hz[k] = k·df`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    pub frequency_hz: Vec<f64>,
+    pub amplitude: Vec<f64>,
+}
+
+impl Spectrum {
+    /// Bin spacing in Hz.
+    pub fn df(&self) -> f64 {
+        if self.frequency_hz.len() > 1 {
+            self.frequency_hz[1] - self.frequency_hz[0]
+        } else {
+            0.0
+        }
+    }
+
+    /// The bin nearest to `f_hz` (clamped to the grid).
+    pub fn bin_of(&self, f_hz: f64) -> usize {
+        let df = self.df();
+        if df <= 0.0 {
+            return 0;
+        }
+        ((f_hz / df).round().max(0.0) as usize).min(self.amplitude.len().saturating_sub(1))
+    }
+
+    /// The largest bin in `[lo_hz, hi_hz]`, refined by a parabola through it and its neighbours
+    /// (on linear amplitude): `(frequency_hz, amplitude, bin)`.
+    pub fn peak_in(&self, lo_hz: f64, hi_hz: f64) -> Option<Peak> {
+        let df = self.df();
+        if df <= 0.0 || hi_hz < lo_hz {
+            return None;
+        }
+        let n = self.amplitude.len();
+        let lo = ((lo_hz / df).ceil().max(0.0) as usize).min(n);
+        let hi = ((hi_hz / df).floor().max(0.0) as usize).min(n.saturating_sub(1));
+        if lo > hi {
+            return None;
+        }
+        let mut best = lo;
+        for k in lo..=hi {
+            if self.amplitude[k] > self.amplitude[best] {
+                best = k;
+            }
+        }
+        Some(self.refine_peak(best))
+    }
+
+    /// Parabolic interpolation of the peak at `bin` (linear amplitude).
+    pub fn refine_peak(&self, bin: usize) -> Peak {
+        let df = self.df();
+        let a = &self.amplitude;
+        if bin == 0 || bin + 1 >= a.len() {
+            return Peak { frequency_hz: bin as f64 * df, amplitude: a[bin], bin };
+        }
+        let (y0, y1, y2) = (a[bin - 1], a[bin], a[bin + 1]);
+        let denom = y0 - 2.0 * y1 + y2;
+        let p = if denom != 0.0 { 0.5 * (y0 - y2) / denom } else { 0.0 };
+        Peak {
+            frequency_hz: (bin as f64 + p) * df,
+            amplitude: y1 - 0.25 * (y0 - y2) * p,
+            bin,
+        }
+    }
+}
+
+/// A spectral peak: interpolated frequency and amplitude, and the bin it was found in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    pub frequency_hz: f64,
+    pub amplitude: f64,
+    pub bin: usize,
+}
+
+#[cfg(test)]
+pub(crate) mod testdata {
+    //! Access to ../shared/data (beside the repository) for the reference tests.
+    use std::path::PathBuf;
+
+    pub fn shared_data() -> PathBuf {
+        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data"))
+    }
+
+    pub fn reference_json() -> serde_json::Value {
+        let p = shared_data().join("reference/reference.json");
+        let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        serde_json::from_str(&text).unwrap()
+    }
+
+    /// The reference signal `clean` or `noisy` (fs 20 kHz, 10000 samples).
+    pub fn reference_signal(name: &str) -> Vec<f64> {
+        let p = shared_data().join(format!("reference/signal_{name}.csv"));
+        std::fs::read_to_string(&p)
+            .unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| l.trim().parse::<f64>().unwrap())
+            .collect()
+    }
+
+    /// Relative difference |a − b| / |b| (absolute when b = 0).
+    pub fn rel(a: f64, b: f64) -> f64 {
+        if b == 0.0 { a.abs() } else { (a - b).abs() / b.abs() }
+    }
+}
