@@ -9,8 +9,8 @@
 //! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 
-pub mod bearing;
 pub mod analysis;
+pub mod bearing;
 pub mod cli;
 pub mod model;
 pub mod solver;

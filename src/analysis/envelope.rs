@@ -67,7 +67,11 @@ pub struct EnvelopeSpectrum {
 
 /// The one-sided spectrum multiplier of the analytic signal: 1 at DC (and Nyquist), 2 between.
 fn analytic_weight(k: usize, n: usize) -> f64 {
-    if k == 0 || (n % 2 == 0 && k == n / 2) { 1.0 } else { 2.0 }
+    if k == 0 || (n % 2 == 0 && k == n / 2) {
+        1.0
+    } else {
+        2.0
+    }
 }
 
 /// The analytic signal x + i·H{x} by FFT, exactly as `scipy.signal.hilbert(x)`.
@@ -85,12 +89,17 @@ fn analytic_in_band(x: &[f64], band: Option<(f64, f64, f64)>) -> Vec<Complex64> 
     let fwd = planner.plan_fft_forward(n);
     let mut input = x.to_vec();
     let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec).expect("FFT buffer sizes are consistent");
+    fwd.process(&mut input, &mut spec)
+        .expect("FFT buffer sizes are consistent");
     analytic_from_spectrum(&spec, n, band)
 }
 
 /// Builds the analytic signal from a real FFT `spec` (n/2+1 bins) of an n-sample signal.
-fn analytic_from_spectrum(spec: &[Complex64], n: usize, band: Option<(f64, f64, f64)>) -> Vec<Complex64> {
+fn analytic_from_spectrum(
+    spec: &[Complex64],
+    n: usize,
+    band: Option<(f64, f64, f64)>,
+) -> Vec<Complex64> {
     let mut z = vec![Complex64::new(0.0, 0.0); n];
     let (klo, khi) = match band {
         None => (0, spec.len() - 1),
@@ -122,24 +131,36 @@ pub fn prewhiten(x: &[f64]) -> Vec<f64> {
     let inv = planner.plan_fft_inverse(n);
     let mut input = x.to_vec();
     let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec).expect("FFT buffer sizes are consistent");
+    fwd.process(&mut input, &mut spec)
+        .expect("FFT buffer sizes are consistent");
     let tiny = spec.iter().map(|c| c.norm()).fold(0.0, f64::max) * 1e-300;
     for (k, c) in spec.iter_mut().enumerate() {
         let m = c.norm();
-        *c = if m > tiny { *c / m } else { Complex64::new(0.0, 0.0) };
+        *c = if m > tiny {
+            *c / m
+        } else {
+            Complex64::new(0.0, 0.0)
+        };
         // The DC and Nyquist bins of a real signal must stay real.
         if k == 0 || (n % 2 == 0 && k == n / 2) {
             c.im = 0.0;
         }
     }
     let mut out = inv.make_output_vec();
-    inv.process(&mut spec, &mut out).expect("FFT buffer sizes are consistent");
+    inv.process(&mut spec, &mut out)
+        .expect("FFT buffer sizes are consistent");
     out.iter_mut().for_each(|v| *v /= n as f64);
     out
 }
 
 /// The envelope (|z|, or |z|² when `squared`) of `x` demodulated in `band` with `filter`.
-pub fn envelope(x: &[f64], fs: f64, band: (f64, f64), filter: BandFilter, squared: bool) -> AnalysisResult<Vec<f64>> {
+pub fn envelope(
+    x: &[f64],
+    fs: f64,
+    band: (f64, f64),
+    filter: BandFilter,
+    squared: bool,
+) -> AnalysisResult<Vec<f64>> {
     check_band(band, fs)?;
     let z = match filter {
         BandFilter::Fft => analytic_in_band(x, Some((band.0, band.1, fs))),
@@ -148,7 +169,9 @@ pub fn envelope(x: &[f64], fs: f64, band: (f64, f64), filter: BandFilter, square
             analytic_signal(&sosfiltfilt(&sos, x)?)
         }
     };
-    Ok(z.iter().map(|c| if squared { c.norm_sqr() } else { c.norm() }).collect())
+    Ok(z.iter()
+        .map(|c| if squared { c.norm_sqr() } else { c.norm() })
+        .collect())
 }
 
 fn check_band(band: (f64, f64), fs: f64) -> AnalysisResult<()> {
@@ -167,7 +190,9 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
     let n = e.len();
     let nfft = nfft.unwrap_or(n);
     if nfft < n {
-        return Err(AnalysisError(format!("nfft {nfft} is shorter than the signal ({n})")));
+        return Err(AnalysisError(format!(
+            "nfft {nfft} is shorter than the signal ({n})"
+        )));
     }
     let mean = e.iter().sum::<f64>() / n as f64;
     let mut planner = RealFftPlanner::<f64>::new();
@@ -177,20 +202,38 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
         *b = v - mean;
     }
     let mut out = fwd.make_output_vec();
-    fwd.process(&mut buf, &mut out).expect("FFT buffer sizes are consistent");
+    fwd.process(&mut buf, &mut out)
+        .expect("FFT buffer sizes are consistent");
     let df = fs / nfft as f64;
     let amplitude = out
         .iter()
         .enumerate()
-        .map(|(k, c)| c.norm() / n as f64 * if k == 0 || (nfft % 2 == 0 && k == nfft / 2) { 1.0 } else { 2.0 })
+        .map(|(k, c)| {
+            c.norm() / n as f64
+                * if k == 0 || (nfft % 2 == 0 && k == nfft / 2) {
+                    1.0
+                } else {
+                    2.0
+                }
+        })
         .collect();
-    Ok(Spectrum { frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(), amplitude })
+    Ok(Spectrum {
+        frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(),
+        amplitude,
+    })
 }
 
 /// Envelope spectrum of `x` at rate `fs` (see the module documentation).
-pub fn envelope_spectrum(x: &[f64], fs: f64, opts: &EnvelopeOptions) -> AnalysisResult<EnvelopeSpectrum> {
+pub fn envelope_spectrum(
+    x: &[f64],
+    fs: f64,
+    opts: &EnvelopeOptions,
+) -> AnalysisResult<EnvelopeSpectrum> {
     if x.len() < 16 {
-        return Err(AnalysisError(format!("{} samples are too few for an envelope spectrum", x.len())));
+        return Err(AnalysisError(format!(
+            "{} samples are too few for an envelope spectrum",
+            x.len()
+        )));
     }
     let white;
     let sig = if opts.prewhiten {
@@ -205,7 +248,11 @@ pub fn envelope_spectrum(x: &[f64], fs: f64, opts: &EnvelopeOptions) -> Analysis
     };
     let env = envelope(sig, fs, band, opts.filter, opts.squared)?;
     let spectrum = spectrum_of_envelope(&env, fs, opts.nfft)?;
-    Ok(EnvelopeSpectrum { spectrum, band_hz: band, envelope: env })
+    Ok(EnvelopeSpectrum {
+        spectrum,
+        band_hz: band,
+        envelope: env,
+    })
 }
 
 /// Second-order sections `[b0, b1, b2, 1, a1, a2]` of a digital Butterworth band-pass of
@@ -357,7 +404,10 @@ mod tests {
             let spec = &r[name]["envelope_spectrum_nopad"];
             for (k, v) in spec["values"].as_object().unwrap() {
                 let k: usize = k.parse().unwrap();
-                assert!(rel(s.amplitude[k], v.as_f64().unwrap()) < 1e-9, "{name}[{k}]");
+                assert!(
+                    rel(s.amplitude[k], v.as_f64().unwrap()) < 1e-9,
+                    "{name}[{k}]"
+                );
             }
             let p = s.peak_in(50.0, 1000.0).unwrap();
             assert_eq!(p.bin as u64, spec["peak_bin"].as_u64().unwrap(), "{name}");
@@ -370,7 +420,10 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let s = spectrum_of_envelope(&full_band_envelope(&x), FS, Some(131072)).unwrap();
-            for (h, v) in r[name]["envelope_spectrum_zeropad_131072"]["harmonics"].as_object().unwrap() {
+            for (h, v) in r[name]["envelope_spectrum_zeropad_131072"]["harmonics"]
+                .as_object()
+                .unwrap()
+            {
                 let bin = v["peak_bin"].as_u64().unwrap() as usize;
                 let h: f64 = h.parse().unwrap();
                 // The same peak is found searching ±1 % around the harmonic.
@@ -408,9 +461,14 @@ mod tests {
         // Sections may be paired and ordered differently; the transfer function is the same.
         let ours = butter_bandpass_sos(4, 2000.0, 4000.0, FS);
         let theirs = reference_sos();
-        for f in [100.0, 1000.0, 2000.0, 2500.0, 3000.0, 4000.0, 6000.0, 9000.0] {
+        for f in [
+            100.0, 1000.0, 2000.0, 2500.0, 3000.0, 4000.0, 6000.0, 9000.0,
+        ] {
             let (a, b) = (response(&ours, f), response(&theirs, f));
-            assert!((a - b).norm() < 1e-12 * b.norm().max(1e-3), "{f} Hz: {a} vs {b}");
+            assert!(
+                (a - b).norm() < 1e-12 * b.norm().max(1e-3),
+                "{f} Hz: {a} vs {b}"
+            );
         }
         // −3 dB at both edges, unity in the pass band centre (geometric mean of the warped edges).
         assert!((response(&ours, 2000.0).norm() - 0.5f64.sqrt()).abs() < 1e-12);
@@ -427,8 +485,16 @@ mod tests {
             let s = spectrum_of_envelope(&e, FS, Some(131072)).unwrap();
             let p = s.peak_in(117.0, 121.0).unwrap();
             let want = &r[name]["bandpassed_envelope_spectrum"];
-            assert!(rel(p.frequency_hz, want["interp_hz"].as_f64().unwrap()) < 1e-9, "{name} {}", p.frequency_hz);
-            assert!(rel(p.amplitude, want["interp_amp"].as_f64().unwrap()) < 1e-9, "{name} {}", p.amplitude);
+            assert!(
+                rel(p.frequency_hz, want["interp_hz"].as_f64().unwrap()) < 1e-9,
+                "{name} {}",
+                p.frequency_hz
+            );
+            assert!(
+                rel(p.amplitude, want["interp_amp"].as_f64().unwrap()) < 1e-9,
+                "{name} {}",
+                p.amplitude
+            );
         }
     }
 
@@ -437,7 +503,11 @@ mod tests {
         let x = reference_signal("clean");
         let e = envelope(&x, FS, (2000.0, 4000.0), BandFilter::Fft, false).unwrap();
         let e2 = envelope(&x, FS, (2000.0, 4000.0), BandFilter::Fft, true).unwrap();
-        assert!(e.iter().zip(&e2).all(|(a, b)| (a * a - b).abs() <= 1e-12 * b.max(1e-12)));
+        assert!(
+            e.iter()
+                .zip(&e2)
+                .all(|(a, b)| (a * a - b).abs() <= 1e-12 * b.max(1e-12))
+        );
     }
 
     #[test]
@@ -447,11 +517,18 @@ mod tests {
         let s = crate::analysis::spectrum::amplitude_spectrum(
             &w,
             FS,
-            &crate::analysis::spectrum::SpectrumOptions { window: crate::analysis::spectrum::Window::Rectangular, ..Default::default() },
+            &crate::analysis::spectrum::SpectrumOptions {
+                window: crate::analysis::spectrum::Window::Rectangular,
+                ..Default::default()
+            },
         )
         .unwrap();
         // Every interior bin has amplitude 2/N.
-        assert!(s.amplitude[1..s.amplitude.len() - 1].iter().all(|a| (a - 2.0 / x.len() as f64).abs() < 1e-12));
+        assert!(
+            s.amplitude[1..s.amplitude.len() - 1]
+                .iter()
+                .all(|a| (a - 2.0 / x.len() as f64).abs() < 1e-12)
+        );
     }
 
     #[test]

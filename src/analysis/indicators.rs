@@ -79,14 +79,20 @@ mod tests {
             assert!(rel(i.peak, t["peak_abs"].as_f64().unwrap()) < 1e-15);
             assert!(rel(i.peak_to_peak, t["peak_to_peak"].as_f64().unwrap()) < 1e-15);
             assert!(rel(i.crest_factor, t["crest_factor"].as_f64().unwrap()) < 1e-12);
-            assert!(rel(i.kurtosis, t["kurtosis_pearson"].as_f64().unwrap()) < 1e-12, "{name} kurtosis");
+            assert!(
+                rel(i.kurtosis, t["kurtosis_pearson"].as_f64().unwrap()) < 1e-12,
+                "{name} kurtosis"
+            );
             assert!(rel(i.skewness, t["skewness"].as_f64().unwrap()) < 1e-12);
         }
     }
 
     #[test]
     fn band_energy_of_a_sinusoid_is_its_mean_square() {
-        let s = Spectrum { frequency_hz: vec![0.0, 1.0, 2.0, 3.0], amplitude: vec![0.0, 0.0, 2.0, 0.0] };
+        let s = Spectrum {
+            frequency_hz: vec![0.0, 1.0, 2.0, 3.0],
+            amplitude: vec![0.0, 0.0, 2.0, 0.0],
+        };
         assert_eq!(band_energy(&s, 1.5, 2.5), 2.0);
         assert_eq!(band_energy(&s, 2.5, 4.0), 0.0);
     }

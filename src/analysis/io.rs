@@ -27,10 +27,13 @@ pub struct ReadOptions {
 /// Reads a signal from a CSV or WAV file (WAV recognised by its RIFF/WAVE header).
 pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+    let bytes =
+        std::fs::read(path).map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
     if let Some(fs) = opts.fs {
         if !(fs.is_finite() && fs > 0.0) {
-            return Err(AnalysisError(format!("--fs {fs}: the sampling rate must be a positive number")));
+            return Err(AnalysisError(format!(
+                "--fs {fs}: the sampling rate must be a positive number"
+            )));
         }
     }
     let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
@@ -52,7 +55,11 @@ pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
 
 fn unquote(s: &str) -> &str {
     let t = s.trim();
-    if t.len() >= 2 && t.starts_with('"') && t.ends_with('"') { &t[1..t.len() - 1] } else { t }
+    if t.len() >= 2 && t.starts_with('"') && t.ends_with('"') {
+        &t[1..t.len() - 1]
+    } else {
+        t
+    }
 }
 
 fn parse_cell(name: &str, line_no: usize, col_name: &str, cell: &str) -> AnalysisResult<f64> {
@@ -71,8 +78,11 @@ fn parse_cell(name: &str, line_no: usize, col_name: &str, cell: &str) -> Analysi
 /// Parses CSV text (see the module documentation); `name` is used in messages.
 pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResult<Signal> {
     // Lines with their 1-based numbers; trailing blank lines are ignored, inner ones are errors.
-    let mut lines: Vec<(usize, &str)> =
-        text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r'))).collect();
+    let mut lines: Vec<(usize, &str)> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+        .collect();
     while lines.last().is_some_and(|(_, l)| l.trim().is_empty()) {
         lines.pop();
     }
@@ -81,7 +91,9 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
     }
     let (first_no, first) = lines[0];
     let first_fields: Vec<&str> = first.split(',').collect();
-    let headerless = first_fields.iter().all(|f| unquote(f).parse::<f64>().is_ok());
+    let headerless = first_fields
+        .iter()
+        .all(|f| unquote(f).parse::<f64>().is_ok());
 
     if headerless {
         if first_fields.len() != 1 {
@@ -91,10 +103,14 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
             )));
         }
         if let Some(c) = &opts.column {
-            return Err(AnalysisError(format!("{name}: has no header, so there is no column {c:?}")));
+            return Err(AnalysisError(format!(
+                "{name}: has no header, so there is no column {c:?}"
+            )));
         }
         let fs = opts.fs.ok_or_else(|| {
-            AnalysisError(format!("{name}: a CSV without a header has no time column: give --fs HZ"))
+            AnalysisError(format!(
+                "{name}: a CSV without a header has no time column: give --fs HZ"
+            ))
         })?;
         let mut samples = Vec::with_capacity(lines.len());
         for &(no, l) in &lines {
@@ -105,28 +121,40 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
                 )));
             }
             if l.trim().is_empty() {
-                return Err(AnalysisError(format!("{name}:{no}: empty line inside the data")));
+                return Err(AnalysisError(format!(
+                    "{name}:{no}: empty line inside the data"
+                )));
             }
             samples.push(parse_cell(name, no, "the value", l)?);
         }
         return Ok(Signal::new(samples, fs));
     }
 
-    let header: Vec<String> = first_fields.iter().map(|f| unquote(f).to_string()).collect();
+    let header: Vec<String> = first_fields
+        .iter()
+        .map(|f| unquote(f).to_string())
+        .collect();
     let time_col = header.iter().position(|h| h.eq_ignore_ascii_case("time"));
     let col = match &opts.column {
         Some(c) => header.iter().position(|h| h == c).ok_or_else(|| {
-            AnalysisError(format!("{name}: no column {c:?} (columns: {})", header.join(", ")))
+            AnalysisError(format!(
+                "{name}: no column {c:?} (columns: {})",
+                header.join(", ")
+            ))
         })?,
-        None => (0..header.len()).find(|&i| Some(i) != time_col).ok_or_else(|| {
-            AnalysisError(format!("{name}: no signal column besides time"))
-        })?,
+        None => (0..header.len())
+            .find(|&i| Some(i) != time_col)
+            .ok_or_else(|| AnalysisError(format!("{name}: no signal column besides time")))?,
     };
     if lines.len() < 2 {
         return Err(AnalysisError(format!("{name}: a header but no data rows")));
     }
     let mut samples = Vec::with_capacity(lines.len() - 1);
-    let mut times = Vec::with_capacity(if time_col.is_some() { lines.len() - 1 } else { 0 });
+    let mut times = Vec::with_capacity(if time_col.is_some() {
+        lines.len() - 1
+    } else {
+        0
+    });
     for &(no, l) in &lines[1..] {
         let fields: Vec<&str> = l.split(',').collect();
         if fields.len() != header.len() {
@@ -145,7 +173,9 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
         (Some(fs), _) => fs,
         (None, Some(_)) => fs_from_time(name, &times)?,
         (None, None) => {
-            return Err(AnalysisError(format!("{name}: no time column: give --fs HZ")));
+            return Err(AnalysisError(format!(
+                "{name}: no time column: give --fs HZ"
+            )));
         }
     };
     Ok(Signal::new(samples, fs))
@@ -154,12 +184,16 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
 /// Sampling rate from a time column: uniform steps within 1e-6 of the mean step.
 fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
     if times.len() < 2 {
-        return Err(AnalysisError(format!("{name}: one time value cannot give a sampling rate: give --fs HZ")));
+        return Err(AnalysisError(format!(
+            "{name}: one time value cannot give a sampling rate: give --fs HZ"
+        )));
     }
     let (t0, tn) = (times[0].1, times[times.len() - 1].1);
     let dt = (tn - t0) / (times.len() - 1) as f64;
-    if !(dt > 0.0) {
-        return Err(AnalysisError(format!("{name}: the time column does not increase")));
+    if dt.is_nan() || dt <= 0.0 {
+        return Err(AnalysisError(format!(
+            "{name}: the time column does not increase"
+        )));
     }
     for w in times.windows(2) {
         let step = w[1].1 - w[0].1;
@@ -194,13 +228,19 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
     match spec.sample_format {
         hound::SampleFormat::Float => {
             if spec.bits_per_sample != 32 {
-                return Err(AnalysisError(format!("{name}: {}-bit float WAV is not supported", spec.bits_per_sample)));
+                return Err(AnalysisError(format!(
+                    "{name}: {}-bit float WAV is not supported",
+                    spec.bits_per_sample
+                )));
             }
             for (i, s) in reader.samples::<f32>().enumerate() {
                 let v = s.map_err(bad)? as f64;
                 if i % channels == channel {
                     if !v.is_finite() {
-                        return Err(AnalysisError(format!("{name}: sample {} is {v}", i / channels)));
+                        return Err(AnalysisError(format!(
+                            "{name}: sample {} is {v}",
+                            i / channels
+                        )));
                     }
                     samples.push(v);
                 }
@@ -209,7 +249,9 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
         hound::SampleFormat::Int => {
             let bits = spec.bits_per_sample;
             if !(matches!(bits, 8 | 16 | 24 | 32)) {
-                return Err(AnalysisError(format!("{name}: {bits}-bit integer WAV is not supported")));
+                return Err(AnalysisError(format!(
+                    "{name}: {bits}-bit integer WAV is not supported"
+                )));
             }
             let scale = 1.0 / 2f64.powi(bits as i32 - 1);
             for (i, s) in reader.samples::<i32>().enumerate() {
@@ -225,11 +267,23 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
 
 /// Writes `contents` to `path` through a temporary file in the same folder and a rename, so that
 /// a failure never leaves a partial output file behind.
-pub fn write_atomic(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> AnalysisResult<()> {
+pub fn write_atomic(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> AnalysisResult<()> {
     let name = path.display().to_string();
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let file_name = path.file_name().ok_or_else(|| AnalysisError(format!("{name}: not a file name")))?;
-    let tmp = dir.join(format!(".{}.tmp{}", file_name.to_string_lossy(), std::process::id()));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| AnalysisError(format!("{name}: not a file name")))?;
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        file_name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = (|| -> std::io::Result<()> {
         let f = std::fs::File::create(&tmp)?;
         let mut w = std::io::BufWriter::new(f);
@@ -286,7 +340,10 @@ mod tests {
     #[test]
     fn column_is_chosen_by_name() {
         let text = "time,a,b\n0,1,10\n0.5,2,20\n";
-        let o = ReadOptions { column: Some("b".into()), ..opts() };
+        let o = ReadOptions {
+            column: Some("b".into()),
+            ..opts()
+        };
         let s = read_csv_text("r.csv", text, &o).unwrap();
         assert_eq!(s.samples, vec![10.0, 20.0]);
         assert_eq!(s.fs, 2.0);
@@ -294,22 +351,39 @@ mod tests {
 
     #[test]
     fn unknown_column_names_the_file_and_the_columns() {
-        let o = ReadOptions { column: Some("c".into()), ..opts() };
+        let o = ReadOptions {
+            column: Some("c".into()),
+            ..opts()
+        };
         let e = read_csv_text("r.csv", "time,a\n0,1\n1,2\n", &o).unwrap_err();
-        assert!(e.0.contains("r.csv") && e.0.contains("\"c\"") && e.0.contains("time, a"), "{e}");
+        assert!(
+            e.0.contains("r.csv") && e.0.contains("\"c\"") && e.0.contains("time, a"),
+            "{e}"
+        );
     }
 
     #[test]
     fn headerless_csv_needs_fs() {
         let e = read_csv_text("x.csv", "1\n2\n", &opts()).unwrap_err();
         assert!(e.0.contains("--fs"), "{e}");
-        let s = read_csv_text("x.csv", "1\n2\n\n", &ReadOptions { fs: Some(100.0), ..opts() }).unwrap();
+        let s = read_csv_text(
+            "x.csv",
+            "1\n2\n\n",
+            &ReadOptions {
+                fs: Some(100.0),
+                ..opts()
+            },
+        )
+        .unwrap();
         assert_eq!(s.samples, vec![1.0, 2.0]);
     }
 
     #[test]
     fn bad_cells_name_file_and_line() {
-        let o = ReadOptions { fs: Some(10.0), ..opts() };
+        let o = ReadOptions {
+            fs: Some(10.0),
+            ..opts()
+        };
         let cases = [
             ("1\n2\nabc\n", ":3:", "not a number"),
             ("1\nNaN\n", ":2:", "finite"),
@@ -318,7 +392,10 @@ mod tests {
         ];
         for (text, line, what) in cases {
             let e = read_csv_text("bad.csv", text, &o).unwrap_err();
-            assert!(e.0.starts_with("bad.csv") && e.0.contains(line) && e.0.contains(what), "{text:?}: {e}");
+            assert!(
+                e.0.starts_with("bad.csv") && e.0.contains(line) && e.0.contains(what),
+                "{text:?}: {e}"
+            );
         }
         let e = read_csv_text("h.csv", "time,a\n0,1\n1,2,3\n", &opts()).unwrap_err();
         assert!(e.0.contains("h.csv:3: ragged row"), "{e}");
@@ -338,14 +415,31 @@ mod tests {
         assert!(e.0.contains("t.csv:3:"), "{e}");
     }
 
-    fn wav_roundtrip(spec: hound::WavSpec, write: impl Fn(&mut hound::WavWriter<std::io::BufWriter<std::fs::File>>)) -> Signal {
-        let dir = std::env::temp_dir().join(format!("bearing-io-{}-{}", std::process::id(), spec.bits_per_sample));
+    fn wav_roundtrip(
+        spec: hound::WavSpec,
+        write: impl Fn(&mut hound::WavWriter<std::io::BufWriter<std::fs::File>>),
+    ) -> Signal {
+        let dir = std::env::temp_dir().join(format!(
+            "bearing-io-{}-{}",
+            std::process::id(),
+            spec.bits_per_sample
+        ));
         std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join(format!("{:?}{}.wav", spec.sample_format, spec.bits_per_sample));
+        let p = dir.join(format!(
+            "{:?}{}.wav",
+            spec.sample_format, spec.bits_per_sample
+        ));
         let mut w = hound::WavWriter::create(&p, spec).unwrap();
         write(&mut w);
         w.finalize().unwrap();
-        let s = read_signal(&p, &ReadOptions { column: Some("2".into()), ..opts() }).unwrap();
+        let s = read_signal(
+            &p,
+            &ReadOptions {
+                column: Some("2".into()),
+                ..opts()
+            },
+        )
+        .unwrap();
         std::fs::remove_dir_all(&dir).unwrap();
         s
     }
@@ -353,7 +447,12 @@ mod tests {
     #[test]
     fn wav_integer_samples_are_scaled_by_full_scale_and_channels_are_chosen() {
         for bits in [16u16, 24, 32] {
-            let spec = hound::WavSpec { channels: 2, sample_rate: 12000, bits_per_sample: bits, sample_format: hound::SampleFormat::Int };
+            let spec = hound::WavSpec {
+                channels: 2,
+                sample_rate: 12000,
+                bits_per_sample: bits,
+                sample_format: hound::SampleFormat::Int,
+            };
             let full = 1i64 << (bits - 1);
             let s = wav_roundtrip(spec, |w| {
                 for v in [0i64, -full / 2, full / 4] {
@@ -368,7 +467,12 @@ mod tests {
 
     #[test]
     fn wav_float_samples_are_read_as_they_are() {
-        let spec = hound::WavSpec { channels: 2, sample_rate: 48000, bits_per_sample: 32, sample_format: hound::SampleFormat::Float };
+        let spec = hound::WavSpec {
+            channels: 2,
+            sample_rate: 48000,
+            bits_per_sample: 32,
+            sample_format: hound::SampleFormat::Float,
+        };
         let s = wav_roundtrip(spec, |w| {
             for v in [0.125f32, -3.5] {
                 w.write_sample(0.0f32).unwrap();
@@ -384,8 +488,19 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let p = dir.join("s.csv");
         std::fs::write(&p, "1\n2\n3\n").unwrap();
-        let e = read_signal(&p, &ReadOptions { fs: Some(1.0), min_samples: 8, ..opts() }).unwrap_err();
-        assert!(e.0.contains("only 3 samples") && e.0.contains("s.csv"), "{e}");
+        let e = read_signal(
+            &p,
+            &ReadOptions {
+                fs: Some(1.0),
+                min_samples: 8,
+                ..opts()
+            },
+        )
+        .unwrap_err();
+        assert!(
+            e.0.contains("only 3 samples") && e.0.contains("s.csv"),
+            "{e}"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -25,7 +25,10 @@ pub struct KurtogramOptions {
 
 impl Default for KurtogramOptions {
     fn default() -> Self {
-        KurtogramOptions { max_level: 6, min_bandwidth_hz: 0.0 }
+        KurtogramOptions {
+            max_level: 6,
+            min_bandwidth_hz: 0.0,
+        }
     }
 }
 
@@ -57,13 +60,16 @@ impl Kurtogram {
 pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<Kurtogram> {
     let n = x.len();
     if n < 64 {
-        return Err(AnalysisError(format!("{n} samples are too few for a kurtogram (needs 64)")));
+        return Err(AnalysisError(format!(
+            "{n} samples are too few for a kurtogram (needs 64)"
+        )));
     }
     let mut planner = RealFftPlanner::<f64>::new();
     let fwd = planner.plan_fft_forward(n);
     let mut input = x.to_vec();
     let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec).expect("FFT buffer sizes are consistent");
+    fwd.process(&mut input, &mut spec)
+        .expect("FFT buffer sizes are consistent");
     let df = fs / n as f64;
     let nyq = fs / 2.0;
     let mut cplx = FftPlanner::<f64>::new();
@@ -99,7 +105,12 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
             }
             cplx.plan_fft_inverse(m).process(&mut c);
             let kurt = complex_kurtosis(&c);
-            let band = KurtogramBand { level, lo_hz: lo, hi_hz: hi, kurtosis: kurt };
+            let band = KurtogramBand {
+                level,
+                lo_hz: lo,
+                hi_hz: hi,
+                kurtosis: kurt,
+            };
             if best.is_none_or(|bb| kurt > bb.kurtosis) {
                 best = Some(band);
             }
@@ -140,7 +151,9 @@ mod tests {
             s ^= s << 17;
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
-        (0..n).map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * PI * u()).cos()).collect()
+        (0..n)
+            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * PI * u()).cos())
+            .collect()
     }
 
     #[test]
@@ -155,12 +168,17 @@ mod tests {
             for (i, v) in x.iter_mut().enumerate() {
                 let t = i as f64 / fs - t0;
                 if (0.0..0.01).contains(&t) {
-                    *v += 4.0 * (-2.0 * PI * 3300.0 * 0.05 * t).exp() * (2.0 * PI * 3300.0 * t).sin();
+                    *v +=
+                        4.0 * (-2.0 * PI * 3300.0 * 0.05 * t).exp() * (2.0 * PI * 3300.0 * t).sin();
                 }
             }
         }
         let k = kurtogram(&x, fs, &KurtogramOptions::default()).unwrap();
-        assert!(k.best.lo_hz <= 3300.0 && 3300.0 <= k.best.hi_hz, "{:?}", k.best);
+        assert!(
+            k.best.lo_hz <= 3300.0 && 3300.0 <= k.best.hi_hz,
+            "{:?}",
+            k.best
+        );
         assert!(k.best.kurtosis > 1.0, "{:?}", k.best);
     }
 
@@ -169,7 +187,15 @@ mod tests {
         // Estimator spread for M samples is about sqrt(4/M) (circular Gaussian): with M ≥ 600 per
         // band at level 4, |K| < 0.5 everywhere.
         let x = noise(20000, 3);
-        let k = kurtogram(&x, 10000.0, &KurtogramOptions { max_level: 4, ..Default::default() }).unwrap();
+        let k = kurtogram(
+            &x,
+            10000.0,
+            &KurtogramOptions {
+                max_level: 4,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         for level in &k.levels[1..] {
             for b in level {
                 assert!(b.kurtosis.abs() < 0.5, "{b:?}");
@@ -180,15 +206,39 @@ mod tests {
     #[test]
     fn band_layout_is_antonis_one_third_binary_tree() {
         let x = noise(4096, 1);
-        let k = kurtogram(&x, 1000.0, &KurtogramOptions { max_level: 3, ..Default::default() }).unwrap();
+        let k = kurtogram(
+            &x,
+            1000.0,
+            &KurtogramOptions {
+                max_level: 3,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let counts: Vec<(f64, usize)> = k.levels.iter().map(|l| (l[0].level, l.len())).collect();
-        assert_eq!(counts, vec![(0.0, 1), (1.0, 2), (1.6, 3), (2.0, 4), (2.6, 6), (3.0, 8)]);
+        assert_eq!(
+            counts,
+            vec![(0.0, 1), (1.0, 2), (1.6, 3), (2.0, 4), (2.6, 6), (3.0, 8)]
+        );
     }
 
     #[test]
     fn min_bandwidth_stops_the_tree() {
         let x = noise(4096, 1);
-        let k = kurtogram(&x, 1000.0, &KurtogramOptions { max_level: 6, min_bandwidth_hz: 100.0 }).unwrap();
-        assert!(k.levels.iter().flatten().all(|b| b.hi_hz - b.lo_hz >= 100.0));
+        let k = kurtogram(
+            &x,
+            1000.0,
+            &KurtogramOptions {
+                max_level: 6,
+                min_bandwidth_hz: 100.0,
+            },
+        )
+        .unwrap();
+        assert!(
+            k.levels
+                .iter()
+                .flatten()
+                .all(|b| b.hi_hz - b.lo_hz >= 100.0)
+        );
     }
 }

@@ -13,7 +13,7 @@
 //! Every FFT goes through `rustfft`/`realfft`; planners are created per call (plans are cached by
 //! the planner within a call). All frequencies are in Hz, times in seconds.
 
-// pub mod diagnose;
+pub mod diagnose;
 pub mod envelope;
 pub mod indicators;
 pub mod io;
@@ -123,11 +123,19 @@ impl Spectrum {
         let df = self.df();
         let a = &self.amplitude;
         if bin == 0 || bin + 1 >= a.len() {
-            return Peak { frequency_hz: bin as f64 * df, amplitude: a[bin], bin };
+            return Peak {
+                frequency_hz: bin as f64 * df,
+                amplitude: a[bin],
+                bin,
+            };
         }
         let (y0, y1, y2) = (a[bin - 1], a[bin], a[bin + 1]);
         let denom = y0 - 2.0 * y1 + y2;
-        let p = if denom != 0.0 { 0.5 * (y0 - y2) / denom } else { 0.0 };
+        let p = if denom != 0.0 {
+            0.5 * (y0 - y2) / denom
+        } else {
+            0.0
+        };
         Peak {
             frequency_hz: (bin as f64 + p) * df,
             amplitude: y1 - 0.25 * (y0 - y2) * p,
@@ -172,6 +180,10 @@ pub(crate) mod testdata {
 
     /// Relative difference |a − b| / |b| (absolute when b = 0).
     pub fn rel(a: f64, b: f64) -> f64 {
-        if b == 0.0 { a.abs() } else { (a - b).abs() / b.abs() }
+        if b == 0.0 {
+            a.abs()
+        } else {
+            (a - b).abs() / b.abs()
+        }
     }
 }

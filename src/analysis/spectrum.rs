@@ -29,7 +29,9 @@ impl Window {
             "hamming" => Ok(Window::Hamming),
             "rect" | "rectangular" | "boxcar" | "none" => Ok(Window::Rectangular),
             "flattop" => Ok(Window::Flattop),
-            _ => Err(AnalysisError(format!("unknown window {s:?} (hann, hamming, rect, flattop)"))),
+            _ => Err(AnalysisError(format!(
+                "unknown window {s:?} (hann, hamming, rect, flattop)"
+            ))),
         }
     }
 
@@ -39,7 +41,10 @@ impl Window {
             (0..n)
                 .map(|i| {
                     let x = 2.0 * PI * i as f64 / n as f64;
-                    a.iter().enumerate().map(|(k, ak)| if k % 2 == 0 { *ak } else { -ak } * (k as f64 * x).cos()).sum()
+                    a.iter()
+                        .enumerate()
+                        .map(|(k, ak)| if k % 2 == 0 { *ak } else { -ak } * (k as f64 * x).cos())
+                        .sum()
                 })
                 .collect()
         };
@@ -47,7 +52,13 @@ impl Window {
             Window::Rectangular => vec![1.0; n],
             Window::Hann => cos_sum(&[0.5, 0.5]),
             Window::Hamming => cos_sum(&[0.54, 0.46]),
-            Window::Flattop => cos_sum(&[0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368]),
+            Window::Flattop => cos_sum(&[
+                0.21557895,
+                0.41663158,
+                0.277263158,
+                0.083578947,
+                0.006947368,
+            ]),
         }
     }
 }
@@ -77,13 +88,21 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
     }
     let nfft = opts.nfft.unwrap_or(seg);
     if nfft < seg {
-        return Err(AnalysisError(format!("nfft {nfft} is shorter than the segment ({seg})")));
+        return Err(AnalysisError(format!(
+            "nfft {nfft} is shorter than the segment ({seg})"
+        )));
     }
     let overlap = opts.overlap.unwrap_or(0.5);
     if !(0.0..1.0).contains(&overlap) {
-        return Err(AnalysisError(format!("overlap {overlap} must be in [0, 1)")));
+        return Err(AnalysisError(format!(
+            "overlap {overlap} must be in [0, 1)"
+        )));
     }
-    let hop = if seg == x.len() { seg } else { (((1.0 - overlap) * seg as f64).round() as usize).max(1) };
+    let hop = if seg == x.len() {
+        seg
+    } else {
+        (((1.0 - overlap) * seg as f64).round() as usize).max(1)
+    };
     let w = opts.window.samples(seg);
     let wsum: f64 = w.iter().sum();
     let mut planner = RealFftPlanner::<f64>::new();
@@ -96,12 +115,17 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
     let mut start = 0;
     while start + seg <= x.len() {
         let s = &x[start..start + seg];
-        let mean = if opts.detrend_mean { s.iter().sum::<f64>() / seg as f64 } else { 0.0 };
+        let mean = if opts.detrend_mean {
+            s.iter().sum::<f64>() / seg as f64
+        } else {
+            0.0
+        };
         for i in 0..seg {
             buf[i] = (s[i] - mean) * w[i];
         }
         buf[seg..].iter_mut().for_each(|v| *v = 0.0);
-        fft.process(&mut buf, &mut out).map_err(|e| AnalysisError(format!("FFT failed: {e}")))?;
+        fft.process(&mut buf, &mut out)
+            .map_err(|e| AnalysisError(format!("FFT failed: {e}")))?;
         for (p, c) in power.iter_mut().zip(&out) {
             *p += c.norm_sqr();
         }
@@ -117,7 +141,10 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
         })
         .collect();
     let df = fs / nfft as f64;
-    Ok(Spectrum { frequency_hz: (0..nbins).map(|k| k as f64 * df).collect(), amplitude })
+    Ok(Spectrum {
+        frequency_hz: (0..nbins).map(|k| k as f64 * df).collect(),
+        amplitude,
+    })
 }
 
 #[cfg(test)]
@@ -132,13 +159,25 @@ mod tests {
         let r = reference_json();
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
-            let s = amplitude_spectrum(&x, 20000.0, &SpectrumOptions { window: Window::Rectangular, ..Default::default() }).unwrap();
+            let s = amplitude_spectrum(
+                &x,
+                20000.0,
+                &SpectrumOptions {
+                    window: Window::Rectangular,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
             let spec = &r[name]["amp_spectrum"];
             assert_eq!(s.df(), 2.0);
             for (k, v) in spec["values"].as_object().unwrap() {
                 let k: usize = k.parse().unwrap();
                 let want = v.as_f64().unwrap();
-                assert!(rel(s.amplitude[k], want) < 1e-9, "{name} bin {k}: {} vs {want}", s.amplitude[k]);
+                assert!(
+                    rel(s.amplitude[k], want) < 1e-9,
+                    "{name} bin {k}: {} vs {want}",
+                    s.amplitude[k]
+                );
             }
             let peak = s.peak_in(100.0, 9000.0).unwrap();
             assert_eq!(peak.bin as u64, spec["peak_bin"].as_u64().unwrap());
@@ -150,18 +189,42 @@ mod tests {
     fn hann_spectrum_gives_the_amplitude_of_an_on_bin_sinusoid() {
         // Amplitude-correct scaling: a 3 V sine at 100 Hz reads 3 V on its bin, for any window.
         let fs = 1000.0;
-        let x: Vec<f64> = (0..1000).map(|i| 3.0 * (2.0 * PI * 100.0 * i as f64 / fs).sin()).collect();
-        for w in [Window::Hann, Window::Hamming, Window::Rectangular, Window::Flattop] {
-            let s = amplitude_spectrum(&x, fs, &SpectrumOptions { window: w, ..Default::default() }).unwrap();
-            assert!((s.amplitude[100] - 3.0).abs() < 1e-9, "{w:?}: {}", s.amplitude[100]);
+        let x: Vec<f64> = (0..1000)
+            .map(|i| 3.0 * (2.0 * PI * 100.0 * i as f64 / fs).sin())
+            .collect();
+        for w in [
+            Window::Hann,
+            Window::Hamming,
+            Window::Rectangular,
+            Window::Flattop,
+        ] {
+            let s = amplitude_spectrum(
+                &x,
+                fs,
+                &SpectrumOptions {
+                    window: w,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            assert!(
+                (s.amplitude[100] - 3.0).abs() < 1e-9,
+                "{w:?}: {}",
+                s.amplitude[100]
+            );
         }
     }
 
     #[test]
     fn welch_average_keeps_a_steady_sinusoid_amplitude() {
         let fs = 1024.0;
-        let x: Vec<f64> = (0..8192).map(|i| 2.0 * (2.0 * PI * 64.0 * i as f64 / fs).cos()).collect();
-        let o = SpectrumOptions { segment: Some(1024), ..Default::default() };
+        let x: Vec<f64> = (0..8192)
+            .map(|i| 2.0 * (2.0 * PI * 64.0 * i as f64 / fs).cos())
+            .collect();
+        let o = SpectrumOptions {
+            segment: Some(1024),
+            ..Default::default()
+        };
         let s = amplitude_spectrum(&x, fs, &o).unwrap();
         assert_eq!(s.df(), 1.0);
         assert!((s.amplitude[64] - 2.0).abs() < 1e-9, "{}", s.amplitude[64]);

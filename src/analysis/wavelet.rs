@@ -61,9 +61,22 @@ impl FilterBank {
     pub fn orthogonal(dec_lo: &[f64]) -> FilterBank {
         let rec_lo: Vec<f64> = dec_lo.iter().rev().copied().collect();
         let sign = |i: usize| if i % 2 == 0 { 1.0 } else { -1.0 };
-        let rec_hi = dec_lo.iter().enumerate().map(|(i, v)| sign(i) * v).collect();
-        let dec_hi = rec_lo.iter().enumerate().map(|(i, v)| -sign(i) * v).collect();
-        FilterBank { dec_lo: dec_lo.to_vec(), dec_hi, rec_lo, rec_hi }
+        let rec_hi = dec_lo
+            .iter()
+            .enumerate()
+            .map(|(i, v)| sign(i) * v)
+            .collect();
+        let dec_hi = rec_lo
+            .iter()
+            .enumerate()
+            .map(|(i, v)| -sign(i) * v)
+            .collect();
+        FilterBank {
+            dec_lo: dec_lo.to_vec(),
+            dec_hi,
+            rec_lo,
+            rec_hi,
+        }
     }
 
     pub fn sym12() -> FilterBank {
@@ -83,7 +96,9 @@ impl Wavelet {
         match s {
             "sym12" => Ok(Wavelet::Sym12),
             "morl" => Ok(Wavelet::Morl),
-            _ => Err(AnalysisError(format!("unknown wavelet {s:?} (sym12, morl)"))),
+            _ => Err(AnalysisError(format!(
+                "unknown wavelet {s:?} (sym12, morl)"
+            ))),
         }
     }
 
@@ -131,7 +146,11 @@ pub fn wavefun(bank: &FilterBank, level: u32) -> (Vec<f64>, Vec<f64>, Vec<f64>) 
     }
     let right = out_len - keep - 1;
     let frame = |c: Vec<f64>| {
-        let start = if keep < c.len() { (c.len() - keep) / 2 } else { 0 };
+        let start = if keep < c.len() {
+            (c.len() - keep) / 2
+        } else {
+            0
+        };
         let kept = &c[start..(start + keep).min(c.len())];
         let mut v = Vec::with_capacity(out_len);
         v.push(0.0);
@@ -166,7 +185,10 @@ pub fn wavelet_function(wavelet: Wavelet, precision: u32) -> (Vec<f64>, Vec<f64>
         }
         Wavelet::Morl => {
             let x = linspace(-8.0, 8.0, 1usize << precision);
-            let psi = x.iter().map(|&t| (5.0 * t).cos() * (-(t * t) / 2.0).exp()).collect();
+            let psi = x
+                .iter()
+                .map(|&t| (5.0 * t).cos() * (-(t * t) / 2.0).exp())
+                .collect();
             (psi, x)
         }
     }
@@ -198,7 +220,9 @@ pub fn central_frequency(wavelet: Wavelet, precision: u32) -> f64 {
     let (psi, x) = wavelet_function(wavelet, precision);
     let domain = x[x.len() - 1] - x[0];
     let mut buf: Vec<Complex64> = psi.iter().map(|&v| Complex64::new(v, 0.0)).collect();
-    FftPlanner::<f64>::new().plan_fft_forward(buf.len()).process(&mut buf);
+    FftPlanner::<f64>::new()
+        .plan_fft_forward(buf.len())
+        .process(&mut buf);
     let mut best = 1;
     for k in 1..buf.len() {
         if buf[k].norm() > buf[best].norm() {
@@ -270,7 +294,13 @@ pub fn next_fast_len(n: usize) -> usize {
 }
 
 /// Continuous wavelet transform of `x` (rate `fs`) at `scales` (in samples).
-pub fn cwt(x: &[f64], fs: f64, wavelet: Wavelet, scales: &[f64], opts: &CwtOptions) -> AnalysisResult<Cwt> {
+pub fn cwt(
+    x: &[f64],
+    fs: f64,
+    wavelet: Wavelet,
+    scales: &[f64],
+    opts: &CwtOptions,
+) -> AnalysisResult<Cwt> {
     let n = x.len();
     if n < 2 {
         return Err(AnalysisError("a CWT needs at least 2 samples".into()));
@@ -279,12 +309,17 @@ pub fn cwt(x: &[f64], fs: f64, wavelet: Wavelet, scales: &[f64], opts: &CwtOptio
         return Err(AnalysisError("no scales given".into()));
     }
     if let Some(s) = scales.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
-        return Err(AnalysisError(format!("scale {s} must be a positive number")));
+        return Err(AnalysisError(format!(
+            "scale {s} must be a positive number"
+        )));
     }
     let w = integrate_wavelet(wavelet, opts.precision);
     let kernels: Vec<Vec<f64>> = scales.iter().map(|&s| scaled_kernel(&w, s)).collect();
     if let Some((s, _)) = scales.iter().zip(&kernels).find(|(_, k)| k.len() < 2) {
-        return Err(AnalysisError(format!("scale {s} is too small for {}", wavelet.name())));
+        return Err(AnalysisError(format!(
+            "scale {s} is too small for {}",
+            wavelet.name()
+        )));
     }
     let kmax = kernels.iter().map(Vec::len).max().unwrap_or(0);
     // One transform length for all scales: the signal's FFT is computed once.
@@ -297,14 +332,16 @@ pub fn cwt(x: &[f64], fs: f64, wavelet: Wavelet, scales: &[f64], opts: &CwtOptio
     let mut buf = fwd.make_input_vec();
     buf[..n].copy_from_slice(x);
     let mut data_spec = fwd.make_output_vec();
-    fwd.process_with_scratch(&mut buf, &mut data_spec, &mut scratch_f).expect("FFT sizes");
+    fwd.process_with_scratch(&mut buf, &mut data_spec, &mut scratch_f)
+        .expect("FFT sizes");
     let mut spec = fwd.make_output_vec();
     let cf = central_frequency(wavelet, opts.precision);
     let mut coefficients = Vec::with_capacity(scales.len());
     for (&s, k) in scales.iter().zip(&kernels) {
         buf.iter_mut().for_each(|v| *v = 0.0);
         buf[..k.len()].copy_from_slice(k);
-        fwd.process_with_scratch(&mut buf, &mut spec, &mut scratch_f).expect("FFT sizes");
+        fwd.process_with_scratch(&mut buf, &mut spec, &mut scratch_f)
+            .expect("FFT sizes");
         for (a, b) in spec.iter_mut().zip(&data_spec) {
             *a *= b;
         }
@@ -314,11 +351,16 @@ pub fn cwt(x: &[f64], fs: f64, wavelet: Wavelet, scales: &[f64], opts: &CwtOptio
             let last = spec.len() - 1;
             spec[last].im = 0.0;
         }
-        inv.process_with_scratch(&mut spec, &mut buf, &mut scratch_i).expect("FFT sizes");
+        inv.process_with_scratch(&mut spec, &mut buf, &mut scratch_i)
+            .expect("FFT sizes");
         // conv has n + K − 1 samples; its first difference n + K − 2; keep the central n.
         let off = (k.len() - 2) / 2;
         let c = -s.sqrt() / len as f64;
-        coefficients.push((0..n).map(|i| c * (buf[off + i + 1] - buf[off + i])).collect());
+        coefficients.push(
+            (0..n)
+                .map(|i| c * (buf[off + i + 1] - buf[off + i]))
+                .collect(),
+        );
     }
     Ok(Cwt {
         wavelet,
@@ -331,11 +373,15 @@ pub fn cwt(x: &[f64], fs: f64, wavelet: Wavelet, scales: &[f64], opts: &CwtOptio
 /// Linear scales A, A+STEP, … up to B inclusive (within rounding).
 pub fn linear_scales(a: f64, b: f64, step: f64) -> AnalysisResult<Vec<f64>> {
     if !(a > 0.0 && b >= a && step > 0.0 && a.is_finite() && b.is_finite()) {
-        return Err(AnalysisError(format!("scales {a}:{b}:{step}: need 0 < A <= B and STEP > 0")));
+        return Err(AnalysisError(format!(
+            "scales {a}:{b}:{step}: need 0 < A <= B and STEP > 0"
+        )));
     }
     let count = ((b - a) / step + 1e-9).floor() as usize + 1;
     if count > 100_000 {
-        return Err(AnalysisError(format!("scales {a}:{b}:{step} give {count} scales: too many")));
+        return Err(AnalysisError(format!(
+            "scales {a}:{b}:{step} give {count} scales: too many"
+        )));
     }
     Ok((0..count).map(|i| a + i as f64 * step).collect())
 }
@@ -343,13 +389,23 @@ pub fn linear_scales(a: f64, b: f64, step: f64) -> AnalysisResult<Vec<f64>> {
 /// N scales from A to B, geometrically spaced (both ends included).
 pub fn log_scales(a: f64, b: f64, count: usize) -> AnalysisResult<Vec<f64>> {
     if !(a > 0.0 && b >= a && count >= 1 && b.is_finite()) || count > 100_000 {
-        return Err(AnalysisError(format!("log scales {a}:{b}:{count}: need 0 < A <= B and 1 <= N <= 100000")));
+        return Err(AnalysisError(format!(
+            "log scales {a}:{b}:{count}: need 0 < A <= B and 1 <= N <= 100000"
+        )));
     }
     if count == 1 {
         return Ok(vec![a]);
     }
     let r = (b / a).ln() / (count - 1) as f64;
-    Ok((0..count).map(|i| if i == count - 1 { b } else { a * (r * i as f64).exp() }).collect())
+    Ok((0..count)
+        .map(|i| {
+            if i == count - 1 {
+                b
+            } else {
+                a * (r * i as f64).exp()
+            }
+        })
+        .collect())
 }
 
 #[cfg(test)]
@@ -362,10 +418,21 @@ mod tests {
     #[test]
     fn sym12_filters_match_pywavelets() {
         let p = shared_data().join("reference/sym12_filters.json");
-        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
         let bank = FilterBank::sym12();
-        for (name, ours) in [("dec_lo", &bank.dec_lo), ("dec_hi", &bank.dec_hi), ("rec_lo", &bank.rec_lo), ("rec_hi", &bank.rec_hi)] {
-            let theirs: Vec<f64> = v[name].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        for (name, ours) in [
+            ("dec_lo", &bank.dec_lo),
+            ("dec_hi", &bank.dec_hi),
+            ("rec_lo", &bank.rec_lo),
+            ("rec_hi", &bank.rec_hi),
+        ] {
+            let theirs: Vec<f64> = v[name]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
             // serde_json's default float parser may be 1 ulp off the text: compare to 1e-15.
             assert_eq!(ours.len(), theirs.len());
             for (a, b) in ours.iter().zip(&theirs) {
@@ -400,7 +467,12 @@ mod tests {
     }
 
     fn reference_points(entry: &serde_json::Value) -> Vec<usize> {
-        entry["points_sample_index"].as_array().unwrap().iter().map(|v| v.as_u64().unwrap() as usize).collect()
+        entry["points_sample_index"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap() as usize)
+            .collect()
     }
 
     #[test]
@@ -411,23 +483,47 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_morl"];
-            let scales: Vec<f64> = e["scales"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let scales: Vec<f64> = e["scales"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
             let pts = reference_points(e);
             for (precision, key) in [(12, "coef_precision12"), (10, "coef_precision10")] {
                 let c = cwt(&x, FS, Wavelet::Morl, &scales, &CwtOptions { precision }).unwrap();
                 for (i, s) in scales.iter().enumerate() {
-                    let label = e[key].as_object().unwrap().keys().find(|k| k.parse::<f64>().unwrap() == *s).unwrap().clone();
-                    let want: Vec<f64> = e[key][&label].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+                    let label = e[key]
+                        .as_object()
+                        .unwrap()
+                        .keys()
+                        .find(|k| k.parse::<f64>().unwrap() == *s)
+                        .unwrap()
+                        .clone();
+                    let want: Vec<f64> = e[key][&label]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|v| v.as_f64().unwrap())
+                        .collect();
                     let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
                     for (j, &p) in pts.iter().enumerate() {
-                        assert!((c.coefficients[i][p] - want[j]).abs() < 1e-10 * peak, "{name} p{precision} s{s} n{p}");
+                        assert!(
+                            (c.coefficients[i][p] - want[j]).abs() < 1e-10 * peak,
+                            "{name} p{precision} s{s} n{p}"
+                        );
                     }
                     if precision == 12 {
                         let mx = e["max_abs_per_scale_p12"][&label].as_f64().unwrap();
                         assert!(rel(peak, mx) < 1e-10, "{name} s{s}");
                     }
                 }
-                let freqs: Vec<f64> = e["freqs_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+                let freqs: Vec<f64> = e["freqs_hz"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .collect();
                 for (a, b) in c.frequencies_hz.iter().zip(&freqs) {
                     assert!(rel(*a, *b) < 1e-12);
                 }
@@ -443,18 +539,44 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_sym12_legacy_style"];
-            let scales: Vec<f64> = e["scales"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let scales: Vec<f64> = e["scales"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
             let pts = reference_points(e);
             let c = cwt(&x, FS, Wavelet::Sym12, &scales, &CwtOptions::default()).unwrap();
             for (i, s) in scales.iter().enumerate() {
-                let label = e["coef"].as_object().unwrap().keys().find(|k| k.parse::<f64>().unwrap() == *s).unwrap().clone();
-                let want: Vec<f64> = e["coef"][&label].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+                let label = e["coef"]
+                    .as_object()
+                    .unwrap()
+                    .keys()
+                    .find(|k| k.parse::<f64>().unwrap() == *s)
+                    .unwrap()
+                    .clone();
+                let want: Vec<f64> = e["coef"][&label]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .collect();
                 let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
                 for (j, &p) in pts.iter().enumerate() {
-                    assert!((c.coefficients[i][p] - want[j]).abs() < 1e-8 * peak, "{name} s{s} n{p}: {} vs {}", c.coefficients[i][p], want[j]);
+                    assert!(
+                        (c.coefficients[i][p] - want[j]).abs() < 1e-8 * peak,
+                        "{name} s{s} n{p}: {} vs {}",
+                        c.coefficients[i][p],
+                        want[j]
+                    );
                 }
             }
-            let pf: Vec<f64> = e["pseudo_freq_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let pf: Vec<f64> = e["pseudo_freq_hz"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
             for (a, b) in c.frequencies_hz.iter().zip(&pf) {
                 assert!(rel(*a, *b) < 1e-12);
             }
@@ -463,7 +585,10 @@ mod tests {
 
     #[test]
     fn scale_ranges_include_their_ends() {
-        assert_eq!(linear_scales(1.0, 3.0, 0.5).unwrap(), vec![1.0, 1.5, 2.0, 2.5, 3.0]);
+        assert_eq!(
+            linear_scales(1.0, 3.0, 0.5).unwrap(),
+            vec![1.0, 1.5, 2.0, 2.5, 3.0]
+        );
         let l = log_scales(2.0, 256.0, 8).unwrap();
         assert_eq!(l.len(), 8);
         assert_eq!(l[7], 256.0);

@@ -89,10 +89,15 @@ impl BearingGeometry {
     pub fn validate(&self) -> Result<(), String> {
         let (db, dp) = (self.ball_diameter_m, self.pitch_diameter_m);
         if self.n_balls < 3 {
-            return Err(format!("bearing.n_balls = {} must be at least 3", self.n_balls));
+            return Err(format!(
+                "bearing.n_balls = {} must be at least 3",
+                self.n_balls
+            ));
         }
         if !(db.is_finite() && db > 0.0) {
-            return Err(format!("bearing.ball_diameter = {db} must be finite and > 0"));
+            return Err(format!(
+                "bearing.ball_diameter = {db} must be finite and > 0"
+            ));
         }
         if !(dp.is_finite() && dp > db) {
             return Err(format!(
@@ -147,7 +152,10 @@ mod tests {
 
     #[test]
     fn overlapping_balls_are_rejected() {
-        let g = BearingGeometry { n_balls: 16, ..BearingGeometry::CHAPTER_1204 };
+        let g = BearingGeometry {
+            n_balls: 16,
+            ..BearingGeometry::CHAPTER_1204
+        };
         assert!(g.validate().unwrap_err().contains("n_balls"));
     }
 }

@@ -57,7 +57,10 @@ pub struct Material {
 }
 
 impl Material {
-    pub const BEARING_STEEL: Material = Material { youngs_modulus_pa: 2.08e11, poisson_ratio: 0.3 };
+    pub const BEARING_STEEL: Material = Material {
+        youngs_modulus_pa: 2.08e11,
+        poisson_ratio: 0.3,
+    };
 
     /// E' = E / (1 − ν²) for two bodies of the same material.
     pub fn plane_strain_modulus(&self) -> f64 {
@@ -81,7 +84,10 @@ pub fn outer_contact_curvature(g: &BearingGeometry, r: &Raceways) -> ContactCurv
             // A sphere of radius R_s: the same curvature in both directions, a circular contact.
             let rs = g.pitch_diameter_m / (2.0 * g.contact_angle_rad.cos()) + 0.5 * db;
             let per_direction = 2.0 / db - 1.0 / rs;
-            ContactCurvature { rolling: per_direction, transverse: per_direction }
+            ContactCurvature {
+                rolling: per_direction,
+                transverse: per_direction,
+            }
         }
         OuterRaceway::Groove => {
             let gamma = g.gamma();
@@ -96,7 +102,10 @@ pub fn outer_contact_curvature(g: &BearingGeometry, r: &Raceways) -> ContactCurv
 /// Complete elliptic integrals of the first and second kind, K(m) and E(m), parameter m = k²,
 /// by the arithmetic–geometric mean (quadratic convergence, full precision in ≈ 6 iterations).
 pub fn complete_elliptic_integrals(m: f64) -> (f64, f64) {
-    assert!((0.0..1.0).contains(&m), "elliptic parameter {m} outside [0, 1)");
+    assert!(
+        (0.0..1.0).contains(&m),
+        "elliptic parameter {m} outside [0, 1)"
+    );
     let (mut a, mut b) = (1.0_f64, (1.0 - m).sqrt());
     let mut c2_sum = 0.5 * m; // Σ 2^{n−1} c_n², starting with c_0² = m
     let mut weight = 0.5;
@@ -120,9 +129,16 @@ pub fn ellipticity(curv: &ContactCurvature, method: EllipticMethod) -> (f64, f64
     let f_rho = curv.difference();
     match method {
         EllipticMethod::HamrockBrewe => {
-            let (rx, ry) = (1.0 / curv.rolling.max(curv.transverse), 1.0 / curv.rolling.min(curv.transverse));
+            let (rx, ry) = (
+                1.0 / curv.rolling.max(curv.transverse),
+                1.0 / curv.rolling.min(curv.transverse),
+            );
             let ratio = ry / rx;
-            (1.0339 * ratio.powf(0.636), 1.5277 + 0.6023 * ratio.ln(), 1.0003 + 0.5968 / ratio)
+            (
+                1.0339 * ratio.powf(0.636),
+                1.5277 + 0.6023 * ratio.ln(),
+                1.0003 + 0.5968 / ratio,
+            )
         }
         EllipticMethod::Exact => {
             if f_rho < 1e-12 {
@@ -153,7 +169,11 @@ pub fn ellipticity(curv: &ContactCurvature, method: EllipticMethod) -> (f64, f64
 }
 
 /// K_k = π κ E' √(2ℰ R / 9) / 𝓕^{3/2} with R = 1/Σρ, in N/m^1.5 (MODEL.md §3).
-pub fn contact_constant(curv: &ContactCurvature, material: &Material, method: EllipticMethod) -> f64 {
+pub fn contact_constant(
+    curv: &ContactCurvature,
+    material: &Material,
+    method: EllipticMethod,
+) -> f64 {
     let (kappa, first, second) = ellipticity(curv, method);
     let r = 1.0 / curv.sum();
     PI * kappa * material.plane_strain_modulus() * (2.0 * second * r / 9.0).sqrt() / first.powf(1.5)
@@ -180,7 +200,11 @@ pub fn bearing_hertz_constants(
 ) -> HertzConstants {
     let inner = contact_constant(&inner_contact_curvature(g, r), material, method);
     let outer = contact_constant(&outer_contact_curvature(g, r), material, method);
-    HertzConstants { inner, outer, effective: series_constant(inner, outer, 1.5) }
+    HertzConstants {
+        inner,
+        outer,
+        effective: series_constant(inner, outer, 1.5),
+    }
 }
 
 #[cfg(test)]
@@ -188,7 +212,12 @@ mod tests {
     use super::*;
 
     fn chapter(method: EllipticMethod) -> HertzConstants {
-        bearing_hertz_constants(&BearingGeometry::CHAPTER_1204, &Raceways::CHAPTER_1204, &Material::BEARING_STEEL, method)
+        bearing_hertz_constants(
+            &BearingGeometry::CHAPTER_1204,
+            &Raceways::CHAPTER_1204,
+            &Material::BEARING_STEEL,
+            method,
+        )
     }
 
     fn rel(a: f64, b: f64) -> f64 {
@@ -213,14 +242,25 @@ mod tests {
 
     #[test]
     fn hamrock_brewe_fits_agree_with_exact_integrals_within_two_percent() {
-        let (exact, fit) = (chapter(EllipticMethod::Exact), chapter(EllipticMethod::HamrockBrewe));
+        let (exact, fit) = (
+            chapter(EllipticMethod::Exact),
+            chapter(EllipticMethod::HamrockBrewe),
+        );
         assert!(rel(fit.inner, exact.inner) < 0.02, "{fit:?} vs {exact:?}");
     }
 
     #[test]
     fn deep_groove_outer_raceway_gives_model_md_reference() {
-        let r = Raceways { outer: OuterRaceway::Groove, ..Raceways::CHAPTER_1204 };
-        let h = bearing_hertz_constants(&BearingGeometry::CHAPTER_1204, &r, &Material::BEARING_STEEL, EllipticMethod::Exact);
+        let r = Raceways {
+            outer: OuterRaceway::Groove,
+            ..Raceways::CHAPTER_1204
+        };
+        let h = bearing_hertz_constants(
+            &BearingGeometry::CHAPTER_1204,
+            &r,
+            &Material::BEARING_STEEL,
+            EllipticMethod::Exact,
+        );
         assert!(rel(h.effective, 8.23e9) < 0.03, "{h:?}");
     }
 
@@ -228,7 +268,10 @@ mod tests {
     fn circular_contact_reduces_to_hertz_sphere_on_flat() {
         // Ball of radius R on a flat: Q = (2/3) E' √R δ^{3/2}.
         let rb = 3.56e-3;
-        let c = ContactCurvature { rolling: 1.0 / rb, transverse: 1.0 / rb };
+        let c = ContactCurvature {
+            rolling: 1.0 / rb,
+            transverse: 1.0 / rb,
+        };
         let k = contact_constant(&c, &Material::BEARING_STEEL, EllipticMethod::Exact);
         let expect = 2.0 / 3.0 * Material::BEARING_STEEL.plane_strain_modulus() * rb.sqrt();
         assert!(rel(k, expect) < 1e-12);

@@ -4,7 +4,11 @@ use bearing_fmu::cli::CliResult;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "bearing", version, about = "Rolling-element bearing vibration: simulate and analyse")]
+#[command(
+    name = "bearing",
+    version,
+    about = "Rolling-element bearing vibration: simulate and analyse"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -70,7 +70,10 @@ pub struct EnumType {
 
 pub static OUTER_RACEWAY: EnumType = EnumType {
     name: "OuterRaceway",
-    items: &[(1, "spherical", "self-aligning spherical outer raceway"), (2, "groove", "deep-groove outer raceway")],
+    items: &[
+        (1, "spherical", "self-aligning spherical outer raceway"),
+        (2, "groove", "deep-groove outer raceway"),
+    ],
 };
 pub static FAULT_LOCATION: EnumType = EnumType {
     name: "FaultLocation",
@@ -84,7 +87,11 @@ pub static FAULT_LOCATION: EnumType = EnumType {
 pub static SPALL_PROFILE: EnumType = EnumType {
     name: "SpallProfile",
     items: &[
-        (1, "rectangular", "full effective depth across the spall, sharp edges (the chapter)"),
+        (
+            1,
+            "rectangular",
+            "full effective depth across the spall, sharp edges (the chapter)",
+        ),
         (2, "ball_path", "depth follows the ball over the edges"),
     ],
 };
@@ -101,8 +108,14 @@ pub struct Values {
 /// How a variable's value is read and (for parameters and inputs) written.
 #[derive(Clone, Copy)]
 pub enum Access {
-    Real { get: fn(&Values) -> f64, set: Option<fn(&mut Values, f64)> },
-    Integer { get: fn(&Values) -> i32, set: Option<fn(&mut Values, i32)> },
+    Real {
+        get: fn(&Values) -> f64,
+        set: Option<fn(&mut Values, f64)>,
+    },
+    Integer {
+        get: fn(&Values) -> i32,
+        set: Option<fn(&mut Values, i32)>,
+    },
 }
 
 /// Which inputs an output depends on directly (at the same instant).
@@ -159,7 +172,10 @@ impl Variable {
 
     /// The start value as text (from the defaults; outputs and calculated parameters have none).
     pub fn start_value(&self) -> Option<String> {
-        if matches!(self.causality, Causality::Output | Causality::CalculatedParameter) {
+        if matches!(
+            self.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) {
             return None;
         }
         let v = Values::default();
@@ -195,10 +211,21 @@ macro_rules! int_param {
 macro_rules! real_input {
     ($name:literal, $vr:literal, $unit:literal, $desc:literal, $models:expr, $field:ident) => {
         Variable {
-            name: $name, value_reference: $vr, causality: Causality::Input, variability: Variability::Continuous,
-            unit: Some($unit), display_unit: None, enum_type: None, description: $desc, valid: "finite", models: $models,
+            name: $name,
+            value_reference: $vr,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            display_unit: None,
+            enum_type: None,
+            description: $desc,
+            valid: "finite",
+            models: $models,
             feedthrough: Feedthrough::None,
-            access: Access::Real { get: |v| v.inputs.$field, set: Some(|v, x| v.inputs.$field = x) },
+            access: Access::Real {
+                get: |v| v.inputs.$field,
+                set: Some(|v, x| v.inputs.$field = x),
+            },
         }
     };
 }
@@ -206,10 +233,21 @@ macro_rules! real_input {
 macro_rules! real_output {
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, $models:expr, $feed:expr, $field:ident) => {
         Variable {
-            name: $name, value_reference: $vr, causality: Causality::Output, variability: Variability::Continuous,
-            unit: $unit, display_unit: None, enum_type: None, description: $desc, valid: "", models: $models,
+            name: $name,
+            value_reference: $vr,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            unit: $unit,
+            display_unit: None,
+            enum_type: None,
+            description: $desc,
+            valid: "",
+            models: $models,
             feedthrough: $feed,
-            access: Access::Real { get: |v| v.outputs.$field, set: None },
+            access: Access::Real {
+                get: |v| v.outputs.$field,
+                set: None,
+            },
         }
     };
 }
@@ -228,78 +266,566 @@ use Feedthrough::{JournalPosition as JOURNAL, None as NO_FEED, ShaftSpeed as SPE
 
 /// The table. Value references: parameters 1–99, inputs 100–199, outputs 200–299; unique across types.
 pub static VARIABLES: &[Variable] = &[
-    int_param!("bearing.n_balls", 1, None, "number of balls N_b", "3 <= n_balls and n_balls*ball_diameter < pi*pitch_diameter", n_balls),
-    real_param!("bearing.pitch_diameter", 2, M, "pitch diameter D_p", "> ball_diameter", BOTH, pitch_diameter_m),
-    real_param!("bearing.ball_diameter", 3, M, "ball diameter D_b", "> 0", BOTH, ball_diameter_m),
-    real_param!("bearing.contact_angle", 4, RAD, "contact angle alpha", "[0, pi/2)", BOTH, contact_angle_rad),
-    real_param!("bearing.radial_clearance", 5, M, "radial clearance per ball g (half the diametral clearance)", ">= 0", BOTH, radial_clearance_m),
-    real_param!("bearing.inner_groove_curvature", 6, NONE, "inner groove curvature ratio f_i = r_groove/D_b", "(0.5, 1)", BOTH, inner_groove_curvature),
-    int_param!("bearing.outer_raceway", 7, Some(&OUTER_RACEWAY), "outer raceway shape", "1 spherical or 2 groove", outer_raceway),
-    real_param!("bearing.outer_groove_curvature", 8, NONE, "outer groove curvature ratio f_o (groove raceway only)", "(0.5, 1)", BOTH, outer_groove_curvature),
-    real_param!("material.youngs_modulus", 9, PA, "Young's modulus of balls and races", "> 0", BOTH, youngs_modulus_pa),
-    real_param!("material.poisson_ratio", 10, NONE, "Poisson's ratio of balls and races", "(0, 0.5)", BOTH, poisson_ratio),
-    real_param!("contact.stiffness", 11, Some("N/m^n"), "load-deflection constant K of Q = K delta^n; 0 = from geometry and material", ">= 0", BOTH, contact_stiffness),
-    real_param!("contact.exponent", 12, NONE, "load-deflection exponent n (1.5 for balls)", "> 1; != 1.5 requires contact.stiffness > 0", BOTH, contact_exponent),
-    real_param!("outer.mass", 13, KG, "mass of outer race and housing m_o", "> 0", BOTH, outer.mass_kg),
-    real_param!("outer.stiffness", 14, N_PER_M, "housing support stiffness k_o", "> 0", BOTH, outer.stiffness_n_per_m),
-    real_param!("outer.damping", 15, NS_PER_M, "housing support damping c_o", ">= 0", BOTH, outer.damping_ns_per_m),
-    real_param!("resonator.mass", 16, KG, "unit resonator mass m_r", "> 0", BOTH, resonator.mass_kg),
-    real_param!("resonator.stiffness", 17, N_PER_M, "resonator stiffness k_r", "> 0", BOTH, resonator.stiffness_n_per_m),
-    real_param!("resonator.damping", 18, NS_PER_M, "resonator damping c_r", ">= 0", BOTH, resonator.damping_ns_per_m),
-    int_param!("fault.location", 19, Some(&FAULT_LOCATION), "where the spall is", "0 none, 1 outer_race, 2 inner_race, 3 ball", fault_location),
-    real_param!("fault.width", 20, M, "circumferential spall width W", "(0, ball_diameter)", BOTH, fault_width_m),
-    real_param!("fault.depth", 21, M, "spall depth D", "> 0", BOTH, fault_depth_m),
-    real_param!("fault.angle", 22, RAD, "angle of the outer spall centre / of the inner spall centre at t = 0", "finite", BOTH, fault_angle_rad),
-    int_param!("fault.ball", 23, None, "the ball that carries a ball spall (1-based)", "1..n_balls", fault_ball),
-    int_param!("fault.profile", 24, Some(&SPALL_PROFILE), "depth profile across the spall", "1 rectangular or 2 ball_path", fault_profile),
-    real_param!("slip.amplitude", 25, RAD, "slip jitter amplitude phi_slip (redrawn on the unloaded side)", ">= 0", BOTH, slip_amplitude_rad),
-    int_param!("slip.seed", 26, None, "seed of the slip generator (ChaCha8)", "any", slip_seed),
-    real_param!("sensor.noise_rms", 27, Some("m/s2"), "RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point", ">= 0", BOTH, noise_rms_m_per_s2),
-    int_param!("sensor.noise_seed", 28, None, "seed of the sensor-noise generator", "any", noise_seed),
-    real_param!("solver.rel_tol", 29, NONE, "integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)", "(0, 1)", BOTH, rel_tol),
-    real_param!("solver.max_step", 30, Some("s"), "largest integrator step", "> 0", BOTH, max_step_s),
-    real_param!("inner.mass", 31, KG, "mass of shaft and inner race m_i", "> 0", RIG, inner.mass_kg),
-    real_param!("inner.stiffness", 32, N_PER_M, "shaft centring stiffness k_i", "> 0", RIG, inner.stiffness_n_per_m),
-    real_param!("inner.damping", 33, NS_PER_M, "shaft damping c_i", ">= 0", RIG, inner.damping_ns_per_m),
-    real_param!("unbalance.mass_eccentricity", 34, Some("kg.m"), "rotating unbalance m_u e on the shaft", ">= 0", RIG, unbalance_kg_m),
-    real_param!("load.angle", 35, RAD, "nominal load direction psi_W (load-zone centre; slip redrawn opposite it)", "finite", ELEMENT, load_angle_rad),
+    int_param!(
+        "bearing.n_balls",
+        1,
+        None,
+        "number of balls N_b",
+        "3 <= n_balls and n_balls*ball_diameter < pi*pitch_diameter",
+        n_balls
+    ),
+    real_param!(
+        "bearing.pitch_diameter",
+        2,
+        M,
+        "pitch diameter D_p",
+        "> ball_diameter",
+        BOTH,
+        pitch_diameter_m
+    ),
+    real_param!(
+        "bearing.ball_diameter",
+        3,
+        M,
+        "ball diameter D_b",
+        "> 0",
+        BOTH,
+        ball_diameter_m
+    ),
+    real_param!(
+        "bearing.contact_angle",
+        4,
+        RAD,
+        "contact angle alpha",
+        "[0, pi/2)",
+        BOTH,
+        contact_angle_rad
+    ),
+    real_param!(
+        "bearing.radial_clearance",
+        5,
+        M,
+        "radial clearance per ball g (half the diametral clearance)",
+        ">= 0",
+        BOTH,
+        radial_clearance_m
+    ),
+    real_param!(
+        "bearing.inner_groove_curvature",
+        6,
+        NONE,
+        "inner groove curvature ratio f_i = r_groove/D_b",
+        "(0.5, 1)",
+        BOTH,
+        inner_groove_curvature
+    ),
+    int_param!(
+        "bearing.outer_raceway",
+        7,
+        Some(&OUTER_RACEWAY),
+        "outer raceway shape",
+        "1 spherical or 2 groove",
+        outer_raceway
+    ),
+    real_param!(
+        "bearing.outer_groove_curvature",
+        8,
+        NONE,
+        "outer groove curvature ratio f_o (groove raceway only)",
+        "(0.5, 1)",
+        BOTH,
+        outer_groove_curvature
+    ),
+    real_param!(
+        "material.youngs_modulus",
+        9,
+        PA,
+        "Young's modulus of balls and races",
+        "> 0",
+        BOTH,
+        youngs_modulus_pa
+    ),
+    real_param!(
+        "material.poisson_ratio",
+        10,
+        NONE,
+        "Poisson's ratio of balls and races",
+        "(0, 0.5)",
+        BOTH,
+        poisson_ratio
+    ),
+    real_param!(
+        "contact.stiffness",
+        11,
+        Some("N/m^n"),
+        "load-deflection constant K of Q = K delta^n; 0 = from geometry and material",
+        ">= 0",
+        BOTH,
+        contact_stiffness
+    ),
+    real_param!(
+        "contact.exponent",
+        12,
+        NONE,
+        "load-deflection exponent n (1.5 for balls)",
+        "> 1; != 1.5 requires contact.stiffness > 0",
+        BOTH,
+        contact_exponent
+    ),
+    real_param!(
+        "outer.mass",
+        13,
+        KG,
+        "mass of outer race and housing m_o",
+        "> 0",
+        BOTH,
+        outer.mass_kg
+    ),
+    real_param!(
+        "outer.stiffness",
+        14,
+        N_PER_M,
+        "housing support stiffness k_o",
+        "> 0",
+        BOTH,
+        outer.stiffness_n_per_m
+    ),
+    real_param!(
+        "outer.damping",
+        15,
+        NS_PER_M,
+        "housing support damping c_o",
+        ">= 0",
+        BOTH,
+        outer.damping_ns_per_m
+    ),
+    real_param!(
+        "resonator.mass",
+        16,
+        KG,
+        "unit resonator mass m_r",
+        "> 0",
+        BOTH,
+        resonator.mass_kg
+    ),
+    real_param!(
+        "resonator.stiffness",
+        17,
+        N_PER_M,
+        "resonator stiffness k_r",
+        "> 0",
+        BOTH,
+        resonator.stiffness_n_per_m
+    ),
+    real_param!(
+        "resonator.damping",
+        18,
+        NS_PER_M,
+        "resonator damping c_r",
+        ">= 0",
+        BOTH,
+        resonator.damping_ns_per_m
+    ),
+    int_param!(
+        "fault.location",
+        19,
+        Some(&FAULT_LOCATION),
+        "where the spall is",
+        "0 none, 1 outer_race, 2 inner_race, 3 ball",
+        fault_location
+    ),
+    real_param!(
+        "fault.width",
+        20,
+        M,
+        "circumferential spall width W",
+        "(0, ball_diameter)",
+        BOTH,
+        fault_width_m
+    ),
+    real_param!(
+        "fault.depth",
+        21,
+        M,
+        "spall depth D",
+        "> 0",
+        BOTH,
+        fault_depth_m
+    ),
+    real_param!(
+        "fault.angle",
+        22,
+        RAD,
+        "angle of the outer spall centre / of the inner spall centre at t = 0",
+        "finite",
+        BOTH,
+        fault_angle_rad
+    ),
+    int_param!(
+        "fault.ball",
+        23,
+        None,
+        "the ball that carries a ball spall (1-based)",
+        "1..n_balls",
+        fault_ball
+    ),
+    int_param!(
+        "fault.profile",
+        24,
+        Some(&SPALL_PROFILE),
+        "depth profile across the spall",
+        "1 rectangular or 2 ball_path",
+        fault_profile
+    ),
+    real_param!(
+        "slip.amplitude",
+        25,
+        RAD,
+        "slip jitter amplitude phi_slip (redrawn on the unloaded side)",
+        ">= 0",
+        BOTH,
+        slip_amplitude_rad
+    ),
+    int_param!(
+        "slip.seed",
+        26,
+        None,
+        "seed of the slip generator (ChaCha8)",
+        "any",
+        slip_seed
+    ),
+    real_param!(
+        "sensor.noise_rms",
+        27,
+        Some("m/s2"),
+        "RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point",
+        ">= 0",
+        BOTH,
+        noise_rms_m_per_s2
+    ),
+    int_param!(
+        "sensor.noise_seed",
+        28,
+        None,
+        "seed of the sensor-noise generator",
+        "any",
+        noise_seed
+    ),
+    real_param!(
+        "solver.rel_tol",
+        29,
+        NONE,
+        "integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)",
+        "(0, 1)",
+        BOTH,
+        rel_tol
+    ),
+    real_param!(
+        "solver.max_step",
+        30,
+        Some("s"),
+        "largest integrator step",
+        "> 0",
+        BOTH,
+        max_step_s
+    ),
+    real_param!(
+        "inner.mass",
+        31,
+        KG,
+        "mass of shaft and inner race m_i",
+        "> 0",
+        RIG,
+        inner.mass_kg
+    ),
+    real_param!(
+        "inner.stiffness",
+        32,
+        N_PER_M,
+        "shaft centring stiffness k_i",
+        "> 0",
+        RIG,
+        inner.stiffness_n_per_m
+    ),
+    real_param!(
+        "inner.damping",
+        33,
+        NS_PER_M,
+        "shaft damping c_i",
+        ">= 0",
+        RIG,
+        inner.damping_ns_per_m
+    ),
+    real_param!(
+        "unbalance.mass_eccentricity",
+        34,
+        Some("kg.m"),
+        "rotating unbalance m_u e on the shaft",
+        ">= 0",
+        RIG,
+        unbalance_kg_m
+    ),
+    real_param!(
+        "load.angle",
+        35,
+        RAD,
+        "nominal load direction psi_W (load-zone centre; slip redrawn opposite it)",
+        "finite",
+        ELEMENT,
+        load_angle_rad
+    ),
     Variable {
-        name: "contact.stiffness_used", value_reference: 50, causality: Causality::CalculatedParameter,
-        variability: Variability::Fixed, unit: Some("N/m^n"), display_unit: None, enum_type: None,
-        description: "the load-deflection constant K actually used", valid: "", models: BOTH,
-        feedthrough: NO_FEED, access: Access::Real { get: |v| v.outputs.contact_stiffness_used, set: None },
+        name: "contact.stiffness_used",
+        value_reference: 50,
+        causality: Causality::CalculatedParameter,
+        variability: Variability::Fixed,
+        unit: Some("N/m^n"),
+        display_unit: None,
+        enum_type: None,
+        description: "the load-deflection constant K actually used",
+        valid: "",
+        models: BOTH,
+        feedthrough: NO_FEED,
+        access: Access::Real {
+            get: |v| v.outputs.contact_stiffness_used,
+            set: None,
+        },
     },
-    real_input!("shaft.speed", 100, "rad/s", "shaft angular speed omega_s", BOTH, shaft_speed_rad_s),
-    real_input!("load.x", 101, "N", "external load on the inner race, x", RIG, load_x_n),
-    real_input!("load.y", 102, "N", "external load on the inner race, y", RIG, load_y_n),
-    real_input!("journal.x", 103, "m", "journal (inner race) position x at the communication point", ELEMENT, journal_x_m),
-    real_input!("journal.y", 104, "m", "journal (inner race) position y at the communication point", ELEMENT, journal_y_m),
-    real_input!("journal.vx", 105, "m/s", "journal velocity x, held over the communication step", ELEMENT, journal_vx_m_s),
-    real_input!("journal.vy", 106, "m/s", "journal velocity y, held over the communication step", ELEMENT, journal_vy_m_s),
-    real_output!("inner.x", 200, M, "inner race displacement x", RIG, NO_FEED, inner_x),
-    real_output!("inner.y", 201, M, "inner race displacement y", RIG, NO_FEED, inner_y),
-    real_output!("outer.x", 202, M, "outer race (housing) displacement x", BOTH, NO_FEED, outer_x),
-    real_output!("outer.y", 203, M, "outer race (housing) displacement y", BOTH, NO_FEED, outer_y),
-    real_output!("resonator.x", 204, M, "resonator displacement x", BOTH, NO_FEED, resonator_x),
-    real_output!("resonator.y", 205, M, "resonator displacement y", BOTH, NO_FEED, resonator_y),
-    real_output!("sensor.ax", 206, Some("m/s2"), "resonator acceleration x (sensor)", BOTH, NO_FEED, sensor_ax),
-    real_output!("sensor.ay", 207, Some("m/s2"), "resonator acceleration y (sensor, the chapter's accelerometer)", BOTH, NO_FEED, sensor_ay),
-    real_output!("contact.fx", 208, Some("N"), "total force of the balls on the outer race, x", BOTH, JOURNAL, contact_fx),
-    real_output!("contact.fy", 209, Some("N"), "total force of the balls on the outer race, y", BOTH, JOURNAL, contact_fy),
-    real_output!("contact.max_ball_load", 210, Some("N"), "largest ball load", BOTH, JOURNAL, max_ball_load),
+    real_input!(
+        "shaft.speed",
+        100,
+        "rad/s",
+        "shaft angular speed omega_s",
+        BOTH,
+        shaft_speed_rad_s
+    ),
+    real_input!(
+        "load.x",
+        101,
+        "N",
+        "external load on the inner race, x",
+        RIG,
+        load_x_n
+    ),
+    real_input!(
+        "load.y",
+        102,
+        "N",
+        "external load on the inner race, y",
+        RIG,
+        load_y_n
+    ),
+    real_input!(
+        "journal.x",
+        103,
+        "m",
+        "journal (inner race) position x at the communication point",
+        ELEMENT,
+        journal_x_m
+    ),
+    real_input!(
+        "journal.y",
+        104,
+        "m",
+        "journal (inner race) position y at the communication point",
+        ELEMENT,
+        journal_y_m
+    ),
+    real_input!(
+        "journal.vx",
+        105,
+        "m/s",
+        "journal velocity x, held over the communication step",
+        ELEMENT,
+        journal_vx_m_s
+    ),
+    real_input!(
+        "journal.vy",
+        106,
+        "m/s",
+        "journal velocity y, held over the communication step",
+        ELEMENT,
+        journal_vy_m_s
+    ),
+    real_output!(
+        "inner.x",
+        200,
+        M,
+        "inner race displacement x",
+        RIG,
+        NO_FEED,
+        inner_x
+    ),
+    real_output!(
+        "inner.y",
+        201,
+        M,
+        "inner race displacement y",
+        RIG,
+        NO_FEED,
+        inner_y
+    ),
+    real_output!(
+        "outer.x",
+        202,
+        M,
+        "outer race (housing) displacement x",
+        BOTH,
+        NO_FEED,
+        outer_x
+    ),
+    real_output!(
+        "outer.y",
+        203,
+        M,
+        "outer race (housing) displacement y",
+        BOTH,
+        NO_FEED,
+        outer_y
+    ),
+    real_output!(
+        "resonator.x",
+        204,
+        M,
+        "resonator displacement x",
+        BOTH,
+        NO_FEED,
+        resonator_x
+    ),
+    real_output!(
+        "resonator.y",
+        205,
+        M,
+        "resonator displacement y",
+        BOTH,
+        NO_FEED,
+        resonator_y
+    ),
+    real_output!(
+        "sensor.ax",
+        206,
+        Some("m/s2"),
+        "resonator acceleration x (sensor)",
+        BOTH,
+        NO_FEED,
+        sensor_ax
+    ),
+    real_output!(
+        "sensor.ay",
+        207,
+        Some("m/s2"),
+        "resonator acceleration y (sensor, the chapter's accelerometer)",
+        BOTH,
+        NO_FEED,
+        sensor_ay
+    ),
+    real_output!(
+        "contact.fx",
+        208,
+        Some("N"),
+        "total force of the balls on the outer race, x",
+        BOTH,
+        JOURNAL,
+        contact_fx
+    ),
+    real_output!(
+        "contact.fy",
+        209,
+        Some("N"),
+        "total force of the balls on the outer race, y",
+        BOTH,
+        JOURNAL,
+        contact_fy
+    ),
+    real_output!(
+        "contact.max_ball_load",
+        210,
+        Some("N"),
+        "largest ball load",
+        BOTH,
+        JOURNAL,
+        max_ball_load
+    ),
     Variable {
-        name: "contact.loaded_balls", value_reference: 211, causality: Causality::Output,
-        variability: Variability::Discrete, unit: None, display_unit: None, enum_type: None,
-        description: "number of balls in contact", valid: "", models: BOTH, feedthrough: JOURNAL,
-        access: Access::Integer { get: |v| v.outputs.loaded_balls, set: None },
+        name: "contact.loaded_balls",
+        value_reference: 211,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        unit: None,
+        display_unit: None,
+        enum_type: None,
+        description: "number of balls in contact",
+        valid: "",
+        models: BOTH,
+        feedthrough: JOURNAL,
+        access: Access::Integer {
+            get: |v| v.outputs.loaded_balls,
+            set: None,
+        },
     },
-    real_output!("cage.angle", 212, RAD, "cage angle, wrapped to [0, 2 pi)", BOTH, NO_FEED, cage_angle),
-    real_output!("freq.ftf", 213, Some("Hz"), "fundamental train frequency at the current speed", BOTH, SPEED, ftf_hz),
-    real_output!("freq.bpfo", 214, Some("Hz"), "ball pass frequency, outer race, at the current speed", BOTH, SPEED, bpfo_hz),
-    real_output!("freq.bpfi", 215, Some("Hz"), "ball pass frequency, inner race, at the current speed", BOTH, SPEED, bpfi_hz),
-    real_output!("freq.bsf", 216, Some("Hz"), "ball spin frequency at the current speed", BOTH, SPEED, bsf_hz),
-    real_output!("journal.fx", 217, Some("N"), "force of the bearing on the journal, x (= -contact.fx)", ELEMENT, JOURNAL, journal_fx),
-    real_output!("journal.fy", 218, Some("N"), "force of the bearing on the journal, y (= -contact.fy)", ELEMENT, JOURNAL, journal_fy),
+    real_output!(
+        "cage.angle",
+        212,
+        RAD,
+        "cage angle, wrapped to [0, 2 pi)",
+        BOTH,
+        NO_FEED,
+        cage_angle
+    ),
+    real_output!(
+        "freq.ftf",
+        213,
+        Some("Hz"),
+        "fundamental train frequency at the current speed",
+        BOTH,
+        SPEED,
+        ftf_hz
+    ),
+    real_output!(
+        "freq.bpfo",
+        214,
+        Some("Hz"),
+        "ball pass frequency, outer race, at the current speed",
+        BOTH,
+        SPEED,
+        bpfo_hz
+    ),
+    real_output!(
+        "freq.bpfi",
+        215,
+        Some("Hz"),
+        "ball pass frequency, inner race, at the current speed",
+        BOTH,
+        SPEED,
+        bpfi_hz
+    ),
+    real_output!(
+        "freq.bsf",
+        216,
+        Some("Hz"),
+        "ball spin frequency at the current speed",
+        BOTH,
+        SPEED,
+        bsf_hz
+    ),
+    real_output!(
+        "journal.fx",
+        217,
+        Some("N"),
+        "force of the bearing on the journal, x (= -contact.fx)",
+        ELEMENT,
+        JOURNAL,
+        journal_fx
+    ),
+    real_output!(
+        "journal.fy",
+        218,
+        Some("N"),
+        "force of the bearing on the journal, y (= -contact.fy)",
+        ELEMENT,
+        JOURNAL,
+        journal_fy
+    ),
 ];
 
 /// The variables of one model, in table order.
@@ -335,8 +861,16 @@ mod tests {
             let mut vrs = HashSet::new();
             let mut names = HashSet::new();
             for v in model_variables(kind) {
-                assert!(vrs.insert(v.value_reference), "duplicate vr {} in {kind:?}", v.value_reference);
-                assert!(names.insert(v.name), "duplicate name {} in {kind:?}", v.name);
+                assert!(
+                    vrs.insert(v.value_reference),
+                    "duplicate vr {} in {kind:?}",
+                    v.value_reference
+                );
+                assert!(
+                    names.insert(v.name),
+                    "duplicate name {} in {kind:?}",
+                    v.name
+                );
             }
         }
     }
@@ -346,15 +880,24 @@ mod tests {
         for var in VARIABLES {
             let mut v = Values::default();
             match var.access {
-                Access::Real { get, set: Some(set) } => {
+                Access::Real {
+                    get,
+                    set: Some(set),
+                } => {
                     set(&mut v, 0.123_456);
                     assert_eq!(get(&v), 0.123_456, "{}", var.name);
                 }
-                Access::Integer { get, set: Some(set) } => {
+                Access::Integer {
+                    get,
+                    set: Some(set),
+                } => {
                     set(&mut v, 7);
                     assert_eq!(get(&v), 7, "{}", var.name);
                 }
-                _ => assert!(matches!(var.causality, Causality::Output | Causality::CalculatedParameter)),
+                _ => assert!(matches!(
+                    var.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                )),
             }
         }
     }
