@@ -18,7 +18,7 @@ pub mod envelope;
 pub mod indicators;
 pub mod io;
 pub mod kurtogram;
-// pub mod plot;
+pub mod plot;
 pub mod spectrum;
 pub mod wavelet;
 

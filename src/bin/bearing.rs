@@ -1,6 +1,6 @@
 //! `bearing`: simulate the bearing model and analyse vibration signals.
 
-use bearing_fmu::cli::CliResult;
+use bearing_fmu::cli::{CliResult, cwt, diagnose, envelope, kurtogram, spectrum};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -17,10 +17,26 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     // One variant per subcommand module in src/cli/.
+    /// Windowed amplitude spectrum (Hann default, amplitude-correct, optional Welch averaging).
+    Spectrum(spectrum::SpectrumArgs),
+    /// Envelope spectrum in a given or kurtogram-chosen band.
+    Envelope(envelope::EnvelopeArgs),
+    /// Fast kurtogram: the most impulsive frequency band.
+    Kurtogram(kurtogram::KurtogramArgs),
+    /// Continuous wavelet transform (sym12 or morl) and scalogram.
+    Cwt(cwt::CwtArgs),
+    /// Automatic bearing diagnosis with evidence.
+    Diagnose(diagnose::DiagnoseArgs),
 }
 
 fn run(command: Command) -> CliResult {
-    match command {}
+    match command {
+        Command::Spectrum(a) => spectrum::run(a),
+        Command::Envelope(a) => envelope::run(a),
+        Command::Kurtogram(a) => kurtogram::run(a),
+        Command::Cwt(a) => cwt::run(a),
+        Command::Diagnose(a) => diagnose::run(a),
+    }
 }
 
 fn main() {

@@ -1,6 +1,13 @@
 //! The `bearing` command line: one module per subcommand, each with a clap `Args` struct and
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
+pub mod cwt;
+pub mod diagnose;
+pub mod envelope;
+pub mod kurtogram;
+pub mod signal_input;
+pub mod spectrum;
+
 use std::fmt;
 
 /// A user-facing failure: printed as one line, exit code 2.

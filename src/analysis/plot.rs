@@ -1,0 +1,589 @@
+//! Figures as PNG or SVG (chosen by the file extension) with plotters and an embedded font
+//! (DejaVu Sans, Bitstream Vera licence, `assets/fonts/`): no system font is needed.
+//!
+//! Each function takes the data and an output path; the file is written through a temporary
+//! file and a rename, so a failed plot leaves nothing behind.
+
+use super::kurtogram::Kurtogram;
+use super::wavelet::Cwt;
+use super::{AnalysisError, AnalysisResult, Spectrum};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+const SIZE: (u32, u32) = (1000, 560);
+
+type R = Result<(), Box<dyn std::error::Error>>;
+
+fn ensure_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The embedded bytes are a valid TrueType file; a failure here is a packaging bug.
+        register_font("sans-serif", FontStyle::Normal, FONT)
+            .unwrap_or_else(|_| panic!("embedded font does not load"));
+    });
+}
+
+/// A vertical marker on a spectrum: a fault frequency, drawn with its search band.
+#[derive(Debug, Clone)]
+pub struct Marker {
+    pub label: String,
+    pub frequency_hz: f64,
+    /// Half-width of the shaded band around the marker (0: a line only).
+    pub half_width_hz: f64,
+}
+
+fn temp_path(path: &Path) -> PathBuf {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_default();
+    // Keep the extension last: the bitmap encoder chooses the format by it.
+    dir.join(format!(".tmp{}-{name}", std::process::id()))
+}
+
+fn is_svg(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+}
+
+fn finish(path: &Path, tmp: &Path, result: R) -> AnalysisResult<()> {
+    let result = result
+        .map_err(|e| e.to_string())
+        .and_then(|_| std::fs::rename(tmp, path).map_err(|e| e.to_string()));
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(tmp);
+        return Err(AnalysisError(format!(
+            "{}: cannot write the plot: {e}",
+            path.display()
+        )));
+    }
+    Ok(())
+}
+
+macro_rules! render {
+    ($path:expr, $root:ident => $body:expr) => {{
+        ensure_font();
+        let path: &Path = $path;
+        let ext_ok = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("png") || e.eq_ignore_ascii_case("svg"));
+        if !ext_ok {
+            return Err(AnalysisError(format!(
+                "{}: plots are written as .png or .svg",
+                path.display()
+            )));
+        }
+        let tmp = temp_path(path);
+        let result: R = if is_svg(path) {
+            let $root = SVGBackend::new(&tmp, SIZE).into_drawing_area();
+            let r: R = $body;
+            r.and_then(|_| Ok($root.present()?))
+        } else {
+            let $root = BitMapBackend::new(&tmp, SIZE).into_drawing_area();
+            let r: R = $body;
+            r.and_then(|_| Ok($root.present()?))
+        };
+        finish(path, &tmp, result)
+    }};
+}
+
+/// Min/max per pixel column so that long signals draw fast and keep their peaks.
+fn decimate(x: &[f64], fs: f64, columns: usize) -> Vec<(f64, f64)> {
+    if x.len() <= 2 * columns {
+        return x
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (i as f64 / fs, *v))
+            .collect();
+    }
+    let per = x.len().div_ceil(columns);
+    let mut out = Vec::with_capacity(2 * columns);
+    for (c, chunk) in x.chunks(per).enumerate() {
+        let t = (c * per) as f64 / fs;
+        let (lo, hi) = chunk
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+        out.push((t, lo));
+        out.push((t + 0.5 * per as f64 / fs, hi));
+    }
+    out
+}
+
+/// Tick label with enough digits for an axis whose largest magnitude is `range`.
+fn tick(v: f64, range: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if !(1e-2..1e4).contains(&range) {
+        format!("{v:.2e}")
+    } else {
+        let digits = (2 - range.log10().floor() as i32).clamp(0, 4) as usize;
+        format!("{v:.digits$}")
+    }
+}
+
+fn span(lo: f64, hi: f64) -> (f64, f64) {
+    if hi > lo {
+        (lo, hi)
+    } else {
+        (lo - 1.0, lo + 1.0)
+    }
+}
+
+fn draw_signal<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    x: &[f64],
+    fs: f64,
+    title: &str,
+    unit: &str,
+) -> R
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let pts = decimate(x, fs, 2000);
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let (lo, hi) = span(lo, hi);
+    let t_end = x.len() as f64 / fs;
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..t_end, lo..hi)?;
+    let range = hi.abs().max(lo.abs());
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(unit)
+        .y_label_formatter(&|v| tick(*v, range))
+        .light_line_style(WHITE)
+        .draw()?;
+    chart.draw_series(LineSeries::new(pts, &BLUE))?;
+    Ok(())
+}
+
+/// Time signal.
+pub fn plot_signal(path: &Path, x: &[f64], fs: f64, title: &str, unit: &str) -> AnalysisResult<()> {
+    render!(path, root => draw_signal(&root, x, fs, title, unit))
+}
+
+fn draw_spectrum<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Spectrum,
+    title: &str,
+    y_desc: &str,
+    markers: &[Marker],
+    f_max: f64,
+) -> R
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let kmax = s.bin_of(f_max).max(1);
+    let amax = s.amplitude[1.min(kmax)..=kmax]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(*v));
+    let amax = if amax > 0.0 { amax * 1.1 } else { 1.0 };
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..s.frequency_hz[kmax], 0.0..amax)?;
+    chart
+        .configure_mesh()
+        .x_desc("frequency (Hz)")
+        .y_desc(y_desc)
+        .y_label_formatter(&|v| tick(*v, amax))
+        .light_line_style(WHITE)
+        .draw()?;
+    let palette = [
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+        RGBColor(255, 127, 14),
+        RGBColor(140, 86, 75),
+    ];
+    let mut names: Vec<&str> = Vec::new();
+    for m in markers {
+        let family = m.label.split_whitespace().next().unwrap_or("");
+        let idx = names.iter().position(|n| *n == family).unwrap_or_else(|| {
+            names.push(family);
+            names.len() - 1
+        });
+        let c = palette[idx % palette.len()];
+        if m.half_width_hz > 0.0 {
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [
+                    (m.frequency_hz - m.half_width_hz, 0.0),
+                    (m.frequency_hz + m.half_width_hz, amax),
+                ],
+                c.mix(0.15).filled(),
+            )))?;
+        }
+        let series = chart.draw_series(LineSeries::new(
+            vec![(m.frequency_hz, 0.0), (m.frequency_hz, amax)],
+            c.mix(0.7),
+        ))?;
+        if m.label.ends_with(" 1x") || !m.label.contains(' ') {
+            series
+                .label(family.to_string())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+        }
+    }
+    let pts: Vec<(f64, f64)> = (0..=kmax)
+        .map(|k| (s.frequency_hz[k], s.amplitude[k]))
+        .collect();
+    chart.draw_series(LineSeries::new(pts, &BLACK))?;
+    if !markers.is_empty() {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .draw()?;
+    }
+    Ok(())
+}
+
+/// Spectrum (or envelope spectrum) up to `f_max_hz`, with fault-frequency markers and their bands.
+pub fn plot_spectrum(
+    path: &Path,
+    s: &Spectrum,
+    title: &str,
+    y_desc: &str,
+    markers: &[Marker],
+    f_max_hz: f64,
+) -> AnalysisResult<()> {
+    if s.amplitude.len() < 2 {
+        return Err(AnalysisError(format!(
+            "{}: nothing to plot",
+            path.display()
+        )));
+    }
+    render!(path, root => draw_spectrum(&root, s, title, y_desc, markers, f_max_hz))
+}
+
+/// Viridis-like colour map on [0, 1].
+fn colour(v: f64) -> RGBColor {
+    const STOPS: [(f64, f64, f64); 6] = [
+        (68.0, 1.0, 84.0),
+        (65.0, 68.0, 135.0),
+        (42.0, 120.0, 142.0),
+        (34.0, 168.0, 132.0),
+        (122.0, 209.0, 81.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let v = v.clamp(0.0, 1.0) * (STOPS.len() - 1) as f64;
+    let i = (v.floor() as usize).min(STOPS.len() - 2);
+    let t = v - i as f64;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let mix = |p: f64, q: f64| (p + (q - p) * t).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Draws a colour bar for values 0..vmax into `area`.
+fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, vmax: f64, label: &str) -> R
+where
+    DB::ErrorType: 'static,
+{
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(52)
+        .margin_bottom(57)
+        .margin_right(10)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, 0.0..vmax)?;
+    bar.configure_mesh()
+        .disable_x_mesh()
+        .disable_x_axis()
+        .y_desc(label)
+        .y_label_formatter(&|v| tick(*v, vmax))
+        .light_line_style(WHITE)
+        .draw()?;
+    let steps = 100;
+    bar.draw_series((0..steps).map(|i| {
+        let (a, b) = (i as f64 / steps as f64, (i + 1) as f64 / steps as f64);
+        Rectangle::new([(0.0, a * vmax), (1.0, b * vmax)], colour(a).filled())
+    }))?;
+    Ok(())
+}
+
+/// Row edges on a log axis between geometric midpoints of `centres` (ascending).
+fn log_edges(centres: &[f64]) -> Vec<f64> {
+    let n = centres.len();
+    if n == 1 {
+        return vec![centres[0] / 1.1, centres[0] * 1.1];
+    }
+    let mut e = Vec::with_capacity(n + 1);
+    e.push(centres[0] * (centres[0] / centres[1]).sqrt());
+    for w in centres.windows(2) {
+        e.push((w[0] * w[1]).sqrt());
+    }
+    e.push(centres[n - 1] * (centres[n - 1] / centres[n - 2]).sqrt());
+    e
+}
+
+fn draw_scalogram<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    c: &Cwt,
+    fs: f64,
+    title: &str,
+) -> R
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (main, side) = root.split_horizontally(SIZE.0 - 120);
+    let n = c.coefficients[0].len();
+    let cols = n.min(900);
+    let per = n.div_ceil(cols);
+    // Rows by ascending frequency.
+    let mut rows: Vec<usize> = (0..c.scales.len()).collect();
+    rows.sort_by(|a, b| {
+        c.frequencies_hz[*a]
+            .partial_cmp(&c.frequencies_hz[*b])
+            .unwrap()
+    });
+    let freqs: Vec<f64> = rows.iter().map(|&r| c.frequencies_hz[r]).collect();
+    let edges = log_edges(&freqs);
+    let mags: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|&r| {
+            c.coefficients[r]
+                .chunks(per)
+                .map(|ch| ch.iter().fold(0.0f64, |m, v| m.max(v.abs())))
+                .collect()
+        })
+        .collect();
+    let vmax = mags
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(*v))
+        .max(f64::MIN_POSITIVE);
+    let t_end = n as f64 / fs;
+    let mut chart = ChartBuilder::on(&main)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..t_end, (edges[0]..edges[edges.len() - 1]).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc("frequency (Hz)")
+        .disable_mesh()
+        .draw()?;
+    let dt = per as f64 / fs;
+    chart.draw_series(mags.iter().enumerate().flat_map(|(i, row)| {
+        let (f0, f1) = (edges[i], edges[i + 1]);
+        row.iter().enumerate().map(move |(j, v)| {
+            let t0 = j as f64 * dt;
+            Rectangle::new(
+                [(t0, f0), ((t0 + dt).min(t_end), f1)],
+                colour(v / vmax).filled(),
+            )
+        })
+    }))?;
+    draw_colour_bar(&side, vmax, "|coefficient|")?;
+    Ok(())
+}
+
+/// Scalogram |CWT| with a time axis, a (log) frequency axis and a colour bar.
+pub fn plot_scalogram(path: &Path, c: &Cwt, fs: f64, title: &str) -> AnalysisResult<()> {
+    if c.coefficients.is_empty() || c.coefficients[0].is_empty() {
+        return Err(AnalysisError(format!(
+            "{}: nothing to plot",
+            path.display()
+        )));
+    }
+    render!(path, root => draw_scalogram(&root, c, fs, title))
+}
+
+fn draw_kurtogram<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    k: &Kurtogram,
+    fs: f64,
+    title: &str,
+) -> R
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (main, side) = root.split_horizontally(SIZE.0 - 120);
+    let vmax = k
+        .levels
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, b| m.max(b.kurtosis))
+        .max(f64::MIN_POSITIVE);
+    let nl = k.levels.len() as f64;
+    let caption = format!(
+        "{title}: best band {:.0}-{:.0} Hz (level {}, SK {:.2})",
+        k.best.lo_hz, k.best.hi_hz, k.best.level, k.best.kurtosis
+    );
+    let mut chart = ChartBuilder::on(&main)
+        .caption(caption, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..fs / 2.0, 0.0..nl)?;
+    let labels: Vec<String> = k.levels.iter().map(|l| format!("{}", l[0].level)).collect();
+    chart
+        .configure_mesh()
+        .x_desc("frequency (Hz)")
+        .y_desc("level")
+        .disable_mesh()
+        .y_labels(k.levels.len() + 1)
+        .y_label_formatter(&|y| {
+            let i = (nl - y - 0.5).round();
+            if (0.0..nl).contains(&i) && ((nl - y - 0.5) - i).abs() < 0.26 {
+                labels[i as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .draw()?;
+    chart.draw_series(k.levels.iter().enumerate().flat_map(|(i, l)| {
+        let y1 = nl - i as f64;
+        l.iter().map(move |b| {
+            Rectangle::new(
+                [(b.lo_hz, y1 - 1.0), (b.hi_hz, y1)],
+                colour(b.kurtosis.max(0.0) / vmax).filled(),
+            )
+        })
+    }))?;
+    draw_colour_bar(&side, vmax, "spectral kurtosis")?;
+    Ok(())
+}
+
+/// The kurtogram as a map of levels (rows, coarse on top) against frequency.
+pub fn plot_kurtogram(path: &Path, k: &Kurtogram, fs: f64, title: &str) -> AnalysisResult<()> {
+    render!(path, root => draw_kurtogram(&root, k, fs, title))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::wavelet::{CwtOptions, Wavelet, cwt, log_scales};
+
+    fn tmpdir(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("bearing-plot-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn sine(n: usize, fs: f64) -> Vec<f64> {
+        (0..n)
+            .map(|i| (2.0 * std::f64::consts::PI * 50.0 * i as f64 / fs).sin())
+            .collect()
+    }
+
+    #[test]
+    fn png_and_svg_are_written_with_text_and_no_temporary_left() {
+        let d = tmpdir("sig");
+        let x = sine(4000, 1000.0);
+        for name in ["s.png", "s.svg"] {
+            plot_signal(&d.join(name), &x, 1000.0, "Signal", "m/s²").unwrap();
+        }
+        let png = std::fs::read(d.join("s.png")).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+        let svg = std::fs::read_to_string(d.join("s.svg")).unwrap();
+        assert!(
+            svg.contains("time (s)"),
+            "the axis label is rendered as text"
+        );
+        assert_eq!(std::fs::read_dir(&d).unwrap().count(), 2);
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn spectrum_plot_shows_markers_in_the_legend() {
+        let d = tmpdir("spec");
+        let s = Spectrum {
+            frequency_hz: (0..500).map(|k| k as f64).collect(),
+            amplitude: (0..500).map(|k| (k % 50) as f64).collect(),
+        };
+        let m = vec![
+            Marker {
+                label: "BPFO 1x".into(),
+                frequency_hz: 107.0,
+                half_width_hz: 2.0,
+            },
+            Marker {
+                label: "BPFO 2x".into(),
+                frequency_hz: 214.0,
+                half_width_hz: 2.0,
+            },
+        ];
+        plot_spectrum(
+            &d.join("e.svg"),
+            &s,
+            "Envelope spectrum",
+            "amplitude",
+            &m,
+            400.0,
+        )
+        .unwrap();
+        assert!(
+            std::fs::read_to_string(d.join("e.svg"))
+                .unwrap()
+                .contains("BPFO")
+        );
+        plot_spectrum(
+            &d.join("e.png"),
+            &s,
+            "Envelope spectrum",
+            "amplitude",
+            &m,
+            400.0,
+        )
+        .unwrap();
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn scalogram_has_time_and_frequency_axes_and_a_colour_bar() {
+        let d = tmpdir("cwt");
+        let x = sine(2000, 1000.0);
+        let c = cwt(
+            &x,
+            1000.0,
+            Wavelet::Morl,
+            &log_scales(2.0, 64.0, 16).unwrap(),
+            &CwtOptions::default(),
+        )
+        .unwrap();
+        plot_scalogram(&d.join("c.svg"), &c, 1000.0, "Scalogram").unwrap();
+        let svg = std::fs::read_to_string(d.join("c.svg")).unwrap();
+        assert!(
+            svg.contains("time (s)")
+                && svg.contains("frequency (Hz)")
+                && svg.contains("|coefficient|")
+        );
+        plot_scalogram(&d.join("c.png"), &c, 1000.0, "Scalogram").unwrap();
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn unknown_extension_is_refused_before_anything_is_written() {
+        let d = tmpdir("ext");
+        let e = plot_signal(&d.join("s.jpg"), &sine(100, 100.0), 100.0, "x", "y").unwrap_err();
+        assert!(e.0.contains(".png or .svg"), "{e}");
+        assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+}

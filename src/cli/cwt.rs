@@ -1,0 +1,149 @@
+//! `bearing cwt`: continuous wavelet transform (sym12 or morl) and its scalogram.
+
+use crate::analysis::io::{fmt_f64, write_atomic};
+use crate::analysis::plot::plot_scalogram;
+use crate::analysis::wavelet::{
+    CwtOptions, Wavelet, central_frequency, cwt, linear_scales, log_scales,
+};
+use crate::cli::signal_input::{SignalArgs, parse_numbers};
+use crate::cli::{CliError, CliResult};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Continuous wavelet transform by the integrate-then-differentiate algorithm of PyWavelets'
+/// `cwt` and MATLAB's legacy `cwt` (FFT convolution). `--out` writes one row per scale:
+/// `scale,frequency_hz,` then the coefficient at every sample.
+#[derive(Args, Debug)]
+pub struct CwtArgs {
+    #[command(flatten)]
+    pub signal: SignalArgs,
+    /// Mother wavelet: sym12 (cascade algorithm from the sym12 filters) or morl.
+    #[arg(long, default_value = "sym12")]
+    pub wavelet: String,
+    /// Linear scales A to B inclusive, step STEP (default 1).
+    #[arg(long, value_name = "A:B[:STEP]", conflicts_with_all = ["log_scales", "frequencies"])]
+    pub scales: Option<String>,
+    /// N geometrically spaced scales from A to B.
+    #[arg(long, value_name = "A:B:N", conflicts_with = "frequencies")]
+    pub log_scales: Option<String>,
+    /// N geometrically spaced pseudo-frequencies from LO to HI Hz (converted to scales).
+    #[arg(long, value_name = "LO:HI:N")]
+    pub frequencies: Option<String>,
+    /// Resolution of the wavelet function (PyWavelets' precision).
+    #[arg(long, default_value_t = 10)]
+    pub precision: u32,
+    /// Output CSV, one row per scale.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Scalogram (PNG or SVG) with time and frequency axes and a colour bar.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+fn count(v: f64, what: &str) -> CliResult<usize> {
+    if v >= 1.0 && v.fract() == 0.0 && v <= 100_000.0 {
+        Ok(v as usize)
+    } else {
+        Err(CliError(format!(
+            "{what}: N = {v} must be a whole number from 1 to 100000"
+        )))
+    }
+}
+
+pub fn run(args: CwtArgs) -> CliResult {
+    let wavelet = Wavelet::parse(&args.wavelet)?;
+    if !(4..=16).contains(&args.precision) {
+        return Err(CliError(format!(
+            "--precision {}: must be 4..16",
+            args.precision
+        )));
+    }
+    let scales =
+        match (&args.scales, &args.log_scales, &args.frequencies) {
+            (Some(s), _, _) => match parse_numbers(s)?[..] {
+                [a, b] => linear_scales(a, b, 1.0)?,
+                [a, b, step] => linear_scales(a, b, step)?,
+                _ => {
+                    return Err(CliError(format!(
+                        "--scales {s:?}: expected A:B or A:B:STEP"
+                    )));
+                }
+            },
+            (_, Some(s), _) => match parse_numbers(s)?[..] {
+                [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
+                _ => return Err(CliError(format!("--log-scales {s:?}: expected A:B:N"))),
+            },
+            (_, _, Some(s)) => match parse_numbers(s)?[..] {
+                [lo, hi, n] => {
+                    if !(lo > 0.0 && hi > lo) {
+                        return Err(CliError(format!("--frequencies {s:?}: need 0 < LO < HI")));
+                    }
+                    let n = count(n, "--frequencies")?;
+                    // Scales follow from the sampling rate, known only once the file is read.
+                    return run_with(args.signal.read(2)?, wavelet, &args, |rate| {
+                        let cf = central_frequency(wavelet, args.precision);
+                        let mut v = log_scales(cf * rate / hi, cf * rate / lo, n)?;
+                        v.reverse();
+                        Ok(v)
+                    });
+                }
+                _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
+            },
+            _ => return Err(CliError(
+                "give the scales: --scales A:B[:STEP], --log-scales A:B:N or --frequencies LO:HI:N"
+                    .into(),
+            )),
+        };
+    run_with(args.signal.read(2)?, wavelet, &args, |_| Ok(scales.clone()))
+}
+
+fn run_with(
+    sig: crate::analysis::Signal,
+    wavelet: Wavelet,
+    args: &CwtArgs,
+    scales: impl Fn(f64) -> Result<Vec<f64>, crate::analysis::AnalysisError>,
+) -> CliResult {
+    let scales = scales(sig.fs)?;
+    let c = cwt(
+        &sig.samples,
+        sig.fs,
+        wavelet,
+        &scales,
+        &CwtOptions {
+            precision: args.precision,
+        },
+    )
+    .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+    if let Some(p) = &args.plot {
+        let title = format!(
+            "Scalogram ({}) of {}",
+            wavelet.name(),
+            args.signal.file.display()
+        );
+        plot_scalogram(p, &c, sig.fs, &title)?;
+    }
+    match &args.out {
+        Some(p) => write_atomic(p, |w| {
+            write!(w, "scale,frequency_hz")?;
+            for i in 0..sig.samples.len() {
+                write!(w, ",c{i}")?;
+            }
+            writeln!(w)?;
+            for ((s, f), row) in c.scales.iter().zip(&c.frequencies_hz).zip(&c.coefficients) {
+                write!(w, "{},{}", fmt_f64(*s), fmt_f64(*f))?;
+                for v in row {
+                    write!(w, ",{}", fmt_f64(*v))?;
+                }
+                writeln!(w)?;
+            }
+            Ok(())
+        })?,
+        None if args.plot.is_none() => {
+            return Err(CliError(
+                "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
+            ));
+        }
+        None => {}
+    }
+    Ok(())
+}

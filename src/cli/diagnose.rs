@@ -1,0 +1,132 @@
+//! `bearing diagnose`: fault frequencies, envelope evidence and a verdict.
+
+use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
+use crate::analysis::plot::{Marker, plot_spectrum};
+use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
+use crate::cli::{CliError, CliResult};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Automatic diagnosis: healthy, outer_race, inner_race, ball or inconclusive, with the evidence
+/// (fault lines in the envelope spectrum with their strength over the local noise floor,
+/// harmonics, sidebands) and severity indicators.
+#[derive(Args, Debug)]
+pub struct DiagnoseArgs {
+    #[command(flatten)]
+    pub signal: SignalArgs,
+    #[command(flatten)]
+    pub bearing: BearingArgs,
+    /// Print the diagnosis as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Demodulation band in Hz (default: chosen by the fast kurtogram).
+    #[arg(long, value_name = "LO:HI", value_parser = parse_pair)]
+    pub band: Option<(f64, f64)>,
+    /// Relative search half-width for slip.
+    #[arg(long, default_value_t = 0.02)]
+    pub slip_tolerance: f64,
+    /// Plot of the envelope spectrum with the fault lines and their search windows.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+fn markers(d: &Diagnosis) -> Vec<Marker> {
+    let mut m = Vec::new();
+    for (name, e) in [
+        ("BPFO", &d.faults.outer_race),
+        ("BPFI", &d.faults.inner_race),
+        ("2xBSF", &d.faults.ball),
+    ] {
+        for l in e.harmonics.iter().chain(&e.sidebands) {
+            m.push(Marker {
+                label: format!("{name} {}", l.label),
+                frequency_hz: l.expected_hz,
+                half_width_hz: 0.5 * (l.search_hz[1] - l.search_hz[0]),
+            });
+        }
+    }
+    m
+}
+
+fn describe(name: &str, e: &FaultEvidence) -> String {
+    let lines: Vec<String> = e
+        .harmonics
+        .iter()
+        .chain(&e.sidebands)
+        .map(|l| {
+            format!(
+                "{} {:.2} Hz x{:.1}{}",
+                l.label,
+                l.detected_hz,
+                l.strength,
+                if l.significant { "*" } else { "" }
+            )
+        })
+        .collect();
+    format!(
+        "{name:<11} expected {:8.2} Hz  {}  {}",
+        e.expected_hz,
+        if e.detected { "DETECTED" } else { "-       " },
+        lines.join(", ")
+    )
+}
+
+pub fn run(args: DiagnoseArgs) -> CliResult {
+    let (g, shaft) = args.bearing.require()?;
+    let sig = args.signal.read(64)?;
+    let opts = DiagnoseOptions {
+        band: args.band,
+        slip_tolerance: args.slip_tolerance,
+        ..Default::default()
+    };
+    if !(args.slip_tolerance > 0.0 && args.slip_tolerance < 0.2) {
+        return Err(CliError(format!(
+            "--slip-tolerance {}: must be in (0, 0.2)",
+            args.slip_tolerance
+        )));
+    }
+    let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
+        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+    if let Some(p) = &args.plot {
+        let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
+        let title = format!(
+            "Verdict {}: {} spectrum, band {:.0}-{:.0} Hz",
+            d.verdict.as_str(),
+            d.envelope,
+            d.band_hz[0],
+            d.band_hz[1]
+        );
+        plot_spectrum(
+            p,
+            &d.envelope_spectrum,
+            &title,
+            "amplitude",
+            &markers(&d),
+            fmax,
+        )?;
+    }
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?
+        );
+    } else {
+        println!("verdict: {}", d.verdict.as_str());
+        for r in &d.reasons {
+            println!("  {r}");
+        }
+        println!(
+            "band: {:.1}-{:.1} Hz ({} spectrum, pre-whitened)",
+            d.band_hz[0], d.band_hz[1], d.envelope
+        );
+        println!("{}", describe("outer_race", &d.faults.outer_race));
+        println!("{}", describe("inner_race", &d.faults.inner_race));
+        println!("{}", describe("ball", &d.faults.ball));
+        let i = &d.indicators;
+        println!(
+            "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}",
+            i.rms, i.peak, i.crest_factor, i.kurtosis, i.spectral_kurtosis
+        );
+    }
+    Ok(())
+}

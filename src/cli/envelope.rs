@@ -1,0 +1,108 @@
+//! `bearing envelope`: envelope spectrum in a given or kurtogram-chosen band.
+
+use crate::analysis::Spectrum;
+use crate::analysis::envelope::{BandFilter, EnvelopeOptions, envelope_spectrum};
+use crate::analysis::kurtogram::KurtogramOptions;
+use crate::analysis::plot::plot_spectrum;
+use crate::cli::signal_input::{BearingArgs, SignalArgs, fault_markers, parse_pair};
+use crate::cli::spectrum::write_output;
+use crate::cli::{CliError, CliResult};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Envelope spectrum: band-pass, analytic signal by FFT, |z| (default) or |z|² (--squared),
+/// amplitude spectrum of the mean-removed envelope (rectangular window, 2|FFT|/N).
+#[derive(Args, Debug)]
+pub struct EnvelopeArgs {
+    #[command(flatten)]
+    pub signal: SignalArgs,
+    /// Demodulation band in Hz (default: the fast kurtogram's best band).
+    #[arg(long, value_name = "LO:HI", value_parser = parse_pair)]
+    pub band: Option<(f64, f64)>,
+    /// Squared envelope instead of the envelope.
+    #[arg(long)]
+    pub squared: bool,
+    /// Cepstral pre-whitening before demodulation.
+    #[arg(long)]
+    pub prewhiten: bool,
+    /// Band-pass filter: fft (ideal, zero-phase) or butter4 (4th-order Butterworth, filtfilt).
+    #[arg(long, default_value = "fft")]
+    pub filter: String,
+    /// Deepest kurtogram level when the band is chosen automatically.
+    #[arg(long, default_value_t = 6)]
+    pub max_level: usize,
+    /// Narrowest band the kurtogram may choose, Hz.
+    #[arg(long, default_value_t = 0.0, value_name = "HZ")]
+    pub min_bandwidth: f64,
+    /// Zero-pad the envelope FFT to this length.
+    #[arg(long)]
+    pub nfft: Option<usize>,
+    /// Write and plot only up to this frequency (default: all bins; plot: 1 kHz).
+    #[arg(long, value_name = "HZ")]
+    pub fmax: Option<f64>,
+    #[command(flatten)]
+    pub bearing: BearingArgs,
+    /// Output CSV `frequency_hz,amplitude` (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Plot of the envelope spectrum (PNG or SVG), with fault bands when the bearing is given.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+pub fn run(args: EnvelopeArgs) -> CliResult {
+    let bearing = args.bearing.get()?;
+    let filter = match args.filter.as_str() {
+        "fft" => BandFilter::Fft,
+        "butter4" => BandFilter::Butterworth4,
+        f => return Err(CliError(format!("--filter {f:?}: expected fft or butter4"))),
+    };
+    let sig = args.signal.read(64)?;
+    let opts = EnvelopeOptions {
+        band: args.band,
+        filter,
+        squared: args.squared,
+        prewhiten: args.prewhiten,
+        nfft: args.nfft,
+        kurtogram: KurtogramOptions {
+            max_level: args.max_level,
+            min_bandwidth_hz: args.min_bandwidth,
+        },
+    };
+    let e = envelope_spectrum(&sig.samples, sig.fs, &opts)
+        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+    let mut s = e.spectrum;
+    if let Some(fmax) = args.fmax {
+        let k = s.bin_of(fmax) + 1;
+        s = Spectrum {
+            frequency_hz: s.frequency_hz[..k].to_vec(),
+            amplitude: s.amplitude[..k].to_vec(),
+        };
+    }
+    if let Some(p) = &args.plot {
+        let markers = bearing
+            .map(|(g, f)| fault_markers(&g, f))
+            .unwrap_or_default();
+        let kind = if args.squared {
+            "squared envelope"
+        } else {
+            "envelope"
+        };
+        let title = format!(
+            "Spectrum of the {kind}, band {:.0}-{:.0} Hz",
+            e.band_hz.0, e.band_hz.1
+        );
+        plot_spectrum(
+            p,
+            &s,
+            &title,
+            "amplitude",
+            &markers,
+            args.fmax.unwrap_or(1000.0).min(sig.fs / 2.0),
+        )?;
+    }
+    if args.out.is_some() {
+        println!("band_hz: {}:{}", e.band_hz.0, e.band_hz.1);
+    }
+    write_output(args.out.as_deref(), &s)
+}

@@ -1,0 +1,66 @@
+//! `bearing kurtogram`: the fast kurtogram and the band it chooses.
+
+use crate::analysis::io::{fmt_f64, write_atomic};
+use crate::analysis::kurtogram::{KurtogramOptions, kurtogram};
+use crate::analysis::plot::plot_kurtogram;
+use crate::cli::signal_input::SignalArgs;
+use crate::cli::{CliError, CliResult};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Fast kurtogram (Antoni 2007): spectral kurtosis over the 1/3-binary tree of bands. Prints the
+/// best band; `--out` writes every band as `level,lo_hz,hi_hz,kurtosis`.
+#[derive(Args, Debug)]
+pub struct KurtogramArgs {
+    #[command(flatten)]
+    pub signal: SignalArgs,
+    /// Deepest binary level (bands of fs/2^(level+1)).
+    #[arg(long, default_value_t = 6)]
+    pub max_level: usize,
+    /// Narrowest band considered, Hz.
+    #[arg(long, default_value_t = 0.0, value_name = "HZ")]
+    pub min_bandwidth: f64,
+    /// Output CSV of all bands.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Kurtogram map (PNG or SVG).
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+pub fn run(args: KurtogramArgs) -> CliResult {
+    let sig = args.signal.read(64)?;
+    let opts = KurtogramOptions {
+        max_level: args.max_level,
+        min_bandwidth_hz: args.min_bandwidth,
+    };
+    let k = kurtogram(&sig.samples, sig.fs, &opts)
+        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+    if let Some(p) = &args.plot {
+        plot_kurtogram(p, &k, sig.fs, "Fast kurtogram")?;
+    }
+    if let Some(p) = &args.out {
+        write_atomic(p, |w| {
+            writeln!(w, "level,lo_hz,hi_hz,kurtosis")?;
+            for b in k.levels.iter().flatten() {
+                writeln!(
+                    w,
+                    "{},{},{},{}",
+                    b.level,
+                    fmt_f64(b.lo_hz),
+                    fmt_f64(b.hi_hz),
+                    fmt_f64(b.kurtosis)
+                )?;
+            }
+            Ok(())
+        })?;
+    }
+    println!(
+        "best band: {}:{} Hz (level {}, spectral kurtosis {:.4})",
+        fmt_f64(k.best.lo_hz),
+        fmt_f64(k.best.hi_hz),
+        k.best.level,
+        k.best.kurtosis
+    );
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! Arguments shared by the analysis subcommands: the input signal, the bearing, output files.
+
+use crate::analysis::io::{ReadOptions, read_signal};
+use crate::analysis::{AnalysisError, Signal};
+use crate::bearing::geometry::BearingGeometry;
+use crate::cli::{CliError, CliResult};
+use clap::Args;
+use std::path::PathBuf;
+
+impl From<AnalysisError> for CliError {
+    fn from(e: AnalysisError) -> Self {
+        CliError(e.0)
+    }
+}
+
+/// The signal to analyse.
+#[derive(Args, Debug, Clone)]
+pub struct SignalArgs {
+    /// Signal file: CSV with a header (fmpy's result CSV works as is), headerless one-column CSV
+    /// (needs --fs), or WAV (16/24/32-bit integer or 32-bit float).
+    pub file: PathBuf,
+    /// Column to analyse (CSV with header; default: the first column that is not `time`), or
+    /// the 1-based channel of a WAV file.
+    #[arg(long)]
+    pub column: Option<String>,
+    /// Sampling rate in Hz (required without a time column; overrides it otherwise).
+    #[arg(long, value_name = "HZ")]
+    pub fs: Option<f64>,
+}
+
+impl SignalArgs {
+    pub fn read(&self, min_samples: usize) -> CliResult<Signal> {
+        let opts = ReadOptions {
+            column: self.column.clone(),
+            fs: self.fs,
+            min_samples,
+        };
+        Ok(read_signal(&self.file, &opts)?)
+    }
+}
+
+/// Bearing geometry and speed (optional for spectra, where they add fault-band markers).
+#[derive(Args, Debug, Clone, Default)]
+pub struct BearingArgs {
+    /// Number of balls.
+    #[arg(long)]
+    pub balls: Option<usize>,
+    /// Ball diameter in metres.
+    #[arg(long, value_name = "M")]
+    pub ball_diameter: Option<f64>,
+    /// Pitch diameter in metres.
+    #[arg(long, value_name = "M")]
+    pub pitch_diameter: Option<f64>,
+    /// Contact angle in radians.
+    #[arg(long, value_name = "RAD", default_value_t = 0.0)]
+    pub contact_angle: f64,
+    /// Shaft rotation frequency in Hz.
+    #[arg(long, value_name = "HZ")]
+    pub shaft_hz: Option<f64>,
+}
+
+impl BearingArgs {
+    /// The geometry and speed when all are given; `None` when none is; an error when only some are.
+    pub fn get(&self) -> CliResult<Option<(BearingGeometry, f64)>> {
+        match (self.balls, self.ball_diameter, self.pitch_diameter, self.shaft_hz) {
+            (None, None, None, None) => Ok(None),
+            (Some(n), Some(db), Some(dp), Some(fs)) => {
+                let g = BearingGeometry { n_balls: n, ball_diameter_m: db, pitch_diameter_m: dp, contact_angle_rad: self.contact_angle };
+                g.validate().map_err(|e| CliError(format!("bad bearing: {e}")))?;
+                if !(fs.is_finite() && fs > 0.0) {
+                    return Err(CliError(format!("--shaft-hz {fs}: must be a positive number")));
+                }
+                Ok(Some((g, fs)))
+            }
+            _ => Err(CliError("the bearing needs all of --balls, --ball-diameter, --pitch-diameter and --shaft-hz".into())),
+        }
+    }
+
+    pub fn require(&self) -> CliResult<(BearingGeometry, f64)> {
+        self.get()?.ok_or_else(|| {
+            CliError(
+                "give the bearing: --balls N --ball-diameter M --pitch-diameter M --shaft-hz HZ"
+                    .into(),
+            )
+        })
+    }
+}
+
+/// Parses `A:B` as two numbers.
+pub fn parse_pair(s: &str) -> Result<(f64, f64), String> {
+    let v = parse_numbers(s)?;
+    match v[..] {
+        [a, b] => Ok((a, b)),
+        _ => Err(format!("{s:?}: expected LO:HI")),
+    }
+}
+
+/// Parses colon-separated numbers.
+pub fn parse_numbers(s: &str) -> Result<Vec<f64>, String> {
+    s.split(':')
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("{s:?}: {t:?} is not a number"))
+        })
+        .collect()
+}
+
+/// Fault-frequency markers (fundamental and two harmonics, ±2 % bands) for spectrum plots.
+pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis::plot::Marker> {
+    let f = g.defect_frequencies(shaft_hz);
+    let mut m = Vec::new();
+    for (name, base) in [
+        ("BPFO", f.bpfo),
+        ("BPFI", f.bpfi),
+        ("2xBSF", 2.0 * f.bsf),
+        ("FTF", f.ftf),
+        ("fs", shaft_hz),
+    ] {
+        let count = if name == "FTF" || name == "fs" { 1 } else { 3 };
+        for k in 1..=count {
+            m.push(crate::analysis::plot::Marker {
+                label: format!("{name} {k}x"),
+                frequency_hz: k as f64 * base,
+                half_width_hz: if count == 1 {
+                    0.0
+                } else {
+                    0.02 * k as f64 * base
+                },
+            });
+        }
+    }
+    m
+}
