@@ -1,6 +1,6 @@
 //! `bearing`: simulate the bearing model and analyse vibration signals.
 
-use bearing_fmu::cli::{CliResult, cwt, diagnose, envelope, kurtogram, spectrum};
+use bearing_fmu::cli::{self, CliResult, cwt, diagnose, envelope, kurtogram, spectrum};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -16,7 +16,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    // One variant per subcommand module in src/cli/.
+    /// Simulate the bearing rig and write its outputs as CSV
+    Simulate(cli::simulate::Args),
     /// Windowed amplitude spectrum (Hann default, amplitude-correct, optional Welch averaging).
     Spectrum(spectrum::SpectrumArgs),
     /// Envelope spectrum in a given or kurtogram-chosen band.
@@ -31,6 +32,7 @@ enum Command {
 
 fn run(command: Command) -> CliResult {
     match command {
+        Command::Simulate(a) => cli::simulate::run(a),
         Command::Spectrum(a) => spectrum::run(a),
         Command::Envelope(a) => envelope::run(a),
         Command::Kurtogram(a) => kurtogram::run(a),

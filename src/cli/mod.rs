@@ -1,11 +1,13 @@
 //! The `bearing` command line: one module per subcommand, each with a clap `Args` struct and
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
+pub mod atomic_file;
 pub mod cwt;
 pub mod diagnose;
 pub mod envelope;
 pub mod kurtogram;
 pub mod signal_input;
+pub mod simulate;
 pub mod spectrum;
 
 use std::fmt;

@@ -1,0 +1,254 @@
+//! Ball deflections, load-zone switching and the total contact force (MODEL.md §3).
+//!
+//! This is the hot path of every right-hand side: one sin/cos of the cage angle per call, each
+//! ball's direction by rotating its stored offset, and δ·√δ instead of powf for n = 3/2.
+
+use super::fault::{Facing, Spall, SpallProfile};
+use super::kinematics::Kinematics;
+use super::trig;
+use serde::{Deserialize, Serialize};
+
+/// Load–deflection law Q = K δⁿ of one ball with radial clearance g.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ContactLaw {
+    /// K (N/m^n).
+    pub stiffness: f64,
+    pub exponent: f64,
+    /// Radial clearance per ball g (m).
+    pub clearance_m: f64,
+}
+
+impl ContactLaw {
+    /// Ball load for deflection δ > 0.
+    #[inline(always)]
+    pub fn load(&self, delta: f64) -> f64 {
+        if self.exponent == 1.5 {
+            self.stiffness * delta * delta.sqrt()
+        } else {
+            self.stiffness * delta.powf(self.exponent)
+        }
+    }
+
+    /// dQ/dδ for δ > 0.
+    #[inline]
+    pub fn load_slope(&self, delta: f64) -> f64 {
+        if self.exponent == 1.5 {
+            1.5 * self.stiffness * delta.sqrt()
+        } else {
+            self.exponent * self.stiffness * delta.powf(self.exponent - 1.0)
+        }
+    }
+}
+
+/// Two balls side by side: the right-hand side's loop works on pairs so that it vectorises
+/// (SSE2 is in every x86-64: sqrtpd, mulpd). An odd ball count is padded with a ball that can
+/// never touch (zero direction, huge depth).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct BallPair {
+    cos: [f64; 2],
+    sin: [f64; 2],
+    depth: [f64; 2],
+}
+
+/// Depth of the padding ball: it never reaches the race.
+const NEVER_TOUCHES: f64 = 1.0;
+
+/// Every ball's angular offset from the cage angle, φ_j − θ_c = 2π(j−1)/N + ε_j, with its
+/// cosine and sine, and what the spall does to it in the current integration segment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BallSet {
+    pub offset: Vec<f64>,
+    pairs: Vec<BallPair>,
+    /// Balls inside the spall window during the current segment, and what they face.
+    windowed: Vec<(usize, Facing)>,
+}
+
+impl BallSet {
+    pub fn new(n_balls: usize) -> BallSet {
+        let pad = BallPair {
+            cos: [0.0; 2],
+            sin: [0.0; 2],
+            depth: [NEVER_TOUCHES; 2],
+        };
+        let mut b = BallSet {
+            offset: vec![0.0; n_balls],
+            pairs: vec![pad; n_balls.div_ceil(2)],
+            windowed: Vec::with_capacity(4),
+        };
+        for j in 0..n_balls {
+            b.set_offset(j, std::f64::consts::TAU * j as f64 / n_balls as f64);
+            b.set_depth(j, 0.0);
+        }
+        b
+    }
+
+    pub fn len(&self) -> usize {
+        self.offset.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.offset.is_empty()
+    }
+
+    pub fn set_offset(&mut self, j: usize, offset: f64) {
+        self.offset[j] = offset;
+        let (s, c) = offset.sin_cos();
+        self.pairs[j / 2].sin[j % 2] = s;
+        self.pairs[j / 2].cos[j % 2] = c;
+    }
+
+    fn set_depth(&mut self, j: usize, depth: f64) {
+        self.pairs[j / 2].depth[j % 2] = depth;
+    }
+
+    /// (cos, sin, segment depth) of ball j.
+    #[inline]
+    fn ball(&self, j: usize) -> (f64, f64, f64) {
+        let p = &self.pairs[j / 2];
+        (p.cos[j % 2], p.sin[j % 2], p.depth[j % 2])
+    }
+
+    /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
+    /// (the segment's midpoint: never ambiguous at an edge).
+    pub fn classify(&mut self, spall: Option<&Spall>, kin: &Kinematics, t_probe: f64) {
+        self.windowed.clear();
+        for j in 0..self.len() {
+            self.set_depth(j, 0.0);
+        }
+        let Some(sp) = spall else { return };
+        for j in 0..self.len() {
+            if let super::fault::FaultLocation::Ball(k) = sp.location
+                && k != j
+            {
+                continue;
+            }
+            let rel = sp.relative_angle(kin, self.offset[j], t_probe);
+            if let Some(facing) = sp.window(rel) {
+                self.windowed.push((j, facing));
+                self.set_depth(j, sp.depth(facing, rel));
+            }
+        }
+    }
+}
+
+/// Total force of the balls on the outer race, and what else callers may want.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactForce {
+    pub fx: f64,
+    pub fy: f64,
+    pub max_ball_load: f64,
+    pub loaded_balls: u32,
+    /// ∂(fx, fy)/∂(x_i − x_o, y_i − y_o): [[∂fx/∂x, ∂fx/∂y], [∂fy/∂x, ∂fy/∂y]].
+    pub stiffness: [[f64; 2]; 2],
+}
+
+/// The ball set with the law: computes forces for a relative displacement (dx, dy) = inner − outer.
+pub struct ContactModel<'a> {
+    pub law: &'a ContactLaw,
+    pub balls: &'a BallSet,
+    pub spall: Option<&'a Spall>,
+    pub kin: &'a Kinematics,
+}
+
+impl ContactModel<'_> {
+    /// (fx, fy) only: the right-hand side's call.
+    #[inline]
+    pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
+        if self.uses_path_profile() {
+            let c = self.detail(t, dx, dy);
+            return (c.fx, c.fy);
+        }
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
+        // Rotate the displacement into the cage frame once; each ball then needs two products.
+        let (u, v) = (dx * c + dy * s, dy * c - dx * s);
+        let g = self.law.clearance_m;
+        let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+        if self.law.exponent == 1.5 {
+            // Branch-free (an unloaded ball contributes 0·√0): no mispredictions at the
+            // load-zone boundary, and the pair loop vectorises.
+            for p in &self.balls.pairs {
+                for l in 0..2 {
+                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+                    let d = if delta > 0.0 { delta } else { 0.0 };
+                    let q = d * d.sqrt();
+                    fu[l] += q * p.cos[l];
+                    fv[l] += q * p.sin[l];
+                }
+            }
+            fu = fu.map(|f| f * self.law.stiffness);
+            fv = fv.map(|f| f * self.law.stiffness);
+        } else {
+            for p in &self.balls.pairs {
+                for l in 0..2 {
+                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+                    if delta > 0.0 {
+                        let q = self.law.load(delta);
+                        fu[l] += q * p.cos[l];
+                        fv[l] += q * p.sin[l];
+                    }
+                }
+            }
+        }
+        let (fu, fv) = (fu[0] + fu[1], fv[0] + fv[1]);
+        // Back from the cage frame to x, y.
+        (fu * c - fv * s, fu * s + fv * c)
+    }
+
+    /// Forces plus ball-load statistics and the tangent stiffness (outputs, equilibrium, FMI).
+    pub fn detail(&self, t: f64, dx: f64, dy: f64) -> ContactForce {
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
+        let mut out = ContactForce::default();
+        for j in 0..self.balls.len() {
+            let (cos_off, sin_off, _) = self.balls.ball(j);
+            let cj = c * cos_off - s * sin_off;
+            let sj = s * cos_off + c * sin_off;
+            let delta = dx * cj + dy * sj - self.law.clearance_m - self.depth_at(j, t);
+            if delta > 0.0 {
+                let q = self.law.load(delta);
+                let k = self.law.load_slope(delta);
+                out.fx += q * cj;
+                out.fy += q * sj;
+                out.max_ball_load = out.max_ball_load.max(q);
+                out.loaded_balls += 1;
+                out.stiffness[0][0] += k * cj * cj;
+                out.stiffness[0][1] += k * cj * sj;
+                out.stiffness[1][1] += k * sj * sj;
+            }
+        }
+        out.stiffness[1][0] = out.stiffness[0][1];
+        out
+    }
+
+    /// Deflection of every ball (for per-ball output).
+    pub fn ball_deflections(&self, t: f64, dx: f64, dy: f64, out: &mut Vec<f64>) {
+        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
+        out.clear();
+        for j in 0..self.balls.len() {
+            let (cos_off, sin_off, _) = self.balls.ball(j);
+            let cj = c * cos_off - s * sin_off;
+            let sj = s * cos_off + c * sin_off;
+            out.push(dx * cj + dy * sj - self.law.clearance_m - self.depth_at(j, t));
+        }
+    }
+
+    fn uses_path_profile(&self) -> bool {
+        matches!(self.spall, Some(sp) if sp.profile == SpallProfile::BallPath)
+            && !self.balls.windowed.is_empty()
+    }
+
+    /// Depth felt by ball j at time t: the segment's constant, or the ball-path profile.
+    #[inline]
+    fn depth_at(&self, j: usize, t: f64) -> f64 {
+        match self.spall {
+            Some(sp) if sp.profile == SpallProfile::BallPath => {
+                match self.balls.windowed.iter().find(|(k, _)| *k == j) {
+                    Some(&(_, facing)) => {
+                        sp.depth(facing, sp.relative_angle(self.kin, self.balls.offset[j], t))
+                    }
+                    None => 0.0,
+                }
+            }
+            _ => self.balls.ball(j).2,
+        }
+    }
+}
