@@ -9,6 +9,7 @@
 //! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 
+pub mod analysis;
 pub mod bearing;
 pub mod cli;
 pub mod model;

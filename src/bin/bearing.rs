@@ -1,6 +1,6 @@
 //! `bearing`: simulate the bearing model and analyse vibration signals.
 
-use bearing_fmu::cli::{self, CliResult};
+use bearing_fmu::cli::{self, CliResult, cwt, diagnose, envelope, kurtogram, spectrum};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -18,11 +18,26 @@ struct Cli {
 enum Command {
     /// Simulate the bearing rig and write its outputs as CSV
     Simulate(cli::simulate::Args),
+    /// Windowed amplitude spectrum (Hann default, amplitude-correct, optional Welch averaging).
+    Spectrum(spectrum::SpectrumArgs),
+    /// Envelope spectrum in a given or kurtogram-chosen band.
+    Envelope(envelope::EnvelopeArgs),
+    /// Fast kurtogram: the most impulsive frequency band.
+    Kurtogram(kurtogram::KurtogramArgs),
+    /// Continuous wavelet transform (sym12 or morl) and scalogram.
+    Cwt(cwt::CwtArgs),
+    /// Automatic bearing diagnosis with evidence.
+    Diagnose(diagnose::DiagnoseArgs),
 }
 
 fn run(command: Command) -> CliResult {
     match command {
         Command::Simulate(a) => cli::simulate::run(a),
+        Command::Spectrum(a) => spectrum::run(a),
+        Command::Envelope(a) => envelope::run(a),
+        Command::Kurtogram(a) => kurtogram::run(a),
+        Command::Cwt(a) => cwt::run(a),
+        Command::Diagnose(a) => diagnose::run(a),
     }
 }
 

@@ -2,7 +2,13 @@
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
 pub mod atomic_file;
+pub mod cwt;
+pub mod diagnose;
+pub mod envelope;
+pub mod kurtogram;
+pub mod signal_input;
 pub mod simulate;
+pub mod spectrum;
 
 use std::fmt;
 
