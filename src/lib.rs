@@ -11,5 +11,6 @@
 
 pub mod bearing;
 pub mod cli;
+pub mod fmi2;
 pub mod model;
 pub mod solver;

@@ -1,0 +1,757 @@
+//! The C boundary: every function of the FMI 2.0 common and Co-Simulation API.
+//!
+//! Each export checks its pointers, looks the instance up among the live ones (a freed or foreign
+//! `fmi2Component` is rejected, not dereferenced), checks the state machine, delegates to
+//! [`Instance`], logs the reason of every non-OK status and never lets a panic cross into the host
+//! (a panic becomes fmi2Fatal and puts the instance into the Fatal state).
+//!
+//! Statuses: a call in the wrong state, a NULL pointer, an unknown value reference or a bad value
+//! returns fmi2Error and has no effect; a model failure (invalid parameters at
+//! fmi2ExitInitializationMode, a failed step) returns fmi2Error and enters the Error state.
+//!
+//! The functions are `unsafe`: the host must pass pointers to as many elements as it announces.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use super::instance::{Fail, Instance, Outcome};
+use super::logger::Logger;
+use super::machine::{Function, ModelState};
+use super::state::Snapshot;
+use super::types::*;
+use crate::model::ModelKind;
+use std::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ptr;
+use std::sync::Mutex;
+
+/// Addresses of the live instances.
+static INSTANCES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    INSTANCES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn is_live(c: fmi2Component) -> bool {
+    !c.is_null() && registry().contains(&(c as usize))
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+/// Runs `body` on the instance behind `c` if `f` is allowed in its state.
+fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi2Status {
+    if !is_live(c) {
+        return fmi2Status::fmi2Error;
+    }
+    let inst = c.cast::<Instance>();
+    let outer = catch_unwind(AssertUnwindSafe(|| {
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: `c` is a live instance created by fmi2Instantiate; the host calls one
+            // function of an instance at a time.
+            let inst = unsafe { &mut *inst };
+            inst.check_state(f)?;
+            body(inst)
+        }));
+        // SAFETY: as above; the body has returned.
+        let inst = unsafe { &mut *inst };
+        match result {
+            Ok(Ok(())) => fmi2Status::fmi2OK,
+            Ok(Err(Fail::Reject(msg))) => {
+                inst.logger
+                    .log(fmi2Status::fmi2Error, &format!("{}: {msg}", f.name()));
+                fmi2Status::fmi2Error
+            }
+            Ok(Err(Fail::Error(msg))) => {
+                inst.state = ModelState::Error;
+                inst.logger
+                    .log(fmi2Status::fmi2Error, &format!("{}: {msg}", f.name()));
+                fmi2Status::fmi2Error
+            }
+            Err(payload) => {
+                inst.state = ModelState::Fatal;
+                let text = panic_text(payload.as_ref());
+                inst.logger.log(
+                    fmi2Status::fmi2Fatal,
+                    &format!("{}: internal error: {text}", f.name()),
+                );
+                fmi2Status::fmi2Fatal
+            }
+        }
+    }));
+    outer.unwrap_or(fmi2Status::fmi2Fatal)
+}
+
+fn null(what: &str) -> Fail {
+    Fail::Reject(format!("{what} is NULL"))
+}
+
+/// `n` elements at `p` (any pointer when `n` is 0).
+unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(Fail::Reject(format!(
+            "{what} is NULL but {n} elements were announced"
+        )));
+    }
+    if !p.is_aligned() || n > isize::MAX as usize / size_of::<T>().max(1) {
+        return Err(Fail::Reject(format!(
+            "{what} is not a valid array of {n} elements"
+        )));
+    }
+    // SAFETY: non-null, aligned, and the host promises `n` elements.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(Fail::Reject(format!(
+            "{what} is NULL but {n} elements were announced"
+        )));
+    }
+    if !p.is_aligned() || n > isize::MAX as usize / size_of::<T>().max(1) {
+        return Err(Fail::Reject(format!(
+            "{what} is not a valid array of {n} elements"
+        )));
+    }
+    // SAFETY: non-null, aligned, and the host promises `n` writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fail> {
+    if p.is_null() || !p.is_aligned() {
+        return Err(null(what));
+    }
+    // SAFETY: non-null and aligned; the host passes a pointer to writable storage.
+    Ok(unsafe { &mut *p })
+}
+
+unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, Fail> {
+    if p.is_null() {
+        return Err(null(what));
+    }
+    // SAFETY: a NUL-terminated string from the host.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|_| Fail::Reject(format!("{what} is not valid UTF-8")))
+}
+
+/// The snapshot behind `state` if this instance created it.
+fn owned_state<'a>(inst: &Instance, state: fmi2FMUstate) -> Result<&'a mut Snapshot, Fail> {
+    if state.is_null() {
+        return Err(null("FMUstate"));
+    }
+    if !inst.fmu_states.contains(&(state as usize)) {
+        return Err(Fail::Reject(
+            "FMUstate was not created by this instance, or was freed".to_string(),
+        ));
+    }
+    // SAFETY: created by Box::into_raw in this module and not freed (it is in the set).
+    Ok(unsafe { &mut *state.cast::<Snapshot>() })
+}
+
+/// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
+fn store_state(inst: &mut Instance, target: &mut fmi2FMUstate, snapshot: Snapshot) -> Outcome {
+    if target.is_null() {
+        let p = Box::into_raw(Box::new(snapshot));
+        inst.fmu_states.insert(p as usize);
+        *target = p.cast();
+    } else {
+        *owned_state(inst, *target)? = snapshot;
+    }
+    Ok(())
+}
+
+// ----- inquiry ---------------------------------------------------------------------------------
+
+/// Returns "default".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// Returns "2.0".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Switches debug logging on or off, for the given categories (all when nCategories is 0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(c, Function::SetDebugLogging, |inst| {
+        let cats = unsafe { slice_in(categories, nCategories, "categories[]") }?;
+        let names = cats
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| unsafe { c_str(p, &format!("categories[{i}]")) })
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.logger
+            .set_debug_logging(loggingOn != fmi2False, &names)
+            .map_err(Fail::Reject)
+    })
+}
+
+// ----- creation and destruction ---------------------------------------------------------------
+
+/// Creates an instance of the model whose GUID is given (RollingBearing or BearingElement);
+/// NULL, with a logged reason, for an unknown GUID, an empty name or a non-Co-Simulation type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let _ = (fmuResourceLocation, visible);
+    catch_unwind(|| unsafe { instantiate(instanceName, fmuType, fmuGUID, functions, loggingOn) })
+        .unwrap_or(ptr::null_mut())
+}
+
+unsafe fn instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return ptr::null_mut();
+    }
+    // SAFETY: non-null; the host passes its callback table.
+    let callbacks = unsafe { &*functions };
+    let name = if instance_name.is_null() {
+        String::new()
+    } else {
+        // SAFETY: a NUL-terminated string from the host.
+        unsafe { CStr::from_ptr(instance_name) }
+            .to_string_lossy()
+            .into_owned()
+    };
+    let logger = Logger::new(
+        callbacks.logger,
+        callbacks.componentEnvironment,
+        &name,
+        logging_on != fmi2False,
+    );
+    let fail = |msg: String| {
+        logger.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {msg}"));
+        ptr::null_mut()
+    };
+    if name.is_empty() {
+        return fail("instanceName is NULL or empty".to_string());
+    }
+    if fmu_type != fmi2Type::fmi2CoSimulation {
+        return fail(format!(
+            "fmuType {} is not fmi2CoSimulation: this FMU implements Co-Simulation only",
+            fmu_type.0
+        ));
+    }
+    // SAFETY: as above.
+    let guid = match unsafe { c_str(guid, "fmuGUID") } {
+        Ok(g) => g,
+        Err(Fail::Reject(m) | Fail::Error(m)) => return fail(m),
+    };
+    let Some(kind) = ModelKind::from_guid(guid) else {
+        let known: Vec<String> = ModelKind::ALL
+            .iter()
+            .map(|k| format!("{} {}", k.identifier(), k.guid()))
+            .collect();
+        return fail(format!(
+            "unknown GUID {guid} (this library serves {})",
+            known.join(", ")
+        ));
+    };
+    let inst = Instance::new(kind, &name, logger);
+    inst.log_info(&format!(
+        "instantiated {} ({})",
+        kind.identifier(),
+        kind.guid()
+    ));
+    let p = Box::into_raw(Box::new(inst));
+    registry().push(p as usize);
+    p.cast()
+}
+
+/// Frees the instance and every FMU state it still owns.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if !is_live(c) {
+        return;
+    }
+    let _ = catch_unwind(|| {
+        registry().retain(|&p| p != c as usize);
+        // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
+        let inst = unsafe { Box::from_raw(c.cast::<Instance>()) };
+        for &s in &inst.fmu_states {
+            // SAFETY: every address in the set came from Box::into_raw of a Snapshot.
+            drop(unsafe { Box::from_raw(s as *mut Snapshot) });
+        }
+    });
+}
+
+// ----- initialization, termination, reset -----------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(c, Function::SetupExperiment, |inst| {
+        let tol = (toleranceDefined != fmi2False).then_some(tolerance);
+        let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
+        inst.setup_experiment(tol, startTime, stop)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        Function::EnterInitializationMode,
+        Instance::enter_initialization_mode,
+    )
+}
+
+/// Validates the parameters (fmi2Error naming the variable and its valid range), computes the
+/// contact stiffness and the static equilibrium.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        Function::ExitInitializationMode,
+        Instance::exit_initialization_mode,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Terminate, Instance::terminate)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Reset, Instance::reset)
+}
+
+// ----- getting and setting values -------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetReal, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        let out = unsafe { slice_out(value, nvr, "value[]") }?;
+        inst.get_real(vr, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, Function::GetInteger, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        let out = unsafe { slice_out(value, nvr, "value[]") }?;
+        inst.get_integer(vr, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, Function::GetBoolean, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        unsafe { slice_out(value, nvr, "value[]") }?;
+        inst.no_variables_of_type(vr, "Boolean")
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, Function::GetString, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        unsafe { slice_out(value, nvr, "value[]") }?;
+        inst.no_variables_of_type(vr, "String")
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, Function::SetReal, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        let vals = unsafe { slice_in(value, nvr, "value[]") }?;
+        inst.set_real(vr, vals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    call(c, Function::SetInteger, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        let vals = unsafe { slice_in(value, nvr, "value[]") }?;
+        inst.set_integer(vr, vals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    call(c, Function::SetBoolean, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        unsafe { slice_in(value, nvr, "value[]") }?;
+        inst.no_variables_of_type(vr, "Boolean")
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    call(c, Function::SetString, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "vr[]") }?;
+        unsafe { slice_in(value, nvr, "value[]") }?;
+        inst.no_variables_of_type(vr, "String")
+    })
+}
+
+// ----- FMU states -----------------------------------------------------------------------------
+
+/// Copies the instance's state into `*FMUstate` (a new state when it is NULL).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, Function::GetFMUstate, |inst| {
+        let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
+        let snapshot = inst.snapshot();
+        store_state(inst, target, snapshot)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, Function::SetFMUstate, |inst| {
+        let snapshot = owned_state(inst, FMUstate)?.clone();
+        inst.restore(&snapshot);
+        Ok(())
+    })
+}
+
+/// Frees `*FMUstate` and sets it to NULL (a NULL state is fine).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, Function::FreeFMUstate, |inst| {
+        let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
+        if target.is_null() {
+            return Ok(());
+        }
+        owned_state(inst, *target)?;
+        inst.fmu_states.remove(&(*target as usize));
+        // SAFETY: owned by this instance (checked above) and now removed from its set.
+        drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });
+        *target = ptr::null_mut();
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    call(c, Function::SerializedFMUstateSize, |inst| {
+        let size = unsafe { out_ref(size, "size") }?;
+        let bytes = inst.serialize(owned_state(inst, FMUstate)?)?;
+        *size = bytes.len();
+        Ok(())
+    })
+}
+
+/// Writes the serialized state; `size` must be at least fmi2SerializedFMUstateSize (the rest is
+/// zeroed).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    call(c, Function::SerializeFMUstate, |inst| {
+        let bytes = inst.serialize(owned_state(inst, FMUstate)?)?;
+        if size < bytes.len() {
+            return Err(Fail::Reject(format!(
+                "buffer of {size} bytes is too small: the state needs {} (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            )));
+        }
+        let out = unsafe { slice_out(serializedState.cast::<u8>(), size, "serializedState[]") }?;
+        out[..bytes.len()].copy_from_slice(&bytes);
+        out[bytes.len()..].fill(0);
+        Ok(())
+    })
+}
+
+/// Reads a serialized state into `*FMUstate` (a new state when it is NULL); a garbled, truncated
+/// or foreign buffer is fmi2Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, Function::DeSerializeFMUstate, |inst| {
+        let bytes = unsafe { slice_in(serializedState.cast::<u8>(), size, "serializedState[]") }?;
+        let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
+        let snapshot = inst.deserialize(bytes)?;
+        store_state(inst, target, snapshot)
+    })
+}
+
+// ----- derivatives ----------------------------------------------------------------------------
+
+/// BearingElement: derivatives of its outputs with respect to its inputs (journal.fx/fy from the
+/// bearing's tangent stiffness). RollingBearing: fmi2Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetDirectionalDerivative, |inst| {
+        let unknowns = unsafe { slice_in(vUnknown_ref, nUnknown, "vUnknown_ref[]") }?;
+        let knowns = unsafe { slice_in(vKnown_ref, nKnown, "vKnown_ref[]") }?;
+        let dv_known = unsafe { slice_in(dvKnown, nKnown, "dvKnown[]") }?;
+        let dv_unknown = unsafe { slice_out(dvUnknown, nUnknown, "dvUnknown[]") }?;
+        inst.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+    })
+}
+
+/// Not supported (canInterpolateInputs="false"): fmi2Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let _ = (vr, nvr, order, value);
+    call(c, Function::SetRealInputDerivatives, |_| {
+        Err(Fail::Reject(
+            "not supported: inputs are held over a step (canInterpolateInputs=\"false\"); BearingElement takes journal.vx/vy as inputs".to_string(),
+        ))
+    })
+}
+
+/// Not supported (maxOutputDerivativeOrder="0"): fmi2Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (vr, nvr, order, value);
+    call(c, Function::GetRealOutputDerivatives, |_| {
+        Err(Fail::Reject(
+            "not supported: output derivatives are not provided (maxOutputDerivativeOrder=\"0\")"
+                .to_string(),
+        ))
+    })
+}
+
+// ----- stepping -------------------------------------------------------------------------------
+
+/// Advances from currentCommunicationPoint (which must equal the instance's time within 1e-9 s
+/// per second) by communicationStepSize (> 0, not beyond the stop time), inputs held.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    call(c, Function::DoStep, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+/// fmi2DoStep is synchronous: there is never a step to cancel (fmi2Error).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, Function::CancelStep, |_| {
+        Err(Fail::Reject(
+            "fmi2DoStep is synchronous: there is no pending step to cancel".to_string(),
+        ))
+    })
+}
+
+fn no_pending() -> Outcome {
+    Err(Fail::Reject(
+        "fmi2DoStep is synchronous and never returns fmi2Pending: there is no pending status"
+            .to_string(),
+    ))
+}
+
+fn unknown_kind(f: Function, s: fmi2StatusKind, accepted: &str) -> Outcome {
+    Err(Fail::Reject(format!(
+        "status kind {} is not defined for {} ({accepted})",
+        s.0,
+        f.name()
+    )))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    call(c, Function::GetStatus, |_| {
+        unsafe { out_ref(value, "value") }?;
+        if s == fmi2StatusKind::fmi2DoStepStatus {
+            no_pending()
+        } else {
+            unknown_kind(Function::GetStatus, s, "accepted: fmi2DoStepStatus")
+        }
+    })
+}
+
+/// fmi2LastSuccessfulTime: the time of the last completed communication point.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetRealStatus, |inst| {
+        let value = unsafe { out_ref(value, "value") }?;
+        if s != fmi2StatusKind::fmi2LastSuccessfulTime {
+            return unknown_kind(
+                Function::GetRealStatus,
+                s,
+                "accepted: fmi2LastSuccessfulTime",
+            );
+        }
+        *value = inst.time();
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, Function::GetIntegerStatus, |_| {
+        unsafe { out_ref(value, "value") }?;
+        unknown_kind(
+            Function::GetIntegerStatus,
+            s,
+            "FMI 2.0 defines no integer status",
+        )
+    })
+}
+
+/// fmi2Terminated: always fmi2False (the model never asks to end the simulation).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, Function::GetBooleanStatus, |_| {
+        let value = unsafe { out_ref(value, "value") }?;
+        if s != fmi2StatusKind::fmi2Terminated {
+            return unknown_kind(Function::GetBooleanStatus, s, "accepted: fmi2Terminated");
+        }
+        *value = fmi2False;
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, Function::GetStringStatus, |_| {
+        unsafe { out_ref(value, "value") }?;
+        if s == fmi2StatusKind::fmi2PendingStatus {
+            no_pending()
+        } else {
+            unknown_kind(Function::GetStringStatus, s, "accepted: fmi2PendingStatus")
+        }
+    })
+}

@@ -1,0 +1,138 @@
+//! The FMI 2.0 Co-Simulation state machine (standard §4.2.4) as data: the states as bits, and for
+//! every fmi2 function the set of states in which it may be called — declared once, as the FMI
+//! Reference FMUs do, and checked at every entry point.
+
+use serde::{Deserialize, Serialize};
+
+/// A state of the Co-Simulation state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(u32)]
+pub enum ModelState {
+    StartAndEnd = 1 << 0,
+    Instantiated = 1 << 1,
+    InitializationMode = 1 << 2,
+    StepComplete = 1 << 3,
+    StepInProgress = 1 << 4,
+    StepFailed = 1 << 5,
+    StepCanceled = 1 << 6,
+    Terminated = 1 << 7,
+    Error = 1 << 8,
+    Fatal = 1 << 9,
+}
+
+impl ModelState {
+    pub const ALL: [ModelState; 10] = [
+        ModelState::StartAndEnd,
+        ModelState::Instantiated,
+        ModelState::InitializationMode,
+        ModelState::StepComplete,
+        ModelState::StepInProgress,
+        ModelState::StepFailed,
+        ModelState::StepCanceled,
+        ModelState::Terminated,
+        ModelState::Error,
+        ModelState::Fatal,
+    ];
+
+    pub fn bit(self) -> u32 {
+        self as u32
+    }
+}
+
+macro_rules! functions {
+    ($( $variant:ident => $($state:ident)|+ ;)*) => {
+        /// Every function of the FMI 2.0 common and Co-Simulation API.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Function { $($variant),* }
+
+        impl Function {
+            pub const ALL: &'static [Function] = &[$(Function::$variant),*];
+
+            /// The C name, e.g. "fmi2DoStep".
+            pub fn name(self) -> &'static str {
+                match self { $(Function::$variant => concat!("fmi2", stringify!($variant))),* }
+            }
+
+            /// The states in which the function may be called, as a mask of [`ModelState`] bits.
+            pub fn allowed_states(self) -> u32 {
+                match self { $(Function::$variant => 0 $(| ModelState::$state as u32)+),* }
+            }
+        }
+    };
+}
+
+// The table. StepInProgress is never entered (fmi2DoStep is synchronous); Fatal admits only
+// fmi2FreeInstance (to release memory) and the two instance-free inquiries.
+functions! {
+    GetTypesPlatform => StartAndEnd | Instantiated | InitializationMode | StepComplete | StepInProgress | StepFailed | StepCanceled | Terminated | Error | Fatal;
+    GetVersion => StartAndEnd | Instantiated | InitializationMode | StepComplete | StepInProgress | StepFailed | StepCanceled | Terminated | Error | Fatal;
+    SetDebugLogging => Instantiated | InitializationMode | StepComplete | StepInProgress | StepFailed | StepCanceled | Terminated | Error;
+    Instantiate => StartAndEnd;
+    FreeInstance => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error | Fatal;
+    SetupExperiment => Instantiated;
+    EnterInitializationMode => Instantiated;
+    ExitInitializationMode => InitializationMode;
+    Terminate => StepComplete | StepFailed | StepCanceled;
+    Reset => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    GetReal => InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    GetInteger => InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    GetBoolean => InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    GetString => InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    SetReal => Instantiated | InitializationMode | StepComplete;
+    SetInteger => Instantiated | InitializationMode | StepComplete;
+    SetBoolean => Instantiated | InitializationMode | StepComplete;
+    SetString => Instantiated | InitializationMode | StepComplete;
+    GetFMUstate => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    SetFMUstate => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    FreeFMUstate => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    SerializedFMUstateSize => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    SerializeFMUstate => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    DeSerializeFMUstate => Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    GetDirectionalDerivative => InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    SetRealInputDerivatives => Instantiated | InitializationMode | StepComplete;
+    GetRealOutputDerivatives => StepComplete | StepFailed | StepCanceled | Terminated | Error;
+    DoStep => StepComplete;
+    CancelStep => StepInProgress;
+    GetStatus => StepComplete | StepInProgress | StepFailed | Terminated;
+    GetRealStatus => StepComplete | StepInProgress | StepFailed | Terminated;
+    GetIntegerStatus => StepComplete | StepInProgress | StepFailed | Terminated;
+    GetBooleanStatus => StepComplete | StepInProgress | StepFailed | Terminated;
+    GetStringStatus => StepComplete | StepInProgress | StepFailed | Terminated;
+}
+
+impl Function {
+    pub fn allowed_in(self, state: ModelState) -> bool {
+        self.allowed_states() & state.bit() != 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_the_c_names() {
+        assert_eq!(Function::DoStep.name(), "fmi2DoStep");
+        assert_eq!(
+            Function::DeSerializeFMUstate.name(),
+            "fmi2DeSerializeFMUstate"
+        );
+        assert_eq!(Function::ALL.len(), 34);
+    }
+
+    #[test]
+    fn only_the_inquiries_and_free_are_allowed_when_fatal() {
+        let fatal: Vec<_> = Function::ALL
+            .iter()
+            .filter(|f| f.allowed_in(ModelState::Fatal))
+            .collect();
+        assert_eq!(
+            fatal,
+            [
+                &Function::GetTypesPlatform,
+                &Function::GetVersion,
+                &Function::FreeInstance
+            ]
+        );
+    }
+}

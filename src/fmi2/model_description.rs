@@ -1,0 +1,583 @@
+//! modelDescription.xml, derived entirely from the variable table: serde structs shaped like the
+//! FMI 2.0 schema, written with quick-xml.
+
+use super::logger::CATEGORIES;
+use crate::model::params::{DEFAULT_MAX_STEP_S, DEFAULT_REL_TOL};
+use crate::model::variables::{
+    self, Access, Causality, ENUM_TYPES, EnumType, ModelKind, Variability, Variable,
+};
+use serde::Serialize;
+
+/// A unit of the table: its SI base-unit exponents (none for `N/m^n`: FMI 2 exponents are integers)
+/// and display units (name, factor: display = factor · value).
+struct UnitSpec {
+    name: &'static str,
+    base: Option<BaseUnit>,
+    display: &'static [(&'static str, f64)],
+}
+
+const fn base(kg: i32, m: i32, s: i32, rad: i32) -> Option<BaseUnit> {
+    Some(BaseUnit {
+        kg: if kg == 0 { None } else { Some(kg) },
+        m: if m == 0 { None } else { Some(m) },
+        s: if s == 0 { None } else { Some(s) },
+        rad: if rad == 0 { None } else { Some(rad) },
+    })
+}
+
+static UNITS: &[UnitSpec] = &[
+    UnitSpec {
+        name: "m",
+        base: base(0, 1, 0, 0),
+        display: &[("mm", 1e3), ("um", 1e6)],
+    },
+    UnitSpec {
+        name: "rad",
+        base: base(0, 0, 0, 1),
+        display: &[("deg", 57.295_779_513_082_32)],
+    },
+    UnitSpec {
+        name: "rad/s",
+        base: base(0, 0, -1, 1),
+        display: &[("rpm", 9.549_296_585_513_721)],
+    },
+    UnitSpec {
+        name: "m/s",
+        base: base(0, 1, -1, 0),
+        display: &[("mm/s", 1e3)],
+    },
+    UnitSpec {
+        name: "m/s2",
+        base: base(0, 1, -2, 0),
+        display: &[("g", 1.0 / 9.80665)],
+    },
+    UnitSpec {
+        name: "N",
+        base: base(1, 1, -2, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "N/m",
+        base: base(1, 0, -2, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "N.s/m",
+        base: base(1, 0, -1, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "N/m^n",
+        base: None,
+        display: &[],
+    },
+    UnitSpec {
+        name: "Pa",
+        base: base(1, -1, -2, 0),
+        display: &[("GPa", 1e-9)],
+    },
+    UnitSpec {
+        name: "kg",
+        base: base(1, 0, 0, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "kg.m",
+        base: base(1, 1, 0, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "s",
+        base: base(0, 0, 1, 0),
+        display: &[("ms", 1e3)],
+    },
+    UnitSpec {
+        name: "Hz",
+        base: base(0, 0, -1, 0),
+        display: &[],
+    },
+];
+
+#[derive(Debug, Serialize)]
+#[serde(rename = "fmiModelDescription")]
+pub struct FmiModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    pub model_name: &'static str,
+    #[serde(rename = "@guid")]
+    pub guid: &'static str,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+    #[serde(rename = "@version")]
+    pub version: &'static str,
+    #[serde(rename = "@license")]
+    pub license: &'static str,
+    #[serde(rename = "@generationTool")]
+    pub generation_tool: String,
+    #[serde(rename = "@variableNamingConvention")]
+    pub variable_naming_convention: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    pub number_of_event_indicators: u32,
+    #[serde(rename = "CoSimulation")]
+    pub co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    pub unit_definitions: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions")]
+    pub type_definitions: TypeDefinitions,
+    #[serde(rename = "LogCategories")]
+    pub log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    pub default_experiment: DefaultExperiment,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    pub can_handle_variable_communication_step_size: bool,
+    #[serde(rename = "@canInterpolateInputs")]
+    pub can_interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    pub max_output_derivative_order: u32,
+    #[serde(rename = "@canRunAsynchronuously")]
+    pub can_run_asynchronuously: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    pub can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    pub provides_directional_derivative: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    pub units: Vec<Unit>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "BaseUnit", skip_serializing_if = "Option::is_none")]
+    pub base_unit: Option<BaseUnit>,
+    #[serde(rename = "DisplayUnit")]
+    pub display_units: Vec<DisplayUnit>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
+    pub kg: Option<i32>,
+    #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
+    pub m: Option<i32>,
+    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
+    pub s: Option<i32>,
+    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
+    pub rad: Option<i32>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct DisplayUnit {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@factor")]
+    pub factor: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType")]
+    pub simple_types: Vec<SimpleType>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "Enumeration")]
+    pub enumeration: EnumerationType,
+}
+
+#[derive(Debug, Serialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item")]
+    pub items: Vec<Item>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LogCategories {
+    #[serde(rename = "Category")]
+    pub categories: Vec<Category>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime")]
+    pub start_time: f64,
+    #[serde(rename = "@stopTime")]
+    pub stop_time: f64,
+    #[serde(rename = "@tolerance")]
+    pub tolerance: f64,
+    #[serde(rename = "@stepSize")]
+    pub step_size: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+    #[serde(rename = "@causality")]
+    pub causality: &'static str,
+    #[serde(rename = "@variability")]
+    pub variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    pub initial: Option<&'static str>,
+    #[serde(rename = "$value")]
+    pub ty: VariableType,
+}
+
+#[derive(Debug, Serialize)]
+pub enum VariableType {
+    Real(RealAttributes),
+    Integer(IntegerAttributes),
+    Enumeration(EnumerationAttributes),
+}
+
+#[derive(Debug, Serialize)]
+pub struct RealAttributes {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    pub unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    pub display_unit: Option<&'static str>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct IntegerAttributes {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct EnumerationAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: &'static str,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs")]
+    pub outputs: Unknowns,
+    #[serde(rename = "InitialUnknowns")]
+    pub initial_unknowns: Unknowns,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown")]
+    pub unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Unknown {
+    /// 1-based index into ModelVariables.
+    #[serde(rename = "@index")]
+    pub index: usize,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    pub dependencies: Option<String>,
+    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
+    pub dependencies_kind: Option<String>,
+}
+
+pub fn causality_attr(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+pub fn variability_attr(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_attr(v: &Variable) -> Option<&'static str> {
+    match v.causality {
+        Causality::Parameter => Some("exact"),
+        Causality::CalculatedParameter => Some("calculated"),
+        Causality::Input | Causality::Output => None,
+    }
+}
+
+fn scalar_variable(v: &'static Variable) -> ScalarVariable {
+    let start = v.start_value();
+    let ty = match (v.access, v.enum_type) {
+        (Access::Real { .. }, _) => VariableType::Real(RealAttributes {
+            unit: v.unit,
+            display_unit: v.display_unit,
+            start,
+        }),
+        (Access::Integer { .. }, Some(e)) => VariableType::Enumeration(EnumerationAttributes {
+            declared_type: e.name,
+            start,
+        }),
+        (Access::Integer { .. }, None) => VariableType::Integer(IntegerAttributes { start }),
+    };
+    ScalarVariable {
+        name: v.name,
+        value_reference: v.value_reference,
+        description: v.description,
+        causality: causality_attr(v.causality),
+        variability: variability_attr(v.variability),
+        initial: initial_attr(v),
+        ty,
+    }
+}
+
+fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, String> {
+    let mut units = Vec::new();
+    for spec in UNITS {
+        if vars.iter().any(|v| v.unit == Some(spec.name)) {
+            units.push(Unit {
+                name: spec.name,
+                base_unit: spec.base,
+                display_units: spec
+                    .display
+                    .iter()
+                    .map(|&(name, factor)| DisplayUnit { name, factor })
+                    .collect(),
+            });
+        }
+    }
+    if let Some(v) = vars
+        .iter()
+        .find(|v| v.unit.is_some_and(|u| !UNITS.iter().any(|s| s.name == u)))
+    {
+        return Err(format!(
+            "unit {:?} of {} has no UnitDefinition",
+            v.unit, v.name
+        ));
+    }
+    Ok(UnitDefinitions { units })
+}
+
+fn simple_type(e: &'static EnumType) -> SimpleType {
+    SimpleType {
+        name: e.name,
+        enumeration: EnumerationType {
+            items: e
+                .items
+                .iter()
+                .map(|&(value, name, description)| Item {
+                    name,
+                    value,
+                    description,
+                })
+                .collect(),
+        },
+    }
+}
+
+/// The model description of `kind`.
+pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String> {
+    let vars: Vec<&'static Variable> = variables::model_variables(kind).collect();
+    let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for (i, v) in vars.iter().enumerate() {
+        if v.causality == Causality::Output {
+            let mut deps = Vec::new();
+            for name in variables::direct_dependencies(kind, v) {
+                deps.push(
+                    index_of(name)
+                        .ok_or_else(|| format!("{} depends on {name}, not in {kind:?}", v.name))?,
+                );
+            }
+            deps.sort_unstable();
+            let list = |item: &dyn Fn(usize) -> String| {
+                deps.iter().map(|&d| item(d)).collect::<Vec<_>>().join(" ")
+            };
+            outputs.push(Unknown {
+                index: i + 1,
+                dependencies: Some(list(&|d| d.to_string())),
+                dependencies_kind: Some(list(&|_| "dependent".to_string())),
+            });
+        }
+        if matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) {
+            initial_unknowns.push(Unknown {
+                index: i + 1,
+                dependencies: None,
+                dependencies_kind: None,
+            });
+        }
+    }
+    let used_enums = ENUM_TYPES
+        .iter()
+        .filter(|e| {
+            vars.iter()
+                .any(|v| v.enum_type.is_some_and(|t| std::ptr::eq(t, **e)))
+        })
+        .map(|e| simple_type(e))
+        .collect();
+    Ok(FmiModelDescription {
+        fmi_version: "2.0",
+        model_name: kind.identifier(),
+        guid: kind.guid(),
+        description: kind.description(),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
+        generation_tool: format!("bearing-fmu {}", env!("CARGO_PKG_VERSION")),
+        variable_naming_convention: "structured",
+        number_of_event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: kind.identifier(),
+            needs_execution_tool: false,
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: false,
+            max_output_derivative_order: 0,
+            can_run_asynchronuously: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: kind == ModelKind::BearingElement,
+        },
+        unit_definitions: unit_definitions(&vars)?,
+        type_definitions: TypeDefinitions {
+            simple_types: used_enums,
+        },
+        log_categories: LogCategories {
+            categories: CATEGORIES
+                .iter()
+                .map(|c| Category {
+                    name: c.name,
+                    description: c.description,
+                })
+                .collect(),
+        },
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            tolerance: DEFAULT_REL_TOL,
+            step_size: DEFAULT_MAX_STEP_S,
+        },
+        model_variables: ModelVariables {
+            variables: vars.iter().map(|v| scalar_variable(v)).collect(),
+        },
+        model_structure: ModelStructure {
+            outputs: Unknowns { unknowns: outputs },
+            initial_unknowns: Unknowns {
+                unknowns: initial_unknowns,
+            },
+        },
+    })
+}
+
+/// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
+pub fn to_xml(kind: ModelKind) -> Result<String, String> {
+    let md = model_description(kind)?;
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let mut ser = quick_xml::se::Serializer::new(&mut out);
+    ser.indent(' ', 2);
+    md.serialize(ser)
+        .map_err(|e| format!("cannot write the model description: {e}"))?;
+    out.push('\n');
+    Ok(out)
+}
+
+/// Where the checked-in copy lives, relative to the repository root.
+pub fn checked_in_path(kind: ModelKind) -> String {
+    format!("modelDescription/{}.xml", kind.identifier())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn xml_has_every_variable_and_structure() {
+        for kind in ModelKind::ALL {
+            let xml = to_xml(kind).unwrap();
+            for v in variables::model_variables(kind) {
+                assert!(
+                    xml.contains(&format!("name=\"{}\"", v.name)),
+                    "{} missing",
+                    v.name
+                );
+            }
+            assert!(xml.contains("<InitialUnknowns>"));
+            assert!(xml.contains(&format!("modelIdentifier=\"{}\"", kind.identifier())));
+        }
+    }
+
+    #[test]
+    fn journal_forces_depend_on_journal_position() {
+        let md = model_description(ModelKind::BearingElement).unwrap();
+        let vars = &md.model_variables.variables;
+        let idx = |n: &str| vars.iter().position(|v| v.name == n).unwrap() + 1;
+        let fx = md
+            .model_structure
+            .outputs
+            .unknowns
+            .iter()
+            .find(|u| u.index == idx("journal.fx"))
+            .unwrap();
+        assert_eq!(
+            fx.dependencies.as_deref(),
+            Some(format!("{} {}", idx("journal.x"), idx("journal.y")).as_str())
+        );
+    }
+}

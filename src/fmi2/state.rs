@@ -1,0 +1,231 @@
+//! FMU state snapshots (fmi2GetFMUstate & co.) and their serialized form.
+//!
+//! A snapshot is everything an instance needs to continue exactly where it was: the state
+//! machine's state, every parameter and input, the experiment set up, and the simulation (the
+//! integrator's state, step size, angles and random generators). Restoring one and stepping again
+//! reproduces the original run bit for bit.
+//!
+//! Serialized layout (little-endian), self-checking so that a garbled or truncated buffer is
+//! rejected, never misread:
+//!
+//! | bytes  | content |
+//! |--------|---------|
+//! | 0..8   | magic `b"BRGFMUST"` |
+//! | 8..10  | format version (`u16`, [`FORMAT_VERSION`]) |
+//! | 10..12 | model (`u16`: 1 RollingBearing, 2 BearingElement) |
+//! | 12..16 | reserved, zero |
+//! | 16..24 | payload length in bytes (`u64`) |
+//! | 24..32 | FNV-1a 64 checksum of bytes 0..24 and of the payload |
+//! | 32..   | payload: postcard encoding of the package version and the [`Snapshot`] |
+
+use super::machine::ModelState;
+use crate::model::{ModelKind, Simulation, Values};
+use serde::{Deserialize, Serialize};
+
+pub const MAGIC: [u8; 8] = *b"BRGFMUST";
+pub const FORMAT_VERSION: u16 = 1;
+pub const HEADER_LEN: usize = 32;
+
+/// What fmi2SetupExperiment set.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    pub tolerance: Option<f64>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        }
+    }
+}
+
+/// One FMU state.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Snapshot {
+    pub machine: ModelState,
+    pub values: Values,
+    pub experiment: Experiment,
+    pub simulation: Option<Simulation>,
+}
+
+#[derive(Serialize, Deserialize)]
+struct Payload {
+    package_version: String,
+    snapshot: Snapshot,
+}
+
+fn model_code(kind: ModelKind) -> u16 {
+    match kind {
+        ModelKind::RollingBearing => 1,
+        ModelKind::BearingElement => 2,
+    }
+}
+
+fn fnv1a64(parts: &[&[u8]]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for part in parts {
+        for &b in *part {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
+}
+
+/// The serialized form of a snapshot of a `kind` instance.
+pub fn serialize(kind: ModelKind, snapshot: &Snapshot) -> Result<Vec<u8>, String> {
+    let payload = Payload {
+        package_version: env!("CARGO_PKG_VERSION").to_string(),
+        snapshot: snapshot.clone(),
+    };
+    let body =
+        postcard::to_allocvec(&payload).map_err(|e| format!("cannot encode the FMU state: {e}"))?;
+    let mut out = Vec::with_capacity(HEADER_LEN + body.len());
+    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&model_code(kind).to_le_bytes());
+    out.extend_from_slice(&[0u8; 4]);
+    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+    let sum = fnv1a64(&[&out[..24], &body]);
+    out.extend_from_slice(&sum.to_le_bytes());
+    out.extend_from_slice(&body);
+    Ok(out)
+}
+
+/// Reads a serialized snapshot for an instance of `kind`; every inconsistency is an error that
+/// says what is wrong.
+pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
+    if bytes.len() < HEADER_LEN {
+        return Err(format!(
+            "serialized FMU state too short: {} bytes, the header alone has {HEADER_LEN}",
+            bytes.len()
+        ));
+    }
+    if bytes[..8] != MAGIC {
+        return Err("not a serialized bearing-fmu FMU state (wrong magic bytes)".to_string());
+    }
+    let field = |a: usize, b: usize| -> &[u8] { &bytes[a..b] };
+    let version = u16::from_le_bytes([bytes[8], bytes[9]]);
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"
+        ));
+    }
+    let model = u16::from_le_bytes([bytes[10], bytes[11]]);
+    if model != model_code(kind) {
+        return Err(format!(
+            "serialized FMU state belongs to another model (code {model}), this instance is {}",
+            kind.identifier()
+        ));
+    }
+    let mut len8 = [0u8; 8];
+    len8.copy_from_slice(field(16, 24));
+    let len = u64::from_le_bytes(len8);
+    let available = (bytes.len() - HEADER_LEN) as u64;
+    if len > available {
+        return Err(format!(
+            "serialized FMU state is truncated: header says {len} payload bytes, {available} given"
+        ));
+    }
+    // a host may hand a larger buffer than fmi2SerializedFMUstateSize: only zero padding is allowed
+    let (body, padding) = bytes[HEADER_LEN..].split_at(len as usize);
+    if padding.iter().any(|&b| b != 0) {
+        return Err("serialized FMU state has unexpected bytes after its payload".to_string());
+    }
+    let mut sum8 = [0u8; 8];
+    sum8.copy_from_slice(field(24, 32));
+    if u64::from_le_bytes(sum8) != fnv1a64(&[field(0, 24), body]) {
+        return Err("serialized FMU state is corrupted (checksum mismatch)".to_string());
+    }
+    let payload: Payload = postcard::from_bytes(body)
+        .map_err(|e| format!("serialized FMU state cannot be decoded: {e}"))?;
+    if payload.package_version != env!("CARGO_PKG_VERSION") {
+        return Err(format!(
+            "serialized FMU state was written by bearing-fmu {}, this is {}",
+            payload.package_version,
+            env!("CARGO_PKG_VERSION")
+        ));
+    }
+    if let Some(sim) = &payload.snapshot.simulation {
+        if sim.kind() != kind {
+            return Err("serialized FMU state holds a simulation of another model".to_string());
+        }
+    }
+    Ok(payload.snapshot)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Inputs, Params};
+
+    fn snapshot() -> Snapshot {
+        let values = Values::default();
+        let sim = Simulation::new(
+            ModelKind::RollingBearing,
+            &Params::default(),
+            &Inputs::default(),
+            0.0,
+            None,
+        )
+        .expect("default parameters are valid");
+        Snapshot {
+            machine: ModelState::StepComplete,
+            values,
+            experiment: Experiment::default(),
+            simulation: Some(sim),
+        }
+    }
+
+    #[test]
+    fn round_trip() {
+        let s = snapshot();
+        let bytes = serialize(ModelKind::RollingBearing, &s).unwrap();
+        let back = deserialize(ModelKind::RollingBearing, &bytes).unwrap();
+        assert_eq!(back.values, s.values);
+        assert_eq!(back.machine, s.machine);
+        assert_eq!(serialize(ModelKind::RollingBearing, &back).unwrap(), bytes);
+    }
+
+    #[test]
+    fn every_truncation_and_every_flipped_byte_is_rejected() {
+        let bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
+        for n in 0..bytes.len() {
+            assert!(
+                deserialize(ModelKind::RollingBearing, &bytes[..n]).is_err(),
+                "truncated to {n}"
+            );
+        }
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0x5a;
+            assert!(
+                deserialize(ModelKind::RollingBearing, &b).is_err(),
+                "byte {i} flipped"
+            );
+        }
+        let mut padded = bytes.clone();
+        padded.extend_from_slice(&[0, 0, 0]);
+        assert!(
+            deserialize(ModelKind::RollingBearing, &padded).is_ok(),
+            "zero padding is allowed"
+        );
+        padded.push(1);
+        assert!(
+            deserialize(ModelKind::RollingBearing, &padded).is_err(),
+            "non-zero padding"
+        );
+    }
+
+    #[test]
+    fn another_model_is_rejected() {
+        let bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
+        let e = deserialize(ModelKind::BearingElement, &bytes).unwrap_err();
+        assert!(e.contains("another model"), "{e}");
+    }
+}
