@@ -7,7 +7,7 @@ use super::machine::{Function, ModelState};
 use super::state::{self, Experiment, Snapshot};
 use super::types::fmi2Status;
 use crate::model::variables::{self, Access, Causality, Variability, Variable};
-use crate::model::{ModelKind, Simulation, Values};
+use crate::model::{ModelKind, Simulation, StepError, Values};
 use std::collections::HashSet;
 
 /// Why a call failed.
@@ -363,7 +363,8 @@ impl Instance {
         self.outputs_valid = false;
         match sim.do_step(&self.values.inputs, h) {
             Ok(()) => Ok(()),
-            Err(e) => Err(Fail::Error(format!(
+            Err(StepError::Rejected(e)) => reject(format!("step from t = {t} rejected: {e}")),
+            Err(StepError::Failed(e)) => Err(Fail::Error(format!(
                 "step from t = {t} with h = {h} failed: {e}"
             ))),
         }
