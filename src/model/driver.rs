@@ -201,7 +201,10 @@ impl RunSpec {
         sample(0, 0.0, &sim, &inputs)?;
         for k in 0..self.samples() {
             inputs = self.inputs_at(k, &self.values);
-            sim.do_step(&inputs, h)
+            // Step onto the grid t_k = k·h that FMI hosts use (fmpy: start + k·h), not onto a
+            // running sum of h: the FMU driven by such a host then gives the same bits.
+            let t_next = (k + 1) as f64 * h;
+            sim.do_step(&inputs, t_next - sim.time())
                 .map_err(|e| E::from(format!("at t = {}: {e}", sim.time())))?;
             sample(k + 1, (k + 1) as f64 / self.sample_rate_hz, &sim, &inputs)?;
         }
