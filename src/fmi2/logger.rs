@@ -100,7 +100,8 @@ impl Logger {
         Logger {
             callback,
             environment,
-            instance_name: escape_message(instance_name),
+            // passed as an argument, not as the format: NUL-safe, '%' kept
+            instance_name: CString::new(instance_name.replace('\0', "?")).unwrap_or_default(),
             debug,
             enabled: [true; CATEGORIES.len()],
         }

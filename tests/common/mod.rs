@@ -197,6 +197,11 @@ impl<'a> Host<'a> {
         }
     }
 
+    /// The callback table this instance was created with (logs into `self.log`).
+    pub fn callbacks(&self) -> *const fmi2CallbackFunctions {
+        &*self._callbacks
+    }
+
     pub fn vr(&self, name: &str) -> fmi2ValueReference {
         bearing_fmu::model::variables::by_name(self.kind, name)
             .unwrap_or_else(|| panic!("{name}"))
