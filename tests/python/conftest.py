@@ -1,0 +1,36 @@
+"""Shared fixtures of the FMU tests: build the FMUs, the CLI and the core driver first (never test
+a stale .fmu). BEARING_FMU_PROFILE=dev builds debug binaries (quicker to build, slower to run);
+the default is release, as scripts/test.sh builds."""
+
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PROFILE = os.environ.get("BEARING_FMU_PROFILE", "release")
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+BIN_DIR = TARGET / ("release" if PROFILE == "release" else "debug")
+
+
+def cargo(*args):
+    profile = ["--release"] if PROFILE == "release" else []
+    subprocess.run(["cargo", *args[:1], *profile, *args[1:]], cwd=ROOT, check=True)
+
+
+@pytest.fixture(scope="session")
+def built():
+    """Builds the FMUs, `bearing` and the core driver; returns their paths."""
+    subprocess.run(["cargo", "run", *(["--release"] if PROFILE == "release" else []), "-q", "-p", "fmu_build",
+                    "--", "--profile", "release" if PROFILE == "release" else "dev"], cwd=ROOT, check=True)
+    cargo("build", "-q", "-p", "bearing-fmu", "--bin", "bearing", "--example", "bearing_element_core")
+    paths = {
+        "RollingBearing": TARGET / "fmu" / "RollingBearing.fmu",
+        "BearingElement": TARGET / "fmu" / "BearingElement.fmu",
+        "bearing": BIN_DIR / "bearing",
+        "element_core": BIN_DIR / "examples" / "bearing_element_core",
+    }
+    for p in paths.values():
+        assert p.exists(), p
+    return paths
