@@ -34,10 +34,8 @@ fn vrs_header() -> String {
 }
 
 fn run(cmd: &mut Command) -> std::process::Output {
-    let out = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    out
+    cmd.output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"))
 }
 
 fn compile_c(source: &Path, exe: &Path, include: &Path) -> std::process::Output {

@@ -27,8 +27,10 @@ fn rolling_bearing_matches_the_core_bit_for_bit() {
     let h = Host::new(&api, ModelKind::RollingBearing, "rig");
     assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
     h.initialize();
-    let mut params = Params::default();
-    params.fault_location = 1;
+    let params = Params {
+        fault_location: 1,
+        ..Params::default()
+    };
     let mut sim = Simulation::new(
         ModelKind::RollingBearing,
         &params,

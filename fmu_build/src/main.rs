@@ -92,14 +92,15 @@ fn build_cdylib(profile: &str) -> Result<PathBuf, String> {
         let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else {
             continue;
         };
-        if msg["reason"] == "compiler-artifact" && msg["target"]["name"] == "bearing_fmu" {
-            if let Some(files) = msg["filenames"].as_array() {
-                found = files
-                    .iter()
-                    .filter_map(|f| f.as_str())
-                    .find(|f| f.ends_with(".so"))
-                    .map(PathBuf::from);
-            }
+        if msg["reason"] == "compiler-artifact"
+            && msg["target"]["name"] == "bearing_fmu"
+            && let Some(files) = msg["filenames"].as_array()
+        {
+            found = files
+                .iter()
+                .filter_map(|f| f.as_str())
+                .find(|f| f.ends_with(".so"))
+                .map(PathBuf::from);
         }
     }
     let status = child.wait().map_err(|e| e.to_string())?;
