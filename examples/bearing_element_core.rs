@@ -22,21 +22,35 @@ fn run() -> Result<(), String> {
     };
     let mut values = Values::default();
     for item in sets {
-        let (name, value) = item.split_once('=').ok_or_else(|| format!("'{item}' is not NAME=VALUE"))?;
+        let (name, value) = item
+            .split_once('=')
+            .ok_or_else(|| format!("'{item}' is not NAME=VALUE"))?;
         variables::assign(KIND, &mut values, name, value)?;
     }
     let text = std::fs::read_to_string(motion).map_err(|e| format!("{motion}: {e}"))?;
     let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    let header: Vec<&str> = lines.next().ok_or("empty motion table")?.split(',').collect();
+    let header: Vec<&str> = lines
+        .next()
+        .ok_or("empty motion table")?
+        .split(',')
+        .collect();
     if header.first() != Some(&"time") {
         return Err("the first column must be time".into());
     }
     let columns = header[1..]
         .iter()
-        .map(|n| variables::by_name(KIND, n).filter(|v| v.causality == Causality::Input).ok_or(format!("{n} is not an input")))
+        .map(|n| {
+            variables::by_name(KIND, n)
+                .filter(|v| v.causality == Causality::Input)
+                .ok_or(format!("{n} is not an input"))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let rows = lines
-        .map(|l| l.split(',').map(|c| c.trim().parse::<f64>().map_err(|e| format!("'{c}': {e}"))).collect::<Result<Vec<_>, _>>())
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.trim().parse::<f64>().map_err(|e| format!("'{c}': {e}")))
+                .collect::<Result<Vec<_>, _>>()
+        })
         .collect::<Result<Vec<_>, _>>()?;
     if rows.len() < 2 {
         return Err("the motion table needs two rows or more".into());
@@ -49,7 +63,9 @@ fn run() -> Result<(), String> {
             }
         }
     };
-    let outputs: Vec<_> = variables::model_variables(KIND).filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<_> = variables::model_variables(KIND)
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
     let mut csv = String::from("time");
     for v in &outputs {
         write!(csv, ",{}", v.name).unwrap();
@@ -67,12 +83,14 @@ fn run() -> Result<(), String> {
         csv.push('\n');
     };
     apply(&mut values, &rows[0]);
-    let mut sim = Simulation::new(KIND, &values.params, &values.inputs, 0.0, None).map_err(|e| e.to_string())?;
+    let mut sim = Simulation::new(KIND, &values.params, &values.inputs, 0.0, None)
+        .map_err(|e| e.to_string())?;
     record(0.0, &sim, &mut values);
     for (k, row) in rows.iter().enumerate() {
         apply(&mut values, row);
         let t_next = (k + 1) as f64 * h;
-        sim.do_step(&values.inputs, t_next - sim.time()).map_err(|e| format!("step {k}: {e}"))?;
+        sim.do_step(&values.inputs, t_next - sim.time())
+            .map_err(|e| format!("step {k}: {e}"))?;
         record(t_next, &sim, &mut values);
     }
     std::fs::write(out, csv).map_err(|e| format!("{out}: {e}"))
