@@ -2,10 +2,10 @@
 //! against include/bearing_fmu.h and the official FMI 2 headers, runs it on the freshly built
 //! cdylib, and checks that the header also compiles as C++ and that a drifted signature does not.
 
-mod common;
+mod fmu_host;
 
 use bearing_fmu::model::{ModelKind, variables};
-use common::{cdylib_path, fmi2_headers, repo_root};
+use fmu_host::{cdylib_path, fmi2_headers, repo_root};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;

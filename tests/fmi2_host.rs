@@ -1,11 +1,11 @@
 //! A Rust host (libloading) drives the cdylib through the C API: values, parameter rules, FMU
 //! states, directional derivatives, bad arguments, and equality with the physics core.
 
-mod common;
+mod fmu_host;
 
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation, Values, variables};
-use common::{Api, Host, cdylib_path};
+use fmu_host::{Api, Host, cdylib_path};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 

@@ -4,12 +4,12 @@
 //! returns fmi2Error with "illegal call sequence" and leaves the state unchanged; an allowed call
 //! succeeds, or fails with its own reason where the feature is documented as unsupported.
 
-mod common;
+mod fmu_host;
 
 use bearing_fmu::fmi2::machine::ModelState;
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::ModelKind;
-use common::{Api, Host, cdylib_path};
+use fmu_host::{Api, Host, cdylib_path};
 use std::ptr::null_mut;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
