@@ -76,7 +76,7 @@
     <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.00001953125"/>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.0000005" stepSize="0.00001953125"/>
   <ModelVariables>
     <ScalarVariable name="bearing.n_balls" valueReference="1" description="number of balls N_b" causality="parameter" variability="fixed" initial="exact">
       <Integer start="12"/>
@@ -163,7 +163,7 @@
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-6"/>
+      <Real start="5e-7"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.953125e-5"/>
