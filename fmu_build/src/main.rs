@@ -186,3 +186,48 @@ fn main() {
         std::process::exit(2);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packaging_is_reproducible_and_complete() {
+        let dir = std::env::temp_dir().join(format!("fmu_build_test_{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let library = b"not really a shared object".to_vec();
+        let (a, b) = (dir.join("a.fmu"), dir.join("b.fmu"));
+        write_fmu(&a, ModelKind::BearingElement, &library).unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(1100));
+        write_fmu(&b, ModelKind::BearingElement, &library).unwrap();
+        let (bytes_a, bytes_b) = (fs::read(&a).unwrap(), fs::read(&b).unwrap());
+        assert_eq!(bytes_a, bytes_b, "two builds differ");
+        let mut zip = zip::ZipArchive::new(fs::File::open(&a).unwrap()).unwrap();
+        let names: Vec<String> = (0..zip.len())
+            .map(|i| zip.by_index(i).unwrap().name().unwrap().to_string())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                "binaries/linux64/BearingElement.so",
+                "documentation/index.html"
+            ]
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn generated_files_cover_the_header_and_both_model_descriptions() {
+        let files = generated_files().unwrap();
+        let paths: Vec<&str> = files.iter().map(|(p, _)| p.as_str()).collect();
+        assert_eq!(
+            paths,
+            [
+                "include/bearing_fmu.h",
+                "modelDescription/RollingBearing.xml",
+                "modelDescription/BearingElement.xml"
+            ]
+        );
+    }
+}

@@ -57,6 +57,32 @@ fmi2ExitInitializationMode on (the static equilibrium at the start time).</p>\n\
     )
 }
 
+/// `#define VR_<NAME> <value reference>u` for every variable of both models (dots become
+/// underscores): for C hosts that address variables by name.
+pub fn c_value_references() -> String {
+    let mut out = String::from(
+        "/* Value references of the bearing-fmu variables (from the variable table). */\n",
+    );
+    let mut seen = std::collections::HashSet::new();
+    for v in variables::VARIABLES {
+        if seen.insert(v.name) {
+            let name: String = v
+                .name
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() {
+                        c.to_ascii_uppercase()
+                    } else {
+                        '_'
+                    }
+                })
+                .collect();
+            out.push_str(&format!("#define VR_{name} {}u\n", v.value_reference));
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
