@@ -12,5 +12,6 @@
 pub mod analysis;
 pub mod bearing;
 pub mod cli;
+pub mod fmi2;
 pub mod model;
 pub mod solver;
