@@ -837,8 +837,27 @@ pub fn by_name(kind: ModelKind, name: &str) -> Option<&'static Variable> {
     model_variables(kind).find(|v| v.name == name)
 }
 
+/// Lookup by value reference: a direct index (hosts call this for every value of every
+/// fmi2Get/Set, so it must not scan the table).
 pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
-    model_variables(kind).find(|v| v.value_reference == vr)
+    static INDEX: std::sync::LazyLock<[Vec<Option<u16>>; 2]> = std::sync::LazyLock::new(|| {
+        ModelKind::ALL.map(|k| {
+            let max = VARIABLES
+                .iter()
+                .map(|v| v.value_reference)
+                .max()
+                .unwrap_or(0) as usize;
+            let mut index = vec![None; max + 1];
+            for (i, v) in VARIABLES.iter().enumerate() {
+                if v.models.contains(k) {
+                    index[v.value_reference as usize] = Some(i as u16);
+                }
+            }
+            index
+        })
+    });
+    let slot = INDEX[kind as usize].get(vr as usize).copied().flatten()?;
+    Some(&VARIABLES[slot as usize])
 }
 
 /// The input names an output depends on directly in the given model.
@@ -936,6 +955,22 @@ mod tests {
                     names.insert(v.name),
                     "duplicate name {} in {kind:?}",
                     v.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn value_reference_index_agrees_with_the_table() {
+        for kind in ModelKind::ALL {
+            for vr in 0..400 {
+                let scan = model_variables(kind)
+                    .find(|v| v.value_reference == vr)
+                    .map(|v| v.name);
+                assert_eq!(
+                    by_value_reference(kind, vr).map(|v| v.name),
+                    scan,
+                    "{kind:?} vr {vr}"
                 );
             }
         }
