@@ -113,6 +113,25 @@ pub struct Dopri5<const N: usize> {
     #[serde(with = "dense_serde")]
     dense: [[f64; N]; 5],
     stats: SolverStats,
+    /// Stages k2..k7 and the candidate solution of the step being tried: scratch, rebuilt by
+    /// every step, so neither copied between calls nor part of a snapshot.
+    #[serde(skip, default = "Scratch::zeroed")]
+    scratch: Scratch<N>,
+}
+
+#[derive(Debug, Clone)]
+struct Scratch<const N: usize> {
+    k: [[f64; N]; 6],
+    y_new: [f64; N],
+}
+
+impl<const N: usize> Scratch<N> {
+    fn zeroed() -> Self {
+        Scratch {
+            k: [[0.0; N]; 6],
+            y_new: [0.0; N],
+        }
+    }
 }
 
 mod dense_serde {
@@ -161,6 +180,7 @@ impl<const N: usize> Dopri5<N> {
             t_prev: t0,
             dense: [y0, [0.0; N], [0.0; N], [0.0; N], [0.0; N]],
             stats: SolverStats::default(),
+            scratch: Scratch::zeroed(),
         }
     }
 
@@ -243,17 +263,17 @@ impl<const N: usize> Dopri5<N> {
             if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(1e-300) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
-            let (y_new, k7, err, stages) = self.try_step(sys, h);
+            let err = self.try_step(sys, h);
             if !err.is_finite() {
                 // A non-finite stage: shrink hard; a finite state can still be reached.
-                if !y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
+                if !self.scratch.y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
                     return Err(StepFailure::NonFinite { t: self.t });
                 }
                 self.h = h * MAX_SHRINK;
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             } else if err <= 1.0 {
-                self.accept(h, y_new, k7, &stages, clipped && h == remaining, t_stop);
+                self.accept(h, clipped && h == remaining, t_stop);
                 let fac = (err.max(1e-10).powf(ALPHA) / self.err_prev.powf(BETA) / SAFETY)
                     .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
                 let h_new = h / fac;
@@ -274,98 +294,78 @@ impl<const N: usize> Dopri5<N> {
         Ok(())
     }
 
-    fn accept(
-        &mut self,
-        h: f64,
-        y_new: [f64; N],
-        k7: [f64; N],
-        st: &Stages<N>,
-        exact_stop: bool,
-        t_stop: f64,
-    ) {
-        let y0 = self.y;
+    fn accept(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
+        let (y0, k1) = (&self.y, &self.k1);
+        let Scratch { k, y_new } = &self.scratch;
+        let k7 = &k[5];
         for i in 0..N {
             let dy = y_new[i] - y0[i];
-            let bspl = h * self.k1[i] - dy;
+            let bspl = h * k1[i] - dy;
             self.dense[0][i] = y0[i];
             self.dense[1][i] = dy;
             self.dense[2][i] = bspl;
             self.dense[3][i] = dy - h * k7[i] - bspl;
             self.dense[4][i] = h
-                * (D1 * self.k1[i]
-                    + D3 * st.k3[i]
-                    + D4 * st.k4[i]
-                    + D5 * st.k5[i]
-                    + D6 * st.k6[i]
+                * (D1 * k1[i]
+                    + D3 * k[1][i]
+                    + D4 * k[2][i]
+                    + D5 * k[3][i]
+                    + D6 * k[4][i]
                     + D7 * k7[i]);
         }
         self.t_prev = self.t;
         self.t = if exact_stop { t_stop } else { self.t + h };
-        self.y = y_new;
-        self.k1 = k7;
+        self.y = *y_new;
+        self.k1 = *k7;
         self.stats.accepted_steps += 1;
     }
 
-    fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> ([f64; N], [f64; N], f64, Stages<N>) {
+    /// Tries a step of size h from the current state; leaves the stages and the candidate in
+    /// the scratch space and returns the scaled RMS error estimate.
+    fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
-        let mut st = Stages {
-            k3: [0.0; N],
-            k4: [0.0; N],
-            k5: [0.0; N],
-            k6: [0.0; N],
-        };
-        let mut k2 = [0.0; N];
-        let mut k7 = [0.0; N];
+        let Scratch { k, y_new } = &mut self.scratch;
         let mut yt = [0.0; N];
         for i in 0..N {
             yt[i] = y[i] + h * A21 * k1[i];
         }
-        sys.rhs(t + C2 * h, &yt, &mut k2);
+        sys.rhs(t + C2 * h, &yt, &mut k[0]);
         for i in 0..N {
-            yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            yt[i] = y[i] + h * (A31 * k1[i] + A32 * k[0][i]);
         }
-        sys.rhs(t + C3 * h, &yt, &mut st.k3);
+        sys.rhs(t + C3 * h, &yt, &mut k[1]);
         for i in 0..N {
-            yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * st.k3[i]);
+            yt[i] = y[i] + h * (A41 * k1[i] + A42 * k[0][i] + A43 * k[1][i]);
         }
-        sys.rhs(t + C4 * h, &yt, &mut st.k4);
+        sys.rhs(t + C4 * h, &yt, &mut k[2]);
         for i in 0..N {
-            yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * st.k3[i] + A54 * st.k4[i]);
+            yt[i] = y[i] + h * (A51 * k1[i] + A52 * k[0][i] + A53 * k[1][i] + A54 * k[2][i]);
         }
-        sys.rhs(t + C5 * h, &yt, &mut st.k5);
+        sys.rhs(t + C5 * h, &yt, &mut k[3]);
         for i in 0..N {
             yt[i] = y[i]
-                + h * (A61 * k1[i]
-                    + A62 * k2[i]
-                    + A63 * st.k3[i]
-                    + A64 * st.k4[i]
-                    + A65 * st.k5[i]);
+                + h * (A61 * k1[i] + A62 * k[0][i] + A63 * k[1][i] + A64 * k[2][i] + A65 * k[3][i]);
         }
-        sys.rhs(t + h, &yt, &mut st.k6);
-        let mut y_new = [0.0; N];
+        sys.rhs(t + h, &yt, &mut k[4]);
         for i in 0..N {
             y_new[i] = y[i]
-                + h * (A71 * k1[i]
-                    + A73 * st.k3[i]
-                    + A74 * st.k4[i]
-                    + A75 * st.k5[i]
-                    + A76 * st.k6[i]);
+                + h * (A71 * k1[i] + A73 * k[1][i] + A74 * k[2][i] + A75 * k[3][i] + A76 * k[4][i]);
         }
-        sys.rhs(t + h, &y_new, &mut k7);
+        sys.rhs(t + h, y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
         let mut sum = 0.0;
         for i in 0..N {
             let e = h
                 * (E1 * k1[i]
-                    + E3 * st.k3[i]
-                    + E4 * st.k4[i]
-                    + E5 * st.k5[i]
-                    + E6 * st.k6[i]
-                    + E7 * k7[i]);
+                    + E3 * k[1][i]
+                    + E4 * k[2][i]
+                    + E5 * k[3][i]
+                    + E6 * k[4][i]
+                    + E7 * k[5][i]);
             let scale = self.abs_tol[i] + self.rel_tol * y[i].abs().max(y_new[i].abs());
             sum += (e / scale) * (e / scale);
         }
-        (y_new, k7, (sum / N as f64).sqrt(), st)
+        (sum / N as f64).sqrt()
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
@@ -401,13 +401,6 @@ impl<const N: usize> Dopri5<N> {
         };
         (100.0 * h0).min(h1).min(self.max_step)
     }
-}
-
-struct Stages<const N: usize> {
-    k3: [f64; N],
-    k4: [f64; N],
-    k5: [f64; N],
-    k6: [f64; N],
 }
 
 #[cfg(test)]
