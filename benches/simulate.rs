@@ -2,6 +2,10 @@
 //! default tolerance, RHS evaluations per simulated second, and the cost of one right-hand side
 //! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run.
 //!
+//! Baseline in the same run: the independent SciPy implementation of the same model
+//! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
+//! process's CPU over 0.1 s of OR3 and scaled to one second (needs ./venv or $BEARING_PYTHON).
+//!
 //! Run: `cargo bench --bench simulate` (add `-- --quick` for one repetition).
 
 use bearing_fmu::model::cases;
@@ -40,9 +44,50 @@ fn run_once(p: &Params) -> (f64, u64, u64, u64) {
     (cpu, s.rhs_evaluations, s.accepted_steps, s.rejected_steps)
 }
 
+/// CPU seconds per simulated second of the SciPy reference model, if Python is available.
+fn scipy_baseline() -> Option<f64> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let python = std::env::var_os("BEARING_PYTHON")
+        .map_or_else(|| root.join("venv/bin/python"), std::path::PathBuf::from);
+    let out = std::env::temp_dir().join(format!("bearing-bench-ref-{}.csv", std::process::id()));
+    let duration = 0.1;
+    let before = children_cpu_seconds();
+    let status = std::process::Command::new(python)
+        .arg(root.join("tests/python/reference_model.py"))
+        .args([
+            "--case",
+            "OR3",
+            "--duration",
+            &duration.to_string(),
+            "--rtol",
+            "5e-7",
+            "--atol-pos",
+            "5e-13",
+            "--atol-vel",
+            "5e-9",
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .ok()?;
+    let _ = std::fs::remove_file(&out);
+    status
+        .success()
+        .then(|| (children_cpu_seconds() - before) / duration)
+}
+
+fn children_cpu_seconds() -> f64 {
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: getrusage fills the struct we own.
+    unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut usage) };
+    let t = |tv: libc::timeval| tv.tv_sec as f64 + tv.tv_usec as f64 * 1e-6;
+    t(usage.ru_utime) + t(usage.ru_stime)
+}
+
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 1 } else { 7 };
+    let mut or3_best = f64::NAN;
     println!(
         "bearing-fmu simulate benchmark: 1 s simulated, 51.2 kHz communication, default tolerance, best of {reps}"
     );
@@ -75,5 +120,20 @@ fn main() {
             stats.2,
             best * 1e9 / stats.0 as f64
         );
+        if case == "OR3" {
+            or3_best = best;
+        }
+    }
+    if or3_best.is_finite() {
+        match scipy_baseline() {
+            Some(base) => println!(
+                "baseline: SciPy reference model (DOP853, same tolerances), OR3: {:.0} ms CPU per simulated second; bearing-fmu is {:.0}x faster",
+                base * 1e3,
+                base / or3_best
+            ),
+            None => {
+                println!("baseline: SciPy reference model not run (no ./venv or $BEARING_PYTHON)")
+            }
+        }
     }
 }
