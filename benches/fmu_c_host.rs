@@ -100,36 +100,24 @@ fn main() {
     );
     let csv = dir.join("simulate.csv");
     let bearing = Path::new(env!("CARGO_BIN_EXE_bearing"));
-    let (cli, _) = time_best(runs, || {
-        let mut c = Command::new(bearing);
-        c.args([
-            "simulate",
-            "--duration",
-            "1",
-            "--sample-rate",
-            "51200",
-            "--quiet",
-            "--out",
-        ])
-        .arg(&csv);
-        c
-    });
-    let (cli_one, _) = time_best(runs, || {
-        let mut c = Command::new(bearing);
-        c.args([
-            "simulate",
-            "--duration",
-            "1",
-            "--sample-rate",
-            "51200",
-            "--quiet",
-            "--outputs",
-            "sensor.ay",
-            "--out",
-        ])
-        .arg(&csv);
-        c
-    });
+    let simulate = |extra: &[&str]| {
+        time_best(runs, || {
+            let mut c = Command::new(bearing);
+            c.args([
+                "simulate",
+                "--duration",
+                "1",
+                "--sample-rate",
+                "51200",
+                "--quiet",
+            ]);
+            c.args(extra).arg("--out").arg(&csv);
+            c
+        })
+        .0
+    };
+    let cli = simulate(&[]);
+    let cli_one = simulate(&["--outputs", "sensor.ay"]);
     let (fmu, report) = time_best(runs, || {
         let mut c = Command::new(&host);
         c.arg(&so).arg(ModelKind::RollingBearing.guid()).arg("1");

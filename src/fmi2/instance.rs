@@ -9,6 +9,7 @@ use super::types::fmi2Status;
 use crate::model::variables::{self, Access, Causality, Variability, Variable};
 use crate::model::{ModelKind, Simulation, StepError, Values};
 use std::collections::HashSet;
+use std::sync::OnceLock;
 
 /// Why a call failed.
 #[derive(Debug)]
@@ -193,9 +194,9 @@ impl Instance {
         &self,
         vr: u32,
         type_name: &str,
-        is_type: fn(&Variable) -> bool,
+        is_type: impl Fn(&Variable) -> bool,
     ) -> Result<&'static Variable, Fail> {
-        match variables::by_value_reference(self.kind, vr) {
+        match lookup(self.kind, vr) {
             Some(v) if is_type(v) => Ok(v),
             Some(v) => reject(format!(
                 "value reference {vr} is {}, not a {type_name} variable",
@@ -208,46 +209,46 @@ impl Instance {
         }
     }
 
-    /// Makes `values.outputs` current when any of `vars` reads it.
-    fn prepare_read(&mut self, vars: &[&'static Variable]) -> Outcome {
-        if vars.iter().any(|v| {
-            matches!(
+    /// Reads `vrs` into `out` through the table's getters: all references are checked first
+    /// (nothing is written on error), the outputs are brought up to date only when read.
+    fn read<T>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+        type_name: &str,
+        getter: fn(&Access) -> Option<fn(&Values) -> T>,
+    ) -> Outcome {
+        let mut reads_outputs = false;
+        for &vr in vrs {
+            let v = self.variable(vr, type_name, |v| getter(&v.access).is_some())?;
+            reads_outputs |= matches!(
                 v.causality,
                 Causality::Output | Causality::CalculatedParameter
-            )
-        }) {
-            self.refresh_outputs().map(|_| ())
-        } else {
-            Ok(())
+            );
         }
+        if reads_outputs {
+            self.refresh_outputs()?;
+        }
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            if let Some(get) = lookup(self.kind, vr).and_then(|v| getter(&v.access)) {
+                *slot = get(&self.values);
+            }
+        }
+        Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        let vars = vrs
-            .iter()
-            .map(|&vr| self.variable(vr, "Real", Variable::is_real))
-            .collect::<Result<Vec<_>, _>>()?;
-        self.prepare_read(&vars)?;
-        for (slot, var) in out.iter_mut().zip(&vars) {
-            if let Access::Real { get, .. } = var.access {
-                *slot = get(&self.values);
-            }
-        }
-        Ok(())
+        self.read(vrs, out, "Real", |a| match a {
+            Access::Real { get, .. } => Some(*get),
+            Access::Integer { .. } => None,
+        })
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        let vars = vrs
-            .iter()
-            .map(|&vr| self.variable(vr, "Integer", Variable::is_integer_typed))
-            .collect::<Result<Vec<_>, _>>()?;
-        self.prepare_read(&vars)?;
-        for (slot, var) in out.iter_mut().zip(&vars) {
-            if let Access::Integer { get, .. } = var.access {
-                *slot = get(&self.values);
-            }
-        }
-        Ok(())
+        self.read(vrs, out, "Integer", |a| match a {
+            Access::Integer { get, .. } => Some(*get),
+            Access::Real { .. } => None,
+        })
     }
 
     /// Neither model has Boolean or String variables: any value reference is unknown.
@@ -465,6 +466,27 @@ impl Instance {
     }
 }
 
+/// The variable of `kind` with value reference `vr`: a table indexed by value reference, built
+/// once from the variable table (hosts address variables by reference at every step).
+fn lookup(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    static INDEX: OnceLock<[Vec<Option<&'static Variable>>; 2]> = OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        ModelKind::ALL.map(|k| {
+            let max = variables::model_variables(k)
+                .map(|v| v.value_reference)
+                .max()
+                .unwrap_or(0);
+            let mut table = vec![None; max as usize + 1];
+            for v in variables::model_variables(k) {
+                table[v.value_reference as usize] = Some(v);
+            }
+            table
+        })
+    });
+    let i = ModelKind::ALL.iter().position(|k| *k == kind)?;
+    index[i].get(vr as usize).copied().flatten()
+}
+
 fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "a parameter",
@@ -529,4 +551,20 @@ fn central_difference(sim: &Simulation, values: &Values, u: &Variable, k: &Varia
         get_u(&v)
     };
     (eval(x + d) - eval(x - d)) / (2.0 * d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lookup_agrees_with_the_variable_table() {
+        for kind in ModelKind::ALL {
+            for vr in 0..400 {
+                let a = lookup(kind, vr).map(|v| v.name);
+                let b = variables::by_value_reference(kind, vr).map(|v| v.name);
+                assert_eq!(a, b, "{kind:?} vr {vr}");
+            }
+        }
+    }
 }
