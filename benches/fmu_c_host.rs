@@ -34,22 +34,33 @@ fn fmi2_headers() -> PathBuf {
     PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
 }
 
-fn time_best(runs: usize, mut cmd: impl FnMut() -> Command) -> (f64, String) {
-    let mut best = f64::INFINITY;
+/// CPU time (user + system) of all waited-for children so far, in seconds.
+fn children_cpu() -> f64 {
+    // SAFETY: getrusage writes into the zeroed struct we own.
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut ru) };
+    let t = |tv: libc::timeval| tv.tv_sec as f64 + tv.tv_usec as f64 * 1e-6;
+    t(ru.ru_utime) + t(ru.ru_stime)
+}
+
+/// Best CPU time and best wall time (s) of `runs` runs of the command, and its last stdout.
+/// CPU time is the figure compared: the machine is shared, and wall time follows its load.
+fn time_best(runs: usize, mut cmd: impl FnMut() -> Command) -> (f64, f64, String) {
+    let (mut cpu, mut wall) = (f64::INFINITY, f64::INFINITY);
     let mut last = String::new();
     for _ in 0..runs {
-        let start = Instant::now();
+        let (c0, start) = (children_cpu(), Instant::now());
         let out = cmd().output().expect("run");
-        let dt = start.elapsed().as_secs_f64();
+        wall = wall.min(start.elapsed().as_secs_f64());
+        cpu = cpu.min(children_cpu() - c0);
         assert!(
             out.status.success(),
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
         last = String::from_utf8_lossy(&out.stdout).trim().to_string();
-        best = best.min(dt);
     }
-    (best, last)
+    (cpu, wall, last)
 }
 
 fn main() {
@@ -114,37 +125,36 @@ fn main() {
             c.args(extra).arg("--out").arg(&csv);
             c
         })
-        .0
     };
     let cli = simulate(&[]);
     let cli_one = simulate(&["--outputs", "sensor.ay"]);
-    let (fmu, report) = time_best(runs, || {
+    let (fmu_cpu, fmu_wall, report) = time_best(runs, || {
         let mut c = Command::new(&host);
         c.arg(&so).arg(ModelKind::RollingBearing.guid()).arg("1");
         c
     });
     let _ = std::fs::remove_dir_all(&dir);
     println!(
-        "RollingBearing, healthy, 1 s at 1/51200 s steps, best of {runs} runs (wall clock, whole process):"
+        "RollingBearing, healthy, 1 s at 1/51200 s steps, best of {runs} runs, whole processes:"
+    );
+    println!("  {:<44} {:>8} {:>8}", "", "CPU ms", "wall ms");
+    let row = |name: &str, cpu: f64, wall: f64| {
+        println!("  {name:<44} {:8.1} {:8.1}", cpu * 1e3, wall * 1e3)
+    };
+    row("bearing simulate (all 17 outputs to CSV)", cli.0, cli.1);
+    row("bearing simulate --outputs sensor.ay", cli_one.0, cli_one.1);
+    row(
+        "C host via the FMI 2 API (reads all outputs)",
+        fmu_cpu,
+        fmu_wall,
+    );
+    println!("  C host says: {report}");
+    println!(
+        "  ratio C host / bearing simulate (CPU)          {:.3}  (target <= 1.3)",
+        fmu_cpu / cli.0
     );
     println!(
-        "  bearing simulate (all 17 outputs to CSV)   {:8.1} ms",
-        cli * 1e3
-    );
-    println!(
-        "  bearing simulate --outputs sensor.ay       {:8.1} ms",
-        cli_one * 1e3
-    );
-    println!(
-        "  C host via the FMI 2 API (all outputs)     {:8.1} ms   ({report})",
-        fmu * 1e3
-    );
-    println!(
-        "  ratio C host / bearing simulate            {:8.3}   (target <= 1.3)",
-        fmu / cli
-    );
-    println!(
-        "  ratio C host / bearing simulate sensor.ay  {:8.3}",
-        fmu / cli_one
+        "  ratio C host / bearing simulate sensor.ay (CPU) {:.3}",
+        fmu_cpu / cli_one.0
     );
 }
