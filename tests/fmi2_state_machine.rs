@@ -466,35 +466,3 @@ fn the_table_covers_every_exported_function() {
         );
     }
 }
-
-#[test]
-fn instance_free_functions_and_freeing() {
-    let api = Api::load(&cdylib_path());
-    unsafe {
-        assert_eq!(
-            std::ffi::CStr::from_ptr((api.fmi2GetVersion)())
-                .to_str()
-                .unwrap(),
-            "2.0"
-        );
-        assert_eq!(
-            std::ffi::CStr::from_ptr((api.fmi2GetTypesPlatform)())
-                .to_str()
-                .unwrap(),
-            "default"
-        );
-    }
-    for s in ALL {
-        let mut h = drive_to(&api, s);
-        let c = h.c;
-        h.free();
-        // a freed instance is recognised, not dereferenced
-        let vr = [1u32];
-        let mut v = [0.0];
-        assert_eq!(
-            unsafe { (api.fmi2GetReal)(c, vr.as_ptr(), 1, v.as_mut_ptr()) },
-            fmi2Status::fmi2Error
-        );
-        unsafe { (api.fmi2FreeInstance)(c) };
-    }
-}

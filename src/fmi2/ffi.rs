@@ -755,3 +755,57 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instance(kind: ModelKind) -> fmi2Component {
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        let guid = std::ffi::CString::new(kind.guid()).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                c"t".as_ptr(),
+                fmi2Type::fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &callbacks,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        c
+    }
+
+    #[test]
+    fn a_panic_becomes_fmi2_fatal_and_only_free_is_left() {
+        let c = instance(ModelKind::RollingBearing);
+        let st = call(c, Function::SetupExperiment, |_| panic!("boom"));
+        assert_eq!(st, fmi2Status::fmi2Fatal);
+        // SAFETY: `c` is live; nothing else uses it.
+        assert_eq!(unsafe { &*c.cast::<Instance>() }.state, ModelState::Fatal);
+        assert_eq!(
+            unsafe { fmi2EnterInitializationMode(c) },
+            fmi2Status::fmi2Error
+        );
+        unsafe { fmi2FreeInstance(c) };
+    }
+
+    #[test]
+    fn freed_and_foreign_components_are_not_dereferenced() {
+        let c = instance(ModelKind::BearingElement);
+        unsafe { fmi2FreeInstance(c) };
+        assert_eq!(unsafe { fmi2Terminate(c) }, fmi2Status::fmi2Error);
+        let mut local = 0u64;
+        let foreign = (&mut local as *mut u64).cast();
+        assert_eq!(unsafe { fmi2Reset(foreign) }, fmi2Status::fmi2Error);
+        unsafe { fmi2FreeInstance(foreign) };
+    }
+}
