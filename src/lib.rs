@@ -8,6 +8,8 @@
 //! - [`solver`]: the adaptive Dormand–Prince integrator with breakpoints and snapshot-able state.
 //! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
+//! - [`fmi2`]: the FMI 2.0 Co-Simulation C API over [`model::Simulation`] (one library, both
+//!   models), its model descriptions and FMU states.
 
 pub mod bearing;
 pub mod cli;

@@ -71,8 +71,12 @@ impl Instance {
         if f.allowed_in(self.state) {
             Ok(())
         } else {
+            let why = match f {
+                Function::CancelStep => " (fmi2DoStep is synchronous: no step is ever in progress)",
+                _ => "",
+            };
             reject(format!(
-                "illegal call sequence: {} is not allowed in state {:?}",
+                "illegal call sequence: {} is not allowed in state {:?}{why}",
                 f.name(),
                 self.state
             ))
