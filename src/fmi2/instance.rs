@@ -25,6 +25,9 @@ pub enum Fail {
 
 pub type Outcome = Result<(), Fail>;
 
+/// A variable's getter in the table.
+type Getter<T> = fn(&Values) -> T;
+
 fn reject<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Reject(msg.into()))
 }
@@ -220,7 +223,7 @@ impl Instance {
         vrs: &[u32],
         out: &mut [T],
         type_name: &str,
-        getter: fn(&Access) -> Option<fn(&Values) -> T>,
+        getter: fn(&Access) -> Option<Getter<T>>,
     ) -> Outcome {
         let mut reads_outputs = false;
         for &vr in vrs {
