@@ -11,6 +11,7 @@
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation C API over [`model::Simulation`] (one library, both
 //!   models), its model descriptions and FMU states.
 
+pub mod analysis;
 pub mod bearing;
 pub mod cli;
 pub mod fmi2;
