@@ -8,9 +8,11 @@
 //! - [`solver`]: the adaptive Dormand–Prince integrator with breakpoints and snapshot-able state.
 //! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
+//! - [`case_study`]: the chapter's eight cases simulated, analysed and reported (`bearing case-study`).
 
 pub mod analysis;
 pub mod bearing;
+pub mod case_study;
 pub mod cli;
 pub mod fmi2;
 pub mod model;

@@ -42,6 +42,12 @@ impl From<String> for AnalysisError {
     }
 }
 
+impl From<AnalysisError> for String {
+    fn from(e: AnalysisError) -> Self {
+        e.0
+    }
+}
+
 pub type AnalysisResult<T> = Result<T, AnalysisError>;
 
 /// A uniformly sampled real signal.

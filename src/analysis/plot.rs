@@ -413,6 +413,104 @@ pub fn plot_scalogram(path: &Path, c: &Cwt, fs: f64, title: &str) -> AnalysisRes
     render!(path, root => draw_scalogram(&root, c, fs, title))
 }
 
+/// One series of an x–y plot: points joined by a line (or markers only) with a legend label.
+#[derive(Debug, Clone)]
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    /// Join the points with a line (else markers only).
+    pub line: bool,
+    /// Draw a circle at every point.
+    pub markers: bool,
+}
+
+fn draw_xy<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    series: &[Series],
+) -> R
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let all = series.iter().flat_map(|s| s.points.iter());
+    let (x0, x1, y0, y1) = all.fold(
+        (f64::INFINITY, f64::NEG_INFINITY, 0.0f64, f64::NEG_INFINITY),
+        |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+    );
+    let pad = 0.08 * (x1 - x0).abs().max(f64::MIN_POSITIVE);
+    let (x0, x1) = span(x0 - pad, x1 + pad);
+    let (y0, y1) = span(y0, y1 * 1.12);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let xr = x1.abs().max(x0.abs());
+    let yr = y1.abs().max(y0.abs());
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| tick(*v, xr))
+        .y_label_formatter(&|v| tick(*v, yr))
+        .light_line_style(WHITE)
+        .draw()?;
+    let palette = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+        RGBColor(255, 127, 14),
+    ];
+    for (i, s) in series.iter().enumerate() {
+        let c = palette[i % palette.len()];
+        let style = ShapeStyle::from(c).stroke_width(2);
+        if s.line {
+            chart
+                .draw_series(LineSeries::new(s.points.clone(), style))?
+                .label(s.label.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        }
+        if s.markers {
+            let a =
+                chart.draw_series(s.points.iter().map(move |p| Circle::new(*p, 5, c.filled())))?;
+            if !s.line {
+                a.label(s.label.clone())
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .draw()?;
+    Ok(())
+}
+
+/// An x–y plot of a few labelled series (lines and/or markers) with a legend.
+pub fn plot_xy(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    series: &[Series],
+) -> AnalysisResult<()> {
+    if series.iter().all(|s| s.points.is_empty()) {
+        return Err(AnalysisError(format!(
+            "{}: nothing to plot",
+            path.display()
+        )));
+    }
+    render!(path, root => draw_xy(&root, title, x_desc, y_desc, series))
+}
+
 fn draw_kurtogram<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     k: &Kurtogram,

@@ -28,6 +28,8 @@ enum Command {
     Cwt(cwt::CwtArgs),
     /// Automatic bearing diagnosis with evidence.
     Diagnose(diagnose::DiagnoseArgs),
+    /// The chapter's case study: eight cases simulated, analysed and reported (HTML, Markdown, JSON).
+    CaseStudy(cli::case_study::Args),
 }
 
 fn run(command: Command) -> CliResult {
@@ -38,6 +40,7 @@ fn run(command: Command) -> CliResult {
         Command::Kurtogram(a) => kurtogram::run(a),
         Command::Cwt(a) => cwt::run(a),
         Command::Diagnose(a) => diagnose::run(a),
+        Command::CaseStudy(a) => cli::case_study::run(a),
     }
 }
 

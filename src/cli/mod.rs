@@ -2,6 +2,7 @@
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
 pub mod atomic_file;
+pub mod case_study;
 pub mod cwt;
 pub mod diagnose;
 pub mod envelope;

@@ -1,0 +1,534 @@
+//! The chapter's case study in one call: the eight cases of Table 3.2 simulated with the default
+//! parameters (MODEL.md §5: slip on, seed 0), each analysed as the chapter does (time signal, FFT,
+//! envelope, sym12 scalogram and its burst interval T), plus the entry–exit interval of the spall
+//! passage, the Tables 3.3/3.4 analogues, the severity trend and the differences from the chapter.
+//!
+//! - [`measure`]: the readings on one signal (lines, burst interval, entry–exit interval).
+//! - [`chapter`]: the chapter's published numbers, quoted as data with their source.
+//! - [`report`]: `summary.json`, `report.md`, `index.html` and the figures.
+//!
+//! Every number in the outputs comes from the runs, except the quoted chapter values.
+
+pub mod chapter;
+pub mod measure;
+pub mod report;
+
+use crate::analysis::Spectrum;
+use crate::analysis::diagnose::{DiagnoseOptions, diagnose};
+use crate::analysis::indicators::indicators;
+use crate::analysis::plot::{Marker, plot_scalogram, plot_signal, plot_spectrum};
+use crate::analysis::wavelet::{CwtOptions, Wavelet, cwt};
+use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
+use crate::model::cases::{CASES, Case, preset};
+use crate::model::driver::{RunSpec, SpeedProfile};
+use crate::model::{Inputs, ModelKind, Params, Simulation, Values};
+use measure::{BurstInterval, EntryExit, LineReading};
+use serde::Serialize;
+use std::f64::consts::TAU;
+use std::path::Path;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The start-up transient is left out of every reading (MODEL.md §2: judge signals after 50 ms).
+pub const SETTLE_S: f64 = 0.05;
+/// Shaft turns shown in the time-signal and scalogram figures.
+pub const TURNS_SHOWN: f64 = 4.0;
+/// Highest frequency shown in the FFT and envelope figures (Hz).
+pub const SPECTRUM_F_MAX_HZ: f64 = 600.0;
+
+/// How to run the study.
+#[derive(Debug, Clone)]
+pub struct StudyOptions {
+    /// Simulated time per case (s), including the [`SETTLE_S`] left out.
+    pub duration_s: f64,
+    pub sample_rate_hz: f64,
+    /// Cases simulated at once.
+    pub threads: usize,
+}
+
+impl Default for StudyOptions {
+    fn default() -> Self {
+        StudyOptions {
+            duration_s: 1.0,
+            sample_rate_hz: 51200.0,
+            threads: 2,
+        }
+    }
+}
+
+/// What every case shares: the bearing, its frequencies at the run's speed and the resonance band.
+#[derive(Debug, Clone, Serialize)]
+pub struct Setting {
+    pub duration_s: f64,
+    pub sample_rate_hz: f64,
+    pub settle_s: f64,
+    pub shaft_hz: f64,
+    pub load_y_n: f64,
+    pub preset: &'static str,
+    pub slip_amplitude_rad: f64,
+    pub slip_seed: i32,
+    pub sensor_noise_rms_m_s2: f64,
+    pub rel_tol: f64,
+    pub max_step_s: f64,
+    pub contact_stiffness_n_per_m1_5: f64,
+    pub frequencies_hz: Frequencies,
+    /// Linearised modes of the healthy rig at t = 0 (damped, Hz).
+    pub modes_hz: Vec<f64>,
+    /// The resonator mode (the highest damped mode) and the band followed around it.
+    pub resonance_hz: f64,
+    pub band_hz: [f64; 2],
+    #[serde(skip)]
+    pub geometry: BearingGeometry,
+    #[serde(skip)]
+    pub params: Params,
+}
+
+/// Characteristic frequencies at the run's shaft speed (eq. 3.27, MODEL.md §6).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Frequencies {
+    pub ftf: f64,
+    pub bpfo: f64,
+    pub bpfi: f64,
+    pub bsf: f64,
+    pub two_bsf: f64,
+}
+
+impl From<DefectFrequencies> for Frequencies {
+    fn from(f: DefectFrequencies) -> Self {
+        Frequencies {
+            ftf: f.ftf,
+            bpfo: f.bpfo,
+            bpfi: f.bpfi,
+            bsf: f.bsf,
+            two_bsf: 2.0 * f.bsf,
+        }
+    }
+}
+
+impl Setting {
+    pub fn new(opts: &StudyOptions) -> Result<Setting, String> {
+        if !(opts.duration_s.is_finite() && opts.duration_s >= SETTLE_S + 0.25) {
+            return Err(format!(
+                "--duration {} is invalid: the study needs at least {} s (the first {SETTLE_S} s are the start-up transient)",
+                opts.duration_s,
+                SETTLE_S + 0.25
+            ));
+        }
+        if !(opts.sample_rate_hz.is_finite() && opts.sample_rate_hz >= 40_000.0) {
+            return Err(format!(
+                "sample rate {} Hz is too low: the resonance near 15 kHz needs at least 40 kHz",
+                opts.sample_rate_hz
+            ));
+        }
+        let params = preset("default").expect("the default preset exists");
+        let inputs = Inputs::default();
+        let sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None)
+            .map_err(|e| e.0)?;
+        let geometry = *sim.geometry();
+        let shaft_hz = inputs.shaft_speed_rad_s / TAU;
+        let (_, damped) = sim.linear_modes(&inputs);
+        let resonance = damped.iter().copied().fold(0.0, f64::max);
+        let band = [
+            resonance * 2.0 / 3.0,
+            (resonance * 4.0 / 3.0).min(0.475 * opts.sample_rate_hz),
+        ];
+        Ok(Setting {
+            duration_s: opts.duration_s,
+            sample_rate_hz: opts.sample_rate_hz,
+            settle_s: SETTLE_S,
+            shaft_hz,
+            load_y_n: inputs.load_y_n,
+            preset: "default",
+            slip_amplitude_rad: params.slip_amplitude_rad,
+            slip_seed: params.slip_seed,
+            sensor_noise_rms_m_s2: params.noise_rms_m_per_s2,
+            rel_tol: params.rel_tol,
+            max_step_s: params.max_step_s,
+            contact_stiffness_n_per_m1_5: sim.contact_stiffness(),
+            frequencies_hz: geometry.defect_frequencies(shaft_hz).into(),
+            modes_hz: damped,
+            resonance_hz: resonance,
+            band_hz: band,
+            geometry,
+            params,
+        })
+    }
+
+    /// The spall passage time W / (r_o ω_c) (MODEL.md §4; the same on the inner race).
+    pub fn race_passage_s(&self, width_m: f64) -> f64 {
+        width_m / (self.geometry.outer_race_radius_m() * TAU * self.frequencies_hz.ftf)
+    }
+
+    /// Lags searched for the burst interval T: from [`measure::MIN_LAG_S`] to
+    /// [`measure::MAX_LAG_PERIODS`] times the longest strike period (1/BSF here).
+    pub fn lag_range_s(&self) -> (f64, f64) {
+        let f = &self.frequencies_hz;
+        (
+            measure::MIN_LAG_S,
+            measure::MAX_LAG_PERIODS / f.bsf.min(f.bpfo).min(f.bpfi),
+        )
+    }
+
+    /// The passage time of a ball spall over a race: W / (R_b ω_spin), ω_spin = 2π·BSF.
+    pub fn ball_passage_s(&self, width_m: f64) -> f64 {
+        width_m / (self.geometry.ball_radius_m() * TAU * self.frequencies_hz.bsf)
+    }
+}
+
+/// The fault family a case is judged by.
+pub fn location_name(location: i32) -> &'static str {
+    match location {
+        1 => "outer_race",
+        2 => "inner_race",
+        3 => "ball",
+        _ => "none",
+    }
+}
+
+/// A labelled spectral reading.
+#[derive(Debug, Clone, Serialize)]
+pub struct Labelled {
+    pub label: String,
+    #[serde(flatten)]
+    pub line: LineReading,
+}
+
+/// Time-domain severity indicators of the analysed window.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Severity {
+    pub rms_m_s2: f64,
+    pub peak_m_s2: f64,
+    pub crest_factor: f64,
+    pub kurtosis: f64,
+}
+
+/// Everything measured on one case.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaseResult {
+    pub name: &'static str,
+    pub location: &'static str,
+    pub width_m: f64,
+    pub depth_m: f64,
+    /// The line the case is judged by: BPFO (healthy and outer race), BPFI, or 2·BSF (ball).
+    pub fault_line_label: &'static str,
+    /// That line in the envelope spectrum of the resonance band.
+    pub envelope_line: LineReading,
+    /// That line in the raw FFT of sensor.ay (the chapter's Table 3.4 reading).
+    pub fft_line: LineReading,
+    /// Further envelope lines: harmonics, and sidebands where the fault has them.
+    pub envelope_lines: Vec<Labelled>,
+    /// The BPFO line of the envelope spectrum whatever the case (m/s²): the healthy check.
+    pub envelope_bpfo_m_s2: f64,
+    pub severity: Severity,
+    pub burst_interval: BurstInterval,
+    /// From the per-ball loads; `None` for the healthy bearing.
+    pub entry_exit: Option<EntryExit>,
+    /// `bearing diagnose`'s verdict on the same window (`None` when the window is shorter than
+    /// the 8 cage periods it needs).
+    pub verdict: Option<&'static str>,
+}
+
+/// The lines marked in the FFT and envelope figures: BPFO, BPFI and 2·BSF with two harmonics,
+/// and BSF.
+pub fn markers(f: &Frequencies) -> Vec<Marker> {
+    let mut m = Vec::new();
+    for (name, base) in [("BPFO", f.bpfo), ("BPFI", f.bpfi), ("2×BSF", f.two_bsf)] {
+        for k in 1..=3 {
+            m.push(Marker {
+                label: format!("{name} {k}x"),
+                frequency_hz: k as f64 * base,
+                half_width_hz: measure::LINE_SEARCH * k as f64 * base,
+            });
+        }
+    }
+    m.push(Marker {
+        label: "BSF".into(),
+        frequency_hz: f.bsf,
+        half_width_hz: measure::LINE_SEARCH * f.bsf,
+    });
+    m
+}
+
+/// The simulated signals of one case.
+pub struct CaseSignals {
+    /// sensor.ay after [`SETTLE_S`].
+    pub ay: Vec<f64>,
+    /// Per-ball loads after [`SETTLE_S`], `loads[k * n_balls + j]`.
+    pub loads: Vec<f64>,
+    pub n_balls: usize,
+}
+
+/// Simulates one case; `tick(samples)` reports progress.
+pub fn simulate(
+    setting: &Setting,
+    case: &Case,
+    tick: &(dyn Fn(u64) + Sync),
+) -> Result<CaseSignals, String> {
+    let mut params = setting.params.clone();
+    case.apply(&mut params);
+    let spec = RunSpec {
+        values: Values {
+            params,
+            inputs: Inputs::default(),
+            outputs: Default::default(),
+        },
+        duration_s: setting.duration_s,
+        sample_rate_hz: setting.sample_rate_hz,
+        input_table: None,
+        speed_profile: SpeedProfile::Constant,
+    };
+    let skip = (SETTLE_S * setting.sample_rate_hz).round() as u64;
+    let n = (spec.samples() + 1 - skip) as usize;
+    let n_balls = setting.geometry.n_balls;
+    let mut ay = Vec::with_capacity(n);
+    let mut loads = Vec::with_capacity(n * n_balls);
+    spec.run(|k, _t, sim: &Simulation, inputs: &Inputs| {
+        if k >= skip {
+            ay.push(sim.outputs(inputs).sensor_ay);
+            loads.extend(sim.ball_loads(inputs));
+        }
+        if k % 4096 == 4095 {
+            tick(4096);
+        }
+        Ok::<(), String>(())
+    })
+    .map_err(|e| format!("case {}: {e}", case.name))?;
+    Ok(CaseSignals { ay, loads, n_balls })
+}
+
+/// Figure file names of a case, beside index.html.
+pub fn figure_names(case: &str) -> [String; 4] {
+    ["signal", "fft", "envelope", "scalogram"].map(|k| format!("{case}_{k}.png"))
+}
+
+/// Analyses one case and draws its four figures into `dir`.
+pub fn analyse(
+    setting: &Setting,
+    case: &'static Case,
+    sig: &CaseSignals,
+    dir: &Path,
+) -> Result<CaseResult, String> {
+    let fs = setting.sample_rate_hz;
+    let f = setting.frequencies_hz;
+    let x = &sig.ay;
+    let band = (setting.band_hz[0], setting.band_hz[1]);
+    let fft = measure::fft_spectrum(x, fs)?;
+    let env = measure::envelope(x, fs, band)?;
+    let res = fs / x.len() as f64;
+    let line = |s: &Spectrum, f_hz: f64| measure::line(s, f_hz, res);
+    let (label, base) = match case.fault_location {
+        2 => ("BPFI", f.bpfi),
+        3 => ("2×BSF", f.two_bsf),
+        _ => ("BPFO", f.bpfo),
+    };
+    let envelope_line = line(&env, base);
+    let fft_line = line(&fft, base);
+    let mut extra: Vec<(String, f64)> = (2..=3)
+        .map(|k| {
+            (
+                format!("{label} {k}x"),
+                k as f64 * envelope_line.detected_hz,
+            )
+        })
+        .collect();
+    match case.fault_location {
+        2 => {
+            extra.push((
+                "BPFI-fs".into(),
+                envelope_line.detected_hz - setting.shaft_hz,
+            ));
+            extra.push((
+                "BPFI+fs".into(),
+                envelope_line.detected_hz + setting.shaft_hz,
+            ));
+            extra.push(("fs".into(), setting.shaft_hz));
+        }
+        3 => {
+            extra.push(("2×BSF-FTF".into(), envelope_line.detected_hz - f.ftf));
+            extra.push(("2×BSF+FTF".into(), envelope_line.detected_hz + f.ftf));
+            extra.push(("BSF".into(), f.bsf));
+            extra.push(("FTF".into(), f.ftf));
+        }
+        _ => {}
+    }
+    let envelope_lines = extra
+        .into_iter()
+        .map(|(label, hz)| Labelled {
+            label,
+            line: line(&env, hz),
+        })
+        .collect();
+    let ind = indicators(x);
+    let candidates: Vec<(String, f64)> = match case.fault_location {
+        2 => vec![("1/BPFI".into(), 1.0 / f.bpfi)],
+        3 => vec![
+            ("1/(2·BSF)".into(), 1.0 / f.two_bsf),
+            ("1/BSF".into(), 1.0 / f.bsf),
+        ],
+        _ => vec![("1/BPFO".into(), 1.0 / f.bpfo)],
+    };
+    let burst_interval = measure::burst_interval(x, fs, band, &candidates, setting.lag_range_s())?;
+    let entry_exit = match case.fault_location {
+        0 => None,
+        loc => {
+            let theory = if loc == 3 {
+                setting.ball_passage_s(case.width_m)
+            } else {
+                setting.race_passage_s(case.width_m)
+            };
+            let peak = sig.loads.iter().copied().fold(0.0, f64::max);
+            // Runs up to five times the expected passage: far below the unloaded half turn.
+            let runs = measure::unloaded_runs(
+                &sig.loads,
+                sig.n_balls,
+                0.05 * peak,
+                (5.0 * theory * fs).ceil() as usize,
+            );
+            measure::entry_exit(&runs, fs, theory)
+        }
+    };
+    // `diagnose` wants 8 cage periods to resolve the FTF sidebands; shorter runs get no verdict.
+    let verdict = if x.len() as f64 / fs * f.ftf >= 8.0 {
+        let d = diagnose(
+            x,
+            fs,
+            &setting.geometry,
+            setting.shaft_hz,
+            &DiagnoseOptions::default(),
+        )
+        .map_err(|e| format!("case {}: {e}", case.name))?;
+        Some(d.verdict.as_str())
+    } else {
+        None
+    };
+    draw_case(setting, case, x, &fft, &env, dir)?;
+    Ok(CaseResult {
+        name: case.name,
+        location: location_name(case.fault_location),
+        width_m: case.width_m,
+        depth_m: case.depth_m,
+        fault_line_label: label,
+        envelope_line,
+        fft_line,
+        envelope_lines,
+        envelope_bpfo_m_s2: line(&env, f.bpfo).amplitude_m_s2,
+        severity: Severity {
+            rms_m_s2: ind.rms,
+            peak_m_s2: ind.peak,
+            crest_factor: ind.crest_factor,
+            kurtosis: ind.kurtosis,
+        },
+        burst_interval,
+        entry_exit,
+        verdict,
+    })
+}
+
+fn draw_case(
+    setting: &Setting,
+    case: &Case,
+    x: &[f64],
+    fft: &Spectrum,
+    env: &Spectrum,
+    dir: &Path,
+) -> Result<(), String> {
+    let fs = setting.sample_rate_hz;
+    let shown = ((TURNS_SHOWN / setting.shaft_hz) * fs).round() as usize;
+    let window = &x[..shown.min(x.len())];
+    let t1 = SETTLE_S + window.len() as f64 / fs;
+    let names = figure_names(case.name);
+    let marks = markers(&setting.frequencies_hz);
+    plot_signal(
+        &dir.join(&names[0]),
+        window,
+        fs,
+        &format!(
+            "{}: sensor.ay, t = {SETTLE_S:.3}–{t1:.3} s ({TURNS_SHOWN} shaft turns; axis from {SETTLE_S} s)",
+            case.name
+        ),
+        "acceleration (m/s²)",
+    )?;
+    plot_spectrum(
+        &dir.join(&names[1]),
+        fft,
+        &format!(
+            "{}: FFT of sensor.ay (Hann, {:.2} s)",
+            case.name,
+            x.len() as f64 / fs
+        ),
+        "amplitude (m/s²)",
+        &marks,
+        SPECTRUM_F_MAX_HZ,
+    )?;
+    plot_spectrum(
+        &dir.join(&names[2]),
+        env,
+        &format!(
+            "{}: envelope spectrum, band {:.0}–{:.0} Hz",
+            case.name, setting.band_hz[0], setting.band_hz[1]
+        ),
+        "envelope amplitude (m/s²)",
+        &marks,
+        SPECTRUM_F_MAX_HZ,
+    )?;
+    let scales = measure::sym12_scales(fs, 1000.0, 0.47 * fs, 40)?;
+    let c = cwt(window, fs, Wavelet::Sym12, &scales, &CwtOptions::default())?;
+    plot_scalogram(
+        &dir.join(&names[3]),
+        &c,
+        fs,
+        &format!(
+            "{}: sym12 scalogram of sensor.ay (time axis from {SETTLE_S} s)",
+            case.name
+        ),
+    )?;
+    Ok(())
+}
+
+/// Runs every case of Table 3.2 (in table order), `threads` at a time; `tick` reports progress
+/// in samples (simulation) and `analysis_weight` per analysed case.
+pub fn run_cases(
+    setting: &Setting,
+    opts: &StudyOptions,
+    dir: &Path,
+    tick: &(dyn Fn(u64) + Sync),
+    analysis_weight: u64,
+) -> Result<Vec<CaseResult>, String> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<CaseResult, String>>>> =
+        Mutex::new((0..CASES.len()).map(|_| None).collect());
+    std::thread::scope(|s| {
+        for _ in 0..opts.threads.clamp(1, CASES.len()) {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= CASES.len() {
+                        break;
+                    }
+                    let case = &CASES[i];
+                    let r = simulate(setting, case, tick).and_then(|sig| {
+                        let r = analyse(setting, case, &sig, dir);
+                        tick(analysis_weight);
+                        r
+                    });
+                    let failed = r.is_err();
+                    results.lock().expect("no worker panicked")[i] = Some(r);
+                    if failed {
+                        // Let the other worker finish its case; take no new one.
+                        next.store(CASES.len(), Ordering::Relaxed);
+                    }
+                }
+            });
+        }
+    });
+    let all = results.into_inner().expect("no worker panicked");
+    if let Some(Some(Err(e))) = all.iter().find(|r| matches!(r, Some(Err(_)))) {
+        return Err(e.clone());
+    }
+    all.into_iter()
+        .map(|r| {
+            r.and_then(Result::ok)
+                .ok_or_else(|| "a case was not run".to_string())
+        })
+        .collect()
+}

@@ -1,0 +1,816 @@
+//! The study's outputs: `summary.json` (numbers only: no timestamps, no paths), and one document
+//! rendered twice, as `report.md` and as a self-contained `index.html`, with the figures beside.
+
+use super::chapter::{self, CwtReading, Table33, Table34Row};
+use super::measure::LineReading;
+use super::{CaseResult, Setting, figure_names};
+use crate::analysis::io::write_atomic;
+use crate::analysis::plot::{Series, plot_xy};
+use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
+use crate::model::cases::preset;
+use crate::model::{Inputs, ModelKind, Simulation};
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::path::Path;
+
+/// One row of the Table 3.3 analogue.
+#[derive(Debug, Clone, Serialize)]
+pub struct Table33Row {
+    pub line: &'static str,
+    pub theory_hz: f64,
+    /// The chapter's Table 3.3 value, where it gives one.
+    pub chapter_hz: Option<f64>,
+    /// The cases the line was read in, and the detected frequency in each.
+    pub cases: Vec<&'static str>,
+    pub detected_hz: Vec<f64>,
+    /// Line over its local floor in each case (≥ 5: distinct).
+    pub strength: Vec<f64>,
+    pub max_relative_error: f64,
+}
+
+/// Severity against spall width for one race.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrendSeries {
+    pub cases: Vec<&'static str>,
+    pub widths_m: Vec<f64>,
+    pub envelope_amplitude_m_s2: Vec<f64>,
+    pub fft_amplitude_m_s2: Vec<f64>,
+    pub rms_m_s2: Vec<f64>,
+    pub kurtosis: Vec<f64>,
+    pub entry_exit_s: Vec<f64>,
+    /// W / (r_o ω_c).
+    pub passage_theory_s: Vec<f64>,
+    pub burst_interval_s: Vec<f64>,
+    pub envelope_amplitude_rises: bool,
+    pub fft_amplitude_rises: bool,
+    pub rms_rises: bool,
+    pub entry_exit_rises: bool,
+    /// Largest relative spread of T over the three sizes.
+    pub burst_interval_spread: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Trend {
+    pub outer_race: TrendSeries,
+    pub inner_race: TrendSeries,
+}
+
+/// One place where the model departs from the chapter, as facts.
+#[derive(Debug, Clone, Serialize)]
+pub struct Difference {
+    pub topic: &'static str,
+    pub chapter: String,
+    pub used: String,
+    pub consequence: String,
+}
+
+/// The chapter's numbers, as quoted.
+#[derive(Debug, Clone, Serialize)]
+pub struct ChapterQuotes {
+    pub source: &'static str,
+    pub table_3_3: Table33,
+    pub table_3_4: Vec<Table34Row>,
+    pub cwt_intervals: Vec<CwtReading>,
+}
+
+/// Everything `summary.json` holds.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub setting: Setting,
+    pub cases: Vec<CaseResult>,
+    pub table_3_3: Vec<Table33Row>,
+    pub trend: Trend,
+    pub differences_from_chapter: Vec<Difference>,
+    pub chapter: ChapterQuotes,
+}
+
+fn find<'a>(cases: &'a [CaseResult], name: &str) -> &'a CaseResult {
+    cases
+        .iter()
+        .find(|c| c.name == name)
+        .unwrap_or_else(|| panic!("case {name} is in Table 3.2"))
+}
+
+fn rising(v: &[f64]) -> bool {
+    v.windows(2).all(|w| w[1] > w[0])
+}
+
+fn extra_line(c: &CaseResult, label: &str) -> (&'static str, LineReading) {
+    let l = c
+        .envelope_lines
+        .iter()
+        .find(|l| l.label == label)
+        .unwrap_or_else(|| panic!("{} has an envelope line {label}", c.name));
+    (c.name, l.line)
+}
+
+fn table_3_3(s: &Setting, cases: &[CaseResult]) -> Vec<Table33Row> {
+    let f = s.frequencies_hz;
+    let ball = find(cases, "BALL");
+    let fault = |names: [&str; 3]| {
+        names
+            .map(|n| {
+                let c = find(cases, n);
+                (c.name, c.envelope_line)
+            })
+            .to_vec()
+    };
+    let rows: [(&str, f64, Option<f64>, Vec<(&'static str, LineReading)>); 5] = [
+        ("FTF", f.ftf, None, vec![extra_line(ball, "FTF")]),
+        (
+            "BPFO",
+            f.bpfo,
+            Some(chapter::TABLE_3_3.bpfo_hz),
+            fault(["OR1", "OR2", "OR3"]),
+        ),
+        (
+            "BPFI",
+            f.bpfi,
+            Some(chapter::TABLE_3_3.bpfi_hz),
+            fault(["IR1", "IR2", "IR3"]),
+        ),
+        (
+            "BSF",
+            f.bsf,
+            Some(chapter::TABLE_3_3.bsf_hz),
+            vec![extra_line(ball, "BSF")],
+        ),
+        (
+            "2×BSF",
+            f.two_bsf,
+            None,
+            vec![(ball.name, ball.envelope_line)],
+        ),
+    ];
+    rows.into_iter()
+        .map(|(line, theory, ch, det)| Table33Row {
+            line,
+            theory_hz: theory,
+            chapter_hz: ch,
+            cases: det.iter().map(|d| d.0).collect(),
+            detected_hz: det.iter().map(|d| d.1.detected_hz).collect(),
+            strength: det.iter().map(|d| d.1.strength).collect(),
+            max_relative_error: det
+                .iter()
+                .map(|d| d.1.relative_error.abs())
+                .fold(0.0, f64::max),
+        })
+        .collect()
+}
+
+fn trend_series(cases: &[CaseResult], names: [&'static str; 3]) -> TrendSeries {
+    let cs: Vec<&CaseResult> = names.iter().map(|n| find(cases, n)).collect();
+    let get = |g: &dyn Fn(&CaseResult) -> f64| cs.iter().map(|c| g(c)).collect::<Vec<f64>>();
+    let env = get(&|c| c.envelope_line.amplitude_m_s2);
+    let fft = get(&|c| c.fft_line.amplitude_m_s2);
+    let rms = get(&|c| c.severity.rms_m_s2);
+    let ee = get(&|c| c.entry_exit.map_or(f64::NAN, |e| e.measured_s));
+    let t = get(&|c| c.burst_interval.interval_s.unwrap_or(f64::NAN));
+    let t_mean = t.iter().sum::<f64>() / t.len() as f64;
+    TrendSeries {
+        cases: names.to_vec(),
+        widths_m: get(&|c| c.width_m),
+        envelope_amplitude_rises: rising(&env),
+        fft_amplitude_rises: rising(&fft),
+        rms_rises: rising(&rms),
+        entry_exit_rises: rising(&ee),
+        burst_interval_spread: t
+            .iter()
+            .map(|v| ((v - t_mean) / t_mean).abs())
+            .fold(0.0, f64::max),
+        envelope_amplitude_m_s2: env,
+        fft_amplitude_m_s2: fft,
+        rms_m_s2: rms,
+        kurtosis: get(&|c| c.severity.kurtosis),
+        entry_exit_s: ee,
+        passage_theory_s: get(&|c| c.entry_exit.map_or(f64::NAN, |e| e.theory_s)),
+        burst_interval_s: t,
+    }
+}
+
+fn yes_no(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
+
+fn differences(
+    s: &Setting,
+    cases: &[CaseResult],
+    trend: &Trend,
+) -> Result<Vec<Difference>, String> {
+    let c31 = &chapter::TABLE_3_1;
+    let chapter_params = preset("chapter").expect("the chapter preset exists");
+    let sim = Simulation::new(
+        ModelKind::RollingBearing,
+        &chapter_params,
+        &Inputs::default(),
+        0.0,
+        None,
+    )
+    .map_err(|e| e.0)?;
+    let chapter_resonance = sim
+        .linear_modes(&Inputs::default())
+        .1
+        .into_iter()
+        .fold(0.0, f64::max);
+    let alone = |k: f64, m: f64| (k / m).sqrt() / (2.0 * PI);
+    let p = &s.params;
+    let ball = Spall::new(
+        &s.geometry,
+        &SpallSpec {
+            location: FaultLocation::Ball(0),
+            width_m: find(cases, "BALL").width_m,
+            depth_m: find(cases, "BALL").depth_m,
+            angle_rad: p.fault_angle_rad,
+            profile: SpallProfile::Rectangular,
+        },
+    )
+    .expect("a ball spall");
+    let ball_t = &find(cases, "BALL").burst_interval;
+    let (or, ir) = (&trend.outer_race, &trend.inner_race);
+    Ok(vec![
+        Difference {
+            topic: "contact stiffness K",
+            chapter: format!("K_h = {:.3e} \"N/m\" (Table 3.1)", c31.contact_stiffness_printed),
+            used: format!(
+                "K = {:.4e} N/m^1.5 from geometry and material (Harris/Hamrock, MODEL.md §3)",
+                s.contact_stiffness_n_per_m1_5
+            ),
+            consequence: "the chapter's value is off by units (its formula in N/mm^1.5 with curvatures in 1/mm); as N/m^1.5 it would be 7.3e4 times too soft".into(),
+        },
+        Difference {
+            topic: "outer race (housing) stiffness",
+            chapter: format!("k_o = {:.3e} N/m", c31.outer_stiffness_n_per_m),
+            used: format!("k_o = {:.3e} N/m (read as N/mm)", p.outer.stiffness_n_per_m),
+            consequence: format!(
+                "√(k_o/m_o)/2π = {:.0} Hz instead of {:.0} Hz (the coupled housing modes are near 2 kHz)",
+                alone(p.outer.stiffness_n_per_m, p.outer.mass_kg),
+                alone(c31.outer_stiffness_n_per_m, p.outer.mass_kg)
+            ),
+        },
+        Difference {
+            topic: "unit resonator",
+            chapter: format!(
+                "k_r = {:.3e} N/m, c_r = {} N s/m: {:.0} Hz alone, {:.0} Hz on the housing (the `chapter` preset)",
+                c31.resonator_stiffness_n_per_m,
+                c31.resonator_damping_ns_per_m,
+                alone(c31.resonator_stiffness_n_per_m, p.resonator.mass_kg),
+                chapter_resonance
+            ),
+            used: format!(
+                "k_r = {:.4e} N/m, c_r = {} N s/m: resonance {:.0} Hz on the housing",
+                p.resonator.stiffness_n_per_m, p.resonator.damping_ns_per_m, s.resonance_hz
+            ),
+            consequence: format!(
+                "the intended 15 kHz resonance is kept; the envelope band is {:.0}–{:.0} Hz around it",
+                s.band_hz[0], s.band_hz[1]
+            ),
+        },
+        Difference {
+            topic: "ball spin frequency",
+            chapter: format!(
+                "BSF = {} Hz (Table 3.3); its simulated line {} Hz (Table 3.4)",
+                chapter::TABLE_3_3.bsf_hz,
+                chapter::table_3_4("BALL").map_or(f64::NAN, |r| r.simulated_hz)
+            ),
+            used: format!(
+                "BSF = {:.3} Hz from eq. 3.27(c) with the chapter's geometry; the ball line is 2×BSF = {:.3} Hz",
+                s.frequencies_hz.bsf, s.frequencies_hz.two_bsf
+            ),
+            consequence: format!(
+                "57.438 is a typo: eq. 3.27(c) gives {:.3} Hz; 58.59 Hz is {:.0} × 1.953125 Hz, the bin nearest {:.2} Hz on the grid of a 0.512 s record (MODEL.md §6)",
+                s.frequencies_hz.bsf,
+                (s.frequencies_hz.bsf * 0.512).round(),
+                s.frequencies_hz.bsf
+            ),
+        },
+        Difference {
+            topic: "ball-fault switch (eq. 3.20)",
+            chapter: "garbled: its outer-race depth exceeds the inner one, against its own text".into(),
+            used: format!(
+                "spall faces the inner race at spin angle 0 and the outer at π, each within ±{:.4} rad; depths felt min(D, C_dr + C_di) = {:.2} µm (inner), min(D, C_dr − C_do) = {:.2} µm (outer)",
+                ball.half_angle,
+                ball.depth_inner_m * 1e6,
+                ball.depth_outer_m * 1e6
+            ),
+            consequence: match (&ball_t.matches, ball_t.interval_s) {
+                (Some(m), Some(t)) => format!(
+                    "the ball's bursts repeat at T = {:.2} ms, nearest {m} (the chapter reads {:.1} ms)",
+                    t * 1e3,
+                    chapter::cwt_reading("BALL").map_or(f64::NAN, |r| r.simulated_s * 1e3)
+                ),
+                _ => "no burst period found in the ball case".into(),
+            },
+        },
+        Difference {
+            topic: "slip",
+            chapter: format!(
+                "φ_slip of {}–{} rad drawn with rand inside the equations of motion",
+                c31.slip_range_rad.0, c31.slip_range_rad.1
+            ),
+            used: format!(
+                "φ_slip = {} rad, seed {}: each ball redrawn once per cage turn on the unloaded side (ChaCha8)",
+                s.slip_amplitude_rad, s.slip_seed
+            ),
+            consequence: "deterministic and repeatable: two runs give identical numbers".into(),
+        },
+        Difference {
+            topic: "shaft speed",
+            chapter: format!("\"ω_s = {} rad/s²\"", c31.shaft_speed_printed),
+            used: format!("ω_s = 2π·{} rad/s (1500 rpm)", s.shaft_hz),
+            consequence: "unit slip: Table 3.3 is at 1500 rpm".into(),
+        },
+        Difference {
+            topic: "severity trend (amplitude)",
+            chapter: format!("\"{}\" (§3.4.2, Table 3.4)", chapter::AMPLITUDE_CLAIM),
+            used: format!(
+                "envelope line amplitude rises with W: outer {} ({}), inner {} ({}); raw FFT line: outer {}, inner {}; RMS: outer {}, inner {}",
+                yes_no(or.envelope_amplitude_rises),
+                fmt_list(&or.envelope_amplitude_m_s2),
+                yes_no(ir.envelope_amplitude_rises),
+                fmt_list(&ir.envelope_amplitude_m_s2),
+                yes_no(or.fft_amplitude_rises),
+                yes_no(ir.fft_amplitude_rises),
+                yes_no(or.rms_rises),
+                yes_no(ir.rms_rises)
+            ),
+            consequence: if or.envelope_amplitude_rises && ir.envelope_amplitude_rises {
+                "agrees with the chapter's claim in the envelope spectrum".into()
+            } else {
+                "does not agree with the chapter's claim in every case: see the trend table".into()
+            },
+        },
+        Difference {
+            topic: "severity trend (CWT interval)",
+            chapter: format!("\"{}\" (§3.4.2), yet T1 = T2 = T3", chapter::INTERVAL_CLAIM),
+            used: format!(
+                "burst interval T varies by at most {:.2} % (outer) and {:.2} % (inner) over the sizes; the entry–exit interval rises with W: outer {}, inner {}",
+                or.burst_interval_spread * 100.0,
+                ir.burst_interval_spread * 100.0,
+                yes_no(or.entry_exit_rises),
+                yes_no(ir.entry_exit_rises)
+            ),
+            consequence: "T is set by kinematics (1/BPFO, 1/BPFI); what grows with the fault is the entry–exit interval W/(r_o ω_c) inside each burst".into(),
+        },
+    ])
+}
+
+fn fmt_list(v: &[f64]) -> String {
+    v.iter().map(|x| sig(*x)).collect::<Vec<_>>().join(" → ")
+}
+
+/// Assembles the summary from the case results.
+pub fn summary(setting: Setting, cases: Vec<CaseResult>) -> Result<Summary, String> {
+    let trend = Trend {
+        outer_race: trend_series(&cases, ["OR1", "OR2", "OR3"]),
+        inner_race: trend_series(&cases, ["IR1", "IR2", "IR3"]),
+    };
+    let differences_from_chapter = differences(&setting, &cases, &trend)?;
+    Ok(Summary {
+        table_3_3: table_3_3(&setting, &cases),
+        trend,
+        differences_from_chapter,
+        chapter: ChapterQuotes {
+            source: chapter::SOURCE,
+            table_3_3: chapter::TABLE_3_3,
+            table_3_4: chapter::TABLE_3_4.to_vec(),
+            cwt_intervals: chapter::CWT_READINGS.to_vec(),
+        },
+        setting,
+        cases,
+    })
+}
+
+/// The trend figures: line amplitude vs W, and entry–exit interval vs W/(r_o ω_c).
+pub const TREND_FIGURES: [&str; 2] = ["trend_amplitude.png", "trend_interval.png"];
+
+pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
+    let mm = |v: &[f64]| v.iter().map(|w| w * 1e3).collect::<Vec<_>>();
+    let pts = |x: &[f64], y: &[f64]| x.iter().copied().zip(y.iter().copied()).collect::<Vec<_>>();
+    let (or, ir) = (&s.trend.outer_race, &s.trend.inner_race);
+    let series = |label: &str, points: Vec<(f64, f64)>| Series {
+        label: label.into(),
+        points,
+        line: true,
+        markers: true,
+    };
+    plot_xy(
+        &dir.join(TREND_FIGURES[0]),
+        "Fault-line amplitude (envelope spectrum) against spall width",
+        "spall width W (mm)",
+        "envelope line amplitude (m/s²)",
+        &[
+            series(
+                "outer race, BPFO (OR1–OR3)",
+                pts(&mm(&or.widths_m), &or.envelope_amplitude_m_s2),
+            ),
+            series(
+                "inner race, BPFI (IR1–IR3)",
+                pts(&mm(&ir.widths_m), &ir.envelope_amplitude_m_s2),
+            ),
+        ],
+    )?;
+    let ms = |v: &[f64]| v.iter().map(|t| t * 1e3).collect::<Vec<_>>();
+    let lo = or
+        .passage_theory_s
+        .iter()
+        .chain(&ir.passage_theory_s)
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let hi = or
+        .passage_theory_s
+        .iter()
+        .chain(&ir.passage_theory_s)
+        .copied()
+        .fold(0.0, f64::max);
+    plot_xy(
+        &dir.join(TREND_FIGURES[1]),
+        "Entry–exit interval (per-ball loads) against W/(r_o ω_c)",
+        "W / (r_o ω_c) (ms)",
+        "measured entry–exit interval (ms)",
+        &[
+            series(
+                "outer race (OR1–OR3)",
+                pts(&ms(&or.passage_theory_s), &ms(&or.entry_exit_s)),
+            ),
+            series(
+                "inner race (IR1–IR3)",
+                pts(&ms(&ir.passage_theory_s), &ms(&ir.entry_exit_s)),
+            ),
+            Series {
+                label: "measured = W/(r_o ω_c)".into(),
+                points: vec![(lo * 1e3, lo * 1e3), (hi * 1e3, hi * 1e3)],
+                line: true,
+                markers: false,
+            },
+        ],
+    )?;
+    Ok(())
+}
+
+/// A block of the report; rendered to Markdown and to HTML alike.
+pub enum Block {
+    Heading(u8, String),
+    Para(String),
+    List(Vec<String>),
+    Table(Vec<String>, Vec<Vec<String>>),
+    /// Image file names side by side, with one caption.
+    Figures(Vec<String>, String),
+}
+
+/// Four significant digits: fixed notation for moderate magnitudes, else scientific.
+pub fn sig(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    if (-2..4).contains(&e) {
+        let digits = (3 - e).max(0) as usize;
+        format!("{x:.digits$}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+fn ms(v: f64) -> String {
+    format!("{:.3}", v * 1e3)
+}
+
+fn pct(v: f64) -> String {
+    format!("{:+.3} %", v * 100.0)
+}
+
+/// What the report says, in order.
+pub fn document(s: &Summary, version: &str) -> Vec<Block> {
+    use Block::*;
+    let st = &s.setting;
+    let mut d = vec![
+        Heading(1, "Case study: the chapter's eight bearing cases".into()),
+        Para(format!(
+            "Eight cases of the chapter's Table 3.2 simulated with the default parameters (MODEL.md §5) at {} Hz shaft speed, {} N load; each analysed as the chapter does — time signal, FFT, envelope spectrum and sym12 scalogram — plus the entry–exit interval of the spall passage. The chapter's own numbers are quoted with their source: {}.",
+            st.shaft_hz, st.load_y_n, chapter::SOURCE
+        )),
+        Heading(2, "Run".into()),
+        List(vec![
+            format!("code: bearing-fmu {version}"),
+            format!("reproduce: `bearing case-study --out DIR --duration {}`", st.duration_s),
+            format!(
+                "{} s simulated per case at {} Hz (sensor.ay), the first {} s (start-up transient) left out of every reading",
+                st.duration_s, st.sample_rate_hz, st.settle_s
+            ),
+            format!(
+                "preset `{}`; slip {} rad, seed {}; sensor noise {} m/s²; rel_tol {:e}, max step {:.4e} s",
+                st.preset, st.slip_amplitude_rad, st.slip_seed, st.sensor_noise_rms_m_s2, st.rel_tol, st.max_step_s
+            ),
+            format!(
+                "K = {:.4e} N/m^1.5; linearised modes (damped) {} Hz; envelope and CWT band {:.0}–{:.0} Hz around the resonance at {:.0} Hz",
+                st.contact_stiffness_n_per_m1_5,
+                st.modes_hz.iter().map(|m| format!("{m:.0}")).collect::<Vec<_>>().join(", "),
+                st.band_hz[0], st.band_hz[1], st.resonance_hz
+            ),
+        ]),
+        Heading(2, "Table 3.3 analogue: characteristic frequencies".into()),
+        Table(
+            ["line", "theory (Hz)", "chapter Table 3.3 (Hz)", "detected (Hz), case, strength", "max |error|"]
+                .map(String::from)
+                .to_vec(),
+            s.table_3_3
+                .iter()
+                .map(|r| {
+                    vec![
+                        r.line.into(),
+                        format!("{:.3}", r.theory_hz),
+                        r.chapter_hz.map_or("—".into(), |v| format!("{v}")),
+                        r.cases
+                            .iter()
+                            .zip(r.detected_hz.iter().zip(&r.strength))
+                            .map(|(c, (v, k))| format!("{v:.3} ({c}, {k:.1}×)"))
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                        format!("{:.3} %", r.max_relative_error * 100.0),
+                    ]
+                })
+                .collect(),
+        ),
+        Para("Detected lines are read in the envelope spectrum (FTF and BSF in the ball case: the cage carries the ball in and out of the load zone, and a difference between its inner- and outer-race strikes would show at BSF), each the largest peak within ±1 % of theory, refined by a parabola on a 4× zero-padded grid. Strength is the line over the median of the spectrum within ±15 % (the ±1 % window left out); below 5× a reading is no distinct line.".into()),
+        Heading(2, "Table 3.4 analogue: detected line, amplitude and severity".into()),
+        Table(
+            [
+                "case", "line", "envelope line (Hz)", "envelope amp. (m/s²)", "FFT amp. (m/s²)",
+                "chapter simulated", "chapter experimental", "RMS (m/s²)", "kurtosis", "crest factor", "diagnose verdict",
+            ]
+            .map(String::from)
+            .to_vec(),
+            s.cases
+                .iter()
+                .map(|c| {
+                    let q = chapter::table_3_4(c.name);
+                    vec![
+                        c.name.into(),
+                        c.fault_line_label.into(),
+                        format!("{:.3}", c.envelope_line.detected_hz),
+                        sig(c.envelope_line.amplitude_m_s2),
+                        sig(c.fft_line.amplitude_m_s2),
+                        q.map_or("—".into(), |r| format!("{} {} Hz, {} m/s²", r.line, r.simulated_hz, r.simulated_amplitude_m_s2)),
+                        q.map_or("—".into(), |r| format!("{} {} Hz, {} m/s²", r.line, r.experimental_hz, r.experimental_amplitude_m_s2)),
+                        sig(c.severity.rms_m_s2),
+                        format!("{:.2}", c.severity.kurtosis),
+                        format!("{:.2}", c.severity.crest_factor),
+                        c.verdict.unwrap_or("— (run too short)").into(),
+                    ]
+                })
+                .collect(),
+        ),
+        Para(format!(
+            "Chapter values quoted from its Table 3.4 ({}). Its amplitudes are raw FFT lines of an accelerometer; ours are far smaller in the raw FFT (the stiff housing passes little low-frequency motion, MODEL.md §4) and the fault shows in the envelope of the resonance band. The healthy bearing's BPFO envelope line is {:.3e} m/s², {:.3e} of OR1's.",
+            chapter::SOURCE,
+            find(&s.cases, "healthy").envelope_bpfo_m_s2,
+            find(&s.cases, "healthy").envelope_bpfo_m_s2 / find(&s.cases, "OR1").envelope_bpfo_m_s2
+        )),
+        Heading(2, "The chapter's CWT reading: burst interval T".into()),
+        Para(format!(
+            "T is the lag of the first autocorrelation peak of the sym12 band energy ({:.0}–{:.0} Hz, 12 scales summed) that reaches {} % of the highest peak between {:.1} and {:.1} ms ({} × 1/BSF, the slowest strike period: the shaft and cage turns modulate the bursts but are no interval between strikes).",
+            st.band_hz[0], st.band_hz[1], super::measure::PROMINENCE * 100.0,
+            st.lag_range_s().0 * 1e3, st.lag_range_s().1 * 1e3, super::measure::MAX_LAG_PERIODS
+        )),
+        Table(
+            ["case", "T measured (ms)", "compared with (ms)", "matches", "chapter simulated / experimental (ms, as printed)"]
+                .map(String::from)
+                .to_vec(),
+            s.cases
+                .iter()
+                .map(|c| {
+                    let b = &c.burst_interval;
+                    let q = chapter::cwt_reading(c.name);
+                    vec![
+                        c.name.into(),
+                        b.interval_s.map_or("—".into(), ms),
+                        b.candidates
+                            .iter()
+                            .map(|k| format!("{} = {} ({})", k.label, ms(k.period_s), pct(k.relative_error)))
+                            .collect::<Vec<_>>()
+                            .join("; "),
+                        b.matches.clone().unwrap_or_else(|| "—".into()),
+                        q.map_or("—".into(), |r| {
+                            format!("{} / {} ({}: {})", ms(r.simulated_printed_s), ms(r.experimental_printed_s), r.figure, r.note)
+                        }),
+                    ]
+                })
+                .collect(),
+        ),
+        Heading(2, "Severity trend".into()),
+        Table(
+            ["case", "W (mm)", "envelope amp. (m/s²)", "RMS (m/s²)", "kurtosis", "entry–exit (ms)", "W/(r_o ω_c) (ms)", "error", "passages"]
+                .map(String::from)
+                .to_vec(),
+            s.cases
+                .iter()
+                .filter(|c| c.entry_exit.is_some())
+                .map(|c| {
+                    let e = c.entry_exit.expect("filtered");
+                    vec![
+                        c.name.into(),
+                        format!("{}", c.width_m * 1e3),
+                        sig(c.envelope_line.amplitude_m_s2),
+                        sig(c.severity.rms_m_s2),
+                        format!("{:.2}", c.severity.kurtosis),
+                        format!("{} ± {}", ms(e.measured_s), ms(e.spread_s)),
+                        ms(e.theory_s),
+                        pct(e.relative_error),
+                        format!("{}", e.passages),
+                    ]
+                })
+                .collect(),
+        ),
+        Para("The entry–exit interval is read from the per-ball loads: a ball unloads as it enters the spall and is loaded again when it leaves; the unloaded samples of each passage are counted and averaged over passages. For BALL the comparison is W/(R_b ω_spin), the spall's passage over a race.".into()),
+        Figures(TREND_FIGURES.map(String::from).to_vec(), "Severity against spall width (OR1–OR3, IR1–IR3)".into()),
+        Heading(2, "Differences from the chapter".into()),
+        Table(
+            ["topic", "chapter", "used here", "consequence"].map(String::from).to_vec(),
+            s.differences_from_chapter
+                .iter()
+                .map(|x| vec![x.topic.into(), x.chapter.clone(), x.used.clone(), x.consequence.clone()])
+                .collect(),
+        ),
+        Heading(2, "Cases".into()),
+    ];
+    for c in &s.cases {
+        d.push(Heading(
+            3,
+            format!(
+                "{} ({}, W {} mm, D {} mm)",
+                c.name,
+                c.location,
+                c.width_m * 1e3,
+                c.depth_m * 1e3
+            ),
+        ));
+        d.push(Para(format!(
+            "{} envelope line {:.3} Hz (theory {:.3}, {}), {} m/s²; T = {} ms{}; RMS {} m/s², kurtosis {:.2}, crest factor {:.2}{}; verdict {}. Chapter figures: {}.",
+            c.fault_line_label,
+            c.envelope_line.detected_hz,
+            c.envelope_line.expected_hz,
+            pct(c.envelope_line.relative_error),
+            sig(c.envelope_line.amplitude_m_s2),
+            c.burst_interval.interval_s.map_or("—".into(), ms),
+            c.burst_interval.matches.as_ref().map_or(String::new(), |m| format!(" ≈ {m}")),
+            sig(c.severity.rms_m_s2),
+            c.severity.kurtosis,
+            c.severity.crest_factor,
+            c.entry_exit.map_or(String::new(), |e| format!("; entry–exit {} ms", ms(e.measured_s))),
+            c.verdict.unwrap_or("— (run too short)"),
+            chapter_figures(c.name)
+        )));
+        d.push(Figures(
+            figure_names(c.name).to_vec(),
+            format!("{}: time signal, FFT with fault lines marked (±1 % bands), envelope spectrum, sym12 scalogram", c.name),
+        ));
+    }
+    d
+}
+
+fn chapter_figures(case: &str) -> &'static str {
+    match case {
+        "healthy" => "3.7–3.9",
+        "OR1" | "OR2" | "OR3" => "3.10–3.12",
+        "IR1" | "IR2" | "IR3" => "3.13–3.15",
+        _ => "3.16–3.18",
+    }
+}
+
+fn md_cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+pub fn markdown(doc: &[Block]) -> String {
+    let mut out = String::new();
+    for b in doc {
+        match b {
+            Block::Heading(l, t) => out.push_str(&format!("{} {t}\n\n", "#".repeat(*l as usize))),
+            Block::Para(t) => out.push_str(&format!("{t}\n\n")),
+            Block::List(items) => {
+                for i in items {
+                    out.push_str(&format!("- {i}\n"));
+                }
+                out.push('\n');
+            }
+            Block::Table(h, rows) => {
+                out.push_str(&format!(
+                    "| {} |\n",
+                    h.iter().map(|c| md_cell(c)).collect::<Vec<_>>().join(" | ")
+                ));
+                out.push_str(&format!("|{}\n", "---|".repeat(h.len())));
+                for r in rows {
+                    out.push_str(&format!(
+                        "| {} |\n",
+                        r.iter().map(|c| md_cell(c)).collect::<Vec<_>>().join(" | ")
+                    ));
+                }
+                out.push('\n');
+            }
+            Block::Figures(files, caption) => {
+                for f in files {
+                    out.push_str(&format!("![{caption}]({f}) "));
+                }
+                out.push_str(&format!("\n\n*{caption}*\n\n"));
+            }
+        }
+    }
+    out
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Inline `code` spans of the Markdown text as <code>.
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in esc(s).split('`').enumerate() {
+        if i % 2 == 1 {
+            out.push_str(&format!("<code>{part}</code>"));
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+const CSS: &str = "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}\
+table{border-collapse:collapse;margin:1em 0;font-size:0.9em}th,td{border:1px solid #bbb;padding:4px 8px;text-align:left;vertical-align:top}\
+th{background:#eee}figure{margin:1em 0}figure img{width:49%;min-width:380px}figcaption{font-style:italic}code{background:#f4f4f4}";
+
+pub fn html(doc: &[Block]) -> String {
+    let title = doc
+        .iter()
+        .find_map(|b| match b {
+            Block::Heading(1, t) => Some(t.as_str()),
+            _ => None,
+        })
+        .unwrap_or("Case study");
+    let mut out = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>\n",
+        esc(title)
+    );
+    for b in doc {
+        match b {
+            Block::Heading(l, t) => out.push_str(&format!("<h{l}>{}</h{l}>\n", inline(t))),
+            Block::Para(t) => out.push_str(&format!("<p>{}</p>\n", inline(t))),
+            Block::List(items) => {
+                out.push_str("<ul>\n");
+                for i in items {
+                    out.push_str(&format!("<li>{}</li>\n", inline(i)));
+                }
+                out.push_str("</ul>\n");
+            }
+            Block::Table(h, rows) => {
+                out.push_str("<table>\n<tr>");
+                for c in h {
+                    out.push_str(&format!("<th>{}</th>", inline(c)));
+                }
+                out.push_str("</tr>\n");
+                for r in rows {
+                    out.push_str("<tr>");
+                    for c in r {
+                        out.push_str(&format!("<td>{}</td>", inline(c)));
+                    }
+                    out.push_str("</tr>\n");
+                }
+                out.push_str("</table>\n");
+            }
+            Block::Figures(files, caption) => {
+                out.push_str("<figure>\n");
+                for f in files {
+                    out.push_str(&format!(
+                        "<img src=\"{}\" alt=\"{}\">\n",
+                        esc(f),
+                        esc(caption)
+                    ));
+                }
+                out.push_str(&format!(
+                    "<figcaption>{}</figcaption>\n</figure>\n",
+                    inline(caption)
+                ));
+            }
+        }
+    }
+    out.push_str("</body>\n</html>\n");
+    out
+}
+
+/// Writes summary.json, report.md, index.html and the trend figures into `dir`.
+pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
+    draw_trend(s, dir)?;
+    let json = serde_json::to_string_pretty(s).map_err(|e| e.to_string())? + "\n";
+    let doc = document(s, version);
+    for (name, text) in [
+        ("summary.json", json),
+        ("report.md", markdown(&doc)),
+        ("index.html", html(&doc)),
+    ] {
+        write_atomic(&dir.join(name), |w| w.write_all(text.as_bytes())).map_err(|e| e.0)?;
+    }
+    Ok(())
+}

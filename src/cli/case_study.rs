@@ -1,0 +1,64 @@
+//! `bearing case-study`: the chapter's eight cases simulated, analysed and reported in one run.
+
+use super::simulate::progress_bar;
+use super::{CliError, CliResult};
+use crate::case_study::{self, Setting, StudyOptions, report};
+use clap::Args as ClapArgs;
+use std::path::PathBuf;
+
+#[derive(ClapArgs, Debug)]
+#[command(
+    about = "Run the chapter's case study (healthy, OR1–OR3, IR1–IR3, BALL): DIR/index.html, report.md, figures, summary.json"
+)]
+pub struct Args {
+    /// Output folder (created if missing; files in it are replaced)
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Simulated time per case in seconds (the first 0.05 s are left out as start-up transient)
+    #[arg(long, default_value_t = 1.0)]
+    pub duration: f64,
+    /// Cases simulated at once
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
+    /// Show no progress bar
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The code version written into the report: crate version and, when the build saw a git
+/// checkout, `git describe`.
+pub fn version() -> String {
+    let crate_version = env!("CARGO_PKG_VERSION");
+    match option_env!("BEARING_GIT_DESCRIBE") {
+        Some(d) if !d.is_empty() => format!("{crate_version} ({d})"),
+        _ => crate_version.to_string(),
+    }
+}
+
+pub fn run(args: Args) -> CliResult {
+    if args.threads == 0 {
+        return Err(CliError("--threads 0 is invalid: must be ≥ 1".into()));
+    }
+    let opts = StudyOptions {
+        duration_s: args.duration,
+        threads: args.threads,
+        ..StudyOptions::default()
+    };
+    let setting = Setting::new(&opts).map_err(CliError)?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;
+    let samples = (opts.duration_s * opts.sample_rate_hz).round() as u64;
+    // Analysis and figures of one case cost about as much as a third of its simulation.
+    let analysis_weight = samples / 3;
+    let cases = crate::model::cases::CASES.len() as u64;
+    let bar = progress_bar(cases * (samples + analysis_weight), args.quiet);
+    bar.set_message("simulating and analysing 8 cases");
+    let results =
+        case_study::run_cases(&setting, &opts, &args.out, &|n| bar.inc(n), analysis_weight)
+            .map_err(CliError)?;
+    bar.set_message("writing the report");
+    let summary = report::summary(setting, results).map_err(CliError)?;
+    report::write_all(&summary, &args.out, &version()).map_err(CliError)?;
+    bar.finish_and_clear();
+    Ok(())
+}
