@@ -33,6 +33,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 pub const SETTLE_S: f64 = 0.05;
 /// Shaft turns shown in the time-signal and scalogram figures.
 pub const TURNS_SHOWN: f64 = 4.0;
+/// Lowest pseudo-frequency of the scalogram figures (Hz).
+pub const SCALOGRAM_LO_HZ: f64 = 4000.0;
 /// Highest frequency shown in the FFT and envelope figures (Hz).
 pub const SPECTRUM_F_MAX_HZ: f64 = 600.0;
 
@@ -471,15 +473,19 @@ fn draw_case(
         &marks,
         SPECTRUM_F_MAX_HZ,
     )?;
-    let scales = measure::sym12_scales(fs, 1000.0, 0.47 * fs, 40)?;
+    // From 4 kHz up: below, the housing modes near 2 kHz would outshine the resonance band
+    // in which T is read.
+    let scales = measure::sym12_scales(fs, SCALOGRAM_LO_HZ, 0.47 * fs, 40)?;
     let c = cwt(window, fs, Wavelet::Sym12, &scales, &CwtOptions::default())?;
     plot_scalogram(
         &dir.join(&names[3]),
         &c,
         fs,
         &format!(
-            "{}: sym12 scalogram of sensor.ay (time axis from {SETTLE_S} s)",
-            case.name
+            "{}: sym12 scalogram of sensor.ay (time from {SETTLE_S} s; T read in {:.1}–{:.1} kHz)",
+            case.name,
+            setting.band_hz[0] / 1e3,
+            setting.band_hz[1] / 1e3
         ),
     )?;
     Ok(())

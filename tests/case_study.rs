@@ -1,0 +1,283 @@
+//! `bearing case-study` as a user meets it: one run of the eight cases (the default 1 s each),
+//! the chapter's readings checked in summary.json against theory, a second run byte-identical,
+//! and the HTML with every image present (and, where Debian's chromium is installed, rendered).
+
+use serde_json::Value;
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+fn bearing(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bearing"))
+        .args(args)
+        .output()
+        .expect("run bearing")
+}
+
+struct Study {
+    dir: tempfile::TempDir,
+    json: String,
+    summary: Value,
+}
+
+/// Runs the study once for all tests of this file (1 s per case, as a user would).
+fn study() -> &'static Study {
+    static STUDY: OnceLock<Study> = OnceLock::new();
+    STUDY.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("study");
+        let o = bearing(&["case-study", "--out", out.to_str().unwrap(), "--quiet"]);
+        assert!(
+            o.status.success(),
+            "case-study failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let json = std::fs::read_to_string(out.join("summary.json")).unwrap();
+        let summary = serde_json::from_str(&json).unwrap();
+        Study { dir, json, summary }
+    })
+}
+
+fn out_dir() -> std::path::PathBuf {
+    study().dir.path().join("study")
+}
+
+fn case<'a>(s: &'a Value, name: &str) -> &'a Value {
+    s["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("no case {name}"))
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+const FAULTS: [&str; 7] = ["OR1", "OR2", "OR3", "IR1", "IR2", "IR3", "BALL"];
+
+#[test]
+fn every_fault_line_is_detected_within_half_a_percent_of_theory() {
+    let s = &study().summary;
+    let fr = &s["setting"]["frequencies_hz"];
+    for name in FAULTS {
+        let c = case(s, name);
+        let line = &c["envelope_line"];
+        let theory = match &name[..2] {
+            "OR" => f(&fr["bpfo"]),
+            "IR" => f(&fr["bpfi"]),
+            _ => f(&fr["two_bsf"]),
+        };
+        assert_eq!(f(&line["expected_hz"]), theory, "{name}");
+        let err = (f(&line["detected_hz"]) - theory).abs() / theory;
+        println!(
+            "{name}: {} line {:.3} Hz, theory {theory:.3} Hz ({:.4} %), strength {:.1}",
+            c["fault_line_label"],
+            f(&line["detected_hz"]),
+            err * 100.0,
+            f(&line["strength"])
+        );
+        assert!(err < 0.005, "{name}: {err}");
+        assert!(f(&line["strength"]) >= 5.0, "{name}: not a distinct line");
+    }
+}
+
+#[test]
+fn cwt_burst_interval_matches_the_fault_period_within_two_percent() {
+    let s = &study().summary;
+    for name in FAULTS {
+        let b = &case(s, name)["burst_interval"];
+        let t = f(&b["interval_s"]);
+        let matched = b["matches"].as_str().unwrap();
+        let cand = b["candidates"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["label"] == matched)
+            .unwrap();
+        let period = f(&cand["period_s"]);
+        println!(
+            "{name}: T = {:.3} ms, matches {matched} = {:.3} ms",
+            t * 1e3,
+            period * 1e3
+        );
+        let expected = match &name[..2] {
+            "OR" => "1/BPFO",
+            "IR" => "1/BPFI",
+            // The ball strikes both races once per spin; with these depths (11.1 µm inner,
+            // 7.3 µm outer, both deeper than the 2.3 µm contact deflection) the two strikes are
+            // alike and T is half the spin period.
+            _ => "1/(2·BSF)",
+        };
+        assert_eq!(matched, expected, "{name}");
+        assert!(
+            (t - period).abs() / period < 0.02,
+            "{name}: T {t}, {period}"
+        );
+    }
+}
+
+#[test]
+fn entry_exit_interval_is_w_over_ro_omega_c_within_five_percent() {
+    let s = &study().summary;
+    let ftf = f(&s["setting"]["frequencies_hz"]["ftf"]);
+    // r_o = (D_p + D_b)/2 of the chapter's 1204.
+    let ro = 0.5 * (34.44e-3 + 7.12e-3);
+    for name in ["OR1", "OR2", "OR3", "IR1", "IR2", "IR3"] {
+        let c = case(s, name);
+        let e = &c["entry_exit"];
+        let theory = f(&c["width_m"]) / (ro * 2.0 * std::f64::consts::PI * ftf);
+        assert!((f(&e["theory_s"]) - theory).abs() < 1e-12 * theory.max(1.0));
+        let measured = f(&e["measured_s"]);
+        println!(
+            "{name}: entry–exit {:.4} ms, W/(r_o ω_c) {:.4} ms, {} passages",
+            measured * 1e3,
+            theory * 1e3,
+            e["passages"]
+        );
+        assert!(f(&e["passages"]) >= 50.0, "{name}");
+        assert!((measured - theory).abs() / theory < 0.05, "{name}");
+    }
+    // MODEL.md §4: 0.386 / 0.579 / 0.772 ms at 25 Hz.
+    for (name, reference) in [("OR1", 0.386e-3), ("OR2", 0.579e-3), ("OR3", 0.772e-3)] {
+        let t = f(&case(s, name)["entry_exit"]["theory_s"]);
+        assert!((t - reference).abs() < 0.0015e-3, "{name}: {t}");
+    }
+}
+
+#[test]
+fn healthy_bpfo_envelope_line_is_below_one_percent_of_or1() {
+    let s = &study().summary;
+    let healthy = f(&case(s, "healthy")["envelope_bpfo_m_s2"]);
+    let or1 = f(&case(s, "OR1")["envelope_bpfo_m_s2"]);
+    println!("BPFO envelope line: healthy {healthy:.3e} m/s², OR1 {or1:.3e} m/s²");
+    assert!(healthy < 0.01 * or1, "{healthy} vs {or1}");
+}
+
+#[test]
+fn severity_rises_with_spall_width() {
+    let s = &study().summary;
+    for race in ["outer_race", "inner_race"] {
+        let t = &s["trend"][race];
+        assert_eq!(t["rms_rises"], true, "{race}: {}", t["rms_m_s2"]);
+        assert_eq!(t["entry_exit_rises"], true, "{race}");
+        println!(
+            "{race}: envelope amplitude {} (rises: {}), RMS {}",
+            t["envelope_amplitude_m_s2"], t["envelope_amplitude_rises"], t["rms_m_s2"]
+        );
+    }
+}
+
+#[test]
+fn summary_holds_no_paths_or_timestamps_and_a_second_run_is_byte_identical() {
+    let st = study();
+    let dir = st.dir.path().to_str().unwrap();
+    assert!(!st.json.contains(dir), "summary.json holds a path");
+    assert!(!st.json.contains("/tmp"), "summary.json holds a path");
+    let year = regex_free_year(&st.json);
+    assert!(year.is_none(), "summary.json holds a date: {year:?}");
+    let again = st.dir.path().join("again");
+    let o = bearing(&["case-study", "--out", again.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let second = std::fs::read_to_string(again.join("summary.json")).unwrap();
+    assert!(second == st.json, "two runs differ");
+}
+
+/// Finds an ISO date (YYYY-MM-DD) in `text`.
+fn regex_free_year(text: &str) -> Option<String> {
+    let b = text.as_bytes();
+    (0..b.len().saturating_sub(10)).find_map(|i| {
+        let w = &b[i..i + 10];
+        let digits = |r: std::ops::Range<usize>| r.clone().all(|k| w[k].is_ascii_digit());
+        (digits(0..4) && w[4] == b'-' && digits(5..7) && w[7] == b'-' && digits(8..10))
+            .then(|| String::from_utf8_lossy(w).to_string())
+    })
+}
+
+#[test]
+fn every_image_of_the_report_exists() {
+    let dir = out_dir();
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    let srcs: Vec<&str> = html
+        .split("<img src=\"")
+        .skip(1)
+        .map(|rest| &rest[..rest.find('"').unwrap()])
+        .collect();
+    // 4 figures per case and 2 trend figures.
+    assert_eq!(srcs.len(), 8 * 4 + 2, "{srcs:?}");
+    for src in &srcs {
+        assert!(
+            !src.contains('/') && !src.contains(':'),
+            "not beside: {src}"
+        );
+        let bytes = std::fs::read(dir.join(src)).unwrap_or_else(|e| panic!("{src}: {e}"));
+        assert_eq!(&bytes[1..4], b"PNG", "{src}");
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for src in &srcs {
+        assert!(md.contains(&format!("]({src})")), "report.md lacks {src}");
+    }
+    for needle in [
+        "Table 3.4",
+        "0.679",
+        "0.1555",
+        "57.438",
+        "7.060e4",
+        "1/(2·BSF)",
+    ] {
+        assert!(html.contains(needle), "index.html lacks {needle}");
+    }
+}
+
+#[test]
+fn headless_chromium_renders_the_report() {
+    let Some(chromium) = ["chromium", "chromium-browser"]
+        .into_iter()
+        .find(|c| Command::new(c).arg("--version").output().is_ok())
+    else {
+        println!("skipped: Debian's chromium is not installed (apt-get install chromium)");
+        return;
+    };
+    let dir = out_dir();
+    let shot = study().dir.path().join("screenshot.png");
+    let url = format!("file://{}", dir.join("index.html").display());
+    let o = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--window-size=1280,4000",
+            &format!("--screenshot={}", shot.display()),
+            &url,
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let png = std::fs::read(&shot).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    // A page with its figures loaded is far larger than a blank or broken one.
+    assert!(png.len() > 100_000, "screenshot of {} bytes", png.len());
+}
+
+#[test]
+fn a_too_short_duration_is_one_line_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x");
+    let o = bearing(&[
+        "case-study",
+        "--out",
+        out.to_str().unwrap(),
+        "--duration",
+        "0.1",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("--duration"), "{err}");
+    assert!(!out.exists(), "left a folder behind");
+}
