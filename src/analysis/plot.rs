@@ -469,6 +469,8 @@ where
     for (i, s) in series.iter().enumerate() {
         let c = palette[i % palette.len()];
         let style = ShapeStyle::from(c).stroke_width(2);
+        // Earlier series get larger markers, so that coinciding points stay visible.
+        let radius = (8 - 2 * i as i32).max(3);
         if s.line {
             chart
                 .draw_series(LineSeries::new(s.points.clone(), style))?
@@ -476,11 +478,14 @@ where
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
         if s.markers {
-            let a =
-                chart.draw_series(s.points.iter().map(move |p| Circle::new(*p, 5, c.filled())))?;
+            let a = chart.draw_series(
+                s.points
+                    .iter()
+                    .map(move |p| Circle::new(*p, radius, c.filled())),
+            )?;
             if !s.line {
                 a.label(s.label.clone())
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
+                    .legend(move |(x, y)| Circle::new((x + 10, y), radius, c.filled()));
             }
         }
     }

@@ -130,7 +130,7 @@ pub struct BurstInterval {
     pub highest_peak_lag_s: Option<f64>,
     pub highest_peak_correlation: f64,
     pub candidates: Vec<PeriodCandidate>,
-    /// The candidate nearest to T (by relative error).
+    /// The candidate nearest to T, if within [`MATCH_TOLERANCE`].
     pub matches: Option<String>,
 }
 
@@ -143,6 +143,9 @@ pub const MAX_LAG_PERIODS: f64 = 1.5;
 /// A peak counts when it reaches this fraction of the highest peak in the range: the first such
 /// peak is the burst period (its multiples are peaks too, and no higher once the bursts jitter).
 pub const PROMINENCE: f64 = 0.8;
+
+/// T matches a candidate period when within this relative distance of it.
+pub const MATCH_TOLERANCE: f64 = 0.05;
 
 /// Normalised autocorrelation of `e − mean(e)` for lags 0..max_lag (FFT, zero-padded: linear).
 pub fn autocorrelation(e: &[f64], max_lag: usize) -> Vec<f64> {
@@ -220,11 +223,12 @@ pub fn burst_interval(
     let matches = interval.and_then(|_| {
         cands
             .iter()
+            .filter(|c| c.relative_error.abs() <= MATCH_TOLERANCE)
             .min_by(|a, b| {
                 a.relative_error
                     .abs()
                     .partial_cmp(&b.relative_error.abs())
-                    .unwrap()
+                    .expect("finite errors")
             })
             .map(|c| c.label.clone())
     });

@@ -235,7 +235,10 @@ fn differences(
                 "K = {:.4e} N/m^1.5 from geometry and material (Harris/Hamrock, MODEL.md §3)",
                 s.contact_stiffness_n_per_m1_5
             ),
-            consequence: "the chapter's value is off by units (its formula in N/mm^1.5 with curvatures in 1/mm); as N/m^1.5 it would be 7.3e4 times too soft".into(),
+            consequence: format!(
+                "the chapter's value is off by units (its formula works in N/mm^1.5 with curvatures in 1/mm); taken as N/m^1.5 it would be {:.2e} times too soft",
+                s.contact_stiffness_n_per_m1_5 / c31.contact_stiffness_printed
+            ),
         },
         Difference {
             topic: "outer race (housing) stiffness",
@@ -561,11 +564,20 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                 .collect(),
         ),
         Para(format!(
-            "Chapter values quoted from its Table 3.4 ({}). Its amplitudes are raw FFT lines of an accelerometer; ours are far smaller in the raw FFT (the stiff housing passes little low-frequency motion, MODEL.md §4) and the fault shows in the envelope of the resonance band. The healthy bearing's BPFO envelope line is {:.3e} m/s², {:.3e} of OR1's.",
-            chapter::SOURCE,
-            find(&s.cases, "healthy").envelope_bpfo_m_s2,
-            find(&s.cases, "healthy").envelope_bpfo_m_s2 / find(&s.cases, "OR1").envelope_bpfo_m_s2
+            "Chapter values quoted from its Table 3.4 ({}). Its amplitudes are raw FFT lines of an accelerometer; ours are far smaller in the raw FFT (the stiff housing passes little low-frequency motion, MODEL.md §4) and the fault shows in the envelope of the resonance band.",
+            chapter::SOURCE
         )),
+        Para({
+            let (h, o) = (find(&s.cases, "healthy"), find(&s.cases, "OR1"));
+            format!(
+                "The healthy bearing's RMS is {} m/s², {:.2e} of OR1's, with kurtosis {:.2}; `bearing diagnose` weighs impulsiveness and calls it {}. A noise-free healthy signal is judged by its absolute level (MODEL.md §6): its BPFO line is the varying compliance of the balls passing the load zone, {:.2e} of OR1's.",
+                sig(h.severity.rms_m_s2),
+                h.severity.rms_m_s2 / o.severity.rms_m_s2,
+                h.severity.kurtosis,
+                h.verdict.unwrap_or("— (run too short)"),
+                h.envelope_bpfo_m_s2 / o.envelope_bpfo_m_s2
+            )
+        }),
         Heading(2, "The chapter's CWT reading: burst interval T".into()),
         Para(format!(
             "T is the lag of the first autocorrelation peak of the sym12 band energy ({:.0}–{:.0} Hz, 12 scales summed) that reaches {} % of the highest peak between {:.1} and {:.1} ms ({} × 1/BSF, the slowest strike period: the shaft and cage turns modulate the bursts but are no interval between strikes).",
@@ -589,7 +601,7 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                             .map(|k| format!("{} = {} ({})", k.label, ms(k.period_s), pct(k.relative_error)))
                             .collect::<Vec<_>>()
                             .join("; "),
-                        b.matches.clone().unwrap_or_else(|| "—".into()),
+                        b.matches.clone().unwrap_or_else(|| "none within 5 %".into()),
                         q.map_or("—".into(), |r| {
                             format!("{} / {} ({}: {})", ms(r.simulated_printed_s), ms(r.experimental_printed_s), r.figure, r.note)
                         }),
