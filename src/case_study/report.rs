@@ -104,6 +104,9 @@ fn extra_line(c: &CaseResult, label: &str) -> (&'static str, LineReading) {
     (c.name, l.line)
 }
 
+/// Lines read in named cases.
+type Readings = Vec<(&'static str, LineReading)>;
+
 fn table_3_3(s: &Setting, cases: &[CaseResult]) -> Vec<Table33Row> {
     let f = s.frequencies_hz;
     let ball = find(cases, "BALL");
@@ -115,7 +118,7 @@ fn table_3_3(s: &Setting, cases: &[CaseResult]) -> Vec<Table33Row> {
             })
             .to_vec()
     };
-    let rows: [(&str, f64, Option<f64>, Vec<(&'static str, LineReading)>); 5] = [
+    let rows: [(&str, f64, Option<f64>, Readings); 5] = [
         ("FTF", f.ftf, None, vec![extra_line(ball, "FTF")]),
         (
             "BPFO",
