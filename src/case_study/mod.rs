@@ -46,6 +46,8 @@ pub struct StudyOptions {
     pub sample_rate_hz: f64,
     /// Cases simulated at once.
     pub threads: usize,
+    /// Sensor noise (RMS, m/s²) of the noisy variant run beside the noise-free cases; 0: none.
+    pub noise_variant_rms_m_s2: f64,
 }
 
 impl Default for StudyOptions {
@@ -54,6 +56,7 @@ impl Default for StudyOptions {
             duration_s: 1.0,
             sample_rate_hz: 51200.0,
             threads: 2,
+            noise_variant_rms_m_s2: 1.0,
         }
     }
 }
@@ -70,6 +73,8 @@ pub struct Setting {
     pub slip_amplitude_rad: f64,
     pub slip_seed: i32,
     pub sensor_noise_rms_m_s2: f64,
+    /// Sensor noise of the noisy variant (0: not run).
+    pub noise_variant_rms_m_s2: f64,
     pub rel_tol: f64,
     pub max_step_s: f64,
     pub contact_stiffness_n_per_m1_5: f64,
@@ -116,6 +121,12 @@ impl Setting {
                 SETTLE_S + 0.25
             ));
         }
+        if !(opts.noise_variant_rms_m_s2.is_finite() && opts.noise_variant_rms_m_s2 >= 0.0) {
+            return Err(format!(
+                "--noise {} is invalid: must be ≥ 0 (m/s², 0 for no noisy variant)",
+                opts.noise_variant_rms_m_s2
+            ));
+        }
         if !(opts.sample_rate_hz.is_finite() && opts.sample_rate_hz >= 40_000.0) {
             return Err(format!(
                 "sample rate {} Hz is too low: the resonance near 15 kHz needs at least 40 kHz",
@@ -144,6 +155,7 @@ impl Setting {
             slip_amplitude_rad: params.slip_amplitude_rad,
             slip_seed: params.slip_seed,
             sensor_noise_rms_m_s2: params.noise_rms_m_per_s2,
+            noise_variant_rms_m_s2: opts.noise_variant_rms_m_s2,
             rel_tol: params.rel_tol,
             max_step_s: params.max_step_s,
             contact_stiffness_n_per_m1_5: sim.contact_stiffness(),
@@ -230,6 +242,74 @@ pub struct CaseResult {
     pub verdict: Option<&'static str>,
 }
 
+/// A case with sensor noise added: what a measurement would show.
+#[derive(Debug, Clone, Serialize)]
+pub struct NoisyResult {
+    pub name: &'static str,
+    pub noise_rms_m_s2: f64,
+    pub fault_line_label: &'static str,
+    pub envelope_line: LineReading,
+    pub severity: Severity,
+    pub verdict: Option<&'static str>,
+}
+
+fn fault_line(setting: &Setting, case: &Case) -> (&'static str, f64) {
+    let f = setting.frequencies_hz;
+    match case.fault_location {
+        2 => ("BPFI", f.bpfi),
+        3 => ("2×BSF", f.two_bsf),
+        _ => ("BPFO", f.bpfo),
+    }
+}
+
+fn severity(x: &[f64]) -> Severity {
+    let ind = indicators(x);
+    Severity {
+        rms_m_s2: ind.rms,
+        peak_m_s2: ind.peak,
+        crest_factor: ind.crest_factor,
+        kurtosis: ind.kurtosis,
+    }
+}
+
+/// `bearing diagnose` on the window, when it is long enough (8 cage periods for the FTF
+/// sidebands); `None` otherwise.
+fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static str>, String> {
+    let fs = setting.sample_rate_hz;
+    if (x.len() as f64 / fs) * setting.frequencies_hz.ftf < 8.0 {
+        return Ok(None);
+    }
+    let d = diagnose(
+        x,
+        fs,
+        &setting.geometry,
+        setting.shaft_hz,
+        &DiagnoseOptions::default(),
+    )
+    .map_err(|e| format!("case {}: {e}", case.name))?;
+    Ok(Some(d.verdict.as_str()))
+}
+
+/// The noisy variant's readings: the fault line, the indicators and the verdict.
+pub fn analyse_noisy(
+    setting: &Setting,
+    case: &'static Case,
+    sig: &CaseSignals,
+) -> Result<NoisyResult, String> {
+    let fs = setting.sample_rate_hz;
+    let x = &sig.ay;
+    let env = measure::envelope(x, fs, (setting.band_hz[0], setting.band_hz[1]))?;
+    let (label, base) = fault_line(setting, case);
+    Ok(NoisyResult {
+        name: case.name,
+        noise_rms_m_s2: setting.noise_variant_rms_m_s2,
+        fault_line_label: label,
+        envelope_line: measure::line(&env, base, fs / x.len() as f64),
+        severity: severity(x),
+        verdict: verdict(setting, case, x)?,
+    })
+}
+
 /// The lines marked in the FFT and envelope figures: BPFO, BPFI and 2·BSF with two harmonics,
 /// and BSF.
 pub fn markers(f: &Frequencies) -> Vec<Marker> {
@@ -264,10 +344,12 @@ pub struct CaseSignals {
 pub fn simulate(
     setting: &Setting,
     case: &Case,
+    noise_rms_m_s2: f64,
     tick: &(dyn Fn(u64) + Sync),
 ) -> Result<CaseSignals, String> {
     let mut params = setting.params.clone();
     case.apply(&mut params);
+    params.noise_rms_m_per_s2 = noise_rms_m_s2;
     let spec = RunSpec {
         values: Values {
             params,
@@ -318,11 +400,7 @@ pub fn analyse(
     let env = measure::envelope(x, fs, band)?;
     let res = fs / x.len() as f64;
     let line = |s: &Spectrum, f_hz: f64| measure::line(s, f_hz, res);
-    let (label, base) = match case.fault_location {
-        2 => ("BPFI", f.bpfi),
-        3 => ("2×BSF", f.two_bsf),
-        _ => ("BPFO", f.bpfo),
-    };
+    let (label, base) = fault_line(setting, case);
     let envelope_line = line(&env, base);
     let fft_line = line(&fft, base);
     let mut extra: Vec<(String, f64)> = (2..=3)
@@ -360,7 +438,6 @@ pub fn analyse(
             line: line(&env, hz),
         })
         .collect();
-    let ind = indicators(x);
     let candidates: Vec<(String, f64)> = match case.fault_location {
         2 => vec![("1/BPFI".into(), 1.0 / f.bpfi)],
         3 => vec![
@@ -389,20 +466,7 @@ pub fn analyse(
             measure::entry_exit(&runs, fs, theory)
         }
     };
-    // `diagnose` wants 8 cage periods to resolve the FTF sidebands; shorter runs get no verdict.
-    let verdict = if x.len() as f64 / fs * f.ftf >= 8.0 {
-        let d = diagnose(
-            x,
-            fs,
-            &setting.geometry,
-            setting.shaft_hz,
-            &DiagnoseOptions::default(),
-        )
-        .map_err(|e| format!("case {}: {e}", case.name))?;
-        Some(d.verdict.as_str())
-    } else {
-        None
-    };
+    let verdict = verdict(setting, case, x)?;
     draw_case(setting, case, x, &fft, &env, dir)?;
     Ok(CaseResult {
         name: case.name,
@@ -414,12 +478,7 @@ pub fn analyse(
         fft_line,
         envelope_lines,
         envelope_bpfo_m_s2: line(&env, f.bpfo).amplitude_m_s2,
-        severity: Severity {
-            rms_m_s2: ind.rms,
-            peak_m_s2: ind.peak,
-            crest_factor: ind.crest_factor,
-            kurtosis: ind.kurtosis,
-        },
+        severity: severity(x),
         burst_interval,
         entry_exit,
         verdict,
@@ -491,29 +550,60 @@ fn draw_case(
     Ok(())
 }
 
-/// Runs every case of Table 3.2 (in table order), `threads` at a time; `tick` reports progress
-/// in samples (simulation) and `analysis_weight` per analysed case.
+/// What the workers produce.
+enum Outcome {
+    Clean(CaseResult),
+    Noisy(NoisyResult),
+}
+
+/// The simulations of the study: every case of Table 3.2 noise-free, then (when set) every case
+/// with sensor noise.
+fn tasks(setting: &Setting) -> Vec<(&'static Case, bool)> {
+    let mut t: Vec<(&'static Case, bool)> = CASES.iter().map(|c| (c, false)).collect();
+    if setting.noise_variant_rms_m_s2 > 0.0 {
+        t.extend(CASES.iter().map(|c| (c, true)));
+    }
+    t
+}
+
+/// How many simulations [`run_cases`] makes.
+pub fn task_count(setting: &Setting) -> usize {
+    tasks(setting).len()
+}
+
+/// Runs every case of Table 3.2 (in table order, then the noisy variant), `threads` at a time;
+/// `tick` reports progress in samples (simulation) and `analysis_weight` per analysed case.
 pub fn run_cases(
     setting: &Setting,
     opts: &StudyOptions,
     dir: &Path,
     tick: &(dyn Fn(u64) + Sync),
     analysis_weight: u64,
-) -> Result<Vec<CaseResult>, String> {
+) -> Result<(Vec<CaseResult>, Vec<NoisyResult>), String> {
+    let tasks = tasks(setting);
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<CaseResult, String>>>> =
-        Mutex::new((0..CASES.len()).map(|_| None).collect());
+    let results: Mutex<Vec<Option<Result<Outcome, String>>>> =
+        Mutex::new((0..tasks.len()).map(|_| None).collect());
     std::thread::scope(|s| {
-        for _ in 0..opts.threads.clamp(1, CASES.len()) {
+        for _ in 0..opts.threads.clamp(1, tasks.len()) {
             s.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= CASES.len() {
+                    if i >= tasks.len() {
                         break;
                     }
-                    let case = &CASES[i];
-                    let r = simulate(setting, case, tick).and_then(|sig| {
-                        let r = analyse(setting, case, &sig, dir);
+                    let (case, noisy) = tasks[i];
+                    let noise = if noisy {
+                        setting.noise_variant_rms_m_s2
+                    } else {
+                        0.0
+                    };
+                    let r = simulate(setting, case, noise, tick).and_then(|sig| {
+                        let r = if noisy {
+                            analyse_noisy(setting, case, &sig).map(Outcome::Noisy)
+                        } else {
+                            analyse(setting, case, &sig, dir).map(Outcome::Clean)
+                        };
                         tick(analysis_weight);
                         r
                     });
@@ -521,7 +611,7 @@ pub fn run_cases(
                     results.lock().expect("no worker panicked")[i] = Some(r);
                     if failed {
                         // Let the other worker finish its case; take no new one.
-                        next.store(CASES.len(), Ordering::Relaxed);
+                        next.store(tasks.len(), Ordering::Relaxed);
                     }
                 }
             });
@@ -531,10 +621,13 @@ pub fn run_cases(
     if let Some(Some(Err(e))) = all.iter().find(|r| matches!(r, Some(Err(_)))) {
         return Err(e.clone());
     }
-    all.into_iter()
-        .map(|r| {
-            r.and_then(Result::ok)
-                .ok_or_else(|| "a case was not run".to_string())
-        })
-        .collect()
+    let (mut clean, mut noisy) = (Vec::new(), Vec::new());
+    for r in all {
+        match r {
+            Some(Ok(Outcome::Clean(c))) => clean.push(c),
+            Some(Ok(Outcome::Noisy(n))) => noisy.push(n),
+            _ => return Err("a case was not run".into()),
+        }
+    }
+    Ok((clean, noisy))
 }

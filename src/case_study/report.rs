@@ -3,7 +3,7 @@
 
 use super::chapter::{self, CwtReading, Table33, Table34Row};
 use super::measure::LineReading;
-use super::{CaseResult, Setting, figure_names};
+use super::{CaseResult, NoisyResult, Setting, figure_names};
 use crate::analysis::io::write_atomic;
 use crate::analysis::plot::{Series, plot_xy};
 use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
@@ -78,6 +78,8 @@ pub struct ChapterQuotes {
 pub struct Summary {
     pub setting: Setting,
     pub cases: Vec<CaseResult>,
+    /// The same cases with sensor noise (empty when the variant was not run).
+    pub noisy_variant: Vec<NoisyResult>,
     pub table_3_3: Vec<Table33Row>,
     pub trend: Trend,
     pub differences_from_chapter: Vec<Difference>,
@@ -365,7 +367,11 @@ fn fmt_list(v: &[f64]) -> String {
 }
 
 /// Assembles the summary from the case results.
-pub fn summary(setting: Setting, cases: Vec<CaseResult>) -> Result<Summary, String> {
+pub fn summary(
+    setting: Setting,
+    cases: Vec<CaseResult>,
+    noisy_variant: Vec<NoisyResult>,
+) -> Result<Summary, String> {
     let trend = Trend {
         outer_race: trend_series(&cases, ["OR1", "OR2", "OR3"]),
         inner_race: trend_series(&cases, ["IR1", "IR2", "IR3"]),
@@ -383,6 +389,7 @@ pub fn summary(setting: Setting, cases: Vec<CaseResult>) -> Result<Summary, Stri
         },
         setting,
         cases,
+        noisy_variant,
     })
 }
 
@@ -581,6 +588,47 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                 h.envelope_bpfo_m_s2 / o.envelope_bpfo_m_s2
             )
         }),
+    ];
+    if !s.noisy_variant.is_empty() {
+        d.push(Heading(2, "With sensor noise".into()));
+        d.push(Para(format!(
+            "Every case run again with Gaussian sensor noise of {} m/s² RMS on sensor.ay (`sensor.noise_rms`, seed {}), as an accelerometer would add: the healthy bearing is then judged as on a test rig. Noise-free verdicts beside.",
+            st.noise_variant_rms_m_s2, st.params.noise_seed
+        )));
+        d.push(Table(
+            [
+                "case",
+                "line",
+                "envelope line (Hz)",
+                "envelope amp. (m/s²)",
+                "strength",
+                "RMS (m/s²)",
+                "kurtosis",
+                "verdict",
+                "noise-free verdict",
+            ]
+            .map(String::from)
+            .to_vec(),
+            s.noisy_variant
+                .iter()
+                .map(|n| {
+                    let c = find(&s.cases, n.name);
+                    vec![
+                        n.name.into(),
+                        n.fault_line_label.into(),
+                        format!("{:.3}", n.envelope_line.detected_hz),
+                        sig(n.envelope_line.amplitude_m_s2),
+                        format!("{:.1}", n.envelope_line.strength),
+                        sig(n.severity.rms_m_s2),
+                        format!("{:.2}", n.severity.kurtosis),
+                        n.verdict.unwrap_or("— (run too short)").into(),
+                        c.verdict.unwrap_or("— (run too short)").into(),
+                    ]
+                })
+                .collect(),
+        ));
+    }
+    d.extend([
         Heading(2, "The chapter's CWT reading: burst interval T".into()),
         Para(format!(
             "T is the lag of the first autocorrelation peak of the sym12 band energy ({:.0}–{:.0} Hz, 12 scales summed) that reaches {} % of the highest peak between {:.1} and {:.1} ms ({} × 1/BSF, the slowest strike period: the shaft and cage turns modulate the bursts but are no interval between strikes).",
@@ -647,7 +695,7 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                 .collect(),
         ),
         Heading(2, "Cases".into()),
-    ];
+    ]);
     for c in &s.cases {
         d.push(Heading(
             3,

@@ -20,6 +20,9 @@ pub struct Args {
     /// Cases simulated at once
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
+    /// Sensor noise (RMS, m/s²) of a second, noisy run of every case (0: no noisy variant)
+    #[arg(long, default_value_t = 1.0)]
+    pub noise: f64,
     /// Show no progress bar
     #[arg(long)]
     pub quiet: bool,
@@ -42,6 +45,7 @@ pub fn run(args: Args) -> CliResult {
     let opts = StudyOptions {
         duration_s: args.duration,
         threads: args.threads,
+        noise_variant_rms_m_s2: args.noise,
         ..StudyOptions::default()
     };
     let setting = Setting::new(&opts).map_err(CliError)?;
@@ -50,14 +54,14 @@ pub fn run(args: Args) -> CliResult {
     let samples = (opts.duration_s * opts.sample_rate_hz).round() as u64;
     // Analysis and figures of one case cost about as much as a third of its simulation.
     let analysis_weight = samples / 3;
-    let cases = crate::model::cases::CASES.len() as u64;
-    let bar = progress_bar(cases * (samples + analysis_weight), args.quiet);
-    bar.set_message("simulating and analysing 8 cases");
-    let results =
+    let runs = case_study::task_count(&setting) as u64;
+    let bar = progress_bar(runs * (samples + analysis_weight), args.quiet);
+    bar.set_message(format!("simulating and analysing {runs} runs"));
+    let (clean, noisy) =
         case_study::run_cases(&setting, &opts, &args.out, &|n| bar.inc(n), analysis_weight)
             .map_err(CliError)?;
     bar.set_message("writing the report");
-    let summary = report::summary(setting, results).map_err(CliError)?;
+    let summary = report::summary(setting, clean, noisy).map_err(CliError)?;
     report::write_all(&summary, &args.out, &version()).map_err(CliError)?;
     bar.finish_and_clear();
     Ok(())
