@@ -169,6 +169,38 @@ fn severity_rises_with_spall_width() {
 }
 
 #[test]
+fn with_sensor_noise_the_healthy_bearing_is_healthy_and_race_faults_are_found() {
+    let s = &study().summary;
+    let noisy = s["noisy_variant"].as_array().unwrap();
+    assert_eq!(noisy.len(), 8);
+    for n in noisy {
+        let name = n["name"].as_str().unwrap();
+        let verdict = n["verdict"].as_str().unwrap();
+        println!(
+            "{name} with {} m/s² noise: {verdict} (noise-free: {})",
+            n["noise_rms_m_s2"],
+            case(s, name)["verdict"]
+        );
+        let expected = match &name[..2] {
+            "he" => Some("healthy"),
+            "OR" => Some("outer_race"),
+            "IR" => Some("inner_race"),
+            _ => None,
+        };
+        if let Some(e) = expected {
+            assert_eq!(verdict, e, "{name}");
+        }
+        let line = &n["envelope_line"];
+        let rel =
+            (f(&line["detected_hz"]) - f(&line["expected_hz"])).abs() / f(&line["expected_hz"]);
+        assert!(
+            rel <= 0.011,
+            "{name}: a line outside its search window: {line}"
+        );
+    }
+}
+
+#[test]
 fn summary_holds_no_paths_or_timestamps_and_a_second_run_is_byte_identical() {
     let st = study();
     let dir = st.dir.path().to_str().unwrap();

@@ -137,7 +137,9 @@ impl Spectrum {
         }
         let (y0, y1, y2) = (a[bin - 1], a[bin], a[bin + 1]);
         let denom = y0 - 2.0 * y1 + y2;
-        let p = if denom != 0.0 {
+        // Only a local maximum is refined: at the edge of a search window the largest bin may
+        // sit on a slope, where the parabola's vertex is a minimum or far away.
+        let p = if denom < 0.0 && y1 >= y0 && y1 >= y2 {
             0.5 * (y0 - y2) / denom
         } else {
             0.0
