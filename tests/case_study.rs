@@ -191,10 +191,14 @@ fn with_sensor_noise_the_healthy_bearing_is_healthy_and_race_faults_are_found() 
             assert_eq!(verdict, e, "{name}");
         }
         let line = &n["envelope_line"];
-        let rel =
-            (f(&line["detected_hz"]) - f(&line["expected_hz"])).abs() / f(&line["expected_hz"]);
+        let st = &s["setting"];
+        let fs = f(&st["sample_rate_hz"]);
+        // The search window: ±1 %, at least ±2 resolution bins of the analysed record.
+        let samples = (f(&st["duration_s"]) * fs).round() + 1.0 - (f(&st["settle_s"]) * fs).round();
+        let expected = f(&line["expected_hz"]);
+        let half_width = (0.01 * expected).max(2.0 * fs / samples);
         assert!(
-            rel <= 0.011,
+            (f(&line["detected_hz"]) - expected).abs() <= half_width * (1.0 + 1e-9),
             "{name}: a line outside its search window: {line}"
         );
     }
