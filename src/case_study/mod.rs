@@ -552,7 +552,7 @@ fn draw_case(
 
 /// What the workers produce.
 enum Outcome {
-    Clean(CaseResult),
+    Clean(Box<CaseResult>),
     Noisy(NoisyResult),
 }
 
@@ -602,7 +602,7 @@ pub fn run_cases(
                         let r = if noisy {
                             analyse_noisy(setting, case, &sig).map(Outcome::Noisy)
                         } else {
-                            analyse(setting, case, &sig, dir).map(Outcome::Clean)
+                            analyse(setting, case, &sig, dir).map(|c| Outcome::Clean(Box::new(c)))
                         };
                         tick(analysis_weight);
                         r
@@ -624,7 +624,7 @@ pub fn run_cases(
     let (mut clean, mut noisy) = (Vec::new(), Vec::new());
     for r in all {
         match r {
-            Some(Ok(Outcome::Clean(c))) => clean.push(c),
+            Some(Ok(Outcome::Clean(c))) => clean.push(*c),
             Some(Ok(Outcome::Noisy(n))) => noisy.push(n),
             _ => return Err("a case was not run".into()),
         }
