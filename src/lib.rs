@@ -10,9 +10,11 @@
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation C API over [`model::Simulation`] (one library, both
 //!   models), its model descriptions and FMU states.
+//! - [`case_study`]: the chapter's eight cases simulated, analysed and reported (`bearing case-study`).
 
 pub mod analysis;
 pub mod bearing;
+pub mod case_study;
 pub mod cli;
 pub mod fmi2;
 pub mod model;
