@@ -130,6 +130,14 @@ impl Spectrum {
             };
         }
         let (y0, y1, y2) = (a[bin - 1], a[bin], a[bin + 1]);
+        // Only a local maximum has a vertex between its neighbours.
+        if y1 < y0 || y1 < y2 {
+            return Peak {
+                frequency_hz: bin as f64 * df,
+                amplitude: y1,
+                bin,
+            };
+        }
         let denom = y0 - 2.0 * y1 + y2;
         let p = if denom != 0.0 {
             0.5 * (y0 - y2) / denom

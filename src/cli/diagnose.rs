@@ -25,6 +25,12 @@ pub struct DiagnoseArgs {
     /// Relative search half-width for slip.
     #[arg(long, default_value_t = 0.02)]
     pub slip_tolerance: f64,
+    /// Skip the cepstral pre-whitening (on by default).
+    #[arg(long)]
+    pub no_prewhiten: bool,
+    /// Use the envelope instead of the squared envelope (squared by default).
+    #[arg(long)]
+    pub no_squared: bool,
     /// Plot of the envelope spectrum with the fault lines and their search windows.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
@@ -77,6 +83,8 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     let opts = DiagnoseOptions {
         band: args.band,
         slip_tolerance: args.slip_tolerance,
+        prewhiten: !args.no_prewhiten,
+        squared: !args.no_squared,
         ..Default::default()
     };
     if !(args.slip_tolerance > 0.0 && args.slip_tolerance < 0.2) {

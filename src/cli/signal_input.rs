@@ -26,16 +26,39 @@ pub struct SignalArgs {
     /// Sampling rate in Hz (required without a time column; overrides it otherwise).
     #[arg(long, value_name = "HZ")]
     pub fs: Option<f64>,
+    /// Analyse from this time on (s), e.g. to skip a simulation's start-up transient.
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    pub start: f64,
 }
 
 impl SignalArgs {
     pub fn read(&self, min_samples: usize) -> CliResult<Signal> {
+        if !(self.start.is_finite() && self.start >= 0.0) {
+            return Err(CliError(format!(
+                "--start {}: must be a time >= 0 in seconds",
+                self.start
+            )));
+        }
         let opts = ReadOptions {
             column: self.column.clone(),
             fs: self.fs,
             min_samples,
         };
-        Ok(read_signal(&self.file, &opts)?)
+        let mut sig = read_signal(&self.file, &opts)?;
+        let skip = (self.start * sig.fs).round() as usize;
+        if skip > 0 {
+            if sig.samples.len() < skip + min_samples.max(2) {
+                return Err(CliError(format!(
+                    "{}: --start {} s leaves {} samples, the analysis needs at least {}",
+                    self.file.display(),
+                    self.start,
+                    sig.samples.len().saturating_sub(skip),
+                    min_samples.max(2)
+                )));
+            }
+            sig.samples.drain(..skip);
+        }
+        Ok(sig)
     }
 }
 
