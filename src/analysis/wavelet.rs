@@ -240,13 +240,13 @@ pub fn central_frequency(wavelet: Wavelet, precision: u32) -> f64 {
 /// Options of [`cwt`].
 #[derive(Debug, Clone, Copy)]
 pub struct CwtOptions {
-    /// Resolution of the wavelet function (PyWavelets' `precision`, default 10).
+    /// Resolution of the wavelet function (PyWavelets' `precision`; its default, 12).
     pub precision: u32,
 }
 
 impl Default for CwtOptions {
     fn default() -> Self {
-        CwtOptions { precision: 10 }
+        CwtOptions { precision: 12 }
     }
 }
 
@@ -546,7 +546,14 @@ mod tests {
                 .map(|v| v.as_f64().unwrap())
                 .collect();
             let pts = reference_points(e);
-            let c = cwt(&x, FS, Wavelet::Sym12, &scales, &CwtOptions::default()).unwrap();
+            let c = cwt(
+                &x,
+                FS,
+                Wavelet::Sym12,
+                &scales,
+                &CwtOptions { precision: 10 },
+            )
+            .unwrap();
             for (i, s) in scales.iter().enumerate() {
                 let label = e["coef"]
                     .as_object()

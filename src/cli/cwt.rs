@@ -3,7 +3,8 @@
 use crate::analysis::io::{fmt_f64, write_atomic};
 use crate::analysis::plot::plot_scalogram;
 use crate::analysis::wavelet::{
-    CwtOptions, Wavelet, central_frequency, cwt, linear_scales, log_scales,
+    CwtOptions, Wavelet, central_frequency, cwt, integrate_wavelet, linear_scales, log_scales,
+    wavelet_function,
 };
 use crate::cli::signal_input::{SignalArgs, parse_numbers};
 use crate::cli::{CliError, CliResult};
@@ -29,9 +30,13 @@ pub struct CwtArgs {
     /// N geometrically spaced pseudo-frequencies from LO to HI Hz (converted to scales).
     #[arg(long, value_name = "LO:HI:N")]
     pub frequencies: Option<String>,
-    /// Resolution of the wavelet function (PyWavelets' precision).
-    #[arg(long, default_value_t = 10)]
+    /// Resolution of the wavelet function (PyWavelets' `precision`, default 12 as in PyWavelets).
+    #[arg(long, default_value_t = 12)]
     pub precision: u32,
+    /// Also write the wavelet function at --precision as CSV `x,psi` (sym12: ψ by the cascade
+    /// algorithm, as `pywt.Wavelet('sym12').wavefun(level=precision)`), and `int_psi` (∫ψ).
+    #[arg(long, value_name = "FILE.csv")]
+    pub wavefun: Option<PathBuf>,
     /// Output CSV, one row per scale.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
@@ -50,6 +55,9 @@ fn count(v: f64, what: &str) -> CliResult<usize> {
     }
 }
 
+/// Fewest samples a CWT is computed for.
+const MIN_SAMPLES: usize = 16;
+
 pub fn run(args: CwtArgs) -> CliResult {
     let wavelet = Wavelet::parse(&args.wavelet)?;
     if !(4..=16).contains(&args.precision) {
@@ -57,6 +65,23 @@ pub fn run(args: CwtArgs) -> CliResult {
             "--precision {}: must be 4..16",
             args.precision
         )));
+    }
+    if let Some(p) = &args.wavefun {
+        let (psi, x) = wavelet_function(wavelet, args.precision);
+        let w = integrate_wavelet(wavelet, args.precision);
+        write_atomic(p, |out| {
+            writeln!(out, "x,psi,int_psi")?;
+            for i in 0..psi.len() {
+                writeln!(
+                    out,
+                    "{},{},{}",
+                    fmt_f64(x[i]),
+                    fmt_f64(psi[i]),
+                    fmt_f64(w.int_psi[i])
+                )?;
+            }
+            Ok(())
+        })?;
     }
     let scales =
         match (&args.scales, &args.log_scales, &args.frequencies) {
@@ -80,7 +105,7 @@ pub fn run(args: CwtArgs) -> CliResult {
                     }
                     let n = count(n, "--frequencies")?;
                     // Scales follow from the sampling rate, known only once the file is read.
-                    return run_with(args.signal.read(2)?, wavelet, &args, |rate| {
+                    return run_with(args.signal.read(MIN_SAMPLES)?, wavelet, &args, |rate| {
                         let cf = central_frequency(wavelet, args.precision);
                         let mut v = log_scales(cf * rate / hi, cf * rate / lo, n)?;
                         v.reverse();
@@ -89,12 +114,16 @@ pub fn run(args: CwtArgs) -> CliResult {
                 }
                 _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
             },
+            // --wavefun alone: the wavelet function was all that was asked for.
+            _ if args.wavefun.is_some() => return Ok(()),
             _ => return Err(CliError(
                 "give the scales: --scales A:B[:STEP], --log-scales A:B:N or --frequencies LO:HI:N"
                     .into(),
             )),
         };
-    run_with(args.signal.read(2)?, wavelet, &args, |_| Ok(scales.clone()))
+    run_with(args.signal.read(MIN_SAMPLES)?, wavelet, &args, |_| {
+        Ok(scales.clone())
+    })
 }
 
 fn run_with(
@@ -138,7 +167,7 @@ fn run_with(
             }
             Ok(())
         })?,
-        None if args.plot.is_none() => {
+        None if args.plot.is_none() && args.wavefun.is_none() => {
             return Err(CliError(
                 "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
             ));
