@@ -119,4 +119,15 @@ fn cwru_222_ball_21_mils_is_ball_or_inconclusive_with_the_two_bsf_evidence() {
     let ball = &d.faults.ball;
     assert!((ball.expected_hz - 141.17).abs() < 0.05);
     assert!(ball.harmonics[0].significant, "{}", summary(&d));
+    // Its raw (not pre-whitened) envelope also carries a BPFI-like pattern at ≈161.9 Hz with
+    // ±f_s sidebands (CWRU's own data note): pre-whitening removes it, the diagnosis reports it.
+    let raw = d.without_prewhitening.as_ref().unwrap();
+    let ir = &raw.faults.inner_race;
+    assert!(
+        ir.detected && (ir.detected_hz - 161.9).abs() < 0.5,
+        "{}",
+        serde_json::to_string(raw).unwrap()
+    );
+    assert!(ir.sidebands.iter().all(|l| l.significant));
+    assert!(d.reasons.iter().any(|r| r.contains("inner_race pattern")));
 }

@@ -110,6 +110,13 @@ pub struct Faults {
     pub ball: FaultEvidence,
 }
 
+/// Evidence without pre-whitening, in its own kurtogram band.
+#[derive(Debug, Clone, Serialize)]
+pub struct CrossCheck {
+    pub band_hz: [f64; 2],
+    pub faults: Faults,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
@@ -158,6 +165,9 @@ pub struct Diagnosis {
     pub envelope: &'static str,
     /// One sentence per reason behind the verdict.
     pub reasons: Vec<String>,
+    /// The same evidence read without pre-whitening (when pre-whitening is on): not used for
+    /// the verdict, reported so that what pre-whitening removed is visible.
+    pub without_prewhitening: Option<CrossCheck>,
     /// The envelope spectrum the evidence was read from (band-limited one), for plots.
     #[serde(skip)]
     pub envelope_spectrum: Spectrum,
@@ -239,6 +249,116 @@ fn look(spectra: &[&Spectrum], label: String, f: f64, hw: f64, threshold: f64) -
     })
 }
 
+/// Evidence for the three faults (outer race, inner race, ball) read from `spectra`.
+fn collect_evidence(
+    spectra: &[&Spectrum],
+    f: &DefectFrequencies,
+    shaft_hz: f64,
+    opts: &DiagnoseOptions,
+) -> [FaultEvidence; 3] {
+    let two_bsf = 2.0 * f.bsf;
+    let df = spectra[0].df();
+    // Every fault line, for the neighbour rule.
+    let families = [f.bpfo, f.bpfi, two_bsf];
+    let all_lines: Vec<(usize, f64)> = (0..3)
+        .flat_map(|fam| (1..=opts.harmonics).map(move |k| (fam, k as f64 * families[fam])))
+        .collect();
+    let neighbours = |fam: usize| -> Vec<f64> {
+        all_lines
+            .iter()
+            .filter(|(g, _)| *g != fam)
+            .map(|(_, v)| *v)
+            .collect()
+    };
+    let evidence = |fam: usize, sidebands: &[(String, f64)]| -> FaultEvidence {
+        let base = families[fam];
+        let others = neighbours(fam);
+        let wide = half_width(base, opts.slip_tolerance, &others, df);
+        let first = look(spectra, "1x".into(), base, wide, opts.detect_strength);
+        // Harmonics and sidebands follow the detected fundamental (slip scales every line of a
+        // fault alike): they are searched narrowly around k·f1 and f1 ± offset.
+        let f1 = if first.significant {
+            first.detected_hz
+        } else {
+            base
+        };
+        let narrow = |f: f64| (0.005 * f).max(3.0 * df);
+        let mut harmonics = vec![first];
+        for k in 2..=opts.harmonics {
+            let fk = k as f64 * f1;
+            let hw = narrow(fk).min(half_width(fk, opts.slip_tolerance, &others, df));
+            harmonics.push(look(
+                &spectra,
+                format!("{k}x"),
+                fk,
+                hw,
+                opts.support_strength,
+            ));
+        }
+        let sbs: Vec<Line> = sidebands
+            .iter()
+            .map(|(label, off)| {
+                let hw = (opts.slip_tolerance * off.abs())
+                    .max(3.0 * df)
+                    .min(0.5 * off.abs());
+                look(spectra, label.clone(), f1 + off, hw, opts.support_strength)
+            })
+            .collect();
+        FaultEvidence {
+            expected_hz: base,
+            detected_hz: harmonics[0].detected_hz,
+            strength: harmonics[0].strength,
+            lines_significant: 0,
+            detected: false,
+            harmonics,
+            sidebands: sbs,
+        }
+    };
+    let mut ev = [
+        evidence(0, &[]),
+        evidence(
+            1,
+            &[("1x-fs".into(), -shaft_hz), ("1x+fs".into(), shaft_hz)],
+        ),
+        evidence(2, &[("1x-ftf".into(), -f.ftf), ("1x+ftf".into(), f.ftf)]),
+    ];
+    // A line that another, stronger fault's pattern explains (its harmonics k·f1, with ±f_s
+    // sidebands for the inner race or ±FTF for the ball) is no evidence of its own: an inner-race
+    // spectrum is full of n·BPFI ± m·f_s lines that fall near other faults' frequencies.
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|a, b| ev[*b].strength.partial_cmp(&ev[*a].strength).unwrap());
+    let modulation = [0.0, shaft_hz, f.ftf];
+    for (rank, &a) in order.iter().enumerate() {
+        for &b in &order[..rank] {
+            if !ev[b].detected {
+                continue;
+            }
+            let f1 = ev[b].detected_hz;
+            let pattern: Vec<f64> = (1..=opts.harmonics + 1)
+                .flat_map(|k| (-2i32..=2).map(move |m| k as f64 * f1 + m as f64 * modulation[b]))
+                .collect();
+            let owner = ["outer_race", "inner_race", "ball"][b];
+            for line in ev[a].harmonics.iter_mut().chain(ev[a].sidebands.iter_mut()) {
+                let tol = (0.003 * line.detected_hz).max(2.0 * df);
+                if line.significant && pattern.iter().any(|p| (p - line.detected_hz).abs() <= tol) {
+                    line.significant = false;
+                    line.label = format!("{} (explained by {owner})", line.label);
+                }
+            }
+        }
+        let e = &mut ev[a];
+        let fundamental = e.harmonics[0].significant;
+        let support = e.harmonics[1..]
+            .iter()
+            .chain(&e.sidebands)
+            .filter(|l| l.significant)
+            .count();
+        e.lines_significant = if fundamental { 1 + support } else { 0 };
+        e.detected = fundamental && support >= 1;
+    }
+    ev
+}
+
 /// Diagnoses a bearing from a vibration signal `x` sampled at `fs`.
 pub fn diagnose(
     x: &[f64],
@@ -295,107 +415,34 @@ pub fn diagnose(
         None,
     )?;
     let spectra = [&env_band, &env_full];
-    let df = env_band.df();
-
-    // Every fault line, for the neighbour rule.
-    let families = [f.bpfo, f.bpfi, two_bsf];
-    let all_lines: Vec<(usize, f64)> = (0..3)
-        .flat_map(|fam| (1..=opts.harmonics).map(move |k| (fam, k as f64 * families[fam])))
-        .collect();
-    let neighbours = |fam: usize| -> Vec<f64> {
-        all_lines
-            .iter()
-            .filter(|(g, _)| *g != fam)
-            .map(|(_, v)| *v)
-            .collect()
+    let [outer, inner, ball] = collect_evidence(&spectra, &f, shaft_hz, opts);
+    // Cross-check without pre-whitening: reported, not used for the verdict (pre-whitening removes
+    // discrete, strictly periodic components; what it removed is worth showing).
+    let cross_check = if opts.prewhiten {
+        let k_raw = kurtogram(x, fs, &kopts)?;
+        let band_raw = opts.band.unwrap_or_else(|| k_raw.best_band_hz());
+        let raw_band = spectrum_of_envelope(
+            &envelope(x, fs, band_raw, BandFilter::Fft, opts.squared)?,
+            fs,
+            None,
+        )?;
+        let raw_full = spectrum_of_envelope(
+            &envelope(x, fs, (0.0, fs / 2.0), BandFilter::Fft, opts.squared)?,
+            fs,
+            None,
+        )?;
+        let [o, i, b] = collect_evidence(&[&raw_band, &raw_full], &f, shaft_hz, opts);
+        Some(CrossCheck {
+            band_hz: [band_raw.0, band_raw.1],
+            faults: Faults {
+                outer_race: o,
+                inner_race: i,
+                ball: b,
+            },
+        })
+    } else {
+        None
     };
-    let evidence = |fam: usize, sidebands: &[(String, f64)]| -> FaultEvidence {
-        let base = families[fam];
-        let others = neighbours(fam);
-        let wide = half_width(base, opts.slip_tolerance, &others, df);
-        let first = look(&spectra, "1x".into(), base, wide, opts.detect_strength);
-        // Harmonics and sidebands follow the detected fundamental (slip scales every line of a
-        // fault alike): they are searched narrowly around k·f1 and f1 ± offset.
-        let f1 = if first.significant {
-            first.detected_hz
-        } else {
-            base
-        };
-        let narrow = |f: f64| (0.005 * f).max(3.0 * df);
-        let mut harmonics = vec![first];
-        for k in 2..=opts.harmonics {
-            let fk = k as f64 * f1;
-            let hw = narrow(fk).min(half_width(fk, opts.slip_tolerance, &others, df));
-            harmonics.push(look(
-                &spectra,
-                format!("{k}x"),
-                fk,
-                hw,
-                opts.support_strength,
-            ));
-        }
-        let sbs: Vec<Line> = sidebands
-            .iter()
-            .map(|(label, off)| {
-                let hw = (opts.slip_tolerance * off.abs())
-                    .max(3.0 * df)
-                    .min(0.5 * off.abs());
-                look(&spectra, label.clone(), f1 + off, hw, opts.support_strength)
-            })
-            .collect();
-        FaultEvidence {
-            expected_hz: base,
-            detected_hz: harmonics[0].detected_hz,
-            strength: harmonics[0].strength,
-            lines_significant: 0,
-            detected: false,
-            harmonics,
-            sidebands: sbs,
-        }
-    };
-    let mut ev = [
-        evidence(0, &[]),
-        evidence(
-            1,
-            &[("1x-fs".into(), -shaft_hz), ("1x+fs".into(), shaft_hz)],
-        ),
-        evidence(2, &[("1x-ftf".into(), -f.ftf), ("1x+ftf".into(), f.ftf)]),
-    ];
-    // A line that another, stronger fault's pattern explains (its harmonics k·f1, with ±f_s
-    // sidebands for the inner race or ±FTF for the ball) is no evidence of its own: an inner-race
-    // spectrum is full of n·BPFI ± m·f_s lines that fall near other faults' frequencies.
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|a, b| ev[*b].strength.partial_cmp(&ev[*a].strength).unwrap());
-    let modulation = [0.0, shaft_hz, f.ftf];
-    for (rank, &a) in order.iter().enumerate() {
-        for &b in &order[..rank] {
-            if !ev[b].detected {
-                continue;
-            }
-            let f1 = ev[b].detected_hz;
-            let pattern: Vec<f64> = (1..=opts.harmonics + 1)
-                .flat_map(|k| (-2i32..=2).map(move |m| k as f64 * f1 + m as f64 * modulation[b]))
-                .collect();
-            let owner = ["outer_race", "inner_race", "ball"][b];
-            for line in ev[a].harmonics.iter_mut().chain(ev[a].sidebands.iter_mut()) {
-                let tol = (0.003 * line.detected_hz).max(2.0 * df);
-                if line.significant && pattern.iter().any(|p| (p - line.detected_hz).abs() <= tol) {
-                    line.significant = false;
-                    line.label = format!("{} (explained by {owner})", line.label);
-                }
-            }
-        }
-        let e = &mut ev[a];
-        let fundamental = e.harmonics[0].significant;
-        let support = e.harmonics[1..]
-            .iter()
-            .chain(&e.sidebands)
-            .filter(|l| l.significant)
-            .count();
-        e.lines_significant = if fundamental { 1 + support } else { 0 };
-        e.detected = fundamental && support >= 1;
-    }
-    let [outer, inner, ball] = ev;
 
     let mut reasons = Vec::new();
     let detected: Vec<(Verdict, &FaultEvidence)> = [
@@ -457,6 +504,20 @@ pub fn diagnose(
         }
     };
 
+    if let Some(c) = &cross_check {
+        for (name, e) in [
+            ("outer_race", &c.faults.outer_race),
+            ("inner_race", &c.faults.inner_race),
+            ("ball", &c.faults.ball),
+        ] {
+            if e.detected && name != verdict.as_str() {
+                reasons.push(format!(
+                    "without pre-whitening ({:.0}-{:.0} Hz) the {name} pattern shows at {:.2} Hz (strength {:.1}, {} significant lines); not used for the verdict",
+                    c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
+                ));
+            }
+        }
+    }
     let raw = amplitude_spectrum(
         x,
         fs,
@@ -497,6 +558,7 @@ pub fn diagnose(
         },
         envelope: if opts.squared { "squared" } else { "envelope" },
         reasons,
+        without_prewhitening: cross_check,
         envelope_spectrum: env_band,
         kurtogram: Some(kurt),
     })

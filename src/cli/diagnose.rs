@@ -123,8 +123,9 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
         for r in &d.reasons {
             println!("  {r}");
         }
+        let white = if opts.prewhiten { ", pre-whitened" } else { "" };
         println!(
-            "band: {:.1}-{:.1} Hz ({} spectrum, pre-whitened)",
+            "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})",
             d.band_hz[0], d.band_hz[1], d.envelope
         );
         println!("{}", describe("outer_race", &d.faults.outer_race));
