@@ -288,7 +288,7 @@ fn collect_evidence(
             let fk = k as f64 * f1;
             let hw = narrow(fk).min(half_width(fk, opts.slip_tolerance, &others, df));
             harmonics.push(look(
-                &spectra,
+                spectra,
                 format!("{k}x"),
                 fk,
                 hw,
