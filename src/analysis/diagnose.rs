@@ -576,20 +576,8 @@ fn band_kurtosis(k: &Kurtogram, band: (f64, f64)) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::testdata::gaussian_noise as noise;
     use std::f64::consts::PI;
-
-    fn noise(n: usize, seed: u64) -> Vec<f64> {
-        let mut s = seed;
-        let mut u = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
-        (0..n)
-            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * PI * u()).cos())
-            .collect()
-    }
 
     /// Impulses at `rate` Hz ringing a 3 kHz resonance (5 % damping), amplitude-modulated by
     /// `1 + depth·cos(2π·f_mod·t)`, plus white noise of standard deviation `sigma`. Like real

@@ -11,7 +11,7 @@
 //! mean-removed envelope with a rectangular window, `2|rfft(e − mean, nfft)|/N`.
 
 use super::kurtogram::{KurtogramOptions, kurtogram};
-use super::{AnalysisError, AnalysisResult, Spectrum};
+use super::{AnalysisError, AnalysisResult, Spectrum, rfft};
 use realfft::RealFftPlanner;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
@@ -85,12 +85,7 @@ fn analytic_in_band(x: &[f64], band: Option<(f64, f64, f64)>) -> Vec<Complex64> 
     if n == 0 {
         return Vec::new();
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(n);
-    let mut input = x.to_vec();
-    let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec)
-        .expect("FFT buffer sizes are consistent");
+    let spec = rfft(x);
     analytic_from_spectrum(&spec, n, band)
 }
 

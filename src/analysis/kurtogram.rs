@@ -8,8 +8,7 @@
 //! K = ⟨|c − c̄|⁴⟩ / ⟨|c − c̄|²⟩² − 2 (zero for Gaussian noise, positive for repetitive impulses)
 //! is the value of the map. The band of largest K is the demodulation band.
 
-use super::{AnalysisError, AnalysisResult};
-use realfft::RealFftPlanner;
+use super::{AnalysisError, AnalysisResult, rfft};
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
@@ -64,12 +63,7 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
             "{n} samples are too few for a kurtogram (needs 64)"
         )));
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(n);
-    let mut input = x.to_vec();
-    let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec)
-        .expect("FFT buffer sizes are consistent");
+    let spec = rfft(x);
     let df = fs / n as f64;
     let nyq = fs / 2.0;
     let mut cplx = FftPlanner::<f64>::new();
@@ -140,21 +134,8 @@ pub fn complex_kurtosis(c: &[Complex64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::testdata::gaussian_noise as noise;
     use std::f64::consts::PI;
-
-    /// Deterministic noise (xorshift + Box–Muller) so the test needs no RNG crate state.
-    fn noise(n: usize, seed: u64) -> Vec<f64> {
-        let mut s = seed;
-        let mut u = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
-        (0..n)
-            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * PI * u()).cos())
-            .collect()
-    }
 
     #[test]
     fn kurtogram_finds_the_band_of_repetitive_impulses_in_noise() {

@@ -44,6 +44,17 @@ impl From<String> for AnalysisError {
 
 pub type AnalysisResult<T> = Result<T, AnalysisError>;
 
+/// The one-sided spectrum (n/2 + 1 bins) of a real signal, unscaled (`numpy.fft.rfft`).
+pub fn rfft(x: &[f64]) -> Vec<rustfft::num_complex::Complex64> {
+    let mut planner = realfft::RealFftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(x.len());
+    let mut input = x.to_vec();
+    let mut spec = fwd.make_output_vec();
+    fwd.process(&mut input, &mut spec)
+        .expect("FFT buffer sizes are consistent");
+    spec
+}
+
 /// A uniformly sampled real signal.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Signal {
@@ -183,6 +194,20 @@ pub(crate) mod testdata {
             .lines()
             .filter(|l| !l.trim().is_empty())
             .map(|l| l.trim().parse::<f64>().unwrap())
+            .collect()
+    }
+
+    /// Deterministic standard Gaussian noise (xorshift64 + Box–Muller): tests need no RNG state.
+    pub fn gaussian_noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut s = seed;
+        let mut u = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * std::f64::consts::PI * u()).cos())
             .collect()
     }
 
