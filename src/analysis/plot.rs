@@ -305,12 +305,14 @@ where
         .margin_top(52)
         .margin_bottom(57)
         .margin_right(10)
-        .y_label_area_size(70)
+        .y_label_area_size(90)
         .build_cartesian_2d(0.0..1.0, 0.0..vmax)?;
     bar.configure_mesh()
         .disable_x_mesh()
         .disable_x_axis()
         .y_desc(label)
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
         .y_label_formatter(&|v| tick(*v, vmax))
         .light_line_style(WHITE)
         .draw()?;
@@ -347,7 +349,7 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
-    let (main, side) = root.split_horizontally(SIZE.0 - 120);
+    let (main, side) = root.split_horizontally(SIZE.0 - 150);
     let n = c.coefficients[0].len();
     let cols = n.min(900);
     let per = n.div_ceil(cols);
@@ -423,7 +425,7 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
-    let (main, side) = root.split_horizontally(SIZE.0 - 120);
+    let (main, side) = root.split_horizontally(SIZE.0 - 150);
     let vmax = k
         .levels
         .iter()
@@ -441,21 +443,12 @@ where
         .x_label_area_size(45)
         .y_label_area_size(80)
         .build_cartesian_2d(0.0..fs / 2.0, 0.0..nl)?;
-    let labels: Vec<String> = k.levels.iter().map(|l| format!("{}", l[0].level)).collect();
     chart
         .configure_mesh()
         .x_desc("frequency (Hz)")
-        .y_desc("level")
+        .y_desc("level (coarse bands on top)")
         .disable_mesh()
-        .y_labels(k.levels.len() + 1)
-        .y_label_formatter(&|y| {
-            let i = (nl - y - 0.5).round();
-            if (0.0..nl).contains(&i) && ((nl - y - 0.5) - i).abs() < 0.26 {
-                labels[i as usize].clone()
-            } else {
-                String::new()
-            }
-        })
+        .y_labels(0)
         .draw()?;
     chart.draw_series(k.levels.iter().enumerate().flat_map(|(i, l)| {
         let y1 = nl - i as f64;
@@ -465,6 +458,14 @@ where
                 colour(b.kurtosis.max(0.0) / vmax).filled(),
             )
         })
+    }))?;
+    // Level names at the left edge of each row, in white over the dark end of the colour map.
+    chart.draw_series(k.levels.iter().enumerate().map(|(i, l)| {
+        Text::new(
+            format!("level {}", l[0].level),
+            (0.005 * fs, nl - i as f64 - 0.35),
+            ("sans-serif", 14).into_font().color(&WHITE),
+        )
     }))?;
     draw_colour_bar(&side, vmax, "spectral kurtosis")?;
     Ok(())
