@@ -57,6 +57,17 @@ fn main() {
     let env = median_time(reps, || {
         std::hint::black_box(envelope_spectrum(&x10, fs, &band_opts).unwrap());
     });
+    // A new thread has no cached FFT plans: the cost of a first call, as in a one-shot CLI run.
+    let env_cold = {
+        let (x, o) = (x10.clone(), band_opts.clone());
+        std::thread::spawn(move || {
+            let t0 = Instant::now();
+            std::hint::black_box(envelope_spectrum(&x, fs, &o).unwrap());
+            t0.elapsed().as_secs_f64()
+        })
+        .join()
+        .unwrap()
+    };
     let env_k = median_time(reps, || {
         std::hint::black_box(envelope_spectrum(&x10, fs, &EnvelopeOptions::default()).unwrap());
     });
@@ -108,6 +119,10 @@ fn main() {
         ms(env),
         pyms(get("envelope_fft_band_numpy_s")),
         ratio(get("envelope_fft_band_numpy_s"), env)
+    );
+    println!(
+        "| envelope spectrum, same, first call (FFT plans not cached yet) | {} | | |",
+        ms(env_cold)
     );
     println!(
         "| envelope spectrum, 512000 samples, kurtogram band | {} | {} (scipy.signal.hilbert, no band) | {} |",

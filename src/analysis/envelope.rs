@@ -11,9 +11,9 @@
 //! mean-removed envelope with a rectangular window, `2|rfft(e − mean, nfft)|/N`.
 
 use super::kurtogram::{KurtogramOptions, kurtogram};
-use super::{AnalysisError, AnalysisResult, Spectrum, rfft};
-use realfft::RealFftPlanner;
-use rustfft::FftPlanner;
+use super::{
+    AnalysisError, AnalysisResult, Spectrum, complex_fft, real_forward, real_inverse, rfft,
+};
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -105,15 +105,12 @@ fn analytic_from_spectrum(
             (klo, khi)
         }
     };
-    for k in klo..=khi.min(spec.len() - 1) {
-        if k < spec.len() && k <= khi {
-            z[k] = spec[k] * analytic_weight(k, n);
-        }
-    }
-    let mut planner = FftPlanner::<f64>::new();
-    planner.plan_fft_inverse(n).process(&mut z);
+    // The inverse FFT's 1/n goes into the weights: one pass less over the n samples.
     let scale = 1.0 / n as f64;
-    z.iter_mut().for_each(|v| *v *= scale);
+    for k in klo..=khi {
+        z[k] = spec[k] * (analytic_weight(k, n) * scale);
+    }
+    complex_fft(n, true).process(&mut z);
     z
 }
 
@@ -121,9 +118,8 @@ fn analytic_from_spectrum(
 /// (real cepstrum set to zero except at quefrency 0), `irfft(X/|X|)`.
 pub fn prewhiten(x: &[f64]) -> Vec<f64> {
     let n = x.len();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(n);
-    let inv = planner.plan_fft_inverse(n);
+    let fwd = real_forward(n);
+    let inv = real_inverse(n);
     let mut input = x.to_vec();
     let mut spec = fwd.make_output_vec();
     fwd.process(&mut input, &mut spec)
@@ -165,7 +161,13 @@ pub fn envelope(
         }
     };
     Ok(z.iter()
-        .map(|c| if squared { c.norm_sqr() } else { c.norm() })
+        .map(|c| {
+            if squared {
+                c.norm_sqr()
+            } else {
+                c.norm_sqr().sqrt()
+            }
+        })
         .collect())
 }
 
@@ -190,8 +192,7 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
         )));
     }
     let mean = e.iter().sum::<f64>() / n as f64;
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(nfft);
+    let fwd = real_forward(nfft);
     let mut buf = fwd.make_input_vec();
     for (b, v) in buf.iter_mut().zip(e) {
         *b = v - mean;
@@ -204,7 +205,7 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            c.norm() / n as f64
+            c.norm_sqr().sqrt() / n as f64
                 * if k == 0 || (nfft % 2 == 0 && k == nfft / 2) {
                     1.0
                 } else {

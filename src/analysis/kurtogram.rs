@@ -8,8 +8,7 @@
 //! K = ⟨|c − c̄|⁴⟩ / ⟨|c − c̄|²⟩² − 2 (zero for Gaussian noise, positive for repetitive impulses)
 //! is the value of the map. The band of largest K is the demodulation band.
 
-use super::{AnalysisError, AnalysisResult, rfft};
-use rustfft::FftPlanner;
+use super::{AnalysisError, AnalysisResult, complex_fft, rfft};
 use rustfft::num_complex::Complex64;
 
 /// Options of [`kurtogram`].
@@ -66,7 +65,6 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
     let spec = rfft(x);
     let df = fs / n as f64;
     let nyq = fs / 2.0;
-    let mut cplx = FftPlanner::<f64>::new();
 
     // Band counts per level: 1, 2, 3, 4, 6, 8, 12, …
     let mut layout: Vec<(f64, usize)> = vec![(0.0, 1)];
@@ -97,7 +95,7 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
             if m == 0 {
                 continue;
             }
-            cplx.plan_fft_inverse(m).process(&mut c);
+            complex_fft(m, true).process(&mut c);
             let kurt = complex_kurtosis(&c);
             let band = KurtogramBand {
                 level,

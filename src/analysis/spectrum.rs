@@ -8,7 +8,6 @@
 //! a steady sinusoid's amplitude.
 
 use super::{AnalysisError, AnalysisResult, Spectrum};
-use realfft::RealFftPlanner;
 use std::f64::consts::PI;
 
 /// Spectral windows (periodic, "DFT-even", as SciPy's `get_window` builds them for spectra).
@@ -105,8 +104,7 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
     };
     let w = opts.window.samples(seg);
     let wsum: f64 = w.iter().sum();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(nfft);
+    let fft = super::real_forward(nfft);
     let mut buf = fft.make_input_vec();
     let mut out = fft.make_output_vec();
     let nbins = nfft / 2 + 1;

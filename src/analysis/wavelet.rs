@@ -14,8 +14,6 @@
 //! `central_frequency` finds it (the peak of |FFT(ψ)|).
 
 use super::{AnalysisError, AnalysisResult};
-use realfft::RealFftPlanner;
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
 /// Decomposition low-pass filter of sym12 (Daubechies' least-asymmetric wavelet, 24 taps), as
@@ -203,6 +201,10 @@ pub struct IntegratedWavelet {
 
 pub fn integrate_wavelet(wavelet: Wavelet, precision: u32) -> IntegratedWavelet {
     let (psi, x) = wavelet_function(wavelet, precision);
+    integrate(&psi, x)
+}
+
+fn integrate(psi: &[f64], x: Vec<f64>) -> IntegratedWavelet {
     let step = x[1] - x[0];
     let mut acc = 0.0;
     let int_psi = psi
@@ -218,11 +220,14 @@ pub fn integrate_wavelet(wavelet: Wavelet, precision: u32) -> IntegratedWavelet 
 /// Centre frequency (cycles per unit of the wavelet's grid), as PyWavelets' `central_frequency`.
 pub fn central_frequency(wavelet: Wavelet, precision: u32) -> f64 {
     let (psi, x) = wavelet_function(wavelet, precision);
+    central_frequency_of(&psi, &x)
+}
+
+/// [`central_frequency`] of a sampled wavelet ψ on grid x.
+fn central_frequency_of(psi: &[f64], x: &[f64]) -> f64 {
     let domain = x[x.len() - 1] - x[0];
     let mut buf: Vec<Complex64> = psi.iter().map(|&v| Complex64::new(v, 0.0)).collect();
-    FftPlanner::<f64>::new()
-        .plan_fft_forward(buf.len())
-        .process(&mut buf);
+    super::complex_fft(buf.len(), false).process(&mut buf);
     let mut best = 1;
     for k in 1..buf.len() {
         if buf[k].norm() > buf[best].norm() {
@@ -313,7 +318,9 @@ pub fn cwt(
             "scale {s} must be a positive number"
         )));
     }
-    let w = integrate_wavelet(wavelet, opts.precision);
+    let (psi, grid) = wavelet_function(wavelet, opts.precision);
+    let cf = central_frequency_of(&psi, &grid);
+    let w = integrate(&psi, grid);
     let kernels: Vec<Vec<f64>> = scales.iter().map(|&s| scaled_kernel(&w, s)).collect();
     if let Some((s, _)) = scales.iter().zip(&kernels).find(|(_, k)| k.len() < 2) {
         return Err(AnalysisError(format!(
@@ -324,9 +331,8 @@ pub fn cwt(
     let kmax = kernels.iter().map(Vec::len).max().unwrap_or(0);
     // One transform length for all scales: the signal's FFT is computed once.
     let len = next_fast_len(n + kmax - 1);
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(len);
-    let inv = planner.plan_fft_inverse(len);
+    let fwd = super::real_forward(len);
+    let inv = super::real_inverse(len);
     let mut scratch_f = fwd.make_scratch_vec();
     let mut scratch_i = inv.make_scratch_vec();
     let mut buf = fwd.make_input_vec();
@@ -335,7 +341,6 @@ pub fn cwt(
     fwd.process_with_scratch(&mut buf, &mut data_spec, &mut scratch_f)
         .expect("FFT sizes");
     let mut spec = fwd.make_output_vec();
-    let cf = central_frequency(wavelet, opts.precision);
     let mut coefficients = Vec::with_capacity(scales.len());
     for (&s, k) in scales.iter().zip(&kernels) {
         buf.iter_mut().for_each(|v| *v = 0.0);
