@@ -11,6 +11,7 @@
 //! mean-removed envelope with a rectangular window, `2|rfft(e − mean, nfft)|/N`.
 
 use super::kurtogram::{KurtogramOptions, kurtogram};
+use super::wavelet::next_fast_len;
 use super::{
     AnalysisError, AnalysisResult, Spectrum, complex_fft, real_forward, real_inverse, rfft,
 };
@@ -61,8 +62,11 @@ impl Default for EnvelopeOptions {
 pub struct EnvelopeSpectrum {
     pub spectrum: Spectrum,
     pub band_hz: (f64, f64),
-    /// The envelope itself (|z| or |z|², before mean removal).
+    /// The envelope itself (|z| or |z|², before mean removal), sampled at `envelope_fs`.
     pub envelope: Vec<f64>,
+    /// Sampling rate of `envelope`: fs, or lower when a narrow FFT band was demodulated at
+    /// baseband (the spectrum then ends at envelope_fs/2, at least twice the band width).
+    pub envelope_fs: f64,
 }
 
 /// The one-sided spectrum multiplier of the analytic signal: 1 at DC (and Nyquist), 2 between.
@@ -242,12 +246,52 @@ pub fn envelope_spectrum(
         Some(b) => b,
         None => kurtogram(sig, fs, &opts.kurtogram)?.best_band_hz(),
     };
+    let n = sig.len();
+    let df = fs / n as f64;
+    let (klo, khi) = (
+        (band.0 / df).ceil() as usize,
+        ((band.1 / df).floor() as usize).min(n / 2),
+    );
+    let m = next_fast_len(4 * (khi + 1).saturating_sub(klo)).max(16);
+    if opts.filter == BandFilter::Fft && opts.nfft.is_none() && 2 * m <= n {
+        // A narrow band: its complex envelope is band-limited, so it is computed at baseband on
+        // m ≥ 4× the band's bins (one small inverse FFT instead of one of length n). These are
+        // samples of the very same periodic envelope, at rate m·fs/n: the squared envelope's
+        // spectrum (support ±band width) is exact to rounding; |z| keeps a tiny aliased tail.
+        check_band(band, fs)?;
+        let spec = rfft(sig);
+        let mut c = vec![Complex64::new(0.0, 0.0); m];
+        let scale = 1.0 / n as f64;
+        for k in klo..=khi {
+            c[k - klo] = spec[k] * (analytic_weight(k, n) * scale);
+        }
+        complex_fft(m, true).process(&mut c);
+        let env: Vec<f64> = c
+            .iter()
+            .map(|v| {
+                if opts.squared {
+                    v.norm_sqr()
+                } else {
+                    v.norm_sqr().sqrt()
+                }
+            })
+            .collect();
+        let envelope_fs = m as f64 * fs / n as f64;
+        let spectrum = spectrum_of_envelope(&env, envelope_fs, None)?;
+        return Ok(EnvelopeSpectrum {
+            spectrum,
+            band_hz: band,
+            envelope: env,
+            envelope_fs,
+        });
+    }
     let env = envelope(sig, fs, band, opts.filter, opts.squared)?;
     let spectrum = spectrum_of_envelope(&env, fs, opts.nfft)?;
     Ok(EnvelopeSpectrum {
         spectrum,
         band_hz: band,
         envelope: env,
+        envelope_fs: fs,
     })
 }
 
@@ -492,6 +536,43 @@ mod tests {
                 p.amplitude
             );
         }
+    }
+
+    #[test]
+    fn narrow_band_squared_envelope_spectrum_at_baseband_equals_the_full_rate_one() {
+        // Same periodic band-limited envelope sampled at fewer points: the squared envelope's
+        // spectrum (support ± band width) is the same to rounding, bin for bin.
+        let x = reference_signal("noisy");
+        let o = EnvelopeOptions {
+            band: Some((2000.0, 4000.0)),
+            squared: true,
+            ..Default::default()
+        };
+        let fast = envelope_spectrum(&x, FS, &o).unwrap();
+        assert!(fast.envelope_fs < FS / 2.0, "{}", fast.envelope_fs);
+        let full = spectrum_of_envelope(
+            &envelope(&x, FS, (2000.0, 4000.0), BandFilter::Fft, true).unwrap(),
+            FS,
+            None,
+        )
+        .unwrap();
+        assert_eq!(fast.spectrum.df(), full.df());
+        let peak = full.amplitude[1..].iter().fold(0.0f64, |m, v| m.max(*v));
+        for (k, a) in fast.spectrum.amplitude.iter().enumerate().skip(1) {
+            assert!(
+                (a - full.amplitude[k]).abs() < 1e-9 * peak,
+                "bin {k}: {a} vs {}",
+                full.amplitude[k]
+            );
+        }
+        // The plain envelope keeps its lines (a small aliased tail aside).
+        let o = EnvelopeOptions {
+            squared: false,
+            ..o
+        };
+        let fast = envelope_spectrum(&x, FS, &o).unwrap();
+        let p = fast.spectrum.peak_in(100.0, 130.0).unwrap();
+        assert!((p.frequency_hz - 118.9).abs() < 0.5, "{p:?}");
     }
 
     #[test]
