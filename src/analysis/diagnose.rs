@@ -512,7 +512,7 @@ pub fn diagnose(
         ] {
             if e.detected && name != verdict.as_str() {
                 reasons.push(format!(
-                    "without pre-whitening ({:.0}-{:.0} Hz) the {name} pattern shows at {:.2} Hz (strength {:.1}, {} significant lines); not used for the verdict",
+                    "without pre-whitening ({:.0}-{:.0} Hz) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
                     c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
                 ));
             }
