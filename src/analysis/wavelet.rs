@@ -471,12 +471,52 @@ mod tests {
         assert_eq!(central_frequency(Wavelet::Morl, 12), 0.8125);
     }
 
-    fn reference_points(entry: &serde_json::Value) -> Vec<usize> {
-        entry["points_sample_index"]
-            .as_array()
+    fn floats(v: &serde_json::Value) -> Vec<f64> {
+        v.as_array()
             .unwrap()
             .iter()
-            .map(|v| v.as_u64().unwrap() as usize)
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    }
+
+    /// Asserts the coefficients at the reference entry's sample points, for every scale, to
+    /// `tol` × that scale's peak; returns each scale's JSON label and peak.
+    fn check_points(
+        c: &Cwt,
+        entry: &serde_json::Value,
+        key: &str,
+        tol: f64,
+        ctx: &str,
+    ) -> Vec<(String, f64)> {
+        let pts: Vec<usize> = floats(&entry["points_sample_index"])
+            .iter()
+            .map(|v| *v as usize)
+            .collect();
+        let coef = &entry[key];
+        c.scales
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let label = coef
+                    .as_object()
+                    .unwrap()
+                    .keys()
+                    .find(|k| k.parse::<f64>().unwrap() == *s)
+                    .unwrap()
+                    .clone();
+                let want = floats(&coef[&label]);
+                let row = &c.coefficients[i];
+                let peak = row.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (j, &p) in pts.iter().enumerate() {
+                    assert!(
+                        (row[p] - want[j]).abs() < tol * peak,
+                        "{ctx} s{s} n{p}: {} vs {}",
+                        row[p],
+                        want[j]
+                    );
+                }
+                (label, peak)
+            })
             .collect()
     }
 
@@ -488,48 +528,17 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_morl"];
-            let scales: Vec<f64> = e["scales"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            let pts = reference_points(e);
+            let scales = floats(&e["scales"]);
             for (precision, key) in [(12, "coef_precision12"), (10, "coef_precision10")] {
                 let c = cwt(&x, FS, Wavelet::Morl, &scales, &CwtOptions { precision }).unwrap();
-                for (i, s) in scales.iter().enumerate() {
-                    let label = e[key]
-                        .as_object()
-                        .unwrap()
-                        .keys()
-                        .find(|k| k.parse::<f64>().unwrap() == *s)
-                        .unwrap()
-                        .clone();
-                    let want: Vec<f64> = e[key][&label]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .map(|v| v.as_f64().unwrap())
-                        .collect();
-                    let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                    for (j, &p) in pts.iter().enumerate() {
-                        assert!(
-                            (c.coefficients[i][p] - want[j]).abs() < 1e-10 * peak,
-                            "{name} p{precision} s{s} n{p}"
-                        );
-                    }
-                    if precision == 12 {
+                let peaks = check_points(&c, e, key, 1e-10, name);
+                if precision == 12 {
+                    for (label, peak) in peaks {
                         let mx = e["max_abs_per_scale_p12"][&label].as_f64().unwrap();
-                        assert!(rel(peak, mx) < 1e-10, "{name} s{s}");
+                        assert!(rel(peak, mx) < 1e-10, "{name} s{label}");
                     }
                 }
-                let freqs: Vec<f64> = e["freqs_hz"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|v| v.as_f64().unwrap())
-                    .collect();
-                for (a, b) in c.frequencies_hz.iter().zip(&freqs) {
+                for (a, b) in c.frequencies_hz.iter().zip(&floats(&e["freqs_hz"])) {
                     assert!(rel(*a, *b) < 1e-12);
                 }
             }
@@ -544,13 +553,7 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_sym12_legacy_style"];
-            let scales: Vec<f64> = e["scales"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            let pts = reference_points(e);
+            let scales = floats(&e["scales"]);
             let c = cwt(
                 &x,
                 FS,
@@ -559,37 +562,8 @@ mod tests {
                 &CwtOptions { precision: 10 },
             )
             .unwrap();
-            for (i, s) in scales.iter().enumerate() {
-                let label = e["coef"]
-                    .as_object()
-                    .unwrap()
-                    .keys()
-                    .find(|k| k.parse::<f64>().unwrap() == *s)
-                    .unwrap()
-                    .clone();
-                let want: Vec<f64> = e["coef"][&label]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|v| v.as_f64().unwrap())
-                    .collect();
-                let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                for (j, &p) in pts.iter().enumerate() {
-                    assert!(
-                        (c.coefficients[i][p] - want[j]).abs() < 1e-8 * peak,
-                        "{name} s{s} n{p}: {} vs {}",
-                        c.coefficients[i][p],
-                        want[j]
-                    );
-                }
-            }
-            let pf: Vec<f64> = e["pseudo_freq_hz"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            for (a, b) in c.frequencies_hz.iter().zip(&pf) {
+            check_points(&c, e, "coef", 1e-8, name);
+            for (a, b) in c.frequencies_hz.iter().zip(&floats(&e["pseudo_freq_hz"])) {
                 assert!(rel(*a, *b) < 1e-12);
             }
         }
