@@ -39,6 +39,8 @@ impl fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
+/// Both variants are a few hundred bytes and live inside one `Simulation`: boxing buys nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum Integrator {
     Rig(Dopri5<RIG_STATES>),
@@ -65,6 +67,9 @@ impl SensorNoise {
         }
     }
 }
+
+/// (x, y) of inner race, housing and resonator.
+type BodyPairs = [(f64, f64); 3];
 
 /// A running RollingBearing or BearingElement.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -298,12 +303,7 @@ impl Simulation {
 
     /// Integrates until `t_target`, never past `t_stop`.
     fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), StepFailure> {
-        let rhs = Rhs {
-            structure: &self.structure,
-            kin: &self.kin,
-            balls: &self.balls,
-            drive: &self.drive,
-        };
+        let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
             Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
             Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
@@ -352,7 +352,7 @@ impl Simulation {
 
     /// The mechanical state at the communication time: (positions, velocities) of
     /// [inner, outer, resonator] as (x, y) pairs.
-    fn bodies(&self, inputs: &Inputs) -> ([(f64, f64); 3], [(f64, f64); 3]) {
+    fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
                 let y = s.interpolate(self.time);
