@@ -8,9 +8,7 @@
 //! K = ⟨|c − c̄|⁴⟩ / ⟨|c − c̄|²⟩² − 2 (zero for Gaussian noise, positive for repetitive impulses)
 //! is the value of the map. The band of largest K is the demodulation band.
 
-use super::{AnalysisError, AnalysisResult};
-use realfft::RealFftPlanner;
-use rustfft::FftPlanner;
+use super::{AnalysisError, AnalysisResult, complex_fft, rfft};
 use rustfft::num_complex::Complex64;
 
 /// Options of [`kurtogram`].
@@ -64,15 +62,9 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
             "{n} samples are too few for a kurtogram (needs 64)"
         )));
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(n);
-    let mut input = x.to_vec();
-    let mut spec = fwd.make_output_vec();
-    fwd.process(&mut input, &mut spec)
-        .expect("FFT buffer sizes are consistent");
+    let spec = rfft(x);
     let df = fs / n as f64;
     let nyq = fs / 2.0;
-    let mut cplx = FftPlanner::<f64>::new();
 
     // Band counts per level: 1, 2, 3, 4, 6, 8, 12, …
     let mut layout: Vec<(f64, usize)> = vec![(0.0, 1)];
@@ -103,7 +95,7 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
             if m == 0 {
                 continue;
             }
-            cplx.plan_fft_inverse(m).process(&mut c);
+            complex_fft(m, true).process(&mut c);
             let kurt = complex_kurtosis(&c);
             let band = KurtogramBand {
                 level,
@@ -140,21 +132,8 @@ pub fn complex_kurtosis(c: &[Complex64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::testdata::gaussian_noise as noise;
     use std::f64::consts::PI;
-
-    /// Deterministic noise (xorshift + Box–Muller) so the test needs no RNG crate state.
-    fn noise(n: usize, seed: u64) -> Vec<f64> {
-        let mut s = seed;
-        let mut u = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
-        (0..n)
-            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * PI * u()).cos())
-            .collect()
-    }
 
     #[test]
     fn kurtogram_finds_the_band_of_repetitive_impulses_in_noise() {

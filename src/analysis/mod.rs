@@ -22,7 +22,11 @@ pub mod plot;
 pub mod spectrum;
 pub mod wavelet;
 
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use rustfft::{Fft, FftPlanner};
+use std::cell::RefCell;
 use std::fmt;
+use std::sync::Arc;
 
 /// A failure of an analysis step, with a message meant for the user (one line).
 #[derive(Debug, Clone, PartialEq)]
@@ -49,6 +53,44 @@ impl From<AnalysisError> for String {
 }
 
 pub type AnalysisResult<T> = Result<T, AnalysisError>;
+
+thread_local! {
+    // Plans (twiddle tables) cost about as much as a transform: keep them per thread.
+    static REAL_PLANNER: RefCell<RealFftPlanner<f64>> = RefCell::new(RealFftPlanner::new());
+    static COMPLEX_PLANNER: RefCell<FftPlanner<f64>> = RefCell::new(FftPlanner::new());
+}
+
+/// A cached real-to-complex FFT plan of length `n`.
+pub(crate) fn real_forward(n: usize) -> Arc<dyn RealToComplex<f64>> {
+    REAL_PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n))
+}
+
+/// A cached complex-to-real (inverse) FFT plan of length `n` (unnormalised).
+pub(crate) fn real_inverse(n: usize) -> Arc<dyn ComplexToReal<f64>> {
+    REAL_PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(n))
+}
+
+/// A cached complex FFT plan of length `n`, forward or inverse (unnormalised).
+pub(crate) fn complex_fft(n: usize, inverse: bool) -> Arc<dyn Fft<f64>> {
+    COMPLEX_PLANNER.with(|p| {
+        let mut p = p.borrow_mut();
+        if inverse {
+            p.plan_fft_inverse(n)
+        } else {
+            p.plan_fft_forward(n)
+        }
+    })
+}
+
+/// The one-sided spectrum (n/2 + 1 bins) of a real signal, unscaled (`numpy.fft.rfft`).
+pub fn rfft(x: &[f64]) -> Vec<rustfft::num_complex::Complex64> {
+    let fwd = real_forward(x.len());
+    let mut input = x.to_vec();
+    let mut spec = fwd.make_output_vec();
+    fwd.process(&mut input, &mut spec)
+        .expect("FFT buffer sizes are consistent");
+    spec
+}
 
 /// A uniformly sampled real signal.
 #[derive(Debug, Clone, PartialEq)]
@@ -136,6 +178,14 @@ impl Spectrum {
             };
         }
         let (y0, y1, y2) = (a[bin - 1], a[bin], a[bin + 1]);
+        // Only a local maximum has a vertex between its neighbours.
+        if y1 < y0 || y1 < y2 {
+            return Peak {
+                frequency_hz: bin as f64 * df,
+                amplitude: y1,
+                bin,
+            };
+        }
         let denom = y0 - 2.0 * y1 + y2;
         // Only a local maximum is refined: at the edge of a search window the largest bin may
         // sit on a slope, where the parabola's vertex is a minimum or far away.
@@ -183,6 +233,20 @@ pub(crate) mod testdata {
             .lines()
             .filter(|l| !l.trim().is_empty())
             .map(|l| l.trim().parse::<f64>().unwrap())
+            .collect()
+    }
+
+    /// Deterministic standard Gaussian noise (xorshift64 + Box–Muller): tests need no RNG state.
+    pub fn gaussian_noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut s = seed;
+        let mut u = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| (-2.0 * (1.0 - u()).ln()).sqrt() * (2.0 * std::f64::consts::PI * u()).cos())
             .collect()
     }
 

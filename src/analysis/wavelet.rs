@@ -14,8 +14,6 @@
 //! `central_frequency` finds it (the peak of |FFT(ψ)|).
 
 use super::{AnalysisError, AnalysisResult};
-use realfft::RealFftPlanner;
-use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
 /// Decomposition low-pass filter of sym12 (Daubechies' least-asymmetric wavelet, 24 taps), as
@@ -203,6 +201,10 @@ pub struct IntegratedWavelet {
 
 pub fn integrate_wavelet(wavelet: Wavelet, precision: u32) -> IntegratedWavelet {
     let (psi, x) = wavelet_function(wavelet, precision);
+    integrate(&psi, x)
+}
+
+fn integrate(psi: &[f64], x: Vec<f64>) -> IntegratedWavelet {
     let step = x[1] - x[0];
     let mut acc = 0.0;
     let int_psi = psi
@@ -218,11 +220,14 @@ pub fn integrate_wavelet(wavelet: Wavelet, precision: u32) -> IntegratedWavelet 
 /// Centre frequency (cycles per unit of the wavelet's grid), as PyWavelets' `central_frequency`.
 pub fn central_frequency(wavelet: Wavelet, precision: u32) -> f64 {
     let (psi, x) = wavelet_function(wavelet, precision);
+    central_frequency_of(&psi, &x)
+}
+
+/// [`central_frequency`] of a sampled wavelet ψ on grid x.
+fn central_frequency_of(psi: &[f64], x: &[f64]) -> f64 {
     let domain = x[x.len() - 1] - x[0];
     let mut buf: Vec<Complex64> = psi.iter().map(|&v| Complex64::new(v, 0.0)).collect();
-    FftPlanner::<f64>::new()
-        .plan_fft_forward(buf.len())
-        .process(&mut buf);
+    super::complex_fft(buf.len(), false).process(&mut buf);
     let mut best = 1;
     for k in 1..buf.len() {
         if buf[k].norm() > buf[best].norm() {
@@ -240,13 +245,13 @@ pub fn central_frequency(wavelet: Wavelet, precision: u32) -> f64 {
 /// Options of [`cwt`].
 #[derive(Debug, Clone, Copy)]
 pub struct CwtOptions {
-    /// Resolution of the wavelet function (PyWavelets' `precision`, default 10).
+    /// Resolution of the wavelet function (PyWavelets' `precision`; its default, 12).
     pub precision: u32,
 }
 
 impl Default for CwtOptions {
     fn default() -> Self {
-        CwtOptions { precision: 10 }
+        CwtOptions { precision: 12 }
     }
 }
 
@@ -313,7 +318,9 @@ pub fn cwt(
             "scale {s} must be a positive number"
         )));
     }
-    let w = integrate_wavelet(wavelet, opts.precision);
+    let (psi, grid) = wavelet_function(wavelet, opts.precision);
+    let cf = central_frequency_of(&psi, &grid);
+    let w = integrate(&psi, grid);
     let kernels: Vec<Vec<f64>> = scales.iter().map(|&s| scaled_kernel(&w, s)).collect();
     if let Some((s, _)) = scales.iter().zip(&kernels).find(|(_, k)| k.len() < 2) {
         return Err(AnalysisError(format!(
@@ -324,9 +331,8 @@ pub fn cwt(
     let kmax = kernels.iter().map(Vec::len).max().unwrap_or(0);
     // One transform length for all scales: the signal's FFT is computed once.
     let len = next_fast_len(n + kmax - 1);
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(len);
-    let inv = planner.plan_fft_inverse(len);
+    let fwd = super::real_forward(len);
+    let inv = super::real_inverse(len);
     let mut scratch_f = fwd.make_scratch_vec();
     let mut scratch_i = inv.make_scratch_vec();
     let mut buf = fwd.make_input_vec();
@@ -335,7 +341,6 @@ pub fn cwt(
     fwd.process_with_scratch(&mut buf, &mut data_spec, &mut scratch_f)
         .expect("FFT sizes");
     let mut spec = fwd.make_output_vec();
-    let cf = central_frequency(wavelet, opts.precision);
     let mut coefficients = Vec::with_capacity(scales.len());
     for (&s, k) in scales.iter().zip(&kernels) {
         buf.iter_mut().for_each(|v| *v = 0.0);
@@ -466,12 +471,52 @@ mod tests {
         assert_eq!(central_frequency(Wavelet::Morl, 12), 0.8125);
     }
 
-    fn reference_points(entry: &serde_json::Value) -> Vec<usize> {
-        entry["points_sample_index"]
-            .as_array()
+    fn floats(v: &serde_json::Value) -> Vec<f64> {
+        v.as_array()
             .unwrap()
             .iter()
-            .map(|v| v.as_u64().unwrap() as usize)
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    }
+
+    /// Asserts the coefficients at the reference entry's sample points, for every scale, to
+    /// `tol` × that scale's peak; returns each scale's JSON label and peak.
+    fn check_points(
+        c: &Cwt,
+        entry: &serde_json::Value,
+        key: &str,
+        tol: f64,
+        ctx: &str,
+    ) -> Vec<(String, f64)> {
+        let pts: Vec<usize> = floats(&entry["points_sample_index"])
+            .iter()
+            .map(|v| *v as usize)
+            .collect();
+        let coef = &entry[key];
+        c.scales
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let label = coef
+                    .as_object()
+                    .unwrap()
+                    .keys()
+                    .find(|k| k.parse::<f64>().unwrap() == *s)
+                    .unwrap()
+                    .clone();
+                let want = floats(&coef[&label]);
+                let row = &c.coefficients[i];
+                let peak = row.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (j, &p) in pts.iter().enumerate() {
+                    assert!(
+                        (row[p] - want[j]).abs() < tol * peak,
+                        "{ctx} s{s} n{p}: {} vs {}",
+                        row[p],
+                        want[j]
+                    );
+                }
+                (label, peak)
+            })
             .collect()
     }
 
@@ -483,48 +528,17 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_morl"];
-            let scales: Vec<f64> = e["scales"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            let pts = reference_points(e);
+            let scales = floats(&e["scales"]);
             for (precision, key) in [(12, "coef_precision12"), (10, "coef_precision10")] {
                 let c = cwt(&x, FS, Wavelet::Morl, &scales, &CwtOptions { precision }).unwrap();
-                for (i, s) in scales.iter().enumerate() {
-                    let label = e[key]
-                        .as_object()
-                        .unwrap()
-                        .keys()
-                        .find(|k| k.parse::<f64>().unwrap() == *s)
-                        .unwrap()
-                        .clone();
-                    let want: Vec<f64> = e[key][&label]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .map(|v| v.as_f64().unwrap())
-                        .collect();
-                    let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                    for (j, &p) in pts.iter().enumerate() {
-                        assert!(
-                            (c.coefficients[i][p] - want[j]).abs() < 1e-10 * peak,
-                            "{name} p{precision} s{s} n{p}"
-                        );
-                    }
-                    if precision == 12 {
+                let peaks = check_points(&c, e, key, 1e-10, name);
+                if precision == 12 {
+                    for (label, peak) in peaks {
                         let mx = e["max_abs_per_scale_p12"][&label].as_f64().unwrap();
-                        assert!(rel(peak, mx) < 1e-10, "{name} s{s}");
+                        assert!(rel(peak, mx) < 1e-10, "{name} s{label}");
                     }
                 }
-                let freqs: Vec<f64> = e["freqs_hz"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|v| v.as_f64().unwrap())
-                    .collect();
-                for (a, b) in c.frequencies_hz.iter().zip(&freqs) {
+                for (a, b) in c.frequencies_hz.iter().zip(&floats(&e["freqs_hz"])) {
                     assert!(rel(*a, *b) < 1e-12);
                 }
             }
@@ -539,45 +553,17 @@ mod tests {
         for name in ["clean", "noisy"] {
             let x = reference_signal(name);
             let e = &r[name]["cwt_sym12_legacy_style"];
-            let scales: Vec<f64> = e["scales"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            let pts = reference_points(e);
-            let c = cwt(&x, FS, Wavelet::Sym12, &scales, &CwtOptions::default()).unwrap();
-            for (i, s) in scales.iter().enumerate() {
-                let label = e["coef"]
-                    .as_object()
-                    .unwrap()
-                    .keys()
-                    .find(|k| k.parse::<f64>().unwrap() == *s)
-                    .unwrap()
-                    .clone();
-                let want: Vec<f64> = e["coef"][&label]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|v| v.as_f64().unwrap())
-                    .collect();
-                let peak = c.coefficients[i].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                for (j, &p) in pts.iter().enumerate() {
-                    assert!(
-                        (c.coefficients[i][p] - want[j]).abs() < 1e-8 * peak,
-                        "{name} s{s} n{p}: {} vs {}",
-                        c.coefficients[i][p],
-                        want[j]
-                    );
-                }
-            }
-            let pf: Vec<f64> = e["pseudo_freq_hz"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect();
-            for (a, b) in c.frequencies_hz.iter().zip(&pf) {
+            let scales = floats(&e["scales"]);
+            let c = cwt(
+                &x,
+                FS,
+                Wavelet::Sym12,
+                &scales,
+                &CwtOptions { precision: 10 },
+            )
+            .unwrap();
+            check_points(&c, e, "coef", 1e-8, name);
+            for (a, b) in c.frequencies_hz.iter().zip(&floats(&e["pseudo_freq_hz"])) {
                 assert!(rel(*a, *b) < 1e-12);
             }
         }
