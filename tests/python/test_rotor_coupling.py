@@ -1,0 +1,90 @@
+"""Co-simulation consistency (issue 6): the chapter's rigid inner race as a host model coupled to
+BearingElement converges to the monolithic RollingBearing run as the communication step shrinks,
+and the stiffness-corrected coupling (directional derivatives) beats explicit coupling.
+
+The study code is the example's (examples/rotor_coupling), so the example is what is tested."""
+
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "examples" / "rotor_coupling"))
+import rigid_race  # noqa: E402
+from cosim import BearingInstance, rigid_race_host  # noqa: E402
+
+FS = 51200.0
+DURATION = 0.12  # 50 ms start-up + 70 ms compared (8 outer-race spall passages)
+
+
+@pytest.fixture(scope="module")
+def or3(built):
+    study = rigid_race.Study("OR3", DURATION, ref_oversample=2, fmu_dir=built["BearingElement"].parent)
+    yield study
+    study.close()
+
+
+@pytest.fixture(scope="module")
+def or3_errors(or3):
+    errs = {}
+    for scheme, steps in (("gauss-seidel", (1, 0.5)), ("jacobi", (1, 0.5)), ("corrected", (2, 1))):
+        for s in steps:
+            errs[scheme, s] = or3.error(s / FS, scheme)[0]
+    print({f"{k[0]} h={k[1]}/51200": f"{100 * v:.3f} %" for k, v in errs.items()})
+    return errs
+
+
+def test_host_starts_at_the_rigs_equilibrium(or3, built):
+    """The host's race starts where RollingBearing's does, and there the BearingElement's force
+    balances the load and the centring spring: the race starts at rest without a kick."""
+    x0 = (or3.init["inner.x"], or3.init["inner.y"])
+    assert 1e-6 < x0[1] < 1e-5 and abs(x0[0]) < 1e-12
+    br = BearingInstance(or3.element, or3.params, journal0=x0)
+    f = br.force()
+    outer = br.get(["outer.x", "outer.y"])
+    br.close()
+    host = rigid_race_host(*rigid_race.RIG.values(), load=rigid_race.LOAD)
+    residual = host.external(0.0) + f - host.K @ np.array(x0)
+    assert np.all(np.abs(residual) < 1e-6 * 50.0), residual
+    # the element's housing starts where the rig's does
+    assert abs(outer[1] - or3.init["outer.y"]) < 1e-9 * abs(or3.init["outer.y"]), (outer, or3.init)
+    assert abs(outer[0] - or3.init["outer.x"]) < 1e-15
+
+
+def test_explicit_coupling_converges_first_order(or3_errors):
+    for scheme in ("gauss-seidel", "jacobi"):
+        e1, e05 = or3_errors[scheme, 1], or3_errors[scheme, 0.5]
+        assert e05 < 0.65 * e1, (scheme, e1, e05)
+        assert e1 < 0.1, (scheme, e1)
+
+
+def test_corrected_coupling_meets_the_target_at_51200(or3_errors):
+    """<= 1 % relative RMS error of sensor.ay at a communication step of 1/51200 s."""
+    assert or3_errors["corrected", 1] <= 0.01, or3_errors["corrected", 1]
+    assert or3_errors["corrected", 1] < 0.6 * or3_errors["corrected", 2]
+
+
+def test_corrected_coupling_allows_a_markedly_larger_step(or3_errors):
+    """Twice the step of the explicit scheme and still less than half its error; at equal step
+    a third of it or less."""
+    assert or3_errors["corrected", 1] < 0.5 * or3_errors["gauss-seidel", 0.5]
+    assert or3_errors["corrected", 1] < 0.33 * or3_errors["gauss-seidel", 1]
+    assert or3_errors["corrected", 1] < 0.33 * or3_errors["jacobi", 1]
+
+
+def test_healthy_bearing_smooth_forces_second_order(built):
+    """Without spall edges (force discontinuities, whose timing inside a step no scheme can know)
+    the corrected coupling is second order and two orders of magnitude better than explicit."""
+    study = rigid_race.Study("healthy", 0.09, ref_oversample=1, fmu_dir=built["BearingElement"].parent)
+    try:
+        e2 = study.error(2 / FS, "corrected")[0]
+        e1 = study.error(1 / FS, "corrected")[0]
+        gs = study.error(1 / FS, "gauss-seidel")[0]
+    finally:
+        study.close()
+    print(f"healthy: corrected {100 * e2:.3f} % (2/51200), {100 * e1:.3f} % (1/51200); gauss-seidel {100 * gs:.3f} %")
+    assert e1 < 0.005
+    assert e1 < 0.3 * e2
+    assert e1 < 0.03 * gs
