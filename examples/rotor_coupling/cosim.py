@@ -11,6 +11,9 @@ x(t) = journal.x + journal.vx (t - t_c) (docs/fmu-usage.md, INTERFACE.md).
 Coupling schemes (`scheme=`):
 - ``jacobi``: both sides step from the values at t_c. The FMU gets (x_c, v_c), the host holds the
   force f_c over the step (zero-order hold).
+- ``jacobi-lagged``: as a master that reads every output right after the steps and only then sets
+  the inputs (libcosim's fixed-step algorithm): the host gets the force computed after the step
+  with the journal input of the step's start, f(x_c, housing at t_{c+1}).
 - ``gauss-seidel``: the host steps first with f_c held; the FMU then moves the journal along the
   chord from x_c to the host's x_{c+1} (journal.vx = (x_{c+1} - x_c)/h), so the journal path it
   sees is continuous.
@@ -42,7 +45,7 @@ from fmpy.fmi2 import FMU2Slave
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
 
-SCHEMES = ("jacobi", "gauss-seidel", "corrected")
+SCHEMES = ("jacobi", "jacobi-lagged", "gauss-seidel", "corrected")
 
 
 class Fmu:
@@ -272,7 +275,12 @@ def cosimulate(host: LinearHost, bearings: list, z0, t_end: float, h: float, sch
             w = speed(t)
             for br in bearings:
                 br.fmu.setReal(br.vr_speed, [w])
-        f = read_forces(x, v)
+        if scheme == "jacobi-lagged" and c > 0:
+            f = np.concatenate([br.force() for br in bearings])  # before the inputs are set
+            for b, br in enumerate(bearings):
+                br.set_journal(x[2 * b:2 * b + 2], v[2 * b:2 * b + 2])
+        else:
+            f = read_forces(x, v)
         qs[c] = q
         forces[c] = f
         for b, br in enumerate(bearings):
@@ -280,7 +288,7 @@ def cosimulate(host: LinearHost, bearings: list, z0, t_end: float, h: float, sch
                 outs[b][name][c] = val
         if c == n:
             break
-        if scheme == "jacobi":
+        if scheme in ("jacobi", "jacobi-lagged"):
             step_fmus(t, x, v)
             z = stepper.step(z, t, h, f, np.zeros(2 * nb))
         elif scheme == "gauss-seidel":
