@@ -164,7 +164,7 @@ def run(args):
     return cols, summary
 
 
-def main(argv=None):
+def main_parser():
     ap = argparse.ArgumentParser(description="Jeffcott rotor on two BearingElement FMUs")
     ap.add_argument("--duration", type=float, default=0.5)
     ap.add_argument("--speed-hz", type=float, default=25.0, help="constant speed (without --run-up)")
@@ -181,7 +181,11 @@ def main(argv=None):
     ap.add_argument("--out-dir", default="rotor_results")
     ap.add_argument("--tag")
     ap.add_argument("--no-plot", action="store_true")
-    run(ap.parse_args(argv))
+    return ap
+
+
+def main(argv=None):
+    run(main_parser().parse_args(argv))
 
 
 if __name__ == "__main__":

@@ -92,8 +92,16 @@ def main(argv=None):
                     help="schemes; 'corrected+N' = corrected with N iterations (default %(default)s)")
     ap.add_argument("--rtol", type=float, help="solver.rel_tol of both FMUs (default: the FMUs' default)")
     ap.add_argument("--fmu-dir", default=str(FMU_DIR))
-    ap.add_argument("--out-dir", help="write errors.json, errors.md and errors.png here")
+    ap.add_argument("--out-dir", help="write errors_CASE.json, .md and .png here")
+    ap.add_argument("--replot", action="store_true", help="only redo table and plot from --out-dir's JSON")
     args = ap.parse_args(argv)
+    if args.replot:
+        out = Path(args.out_dir)
+        rows = json.loads((out / f"errors_{args.case}.json").read_text())
+        schemes = list(dict.fromkeys(r["scheme"] for r in rows))
+        steps = list(dict.fromkeys(r["step_units"] for r in rows))
+        write_outputs(out, args, rows, schemes, steps)
+        return rows
     steps = [float(s) for s in args.steps.split(",")]
     schemes = args.schemes.split(",")
     case = dict(CASES[args.case])
@@ -135,6 +143,7 @@ def write_outputs(out, args, rows, schemes, steps):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("matplotlib not installed: no plot written")
         return
@@ -144,6 +153,9 @@ def write_outputs(out, args, rows, schemes, steps):
         ax.loglog([r["h"] for r in rs], [100 * r["rel_rms"] for r in rs], "o-", label=sch)
     ax.axhline(1.0, color="gray", ls="--", lw=0.8)
     ax.axvline(1 / FS, color="gray", ls=":", lw=0.8)
+    ax.set_xticks([s / FS for s in steps])
+    ax.set_xticklabels([f"{s:g}/51200" for s in steps])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("communication step h (s)")
     ax.set_ylabel("relative RMS error of sensor.ay (%)")
     ax.set_title(f"Rigid race + BearingElement vs RollingBearing ({args.case})")

@@ -88,3 +88,63 @@ def test_healthy_bearing_smooth_forces_second_order(built):
     assert e1 < 0.005
     assert e1 < 0.3 * e2
     assert e1 < 0.03 * gs
+
+
+def test_libcosimpy_master_runs_the_scenario_as_a_lagged_jacobi(built, tmp_path):
+    """libcosimpy (libcosim's fixed-step algorithm) couples RigidRaceHost.fmu to BearingElement.
+    It is a Jacobi master that reads the outputs right after the step: the Python master's
+    `jacobi-lagged` scheme reproduces it to round-off, and it converges as the step shrinks.
+    (Healthy only: libcosim ignores Enumeration variables such as fault.location.)"""
+    import build_host_fmu
+    import libcosim_master
+    from cosim import Fmu, cosimulate, rel_rms, rolling_bearing_reference
+
+    host_fmu = build_host_fmu.build(tmp_path)
+    fmu_dir = built["BearingElement"].parent
+    params = rigid_race.CASES["healthy"]
+    rig, element = Fmu(fmu_dir / "RollingBearing.fmu"), Fmu(fmu_dir / "BearingElement.fmu")
+    errs = []
+    try:
+        for h_ns in (9766, 4883):
+            h = h_ns * 1e-9
+            t, ref, init = rolling_bearing_reference(rig, {**params, **rigid_race.RIG}, 0.08, h)
+            x0 = (init["inner.x"], init["inner.y"])
+            ay, _ = libcosim_master.run_libcosim(fmu_dir / "BearingElement.fmu", host_fmu, params, x0, h_ns, 0.08)
+            br = BearingInstance(element, params, journal0=x0)
+            res = cosimulate(rigid_race_host(), [br], [x0[0], x0[1], 0.0, 0.0], 0.08, h, "jacobi-lagged")
+            br.close()
+            py = res.outputs[0]["sensor.ay"]
+            assert len(ay) == len(py) == len(t)
+            assert rel_rms(ay[1:], py[1:]) < 1e-6
+            keep = t >= 0.05
+            errs.append(rel_rms(ay[keep], ref["sensor.ay"][keep]))
+    finally:
+        rig.close()
+        element.close()
+    print(f"libcosim healthy: {100 * errs[0]:.2f} % (9766 ns), {100 * errs[1]:.2f} % (4883 ns)")
+    assert errs[1] < 0.6 * errs[0]
+    with pytest.raises(ValueError, match="Enumeration"):
+        libcosim_master.run_libcosim(fmu_dir / "BearingElement.fmu", host_fmu, rigid_race.CASES["OR3"],
+                                     (0.0, 3e-6), 9766, 0.001)
+
+
+def test_jeffcott_run_up_fault_line_follows_the_speed(built, tmp_path):
+    """The rotor example: a run-up 20 -> 30 Hz on two BearingElements with an outer-race spall;
+    the envelope's order spectrum peaks at BPFO's order and the tracked line follows freq.bpfo."""
+    import jeffcott
+
+    cols, summary = jeffcott.run(jeffcott.main_parser().parse_args(
+        ["--run-up", "20:30:0.3", "--duration", "0.3", "--fmu-dir", str(built["BearingElement"].parent),
+         "--out-dir", str(tmp_path), "--no-plot", "--slip", "0"]))
+    assert abs(summary["detected_order"] - summary["expected_order"]) <= 1.5 * summary["order_resolution"]
+    assert summary["peak_over_median"] > 10
+    speeds = cols["shaft.speed"] / (2 * np.pi)
+    assert speeds[0] == pytest.approx(20.0) and speeds[-1] == pytest.approx(30.0)
+    for t_mid, expected, detected in summary["tracking"]:
+        assert abs(detected / expected - 1) < 0.03, (t_mid, expected, detected)
+    # the run-up really moved the line: first and last windows differ by the speed ratio
+    first, last = summary["tracking"][0], summary["tracking"][-1]
+    assert last[2] / first[2] > 1.2
+    # the rotor carries its weight through both bearings: on average each pushes up by half of it
+    W = (8.0 + 2 * 0.5) * 9.81
+    assert np.mean(cols["bearingA.fy"]) == pytest.approx(-W / 2, rel=0.02)
