@@ -2,7 +2,7 @@
 the co-simulation master: RigidRaceHost.fmu (host_fmu/, built by build_host_fmu.py) connected to
 BearingElement.fmu, compared with the monolithic RollingBearing run (fmpy) on the same grid.
 
-    python examples/rotor_coupling/libcosim_master.py [--steps-ns 19532,9766,39063]
+    python examples/rotor_coupling/libcosim_master.py [--steps-ns 19532,9766,4883]
 
 What libcosim can and cannot do here (libcosimpy 0.0.6):
 - its fixed-step algorithm is Jacobi: every slave steps over [t, t+h], then all connected outputs are
@@ -89,7 +89,9 @@ def main(argv=None):
     ap.add_argument("--case", default="healthy", choices=sorted(rigid_race.CASES),
                     help="only 'healthy' runs: libcosim cannot set fault.location (an Enumeration)")
     ap.add_argument("--duration", type=float, default=0.12)
-    ap.add_argument("--steps-ns", default="39063,19532,9766,4883")
+    ap.add_argument("--steps-ns", default="19532,9766,4883",
+                    help="communication steps in ns (39063 = 2/51200 s is unstable with libcosim: the "
+                         "journal diverges and the bearing integrator crawls)")
     ap.add_argument("--fmu-dir", default=str(FMU_DIR))
     ap.add_argument("--host-fmu-dir", help="where to build RigidRaceHost.fmu (default: --fmu-dir)")
     args = ap.parse_args(argv)
