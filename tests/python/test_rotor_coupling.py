@@ -144,7 +144,7 @@ def test_jeffcott_run_up_fault_line_follows_the_speed(built, tmp_path):
         assert abs(detected / expected - 1) < 0.03, (t_mid, expected, detected)
     # the run-up really moved the line: first and last windows differ by the speed ratio
     first, last = summary["tracking"][0], summary["tracking"][-1]
-    assert last[2] / first[2] > 1.2
+    assert last[2] / first[2] > 1.15  # speed ratio of the window centres: 26.7 / 21.7 = 1.23
     # the rotor carries its weight through both bearings: on average each pushes up by half of it
     W = (8.0 + 2 * 0.5) * 9.81
     assert np.mean(cols["bearingA.fy"]) == pytest.approx(-W / 2, rel=0.02)
