@@ -155,6 +155,7 @@ def run(args):
         cols[f"bearing{ab}.fy"] = res.forces[:, 2 * b + 1]
         cols[f"bearing{ab}.sensor.ay"] = res.outputs[b]["sensor.ay"]
         cols[f"bearing{ab}.freq.bpfo"] = res.outputs[b]["freq.bpfo"]
+        cols[f"bearing{ab}.freq.bpfi"] = res.outputs[b]["freq.bpfi"]
     cols["shaft.speed"] = np.array([speed.omega(t) for t in res.time])
     cols["shaft.angle"] = np.array([speed.angle(t) for t in res.time])
     csv = out / f"jeffcott_{tag}.csv"

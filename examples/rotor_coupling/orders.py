@@ -70,8 +70,8 @@ def analyse(cols, fs, out, tag, fault="outer", plot=True, bearing="A"):
     expected = bpfo
     name = "BPFO"
     if fault == "inner":
-        line_order = 0.5 * (1 + 7.12 / 34.44) * 12  # BPFI order (alpha = 0)
-        expected, name = line_order * shaft_hz, "BPFI"
+        expected, name = cols[f"bearing{bearing}.freq.bpfi"][keep], "BPFI"
+        line_order = float(np.median(expected / shaft_hz))
     orders, ospec = order_spectrum(env, t, angle, fs)
     band = (orders > 0.9 * line_order) & (orders < 1.1 * line_order)
     peak_order = float(orders[band][np.argmax(ospec[band])])
