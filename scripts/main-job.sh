@@ -3,8 +3,8 @@
 # Results: target/fmu/*.fmu and target/case-study/index.html (with report.md, summary.json, PNGs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --bin bearing
-cargo run --release -p fmu_build
+cargo build --release --workspace --bins --examples
+target/release/fmu_build
 target/release/bearing case-study --out target/case-study
 echo "FMUs: target/fmu/RollingBearing.fmu target/fmu/BearingElement.fmu"
 echo "Case study: target/case-study/index.html"

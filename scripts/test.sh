@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
 export BEARING_PYTHON="$PWD/venv/bin/python"
-cargo build --release --workspace
-cargo run --release -p fmu_build
+cargo build --release --workspace --bins --examples
+target/release/fmu_build
 cargo test --release --workspace
 venv/bin/python -m pytest -q tests/python

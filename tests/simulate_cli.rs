@@ -317,3 +317,17 @@ fn malformed_input_table_names_file_and_line() {
 fn non_positive_duration_is_rejected() {
     assert_rejected(temp_dir().path(), &["--duration", "0"], &["--duration"]);
 }
+
+#[test]
+fn usage_errors_are_one_line_with_exit_code_2() {
+    for args in [
+        &["simulate"][..],
+        &["simulate", "--duration", "x", "--out", "o.csv"],
+        &["frobnicate"],
+    ] {
+        let o = bearing(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    }
+}

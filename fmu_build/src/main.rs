@@ -63,11 +63,11 @@ fn write_generated() -> Result<(), String> {
 fn build_cdylib(profile: &str) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let mut cmd = Command::new(cargo);
+    // The whole workspace, as scripts/test.sh builds it: selecting only the library would give
+    // it another fingerprint and rebuild it on every alternation.
     cmd.current_dir(repo_root()).args([
         "build",
-        "-p",
-        "bearing-fmu",
-        "--lib",
+        "--workspace",
         "--message-format=json-render-diagnostics",
     ]);
     match profile {

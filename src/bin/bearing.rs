@@ -44,8 +44,32 @@ fn run(command: Command) -> CliResult {
     }
 }
 
+/// Parses the command line; a usage error becomes one line naming the problem (clap's own
+/// message, without its multi-line usage block) and exit code 2. Help and version print as usual.
+fn parse() -> Cli {
+    match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            let text = e.render().to_string();
+            let message: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("tip:"))
+                .filter(|l| !l.is_empty())
+                .collect();
+            let message = message.join(" ");
+            eprintln!(
+                "bearing: {} (see --help)",
+                message.trim_start_matches("error: ")
+            );
+            std::process::exit(2);
+        }
+    }
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = parse();
     if let Err(e) = run(cli.command) {
         eprintln!("bearing: {e}");
         std::process::exit(2);

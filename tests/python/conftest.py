@@ -21,10 +21,13 @@ def cargo(*args):
 
 @pytest.fixture(scope="session")
 def built():
-    """Builds the FMUs, `bearing` and the core driver; returns their paths."""
-    subprocess.run(["cargo", "run", *(["--release"] if PROFILE == "release" else []), "-q", "-p", "fmu_build",
-                    "--", "--profile", "release" if PROFILE == "release" else "dev"], cwd=ROOT, check=True)
-    cargo("build", "-q", "-p", "bearing-fmu", "--bin", "bearing", "--example", "bearing_element_core")
+    """Builds the FMUs, `bearing` and the core driver; returns their paths.
+
+    Every build here selects the whole workspace, as scripts/test.sh and fmu_build do: a
+    different selection would rebuild the library each time (see Cargo.toml's resolver note)."""
+    cargo("build", "-q", "--workspace", "--bins", "--examples")
+    subprocess.run([str(BIN_DIR / "fmu_build"), "--profile", "release" if PROFILE == "release" else "dev"],
+                   cwd=ROOT, check=True)
     paths = {
         "RollingBearing": TARGET / "fmu" / "RollingBearing.fmu",
         "BearingElement": TARGET / "fmu" / "BearingElement.fmu",
