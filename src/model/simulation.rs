@@ -363,8 +363,14 @@ impl Simulation {
             }
             Integrator::Element(s) => {
                 let y = s.interpolate(self.time);
-                // Direct feedthrough: the journal is where the host says it is now.
-                let j = (inputs.journal_x_m, inputs.journal_y_m);
+                // Direct feedthrough: new inputs put the journal where the host says it is now;
+                // the inputs held over the last step put it where their motion x + v·(t − t_c)
+                // has carried it (INTERFACE.md), which is where the housing was integrated to.
+                let j = if *inputs == self.inputs {
+                    self.drive.journal_at(self.time)
+                } else {
+                    (inputs.journal_x_m, inputs.journal_y_m)
+                };
                 (
                     [j, (y[0], y[1]), (y[2], y[3])],
                     [
