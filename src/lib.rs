@@ -13,6 +13,7 @@
 //! - [`case_study`]: the chapter's eight cases simulated, analysed and reported (`bearing case-study`).
 
 pub mod analysis;
+pub mod atomic_file;
 pub mod bearing;
 pub mod case_study;
 pub mod cli;

@@ -266,37 +266,15 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
 }
 
 /// Writes `contents` to `path` through a temporary file in the same folder and a rename, so that
-/// a failure never leaves a partial output file behind.
+/// a failure never leaves a partial output file behind (see [`crate::atomic_file`]).
 pub fn write_atomic(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> AnalysisResult<()> {
-    let name = path.display().to_string();
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let file_name = path
-        .file_name()
-        .ok_or_else(|| AnalysisError(format!("{name}: not a file name")))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp{}",
-        file_name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| -> std::io::Result<()> {
-        let f = std::fs::File::create(&tmp)?;
-        let mut w = std::io::BufWriter::new(f);
-        write(&mut w)?;
-        w.flush()?;
-        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(AnalysisError(format!("{name}: cannot write: {e}")));
-    }
-    Ok(())
+    let mut file = crate::atomic_file::AtomicFile::create(path).map_err(AnalysisError)?;
+    write(file.writer())
+        .map_err(|e| AnalysisError(format!("{}: cannot write: {e}", path.display())))?;
+    file.commit().map_err(AnalysisError)
 }
 
 /// Shortest round-trip text of a float (ryu), `NaN`/`inf` spelled as Python reads them.

@@ -1,7 +1,6 @@
 //! The `bearing` command line: one module per subcommand, each with a clap `Args` struct and
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
-pub mod atomic_file;
 pub mod case_study;
 pub mod cwt;
 pub mod diagnose;

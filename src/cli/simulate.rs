@@ -1,7 +1,7 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
-use super::atomic_file::{AtomicFile, write_f64};
 use super::{CliError, CliResult};
+use crate::atomic_file::{AtomicFile, write_f64};
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
