@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent NumPy/SciPy reference implementation ("oracle") of the RollingBearing model.
 
-Implements /work/shared/design/MODEL.md sections 1-4 with the section 5 defaults:
+Implements MODEL.md (../shared/design/MODEL.md beside the repository) sections 1-4 with the section 5 defaults:
 
 * six degrees of freedom (inner race + shaft, outer race + housing, unit resonator; x and y),
 * Hertz contact of N_b balls, K from geometry and material with exact elliptic integrals,
