@@ -32,11 +32,6 @@ impl Angle {
         }
         Angle { turns, frac }
     }
-
-    /// The total angle as one f64 (loses precision after many turns: for diagnostics only).
-    pub fn total(self) -> f64 {
-        self.turns as f64 * TAU + self.frac
-    }
 }
 
 /// Angles at a reference time and the constant speeds since then.
@@ -52,9 +47,6 @@ pub struct Kinematics {
     cage_ratio: f64,
     spin_ratio: f64,
 }
-
-/// Re-reference once the fraction has grown by this much, to keep the linear form precise.
-const REBASE_RADIANS: f64 = 64.0 * TAU;
 
 impl Kinematics {
     /// All angles zero at `t0` (MODEL.md §2 initial conditions).
@@ -99,11 +91,6 @@ impl Kinematics {
         self.shaft_speed = shaft_speed;
         self.cage_speed = self.cage_ratio * shaft_speed;
         self.spin_speed = self.spin_ratio * shaft_speed;
-    }
-
-    /// Whether the linear form has run long enough that a rebase would keep precision.
-    pub fn wants_rebase(&self, t: f64) -> bool {
-        (self.shaft_speed * (t - self.t_ref)).abs() > REBASE_RADIANS
     }
 
     /// Cage angle at t wrapped to [0, 2π).
