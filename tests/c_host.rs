@@ -1,11 +1,10 @@
-//! Compiles the C host (tests/c_host/host.c) with gcc -std=c99 -Wall -Wextra -Werror -pedantic
-//! against include/bearing_fmu.h and the official FMI 2 headers, runs it on the freshly built
-//! cdylib, and checks that the header also compiles as C++ and that a drifted signature does not.
+//! Compiles the C host (tests/c_host/host.c, see `fmu_host::build_c_host`), runs it on the
+//! freshly built cdylib, and checks that the header also compiles as C++ and that a drifted signature does not.
 
 mod fmu_host;
 
 use bearing_fmu::model::ModelKind;
-use fmu_host::{cdylib_path, fmi2_headers, repo_root};
+use fmu_host::{build_c_host, cdylib_path, fmi2_headers, repo_root};
 use std::path::Path;
 use std::process::Command;
 
@@ -14,43 +13,10 @@ fn run(cmd: &mut Command) -> std::process::Output {
         .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"))
 }
 
-fn compile_c(source: &Path, exe: &Path, include: &Path) -> std::process::Output {
-    run(Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-pedantic",
-            "-O1",
-        ])
-        .arg("-I")
-        .arg(include)
-        .arg("-I")
-        .arg(repo_root().join("include"))
-        .arg("-I")
-        .arg(fmi2_headers())
-        .arg(source)
-        .arg("-o")
-        .arg(exe)
-        .args(["-ldl", "-lm"]))
-}
-
 #[test]
 fn c_host_runs_every_check() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join("vrs.h"),
-        bearing_fmu::fmi2::documentation::c_value_references(),
-    )
-    .unwrap();
-    let exe = dir.path().join("host");
-    let out = compile_c(&repo_root().join("tests/c_host/host.c"), &exe, dir.path());
-    assert!(
-        out.status.success(),
-        "gcc failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let exe = build_c_host("host.c", dir.path());
     let out = run(Command::new(&exe)
         .arg(cdylib_path())
         .arg(ModelKind::RollingBearing.guid())

@@ -18,24 +18,40 @@ enum S {
     InitializationMode,
     StepComplete,
     Terminated,
+    /// Error after a failed initialization (there is no simulation).
     Error,
+    /// Instantiated again, by fmi2Reset after a completed step.
+    AfterReset,
+    /// Error after a failed fmi2DoStep (the simulation exists but cannot go on).
+    StepFailed,
 }
 
-const ALL: [S; 5] = [
+const ALL: [S; 7] = [
     S::Instantiated,
     S::InitializationMode,
     S::StepComplete,
     S::Terminated,
     S::Error,
+    S::AfterReset,
+    S::StepFailed,
 ];
 
-fn machine(s: S) -> ModelState {
+/// The state of the standard's table that `s` is.
+fn standard(s: S) -> S {
     match s {
+        S::AfterReset => S::Instantiated,
+        S::StepFailed => S::Error,
+        other => other,
+    }
+}
+
+fn machine(s: S) -> ModelState {
+    match standard(s) {
         S::Instantiated => ModelState::Instantiated,
         S::InitializationMode => ModelState::InitializationMode,
         S::StepComplete => ModelState::StepComplete,
         S::Terminated => ModelState::Terminated,
-        S::Error => ModelState::Error,
+        _ => ModelState::Error,
     }
 }
 
@@ -60,6 +76,21 @@ fn drive_to<'a>(api: &'a Api, s: S) -> Host<'a> {
                 h.messages()
             );
         }
+        S::StepFailed => {
+            assert_eq!(h.setup(Some(1.0)), fmi2Status::fmi2OK);
+            unsafe {
+                assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+                assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
+            }
+            // a journal flung at 1 km/s presses 2 cm into the housing within the step
+            assert_eq!(h.set_real(&["journal.vx"], &[1e3]), fmi2Status::fmi2OK);
+            assert_eq!(h.step(0.0, 1.0 / 51200.0), fmi2Status::fmi2Error);
+            assert!(
+                h.last_message().contains("contact deflection"),
+                "{:?}",
+                h.messages()
+            );
+        }
         _ => {
             assert_eq!(h.setup(Some(1.0)), fmi2Status::fmi2OK);
             unsafe { assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK) };
@@ -68,6 +99,10 @@ fn drive_to<'a>(api: &'a Api, s: S) -> Host<'a> {
             }
             if s == S::Terminated {
                 unsafe { assert_eq!((api.fmi2Terminate)(h.c), fmi2Status::fmi2OK) };
+            }
+            if s == S::AfterReset {
+                assert_eq!(h.step(0.0, 1.0 / 51200.0), fmi2Status::fmi2OK);
+                unsafe { assert_eq!((api.fmi2Reset)(h.c), fmi2Status::fmi2OK) };
             }
         }
     }
@@ -412,7 +447,7 @@ fn every_function_in_every_state() {
             let status = (case.call)(&h);
             let msgs = h.messages();
             let illegal = msgs.iter().any(|m| m.contains("illegal call sequence"));
-            let problem = if case.allowed.contains(&s) {
+            let problem = if case.allowed.contains(&standard(s)) {
                 match (case.outcome)(s) {
                     Allowed::Ok if status != fmi2Status::fmi2OK => {
                         Some(format!("expected fmi2OK, got {status:?}"))

@@ -331,3 +331,45 @@ fn usage_errors_are_one_line_with_exit_code_2() {
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
     }
 }
+
+#[test]
+fn absurd_operating_points_are_rejected_with_the_model_limit() {
+    // beyond Hertz theory (1 % of the ball diameter of deflection) and beyond the n·d_m speed
+    // limit: refused before the run, naming the input and its valid range
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "load.y=1e9"],
+        &["load", "<= 7.43"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "shaft.speed=1e5"],
+        &["shaft.speed", "<= 3.04"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "bearing.radial_clearance=0.01"],
+        &["bearing.radial_clearance", "ball_diameter"],
+    );
+    assert_rejected(
+        temp_dir().path(),
+        &["--set", "solver.max_step=1e-300"],
+        &["solver.max_step", "1e-9"],
+    );
+}
+
+#[test]
+fn a_run_that_leaves_the_model_limits_midway_fails_without_a_partial_file() {
+    // 1 kg·m of unbalance at 25 Hz is a 25 kN rotating load: the deflection limit is crossed
+    // within the first millisecond
+    assert_rejected(
+        temp_dir().path(),
+        &[
+            "--set",
+            "unbalance.mass_eccentricity=1",
+            "--duration",
+            "0.5",
+        ],
+        &["contact deflection", "t = "],
+    );
+}

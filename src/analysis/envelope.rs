@@ -179,7 +179,7 @@ fn check_band(band: (f64, f64), fs: f64) -> AnalysisResult<()> {
     let (lo, hi) = band;
     if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi && hi <= fs / 2.0) {
         return Err(AnalysisError(format!(
-            "band {lo}:{hi} Hz must satisfy 0 <= LO < HI <= fs/2 = {}",
+            "band {lo:?}:{hi:?} Hz must satisfy 0 <= LO < HI <= fs/2 = {}",
             fs / 2.0
         )));
     }

@@ -27,8 +27,7 @@ pub struct ReadOptions {
 /// Reads a signal from a CSV or WAV file (WAV recognised by its RIFF/WAVE header).
 pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
     let name = path.display().to_string();
-    let bytes =
-        std::fs::read(path).map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+    let bytes = super::limits::read_file_bounded(path)?;
     if let Some(fs) = opts.fs {
         if !(fs.is_finite() && fs > 0.0) {
             return Err(AnalysisError(format!(

@@ -8,6 +8,7 @@
 //!   integrate-then-differentiate CWT of PyWavelets / MATLAB's legacy `cwt`) and `morl`.
 //! - [`diagnose`]: fault frequencies, line search, verdict with evidence.
 //! - [`indicators`]: RMS, peak, crest factor, kurtosis, band energies.
+//! - [`limits`]: the input and work sizes the analysis accepts.
 //! - [`plot`]: PNG/SVG figures with an embedded font (no system fonts needed).
 //!
 //! Every FFT goes through `rustfft`/`realfft`; planners are created per call (plans are cached by
@@ -18,6 +19,7 @@ pub mod envelope;
 pub mod indicators;
 pub mod io;
 pub mod kurtogram;
+pub mod limits;
 pub mod plot;
 pub mod spectrum;
 pub mod wavelet;

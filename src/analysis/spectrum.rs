@@ -91,6 +91,7 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
             "nfft {nfft} is shorter than the segment ({seg})"
         )));
     }
+    super::limits::check_fft_len("the spectrum (--nfft)", nfft)?;
     let overlap = opts.overlap.unwrap_or(0.5);
     if !(0.0..1.0).contains(&overlap) {
         return Err(AnalysisError(format!(

@@ -265,11 +265,17 @@ pub struct Cwt {
 }
 
 /// The sampled, reversed integrated wavelet at `scale` (PyWavelets' `int_psi[j][::-1]`).
+/// Samples of the wavelet stretched to `scale` (saturating for absurd scales).
+fn kernel_length(w: &IntegratedWavelet, scale: f64) -> usize {
+    let x = &w.x;
+    let stop = scale * (x[x.len() - 1] - x[0]) + 1.0;
+    stop.ceil().max(0.0) as usize
+}
+
 fn scaled_kernel(w: &IntegratedWavelet, scale: f64) -> Vec<f64> {
     let x = &w.x;
     let step = x[1] - x[0];
-    let stop = scale * (x[x.len() - 1] - x[0]) + 1.0;
-    let count = stop.ceil().max(0.0) as usize;
+    let count = kernel_length(w, scale);
     let mut k: Vec<f64> = (0..count)
         .map(|i| (i as f64 / (scale * step)) as usize)
         .filter(|&j| j < w.int_psi.len())
@@ -318,9 +324,17 @@ pub fn cwt(
             "scale {s} must be a positive number"
         )));
     }
+    super::limits::check_cwt_size(scales.len(), n)?;
     let (psi, grid) = wavelet_function(wavelet, opts.precision);
     let cf = central_frequency_of(&psi, &grid);
     let w = integrate(&psi, grid);
+    // The longest kernel sets the transform length: refuse a scale too large before building it.
+    let largest = scales.iter().copied().fold(0.0, f64::max);
+    let kernel_len = kernel_length(&w, largest);
+    super::limits::check_fft_len(
+        &format!("scale {largest:?} (a wavelet of {kernel_len} samples)"),
+        n.saturating_add(kernel_len),
+    )?;
     let kernels: Vec<Vec<f64>> = scales.iter().map(|&s| scaled_kernel(&w, s)).collect();
     if let Some((s, _)) = scales.iter().zip(&kernels).find(|(_, k)| k.len() < 2) {
         return Err(AnalysisError(format!(

@@ -35,7 +35,7 @@ impl SignalArgs {
     pub fn read(&self, min_samples: usize) -> CliResult<Signal> {
         if !(self.start.is_finite() && self.start >= 0.0) {
             return Err(CliError(format!(
-                "--start {}: must be a time >= 0 in seconds",
+                "--start {:?}: must be a time >= 0 in seconds",
                 self.start
             )));
         }
@@ -45,11 +45,17 @@ impl SignalArgs {
             min_samples,
         };
         let mut sig = read_signal(&self.file, &opts)?;
-        let skip = (self.start * sig.fs).round() as usize;
+        // In f64 first: a huge --start must not wrap the sample count around.
+        let skip_f = (self.start * sig.fs).round();
+        let skip = if skip_f < sig.samples.len() as f64 {
+            skip_f as usize
+        } else {
+            sig.samples.len()
+        };
         if skip > 0 {
-            if sig.samples.len() < skip + min_samples.max(2) {
+            if sig.samples.len() < skip.saturating_add(min_samples.max(2)) {
                 return Err(CliError(format!(
-                    "{}: --start {} s leaves {} samples, the analysis needs at least {}",
+                    "{}: --start {:?} s leaves {} samples, the analysis needs at least {}",
                     self.file.display(),
                     self.start,
                     sig.samples.len().saturating_sub(skip),

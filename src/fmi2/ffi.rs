@@ -299,7 +299,15 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         return;
     }
     let _ = catch_unwind(|| {
-        registry().retain(|&p| p != c as usize);
+        {
+            let mut live = registry();
+            live.retain(|&p| p != c as usize);
+            if live.is_empty() {
+                // Give the allocation back: a host may dlclose the library after its last
+                // instance, and nothing would ever free what only this static pointed to.
+                *live = Vec::new();
+            }
+        }
         // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
         let inst = unsafe { Box::from_raw(c.cast::<Instance>()) };
         for &s in &inst.fmu_states {

@@ -9,7 +9,6 @@ use super::types::fmi2Status;
 use crate::model::variables::{self, Access, Causality, Variability, Variable};
 use crate::model::{ModelKind, Simulation, StepError, Values};
 use std::collections::HashSet;
-use std::sync::OnceLock;
 
 /// Why a call failed.
 #[derive(Debug)]
@@ -473,25 +472,9 @@ impl Instance {
     }
 }
 
-/// The variable of `kind` with value reference `vr`: a table indexed by value reference, built
-/// once from the variable table (hosts address variables by reference at every step).
+/// The variable of `kind` with value reference `vr`.
 fn lookup(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
-    static INDEX: OnceLock<[Vec<Option<&'static Variable>>; 2]> = OnceLock::new();
-    let index = INDEX.get_or_init(|| {
-        ModelKind::ALL.map(|k| {
-            let max = variables::model_variables(k)
-                .map(|v| v.value_reference)
-                .max()
-                .unwrap_or(0);
-            let mut table = vec![None; max as usize + 1];
-            for v in variables::model_variables(k) {
-                table[v.value_reference as usize] = Some(v);
-            }
-            table
-        })
-    });
-    let i = ModelKind::ALL.iter().position(|k| *k == kind)?;
-    index[i].get(vr as usize).copied().flatten()
+    variables::by_value_reference(kind, vr)
 }
 
 fn causality_name(c: Causality) -> &'static str {
@@ -558,20 +541,4 @@ fn central_difference(sim: &Simulation, values: &Values, u: &Variable, k: &Varia
         get_u(&v)
     };
     (eval(x + d) - eval(x - d)) / (2.0 * d)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn lookup_agrees_with_the_variable_table() {
-        for kind in ModelKind::ALL {
-            for vr in 0..400 {
-                let a = lookup(kind, vr).map(|v| v.name);
-                let b = variables::by_value_reference(kind, vr).map(|v| v.name);
-                assert_eq!(a, b, "{kind:?} vr {vr}");
-            }
-        }
-    }
 }

@@ -2,6 +2,7 @@
 //! and its valid range, and the derived quantities (K from geometry, spall windows).
 
 use super::params::{Inputs, Params};
+use super::validity::Limits;
 use super::variables::ModelKind;
 use crate::bearing::contact::ContactLaw;
 use crate::bearing::dynamics::{BodyProps, Structure};
@@ -36,9 +37,32 @@ pub struct Config {
     pub noise_seed: i32,
     pub rel_tol: f64,
     pub max_step_s: f64,
+    pub limits: Limits,
 }
 
-fn check(ok: bool, name: &str, value: impl fmt::Display, valid: &str) -> Result<(), ModelError> {
+/// The smallest `solver.max_step` accepted (s).
+pub const MIN_MAX_STEP_S: f64 = 1e-9;
+
+/// A value as a message shows it: short even when it is 1e300 (Rust's `Display` for f64 writes
+/// every digit of the decimal expansion; `Debug` switches to exponent notation).
+trait ValueText {
+    fn text(&self) -> String;
+}
+
+impl ValueText for f64 {
+    fn text(&self) -> String {
+        format!("{self:?}")
+    }
+}
+
+impl ValueText for i32 {
+    fn text(&self) -> String {
+        self.to_string()
+    }
+}
+
+fn check(ok: bool, name: &str, value: impl ValueText, valid: &str) -> Result<(), ModelError> {
+    let value = value.text();
     if ok {
         Ok(())
     } else {
@@ -76,30 +100,6 @@ fn body(prefix: &str, b: &super::params::Body) -> Result<BodyProps, ModelError> 
     })
 }
 
-/// Validates inputs (those the model uses must be finite). Called on every step: the common,
-/// all-finite case is a handful of comparisons.
-pub fn check_inputs(kind: ModelKind, inputs: &Inputs) -> Result<(), ModelError> {
-    let rig = kind == ModelKind::RollingBearing;
-    let used = [
-        ("shaft.speed", inputs.shaft_speed_rad_s, true),
-        ("load.x", inputs.load_x_n, rig),
-        ("load.y", inputs.load_y_n, rig),
-        ("journal.x", inputs.journal_x_m, !rig),
-        ("journal.y", inputs.journal_y_m, !rig),
-        ("journal.vx", inputs.journal_vx_m_s, !rig),
-        ("journal.vy", inputs.journal_vy_m_s, !rig),
-    ];
-    match used
-        .iter()
-        .find(|(_, v, is_used)| *is_used && !v.is_finite())
-    {
-        None => Ok(()),
-        Some((name, v, _)) => Err(ModelError(format!(
-            "{name} = {v} is invalid: valid range finite"
-        ))),
-    }
-}
-
 impl Config {
     pub fn new(
         kind: ModelKind,
@@ -122,7 +122,13 @@ impl Config {
             &format!("> bearing.ball_diameter ({})", p.ball_diameter_m),
         )?;
         geometry.validate().map_err(ModelError)?;
-        non_negative("bearing.radial_clearance", p.radial_clearance_m)?;
+        // A clearance as large as the ball lets it fall out between the races.
+        check(
+            p.radial_clearance_m >= 0.0 && p.radial_clearance_m < p.ball_diameter_m,
+            "bearing.radial_clearance",
+            p.radial_clearance_m,
+            &format!("[0, bearing.ball_diameter = {})", p.ball_diameter_m),
+        )?;
         open_interval(
             "bearing.inner_groove_curvature",
             p.inner_groove_curvature,
@@ -243,14 +249,37 @@ impl Config {
             };
             Spall::new(&geometry, &spec)
         };
-        non_negative("slip.amplitude", p.slip_amplitude_rad)?;
+        // A jitter of a ball spacing would let neighbouring balls pass each other.
+        let ball_spacing = std::f64::consts::TAU / geometry.n_balls as f64;
+        check(
+            p.slip_amplitude_rad >= 0.0 && p.slip_amplitude_rad < ball_spacing,
+            "slip.amplitude",
+            p.slip_amplitude_rad,
+            &format!("[0, 2*pi/bearing.n_balls = {ball_spacing})"),
+        )?;
         non_negative("sensor.noise_rms", p.noise_rms_m_per_s2)?;
         open_interval("solver.rel_tol", p.rel_tol, 0.0, 1.0)?;
         if let Some(tol) = tolerance {
             open_interval("tolerance (fmi2SetupExperiment)", tol, 0.0, 1.0)?;
         }
-        positive("solver.max_step", p.max_step_s)?;
-        check_inputs(kind, inputs)?;
+        // Below a nanosecond (a 1 GHz rate, far beyond any mode the model has) a step cap
+        // only makes a run take forever.
+        check(
+            p.max_step_s.is_finite() && p.max_step_s >= MIN_MAX_STEP_S,
+            "solver.max_step",
+            p.max_step_s,
+            &format!(">= {MIN_MAX_STEP_S:e} s (finite)"),
+        )?;
+        let law = ContactLaw {
+            stiffness,
+            exponent: p.contact_exponent,
+            clearance_m: p.radial_clearance_m,
+        };
+        let limits = Limits::new(&geometry, &law);
+        // At t = 0 the housing is in equilibrium with the journal, so only the journal's
+        // offset from it matters, and that is checked on the equilibrium (Simulation::new).
+        let housing = (inputs.journal_x_m, inputs.journal_y_m);
+        limits.check_inputs(kind, inputs, housing, 0.0)?;
         let load_zone_centre = match kind {
             ModelKind::RollingBearing => {
                 if inputs.load_x_n == 0.0 && inputs.load_y_n == 0.0 {
@@ -275,11 +304,7 @@ impl Config {
                 inner,
                 outer: outer_body,
                 resonator,
-                law: ContactLaw {
-                    stiffness,
-                    exponent: p.contact_exponent,
-                    clearance_m: p.radial_clearance_m,
-                },
+                law,
                 spall,
                 unbalance_kg_m: if kind == ModelKind::RollingBearing {
                     p.unbalance_kg_m
@@ -294,6 +319,7 @@ impl Config {
             noise_seed: p.noise_seed,
             rel_tol: tolerance.unwrap_or(p.rel_tol),
             max_step_s: p.max_step_s,
+            limits,
         })
     }
 }

@@ -5,6 +5,7 @@ pub mod config;
 pub mod driver;
 pub mod params;
 pub mod simulation;
+pub mod validity;
 pub mod variables;
 
 pub use config::ModelError;

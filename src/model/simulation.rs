@@ -2,8 +2,9 @@
 //! and the event loop that steps exactly onto spall edges and slip redraws. Both the FMI layer
 //! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
 
-use super::config::{Config, ModelError, check_inputs};
+use super::config::{Config, ModelError};
 use super::params::{Inputs, Outputs, Params};
+use super::validity::Limits;
 use super::variables::ModelKind;
 use crate::bearing::contact::{BallSet, ContactModel};
 use crate::bearing::dynamics::{
@@ -90,6 +91,7 @@ pub struct Simulation {
     next_rebase: f64,
     noise: SensorNoise,
     defect_per_hz: DefectFrequencies,
+    limits: Limits,
 }
 
 /// Rebase the angle reference every this many shaft turns (keeps θ(t_ref) + ω·Δt precise).
@@ -147,6 +149,7 @@ impl Simulation {
                 ay: 0.0,
             },
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
+            limits: cfg.limits,
         };
         sim.apply_inputs(start_time, inputs);
         let contact = ContactModel {
@@ -188,8 +191,25 @@ impl Simulation {
                 Integrator::Element(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
             }
         };
+        sim.check_deflection()?;
         sim.noise.draw();
         Ok(sim)
+    }
+
+    /// The validity of the state the integrator has reached (see `validity`).
+    fn check_deflection(&self) -> Result<(), ModelError> {
+        let (t, inner, outer) = match &self.integrator {
+            Integrator::Rig(s) => {
+                let y = s.state();
+                (s.time(), (y[0], y[1]), (y[2], y[3]))
+            }
+            Integrator::Element(s) => {
+                let y = s.state();
+                (s.time(), self.drive.journal_at(s.time()), (y[0], y[1]))
+            }
+        };
+        self.limits
+            .check_deflection(t, inner, outer, self.structure.law.clearance_m)
     }
 
     pub fn kind(&self) -> ModelKind {
@@ -313,7 +333,10 @@ impl Simulation {
     /// One communication step [t, t + h] with `inputs` held (BearingElement: the journal moves
     /// linearly with journal.vx, journal.vy from its position at t).
     pub fn do_step(&mut self, inputs: &Inputs, step_size: f64) -> Result<(), StepError> {
-        check_inputs(self.kind, inputs).map_err(|e| StepError::Rejected(e.0))?;
+        let housing = self.bodies(&self.inputs).0[1];
+        self.limits
+            .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
+            .map_err(|e| StepError::Rejected(e.0))?;
         if !(step_size.is_finite() && step_size > 0.0) {
             return Err(StepError::Rejected(format!(
                 "communication step size {step_size} is invalid: must be > 0 and finite"
@@ -345,6 +368,8 @@ impl Simulation {
             };
             result.map_err(|e| StepError::Failed(e.to_string()))?;
         }
+        self.check_deflection()
+            .map_err(|e| StepError::Failed(e.0))?;
         self.time = t1;
         self.noise.draw();
         Ok(())

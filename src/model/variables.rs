@@ -209,7 +209,7 @@ macro_rules! int_param {
 }
 
 macro_rules! real_input {
-    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $models:expr, $field:ident) => {
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $valid:literal, $models:expr, $field:ident) => {
         Variable {
             name: $name,
             value_reference: $vr,
@@ -219,7 +219,7 @@ macro_rules! real_input {
             display_unit: None,
             enum_type: None,
             description: $desc,
-            valid: "finite",
+            valid: $valid,
             models: $models,
             feedthrough: Feedthrough::None,
             access: Access::Real {
@@ -306,7 +306,7 @@ pub static VARIABLES: &[Variable] = &[
         5,
         M,
         "radial clearance per ball g (half the diametral clearance)",
-        ">= 0",
+        "[0, bearing.ball_diameter)",
         BOTH,
         radial_clearance_m
     ),
@@ -482,7 +482,7 @@ pub static VARIABLES: &[Variable] = &[
         25,
         RAD,
         "slip jitter amplitude phi_slip (redrawn on the unloaded side)",
-        ">= 0",
+        "[0, 2*pi/bearing.n_balls)",
         BOTH,
         slip_amplitude_rad
     ),
@@ -525,7 +525,7 @@ pub static VARIABLES: &[Variable] = &[
         30,
         Some("s"),
         "largest integrator step",
-        "> 0",
+        ">= 1e-9",
         BOTH,
         max_step_s
     ),
@@ -596,6 +596,7 @@ pub static VARIABLES: &[Variable] = &[
         100,
         "rad/s",
         "shaft angular speed omega_s",
+        "finite; |shaft.speed| <= n*d_m limit of 1e6 mm/min (3.04e3 rad/s for the chapter bearing)",
         BOTH,
         shaft_speed_rad_s
     ),
@@ -604,6 +605,7 @@ pub static VARIABLES: &[Variable] = &[
         101,
         "N",
         "external load on the inner race, x",
+        "finite; |(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)",
         RIG,
         load_x_n
     ),
@@ -612,6 +614,7 @@ pub static VARIABLES: &[Variable] = &[
         102,
         "N",
         "external load on the inner race, y",
+        "finite; |(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)",
         RIG,
         load_y_n
     ),
@@ -620,6 +623,7 @@ pub static VARIABLES: &[Variable] = &[
         103,
         "m",
         "journal (inner race) position x at the communication point",
+        "finite; the journal may not press into the housing by more than 1 % of bearing.ball_diameter",
         ELEMENT,
         journal_x_m
     ),
@@ -628,6 +632,7 @@ pub static VARIABLES: &[Variable] = &[
         104,
         "m",
         "journal (inner race) position y at the communication point",
+        "finite; the journal may not press into the housing by more than 1 % of bearing.ball_diameter",
         ELEMENT,
         journal_y_m
     ),
@@ -636,6 +641,7 @@ pub static VARIABLES: &[Variable] = &[
         105,
         "m/s",
         "journal velocity x, held over the communication step",
+        "finite",
         ELEMENT,
         journal_vx_m_s
     ),
@@ -644,6 +650,7 @@ pub static VARIABLES: &[Variable] = &[
         106,
         "m/s",
         "journal velocity y, held over the communication step",
+        "finite",
         ELEMENT,
         journal_vy_m_s
     ),
@@ -837,25 +844,28 @@ pub fn by_name(kind: ModelKind, name: &str) -> Option<&'static Variable> {
     model_variables(kind).find(|v| v.name == name)
 }
 
+/// Value references are below this (checked by a test): the index is a fixed array.
+const VR_SLOTS: usize = 512;
+
 /// Lookup by value reference: a direct index (hosts call this for every value of every
-/// fmi2Get/Set, so it must not scan the table).
+/// fmi2Get/Set, so it must not scan the table). The index lives inline in the static, not on
+/// the heap: a host that dlcloses the library must not find memory that only a vanished static
+/// pointed to.
 pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
-    static INDEX: std::sync::LazyLock<[Vec<Option<u16>>; 2]> = std::sync::LazyLock::new(|| {
-        ModelKind::ALL.map(|k| {
-            let max = VARIABLES
-                .iter()
-                .map(|v| v.value_reference)
-                .max()
-                .unwrap_or(0) as usize;
-            let mut index = vec![None; max + 1];
-            for (i, v) in VARIABLES.iter().enumerate() {
-                if v.models.contains(k) {
-                    index[v.value_reference as usize] = Some(i as u16);
+    static INDEX: std::sync::LazyLock<[[Option<u16>; VR_SLOTS]; 2]> =
+        std::sync::LazyLock::new(|| {
+            ModelKind::ALL.map(|k| {
+                let mut index = [None; VR_SLOTS];
+                for (i, v) in VARIABLES.iter().enumerate() {
+                    if v.models.contains(k) {
+                        if let Some(slot) = index.get_mut(v.value_reference as usize) {
+                            *slot = Some(i as u16);
+                        }
+                    }
                 }
-            }
-            index
-        })
-    });
+                index
+            })
+        });
     let slot = INDEX[kind as usize].get(vr as usize).copied().flatten()?;
     Some(&VARIABLES[slot as usize])
 }
@@ -961,9 +971,18 @@ mod tests {
     }
 
     #[test]
+    fn every_value_reference_fits_the_index() {
+        assert!(
+            VARIABLES
+                .iter()
+                .all(|v| (v.value_reference as usize) < VR_SLOTS)
+        );
+    }
+
+    #[test]
     fn value_reference_index_agrees_with_the_table() {
         for kind in ModelKind::ALL {
-            for vr in 0..400 {
+            for vr in 0..VR_SLOTS as u32 + 10 {
                 let scan = model_variables(kind)
                     .find(|v| v.value_reference == vr)
                     .map(|v| v.name);

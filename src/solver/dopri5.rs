@@ -260,7 +260,9 @@ impl<const N: usize> Dopri5<N> {
             } else {
                 (proposed, false)
             };
-            if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(1e-300) {
+            // Near t = 0 the time itself gives no scale: the step cap does, so that a step
+            // that can no longer make progress is caught at any t.
+            if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(self.max_step) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
             let err = self.try_step(sys, h);

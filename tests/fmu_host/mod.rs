@@ -66,6 +66,46 @@ pub fn fmi2_headers() -> PathBuf {
     dir
 }
 
+/// Compiles a C host from tests/c_host/ with gcc -std=c99 -Wall -Wextra -Werror -pedantic
+/// against include/bearing_fmu.h, the official FMI 2 headers and a `vrs.h` of value-reference
+/// macros generated from the variable table; returns the executable (in `dir`).
+pub fn build_c_host(source_name: &str, dir: &Path) -> PathBuf {
+    std::fs::write(
+        dir.join("vrs.h"),
+        bearing_fmu::fmi2::documentation::c_value_references(),
+    )
+    .unwrap();
+    let exe = dir.join(source_name.trim_end_matches(".c"));
+    let out = Command::new("gcc")
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-O1",
+            "-g",
+        ])
+        .arg("-I")
+        .arg(dir)
+        .arg("-I")
+        .arg(repo_root().join("include"))
+        .arg("-I")
+        .arg(fmi2_headers())
+        .arg(repo_root().join("tests/c_host").join(source_name))
+        .arg("-o")
+        .arg(&exe)
+        .args(["-ldl", "-lm", "-lpthread"])
+        .output()
+        .expect("run gcc");
+    assert!(
+        out.status.success(),
+        "gcc {source_name} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    exe
+}
+
 /// Every message the FMU logged: (instance name, status, category, message).
 pub type Log = Mutex<Vec<(String, fmi2Status, String, String)>>;
 

@@ -1,0 +1,205 @@
+//! Where the model stops describing a real bearing, so that absurd but finite inputs get a
+//! clear error instead of silent garbage.
+//!
+//! Two things the model leaves out bound it:
+//! - Hertz theory assumes small strains. Past a contact deflection of 1 % of the ball diameter
+//!   (for the chapter's bearing a ball load of ≈ 3.1 kN, 170 times the 18 N of its 50 N load
+//!   case) the strains are no longer small, the races have long since deformed plastically, and
+//!   the load–deflection law means nothing.
+//! - Ball centrifugal and gyroscopic forces are neglected. Past a speed factor n·d_m of
+//!   1e6 mm/min (the limiting speed of an oil-lubricated deep-groove ball bearing) the centrifugal
+//!   force of a ball is larger than the static load on it for any load the chapter considers.
+
+use super::ModelKind;
+use super::config::ModelError;
+use super::params::Inputs;
+use crate::bearing::contact::ContactLaw;
+use crate::bearing::geometry::BearingGeometry;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Largest elastic contact deflection, as a fraction of the ball diameter.
+pub const MAX_DEFLECTION_PER_BALL_DIAMETER: f64 = 0.01;
+/// Largest speed factor n·d_m, in mm/min (shaft rpm × pitch diameter in mm).
+pub const MAX_SPEED_FACTOR_MM_PER_MIN: f64 = 1.0e6;
+/// Stribeck's ratio of the peak ball load to the mean, Q_max ≈ 5 F / Z: turns the ball-load
+/// limit into a radial-load limit.
+const STRIBECK_FACTOR: f64 = 5.0;
+
+/// The validity limits of one bearing.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Limits {
+    pub max_deflection_m: f64,
+    pub max_ball_load_n: f64,
+    pub max_radial_load_n: f64,
+    pub max_shaft_speed_rad_s: f64,
+}
+
+impl Limits {
+    pub fn new(geometry: &BearingGeometry, law: &ContactLaw) -> Limits {
+        let max_deflection_m = MAX_DEFLECTION_PER_BALL_DIAMETER * geometry.ball_diameter_m;
+        let max_ball_load_n = law.stiffness * max_deflection_m.powf(law.exponent);
+        let pitch_mm = geometry.pitch_diameter_m * 1e3;
+        Limits {
+            max_deflection_m,
+            max_ball_load_n,
+            max_radial_load_n: geometry.n_balls as f64 * max_ball_load_n / STRIBECK_FACTOR,
+            max_shaft_speed_rad_s: MAX_SPEED_FACTOR_MM_PER_MIN / pitch_mm * 2.0 * PI / 60.0,
+        }
+    }
+
+    /// The inputs the model uses must be finite and within the limits. `housing` is where the
+    /// outer race is now (BearingElement: the journal is checked against it).
+    pub fn check_inputs(
+        &self,
+        kind: ModelKind,
+        inputs: &Inputs,
+        housing: (f64, f64),
+        clearance_m: f64,
+    ) -> Result<(), ModelError> {
+        check_finite(kind, inputs)?;
+        let speed = inputs.shaft_speed_rad_s;
+        if speed.abs() > self.max_shaft_speed_rad_s {
+            return Err(ModelError(format!(
+                "shaft.speed = {speed} rad/s is invalid: valid range |shaft.speed| <= {:.5e} rad/s \
+                 (speed factor n*d_m <= {MAX_SPEED_FACTOR_MM_PER_MIN:e} mm/min; beyond it the ball \
+                 centrifugal and gyroscopic forces this model neglects dominate)",
+                self.max_shaft_speed_rad_s
+            )));
+        }
+        match kind {
+            ModelKind::RollingBearing => {
+                let load = inputs.load_x_n.hypot(inputs.load_y_n);
+                if load > self.max_radial_load_n {
+                    return Err(ModelError(format!(
+                        "load (load.x, load.y) = ({}, {}) N is invalid: valid range |load| <= {:.5e} N \
+                         (the peak ball load would exceed {:.5e} N, where the contact deflection \
+                         reaches {} of bearing.ball_diameter and Hertz theory no longer applies)",
+                        inputs.load_x_n,
+                        inputs.load_y_n,
+                        self.max_radial_load_n,
+                        self.max_ball_load_n,
+                        percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
+                    )));
+                }
+            }
+            ModelKind::BearingElement => {
+                let rel = (
+                    inputs.journal_x_m - housing.0,
+                    inputs.journal_y_m - housing.1,
+                );
+                let deflection = rel.0.hypot(rel.1) - clearance_m;
+                if deflection > self.max_deflection_m {
+                    return Err(ModelError(format!(
+                        "journal (journal.x, journal.y) = ({}, {}) m is invalid: it is {:.5e} m from \
+                         the housing at ({:e}, {:e}) m, a contact deflection of {deflection:.5e} m \
+                         beyond the valid {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory)",
+                        inputs.journal_x_m,
+                        inputs.journal_y_m,
+                        rel.0.hypot(rel.1),
+                        housing.0,
+                        housing.1,
+                        self.max_deflection_m,
+                        percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The state after a step: the inner race may not have gone further into the outer race than
+    /// the deflection limit. |r_inner − r_outer| − g bounds every ball's deflection from above
+    /// (a spall only takes deflection away), so this is cheap and never misses an overload.
+    pub fn check_deflection(
+        &self,
+        t: f64,
+        inner: (f64, f64),
+        outer: (f64, f64),
+        clearance_m: f64,
+    ) -> Result<(), ModelError> {
+        let deflection = (inner.0 - outer.0).hypot(inner.1 - outer.1) - clearance_m;
+        if deflection.is_finite() && deflection <= self.max_deflection_m {
+            return Ok(());
+        }
+        Err(ModelError(format!(
+            "the contact deflection reached {deflection:.5e} m at t = {t} s, beyond the valid \
+             {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory): the load or the \
+             motion imposed on the bearing is too large",
+            self.max_deflection_m,
+            percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
+        )))
+    }
+}
+
+fn percent(fraction: f64) -> String {
+    format!("{} %", fraction * 100.0)
+}
+
+/// Inputs the model uses must be finite (the unused ones are ignored, whatever they hold).
+pub fn check_finite(kind: ModelKind, inputs: &Inputs) -> Result<(), ModelError> {
+    let rig = kind == ModelKind::RollingBearing;
+    let used = [
+        ("shaft.speed", inputs.shaft_speed_rad_s, true),
+        ("load.x", inputs.load_x_n, rig),
+        ("load.y", inputs.load_y_n, rig),
+        ("journal.x", inputs.journal_x_m, !rig),
+        ("journal.y", inputs.journal_y_m, !rig),
+        ("journal.vx", inputs.journal_vx_m_s, !rig),
+        ("journal.vy", inputs.journal_vy_m_s, !rig),
+    ];
+    match used
+        .iter()
+        .find(|(_, v, is_used)| *is_used && !v.is_finite())
+    {
+        None => Ok(()),
+        Some((name, v, _)) => Err(ModelError(format!(
+            "{name} = {v} is invalid: valid range finite"
+        ))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn default_limits() -> Limits {
+        let law = ContactLaw {
+            stiffness: 5.154e9,
+            exponent: 1.5,
+            clearance_m: 0.0,
+        };
+        Limits::new(&BearingGeometry::CHAPTER_1204, &law)
+    }
+
+    #[test]
+    fn default_bearing_limits_are_near_its_static_load_rating() {
+        let l = default_limits();
+        // 1 % of 7.12 mm; K·δ^1.5 with K = 5.154e9 N/m^1.5
+        assert!((l.max_deflection_m - 71.2e-6).abs() < 1e-12);
+        assert!(
+            (l.max_ball_load_n - 3096.0).abs() < 5.0,
+            "{}",
+            l.max_ball_load_n
+        );
+        // 12 balls: 12·3096/5 ≈ 7.4 kN
+        assert!((l.max_radial_load_n - 7431.0).abs() < 15.0);
+        // 1e6 / 34.44 mm = 29 036 rpm
+        assert!((l.max_shaft_speed_rad_s - 3040.6).abs() < 0.5);
+    }
+
+    #[test]
+    fn the_chapter_operating_point_is_far_inside_the_limits() {
+        let l = default_limits();
+        let inputs = Inputs::default();
+        assert!(
+            l.check_inputs(ModelKind::RollingBearing, &inputs, (0.0, 0.0), 0.0)
+                .is_ok()
+        );
+        // δ_max = 2.31 µm under 50 N
+        assert!(
+            l.check_deflection(0.0, (0.0, 2.31e-6), (0.0, 0.0), 0.0)
+                .is_ok()
+        );
+    }
+}
