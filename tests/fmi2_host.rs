@@ -116,7 +116,7 @@ fn invalid_parameters_fail_initialization_naming_the_variable_and_range() {
     for (name, value, range) in [
         ("bearing.ball_diameter", -1.0, "> 0"),
         ("material.poisson_ratio", 0.7, "(0, 0.5)"),
-        ("solver.max_step", 0.0, "> 0"),
+        ("solver.max_step", 0.0, ">= 1e-9"),
     ] {
         let h = Host::new(&api, ModelKind::BearingElement, "bad");
         assert_eq!(h.set_real(&[name], &[value]), fmi2Status::fmi2OK);
@@ -584,4 +584,41 @@ fn log_messages_escape_percent_and_name_the_function() {
         "{}",
         h.last_message()
     );
+}
+
+#[test]
+fn the_instance_follows_the_hosts_clock_at_hour_nine() {
+    // A host that passes a constant h and computes t_k = start + k·h: a running sum of h inside
+    // the FMU would drift from t_k by a systematic rounding error per step (≈ 1e-12 s at 9 h,
+    // milliseconds over a 10-hour run: enough to fail the communication-point check). The
+    // instance must end each step exactly at the host's t_k + h.
+    let api = api();
+    let h = Host::new(&api, ModelKind::RollingBearing, "hour-nine");
+    let start = 9.0 * 3600.0;
+    unsafe {
+        assert_eq!(
+            (api.fmi2SetupExperiment)(h.c, fmi2False, 0.0, start, fmi2False, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+        assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
+    }
+    let mut running_sum = start;
+    let mut drifted = false;
+    for k in 0..2000u32 {
+        let t = start + f64::from(k) * H;
+        assert_eq!(h.step(t, H), fmi2Status::fmi2OK, "{}", h.last_message());
+        let mut last = 0.0;
+        unsafe {
+            (api.fmi2GetRealStatus)(h.c, fmi2StatusKind::fmi2LastSuccessfulTime, &mut last);
+        }
+        assert_eq!(last, t + H, "step {k}");
+        running_sum += H;
+        drifted |= running_sum != t + H;
+    }
+    assert!(
+        drifted,
+        "the test must exercise a grid that a running sum misses"
+    );
+    assert!(h.get_real(&["sensor.ay"])[0].is_finite());
 }

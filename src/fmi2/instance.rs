@@ -368,6 +368,7 @@ impl Instance {
             }
         }
         self.outputs_valid = false;
+        sim.align_time(current);
         match sim.do_step(&self.values.inputs, h) {
             Ok(()) => Ok(()),
             Err(StepError::Rejected(e)) => reject(format!("step from t = {t} rejected: {e}")),

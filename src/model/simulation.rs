@@ -330,6 +330,16 @@ impl Simulation {
         }
     }
 
+    /// Takes the host's communication time `t` as the current time. A host that passes a
+    /// constant h and computes t_k = k·h gets communication points that differ from a running
+    /// sum of h by a systematic rounding error of up to half an ulp per step; over a 10-hour run
+    /// at 51.2 kHz that adds up to milliseconds, far more than any tolerance on the time check.
+    /// Following the host keeps the two clocks within an ulp forever. The caller checks that `t`
+    /// is within its tolerance of `time()`.
+    pub fn align_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
     /// One communication step [t, t + h] with `inputs` held (BearingElement: the journal moves
     /// linearly with journal.vx, journal.vy from its position at t).
     pub fn do_step(&mut self, inputs: &Inputs, step_size: f64) -> Result<(), StepError> {
