@@ -319,6 +319,7 @@ fn every_fixed_parameter_set_after_initialization_is_rejected_by_name() {
             "the rejections had no effect"
         );
     }
+    eprintln!("{cases} fixed-parameter-after-initialization cases");
     assert!(cases > 50, "{cases}");
 }
 

@@ -621,4 +621,12 @@ fn the_instance_follows_the_hosts_clock_at_hour_nine() {
         "the test must exercise a grid that a running sum misses"
     );
     assert!(h.get_real(&["sensor.ay"])[0].is_finite());
+    // a host that lost a step is caught, at hour nine as at t = 0
+    let t = start + 2000.0 * H;
+    assert_eq!(h.step(t + H, H), fmi2Status::fmi2Error);
+    assert!(
+        h.last_message()
+            .contains("differs from the instance's time")
+    );
+    assert_eq!(h.step(t, H), fmi2Status::fmi2OK);
 }

@@ -31,10 +31,14 @@ fn reject<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Reject(msg.into()))
 }
 
-/// Two communication points closer than this are the same point (a nanosecond per second of
-/// simulated time): hosts compute t = start + n·h, this instance adds up the steps.
-pub fn time_tolerance(t: f64) -> f64 {
-    1e-9 * t.abs().max(1.0)
+/// Two communication points closer than this are the same point. Hosts compute t = start + n·h
+/// and this instance ends each step at the host's t + h, so the two differ by rounding only: a
+/// nanosecond per second of simulated time, but never more than a thousandth of the step (at
+/// hour nine a nanosecond per second would be more than a whole step of 20 µs, and a host that
+/// skipped a step would go unnoticed) and never less than 16 ulps of t.
+pub fn time_tolerance(t: f64, h: f64) -> f64 {
+    let ulp = f64::EPSILON * t.abs();
+    (1e-9 * t.abs().max(1.0)).min(1e-3 * h).max(16.0 * ulp)
 }
 
 pub struct Instance {
@@ -354,13 +358,13 @@ impl Instance {
             return reject("no simulation: initialization did not complete");
         };
         let t = sim.time();
-        if !current.is_finite() || (current - t).abs() > time_tolerance(t) {
+        if !current.is_finite() || (current - t).abs() > time_tolerance(t, h) {
             return reject(format!(
                 "currentCommunicationPoint {current} differs from the instance's time {t}"
             ));
         }
         if let Some(stop) = self.experiment.stop_time {
-            if current + h > stop + time_tolerance(stop) {
+            if current + h > stop + time_tolerance(stop, h) {
                 return reject(format!(
                     "step to {} goes beyond the stop time {stop}",
                     current + h
