@@ -131,21 +131,33 @@ impl BallSet {
     }
 }
 
-/// Σ max(δ,0)^{3/2} (cos, sin) over all balls for a cage-frame displacement (u, v), branch-free:
-/// an unloaded ball contributes 0·√0, so there is no misprediction at the load-zone boundary.
+/// Σ max(δ,0)^{3/2} (cos, sin) over all balls in the cage frame, and with `STATS` also the
+/// largest max(δ,0)^{3/2} and the number of balls with δ > 0 (what the outputs report).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct HertzSums {
+    fu: f64,
+    fv: f64,
+    max_q: f64,
+    loaded: u32,
+}
+
+/// The Hertz sum for a cage-frame displacement (u, v), branch-free: an unloaded ball contributes
+/// 0·√0, so there is no misprediction at the load-zone boundary. The right-hand side calls it
+/// without `STATS`; the outputs with, so that they report the very force the model integrates.
 #[cfg(target_arch = "x86_64")]
-#[inline]
-fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
+#[inline(always)]
+fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
     use std::arch::x86_64::*;
     // SAFETY: SSE2 is part of the x86-64 baseline; loads are unaligned loads of [f64; 2] fields.
     unsafe {
-        let (uu, vv, gg, zero) = (
+        let (uu, vv, gg, zero, one) = (
             _mm_set1_pd(u),
             _mm_set1_pd(v),
             _mm_set1_pd(g),
             _mm_setzero_pd(),
+            _mm_set1_pd(1.0),
         );
-        let (mut fu, mut fv) = (zero, zero);
+        let (mut fu, mut fv, mut max_q, mut loaded) = (zero, zero, zero, zero);
         for p in pairs {
             let c = _mm_loadu_pd(p.cos.as_ptr());
             let s = _mm_loadu_pd(p.sin.as_ptr());
@@ -158,19 +170,30 @@ fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
             let q = _mm_mul_pd(d, _mm_sqrt_pd(d));
             fu = _mm_add_pd(fu, _mm_mul_pd(q, c));
             fv = _mm_add_pd(fv, _mm_mul_pd(q, s));
+            if STATS {
+                max_q = _mm_max_pd(max_q, q);
+                loaded = _mm_add_pd(loaded, _mm_and_pd(_mm_cmpgt_pd(delta, zero), one));
+            }
         }
-        let mut out = [0.0; 4];
+        let mut out = [0.0; 8];
         _mm_storeu_pd(out.as_mut_ptr(), fu);
         _mm_storeu_pd(out.as_mut_ptr().add(2), fv);
-        (out[0] + out[1], out[2] + out[3])
+        _mm_storeu_pd(out.as_mut_ptr().add(4), max_q);
+        _mm_storeu_pd(out.as_mut_ptr().add(6), loaded);
+        HertzSums {
+            fu: out[0] + out[1],
+            fv: out[2] + out[3],
+            max_q: out[4].max(out[5]),
+            loaded: (out[6] + out[7]) as u32,
+        }
     }
 }
 
 /// Portable version of the same sum, in the same order.
 #[cfg(not(target_arch = "x86_64"))]
-#[inline]
-fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
-    let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+#[inline(always)]
+fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
+    let (mut fu, mut fv, mut max_q, mut loaded) = ([0.0; 2], [0.0; 2], [0.0f64; 2], 0);
     for p in pairs {
         for l in 0..2 {
             let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
@@ -178,9 +201,55 @@ fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
             let q = d * d.sqrt();
             fu[l] += q * p.cos[l];
             fv[l] += q * p.sin[l];
+            if STATS {
+                max_q[l] = max_q[l].max(q);
+                loaded += u32::from(delta > 0.0);
+            }
         }
     }
-    (fu[0] + fu[1], fv[0] + fv[1])
+    HertzSums {
+        fu: fu[0] + fu[1],
+        fv: fv[0] + fv[1],
+        max_q: max_q[0].max(max_q[1]),
+        loaded,
+    }
+}
+
+/// The same sums for any exponent, with the law's loads (not scaled by K afterwards).
+fn law_sum_pairs<const STATS: bool>(
+    pairs: &[BallPair],
+    law: &ContactLaw,
+    u: f64,
+    v: f64,
+) -> HertzSums {
+    let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+    let mut out = HertzSums::default();
+    for p in pairs {
+        for l in 0..2 {
+            let delta = u * p.cos[l] + v * p.sin[l] - law.clearance_m - p.depth[l];
+            if delta > 0.0 {
+                let q = law.load(delta);
+                fu[l] += q * p.cos[l];
+                fv[l] += q * p.sin[l];
+                if STATS {
+                    out.max_q = out.max_q.max(q);
+                    out.loaded += 1;
+                }
+            }
+        }
+    }
+    out.fu = fu[0] + fu[1];
+    out.fv = fv[0] + fv[1];
+    out
+}
+
+/// What the outputs report of the contact: the force and the ball-load statistics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BallLoads {
+    pub fx: f64,
+    pub fy: f64,
+    pub max_ball_load: f64,
+    pub loaded_balls: u32,
 }
 
 /// Total force of the balls on the outer race, and what else callers may want.
@@ -210,30 +279,48 @@ impl ContactModel<'_> {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
+        let l = self.cage_frame_loads::<false>(t, dx, dy);
+        (l.fx, l.fy)
+    }
+
+    /// Force and ball-load statistics without the stiffness: the outputs' call. Computed as the
+    /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
+    pub fn loads(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
+        if self.uses_path_profile() {
+            let c = self.detail(t, dx, dy);
+            return BallLoads {
+                fx: c.fx,
+                fy: c.fy,
+                max_ball_load: c.max_ball_load,
+                loaded_balls: c.loaded_balls,
+            };
+        }
+        self.cage_frame_loads::<true>(t, dx, dy)
+    }
+
+    /// The sum over the balls with depths constant over the segment (all but the ball-path
+    /// profile inside its window).
+    #[inline(always)]
+    fn cage_frame_loads<const STATS: bool>(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
         let (s, c) = trig::sin_cos(self.kin.cage_at(t));
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
-        let g = self.law.clearance_m;
-        let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
-        if self.law.exponent == 1.5 {
-            let (su, sv) = hertz_sum_pairs(&self.balls.pairs, u, v, g);
-            fu = [su * self.law.stiffness, 0.0];
-            fv = [sv * self.law.stiffness, 0.0];
+        let pairs = &self.balls.pairs;
+        let (fu, fv, max_q, loaded) = if self.law.exponent == 1.5 {
+            let k = self.law.stiffness;
+            let h = hertz_sum_pairs::<STATS>(pairs, u, v, self.law.clearance_m);
+            (h.fu * k, h.fv * k, h.max_q * k, h.loaded)
         } else {
-            for p in &self.balls.pairs {
-                for l in 0..2 {
-                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
-                    if delta > 0.0 {
-                        let q = self.law.load(delta);
-                        fu[l] += q * p.cos[l];
-                        fv[l] += q * p.sin[l];
-                    }
-                }
-            }
-        }
-        let (fu, fv) = (fu[0] + fu[1], fv[0] + fv[1]);
+            let h = law_sum_pairs::<STATS>(pairs, self.law, u, v);
+            (h.fu, h.fv, h.max_q, h.loaded)
+        };
         // Back from the cage frame to x, y.
-        (fu * c - fv * s, fu * s + fv * c)
+        BallLoads {
+            fx: fu * c - fv * s,
+            fy: fu * s + fv * c,
+            max_ball_load: max_q,
+            loaded_balls: loaded,
+        }
     }
 
     /// Forces plus ball-load statistics and the tangent stiffness (outputs, equilibrium, FMI).

@@ -397,7 +397,7 @@ impl Simulation {
         let (pos, vel) = self.bodies(inputs);
         let c = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+            .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
         let (ax, ay) =
             resonator_acceleration(&self.structure.resonator, pos[1], pos[2], vel[1], vel[2]);
         let shaft_hz = inputs.shaft_speed_rad_s / TAU;
