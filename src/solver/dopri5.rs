@@ -7,6 +7,7 @@
 // Index loops over the stages read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::control::{ERR_PREV_FLOOR, MAX_SHRINK, accepted_factor, rejected_factor};
 use super::{System, array_serde};
 use serde::{Deserialize, Serialize};
 
@@ -49,13 +50,6 @@ const D4: f64 = -10690763975.0 / 1880347072.0;
 const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
-
-// PI controller (Hairer's DOPRI5 defaults): β = 0.04, α = 1/5 − 0.75 β.
-const BETA: f64 = 0.04;
-const ALPHA: f64 = 0.2 - 0.75 * BETA;
-const SAFETY: f64 = 0.9;
-const MAX_SHRINK: f64 = 0.2;
-const MAX_GROW: f64 = 10.0;
 
 /// Counters for benchmarks and diagnostics.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -274,16 +268,13 @@ impl<const N: usize> Dopri5<N> {
                 rejections_in_a_row += 1;
             } else if err <= 1.0 {
                 self.accept(h, clipped && h == remaining, t_stop);
-                let fac = (err.max(1e-10).powf(ALPHA) / self.err_prev.powf(BETA) / SAFETY)
-                    .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
-                let h_new = h / fac;
-                self.err_prev = err.max(1e-4);
+                let h_new = h / accepted_factor(err, self.err_prev);
+                self.err_prev = err.max(ERR_PREV_FLOOR);
                 // A step shortened to meet a stop says nothing against the longer proposal.
                 self.h = if clipped { h_new.max(self.h) } else { h_new };
                 rejections_in_a_row = 0;
             } else {
-                let fac = (err.powf(ALPHA) / SAFETY).min(1.0 / MAX_SHRINK);
-                self.h = h / fac;
+                self.h = h / rejected_factor(err);
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             }

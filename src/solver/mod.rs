@@ -1,5 +1,6 @@
 //! Time integration, generic over a small [`System`] trait.
 
+mod control;
 pub mod dopri5;
 
 pub use dopri5::{Dopri5, SolverStats, StepFailure};

@@ -1,0 +1,96 @@
+//! Step-size control factors (Hairer's DOPRI5 PI controller) without libm's `powf`.
+//!
+//! The factors only steer the step size, so they need a few significant digits, not the last
+//! ulp: `err^α / err_prev^β` is computed as one `2^(α log₂ err − β log₂ err_prev)` with short
+//! series (relative error < 1e-8), about a fifth of the two `powf` calls it replaces. The
+//! arithmetic is plain IEEE operations, so the step sequence is the same on every machine.
+
+// PI controller (Hairer's DOPRI5 defaults): β = 0.04, α = 1/5 − 0.75 β.
+const BETA: f64 = 0.04;
+const ALPHA: f64 = 0.2 - 0.75 * BETA;
+const SAFETY: f64 = 0.9;
+/// Bounds of the factor h_old / h_new.
+pub const MAX_SHRINK: f64 = 0.2;
+pub const MAX_GROW: f64 = 10.0;
+/// The error is floored so that a tiny error does not ask for an unbounded step...
+const ERR_FLOOR: f64 = 1e-10;
+/// ...and the remembered error, so that one lucky step does not dominate the next.
+pub const ERR_PREV_FLOOR: f64 = 1e-4;
+
+/// h_old / h_new after an accepted step with scaled error `err` (≤ 1), the previous accepted
+/// step's error being `err_prev`.
+#[inline]
+pub fn accepted_factor(err: f64, err_prev: f64) -> f64 {
+    let log_fac = ALPHA * log2(err.max(ERR_FLOOR)) - BETA * log2(err_prev);
+    (exp2(log_fac) * (1.0 / SAFETY)).clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK)
+}
+
+/// h_old / h_new after a rejected step with a finite scaled error `err` (> 1).
+#[inline]
+pub fn rejected_factor(err: f64) -> f64 {
+    (exp2(ALPHA * log2(err)) * (1.0 / SAFETY)).min(1.0 / MAX_SHRINK)
+}
+
+/// log₂ x for a positive, normal, finite x: exponent plus 2·atanh series of the mantissa
+/// reduced to [√½, √2) (|z| ≤ 0.172, so five terms leave < 3e-9 of ln m).
+#[inline]
+fn log2(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let mut e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let mut m = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
+    if m > std::f64::consts::SQRT_2 {
+        m *= 0.5;
+        e += 1;
+    }
+    let z = (m - 1.0) / (m + 1.0);
+    let z2 = z * z;
+    let ln_m = 2.0 * z * (1.0 + z2 * (1.0 / 3.0 + z2 * (1.0 / 5.0 + z2 * (1.0 / 7.0 + z2 / 9.0))));
+    e as f64 + ln_m * std::f64::consts::LOG2_E
+}
+
+/// 2^y for |y| < 1000: 2^round(y) built from its bits times a Taylor series of e^(f ln 2),
+/// |f| ≤ ½ (eight terms leave < 1e-8).
+#[inline]
+fn exp2(y: f64) -> f64 {
+    // Round to nearest by the 1.5·2^52 trick (f64::round is a libm call on baseline x86-64).
+    const SHIFTER: f64 = 6_755_399_441_055_744.0;
+    let n = (y + SHIFTER) - SHIFTER;
+    let g = (y - n) * std::f64::consts::LN_2;
+    let series = 1.0
+        + g * (1.0
+            + g * (1.0 / 2.0
+                + g * (1.0 / 6.0
+                    + g * (1.0 / 24.0 + g * (1.0 / 120.0 + g * (1.0 / 720.0 + g / 5040.0))))));
+    let scale = f64::from_bits(((n as i64 + 1023) as u64) << 52);
+    series * scale
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log2_and_exp2_agree_with_libm() {
+        for i in 0..20_000 {
+            let x = 10f64.powf(-12.0 + i as f64 * 1e-3);
+            assert!((log2(x) - x.log2()).abs() < 1e-8, "log2({x})");
+            let y = -40.0 + i as f64 * 4e-3;
+            assert!((exp2(y) / y.exp2() - 1.0).abs() < 1e-8, "exp2({y})");
+        }
+    }
+
+    #[test]
+    fn factors_match_the_powf_controller() {
+        for i in 0..1_000 {
+            let err = 10f64.powf(-12.0 + i as f64 * 0.012);
+            for err_prev in [1e-4f64, 0.03, 0.7, 1.0] {
+                let exact = (err.max(ERR_FLOOR).powf(ALPHA) / err_prev.powf(BETA) / SAFETY)
+                    .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
+                assert!((accepted_factor(err, err_prev) / exact - 1.0).abs() < 1e-7);
+            }
+            let big = 1.0 + err * 1e6;
+            let exact = (big.powf(ALPHA) / SAFETY).min(1.0 / MAX_SHRINK);
+            assert!((rejected_factor(big) / exact - 1.0).abs() < 1e-7);
+        }
+    }
+}
