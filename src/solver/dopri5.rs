@@ -344,7 +344,16 @@ impl<const N: usize> Dopri5<N> {
         }
         sys.rhs(t + h, y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
-        let mut sum = 0.0;
+        self.error_norm(h)
+    }
+
+    /// Scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in the scratch space, each
+    /// component scaled by atol + rtol·max(|y|, |y_new|) (Hairer's norm).
+    #[inline]
+    fn error_norm(&self, h: f64) -> f64 {
+        let (y, k1) = (&self.y, &self.k1);
+        let Scratch { k, y_new } = &self.scratch;
+        let mut ratio = [0.0; N];
         for i in 0..N {
             let e = h
                 * (E1 * k1[i]
@@ -353,10 +362,22 @@ impl<const N: usize> Dopri5<N> {
                     + E5 * k[3][i]
                     + E6 * k[4][i]
                     + E7 * k[5][i]);
-            let scale = self.abs_tol[i] + self.rel_tol * y[i].abs().max(y_new[i].abs());
-            sum += (e / scale) * (e / scale);
+            // A plain comparison rather than f64::max (whose NaN rule costs a blend per
+            // component); a NaN here makes the error NaN anyway through e.
+            let (a, b) = (y[i].abs(), y_new[i].abs());
+            let scale = self.abs_tol[i] + self.rel_tol * if a > b { a } else { b };
+            ratio[i] = e / scale;
         }
-        (sum / N as f64).sqrt()
+        // Two interleaved partial sums: the squares add in vector lanes instead of one chain.
+        let mut sum = [0.0; 2];
+        for pair in ratio.chunks_exact(2) {
+            sum[0] += pair[0] * pair[0];
+            sum[1] += pair[1] * pair[1];
+        }
+        if N % 2 == 1 {
+            sum[0] += ratio[N - 1] * ratio[N - 1];
+        }
+        ((sum[0] + sum[1]) / N as f64).sqrt()
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
