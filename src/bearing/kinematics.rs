@@ -93,9 +93,30 @@ impl Kinematics {
         self.spin_speed = self.spin_ratio * shaft_speed;
     }
 
-    /// Cage angle at t wrapped to [0, 2π).
+    /// Cage angle at t wrapped to [0, 2π) (an output at every communication point).
     pub fn cage_wrapped(&self, t: f64) -> f64 {
-        wrap_2pi(self.cage_at(t))
+        wrap_turns(self.cage_at(t))
+    }
+}
+
+/// `angle` wrapped to [0, 2π) by subtracting whole turns: for the few hundred turns an angle
+/// gains between rebases this is fmod's exact result to within an ulp, without fmod's
+/// bit-by-bit loop. 2π is split so that k·TAU_HI is exact for |k| < 2²⁶.
+fn wrap_turns(angle: f64) -> f64 {
+    const TAU_HI: f64 = f64::from_bits(TAU.to_bits() & !((1u64 << 27) - 1));
+    const TAU_LO: f64 = TAU - TAU_HI;
+    if !(angle.abs() < 1e6) {
+        return wrap_2pi(angle);
+    }
+    let k = (angle * (1.0 / TAU)) as i64 as f64;
+    let r = (angle - k * TAU_HI) - k * TAU_LO;
+    if r < 0.0 {
+        // Truncation rounds negative angles up; rounding can leave a sliver on either side.
+        wrap_2pi(r)
+    } else if r >= TAU {
+        r - TAU
+    } else {
+        r
     }
 }
 
@@ -139,6 +160,21 @@ mod tests {
             frac_exact
         );
         assert_eq!(k.cage.turns, turns_exact.floor() as i64);
+    }
+
+    #[test]
+    fn wrapping_whole_turns_agrees_with_fmod() {
+        for i in -20_000..20_000 {
+            let a = i as f64 * 0.0312345;
+            let (w, exact) = (wrap_turns(a), wrap_2pi(a));
+            assert!((0.0..TAU).contains(&w), "{a} -> {w}");
+            let d = (w - exact).abs();
+            assert!(
+                d <= 4.0 * f64::EPSILON * a.abs().max(1.0) || d > TAU - 1e-9,
+                "{a}"
+            );
+        }
+        assert_eq!(wrap_turns(1e7), wrap_2pi(1e7));
     }
 
     #[test]

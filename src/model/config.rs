@@ -79,6 +79,20 @@ fn body(prefix: &str, b: &super::params::Body) -> Result<BodyProps, ModelError> 
 /// Validates inputs (those the model uses must be finite). Called on every step: the common,
 /// all-finite case is a handful of comparisons.
 pub fn check_inputs(kind: ModelKind, inputs: &Inputs) -> Result<(), ModelError> {
+    // Called at every communication step: when every input is finite (the usual case) there
+    // is nothing to look up; x·0 is 0 for finite x and NaN otherwise.
+    let all = [
+        inputs.shaft_speed_rad_s,
+        inputs.load_x_n,
+        inputs.load_y_n,
+        inputs.journal_x_m,
+        inputs.journal_y_m,
+        inputs.journal_vx_m_s,
+        inputs.journal_vy_m_s,
+    ];
+    if all.iter().map(|v| v * 0.0).sum::<f64>() == 0.0 {
+        return Ok(());
+    }
     let rig = kind == ModelKind::RollingBearing;
     let used = [
         ("shaft.speed", inputs.shaft_speed_rad_s, true),
