@@ -21,10 +21,13 @@ static TABLE: LazyLock<[(f64, f64); TABLE_LEN]> = LazyLock::new(|| {
 #[inline]
 pub fn sin_cos(theta: f64) -> (f64, f64) {
     // Round to nearest by the 1.5·2^52 trick: f64::round is a libm call on baseline x86-64.
+    // The shifted sum holds k in the low bits of its mantissa (two's complement for k < 0),
+    // so the table index is a mask of those bits: no saturating float-to-int conversion.
     const SHIFTER: f64 = 6_755_399_441_055_744.0;
-    let k = (theta * (1.0 / STEP) + SHIFTER) - SHIFTER;
+    let shifted = theta * (1.0 / STEP) + SHIFTER;
+    let k = shifted - SHIFTER;
     let r = theta - k * STEP;
-    let (sk, ck) = TABLE[(k as i64 & (TABLE_LEN as i64 - 1)) as usize];
+    let (sk, ck) = TABLE[(shifted.to_bits() & (TABLE_LEN as u64 - 1)) as usize];
     let r2 = r * r;
     let cos_r = 1.0 - r2 * (0.5 - r2 * (1.0 / 24.0 - r2 * (1.0 / 720.0)));
     let sin_r = r * (1.0 - r2 * (1.0 / 6.0 - r2 * (1.0 / 120.0 - r2 * (1.0 / 5040.0))));
