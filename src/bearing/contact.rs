@@ -272,8 +272,9 @@ pub struct ContactModel<'a> {
 }
 
 impl ContactModel<'_> {
-    /// (fx, fy) only: the right-hand side's call.
-    #[inline]
+    /// (fx, fy) only: the right-hand side's call, inlined into it (the call, its prologue and
+    /// the model's fields spilled for it cost more than the sum over a pair of balls).
+    #[inline(always)]
     pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
         if self.uses_path_profile() {
             let c = self.detail(t, dx, dy);
