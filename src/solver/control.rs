@@ -11,7 +11,14 @@ const ALPHA: f64 = 0.2 - 0.75 * BETA;
 const SAFETY: f64 = 0.9;
 /// Bounds of the factor h_old / h_new.
 pub const MAX_SHRINK: f64 = 0.2;
-pub const MAX_GROW: f64 = 10.0;
+/// Growth per accepted step (Hairer: 10). While a ball is in or just out of the spall the
+/// error estimate swings with the phase of the 15 kHz resonance: a step in a quiet phase
+/// asked for +30 % and the next one was rejected, every five steps or so (OR3: 4 496
+/// rejections, all but 476 of them so). Growing by at most 10 % a step follows the swing
+/// instead: OR3 404 308 -> 383 392 RHS evaluations, IR3 −3 %, BALL −1.5 %; healthy runs at
+/// the cap and is unchanged. (β 0.08 instead removed the rejections too, but with as many
+/// more accepted steps; 1.05 and 1.2 were each worse than 1.1.)
+pub const MAX_GROW: f64 = 1.1;
 /// The error is floored so that a tiny error does not ask for an unbounded step...
 const ERR_FLOOR: f64 = 1e-10;
 /// ...and the remembered error, so that one lucky step does not dominate the next.
