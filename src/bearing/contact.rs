@@ -44,10 +44,10 @@ impl ContactLaw {
 /// (SSE2 is in every x86-64: sqrtpd, mulpd). An odd ball count is padded with a ball that can
 /// never touch (zero direction, huge depth).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-struct BallPair {
-    cos: [f64; 2],
-    sin: [f64; 2],
-    depth: [f64; 2],
+pub(super) struct BallPair {
+    pub(super) cos: [f64; 2],
+    pub(super) sin: [f64; 2],
+    pub(super) depth: [f64; 2],
 }
 
 /// Depth of the padding ball: it never reaches the race.
@@ -134,73 +134,31 @@ impl BallSet {
 /// Σ max(δ,0)^{3/2} (cos, sin) over all balls in the cage frame, and with `STATS` also the
 /// largest max(δ,0)^{3/2} and the number of balls with δ > 0 (what the outputs report).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct HertzSums {
-    fu: f64,
-    fv: f64,
-    max_q: f64,
-    loaded: u32,
+pub(super) struct HertzSums {
+    pub(super) fu: f64,
+    pub(super) fv: f64,
+    pub(super) max_q: f64,
+    pub(super) loaded: u32,
 }
 
-/// The Hertz sum for a cage-frame displacement (u, v), branch-free: an unloaded ball contributes
-/// 0·√0, so there is no misprediction at the load-zone boundary. The right-hand side calls it
-/// without `STATS`; the outputs with, so that they report the very force the model integrates.
 #[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
-    use std::arch::x86_64::*;
-    // SAFETY: SSE2 is part of the x86-64 baseline; loads are unaligned loads of [f64; 2] fields.
-    unsafe {
-        let (uu, vv, gg, zero, one) = (
-            _mm_set1_pd(u),
-            _mm_set1_pd(v),
-            _mm_set1_pd(g),
-            _mm_setzero_pd(),
-            _mm_set1_pd(1.0),
-        );
-        let (mut fu, mut fv, mut max_q, mut loaded) = (zero, zero, zero, zero);
-        for p in pairs {
-            let c = _mm_loadu_pd(p.cos.as_ptr());
-            let s = _mm_loadu_pd(p.sin.as_ptr());
-            let depth = _mm_loadu_pd(p.depth.as_ptr());
-            let delta = _mm_sub_pd(
-                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(uu, c), _mm_mul_pd(vv, s)), gg),
-                depth,
-            );
-            let d = _mm_max_pd(delta, zero);
-            let q = _mm_mul_pd(d, _mm_sqrt_pd(d));
-            fu = _mm_add_pd(fu, _mm_mul_pd(q, c));
-            fv = _mm_add_pd(fv, _mm_mul_pd(q, s));
-            if STATS {
-                max_q = _mm_max_pd(max_q, q);
-                loaded = _mm_add_pd(loaded, _mm_and_pd(_mm_cmpgt_pd(delta, zero), one));
-            }
-        }
-        let mut out = [0.0; 8];
-        _mm_storeu_pd(out.as_mut_ptr(), fu);
-        _mm_storeu_pd(out.as_mut_ptr().add(2), fv);
-        _mm_storeu_pd(out.as_mut_ptr().add(4), max_q);
-        _mm_storeu_pd(out.as_mut_ptr().add(6), loaded);
-        HertzSums {
-            fu: out[0] + out[1],
-            fv: out[2] + out[3],
-            max_q: out[4].max(out[5]),
-            loaded: (out[6] + out[7]) as u32,
-        }
-    }
-}
+use super::hertz_simd::hertz_sum_pairs;
 
-/// Portable version of the same sum, in the same order.
+/// Portable version of the same sum, in the same order as the SIMD one (even and odd pairs
+/// in separate sums, added at the end).
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
-    let (mut fu, mut fv, mut max_q, mut loaded) = ([0.0; 2], [0.0; 2], [0.0f64; 2], 0);
-    for p in pairs {
+    // [parity of the pair][lane]
+    let (mut fu, mut fv, mut max_q) = ([[0.0; 2]; 2], [[0.0; 2]; 2], [0.0f64; 2]);
+    let mut loaded = 0;
+    for (k, p) in pairs.iter().enumerate() {
         for l in 0..2 {
             let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
             let d = if delta > 0.0 { delta } else { 0.0 };
             let q = d * d.sqrt();
-            fu[l] += q * p.cos[l];
-            fv[l] += q * p.sin[l];
+            fu[k % 2][l] += q * p.cos[l];
+            fv[k % 2][l] += q * p.sin[l];
             if STATS {
                 max_q[l] = max_q[l].max(q);
                 loaded += u32::from(delta > 0.0);
@@ -208,8 +166,8 @@ fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64
         }
     }
     HertzSums {
-        fu: fu[0] + fu[1],
-        fv: fv[0] + fv[1],
+        fu: (fu[0][0] + fu[1][0]) + (fu[0][1] + fu[1][1]),
+        fv: (fv[0][0] + fv[1][0]) + (fv[0][1] + fv[1][1]),
         max_q: max_q[0].max(max_q[1]),
         loaded,
     }
