@@ -233,6 +233,36 @@ impl<const N: usize> Dopri5<N> {
         t_target: f64,
         t_stop: f64,
     ) -> Result<(), StepFailure> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked just above).
+            return unsafe { self.advance_avx(sys, t_target, t_stop) };
+        }
+        self.advance_steps(sys, t_target, t_stop)
+    }
+
+    /// The stepping loop compiled for AVX: the stage combinations, the error norm and the
+    /// dense output run on four states per instruction instead of two. Only element-wise
+    /// IEEE operations change width (no FMA, sums in source order), so the numbers are the
+    /// same bits as the baseline build's.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn advance_avx<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_target: f64,
+        t_stop: f64,
+    ) -> Result<(), StepFailure> {
+        self.advance_steps(sys, t_target, t_stop)
+    }
+
+    #[inline(always)]
+    fn advance_steps<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_target: f64,
+        t_stop: f64,
+    ) -> Result<(), StepFailure> {
         debug_assert!(t_stop >= t_target);
         if !self.derivative_valid {
             sys.rhs(self.t, &self.y, &mut self.k1);
@@ -285,6 +315,7 @@ impl<const N: usize> Dopri5<N> {
         Ok(())
     }
 
+    #[inline(always)]
     fn accept(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
         let (y0, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
@@ -313,6 +344,7 @@ impl<const N: usize> Dopri5<N> {
 
     /// Tries a step of size h from the current state; leaves the stages and the candidate in
     /// the scratch space and returns the scaled RMS error estimate.
+    #[inline(always)]
     fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
         let Scratch { k, y_new } = &mut self.scratch;
@@ -349,7 +381,7 @@ impl<const N: usize> Dopri5<N> {
 
     /// Scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in the scratch space, each
     /// component scaled by atol + rtol·max(|y|, |y_new|) (Hairer's norm).
-    #[inline]
+    #[inline(always)]
     fn error_norm(&self, h: f64) -> f64 {
         let (y, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
@@ -480,6 +512,36 @@ mod tests {
         let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-3, [1e-3; 2], 0.01);
         s.advance(&Oscillator(1.0), 1.0, 1.0).unwrap();
         assert!(s.stats().accepted_steps >= 100);
+    }
+
+    /// Twelve coupled oscillators, nonlinear enough that every stage matters.
+    struct Chain;
+    impl System<12> for Chain {
+        fn rhs(&self, t: f64, y: &[f64; 12], dy: &mut [f64; 12]) {
+            for i in 0..6 {
+                let left = if i > 0 { y[i - 1] } else { t.sin() };
+                dy[i] = y[i + 6];
+                dy[i + 6] = -(y[i] - left) * (1.0 + y[i] * y[i]) - 0.1 * y[i + 6];
+            }
+        }
+    }
+
+    #[test]
+    fn the_avx_build_of_the_loop_gives_the_same_bits() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            let y0 = [
+                0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.0, 0.1, 0.0, -0.3, 0.2, 0.0,
+            ];
+            let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
+            let mut b = a.clone();
+            a.advance_steps(&Chain, 20.0, 20.0).unwrap();
+            // SAFETY: AVX checked above.
+            unsafe { b.advance_avx(&Chain, 20.0, 20.0) }.unwrap();
+            assert_eq!(a.stats(), b.stats());
+            assert_eq!(a.state(), b.state());
+            assert_eq!(a.dense, b.dense);
+        }
     }
 
     #[test]
