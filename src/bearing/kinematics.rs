@@ -105,7 +105,8 @@ impl Kinematics {
 fn wrap_turns(angle: f64) -> f64 {
     const TAU_HI: f64 = f64::from_bits(TAU.to_bits() & !((1u64 << 27) - 1));
     const TAU_LO: f64 = TAU - TAU_HI;
-    if !(angle.abs() < 1e6) {
+    // Far out (or NaN) the general routine decides.
+    if angle.is_nan() || angle.abs() >= 1e6 {
         return wrap_2pi(angle);
     }
     let k = (angle * (1.0 / TAU)) as i64 as f64;
