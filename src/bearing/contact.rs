@@ -44,10 +44,10 @@ impl ContactLaw {
 /// (SSE2 is in every x86-64: sqrtpd, mulpd). An odd ball count is padded with a ball that can
 /// never touch (zero direction, huge depth).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-struct BallPair {
-    cos: [f64; 2],
-    sin: [f64; 2],
-    depth: [f64; 2],
+pub(super) struct BallPair {
+    pub(super) cos: [f64; 2],
+    pub(super) sin: [f64; 2],
+    pub(super) depth: [f64; 2],
 }
 
 /// Depth of the padding ball: it never reaches the race.
@@ -131,56 +131,83 @@ impl BallSet {
     }
 }
 
-/// Σ max(δ,0)^{3/2} (cos, sin) over all balls for a cage-frame displacement (u, v), branch-free:
-/// an unloaded ball contributes 0·√0, so there is no misprediction at the load-zone boundary.
-#[cfg(target_arch = "x86_64")]
-#[inline]
-fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
-    use std::arch::x86_64::*;
-    // SAFETY: SSE2 is part of the x86-64 baseline; loads are unaligned loads of [f64; 2] fields.
-    unsafe {
-        let (uu, vv, gg, zero) = (
-            _mm_set1_pd(u),
-            _mm_set1_pd(v),
-            _mm_set1_pd(g),
-            _mm_setzero_pd(),
-        );
-        let (mut fu, mut fv) = (zero, zero);
-        for p in pairs {
-            let c = _mm_loadu_pd(p.cos.as_ptr());
-            let s = _mm_loadu_pd(p.sin.as_ptr());
-            let depth = _mm_loadu_pd(p.depth.as_ptr());
-            let delta = _mm_sub_pd(
-                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(uu, c), _mm_mul_pd(vv, s)), gg),
-                depth,
-            );
-            let d = _mm_max_pd(delta, zero);
-            let q = _mm_mul_pd(d, _mm_sqrt_pd(d));
-            fu = _mm_add_pd(fu, _mm_mul_pd(q, c));
-            fv = _mm_add_pd(fv, _mm_mul_pd(q, s));
-        }
-        let mut out = [0.0; 4];
-        _mm_storeu_pd(out.as_mut_ptr(), fu);
-        _mm_storeu_pd(out.as_mut_ptr().add(2), fv);
-        (out[0] + out[1], out[2] + out[3])
-    }
+/// Σ max(δ,0)^{3/2} (cos, sin) over all balls in the cage frame, and with `STATS` also the
+/// largest max(δ,0)^{3/2} and the number of balls with δ > 0 (what the outputs report).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct HertzSums {
+    pub(super) fu: f64,
+    pub(super) fv: f64,
+    pub(super) max_q: f64,
+    pub(super) loaded: u32,
 }
 
-/// Portable version of the same sum, in the same order.
+#[cfg(target_arch = "x86_64")]
+use super::hertz_simd::hertz_sum_pairs;
+
+/// Portable version of the same sum, in the same order as the SIMD one (even and odd pairs
+/// in separate sums, added at the end).
 #[cfg(not(target_arch = "x86_64"))]
-#[inline]
-fn hertz_sum_pairs(pairs: &[BallPair], u: f64, v: f64, g: f64) -> (f64, f64) {
-    let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
-    for p in pairs {
+#[inline(always)]
+fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
+    // [parity of the pair][lane]
+    let (mut fu, mut fv, mut max_q) = ([[0.0; 2]; 2], [[0.0; 2]; 2], [0.0f64; 2]);
+    let mut loaded = 0;
+    for (k, p) in pairs.iter().enumerate() {
         for l in 0..2 {
             let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
             let d = if delta > 0.0 { delta } else { 0.0 };
             let q = d * d.sqrt();
-            fu[l] += q * p.cos[l];
-            fv[l] += q * p.sin[l];
+            fu[k % 2][l] += q * p.cos[l];
+            fv[k % 2][l] += q * p.sin[l];
+            if STATS {
+                max_q[l] = max_q[l].max(q);
+                loaded += u32::from(delta > 0.0);
+            }
         }
     }
-    (fu[0] + fu[1], fv[0] + fv[1])
+    HertzSums {
+        fu: (fu[0][0] + fu[1][0]) + (fu[0][1] + fu[1][1]),
+        fv: (fv[0][0] + fv[1][0]) + (fv[0][1] + fv[1][1]),
+        max_q: max_q[0].max(max_q[1]),
+        loaded,
+    }
+}
+
+/// The same sums for any exponent, with the law's loads (not scaled by K afterwards).
+fn law_sum_pairs<const STATS: bool>(
+    pairs: &[BallPair],
+    law: &ContactLaw,
+    u: f64,
+    v: f64,
+) -> HertzSums {
+    let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
+    let mut out = HertzSums::default();
+    for p in pairs {
+        for l in 0..2 {
+            let delta = u * p.cos[l] + v * p.sin[l] - law.clearance_m - p.depth[l];
+            if delta > 0.0 {
+                let q = law.load(delta);
+                fu[l] += q * p.cos[l];
+                fv[l] += q * p.sin[l];
+                if STATS {
+                    out.max_q = out.max_q.max(q);
+                    out.loaded += 1;
+                }
+            }
+        }
+    }
+    out.fu = fu[0] + fu[1];
+    out.fv = fv[0] + fv[1];
+    out
+}
+
+/// What the outputs report of the contact: the force and the ball-load statistics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BallLoads {
+    pub fx: f64,
+    pub fy: f64,
+    pub max_ball_load: f64,
+    pub loaded_balls: u32,
 }
 
 /// Total force of the balls on the outer race, and what else callers may want.
@@ -203,37 +230,56 @@ pub struct ContactModel<'a> {
 }
 
 impl ContactModel<'_> {
-    /// (fx, fy) only: the right-hand side's call.
-    #[inline]
+    /// (fx, fy) only: the right-hand side's call, inlined into it (the call, its prologue and
+    /// the model's fields spilled for it cost more than the sum over a pair of balls).
+    #[inline(always)]
     pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
         if self.uses_path_profile() {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
+        let l = self.cage_frame_loads::<false>(t, dx, dy);
+        (l.fx, l.fy)
+    }
+
+    /// Force and ball-load statistics without the stiffness: the outputs' call. Computed as the
+    /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
+    pub fn loads(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
+        if self.uses_path_profile() {
+            let c = self.detail(t, dx, dy);
+            return BallLoads {
+                fx: c.fx,
+                fy: c.fy,
+                max_ball_load: c.max_ball_load,
+                loaded_balls: c.loaded_balls,
+            };
+        }
+        self.cage_frame_loads::<true>(t, dx, dy)
+    }
+
+    /// The sum over the balls with depths constant over the segment (all but the ball-path
+    /// profile inside its window).
+    #[inline(always)]
+    fn cage_frame_loads<const STATS: bool>(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
         let (s, c) = trig::sin_cos(self.kin.cage_at(t));
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
-        let g = self.law.clearance_m;
-        let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
-        if self.law.exponent == 1.5 {
-            let (su, sv) = hertz_sum_pairs(&self.balls.pairs, u, v, g);
-            fu = [su * self.law.stiffness, 0.0];
-            fv = [sv * self.law.stiffness, 0.0];
+        let pairs = &self.balls.pairs;
+        let (fu, fv, max_q, loaded) = if self.law.exponent == 1.5 {
+            let k = self.law.stiffness;
+            let h = hertz_sum_pairs::<STATS>(pairs, u, v, self.law.clearance_m);
+            (h.fu * k, h.fv * k, h.max_q * k, h.loaded)
         } else {
-            for p in &self.balls.pairs {
-                for l in 0..2 {
-                    let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
-                    if delta > 0.0 {
-                        let q = self.law.load(delta);
-                        fu[l] += q * p.cos[l];
-                        fv[l] += q * p.sin[l];
-                    }
-                }
-            }
-        }
-        let (fu, fv) = (fu[0] + fu[1], fv[0] + fv[1]);
+            let h = law_sum_pairs::<STATS>(pairs, self.law, u, v);
+            (h.fu, h.fv, h.max_q, h.loaded)
+        };
         // Back from the cage frame to x, y.
-        (fu * c - fv * s, fu * s + fv * c)
+        BallLoads {
+            fx: fu * c - fv * s,
+            fy: fu * s + fv * c,
+            max_ball_load: max_q,
+            loaded_balls: loaded,
+        }
     }
 
     /// Forces plus ball-load statistics and the tangent stiffness (outputs, equilibrium, FMI).

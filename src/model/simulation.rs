@@ -196,6 +196,15 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// Where the integrator has the housing (outer race) now: no interpolation, the validity
+    /// check of the inputs needs no more.
+    fn housing(&self) -> (f64, f64) {
+        match &self.integrator {
+            Integrator::Rig(s) => (s.state()[2], s.state()[3]),
+            Integrator::Element(s) => (s.state()[0], s.state()[1]),
+        }
+    }
+
     /// The validity of the state the integrator has reached (see `validity`).
     fn check_deflection(&self) -> Result<(), ModelError> {
         let (t, inner, outer) = match &self.integrator {
@@ -343,7 +352,7 @@ impl Simulation {
     /// One communication step [t, t + h] with `inputs` held (BearingElement: the journal moves
     /// linearly with journal.vx, journal.vy from its position at t).
     pub fn do_step(&mut self, inputs: &Inputs, step_size: f64) -> Result<(), StepError> {
-        let housing = self.bodies(&self.inputs).0[1];
+        let housing = self.housing();
         self.limits
             .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
             .map_err(|e| StepError::Rejected(e.0))?;
@@ -432,7 +441,7 @@ impl Simulation {
         let (pos, vel) = self.bodies(inputs);
         let c = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+            .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
         let (ax, ay) =
             resonator_acceleration(&self.structure.resonator, pos[1], pos[2], vel[1], vel[2]);
         let shaft_hz = inputs.shaft_speed_rad_s / TAU;

@@ -7,6 +7,7 @@
 // Index loops over the stages read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::control::{ERR_PREV_FLOOR, MAX_SHRINK, accepted_factor, rejected_factor};
 use super::{System, array_serde};
 use serde::{Deserialize, Serialize};
 
@@ -49,13 +50,6 @@ const D4: f64 = -10690763975.0 / 1880347072.0;
 const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
-
-// PI controller (Hairer's DOPRI5 defaults): β = 0.04, α = 1/5 − 0.75 β.
-const BETA: f64 = 0.04;
-const ALPHA: f64 = 0.2 - 0.75 * BETA;
-const SAFETY: f64 = 0.9;
-const MAX_SHRINK: f64 = 0.2;
-const MAX_GROW: f64 = 10.0;
 
 /// Counters for benchmarks and diagnostics.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -239,6 +233,36 @@ impl<const N: usize> Dopri5<N> {
         t_target: f64,
         t_stop: f64,
     ) -> Result<(), StepFailure> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked just above).
+            return unsafe { self.advance_avx(sys, t_target, t_stop) };
+        }
+        self.advance_steps(sys, t_target, t_stop)
+    }
+
+    /// The stepping loop compiled for AVX: the stage combinations, the error norm and the
+    /// dense output run on four states per instruction instead of two. Only element-wise
+    /// IEEE operations change width (no FMA, sums in source order), so the numbers are the
+    /// same bits as the baseline build's.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn advance_avx<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_target: f64,
+        t_stop: f64,
+    ) -> Result<(), StepFailure> {
+        self.advance_steps(sys, t_target, t_stop)
+    }
+
+    #[inline(always)]
+    fn advance_steps<S: System<N>>(
+        &mut self,
+        sys: &S,
+        t_target: f64,
+        t_stop: f64,
+    ) -> Result<(), StepFailure> {
         debug_assert!(t_stop >= t_target);
         if !self.derivative_valid {
             sys.rhs(self.t, &self.y, &mut self.k1);
@@ -276,16 +300,13 @@ impl<const N: usize> Dopri5<N> {
                 rejections_in_a_row += 1;
             } else if err <= 1.0 {
                 self.accept(h, clipped && h == remaining, t_stop);
-                let fac = (err.max(1e-10).powf(ALPHA) / self.err_prev.powf(BETA) / SAFETY)
-                    .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
-                let h_new = h / fac;
-                self.err_prev = err.max(1e-4);
+                let h_new = h / accepted_factor(err, self.err_prev);
+                self.err_prev = err.max(ERR_PREV_FLOOR);
                 // A step shortened to meet a stop says nothing against the longer proposal.
                 self.h = if clipped { h_new.max(self.h) } else { h_new };
                 rejections_in_a_row = 0;
             } else {
-                let fac = (err.powf(ALPHA) / SAFETY).min(1.0 / MAX_SHRINK);
-                self.h = h / fac;
+                self.h = h / rejected_factor(err);
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             }
@@ -296,6 +317,7 @@ impl<const N: usize> Dopri5<N> {
         Ok(())
     }
 
+    #[inline(always)]
     fn accept(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
         let (y0, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
@@ -324,6 +346,7 @@ impl<const N: usize> Dopri5<N> {
 
     /// Tries a step of size h from the current state; leaves the stages and the candidate in
     /// the scratch space and returns the scaled RMS error estimate.
+    #[inline(always)]
     fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
         let Scratch { k, y_new } = &mut self.scratch;
@@ -355,7 +378,16 @@ impl<const N: usize> Dopri5<N> {
         }
         sys.rhs(t + h, y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
-        let mut sum = 0.0;
+        self.error_norm(h)
+    }
+
+    /// Scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in the scratch space, each
+    /// component scaled by atol + rtol·max(|y|, |y_new|) (Hairer's norm).
+    #[inline(always)]
+    fn error_norm(&self, h: f64) -> f64 {
+        let (y, k1) = (&self.y, &self.k1);
+        let Scratch { k, y_new } = &self.scratch;
+        let mut ratio = [0.0; N];
         for i in 0..N {
             let e = h
                 * (E1 * k1[i]
@@ -364,10 +396,22 @@ impl<const N: usize> Dopri5<N> {
                     + E5 * k[3][i]
                     + E6 * k[4][i]
                     + E7 * k[5][i]);
-            let scale = self.abs_tol[i] + self.rel_tol * y[i].abs().max(y_new[i].abs());
-            sum += (e / scale) * (e / scale);
+            // A plain comparison rather than f64::max (whose NaN rule costs a blend per
+            // component); a NaN here makes the error NaN anyway through e.
+            let (a, b) = (y[i].abs(), y_new[i].abs());
+            let scale = self.abs_tol[i] + self.rel_tol * if a > b { a } else { b };
+            ratio[i] = e / scale;
         }
-        (sum / N as f64).sqrt()
+        // Two interleaved partial sums: the squares add in vector lanes instead of one chain.
+        let mut sum = [0.0; 2];
+        for pair in ratio.chunks_exact(2) {
+            sum[0] += pair[0] * pair[0];
+            sum[1] += pair[1] * pair[1];
+        }
+        if N % 2 == 1 {
+            sum[0] += ratio[N - 1] * ratio[N - 1];
+        }
+        ((sum[0] + sum[1]) / N as f64).sqrt()
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
@@ -470,6 +514,36 @@ mod tests {
         let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-3, [1e-3; 2], 0.01);
         s.advance(&Oscillator(1.0), 1.0, 1.0).unwrap();
         assert!(s.stats().accepted_steps >= 100);
+    }
+
+    /// Twelve coupled oscillators, nonlinear enough that every stage matters.
+    struct Chain;
+    impl System<12> for Chain {
+        fn rhs(&self, t: f64, y: &[f64; 12], dy: &mut [f64; 12]) {
+            for i in 0..6 {
+                let left = if i > 0 { y[i - 1] } else { t.sin() };
+                dy[i] = y[i + 6];
+                dy[i + 6] = -(y[i] - left) * (1.0 + y[i] * y[i]) - 0.1 * y[i + 6];
+            }
+        }
+    }
+
+    #[test]
+    fn the_avx_build_of_the_loop_gives_the_same_bits() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            let y0 = [
+                0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.0, 0.1, 0.0, -0.3, 0.2, 0.0,
+            ];
+            let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
+            let mut b = a.clone();
+            a.advance_steps(&Chain, 20.0, 20.0).unwrap();
+            // SAFETY: AVX checked above.
+            unsafe { b.advance_avx(&Chain, 20.0, 20.0) }.unwrap();
+            assert_eq!(a.stats(), b.stats());
+            assert_eq!(a.state(), b.state());
+            assert_eq!(a.dense, b.dense);
+        }
     }
 
     #[test]
