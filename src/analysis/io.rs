@@ -29,6 +29,11 @@ pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
     let name = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+    read_signal_bytes(&name, bytes, opts)
+}
+
+/// [`read_signal`] on the contents of a file already in memory; `name` is used in messages.
+pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> AnalysisResult<Signal> {
     if let Some(fs) = opts.fs {
         if !(fs.is_finite() && fs > 0.0) {
             return Err(AnalysisError(format!(
@@ -37,11 +42,11 @@ pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
         }
     }
     let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
-        read_wav(&name, &bytes, opts)?
+        read_wav(name, &bytes, opts)?
     } else {
         let text = String::from_utf8(bytes)
             .map_err(|_| AnalysisError(format!("{name}: not a text (CSV) file nor a WAV file")))?;
-        read_csv_text(&name, &text, opts)?
+        read_csv_text(name, &text, opts)?
     };
     let min = opts.min_samples.max(2);
     if signal.samples.len() < min {

@@ -66,7 +66,9 @@ fn model_code(kind: ModelKind) -> u16 {
     }
 }
 
-fn fnv1a64(parts: &[&[u8]]) -> u64 {
+/// FNV-1a 64 over the concatenation of `parts`: the checksum of the serialized layout (public so
+/// that the fuzz targets can re-seal a mutated payload and reach the payload decoder).
+pub fn fnv1a64(parts: &[&[u8]]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for part in parts {
         for &b in *part {

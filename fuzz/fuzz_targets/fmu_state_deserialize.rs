@@ -1,0 +1,102 @@
+//! fmi2DeSerializeFMUstate on arbitrary bytes; an accepted state is serialized again (the FMU
+//! must read what it wrote, and write it identically), set with fmi2SetFMUstate, read through
+//! fmi2GetReal and stepped. Never a panic, never fmi2Fatal, every rejection logged.
+//!
+//! Input: one mode byte, then the serialized state. Mode bit 0: re-seal the header (payload
+//! length and checksum, see `fix_state_checksum`) so that mutations of the payload reach the
+//! postcard decoder and the restored simulation instead of stopping at the checksum, i.e. a
+//! host that hands over a crafted state. Bit 1: the instance is a BearingElement (else a
+//! RollingBearing), whatever model the header names.
+
+#![no_main]
+
+use bearing_fmu::fmi2::ffi::*;
+use bearing_fmu::fmi2::types::*;
+use bearing_fmu::model::ModelKind;
+use bearing_fmu::model::variables::model_variables;
+use bearing_fmu_fuzz::host::{
+    Callbacks, fix_state_checksum, instantiate, last_time, serialized_state,
+};
+use libfuzzer_sys::fuzz_target;
+use std::ptr::null_mut;
+
+/// One sample at 51.2 kHz: stepping a restored state stays cheap.
+const STEP_S: f64 = 1.0 / 51200.0;
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&mode, bytes)) = data.split_first() else {
+        return;
+    };
+    let mut bytes = bytes.to_vec();
+    if mode & 1 != 0 {
+        fix_state_checksum(&mut bytes);
+    }
+    let kind = if mode & 2 == 0 {
+        ModelKind::RollingBearing
+    } else {
+        ModelKind::BearingElement
+    };
+    let cb = Callbacks::new();
+    let c = instantiate(kind, c"fuzz", &cb, false);
+    assert!(!c.is_null(), "{}", cb.last_text());
+    let expect = |what: &str, st: fmi2Status| {
+        assert_ne!(st, fmi2Status::fmi2Fatal, "{what}: {}", cb.last_text());
+        if st != fmi2Status::fmi2OK {
+            assert!(
+                cb.logged_since(0, st),
+                "{what} returned {st:?} without a log message"
+            );
+        }
+        cb.clear();
+    };
+    unsafe {
+        let mut s: fmi2FMUstate = null_mut();
+        let st = fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut s);
+        expect("fmi2DeSerializeFMUstate", st);
+        if st != fmi2Status::fmi2OK {
+            assert!(s.is_null(), "a rejected buffer created a state");
+            fmi2FreeInstance(c);
+            return;
+        }
+        assert_eq!(
+            fmi2SetFMUstate(c, s),
+            fmi2Status::fmi2OK,
+            "{}",
+            cb.last_text()
+        );
+        cb.clear();
+        // what the FMU writes it reads back, and writes identically
+        let again = serialized_state(c).expect("an accepted state serializes");
+        let mut s2: fmi2FMUstate = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, again.as_ptr().cast(), again.len(), &mut s2),
+            fmi2Status::fmi2OK,
+            "the FMU rejects its own state: {}",
+            cb.last_text()
+        );
+        assert_eq!(fmi2SetFMUstate(c, s2), fmi2Status::fmi2OK);
+        assert_eq!(
+            serialized_state(c).as_deref(),
+            Some(&again[..]),
+            "unstable serialization"
+        );
+        cb.clear();
+        let vrs: Vec<u32> = model_variables(kind)
+            .filter(|v| v.is_real())
+            .map(|v| v.value_reference)
+            .collect();
+        let mut out = vec![0.0; vrs.len()];
+        expect(
+            "fmi2GetReal",
+            fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
+        );
+        let t = last_time(c).unwrap_or(0.0);
+        cb.clear();
+        expect("fmi2DoStep", fmi2DoStep(c, t, STEP_S, fmi2True));
+        expect(
+            "fmi2GetReal",
+            fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
+        );
+        fmi2FreeInstance(c);
+    }
+});
