@@ -200,6 +200,14 @@ fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
             "{name}: the time column does not increase"
         )));
     }
+    // Finite times can still give no rate: their span can overflow to an infinite step (rate 0),
+    // and a subnormal step has an infinite rate (both found by fuzzing).
+    let fs = 1.0 / dt;
+    if !(dt.is_finite() && fs.is_finite()) {
+        return Err(AnalysisError(format!(
+            "{name}: the time column's step {dt} s gives no usable sampling rate: give --fs HZ"
+        )));
+    }
     for w in times.windows(2) {
         let step = w[1].1 - w[0].1;
         if (step - dt).abs() > 1e-6 * dt {
@@ -209,7 +217,7 @@ fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
             )));
         }
     }
-    Ok(1.0 / dt)
+    Ok(fs)
 }
 
 fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Signal> {
@@ -228,8 +236,22 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
             }
         },
     };
-    let fs = opts.fs.unwrap_or(spec.sample_rate as f64);
-    let mut samples = Vec::with_capacity(reader.len() as usize / channels.max(1));
+    let fs = match opts.fs {
+        Some(fs) => fs,
+        // hound accepts a header rate of 0 Hz; a signal needs a positive one (found by fuzzing)
+        None if spec.sample_rate == 0 => {
+            return Err(AnalysisError(format!(
+                "{name}: the WAV header gives a sampling rate of 0 Hz: give --fs HZ"
+            )));
+        }
+        None => f64::from(spec.sample_rate),
+    };
+    // The header's sample count is only a claim: reserve no more than the bytes at hand can hold,
+    // or a short file that claims gigabytes of data aborts the process on allocation (fuzzing).
+    let bytes_per_sample = usize::from(spec.bits_per_sample).div_ceil(8).max(1);
+    let claimed = reader.len() as usize;
+    let present = bytes.len() / bytes_per_sample;
+    let mut samples = Vec::with_capacity(claimed.min(present) / channels.max(1));
     match spec.sample_format {
         hound::SampleFormat::Float => {
             if spec.bits_per_sample != 32 {
@@ -463,6 +485,58 @@ mod tests {
             }
         });
         assert_eq!(s.samples, vec![0.125, -3.5]);
+    }
+
+    /// A small WAV file in memory: `n` 16-bit mono samples at `rate` Hz.
+    fn wav_bytes(rate: u32, n: i16) -> Vec<u8> {
+        let spec = hound::WavSpec {
+            channels: 1,
+            sample_rate: rate,
+            bits_per_sample: 16,
+            sample_format: hound::SampleFormat::Int,
+        };
+        let mut out = std::io::Cursor::new(Vec::new());
+        let mut w = hound::WavWriter::new(&mut out, spec).unwrap();
+        for v in 0..n {
+            w.write_sample(v * 100).unwrap();
+        }
+        w.finalize().unwrap();
+        out.into_inner()
+    }
+
+    #[test]
+    fn wav_claiming_more_data_than_it_has_is_an_error_not_an_allocation() {
+        // fuzz/artifacts signal_wav: a data chunk header claiming ~4 GB in a file of a few dozen
+        // bytes made read_wav reserve 32 GiB up front and abort.
+        let mut bytes = wav_bytes(8000, 8);
+        let data = bytes.windows(4).position(|w| w == b"data").unwrap();
+        bytes[data + 4..data + 8].copy_from_slice(&0xffff_fff0u32.to_le_bytes());
+        let e = read_signal_bytes("huge.wav", bytes, &opts()).unwrap_err();
+        assert!(e.0.contains("huge.wav: not a readable WAV file"), "{e}");
+    }
+
+    #[test]
+    fn wav_with_a_zero_sampling_rate_needs_fs() {
+        let e = read_signal_bytes("zero.wav", wav_bytes(0, 8), &opts()).unwrap_err();
+        assert!(e.0.contains("zero.wav") && e.0.contains("--fs"), "{e}");
+        let o = ReadOptions {
+            fs: Some(1000.0),
+            ..opts()
+        };
+        let s = read_signal_bytes("zero.wav", wav_bytes(0, 8), &o).unwrap();
+        assert_eq!((s.len(), s.fs), (8, 1000.0));
+    }
+
+    #[test]
+    fn time_columns_without_a_finite_positive_rate_are_rejected() {
+        // a subnormal step (rate +inf) and a span that overflows (step inf, rate 0)
+        for text in ["time,a\n0,1\n1e-320,2\n", "time,a\n-1e308,1\n1e308,2\n"] {
+            let e = read_csv_text("t.csv", text, &opts()).unwrap_err();
+            assert!(
+                e.0.contains("t.csv") && e.0.contains("--fs"),
+                "{text:?}: {e}"
+            );
+        }
     }
 
     #[test]
