@@ -585,3 +585,32 @@ fn log_messages_escape_percent_and_name_the_function() {
         h.last_message()
     );
 }
+
+#[test]
+fn tolerances_below_double_precision_are_raised_not_a_hang() {
+    // fuzz/fmi2_calls (a timeout): fmi2SetupExperiment with tolerance 1.3e-71 made the first
+    // fmi2DoStep run forever. Such a tolerance now works as the floor, MIN_REL_TOL.
+    use bearing_fmu::model::config::MIN_REL_TOL;
+    let api = api();
+    for kind in ModelKind::ALL {
+        let run = |tol: f64| {
+            let h = Host::new(&api, kind, "tight");
+            unsafe {
+                assert_eq!(
+                    (api.fmi2SetupExperiment)(h.c, fmi2True, tol, 0.0, fmi2False, 0.0),
+                    fmi2Status::fmi2OK
+                );
+                assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+                assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
+            }
+            (0..4)
+                .flat_map(|k| {
+                    let (t, dt) = grid_step(k);
+                    assert_eq!(h.step(t, dt), fmi2Status::fmi2OK, "{}", h.last_message());
+                    h.get_real(&["outer.y"]).into_iter().map(f64::to_bits)
+                })
+                .collect::<Vec<u64>>()
+        };
+        assert_eq!(run(1.3e-71), run(MIN_REL_TOL), "{kind:?}");
+    }
+}

@@ -23,6 +23,10 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+/// The smallest relative tolerance the integrator works to: 100·ε (as MATLAB's ode45); smaller
+/// requested tolerances (solver.rel_tol, fmi2SetupExperiment) are raised to it.
+pub const MIN_REL_TOL: f64 = 100.0 * f64::EPSILON;
+
 /// Everything a simulation needs, checked.
 #[derive(Debug, Clone)]
 pub struct Config {
@@ -292,7 +296,10 @@ impl Config {
             load_zone_centre,
             noise_rms: p.noise_rms_m_per_s2,
             noise_seed: p.noise_seed,
-            rel_tol: tolerance.unwrap_or(p.rel_tol),
+            // A relative tolerance below what double precision resolves cannot be met: the
+            // step size collapses to where round-off dominates and fmi2DoStep never returns
+            // (fuzzing: fmi2SetupExperiment tolerance 1.3e-71). Raised to the floor instead.
+            rel_tol: tolerance.unwrap_or(p.rel_tol).max(MIN_REL_TOL),
             max_step_s: p.max_step_s,
         })
     }
