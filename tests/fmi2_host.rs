@@ -376,45 +376,13 @@ fn fmu_state_restores_and_reproduces_the_run_bit_for_bit() {
     }
 }
 
+/// Truncated, garbled and foreign serialized states: tests/fmi2_state_corruption.rs (property
+/// tests). Here: the host's buffer for fmi2SerializeFMUstate is too small.
 #[test]
-fn garbled_truncated_and_foreign_states_are_errors() {
+fn serializing_into_a_too_small_buffer_is_an_error() {
     let api = api();
-    let h = Host::new(&api, ModelKind::BearingElement, "garbled");
+    let h = Host::new(&api, ModelKind::BearingElement, "small");
     h.initialize();
-    let bytes = h.serialized_state();
-    let mut s: fmi2FMUstate = null_mut();
-    let try_bytes = |b: &[u8], s: &mut fmi2FMUstate| unsafe {
-        (api.fmi2DeSerializeFMUstate)(h.c, b.as_ptr().cast(), b.len(), s)
-    };
-    for n in [0, 1, 8, 31, 32, bytes.len() / 2, bytes.len() - 1] {
-        assert_eq!(
-            try_bytes(&bytes[..n], &mut s),
-            fmi2Status::fmi2Error,
-            "truncated to {n}"
-        );
-    }
-    for i in (0..bytes.len()).step_by(7) {
-        let mut b = bytes.clone();
-        b[i] = b[i].wrapping_add(1);
-        assert_eq!(
-            try_bytes(&b, &mut s),
-            fmi2Status::fmi2Error,
-            "byte {i} changed"
-        );
-    }
-    assert!(s.is_null(), "no state was created from bad bytes");
-    let rig = Host::new(&api, ModelKind::RollingBearing, "rig");
-    rig.initialize();
-    assert_eq!(
-        try_bytes(&rig.serialized_state(), &mut s),
-        fmi2Status::fmi2Error
-    );
-    assert!(
-        h.last_message().contains("another model"),
-        "{}",
-        h.last_message()
-    );
-    // a too-small buffer for serialization
     unsafe {
         let mut st: fmi2FMUstate = null_mut();
         assert_eq!((api.fmi2GetFMUstate)(h.c, &mut st), fmi2Status::fmi2OK);
@@ -423,11 +391,13 @@ fn garbled_truncated_and_foreign_states_are_errors() {
             (api.fmi2SerializeFMUstate)(h.c, st, small.as_mut_ptr().cast(), small.len()),
             fmi2Status::fmi2Error
         );
+        assert!(
+            h.last_message().contains("too small"),
+            "{}",
+            h.last_message()
+        );
         assert_eq!((api.fmi2FreeFMUstate)(h.c, &mut st), fmi2Status::fmi2OK);
     }
-    // the instance still works
-    assert_eq!(try_bytes(&bytes, &mut s), fmi2Status::fmi2OK);
-    unsafe { assert_eq!((api.fmi2FreeFMUstate)(h.c, &mut s), fmi2Status::fmi2OK) };
     assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
 }
 
