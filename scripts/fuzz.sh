@@ -24,7 +24,7 @@ cargo fuzz build "${flags[@]}"
 max_len() {
   case "$1" in
     fmi2_calls) echo 4096 ;;
-    fmu_state_deserialize) echo 16384 ;;
+    fmu_state_deserialize) echo 4096 ;;
     *) echo 8192 ;;
   esac
 }

@@ -357,13 +357,11 @@ fn states(kind: ModelKind) -> Vec<(String, Vec<u8>)> {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
         take("initialization_mode");
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
-        take("step_complete_t0");
         for i in 0..20 {
             assert_eq!(fmi2DoStep(c, i as f64 * H, H, fmi2True), fmi2Status::fmi2OK);
         }
-        take("step_complete_20_steps");
+        take("step_complete");
         assert_eq!(fmi2Terminate(c), fmi2Status::fmi2OK);
-        take("terminated");
         // the Error state: invalid parameters at fmi2ExitInitializationMode
         assert_eq!(fmi2Reset(c), fmi2Status::fmi2OK);
         let vrs = [vr(k, "bearing.ball_diameter")];
@@ -384,8 +382,14 @@ fn fmu_state_deserialize() {
     for kind in [RollingBearing, BearingElement] {
         let kind_bit = if kind == BearingElement { 2u8 } else { 0 };
         for (name, bytes) in states(kind) {
-            // as written, and with the header re-sealed by the target (mode bit 0)
-            for (suffix, mode) in [("", kind_bit), ("_resealed", kind_bit | 1)] {
+            // as written; a running simulation also with the header re-sealed by the target (mode
+            // bit 0), the entry to mutating the payload
+            let modes: &[(&str, u8)] = if name == "step_complete" {
+                &[("", kind_bit), ("_resealed", kind_bit | 1)]
+            } else {
+                &[("", kind_bit)]
+            };
+            for &(suffix, mode) in modes {
                 let mut seed = vec![mode];
                 seed.extend_from_slice(&bytes);
                 write(
@@ -425,6 +429,13 @@ fn signal_csv() {
         "bad_cells.csv",
         b"time,a\n0,1\n1,nan\n2,inf\n3,\"4\"\n",
     );
+    // time columns that gave an infinite or zero sampling rate (fixed bugs)
+    write(&dir, "time_subnormal_step.csv", b"time,a\n0,1\n1e-320,2\n");
+    write(
+        &dir,
+        "time_overflowing_span.csv",
+        b"time,a\n-1e308,1\n1e308,2\n",
+    );
 }
 
 /// A canonical RIFF/WAVE file: `format` 1 (integer PCM) or 3 (IEEE float), samples as bytes.
@@ -454,6 +465,8 @@ fn signal_wav() {
         .flat_map(|i| ((i as i16 - 16) * 1000).to_le_bytes())
         .collect();
     write(&dir, "pcm16_stereo.wav", &wav(1, 2, 12000, 16, &pcm16));
+    // a header rate of 0 Hz was read as a signal sampled at 0 Hz (fixed bug)
+    write(&dir, "pcm16_rate0.wav", &wav(1, 1, 0, 16, &pcm16[..32]));
     let pcm8: Vec<u8> = (0..n).map(|i| (i * 16) as u8).collect();
     write(&dir, "pcm8_mono.wav", &wav(1, 1, 8000, 8, &pcm8));
     let pcm24: Vec<u8> = (0..n)

@@ -28,6 +28,11 @@ const MAX_OPS: usize = 64;
 const BUDGET_S: f64 = 5e-3;
 /// Largest communication step passed to fmi2DoStep.
 const MAX_STEP_S: f64 = 1e-3;
+/// Smallest solver.max_step the harness sets (smaller positive values are raised to it): a valid
+/// but tiny integrator step cap makes a host's fmi2DoStep take up to MAX_STEP_S / max_step
+/// integrator steps (1e297 for 1e-300), an honest request for a very long computation, not a
+/// bug. 1e-7 s keeps a step at ≤ 1e4 integrator steps.
+const MIN_SOLVER_MAX_STEP_S: f64 = 1e-7;
 
 /// What the host's logger receives: the model of `Logger::wants` (src/fmi2/logger.rs) from the
 /// host's side, kept by the harness from its own fmi2Instantiate/fmi2SetDebugLogging calls.
@@ -251,8 +256,17 @@ fn run(h: &mut Harness, op: Op) {
             Op::SetReal {
                 nulls, vrs, values, ..
             } => {
-                let v: Vec<f64> = values.iter().map(|x| x.0).collect();
-                set(c, fmi2SetReal, &vrs_of(kind, &vrs), &v, 0.0, nulls)
+                let vr = vrs_of(kind, &vrs);
+                let max_step = bearing_fmu_fuzz::host::vr(kind, "solver.max_step");
+                let v: Vec<f64> = values
+                    .iter()
+                    .zip(vr.iter().chain(std::iter::repeat(&u32::MAX)))
+                    .map(|(x, &r)| match x.0 {
+                        x if r == max_step && x > 0.0 => x.max(MIN_SOLVER_MAX_STEP_S),
+                        x => x,
+                    })
+                    .collect();
+                set(c, fmi2SetReal, &vr, &v, 0.0, nulls)
             }
             Op::SetInteger {
                 nulls, vrs, values, ..

@@ -177,3 +177,21 @@ pub fn fix_state_checksum(bytes: &mut [u8]) {
     let h = fnv1a64(&[&head[..24], payload]);
     bytes[24..32].copy_from_slice(&h.to_le_bytes());
 }
+
+/// An fmu_state_deserialize input: a mode byte, then the serialized state. Bit 0 of the mode:
+/// re-seal the header ([`fix_state_checksum`]); bit 1: the instance is a BearingElement (else a
+/// RollingBearing). Returns the model, the bytes to deserialize and whether they were re-sealed.
+pub fn state_input(data: &[u8]) -> Option<(ModelKind, Vec<u8>, bool)> {
+    let (&mode, bytes) = data.split_first()?;
+    let mut bytes = bytes.to_vec();
+    let resealed = mode & 1 != 0;
+    if resealed {
+        fix_state_checksum(&mut bytes);
+    }
+    let kind = if mode & 2 == 0 {
+        ModelKind::RollingBearing
+    } else {
+        ModelKind::BearingElement
+    };
+    Some((kind, bytes, resealed))
+}
