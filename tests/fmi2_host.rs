@@ -584,3 +584,29 @@ fn tolerances_below_double_precision_are_raised_not_a_hang() {
         assert_eq!(run(1.3e-71), run(MIN_REL_TOL), "{kind:?}");
     }
 }
+
+#[test]
+fn a_step_whose_step_size_collapses_fails_instead_of_running_forever() {
+    // fuzz/fmi2_calls (a timeout): a journal displaced by -2.3e77 m (a finite, so accepted,
+    // input) made the contact forces so large that the integrator's step size collapsed and one
+    // fmi2DoStep of 1/51200 s never returned. Now it stops at the work limit: fmi2Error.
+    let api = api();
+    let h = Host::new(&api, ModelKind::BearingElement, "crushed");
+    assert_eq!(
+        h.set_real(&["journal.x", "journal.y"], &[-2.3350428921520125e77, 2e-6]),
+        fmi2Status::fmi2OK
+    );
+    h.initialize();
+    let start = std::time::Instant::now();
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2Error);
+    assert!(
+        h.last_message().contains("step size collapsed"),
+        "{}",
+        h.last_message()
+    );
+    assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
+    // fmi2Reset leads out of the Error state
+    unsafe { assert_eq!((api.fmi2Reset)(h.c), fmi2Status::fmi2OK) };
+    h.initialize();
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
+}

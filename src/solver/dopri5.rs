@@ -74,6 +74,21 @@ pub enum StepFailure {
     NonFinite { t: f64 },
     /// Too many rejected steps in a row (the problem changed beyond what the tolerances allow).
     TooManyRejections { t: f64 },
+    /// Far more steps than the step cap asks for (see [`work_limit`]): the step size collapsed.
+    TooMuchWork { t: f64, steps: u64 },
+}
+
+/// The most steps one `advance` over `span` seconds may take: a thousand times what the step cap
+/// `max_step` alone needs, plus 10^5. Reaching it means the step size collapsed far below the
+/// cap, e.g. under contact forces from an absurd input (a journal displaced by 1e77 m), where
+/// fmi2DoStep would otherwise take ~forever (found by fuzzing); like CVODE's mxstep.
+pub fn work_limit(span: f64, max_step: f64) -> u64 {
+    let cap_steps = (span / max_step).ceil();
+    if cap_steps.is_finite() {
+        (1000.0 * cap_steps).min(1e15) as u64 + 100_000
+    } else {
+        u64::MAX
+    }
 }
 
 impl std::fmt::Display for StepFailure {
@@ -87,6 +102,10 @@ impl std::fmt::Display for StepFailure {
             StepFailure::TooManyRejections { t } => write!(
                 f,
                 "the integrator rejected too many steps in a row at t = {t} s"
+            ),
+            StepFailure::TooMuchWork { t, steps } => write!(
+                f,
+                "the integrator took {steps} steps and got to t = {t} s only (the step size collapsed)"
             ),
         }
     }
@@ -249,7 +268,13 @@ impl<const N: usize> Dopri5<N> {
             self.h = self.initial_step(sys, t_stop - self.t);
         }
         let mut rejections_in_a_row = 0u32;
+        let limit = work_limit(t_target - self.t, self.max_step);
+        let mut steps = 0u64;
         while self.t < t_target {
+            steps += 1;
+            if steps > limit {
+                return Err(StepFailure::TooMuchWork { t: self.t, steps });
+            }
             let remaining = t_stop - self.t;
             let proposed = self.h.min(self.max_step);
             // Land exactly on the stop, and avoid a sliver step just before it.
