@@ -18,7 +18,7 @@
 //! | 24..32 | FNV-1a 64 checksum of bytes 0..24 and of the payload |
 //! | 32..   | payload: postcard encoding of the package version and the [`Snapshot`] |
 
-use super::machine::ModelState;
+use super::machine::{Function, ModelState};
 use crate::model::{ModelKind, Simulation, Values};
 use serde::{Deserialize, Serialize};
 
@@ -153,6 +153,15 @@ pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
             env!("CARGO_PKG_VERSION")
         ));
     }
+    // fmi2GetFMUstate cannot be called in StartAndEnd, StepInProgress or Fatal, so no FMU state
+    // holds them; a forged one would leave the instance where nearly every call is refused
+    // (found by fuzzing).
+    if !Function::GetFMUstate.allowed_in(payload.snapshot.machine) {
+        return Err(format!(
+            "serialized FMU state holds the machine state {:?}, which no FMU state can have",
+            payload.snapshot.machine
+        ));
+    }
     if let Some(sim) = &payload.snapshot.simulation {
         if sim.kind() != kind {
             return Err("serialized FMU state holds a simulation of another model".to_string());
@@ -222,6 +231,23 @@ mod tests {
             deserialize(ModelKind::RollingBearing, &padded).is_err(),
             "non-zero padding"
         );
+    }
+
+    #[test]
+    fn machine_states_no_snapshot_can_have_are_rejected() {
+        for machine in [
+            ModelState::StartAndEnd,
+            ModelState::StepInProgress,
+            ModelState::Fatal,
+        ] {
+            let s = Snapshot {
+                machine,
+                ..snapshot()
+            };
+            let bytes = serialize(ModelKind::RollingBearing, &s).unwrap();
+            let e = deserialize(ModelKind::RollingBearing, &bytes).unwrap_err();
+            assert!(e.contains("no FMU state can have"), "{machine:?}: {e}");
+        }
     }
 
     #[test]
