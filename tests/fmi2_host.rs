@@ -610,3 +610,26 @@ fn a_step_whose_step_size_collapses_fails_instead_of_running_forever() {
     h.initialize();
     assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
 }
+
+#[test]
+fn a_step_with_more_events_than_time_resolves_fails_instead_of_running_forever() {
+    // fuzz/fmi2_calls (a timeout): shaft.speed = -5.5e303 rad/s (finite, so accepted) put the
+    // spall edges and slip redraws closer than time resolves, and fmi2DoStep never returned.
+    let api = api();
+    let h = Host::new(&api, ModelKind::RollingBearing, "spinning");
+    assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
+    h.initialize();
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
+    assert_eq!(
+        h.set_real(&["shaft.speed"], &[-5.486124068793689e303]),
+        fmi2Status::fmi2OK
+    );
+    let start = std::time::Instant::now();
+    assert_eq!(h.step(H, H), fmi2Status::fmi2Error);
+    assert!(
+        h.last_message().contains("beyond what the model resolves"),
+        "{}",
+        h.last_message()
+    );
+    assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
+}

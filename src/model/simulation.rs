@@ -278,12 +278,21 @@ impl Simulation {
         }
     }
 
-    /// Handles every event due at `t` (the integrator stands exactly there).
-    fn process_events(&mut self, t: f64) {
+    /// Handles every event due at `t` (the integrator stands exactly there). Each ball redraws
+    /// at most once at one time in a run the model resolves; more means its next redraw rounds
+    /// back onto `t` (a cage speed of ~1e303 rad/s, found by fuzzing) and would loop forever.
+    fn process_events(&mut self, t: f64) -> Result<(), String> {
+        let mut redraws = 0;
         loop {
             let (tr, j) = self.slip.next();
             if tr > t {
                 break;
+            }
+            redraws += 1;
+            if redraws > 2 * self.geometry.n_balls + 2 {
+                return Err(format!(
+                    "the slip redraws at t = {t} do not move on: the inputs are beyond what the model resolves"
+                ));
             }
             self.slip.redraw(j, &self.kin, tr, &mut self.balls);
         }
@@ -292,6 +301,7 @@ impl Simulation {
             self.schedule_rebase(t);
         }
         self.begin_segment(t);
+        Ok(())
     }
 
     fn integrator_time(&self) -> f64 {
@@ -335,15 +345,28 @@ impl Simulation {
             }
             self.apply_inputs(t0, inputs);
         }
+        // An absurd but finite input (a shaft speed of 5e303 rad/s, found by fuzzing) puts the
+        // events (spall edges, slip redraws) closer than time can resolve: without a limit one
+        // communication step never ends. A million events per simulated second, plus 1e5, is
+        // far beyond any real run (thousands per second at 1000 rad/s with a ball fault).
+        let max_events = 100_000 + (step_size * 1e6).min(1e15) as u64;
+        let mut events = 0u64;
         while self.integrator_time() < t1 {
+            events += 1;
+            if events > max_events {
+                return Err(StepError::Failed(format!(
+                    "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
+                )));
+            }
             let t_event = self.next_event();
             let result = if t_event <= t1 {
                 self.advance(t_event, t_event)
-                    .map(|_| self.process_events(t_event))
+                    .map_err(|e| e.to_string())
+                    .and_then(|_| self.process_events(t_event))
             } else {
-                self.advance(t1, t_event)
+                self.advance(t1, t_event).map_err(|e| e.to_string())
             };
-            result.map_err(|e| StepError::Failed(e.to_string()))?;
+            result.map_err(StepError::Failed)?;
         }
         self.time = t1;
         self.noise.draw();
