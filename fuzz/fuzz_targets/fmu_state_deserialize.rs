@@ -8,14 +8,16 @@
 //! host that hands over a crafted state. Bit 1: the instance is a BearingElement (else a
 //! RollingBearing), whatever model the header names.
 //!
-//! A re-sealed (forged) state is decoded, restored, re-serialized and read, but not stepped: the
-//! format guards against corruption with its checksum, not against forgery, and a forged
-//! simulation can hold event times that never let fmi2DoStep finish (found by this target: slip
-//! redraw times of -8e246 s; see fuzz/README.md).
+//! A re-sealed (forged) state is decoded and re-encoded, but not restored: the format guards
+//! against corruption with its checksum, not against forgery, and the FMU trusts the content of
+//! a state that passes it. Restored, forged simulations made fmi2DoStep loop forever (slip redraw
+//! times of -8e246 s) and fmi2GetReal panic (a ball set shorter than n_balls; caught, fmi2Fatal);
+//! see fuzz/README.md.
 
 #![no_main]
 
 use bearing_fmu::fmi2::ffi::*;
+use bearing_fmu::fmi2::state;
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::variables::model_variables;
 use bearing_fmu_fuzz::host::{Callbacks, instantiate, last_time, serialized_state, state_input};
@@ -51,6 +53,16 @@ fuzz_target!(|data: &[u8]| {
             fmi2FreeInstance(c);
             return;
         }
+        if resealed {
+            // a forged state: its decoding is checked (it re-encodes to a state that decodes
+            // again and re-encodes identically), but it is not restored (see the module docs)
+            fmi2FreeInstance(c);
+            let snapshot = state::deserialize(kind, &bytes).expect("accepted by the FMU");
+            let again = state::serialize(kind, &snapshot).expect("a decoded state encodes");
+            let back = state::deserialize(kind, &again).expect("its own encoding decodes");
+            assert_eq!(state::serialize(kind, &back).as_ref(), Ok(&again));
+            return;
+        }
         assert_eq!(
             fmi2SetFMUstate(c, s),
             fmi2Status::fmi2OK,
@@ -83,10 +95,6 @@ fuzz_target!(|data: &[u8]| {
             "fmi2GetReal",
             fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
         );
-        if resealed {
-            fmi2FreeInstance(c);
-            return;
-        }
         let t = last_time(c).unwrap_or(0.0);
         cb.clear();
         expect("fmi2DoStep", fmi2DoStep(c, t, STEP_S, fmi2True));
