@@ -131,6 +131,9 @@ pub fn instantiate(
 }
 
 /// The serialized bytes of the instance's current state, or None if the FMU refuses.
+// `c` goes only to fmi2 functions, which look it up among the live instances and never
+// dereference a pointer that is not one (so any value is safe here).
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 pub fn serialized_state(c: fmi2Component) -> Option<Vec<u8>> {
     unsafe {
         let mut s: fmi2FMUstate = null_mut();
@@ -149,7 +152,8 @@ pub fn serialized_state(c: fmi2Component) -> Option<Vec<u8>> {
 }
 
 /// The time of the last completed communication point (fmi2LastSuccessfulTime), if the
-/// instance's state allows asking.
+/// instance's state allows asking. (`c`: as for [`serialized_state`].)
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 pub fn last_time(c: fmi2Component) -> Option<f64> {
     let mut t = 0.0;
     let st = unsafe { fmi2GetRealStatus(c, fmi2StatusKind::fmi2LastSuccessfulTime, &mut t) };

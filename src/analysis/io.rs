@@ -517,13 +517,16 @@ mod tests {
 
     #[test]
     fn wav_with_a_zero_sampling_rate_needs_fs() {
-        let e = read_signal_bytes("zero.wav", wav_bytes(0, 8), &opts()).unwrap_err();
+        // hound writes no 0 Hz file: zero the rate and byte rate (bytes 24..32) of a canonical one
+        let mut zero = wav_bytes(8000, 8);
+        zero[24..32].fill(0);
+        let e = read_signal_bytes("zero.wav", zero.clone(), &opts()).unwrap_err();
         assert!(e.0.contains("zero.wav") && e.0.contains("--fs"), "{e}");
         let o = ReadOptions {
             fs: Some(1000.0),
             ..opts()
         };
-        let s = read_signal_bytes("zero.wav", wav_bytes(0, 8), &o).unwrap();
+        let s = read_signal_bytes("zero.wav", zero, &o).unwrap();
         assert_eq!((s.len(), s.fs), (8, 1000.0));
     }
 
