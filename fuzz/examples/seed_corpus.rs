@@ -471,13 +471,13 @@ fn signal_wav() {
     write(&dir, "pcm8_mono.wav", &wav(1, 1, 8000, 8, &pcm8));
     let pcm24: Vec<u8> = (0..n)
         .flat_map(|i| {
-            let v = ((i as i32) - 8) << 16;
+            let v: i32 = (i - 8) << 16;
             v.to_le_bytes()[..3].to_vec()
         })
         .collect();
     write(&dir, "pcm24_mono.wav", &wav(1, 1, 51200, 24, &pcm24));
     let pcm32: Vec<u8> = (0..n)
-        .flat_map(|i| (i as i32 * 100_000_000).to_le_bytes())
+        .flat_map(|i: i32| (i * 100_000_000).to_le_bytes())
         .collect();
     write(&dir, "pcm32_mono.wav", &wav(1, 1, 48000, 32, &pcm32));
     let float: Vec<u8> = (0..n * 2)
