@@ -7,4 +7,6 @@ export BEARING_PYTHON="$PWD/venv/bin/python"
 cargo build --release --workspace --bins --examples
 target/release/fmu_build
 cargo test --release --workspace
+# a bounded fuzz run (about 20 s per target) on the committed corpus: fuzz/README.md
+FUZZ_SECONDS="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
 venv/bin/python -m pytest -q tests/python

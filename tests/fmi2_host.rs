@@ -376,45 +376,13 @@ fn fmu_state_restores_and_reproduces_the_run_bit_for_bit() {
     }
 }
 
+/// Truncated, garbled and foreign serialized states: tests/fmi2_state_corruption.rs (property
+/// tests). Here: the host's buffer for fmi2SerializeFMUstate is too small.
 #[test]
-fn garbled_truncated_and_foreign_states_are_errors() {
+fn serializing_into_a_too_small_buffer_is_an_error() {
     let api = api();
-    let h = Host::new(&api, ModelKind::BearingElement, "garbled");
+    let h = Host::new(&api, ModelKind::BearingElement, "small");
     h.initialize();
-    let bytes = h.serialized_state();
-    let mut s: fmi2FMUstate = null_mut();
-    let try_bytes = |b: &[u8], s: &mut fmi2FMUstate| unsafe {
-        (api.fmi2DeSerializeFMUstate)(h.c, b.as_ptr().cast(), b.len(), s)
-    };
-    for n in [0, 1, 8, 31, 32, bytes.len() / 2, bytes.len() - 1] {
-        assert_eq!(
-            try_bytes(&bytes[..n], &mut s),
-            fmi2Status::fmi2Error,
-            "truncated to {n}"
-        );
-    }
-    for i in (0..bytes.len()).step_by(7) {
-        let mut b = bytes.clone();
-        b[i] = b[i].wrapping_add(1);
-        assert_eq!(
-            try_bytes(&b, &mut s),
-            fmi2Status::fmi2Error,
-            "byte {i} changed"
-        );
-    }
-    assert!(s.is_null(), "no state was created from bad bytes");
-    let rig = Host::new(&api, ModelKind::RollingBearing, "rig");
-    rig.initialize();
-    assert_eq!(
-        try_bytes(&rig.serialized_state(), &mut s),
-        fmi2Status::fmi2Error
-    );
-    assert!(
-        h.last_message().contains("another model"),
-        "{}",
-        h.last_message()
-    );
-    // a too-small buffer for serialization
     unsafe {
         let mut st: fmi2FMUstate = null_mut();
         assert_eq!((api.fmi2GetFMUstate)(h.c, &mut st), fmi2Status::fmi2OK);
@@ -423,11 +391,13 @@ fn garbled_truncated_and_foreign_states_are_errors() {
             (api.fmi2SerializeFMUstate)(h.c, st, small.as_mut_ptr().cast(), small.len()),
             fmi2Status::fmi2Error
         );
+        assert!(
+            h.last_message().contains("too small"),
+            "{}",
+            h.last_message()
+        );
         assert_eq!((api.fmi2FreeFMUstate)(h.c, &mut st), fmi2Status::fmi2OK);
     }
-    // the instance still works
-    assert_eq!(try_bytes(&bytes, &mut s), fmi2Status::fmi2OK);
-    unsafe { assert_eq!((api.fmi2FreeFMUstate)(h.c, &mut s), fmi2Status::fmi2OK) };
     assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
 }
 
@@ -629,4 +599,102 @@ fn the_instance_follows_the_hosts_clock_at_hour_nine() {
             .contains("differs from the instance's time")
     );
     assert_eq!(h.step(t, H), fmi2Status::fmi2OK);
+}
+
+#[test]
+fn tolerances_below_double_precision_are_raised_not_a_hang() {
+    // fuzz/fmi2_calls (a timeout): fmi2SetupExperiment with tolerance 1.3e-71 made the first
+    // fmi2DoStep run forever. Such a tolerance now works as the floor, MIN_REL_TOL.
+    use bearing_fmu::model::config::MIN_REL_TOL;
+    let api = api();
+    for kind in ModelKind::ALL {
+        let run = |tol: f64| {
+            let h = Host::new(&api, kind, "tight");
+            unsafe {
+                assert_eq!(
+                    (api.fmi2SetupExperiment)(h.c, fmi2True, tol, 0.0, fmi2False, 0.0),
+                    fmi2Status::fmi2OK
+                );
+                assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+                assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
+            }
+            (0..4)
+                .flat_map(|k| {
+                    let (t, dt) = grid_step(k);
+                    assert_eq!(h.step(t, dt), fmi2Status::fmi2OK, "{}", h.last_message());
+                    h.get_real(&["outer.y"]).into_iter().map(f64::to_bits)
+                })
+                .collect::<Vec<u64>>()
+        };
+        assert_eq!(run(1.3e-71), run(MIN_REL_TOL), "{kind:?}");
+    }
+}
+
+#[test]
+fn a_journal_crushed_into_the_housing_is_refused_at_initialization() {
+    // fuzz/fmi2_calls (a timeout): a journal displaced by -2.3e77 m (finite, so accepted by
+    // fmi2SetReal) made the integrator's step size collapse and one fmi2DoStep never returned.
+    // The validity limit now refuses it at initialization; the integrator's work limit
+    // (dopri5::work_limit, unit-tested there) stays behind it.
+    let api = api();
+    let h = Host::new(&api, ModelKind::BearingElement, "crushed");
+    assert_eq!(
+        h.set_real(&["journal.x", "journal.y"], &[-2.3350428921520125e77, 2e-6]),
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(h.setup(None), fmi2Status::fmi2OK);
+    let start = std::time::Instant::now();
+    unsafe {
+        assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+        assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2Error);
+    }
+    assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
+    assert!(
+        h.last_message().contains("contact deflection"),
+        "{}",
+        h.last_message()
+    );
+    // fmi2Reset leads out of the Error state
+    unsafe { assert_eq!((api.fmi2Reset)(h.c), fmi2Status::fmi2OK) };
+    h.initialize();
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
+}
+
+#[test]
+fn a_run_far_out_in_time_fails_its_step_promptly_instead_of_running_forever() {
+    // fuzz/fmi2_calls (a timeout): shaft.speed = -5.5e303 rad/s put the spall edges and slip
+    // redraws closer than time resolves, and fmi2DoStep never returned. Such a speed is now
+    // refused by the validity limit; time itself stops resolving the model far out (at
+    // t = 1e12 s a double resolves 0.12 ms, more than the step cap and a spall passage), and
+    // there the step must fail at once (the integrator's underflow check catches it first; the
+    // event guard of Simulation::do_step stands behind it).
+    let api = api();
+    let h = Host::new(&api, ModelKind::RollingBearing, "far-out");
+    assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
+    let t0 = 1e12;
+    unsafe {
+        assert_eq!(
+            (api.fmi2SetupExperiment)(h.c, fmi2False, 0.0, t0, fmi2False, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
+        assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
+    }
+    let start = std::time::Instant::now();
+    let mut status = fmi2Status::fmi2OK;
+    let mut t = t0;
+    for _ in 0..100 {
+        status = h.step(t, 1e-2);
+        if status != fmi2Status::fmi2OK {
+            break;
+        }
+        t += 1e-2;
+    }
+    assert_eq!(status, fmi2Status::fmi2Error, "{:?}", h.messages());
+    assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
+    let msg = h.last_message();
+    assert!(
+        msg.contains("underflow") || msg.contains("beyond what the model resolves"),
+        "{msg}"
+    );
 }

@@ -61,7 +61,7 @@ impl Limits {
         let speed = inputs.shaft_speed_rad_s;
         if speed.abs() > self.max_shaft_speed_rad_s {
             return Err(ModelError(format!(
-                "shaft.speed = {speed} rad/s is invalid: valid range |shaft.speed| <= {:.5e} rad/s \
+                "shaft.speed = {speed:?} rad/s is invalid: valid range |shaft.speed| <= {:.5e} rad/s \
                  (speed factor n*d_m <= {MAX_SPEED_FACTOR_MM_PER_MIN:e} mm/min; beyond it the ball \
                  centrifugal and gyroscopic forces this model neglects dominate)",
                 self.max_shaft_speed_rad_s
@@ -72,7 +72,7 @@ impl Limits {
                 let load = inputs.load_x_n.hypot(inputs.load_y_n);
                 if load > self.max_radial_load_n {
                     return Err(ModelError(format!(
-                        "load (load.x, load.y) = ({}, {}) N is invalid: valid range |load| <= {:.5e} N \
+                        "load (load.x, load.y) = ({:?}, {:?}) N is invalid: valid range |load| <= {:.5e} N \
                          (the peak ball load would exceed {:.5e} N, where the contact deflection \
                          reaches {} of bearing.ball_diameter and Hertz theory no longer applies)",
                         inputs.load_x_n,
@@ -91,7 +91,7 @@ impl Limits {
                 let deflection = rel.0.hypot(rel.1) - clearance_m;
                 if deflection > self.max_deflection_m {
                     return Err(ModelError(format!(
-                        "journal (journal.x, journal.y) = ({}, {}) m is invalid: it is {:.5e} m from \
+                        "journal (journal.x, journal.y) = ({:?}, {:?}) m is invalid: it is {:.5e} m from \
                          the housing at ({:e}, {:e}) m, a contact deflection of {deflection:.5e} m \
                          beyond the valid {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory)",
                         inputs.journal_x_m,
