@@ -603,7 +603,7 @@ fn the_instance_follows_the_hosts_clock_at_hour_nine() {
 
 #[test]
 fn tolerances_below_double_precision_are_raised_not_a_hang() {
-    // fuzz/fmi2_calls (a timeout): fmi2SetupExperiment with tolerance 1.3e-71 made the first
+    // fuzz/fmi2_calls (a timeout): fmi2SetupExperiment with tolerance 1.3e-71 (or solver.rel_tol 1e-300) made the first
     // fmi2DoStep run forever. Such a tolerance now works as the floor, MIN_REL_TOL.
     use bearing_fmu::model::config::MIN_REL_TOL;
     let api = api();
