@@ -461,13 +461,7 @@ fn absurd_values() -> Vec<Absurd> {
             DuringTheStep,
             "contact deflection",
         ),
-        a(
-            RB,
-            "solver.rel_tol",
-            1e-300,
-            DuringTheStep,
-            "step size underflow",
-        ),
+        // (solver.rel_tol = 1e-300 is raised to the 100·eps floor: tests/fmi2_host.rs)
         a(
             RB,
             "outer.mass",
