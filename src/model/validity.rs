@@ -69,8 +69,9 @@ impl Limits {
         }
         match kind {
             ModelKind::RollingBearing => {
-                let load = inputs.load_x_n.hypot(inputs.load_y_n);
-                if load > self.max_radial_load_n {
+                // Squares, not hypot: this runs at every fmi2DoStep.
+                let (fx, fy) = (inputs.load_x_n, inputs.load_y_n);
+                if fx * fx + fy * fy > self.max_radial_load_n * self.max_radial_load_n {
                     return Err(ModelError(format!(
                         "load (load.x, load.y) = ({:?}, {:?}) N is invalid: valid range |load| <= {:.5e} N \
                          (the peak ball load would exceed {:.5e} N, where the contact deflection \
@@ -88,8 +89,8 @@ impl Limits {
                     inputs.journal_x_m - housing.0,
                     inputs.journal_y_m - housing.1,
                 );
-                let deflection = rel.0.hypot(rel.1) - clearance_m;
-                if deflection > self.max_deflection_m {
+                if beyond(rel, clearance_m + self.max_deflection_m) {
+                    let deflection = rel.0.hypot(rel.1) - clearance_m;
                     return Err(ModelError(format!(
                         "journal (journal.x, journal.y) = ({:?}, {:?}) m is invalid: it is {:.5e} m from \
                          the housing at ({:e}, {:e}) m, a contact deflection of {deflection:.5e} m \
@@ -118,10 +119,11 @@ impl Limits {
         outer: (f64, f64),
         clearance_m: f64,
     ) -> Result<(), ModelError> {
-        let deflection = (inner.0 - outer.0).hypot(inner.1 - outer.1) - clearance_m;
-        if deflection.is_finite() && deflection <= self.max_deflection_m {
+        let rel = (inner.0 - outer.0, inner.1 - outer.1);
+        if !beyond(rel, clearance_m + self.max_deflection_m) {
             return Ok(());
         }
+        let deflection = rel.0.hypot(rel.1) - clearance_m;
         Err(ModelError(format!(
             "the contact deflection reached {deflection:.5e} m at t = {t} s, beyond the valid \
              {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory): the load or the \
@@ -130,6 +132,13 @@ impl Limits {
             percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
         )))
     }
+}
+
+/// |rel| > reach, or no finite answer (NaN counts as beyond), without a square root: both
+/// checks run at every fmi2DoStep.
+fn beyond(rel: (f64, f64), reach: f64) -> bool {
+    let r2 = rel.0 * rel.0 + rel.1 * rel.1;
+    r2.is_nan() || r2 > reach * reach
 }
 
 fn percent(fraction: f64) -> String {
