@@ -141,7 +141,7 @@ pub const ELEMENT_STATES: usize = 8;
 pub struct RigRhs<'a>(pub Rhs<'a>);
 
 impl System<RIG_STATES> for RigRhs<'_> {
-    #[inline]
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
         let s = &self.0;
         let f = s.contact().force(t, y[0] - y[2], y[1] - y[3]);

@@ -133,6 +133,7 @@ fn hertz_sum_sse2<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64)
 /// The same sums with two ball pairs per 256-bit register: the lower half takes the even
 /// pairs, the upper half the odd ones.
 #[target_feature(enable = "avx")]
+#[inline]
 unsafe fn hertz_sum_avx<const STATS: bool>(
     pairs: &[BallPair],
     u: f64,
@@ -164,14 +165,20 @@ unsafe fn hertz_sum_avx<const STATS: bool>(
             ),
             depth,
         );
+        // Four balls outside the load zone add exactly nothing (0·√0): skip their square
+        // roots, the slowest instruction here. Which quads are loaded changes only as balls
+        // enter or leave the load zone, so the branch is well predicted.
+        let touching = _mm256_cmp_pd::<_CMP_GT_OQ>(delta, zero);
+        if _mm256_movemask_pd(touching) == 0 {
+            continue;
+        }
         let d = _mm256_max_pd(delta, zero);
         let q = _mm256_mul_pd(d, _mm256_sqrt_pd(d));
         fu = _mm256_add_pd(fu, _mm256_mul_pd(q, c));
         fv = _mm256_add_pd(fv, _mm256_mul_pd(q, s));
         if STATS {
             max_q = _mm256_max_pd(max_q, q);
-            let touching = _mm256_and_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(delta, zero), one);
-            loaded = _mm256_add_pd(loaded, touching);
+            loaded = _mm256_add_pd(loaded, _mm256_and_pd(touching, one));
         }
     }
     let half = |x: __m256d| (_mm256_castpd256_pd128(x), _mm256_extractf128_pd::<1>(x));
