@@ -40,14 +40,16 @@ impl ContactLaw {
     }
 }
 
-/// Two balls side by side: the right-hand side's loop works on pairs so that it vectorises
-/// (SSE2 is in every x86-64: sqrtpd, mulpd). An odd ball count is padded with a ball that can
-/// never touch (zero direction, huge depth).
+/// Four balls side by side, field by field, so that the right-hand side's loop loads each
+/// field of four balls with one instruction (SSE2, in every x86-64, takes a quad as two pairs;
+/// AVX as one register). A ball count that is not a multiple of four is padded with balls that
+/// can never touch (zero direction, huge depth).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub(super) struct BallPair {
-    pub(super) cos: [f64; 2],
-    pub(super) sin: [f64; 2],
-    pub(super) depth: [f64; 2],
+#[repr(C, align(32))]
+pub(super) struct BallQuad {
+    pub(super) cos: [f64; 4],
+    pub(super) sin: [f64; 4],
+    pub(super) depth: [f64; 4],
 }
 
 /// Depth of the padding ball: it never reaches the race.
@@ -58,21 +60,21 @@ const NEVER_TOUCHES: f64 = 1.0;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BallSet {
     pub offset: Vec<f64>,
-    pairs: Vec<BallPair>,
+    quads: Vec<BallQuad>,
     /// Balls inside the spall window during the current segment, and what they face.
     windowed: Vec<(usize, Facing)>,
 }
 
 impl BallSet {
     pub fn new(n_balls: usize) -> BallSet {
-        let pad = BallPair {
-            cos: [0.0; 2],
-            sin: [0.0; 2],
-            depth: [NEVER_TOUCHES; 2],
+        let pad = BallQuad {
+            cos: [0.0; 4],
+            sin: [0.0; 4],
+            depth: [NEVER_TOUCHES; 4],
         };
         let mut b = BallSet {
             offset: vec![0.0; n_balls],
-            pairs: vec![pad; n_balls.div_ceil(2)],
+            quads: vec![pad; n_balls.div_ceil(4)],
             windowed: Vec::with_capacity(4),
         };
         for j in 0..n_balls {
@@ -93,19 +95,19 @@ impl BallSet {
     pub fn set_offset(&mut self, j: usize, offset: f64) {
         self.offset[j] = offset;
         let (s, c) = offset.sin_cos();
-        self.pairs[j / 2].sin[j % 2] = s;
-        self.pairs[j / 2].cos[j % 2] = c;
+        self.quads[j / 4].sin[j % 4] = s;
+        self.quads[j / 4].cos[j % 4] = c;
     }
 
     fn set_depth(&mut self, j: usize, depth: f64) {
-        self.pairs[j / 2].depth[j % 2] = depth;
+        self.quads[j / 4].depth[j % 4] = depth;
     }
 
     /// (cos, sin, segment depth) of ball j.
     #[inline]
     fn ball(&self, j: usize) -> (f64, f64, f64) {
-        let p = &self.pairs[j / 2];
-        (p.cos[j % 2], p.sin[j % 2], p.depth[j % 2])
+        let q = &self.quads[j / 4];
+        (q.cos[j % 4], q.sin[j % 4], q.depth[j % 4])
     }
 
     /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
@@ -142,23 +144,24 @@ pub(super) struct HertzSums {
 }
 
 #[cfg(target_arch = "x86_64")]
-use super::hertz_simd::hertz_sum_pairs;
+use super::hertz_simd::hertz_sum_quads;
 
-/// Portable version of the same sum, in the same order as the SIMD one (even and odd pairs
-/// in separate sums, added at the end).
+/// Portable version of the same sum, in the same order as the SIMD one (the lower and upper
+/// halves of each quad in separate sums, added at the end).
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
-    // [parity of the pair][lane]
+fn hertz_sum_quads<const STATS: bool>(quads: &[BallQuad], u: f64, v: f64, g: f64) -> HertzSums {
+    // [half of the quad][lane]
     let (mut fu, mut fv, mut max_q) = ([[0.0; 2]; 2], [[0.0; 2]; 2], [0.0f64; 2]);
     let mut loaded = 0;
-    for (k, p) in pairs.iter().enumerate() {
-        for l in 0..2 {
-            let delta = u * p.cos[l] + v * p.sin[l] - g - p.depth[l];
+    for p in quads {
+        for b in 0..4 {
+            let (half, l) = (b / 2, b % 2);
+            let delta = u * p.cos[b] + v * p.sin[b] - g - p.depth[b];
             let d = if delta > 0.0 { delta } else { 0.0 };
             let q = d * d.sqrt();
-            fu[k % 2][l] += q * p.cos[l];
-            fv[k % 2][l] += q * p.sin[l];
+            fu[half][l] += q * p.cos[b];
+            fv[half][l] += q * p.sin[b];
             if STATS {
                 max_q[l] = max_q[l].max(q);
                 loaded += u32::from(delta > 0.0);
@@ -174,21 +177,21 @@ fn hertz_sum_pairs<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64
 }
 
 /// The same sums for any exponent, with the law's loads (not scaled by K afterwards).
-fn law_sum_pairs<const STATS: bool>(
-    pairs: &[BallPair],
+fn law_sum_quads<const STATS: bool>(
+    quads: &[BallQuad],
     law: &ContactLaw,
     u: f64,
     v: f64,
 ) -> HertzSums {
     let (mut fu, mut fv) = ([0.0; 2], [0.0; 2]);
     let mut out = HertzSums::default();
-    for p in pairs {
-        for l in 0..2 {
-            let delta = u * p.cos[l] + v * p.sin[l] - law.clearance_m - p.depth[l];
+    for p in quads {
+        for b in 0..4 {
+            let delta = u * p.cos[b] + v * p.sin[b] - law.clearance_m - p.depth[b];
             if delta > 0.0 {
                 let q = law.load(delta);
-                fu[l] += q * p.cos[l];
-                fv[l] += q * p.sin[l];
+                fu[b % 2] += q * p.cos[b];
+                fv[b % 2] += q * p.sin[b];
                 if STATS {
                     out.max_q = out.max_q.max(q);
                     out.loaded += 1;
@@ -244,6 +247,7 @@ impl ContactModel<'_> {
 
     /// Force and ball-load statistics without the stiffness: the outputs' call. Computed as the
     /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
+    #[inline(always)]
     pub fn loads(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
         if self.uses_path_profile() {
             let c = self.detail(t, dx, dy);
@@ -264,13 +268,13 @@ impl ContactModel<'_> {
         let (s, c) = trig::sin_cos(self.kin.cage_at(t));
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
-        let pairs = &self.balls.pairs;
+        let quads = &self.balls.quads;
         let (fu, fv, max_q, loaded) = if self.law.exponent == 1.5 {
             let k = self.law.stiffness;
-            let h = hertz_sum_pairs::<STATS>(pairs, u, v, self.law.clearance_m);
+            let h = hertz_sum_quads::<STATS>(quads, u, v, self.law.clearance_m);
             (h.fu * k, h.fv * k, h.max_q * k, h.loaded)
         } else {
-            let h = law_sum_pairs::<STATS>(pairs, self.law, u, v);
+            let h = law_sum_quads::<STATS>(quads, self.law, u, v);
             (h.fu, h.fv, h.max_q, h.loaded)
         };
         // Back from the cage frame to x, y.

@@ -100,19 +100,17 @@ impl<'a> Rhs<'a> {
         }
     }
 
-    /// Housing and resonator accelerations given the contact force on the outer race.
-    /// Layout of `pos`/`vel`: [x_o, y_o, x_r, y_r].
+    /// Housing and resonator accelerations given the contact force `f` on the outer race, from
+    /// the housing's and the resonator's positions and velocities.
     #[inline(always)]
-    fn housing(&self, pos: [f64; 4], vel: [f64; 4], f: (f64, f64)) -> [f64; 4] {
+    fn housing(&self, pos: [Xy; 2], vel: [Xy; 2], f: Xy) -> [Xy; 2] {
         let (o, r) = (&self.structure.outer, &self.structure.resonator);
-        let rel =
-            |k: usize| r.damping * (vel[k + 2] - vel[k]) + r.stiffness * (pos[k + 2] - pos[k]);
-        let (rx, ry) = (rel(0), rel(1));
+        let [pos_o, pos_r] = pos;
+        let [vel_o, vel_r] = vel;
+        let rel = (vel_r - vel_o) * r.damping + (pos_r - pos_o) * r.stiffness;
         [
-            (f.0 - o.damping * vel[0] - o.stiffness * pos[0] + rx) * self.inv_mass[1],
-            (f.1 - o.damping * vel[1] - o.stiffness * pos[1] + ry) * self.inv_mass[1],
-            -rx * self.inv_mass[2],
-            -ry * self.inv_mass[2],
+            (f - vel_o * o.damping - pos_o * o.stiffness + rel) * self.inv_mass[1],
+            -rel * self.inv_mass[2],
         ]
     }
 
@@ -137,6 +135,56 @@ pub const RIG_STATES: usize = 12;
 /// Element state layout: [x_o, y_o, x_r, y_r, then the four velocities].
 pub const ELEMENT_STATES: usize = 8;
 
+/// An (x, y) pair. The right-hand sides are written on pairs so that both axes go through the
+/// same vector instructions (each operation is element-wise, so the bits are those of the
+/// scalar formulas).
+#[derive(Clone, Copy)]
+struct Xy([f64; 2]);
+
+impl Xy {
+    #[inline(always)]
+    fn at(y: &[f64], i: usize) -> Xy {
+        Xy([y[i], y[i + 1]])
+    }
+
+    #[inline(always)]
+    fn put(self, out: &mut [f64], i: usize) {
+        out[i..i + 2].copy_from_slice(&self.0);
+    }
+}
+
+impl std::ops::Add for Xy {
+    type Output = Xy;
+    #[inline(always)]
+    fn add(self, o: Xy) -> Xy {
+        Xy([self.0[0] + o.0[0], self.0[1] + o.0[1]])
+    }
+}
+
+impl std::ops::Sub for Xy {
+    type Output = Xy;
+    #[inline(always)]
+    fn sub(self, o: Xy) -> Xy {
+        Xy([self.0[0] - o.0[0], self.0[1] - o.0[1]])
+    }
+}
+
+impl std::ops::Mul<f64> for Xy {
+    type Output = Xy;
+    #[inline(always)]
+    fn mul(self, k: f64) -> Xy {
+        Xy([self.0[0] * k, self.0[1] * k])
+    }
+}
+
+impl std::ops::Neg for Xy {
+    type Output = Xy;
+    #[inline(always)]
+    fn neg(self) -> Xy {
+        Xy([-self.0[0], -self.0[1]])
+    }
+}
+
 /// The 6-DOF rig.
 pub struct RigRhs<'a>(pub Rhs<'a>);
 
@@ -144,14 +192,20 @@ impl System<RIG_STATES> for RigRhs<'_> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
         let s = &self.0;
-        let f = s.contact().force(t, y[0] - y[2], y[1] - y[3]);
-        let (fx_ext, fy_ext) = s.shaft_load(t);
+        let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
+        let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
+        let d = pos_i - pos_o;
+        let f = s.contact().force(t, d.0[0], d.0[1]);
+        let f = Xy([f.0, f.1]);
+        let load = s.shaft_load(t);
         let i = &s.structure.inner;
         dy[..6].copy_from_slice(&y[6..]);
-        dy[6] = (fx_ext - i.damping * y[6] - i.stiffness * y[0] - f.0) * s.inv_mass[0];
-        dy[7] = (fy_ext - i.damping * y[7] - i.stiffness * y[1] - f.1) * s.inv_mass[0];
-        let a = s.housing([y[2], y[3], y[4], y[5]], [y[8], y[9], y[10], y[11]], f);
-        dy[8..12].copy_from_slice(&a);
+        let acc_i =
+            (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness - f) * s.inv_mass[0];
+        acc_i.put(dy, 6);
+        let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
+        acc_o.put(dy, 8);
+        acc_r.put(dy, 10);
     }
 }
 
@@ -165,8 +219,13 @@ impl System<ELEMENT_STATES> for ElementRhs<'_> {
         let (jx, jy) = s.drive.journal_at(t);
         let f = s.contact().force(t, jx - y[0], jy - y[1]);
         dy[..4].copy_from_slice(&y[4..]);
-        let a = s.housing([y[0], y[1], y[2], y[3]], [y[4], y[5], y[6], y[7]], f);
-        dy[4..8].copy_from_slice(&a);
+        let [acc_o, acc_r] = s.housing(
+            [Xy::at(y, 0), Xy::at(y, 2)],
+            [Xy::at(y, 4), Xy::at(y, 6)],
+            Xy([f.0, f.1]),
+        );
+        acc_o.put(dy, 4);
+        acc_r.put(dy, 6);
     }
 }
 

@@ -2,12 +2,12 @@
 //! time, AVX four at a time where the CPU has it (checked at run time, so the library still
 //! runs on any x86-64).
 //!
-//! Both give the same bits: even ball pairs accumulate in one set of lanes, odd pairs in
-//! another, and the two sets are added at the end, which is exactly what the AVX register's
-//! lower and upper halves do. Square root, products, sums and max are correctly rounded in
+//! Both give the same bits: the lower two balls of each quad accumulate in one set of lanes,
+//! the upper two in another, and the two sets are added at the end, which is exactly what the
+//! AVX register's lower and upper halves do. Square root, products, sums and max are correctly rounded in
 //! both instruction sets and no fused multiply-add is used.
 
-use super::contact::{BallPair, HertzSums};
+use super::contact::{BallQuad, HertzSums};
 use std::arch::x86_64::*;
 
 /// Running sums of two lanes (one ball pair's worth).
@@ -40,14 +40,16 @@ impl Lanes2 {
         }
     }
 
-    /// Adds one pair of balls: δ = u cos + v sin − g − depth, q = max(δ, 0)^{3/2}.
+    /// Adds two balls (`half` 0: the quad's lower two, 1: its upper two):
+    /// δ = u cos + v sin − g − depth, q = max(δ, 0)^{3/2}.
     #[inline(always)]
-    fn add<const STATS: bool>(&mut self, p: &BallPair, l: Load2) {
-        // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads of [f64; 2] fields.
+    fn add<const STATS: bool>(&mut self, p: &BallQuad, half: usize, l: Load2) {
+        // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads of two f64 inside the
+        // quad's [f64; 4] fields (half ≤ 1).
         unsafe {
-            let c = _mm_loadu_pd(p.cos.as_ptr());
-            let s = _mm_loadu_pd(p.sin.as_ptr());
-            let depth = _mm_loadu_pd(p.depth.as_ptr());
+            let c = _mm_loadu_pd(p.cos.as_ptr().add(2 * half));
+            let s = _mm_loadu_pd(p.sin.as_ptr().add(2 * half));
+            let depth = _mm_loadu_pd(p.depth.as_ptr().add(2 * half));
             let zero = _mm_setzero_pd();
             let delta = _mm_sub_pd(
                 _mm_sub_pd(_mm_add_pd(_mm_mul_pd(l.u, c), _mm_mul_pd(l.v, s)), l.g),
@@ -66,17 +68,17 @@ impl Lanes2 {
         }
     }
 
-    /// Lane-wise sum of the even-pair and the odd-pair lanes, then across the two lanes.
+    /// Lane-wise sum of the lower-half and the upper-half lanes, then across the two lanes.
     #[inline(always)]
-    fn finish(self, odd: Lanes2) -> HertzSums {
+    fn finish(self, upper: Lanes2) -> HertzSums {
         let mut out = [0.0; 8];
         // SAFETY: SSE2 is part of the x86-64 baseline; stores into a local array.
         unsafe {
             let p = out.as_mut_ptr();
-            _mm_storeu_pd(p, _mm_add_pd(self.fu, odd.fu));
-            _mm_storeu_pd(p.add(2), _mm_add_pd(self.fv, odd.fv));
-            _mm_storeu_pd(p.add(4), _mm_max_pd(self.max_q, odd.max_q));
-            _mm_storeu_pd(p.add(6), _mm_add_pd(self.loaded, odd.loaded));
+            _mm_storeu_pd(p, _mm_add_pd(self.fu, upper.fu));
+            _mm_storeu_pd(p.add(2), _mm_add_pd(self.fv, upper.fv));
+            _mm_storeu_pd(p.add(4), _mm_max_pd(self.max_q, upper.max_q));
+            _mm_storeu_pd(p.add(6), _mm_add_pd(self.loaded, upper.loaded));
         }
         HertzSums {
             fu: out[0] + out[1],
@@ -98,44 +100,65 @@ fn broadcast(u: f64, v: f64, g: f64) -> Load2 {
     }
 }
 
-/// Σ max(δ,0)^{3/2} (cos, sin) over all balls, branch-free (an unloaded ball adds 0·√0), with
-/// `STATS` also the largest max(δ,0)^{3/2} and the count of balls with δ > 0.
+/// Σ max(δ,0)^{3/2} (cos, sin) over all balls, with `STATS` also the largest max(δ,0)^{3/2}
+/// and the count of balls with δ > 0. An unloaded ball adds exactly nothing (0·√0), and four
+/// balls outside the load zone are skipped whole: their square roots are the slowest
+/// instructions here, and which quads are loaded changes only as balls enter or leave the load
+/// zone, so the branch is well predicted.
 #[inline(always)]
-pub(super) fn hertz_sum_pairs<const STATS: bool>(
-    pairs: &[BallPair],
+pub(super) fn hertz_sum_quads<const STATS: bool>(
+    quads: &[BallQuad],
     u: f64,
     v: f64,
     g: f64,
 ) -> HertzSums {
     if std::arch::is_x86_feature_detected!("avx") {
         // SAFETY: the CPU has AVX (checked just above).
-        unsafe { hertz_sum_avx::<STATS>(pairs, u, v, g) }
+        unsafe { hertz_sum_avx::<STATS>(quads, u, v, g) }
     } else {
-        hertz_sum_sse2::<STATS>(pairs, u, v, g)
+        hertz_sum_sse2::<STATS>(quads, u, v, g)
+    }
+}
+
+/// Whether any of the quad's four balls has δ > 0 (computed as the sums do).
+#[inline(always)]
+fn quad_touches_sse2(p: &BallQuad, l: Load2) -> bool {
+    // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads inside the quad's fields.
+    unsafe {
+        let zero = _mm_setzero_pd();
+        let half = |k: usize| {
+            let c = _mm_loadu_pd(p.cos.as_ptr().add(2 * k));
+            let s = _mm_loadu_pd(p.sin.as_ptr().add(2 * k));
+            let depth = _mm_loadu_pd(p.depth.as_ptr().add(2 * k));
+            let delta = _mm_sub_pd(
+                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(l.u, c), _mm_mul_pd(l.v, s)), l.g),
+                depth,
+            );
+            _mm_cmpgt_pd(delta, zero)
+        };
+        _mm_movemask_pd(_mm_or_pd(half(0), half(1))) != 0
     }
 }
 
 #[inline(always)]
-fn hertz_sum_sse2<const STATS: bool>(pairs: &[BallPair], u: f64, v: f64, g: f64) -> HertzSums {
+fn hertz_sum_sse2<const STATS: bool>(quads: &[BallQuad], u: f64, v: f64, g: f64) -> HertzSums {
     let l = broadcast(u, v, g);
-    let (mut even, mut odd) = (Lanes2::zero(), Lanes2::zero());
-    let mut quads = pairs.chunks_exact(2);
-    for q in &mut quads {
-        even.add::<STATS>(&q[0], l);
-        odd.add::<STATS>(&q[1], l);
+    let (mut lower, mut upper) = (Lanes2::zero(), Lanes2::zero());
+    for q in quads {
+        if quad_touches_sse2(q, l) {
+            lower.add::<STATS>(q, 0, l);
+            upper.add::<STATS>(q, 1, l);
+        }
     }
-    if let [p] = quads.remainder() {
-        even.add::<STATS>(p, l);
-    }
-    even.finish(odd)
+    lower.finish(upper)
 }
 
-/// The same sums with two ball pairs per 256-bit register: the lower half takes the even
-/// pairs, the upper half the odd ones.
+/// The same sums with a quad per 256-bit register: its lower half is the SSE2 version's
+/// lower lanes, its upper half the upper lanes.
 #[target_feature(enable = "avx")]
 #[inline]
 unsafe fn hertz_sum_avx<const STATS: bool>(
-    pairs: &[BallPair],
+    quads: &[BallQuad],
     u: f64,
     v: f64,
     g: f64,
@@ -148,14 +171,13 @@ unsafe fn hertz_sum_avx<const STATS: bool>(
         _mm256_set1_pd(1.0),
     );
     let (mut fu, mut fv, mut max_q, mut loaded) = (zero, zero, zero, zero);
-    let mut quads = pairs.chunks_exact(2);
-    for q in &mut quads {
-        // SAFETY: unaligned loads of the [f64; 2] fields of two pairs (hi, lo).
+    for q in quads {
+        // SAFETY: loads of the quad's [f64; 4] fields (32-byte aligned by the type).
         let (c, s, depth) = unsafe {
             (
-                _mm256_loadu2_m128d(q[1].cos.as_ptr(), q[0].cos.as_ptr()),
-                _mm256_loadu2_m128d(q[1].sin.as_ptr(), q[0].sin.as_ptr()),
-                _mm256_loadu2_m128d(q[1].depth.as_ptr(), q[0].depth.as_ptr()),
+                _mm256_load_pd(q.cos.as_ptr()),
+                _mm256_load_pd(q.sin.as_ptr()),
+                _mm256_load_pd(q.depth.as_ptr()),
             )
         };
         let delta = _mm256_sub_pd(
@@ -165,9 +187,6 @@ unsafe fn hertz_sum_avx<const STATS: bool>(
             ),
             depth,
         );
-        // Four balls outside the load zone add exactly nothing (0·√0): skip their square
-        // roots, the slowest instruction here. Which quads are loaded changes only as balls
-        // enter or leave the load zone, so the branch is well predicted.
         let touching = _mm256_cmp_pd::<_CMP_GT_OQ>(delta, zero);
         if _mm256_movemask_pd(touching) == 0 {
             continue;
@@ -184,22 +203,19 @@ unsafe fn hertz_sum_avx<const STATS: bool>(
     let half = |x: __m256d| (_mm256_castpd256_pd128(x), _mm256_extractf128_pd::<1>(x));
     let ((fu0, fu1), (fv0, fv1)) = (half(fu), half(fv));
     let ((mq0, mq1), (ld0, ld1)) = (half(max_q), half(loaded));
-    let mut even = Lanes2 {
+    let lower = Lanes2 {
         fu: fu0,
         fv: fv0,
         max_q: mq0,
         loaded: ld0,
     };
-    let odd = Lanes2 {
+    let upper = Lanes2 {
         fu: fu1,
         fv: fv1,
         max_q: mq1,
         loaded: ld1,
     };
-    if let [p] = quads.remainder() {
-        even.add::<STATS>(p, broadcast(u, v, g));
-    }
-    even.finish(odd)
+    lower.finish(upper)
 }
 
 #[cfg(test)]
@@ -211,22 +227,22 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx") {
             return;
         }
-        for n_pairs in 1..=9 {
-            let pairs: Vec<BallPair> = (0..n_pairs)
+        for n_quads in 1..=5 {
+            let quads: Vec<BallQuad> = (0..n_quads)
                 .map(|k| {
-                    let a = [k as f64 * 0.7, k as f64 * 0.7 + 0.35];
-                    BallPair {
-                        cos: [a[0].cos(), a[1].cos()],
-                        sin: [a[0].sin(), a[1].sin()],
-                        depth: [0.0, if k == 2 { 3e-6 } else { 0.0 }],
+                    let a: [f64; 4] = std::array::from_fn(|b| (4 * k + b) as f64 * 0.35);
+                    BallQuad {
+                        cos: a.map(f64::cos),
+                        sin: a.map(f64::sin),
+                        depth: std::array::from_fn(|b| if 4 * k + b == 5 { 3e-6 } else { 0.0 }),
                     }
                 })
                 .collect();
             for (u, v) in [(1e-5, 2e-6), (-3e-6, 7e-6), (0.0, 0.0)] {
-                let a = hertz_sum_sse2::<true>(&pairs, u, v, 1e-7);
+                let a = hertz_sum_sse2::<true>(&quads, u, v, 1e-7);
                 // SAFETY: AVX checked above.
-                let b = unsafe { hertz_sum_avx::<true>(&pairs, u, v, 1e-7) };
-                assert_eq!(a, b, "{n_pairs} pairs, ({u}, {v})");
+                let b = unsafe { hertz_sum_avx::<true>(&quads, u, v, 1e-7) };
+                assert_eq!(a, b, "{n_quads} quads, ({u}, {v})");
             }
         }
     }

@@ -362,10 +362,15 @@ impl Simulation {
     /// One communication step [t, t + h] with `inputs` held (BearingElement: the journal moves
     /// linearly with journal.vx, journal.vy from its position at t).
     pub fn do_step(&mut self, inputs: &Inputs, step_size: f64) -> Result<(), StepError> {
-        let housing = self.housing();
-        self.limits
-            .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
-            .map_err(|e| StepError::Rejected(e.0))?;
+        // The rig's inputs, unchanged since they were last checked, are still valid (the limits
+        // are fixed at initialization); the element's journal is checked against the housing,
+        // which moves, at every step.
+        if !(self.kind == ModelKind::RollingBearing && *inputs == self.inputs) {
+            let housing = self.housing();
+            self.limits
+                .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
+                .map_err(|e| StepError::Rejected(e.0))?;
+        }
         if !(step_size.is_finite() && step_size > 0.0) {
             return Err(StepError::Rejected(format!(
                 "communication step size {step_size} is invalid: must be > 0 and finite"
@@ -419,6 +424,7 @@ impl Simulation {
 
     /// The mechanical state at the communication time: (positions, velocities) of
     /// [inner, outer, resonator] as (x, y) pairs.
+    #[inline(always)]
     fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
@@ -461,6 +467,25 @@ impl Simulation {
 
     /// Outputs at the communication time for these inputs.
     pub fn outputs(&self, inputs: &Inputs) -> Outputs {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked just above).
+            return unsafe { self.outputs_avx(inputs) };
+        }
+        self.outputs_body(inputs)
+    }
+
+    /// The outputs compiled for AVX: the interpolation and the Hertz sum run four states or
+    /// balls per instruction, with the same bits as the baseline build (element-wise IEEE
+    /// operations only, as in the integrator).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn outputs_avx(&self, inputs: &Inputs) -> Outputs {
+        self.outputs_body(inputs)
+    }
+
+    #[inline(always)]
+    fn outputs_body(&self, inputs: &Inputs) -> Outputs {
         let (pos, vel) = self.bodies(inputs);
         let c = self
             .contact()

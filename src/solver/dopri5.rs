@@ -228,6 +228,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// The solution at `t` in [t_prev, t] by the 4th-order dense output of the last step.
+    #[inline(always)]
     pub fn interpolate(&self, t: f64) -> [f64; N] {
         if t == self.t {
             return self.y;
