@@ -237,12 +237,24 @@ impl ContactModel<'_> {
     /// the model's fields spilled for it cost more than the sum over a pair of balls).
     #[inline(always)]
     pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
+        self.force_with_cage(t, self.cage_sin_cos(t), dx, dy)
+    }
+
+    /// The same with the cage angle's (sin, cos) at `t` already computed.
+    #[inline(always)]
+    pub fn force_with_cage(&self, t: f64, cage: (f64, f64), dx: f64, dy: f64) -> (f64, f64) {
         if self.uses_path_profile() {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
-        let l = self.cage_frame_loads::<false>(t, dx, dy);
+        let l = self.cage_frame_loads::<false>(cage, dx, dy);
         (l.fx, l.fy)
+    }
+
+    /// (sin, cos) of the cage angle at `t`.
+    #[inline(always)]
+    pub fn cage_sin_cos(&self, t: f64) -> (f64, f64) {
+        trig::sin_cos(self.kin.cage_at(t))
     }
 
     /// Force and ball-load statistics without the stiffness: the outputs' call. Computed as the
@@ -258,14 +270,14 @@ impl ContactModel<'_> {
                 loaded_balls: c.loaded_balls,
             };
         }
-        self.cage_frame_loads::<true>(t, dx, dy)
+        self.cage_frame_loads::<true>(self.cage_sin_cos(t), dx, dy)
     }
 
     /// The sum over the balls with depths constant over the segment (all but the ball-path
     /// profile inside its window).
     #[inline(always)]
-    fn cage_frame_loads<const STATS: bool>(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
-        let (s, c) = trig::sin_cos(self.kin.cage_at(t));
+    fn cage_frame_loads<const STATS: bool>(&self, cage: (f64, f64), dx: f64, dy: f64) -> BallLoads {
+        let (s, c) = cage;
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
         let quads = &self.balls.quads;

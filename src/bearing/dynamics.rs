@@ -4,8 +4,9 @@
 use super::contact::{BallSet, ContactLaw, ContactModel};
 use super::fault::Spall;
 use super::kinematics::Kinematics;
-use crate::solver::System;
+use crate::solver::{STAGES, System};
 use serde::{Deserialize, Serialize};
+use std::cell::Cell;
 
 /// Mass, stiffness and damping of one body.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -67,6 +68,8 @@ pub struct Rhs<'a> {
     pub drive: &'a Drive,
     /// 1/m of inner race, housing and resonator.
     inv_mass: [f64; 3],
+    /// (sin, cos) of the cage angle at the stage times of the current step.
+    cage_at_stages: Cell<[(f64, f64); STAGES]>,
 }
 
 impl<'a> Rhs<'a> {
@@ -87,7 +90,15 @@ impl<'a> Rhs<'a> {
             balls,
             drive,
             inv_mass,
+            cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
+    }
+
+    /// The cage angle's (sin, cos) at all stage times of a step, in one go.
+    #[inline(always)]
+    fn begin_step(&self, stage_times: &[f64; STAGES]) {
+        let angles = stage_times.map(|t| self.kin.cage_at(t));
+        self.cage_at_stages.set(super::trig::sin_cos_many(angles));
     }
 
     #[inline]
@@ -191,11 +202,35 @@ pub struct RigRhs<'a>(pub Rhs<'a>);
 impl System<RIG_STATES> for RigRhs<'_> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
+        self.rhs_with_cage(t, self.0.contact().cage_sin_cos(t), y, dy);
+    }
+
+    #[inline(always)]
+    fn begin_step(&self, stage_times: &[f64; STAGES]) {
+        self.0.begin_step(stage_times);
+    }
+
+    #[inline(always)]
+    fn rhs_stage(&self, stage: usize, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
+        self.rhs_with_cage(t, self.0.cage_at_stages.get()[stage], y, dy);
+    }
+}
+
+impl RigRhs<'_> {
+    /// f(t, y) with the cage angle's (sin, cos) at t given.
+    #[inline(always)]
+    fn rhs_with_cage(
+        &self,
+        t: f64,
+        cage: (f64, f64),
+        y: &[f64; RIG_STATES],
+        dy: &mut [f64; RIG_STATES],
+    ) {
         let s = &self.0;
         let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
         let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
         let d = pos_i - pos_o;
-        let f = s.contact().force(t, d.0[0], d.0[1]);
+        let f = s.contact().force_with_cage(t, cage, d.0[0], d.0[1]);
         let f = Xy([f.0, f.1]);
         let load = s.shaft_load(t);
         let i = &s.structure.inner;
@@ -215,9 +250,39 @@ pub struct ElementRhs<'a>(pub Rhs<'a>);
 impl System<ELEMENT_STATES> for ElementRhs<'_> {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; ELEMENT_STATES], dy: &mut [f64; ELEMENT_STATES]) {
+        self.rhs_with_cage(t, self.0.contact().cage_sin_cos(t), y, dy);
+    }
+
+    #[inline(always)]
+    fn begin_step(&self, stage_times: &[f64; STAGES]) {
+        self.0.begin_step(stage_times);
+    }
+
+    #[inline]
+    fn rhs_stage(
+        &self,
+        stage: usize,
+        t: f64,
+        y: &[f64; ELEMENT_STATES],
+        dy: &mut [f64; ELEMENT_STATES],
+    ) {
+        self.rhs_with_cage(t, self.0.cage_at_stages.get()[stage], y, dy);
+    }
+}
+
+impl ElementRhs<'_> {
+    /// f(t, y) with the cage angle's (sin, cos) at t given.
+    #[inline(always)]
+    fn rhs_with_cage(
+        &self,
+        t: f64,
+        cage: (f64, f64),
+        y: &[f64; ELEMENT_STATES],
+        dy: &mut [f64; ELEMENT_STATES],
+    ) {
         let s = &self.0;
         let (jx, jy) = s.drive.journal_at(t);
-        let f = s.contact().force(t, jx - y[0], jy - y[1]);
+        let f = s.contact().force_with_cage(t, cage, jx - y[0], jy - y[1]);
         dy[..4].copy_from_slice(&y[4..]);
         let [acc_o, acc_r] = s.housing(
             [Xy::at(y, 0), Xy::at(y, 2)],

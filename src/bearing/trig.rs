@@ -34,6 +34,26 @@ pub fn sin_cos(theta: f64) -> (f64, f64) {
     (sk * cos_r + ck * sin_r, ck * cos_r - sk * sin_r)
 }
 
+/// (sin θ, cos θ) of several angles, each exactly as [`sin_cos`] computes it (the same
+/// operations lane by lane, so the compiler can run the series on all angles at once).
+#[inline(always)]
+pub fn sin_cos_many<const M: usize>(theta: [f64; M]) -> [(f64, f64); M] {
+    const SHIFTER: f64 = 6_755_399_441_055_744.0;
+    let table = &*TABLE;
+    let shifted = theta.map(|x| x * (1.0 / STEP) + SHIFTER);
+    let mut out = [(0.0, 0.0); M];
+    for m in 0..M {
+        let k = shifted[m] - SHIFTER;
+        let r = theta[m] - k * STEP;
+        let (sk, ck) = table[(shifted[m].to_bits() & (TABLE_LEN as u64 - 1)) as usize];
+        let r2 = r * r;
+        let cos_r = 1.0 - r2 * (0.5 - r2 * (1.0 / 24.0 - r2 * (1.0 / 720.0)));
+        let sin_r = r * (1.0 - r2 * (1.0 / 6.0 - r2 * (1.0 / 120.0 - r2 * (1.0 / 5040.0))));
+        out[m] = (sk * cos_r + ck * sin_r, ck * cos_r - sk * sin_r);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -47,6 +67,15 @@ mod tests {
         }
         // The argument itself carries ulp(600) ≈ 1.1e-13 of rounding; the result may not be better.
         assert!(worst < 2e-13, "worst error {worst:e}");
+    }
+
+    #[test]
+    fn many_angles_at_once_give_the_same_bits_as_one_at_a_time() {
+        let theta = [-7.3, 0.0, 1e-3, 3.0, 612.5, -1e5];
+        let many = super::sin_cos_many(theta);
+        for (x, sc) in theta.iter().zip(many) {
+            assert_eq!(super::sin_cos(*x), sc, "θ = {x}");
+        }
     }
 
     #[test]

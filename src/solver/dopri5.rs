@@ -376,33 +376,35 @@ impl<const N: usize> Dopri5<N> {
     fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
         let Scratch { k, y_new } = &mut self.scratch;
+        let times = [t + C2 * h, t + C3 * h, t + C4 * h, t + C5 * h, t + h, t + h];
+        sys.begin_step(&times);
         let mut yt = [0.0; N];
         for i in 0..N {
             yt[i] = y[i] + h * A21 * k1[i];
         }
-        sys.rhs(t + C2 * h, &yt, &mut k[0]);
+        sys.rhs_stage(0, times[0], &yt, &mut k[0]);
         for i in 0..N {
             yt[i] = y[i] + h * (A31 * k1[i] + A32 * k[0][i]);
         }
-        sys.rhs(t + C3 * h, &yt, &mut k[1]);
+        sys.rhs_stage(1, times[1], &yt, &mut k[1]);
         for i in 0..N {
             yt[i] = y[i] + h * (A41 * k1[i] + A42 * k[0][i] + A43 * k[1][i]);
         }
-        sys.rhs(t + C4 * h, &yt, &mut k[2]);
+        sys.rhs_stage(2, times[2], &yt, &mut k[2]);
         for i in 0..N {
             yt[i] = y[i] + h * (A51 * k1[i] + A52 * k[0][i] + A53 * k[1][i] + A54 * k[2][i]);
         }
-        sys.rhs(t + C5 * h, &yt, &mut k[3]);
+        sys.rhs_stage(3, times[3], &yt, &mut k[3]);
         for i in 0..N {
             yt[i] = y[i]
                 + h * (A61 * k1[i] + A62 * k[0][i] + A63 * k[1][i] + A64 * k[2][i] + A65 * k[3][i]);
         }
-        sys.rhs(t + h, &yt, &mut k[4]);
+        sys.rhs_stage(4, times[4], &yt, &mut k[4]);
         for i in 0..N {
             y_new[i] = y[i]
                 + h * (A71 * k1[i] + A73 * k[1][i] + A74 * k[2][i] + A75 * k[3][i] + A76 * k[4][i]);
         }
-        sys.rhs(t + h, y_new, &mut k[5]);
+        sys.rhs_stage(5, times[5], y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
         self.error_norm(h)
     }

@@ -8,7 +8,22 @@ pub use dopri5::{Dopri5, SolverStats, StepFailure};
 /// A first-order ODE system ẏ = f(t, y) of fixed size N.
 pub trait System<const N: usize> {
     fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+
+    /// Called by a Runge–Kutta step before it evaluates its stages at `stage_times`, so that
+    /// what depends on time alone can be computed for all of them at once.
+    #[inline(always)]
+    fn begin_step(&self, _stage_times: &[f64; STAGES]) {}
+
+    /// f at the `stage`-th of the times given to the last [`System::begin_step`] (`t` is that
+    /// time); the same as [`System::rhs`] at `t`.
+    #[inline(always)]
+    fn rhs_stage(&self, _stage: usize, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self.rhs(t, y, dy)
+    }
 }
+
+/// Right-hand-side evaluations per step of the integrator (Dormand–Prince 5(4) with FSAL).
+pub const STAGES: usize = 6;
 
 /// Serde support for fixed-size arrays of any length (serde's own impls stop at 32 and are not
 /// generic over the length).
