@@ -150,7 +150,13 @@ use super::hertz_simd::hertz_sum_quads;
 /// halves of each quad in separate sums, added at the end).
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn hertz_sum_quads<const STATS: bool>(quads: &[BallQuad], u: f64, v: f64, g: f64) -> HertzSums {
+fn hertz_sum_quads<const STATS: bool>(
+    _avx: bool,
+    quads: &[BallQuad],
+    u: f64,
+    v: f64,
+    g: f64,
+) -> HertzSums {
     // [half of the quad][lane]
     let (mut fu, mut fv, mut max_q) = ([[0.0; 2]; 2], [[0.0; 2]; 2], [0.0f64; 2]);
     let mut loaded = 0;
@@ -224,12 +230,55 @@ pub struct ContactForce {
     pub stiffness: [[f64; 2]; 2],
 }
 
+/// How the total force is summed, decided once when the model is built rather than at every
+/// evaluation (the checks cost as much as the sum over a quad of balls).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ForceSum {
+    /// n = 3/2, depths constant over the segment; `avx`: the CPU has AVX.
+    Hertz { avx: bool },
+    /// Any other exponent, depths constant over the segment.
+    Law,
+    /// The ball-path profile with a ball inside its window: depth varies along the path.
+    BallPath,
+}
+
 /// The ball set with the law: computes forces for a relative displacement (dx, dy) = inner − outer.
 pub struct ContactModel<'a> {
     pub law: &'a ContactLaw,
     pub balls: &'a BallSet,
     pub spall: Option<&'a Spall>,
     pub kin: &'a Kinematics,
+    sum: ForceSum,
+}
+
+impl<'a> ContactModel<'a> {
+    pub fn new(
+        law: &'a ContactLaw,
+        balls: &'a BallSet,
+        spall: Option<&'a Spall>,
+        kin: &'a Kinematics,
+    ) -> ContactModel<'a> {
+        let path = matches!(spall, Some(sp) if sp.profile == SpallProfile::BallPath)
+            && !balls.windowed.is_empty();
+        let sum = if path {
+            ForceSum::BallPath
+        } else if law.exponent == 1.5 {
+            #[cfg(target_arch = "x86_64")]
+            let avx = std::arch::is_x86_feature_detected!("avx");
+            #[cfg(not(target_arch = "x86_64"))]
+            let avx = false;
+            ForceSum::Hertz { avx }
+        } else {
+            ForceSum::Law
+        };
+        ContactModel {
+            law,
+            balls,
+            spall,
+            kin,
+            sum,
+        }
+    }
 }
 
 impl ContactModel<'_> {
@@ -243,7 +292,7 @@ impl ContactModel<'_> {
     /// The same with the cage angle's (sin, cos) at `t` already computed.
     #[inline(always)]
     pub fn force_with_cage(&self, t: f64, cage: (f64, f64), dx: f64, dy: f64) -> (f64, f64) {
-        if self.uses_path_profile() {
+        if self.sum == ForceSum::BallPath {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
@@ -261,7 +310,7 @@ impl ContactModel<'_> {
     /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
     #[inline(always)]
     pub fn loads(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
-        if self.uses_path_profile() {
+        if self.sum == ForceSum::BallPath {
             let c = self.detail(t, dx, dy);
             return BallLoads {
                 fx: c.fx,
@@ -281,9 +330,9 @@ impl ContactModel<'_> {
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
         let quads = &self.balls.quads;
-        let (fu, fv, max_q, loaded) = if self.law.exponent == 1.5 {
+        let (fu, fv, max_q, loaded) = if let ForceSum::Hertz { avx } = self.sum {
             let k = self.law.stiffness;
-            let h = hertz_sum_quads::<STATS>(quads, u, v, self.law.clearance_m);
+            let h = hertz_sum_quads::<STATS>(avx, quads, u, v, self.law.clearance_m);
             (h.fu * k, h.fv * k, h.max_q * k, h.loaded)
         } else {
             let h = law_sum_quads::<STATS>(quads, self.law, u, v);
@@ -333,11 +382,6 @@ impl ContactModel<'_> {
             let sj = s * cos_off + c * sin_off;
             out.push(dx * cj + dy * sj - self.law.clearance_m - self.depth_at(j, t));
         }
-    }
-
-    fn uses_path_profile(&self) -> bool {
-        matches!(self.spall, Some(sp) if sp.profile == SpallProfile::BallPath)
-            && !self.balls.windowed.is_empty()
     }
 
     /// Depth felt by ball j at time t: the segment's constant, or the ball-path profile.

@@ -68,6 +68,8 @@ pub struct Rhs<'a> {
     pub drive: &'a Drive,
     /// 1/m of inner race, housing and resonator.
     inv_mass: [f64; 3],
+    /// The contact model, with its way of summing the force chosen once.
+    contact: ContactModel<'a>,
     /// (sin, cos) of the cage angle at the stage times of the current step.
     cage_at_stages: Cell<[(f64, f64); STAGES]>,
 }
@@ -90,6 +92,7 @@ impl<'a> Rhs<'a> {
             balls,
             drive,
             inv_mass,
+            contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }
@@ -101,14 +104,9 @@ impl<'a> Rhs<'a> {
         self.cage_at_stages.set(super::trig::sin_cos_many(angles));
     }
 
-    #[inline]
-    pub fn contact(&self) -> ContactModel<'_> {
-        ContactModel {
-            law: &self.structure.law,
-            balls: self.balls,
-            spall: self.structure.spall.as_ref(),
-            kin: self.kin,
-        }
+    #[inline(always)]
+    pub fn contact(&self) -> &ContactModel<'a> {
+        &self.contact
     }
 
     /// Housing and resonator accelerations given the contact force `f` on the outer race, from

@@ -104,16 +104,17 @@ fn broadcast(u: f64, v: f64, g: f64) -> Load2 {
 /// and the count of balls with δ > 0. An unloaded ball adds exactly nothing (0·√0), and four
 /// balls outside the load zone are skipped whole: their square roots are the slowest
 /// instructions here, and which quads are loaded changes only as balls enter or leave the load
-/// zone, so the branch is well predicted.
+/// zone, so the branch is well predicted. `avx`: the CPU has AVX (as detected at run time).
 #[inline(always)]
 pub(super) fn hertz_sum_quads<const STATS: bool>(
+    avx: bool,
     quads: &[BallQuad],
     u: f64,
     v: f64,
     g: f64,
 ) -> HertzSums {
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX (checked just above).
+    if avx {
+        // SAFETY: the caller detected AVX on this CPU.
         unsafe { hertz_sum_avx::<STATS>(quads, u, v, g) }
     } else {
         hertz_sum_sse2::<STATS>(quads, u, v, g)

@@ -152,12 +152,12 @@ impl Simulation {
             limits: cfg.limits,
         };
         sim.apply_inputs(start_time, inputs);
-        let contact = ContactModel {
-            law: &sim.structure.law,
-            balls: &sim.balls,
-            spall: sim.structure.spall.as_ref(),
-            kin: &sim.kin,
-        };
+        let contact = ContactModel::new(
+            &sim.structure.law,
+            &sim.balls,
+            sim.structure.spall.as_ref(),
+            &sim.kin,
+        );
         sim.integrator = match kind {
             ModelKind::RollingBearing => {
                 let eq = rig_equilibrium(
@@ -365,7 +365,8 @@ impl Simulation {
         // The rig's inputs, unchanged since they were last checked, are still valid (the limits
         // are fixed at initialization); the element's journal is checked against the housing,
         // which moves, at every step.
-        if !(self.kind == ModelKind::RollingBearing && *inputs == self.inputs) {
+        let inputs_changed = *inputs != self.inputs;
+        if inputs_changed || self.kind == ModelKind::BearingElement {
             let housing = self.housing();
             self.limits
                 .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
@@ -384,7 +385,7 @@ impl Simulation {
         }
         let moving_journal = self.kind == ModelKind::BearingElement
             && (inputs.journal_vx_m_s != 0.0 || inputs.journal_vy_m_s != 0.0);
-        if *inputs != self.inputs || moving_journal {
+        if inputs_changed || moving_journal {
             // The integrator may have stepped past t0 with the old inputs: go back to t0.
             match &mut self.integrator {
                 Integrator::Rig(s) => s.rewind_to(t0),
@@ -457,12 +458,12 @@ impl Simulation {
     }
 
     fn contact(&self) -> ContactModel<'_> {
-        ContactModel {
-            law: &self.structure.law,
-            balls: &self.balls,
-            spall: self.structure.spall.as_ref(),
-            kin: &self.kin,
-        }
+        ContactModel::new(
+            &self.structure.law,
+            &self.balls,
+            self.structure.spall.as_ref(),
+            &self.kin,
+        )
     }
 
     /// Outputs at the communication time for these inputs.
