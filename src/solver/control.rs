@@ -28,6 +28,21 @@ pub const ERR_PREV_FLOOR: f64 = 1e-4;
 /// step's error being `err_prev`.
 #[inline]
 pub fn accepted_factor(err: f64, err_prev: f64) -> f64 {
+    if err <= SURE_GROWTH_ERR && err_prev >= ERR_PREV_FLOOR {
+        return 1.0 / MAX_GROW;
+    }
+    pi_factor(err, err_prev)
+}
+
+/// Below this error the PI factor is the growth bound whatever the previous error (≥ its
+/// floor): α log₂ err − β log₂ err_prev ≤ α log₂ 0.03 + β log₂ 10⁴ = −0.33 < log₂(SAFETY /
+/// MAX_GROW) = −0.29. That is every step at the step cap, so the logarithms are skipped there
+/// and the next step need not wait for them.
+const SURE_GROWTH_ERR: f64 = 0.03;
+
+/// The PI controller's h_old / h_new.
+#[inline]
+fn pi_factor(err: f64, err_prev: f64) -> f64 {
     let log_fac = ALPHA * log2(err.max(ERR_FLOOR)) - BETA * log2(err_prev);
     (exp2(log_fac) * (1.0 / SAFETY)).clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK)
 }
@@ -83,6 +98,17 @@ mod tests {
             assert!((log2(x) - x.log2()).abs() < 1e-8, "log2({x})");
             let y = -40.0 + i as f64 * 4e-3;
             assert!((exp2(y) / y.exp2() - 1.0).abs() < 1e-8, "exp2({y})");
+        }
+    }
+
+    #[test]
+    fn the_small_error_shortcut_gives_the_controllers_own_factor() {
+        for i in 0..=2_000 {
+            let err = 10f64.powf(-12.0 + i as f64 * 0.012).min(SURE_GROWTH_ERR);
+            for j in 0..=40 {
+                let err_prev = 10f64.powf(-4.0 + j as f64 * 0.1);
+                assert_eq!(accepted_factor(err, err_prev), pi_factor(err, err_prev));
+            }
         }
     }
 
