@@ -21,6 +21,28 @@ fn cpu_seconds() -> f64 {
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
 }
 
+/// Iterations per CPU second of a loop whose every iteration waits one cycle for the last
+/// (a dependent integer add): the clock rate this process actually gets. On a shared virtual
+/// machine it varies by 1.5× within minutes, so CPU times are reported with it, measured
+/// around each case, and `M cycles` = CPU time × this rate compares across runs.
+#[cfg(target_arch = "x86_64")]
+fn reference_clock_hz() -> Option<f64> {
+    const ITERATIONS: u64 = 200_000_000;
+    let start = cpu_seconds();
+    let mut x = 0u64;
+    for _ in 0..ITERATIONS {
+        // SAFETY: one register add, no memory access.
+        unsafe { std::arch::asm!("add {0}, 1", inout(reg) x, options(nomem, nostack)) };
+    }
+    std::hint::black_box(x);
+    Some(ITERATIONS as f64 / (cpu_seconds() - start))
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn reference_clock_hz() -> Option<f64> {
+    None
+}
+
 fn params(case: &str) -> Params {
     let mut p = Params::default();
     cases::case(case).unwrap().apply(&mut p);
@@ -92,8 +114,16 @@ fn main() {
         "bearing-fmu simulate benchmark: 1 s simulated, 51.2 kHz communication, default tolerance, best of {reps}"
     );
     println!(
-        "{:<8} {:>10} {:>12} {:>12} {:>10} {:>10} {:>10}",
-        "case", "ms CPU", "x real time", "RHS evals", "accepted", "rejected", "ns/eval"
+        "{:<8} {:>10} {:>12} {:>12} {:>10} {:>10} {:>10} {:>9} {:>9}",
+        "case",
+        "ms CPU",
+        "x real time",
+        "RHS evals",
+        "accepted",
+        "rejected",
+        "ns/eval",
+        "ref GHz",
+        "M cycles"
     );
     let only: Vec<String> = std::env::args()
         .skip(1)
@@ -106,19 +136,25 @@ fn main() {
         let p = params(case);
         let mut best = f64::INFINITY;
         let mut stats = (0, 0, 0);
+        let clock_before = reference_clock_hz();
         for _ in 0..reps {
             let (cpu, e, a, r) = run_once(&p);
             best = best.min(cpu);
             stats = (e, a, r);
         }
+        let clock = clock_before
+            .zip(reference_clock_hz())
+            .map(|(a, b)| 0.5 * (a + b));
         println!(
-            "{case:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1}",
+            "{case:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1} {:>9} {:>9}",
             best * 1e3,
             1.0 / best,
             stats.0,
             stats.1,
             stats.2,
-            best * 1e9 / stats.0 as f64
+            best * 1e9 / stats.0 as f64,
+            clock.map_or("-".into(), |c| format!("{:.2}", c * 1e-9)),
+            clock.map_or("-".into(), |c| format!("{:.1}", best * c * 1e-6)),
         );
         if case == "OR3" {
             or3_best = best;
