@@ -372,7 +372,7 @@ impl Simulation {
                 .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
                 .map_err(|e| StepError::Rejected(e.0))?;
         }
-        if !(step_size.is_finite() && step_size > 0.0) {
+        if !(step_size > 0.0 && step_size < f64::INFINITY) {
             return Err(StepError::Rejected(format!(
                 "communication step size {step_size} is invalid: must be > 0 and finite"
             )));
@@ -397,14 +397,16 @@ impl Simulation {
         // events (spall edges, slip redraws) closer than time can resolve: without a limit one
         // communication step never ends. A million events per simulated second, plus 1e5, is
         // far beyond any real run (thousands per second at 1000 rad/s with a ball fault).
-        let max_events = 100_000 + (step_size * 1e6).min(1e15) as u64;
         let mut events = 0u64;
         while self.integrator_time() < t1 {
             events += 1;
-            if events > max_events {
-                return Err(StepError::Failed(format!(
-                    "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
-                )));
+            if events > 100_000 {
+                let max_events = 100_000 + (step_size * 1e6).min(1e15) as u64;
+                if events > max_events {
+                    return Err(StepError::Failed(format!(
+                        "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
+                    )));
+                }
             }
             let t_event = self.next_event();
             let result = if t_event <= t1 {

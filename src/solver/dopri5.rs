@@ -79,11 +79,14 @@ pub enum StepFailure {
 pub fn work_limit(span: f64, max_step: f64) -> u64 {
     let cap_steps = (span / max_step).ceil();
     if cap_steps.is_finite() {
-        (1000.0 * cap_steps).min(1e15) as u64 + 100_000
+        (1000.0 * cap_steps).min(1e15) as u64 + WORK_LIMIT_FLOOR
     } else {
         u64::MAX
     }
 }
+
+/// The smallest [`work_limit`].
+const WORK_LIMIT_FLOOR: u64 = 100_000;
 
 impl std::fmt::Display for StepFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -293,12 +296,16 @@ impl<const N: usize> Dopri5<N> {
             self.h = self.initial_step(sys, t_stop - self.t);
         }
         let mut rejections_in_a_row = 0u32;
-        let limit = work_limit(t_target - self.t, self.max_step);
-        let mut steps = 0u64;
+        // The work limit is at least 10^5 steps: it is computed only when that many are reached.
+        let (mut steps, mut limit) = (0u64, WORK_LIMIT_FLOOR);
+        let span = t_target - self.t;
         while self.t < t_target {
             steps += 1;
             if steps > limit {
-                return Err(StepFailure::TooMuchWork { t: self.t, steps });
+                limit = work_limit(span, self.max_step);
+                if steps > limit {
+                    return Err(StepFailure::TooMuchWork { t: self.t, steps });
+                }
             }
             let remaining = t_stop - self.t;
             let proposed = self.h.min(self.max_step);
