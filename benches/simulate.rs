@@ -6,7 +6,8 @@
 //! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
 //! process's CPU over 0.1 s of OR3 and scaled to one second (needs ./venv or $BEARING_PYTHON).
 //!
-//! Run: `cargo bench --bench simulate` (add `-- --quick` for one repetition).
+//! Run: `cargo bench --bench simulate` (add `-- --quick` for one repetition without the clock
+//! measurement, e.g. under callgrind: `valgrind --tool=callgrind target/release/deps/simulate-* --quick OR3`).
 
 use bearing_fmu::model::cases;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
@@ -136,14 +137,15 @@ fn main() {
         let p = params(case);
         let mut best = f64::INFINITY;
         let mut stats = (0, 0, 0);
-        let clock_before = reference_clock_hz();
+        // Not with --quick: one repetition is for profilers (callgrind would count the loop).
+        let clock_before = if quick { None } else { reference_clock_hz() };
         for _ in 0..reps {
             let (cpu, e, a, r) = run_once(&p);
             best = best.min(cpu);
             stats = (e, a, r);
         }
         let clock = clock_before
-            .zip(reference_clock_hz())
+            .and_then(|a| reference_clock_hz().map(|b| (a, b)))
             .map(|(a, b)| 0.5 * (a + b));
         println!(
             "{case:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1} {:>9} {:>9}",
