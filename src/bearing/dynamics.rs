@@ -4,6 +4,7 @@
 use super::contact::{BallSet, ContactLaw, ContactModel};
 use super::fault::Spall;
 use super::kinematics::Kinematics;
+use super::xy::Xy;
 use crate::solver::{STAGES, System};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -143,56 +144,6 @@ impl<'a> Rhs<'a> {
 pub const RIG_STATES: usize = 12;
 /// Element state layout: [x_o, y_o, x_r, y_r, then the four velocities].
 pub const ELEMENT_STATES: usize = 8;
-
-/// An (x, y) pair. The right-hand sides are written on pairs so that both axes go through the
-/// same vector instructions (each operation is element-wise, so the bits are those of the
-/// scalar formulas).
-#[derive(Clone, Copy)]
-struct Xy([f64; 2]);
-
-impl Xy {
-    #[inline(always)]
-    fn at(y: &[f64], i: usize) -> Xy {
-        Xy([y[i], y[i + 1]])
-    }
-
-    #[inline(always)]
-    fn put(self, out: &mut [f64], i: usize) {
-        out[i..i + 2].copy_from_slice(&self.0);
-    }
-}
-
-impl std::ops::Add for Xy {
-    type Output = Xy;
-    #[inline(always)]
-    fn add(self, o: Xy) -> Xy {
-        Xy([self.0[0] + o.0[0], self.0[1] + o.0[1]])
-    }
-}
-
-impl std::ops::Sub for Xy {
-    type Output = Xy;
-    #[inline(always)]
-    fn sub(self, o: Xy) -> Xy {
-        Xy([self.0[0] - o.0[0], self.0[1] - o.0[1]])
-    }
-}
-
-impl std::ops::Mul<f64> for Xy {
-    type Output = Xy;
-    #[inline(always)]
-    fn mul(self, k: f64) -> Xy {
-        Xy([self.0[0] * k, self.0[1] * k])
-    }
-}
-
-impl std::ops::Neg for Xy {
-    type Output = Xy;
-    #[inline(always)]
-    fn neg(self) -> Xy {
-        Xy([-self.0[0], -self.0[1]])
-    }
-}
 
 /// The 6-DOF rig.
 pub struct RigRhs<'a>(pub Rhs<'a>);

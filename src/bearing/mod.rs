@@ -11,3 +11,4 @@ mod hertz_simd;
 pub mod kinematics;
 pub mod slip;
 pub mod trig;
+mod xy;
