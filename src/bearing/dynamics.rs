@@ -4,7 +4,7 @@
 use super::contact::{BallSet, ContactLaw, ContactModel};
 use super::fault::Spall;
 use super::kinematics::Kinematics;
-use super::xy::Xy;
+use super::xy::{Xy, put_pairs};
 use crate::solver::{STAGES, System};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -71,6 +71,8 @@ pub struct Rhs<'a> {
     inv_mass: [f64; 3],
     /// The contact model, with its way of summing the force chosen once.
     contact: ContactModel<'a>,
+    /// The CPU has AVX (detected at run time).
+    avx: bool,
     /// (sin, cos) of the cage angle at the stage times of the current step.
     cage_at_stages: Cell<[(f64, f64); STAGES]>,
 }
@@ -94,6 +96,10 @@ impl<'a> Rhs<'a> {
             drive,
             inv_mass,
             contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
+            #[cfg(target_arch = "x86_64")]
+            avx: std::arch::is_x86_feature_detected!("avx"),
+            #[cfg(not(target_arch = "x86_64"))]
+            avx: false,
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }
@@ -183,13 +189,10 @@ impl RigRhs<'_> {
         let f = Xy([f.0, f.1]);
         let load = s.shaft_load(t);
         let i = &s.structure.inner;
-        dy[..6].copy_from_slice(&y[6..]);
         let acc_i =
             (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness - f) * s.inv_mass[0];
-        acc_i.put(dy, 6);
         let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
-        acc_o.put(dy, 8);
-        acc_r.put(dy, 10);
+        put_pairs(dy, [vel_i, vel_o, vel_r, acc_i, acc_o, acc_r], s.avx);
     }
 }
 
@@ -232,14 +235,10 @@ impl ElementRhs<'_> {
         let s = &self.0;
         let (jx, jy) = s.drive.journal_at(t);
         let f = s.contact().force_with_cage(t, cage, jx - y[0], jy - y[1]);
-        dy[..4].copy_from_slice(&y[4..]);
-        let [acc_o, acc_r] = s.housing(
-            [Xy::at(y, 0), Xy::at(y, 2)],
-            [Xy::at(y, 4), Xy::at(y, 6)],
-            Xy([f.0, f.1]),
-        );
-        acc_o.put(dy, 4);
-        acc_r.put(dy, 6);
+        let (vel_o, vel_r) = (Xy::at(y, 4), Xy::at(y, 6));
+        let [acc_o, acc_r] =
+            s.housing([Xy::at(y, 0), Xy::at(y, 2)], [vel_o, vel_r], Xy([f.0, f.1]));
+        put_pairs(dy, [vel_o, vel_r, acc_o, acc_r], s.avx);
     }
 }
 

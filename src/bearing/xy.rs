@@ -49,3 +49,29 @@ impl std::ops::Neg for Xy {
         Xy([-self.0[0], -self.0[1]])
     }
 }
+
+/// Writes the pairs `p` to `out[0..2P]`. With `avx` (only true on a CPU with AVX), two pairs
+/// per 256-bit store: the integrator's AVX stage combinations read four components per load,
+/// and a load is forwarded from one store but waits for two narrower ones to reach the cache.
+#[inline(always)]
+pub fn put_pairs<const P: usize>(out: &mut [f64], p: [Xy; P], avx: bool) {
+    assert!(out.len() >= 2 * P);
+    #[cfg(target_arch = "x86_64")]
+    if avx && P % 2 == 0 {
+        use std::arch::x86_64::*;
+        for q in 0..P / 2 {
+            // SAFETY: the caller detected AVX; the store writes out[4q..4q + 4], inside `out`
+            // (asserted above).
+            unsafe {
+                let lo = _mm_loadu_pd(p[2 * q].0.as_ptr());
+                let hi = _mm_loadu_pd(p[2 * q + 1].0.as_ptr());
+                _mm256_storeu_pd(out.as_mut_ptr().add(4 * q), _mm256_set_m128d(hi, lo));
+            }
+        }
+        return;
+    }
+    let _ = avx;
+    for (k, pair) in p.iter().enumerate() {
+        pair.put(out, 2 * k);
+    }
+}

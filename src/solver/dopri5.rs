@@ -108,6 +108,51 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
+/// A stage's state y + h Σ_m a_m k_m, the sum in the order written. With `AVX` (only inside the
+/// AVX-compiled stepping loop, entered only on a CPU with AVX) four components per 256-bit
+/// operation: the same IEEE operations, so the same bits. (Left to itself, the compiler
+/// narrows these loops to the two lanes of the right-hand side's (x, y) pairs.)
+#[inline(always)]
+fn stage_state<const N: usize, const M: usize, const AVX: bool>(
+    y: &[f64; N],
+    h: f64,
+    a: [f64; M],
+    k: [&[f64; N]; M],
+    out: &mut [f64; N],
+) {
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if AVX {
+        use std::arch::x86_64::*;
+        // SAFETY: AVX is detected before the AVX stepping loop is entered; every load and
+        // store is of four f64 at i..i + 4 ≤ N, inside the arrays.
+        unsafe {
+            let hv = _mm256_set1_pd(h);
+            while done + 4 <= N {
+                let i = done;
+                let load = |m: usize| _mm256_loadu_pd(k[m].as_ptr().add(i));
+                let mut s = _mm256_mul_pd(_mm256_set1_pd(a[0]), load(0));
+                for m in 1..M {
+                    s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_set1_pd(a[m]), load(m)));
+                }
+                let yi = _mm256_loadu_pd(y.as_ptr().add(i));
+                _mm256_storeu_pd(
+                    out.as_mut_ptr().add(i),
+                    _mm256_add_pd(yi, _mm256_mul_pd(hv, s)),
+                );
+                done += 4;
+            }
+        }
+    }
+    for i in done..N {
+        let mut s = a[0] * k[0][i];
+        for m in 1..M {
+            s += a[m] * k[m][i];
+        }
+        out[i] = y[i] + h * s;
+    }
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Dopri5<const N: usize> {
     t: f64,
@@ -261,7 +306,7 @@ impl<const N: usize> Dopri5<N> {
             // SAFETY: the CPU has AVX (checked just above).
             return unsafe { self.advance_avx(sys, t_target, t_stop) };
         }
-        self.advance_steps(sys, t_target, t_stop)
+        self.advance_steps::<S, false>(sys, t_target, t_stop)
     }
 
     /// The stepping loop compiled for AVX: the stage combinations, the error norm and the
@@ -276,11 +321,13 @@ impl<const N: usize> Dopri5<N> {
         t_target: f64,
         t_stop: f64,
     ) -> Result<(), StepFailure> {
-        self.advance_steps(sys, t_target, t_stop)
+        self.advance_steps::<S, true>(sys, t_target, t_stop)
     }
 
     #[inline(always)]
-    fn advance_steps<S: System<N>>(
+    /// `AVX`: compiled into a function with AVX enabled (the stage combinations then use
+    /// 256-bit operations).
+    fn advance_steps<S: System<N>, const AVX: bool>(
         &mut self,
         sys: &S,
         t_target: f64,
@@ -322,7 +369,7 @@ impl<const N: usize> Dopri5<N> {
             if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(self.max_step) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
-            let err = self.try_step(sys, h);
+            let err = self.try_step::<S, AVX>(sys, h);
             if !err.is_finite() {
                 // A non-finite stage: shrink hard; a finite state can still be reached.
                 if !self.scratch.y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
@@ -380,7 +427,7 @@ impl<const N: usize> Dopri5<N> {
     /// Tries a step of size h from the current state; leaves the stages and the candidate in
     /// the scratch space and returns the scaled RMS error estimate.
     #[inline(always)]
-    fn try_step<S: System<N>>(&mut self, sys: &S, h: f64) -> f64 {
+    fn try_step<S: System<N>, const AVX: bool>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
         let Scratch { k, y_new } = &mut self.scratch;
         let times = [t + C2 * h, t + C3 * h, t + C4 * h, t + C5 * h, t + h, t + h];
@@ -390,27 +437,18 @@ impl<const N: usize> Dopri5<N> {
             yt[i] = y[i] + h * A21 * k1[i];
         }
         sys.rhs_stage(0, times[0], &yt, &mut k[0]);
-        for i in 0..N {
-            yt[i] = y[i] + h * (A31 * k1[i] + A32 * k[0][i]);
-        }
+        stage_state::<N, 2, AVX>(y, h, [A31, A32], [k1, &k[0]], &mut yt);
         sys.rhs_stage(1, times[1], &yt, &mut k[1]);
-        for i in 0..N {
-            yt[i] = y[i] + h * (A41 * k1[i] + A42 * k[0][i] + A43 * k[1][i]);
-        }
+        stage_state::<N, 3, AVX>(y, h, [A41, A42, A43], [k1, &k[0], &k[1]], &mut yt);
         sys.rhs_stage(2, times[2], &yt, &mut k[2]);
-        for i in 0..N {
-            yt[i] = y[i] + h * (A51 * k1[i] + A52 * k[0][i] + A53 * k[1][i] + A54 * k[2][i]);
-        }
+        let a5 = [A51, A52, A53, A54];
+        stage_state::<N, 4, AVX>(y, h, a5, [k1, &k[0], &k[1], &k[2]], &mut yt);
         sys.rhs_stage(3, times[3], &yt, &mut k[3]);
-        for i in 0..N {
-            yt[i] = y[i]
-                + h * (A61 * k1[i] + A62 * k[0][i] + A63 * k[1][i] + A64 * k[2][i] + A65 * k[3][i]);
-        }
+        let a6 = [A61, A62, A63, A64, A65];
+        stage_state::<N, 5, AVX>(y, h, a6, [k1, &k[0], &k[1], &k[2], &k[3]], &mut yt);
         sys.rhs_stage(4, times[4], &yt, &mut k[4]);
-        for i in 0..N {
-            y_new[i] = y[i]
-                + h * (A71 * k1[i] + A73 * k[1][i] + A74 * k[2][i] + A75 * k[3][i] + A76 * k[4][i]);
-        }
+        let a7 = [A71, A73, A74, A75, A76];
+        stage_state::<N, 5, AVX>(y, h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
         sys.rhs_stage(5, times[5], y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
         self.error_norm(h)
@@ -589,7 +627,7 @@ mod tests {
             ];
             let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
             let mut b = a.clone();
-            a.advance_steps(&Chain, 20.0, 20.0).unwrap();
+            a.advance_steps::<_, false>(&Chain, 20.0, 20.0).unwrap();
             // SAFETY: AVX checked above.
             unsafe { b.advance_avx(&Chain, 20.0, 20.0) }.unwrap();
             assert_eq!(a.stats(), b.stats());
