@@ -108,13 +108,14 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
-/// A stage's state y + h Σ_m a_m k_m, the sum in the order written. With `AVX` (only inside the
-/// AVX-compiled stepping loop, entered only on a CPU with AVX) four components per 256-bit
-/// operation: the same IEEE operations, so the same bits. (Left to itself, the compiler
-/// narrows these loops to the two lanes of the right-hand side's (x, y) pairs.)
+/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`), the sum in the order written: a
+/// stage's state, the error estimate, the dense output's last coefficient. With `AVX` (only
+/// inside the AVX-compiled stepping loop, entered only on a CPU with AVX) four components per
+/// 256-bit operation: the same IEEE operations, so the same bits. (Left to itself, the
+/// compiler narrows these loops to the two lanes of the right-hand side's (x, y) pairs.)
 #[inline(always)]
-fn stage_state<const N: usize, const M: usize, const AVX: bool>(
-    y: &[f64; N],
+fn combination<const N: usize, const M: usize, const AVX: bool>(
+    y: Option<&[f64; N]>,
     h: f64,
     a: [f64; M],
     k: [&[f64; N]; M],
@@ -135,11 +136,11 @@ fn stage_state<const N: usize, const M: usize, const AVX: bool>(
                 for m in 1..M {
                     s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_set1_pd(a[m]), load(m)));
                 }
-                let yi = _mm256_loadu_pd(y.as_ptr().add(i));
-                _mm256_storeu_pd(
-                    out.as_mut_ptr().add(i),
-                    _mm256_add_pd(yi, _mm256_mul_pd(hv, s)),
-                );
+                let mut v = _mm256_mul_pd(hv, s);
+                if let Some(y) = y {
+                    v = _mm256_add_pd(_mm256_loadu_pd(y.as_ptr().add(i)), v);
+                }
+                _mm256_storeu_pd(out.as_mut_ptr().add(i), v);
                 done += 4;
             }
         }
@@ -149,7 +150,10 @@ fn stage_state<const N: usize, const M: usize, const AVX: bool>(
         for m in 1..M {
             s += a[m] * k[m][i];
         }
-        out[i] = y[i] + h * s;
+        out[i] = match y {
+            Some(y) => y[i] + h * s,
+            None => h * s,
+        };
     }
 }
 
@@ -379,7 +383,7 @@ impl<const N: usize> Dopri5<N> {
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             } else if err <= 1.0 {
-                self.accept(h, clipped && h == remaining, t_stop);
+                self.accept::<AVX>(h, clipped && h == remaining, t_stop);
                 let h_new = h / accepted_factor(err, self.err_prev);
                 self.err_prev = err.max(ERR_PREV_FLOOR);
                 // A step shortened to meet a stop says nothing against the longer proposal.
@@ -398,7 +402,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     #[inline(always)]
-    fn accept(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
+    fn accept<const AVX: bool>(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
         let (y0, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
         let k7 = &k[5];
@@ -409,14 +413,10 @@ impl<const N: usize> Dopri5<N> {
             self.dense[1][i] = dy;
             self.dense[2][i] = bspl;
             self.dense[3][i] = dy - h * k7[i] - bspl;
-            self.dense[4][i] = h
-                * (D1 * k1[i]
-                    + D3 * k[1][i]
-                    + D4 * k[2][i]
-                    + D5 * k[3][i]
-                    + D6 * k[4][i]
-                    + D7 * k7[i]);
         }
+        let weights = [D1, D3, D4, D5, D6, D7];
+        let stages = [k1, &k[1], &k[2], &k[3], &k[4], k7];
+        combination::<N, 6, AVX>(None, h, weights, stages, &mut self.dense[4]);
         self.t_prev = self.t;
         self.t = if exact_stop { t_stop } else { self.t + h };
         self.y = *y_new;
@@ -437,38 +437,41 @@ impl<const N: usize> Dopri5<N> {
             yt[i] = y[i] + h * A21 * k1[i];
         }
         sys.rhs_stage(0, times[0], &yt, &mut k[0]);
-        stage_state::<N, 2, AVX>(y, h, [A31, A32], [k1, &k[0]], &mut yt);
+        combination::<N, 2, AVX>(Some(y), h, [A31, A32], [k1, &k[0]], &mut yt);
         sys.rhs_stage(1, times[1], &yt, &mut k[1]);
-        stage_state::<N, 3, AVX>(y, h, [A41, A42, A43], [k1, &k[0], &k[1]], &mut yt);
+        combination::<N, 3, AVX>(Some(y), h, [A41, A42, A43], [k1, &k[0], &k[1]], &mut yt);
         sys.rhs_stage(2, times[2], &yt, &mut k[2]);
         let a5 = [A51, A52, A53, A54];
-        stage_state::<N, 4, AVX>(y, h, a5, [k1, &k[0], &k[1], &k[2]], &mut yt);
+        combination::<N, 4, AVX>(Some(y), h, a5, [k1, &k[0], &k[1], &k[2]], &mut yt);
         sys.rhs_stage(3, times[3], &yt, &mut k[3]);
         let a6 = [A61, A62, A63, A64, A65];
-        stage_state::<N, 5, AVX>(y, h, a6, [k1, &k[0], &k[1], &k[2], &k[3]], &mut yt);
+        combination::<N, 5, AVX>(Some(y), h, a6, [k1, &k[0], &k[1], &k[2], &k[3]], &mut yt);
         sys.rhs_stage(4, times[4], &yt, &mut k[4]);
         let a7 = [A71, A73, A74, A75, A76];
-        stage_state::<N, 5, AVX>(y, h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
+        combination::<N, 5, AVX>(Some(y), h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
         sys.rhs_stage(5, times[5], y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
-        self.error_norm(h)
+        self.error_norm::<AVX>(h)
     }
 
     /// Scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in the scratch space, each
     /// component scaled by atol + rtol·max(|y|, |y_new|) (Hairer's norm).
     #[inline(always)]
-    fn error_norm(&self, h: f64) -> f64 {
+    fn error_norm<const AVX: bool>(&self, h: f64) -> f64 {
         let (y, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
+        let mut err = [0.0; N];
+        let weights = [E1, E3, E4, E5, E6, E7];
+        combination::<N, 6, AVX>(
+            None,
+            h,
+            weights,
+            [k1, &k[1], &k[2], &k[3], &k[4], &k[5]],
+            &mut err,
+        );
         let mut ratio = [0.0; N];
         for i in 0..N {
-            let e = h
-                * (E1 * k1[i]
-                    + E3 * k[1][i]
-                    + E4 * k[2][i]
-                    + E5 * k[3][i]
-                    + E6 * k[4][i]
-                    + E7 * k[5][i]);
+            let e = err[i];
             // A plain comparison rather than f64::max (whose NaN rule costs a blend per
             // component); a NaN here makes the error NaN anyway through e.
             let (a, b) = (y[i].abs(), y_new[i].abs());
