@@ -23,7 +23,9 @@ use crate::model::{ModelKind, Simulation, Values};
 use serde::{Deserialize, Serialize};
 
 pub const MAGIC: [u8; 8] = *b"BRGFMUST";
-pub const FORMAT_VERSION: u16 = 1;
+/// 2: the balls are stored in quads of four (was: pairs), so a version-1 payload would decode
+/// into the wrong fields; it is refused instead.
+pub const FORMAT_VERSION: u16 = 2;
 pub const HEADER_LEN: usize = 32;
 
 /// What fmi2SetupExperiment set.
