@@ -121,6 +121,8 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
     k: [&[f64; N]; M],
     out: &mut [f64; N],
 ) {
+    // Only the AVX branch advances it; other targets have no such branch.
+    #[allow(unused_mut)]
     let mut done = 0;
     #[cfg(target_arch = "x86_64")]
     if AVX {
