@@ -17,6 +17,7 @@ pub mod atomic_file;
 pub mod bearing;
 pub mod case_study;
 pub mod cli;
+pub mod cpu;
 pub mod fmi2;
 pub mod model;
 pub mod solver;

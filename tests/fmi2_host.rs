@@ -565,14 +565,7 @@ fn the_instance_follows_the_hosts_clock_at_hour_nine() {
     let api = api();
     let h = Host::new(&api, ModelKind::RollingBearing, "hour-nine");
     let start = 9.0 * 3600.0;
-    unsafe {
-        assert_eq!(
-            (api.fmi2SetupExperiment)(h.c, fmi2False, 0.0, start, fmi2False, 0.0),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
-        assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
-    }
+    h.initialize_at(start, None);
     let mut running_sum = start;
     let mut drifted = false;
     for k in 0..2000u32 {
@@ -610,14 +603,7 @@ fn tolerances_below_double_precision_are_raised_not_a_hang() {
     for kind in ModelKind::ALL {
         let run = |tol: f64| {
             let h = Host::new(&api, kind, "tight");
-            unsafe {
-                assert_eq!(
-                    (api.fmi2SetupExperiment)(h.c, fmi2True, tol, 0.0, fmi2False, 0.0),
-                    fmi2Status::fmi2OK
-                );
-                assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
-                assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
-            }
+            h.initialize_at(0.0, Some(tol));
             (0..4)
                 .flat_map(|k| {
                     let (t, dt) = grid_step(k);
@@ -672,14 +658,7 @@ fn a_run_far_out_in_time_fails_its_step_promptly_instead_of_running_forever() {
     let h = Host::new(&api, ModelKind::RollingBearing, "far-out");
     assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
     let t0 = 1e12;
-    unsafe {
-        assert_eq!(
-            (api.fmi2SetupExperiment)(h.c, fmi2False, 0.0, t0, fmi2False, 0.0),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!((api.fmi2EnterInitializationMode)(h.c), fmi2Status::fmi2OK);
-        assert_eq!((api.fmi2ExitInitializationMode)(h.c), fmi2Status::fmi2OK);
-    }
+    h.initialize_at(t0, None);
     let start = std::time::Instant::now();
     let mut status = fmi2Status::fmi2OK;
     let mut t = t0;

@@ -263,11 +263,9 @@ impl<'a> ContactModel<'a> {
         let sum = if path {
             ForceSum::BallPath
         } else if law.exponent == 1.5 {
-            #[cfg(target_arch = "x86_64")]
-            let avx = std::arch::is_x86_feature_detected!("avx");
-            #[cfg(not(target_arch = "x86_64"))]
-            let avx = false;
-            ForceSum::Hertz { avx }
+            ForceSum::Hertz {
+                avx: crate::cpu::has_avx(),
+            }
         } else {
             ForceSum::Law
         };

@@ -96,10 +96,7 @@ impl<'a> Rhs<'a> {
             drive,
             inv_mass,
             contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
-            #[cfg(target_arch = "x86_64")]
-            avx: std::arch::is_x86_feature_detected!("avx"),
-            #[cfg(not(target_arch = "x86_64"))]
-            avx: false,
+            avx: crate::cpu::has_avx(),
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }

@@ -40,29 +40,20 @@ impl Lanes2 {
         }
     }
 
-    /// Adds two balls (`half` 0: the quad's lower two, 1: its upper two):
-    /// δ = u cos + v sin − g − depth, q = max(δ, 0)^{3/2}.
+    /// Adds two balls: q = max(δ, 0)^{3/2} along their directions.
     #[inline(always)]
-    fn add<const STATS: bool>(&mut self, p: &BallQuad, half: usize, l: Load2) {
-        // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads of two f64 inside the
-        // quad's [f64; 4] fields (half ≤ 1).
+    fn add<const STATS: bool>(&mut self, b: TwoBalls) {
+        // SAFETY: SSE2 is part of the x86-64 baseline.
         unsafe {
-            let c = _mm_loadu_pd(p.cos.as_ptr().add(2 * half));
-            let s = _mm_loadu_pd(p.sin.as_ptr().add(2 * half));
-            let depth = _mm_loadu_pd(p.depth.as_ptr().add(2 * half));
             let zero = _mm_setzero_pd();
-            let delta = _mm_sub_pd(
-                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(l.u, c), _mm_mul_pd(l.v, s)), l.g),
-                depth,
-            );
-            let d = _mm_max_pd(delta, zero);
+            let d = _mm_max_pd(b.delta, zero);
             let q = _mm_mul_pd(d, _mm_sqrt_pd(d));
-            self.fu = _mm_add_pd(self.fu, _mm_mul_pd(q, c));
-            self.fv = _mm_add_pd(self.fv, _mm_mul_pd(q, s));
+            self.fu = _mm_add_pd(self.fu, _mm_mul_pd(q, b.cos));
+            self.fv = _mm_add_pd(self.fv, _mm_mul_pd(q, b.sin));
             if STATS {
                 let one = _mm_set1_pd(1.0);
                 self.max_q = _mm_max_pd(self.max_q, q);
-                let touching = _mm_and_pd(_mm_cmpgt_pd(delta, zero), one);
+                let touching = _mm_and_pd(_mm_cmpgt_pd(b.delta, zero), one);
                 self.loaded = _mm_add_pd(self.loaded, touching);
             }
         }
@@ -121,23 +112,28 @@ pub(super) fn hertz_sum_quads<const STATS: bool>(
     }
 }
 
-/// Whether any of the quad's four balls has δ > 0 (computed as the sums do).
+/// Two balls of a quad (`half` 0: its lower two, 1: its upper two): directions and
+/// δ = u cos + v sin − g − depth.
+#[derive(Clone, Copy)]
+struct TwoBalls {
+    cos: __m128d,
+    sin: __m128d,
+    delta: __m128d,
+}
+
 #[inline(always)]
-fn quad_touches_sse2(p: &BallQuad, l: Load2) -> bool {
-    // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads inside the quad's fields.
+fn two_balls(p: &BallQuad, half: usize, l: Load2) -> TwoBalls {
+    // SAFETY: SSE2 is part of the x86-64 baseline; unaligned loads of two f64 inside the
+    // quad's [f64; 4] fields (half ≤ 1).
     unsafe {
-        let zero = _mm_setzero_pd();
-        let half = |k: usize| {
-            let c = _mm_loadu_pd(p.cos.as_ptr().add(2 * k));
-            let s = _mm_loadu_pd(p.sin.as_ptr().add(2 * k));
-            let depth = _mm_loadu_pd(p.depth.as_ptr().add(2 * k));
-            let delta = _mm_sub_pd(
-                _mm_sub_pd(_mm_add_pd(_mm_mul_pd(l.u, c), _mm_mul_pd(l.v, s)), l.g),
-                depth,
-            );
-            _mm_cmpgt_pd(delta, zero)
-        };
-        _mm_movemask_pd(_mm_or_pd(half(0), half(1))) != 0
+        let cos = _mm_loadu_pd(p.cos.as_ptr().add(2 * half));
+        let sin = _mm_loadu_pd(p.sin.as_ptr().add(2 * half));
+        let depth = _mm_loadu_pd(p.depth.as_ptr().add(2 * half));
+        let delta = _mm_sub_pd(
+            _mm_sub_pd(_mm_add_pd(_mm_mul_pd(l.u, cos), _mm_mul_pd(l.v, sin)), l.g),
+            depth,
+        );
+        TwoBalls { cos, sin, delta }
     }
 }
 
@@ -146,9 +142,18 @@ fn hertz_sum_sse2<const STATS: bool>(quads: &[BallQuad], u: f64, v: f64, g: f64)
     let l = broadcast(u, v, g);
     let (mut lower, mut upper) = (Lanes2::zero(), Lanes2::zero());
     for q in quads {
-        if quad_touches_sse2(q, l) {
-            lower.add::<STATS>(q, 0, l);
-            upper.add::<STATS>(q, 1, l);
+        let (lo, hi) = (two_balls(q, 0, l), two_balls(q, 1, l));
+        // SAFETY: SSE2 is part of the x86-64 baseline.
+        let touching = unsafe {
+            let zero = _mm_setzero_pd();
+            _mm_movemask_pd(_mm_or_pd(
+                _mm_cmpgt_pd(lo.delta, zero),
+                _mm_cmpgt_pd(hi.delta, zero),
+            ))
+        };
+        if touching != 0 {
+            lower.add::<STATS>(lo);
+            upper.add::<STATS>(hi);
         }
     }
     lower.finish(upper)

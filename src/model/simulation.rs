@@ -94,6 +94,10 @@ pub struct Simulation {
     limits: Limits,
 }
 
+/// The smallest number of events (spall edges, slip redraws) one communication step may hold
+/// before it fails; see `Simulation::do_step`.
+const EVENT_LIMIT_FLOOR: u64 = 100_000;
+
 /// Rebase the angle reference every this many shaft turns (keeps θ(t_ref) + ω·Δt precise).
 const REBASE_TURNS: f64 = 64.0;
 
@@ -400,8 +404,8 @@ impl Simulation {
         let mut events = 0u64;
         while self.integrator_time() < t1 {
             events += 1;
-            if events > 100_000 {
-                let max_events = 100_000 + (step_size * 1e6).min(1e15) as u64;
+            if events > EVENT_LIMIT_FLOOR {
+                let max_events = EVENT_LIMIT_FLOOR + (step_size * 1e6).min(1e15) as u64;
                 if events > max_events {
                     return Err(StepError::Failed(format!(
                         "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
@@ -471,7 +475,7 @@ impl Simulation {
     /// Outputs at the communication time for these inputs.
     pub fn outputs(&self, inputs: &Inputs) -> Outputs {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
+        if crate::cpu::has_avx() {
             // SAFETY: the CPU has AVX (checked just above).
             return unsafe { self.outputs_avx(inputs) };
         }

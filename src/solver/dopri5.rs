@@ -308,7 +308,7 @@ impl<const N: usize> Dopri5<N> {
         t_stop: f64,
     ) -> Result<(), StepFailure> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
+        if crate::cpu::has_avx() {
             // SAFETY: the CPU has AVX (checked just above).
             return unsafe { self.advance_avx(sys, t_target, t_stop) };
         }

@@ -303,7 +303,23 @@ impl<'a> Host<'a> {
     }
 
     pub fn initialize(&self) {
-        assert_eq!(self.setup(None), fmi2Status::fmi2OK);
+        self.initialize_at(0.0, None);
+    }
+
+    /// fmi2SetupExperiment from `start` (with the host's `tolerance`, if any), then through
+    /// initialization mode.
+    pub fn initialize_at(&self, start: f64, tolerance: Option<f64>) {
+        let status = unsafe {
+            (self.api.fmi2SetupExperiment)(
+                self.c,
+                tolerance.is_some() as i32,
+                tolerance.unwrap_or(0.0),
+                start,
+                fmi2False,
+                0.0,
+            )
+        };
+        assert_eq!(status, fmi2Status::fmi2OK);
         assert_eq!(
             unsafe { (self.api.fmi2EnterInitializationMode)(self.c) },
             fmi2Status::fmi2OK
