@@ -1,6 +1,8 @@
 //! Speed of the physics core: simulated seconds per CPU second for the chapter's cases at the
 //! default tolerance, RHS evaluations per simulated second, and the cost of one right-hand side
-//! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run.
+//! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run. The host
+//! records the sensor at every communication point (the outputs group `MOTION`: what an FMU
+//! host reading `sensor.ay` makes the FMU compute); `OR3 all` reads every output.
 //!
 //! Baseline in the same run: the independent SciPy implementation of the same model
 //! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
@@ -10,7 +12,7 @@
 //! measurement, e.g. under callgrind: `valgrind --tool=callgrind target/release/deps/simulate-* --quick OR3`).
 
 use bearing_fmu::model::cases;
-use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
+use bearing_fmu::model::{Inputs, ModelKind, OutputGroups, Outputs, Params, Simulation};
 
 fn cpu_seconds() -> f64 {
     let mut ts = libc::timespec {
@@ -50,16 +52,19 @@ fn params(case: &str) -> Params {
     p
 }
 
-/// One simulated second at 51.2 kHz communication, outputs read at every step as a host would.
-fn run_once(p: &Params) -> (f64, u64, u64, u64) {
+/// One simulated second at 51.2 kHz communication, the outputs of `groups` computed at every
+/// step as a host reading them would (the FMU computes only the groups a host reads).
+fn run_once(p: &Params, groups: OutputGroups) -> (f64, u64, u64, u64) {
     let inputs = Inputs::default();
     let start = cpu_seconds();
     let mut sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
     let h = 1.0 / 51200.0;
     let mut acc = 0.0;
+    let mut out = Outputs::default();
     for _ in 0..51200 {
         sim.do_step(&inputs, h).unwrap();
-        acc += sim.outputs(&inputs).sensor_ay;
+        sim.update_outputs(&inputs, groups, &mut out);
+        acc += out.sensor_ay + out.contact_fy;
     }
     let cpu = cpu_seconds() - start;
     std::hint::black_box(acc);
@@ -130,7 +135,15 @@ fn main() {
         .skip(1)
         .filter(|a| !a.starts_with("--"))
         .collect();
-    for case in ["healthy", "OR3", "IR3", "BALL"] {
+    // The sensor recorded, as the target asks; OR3 again with every output read.
+    let runs = [
+        ("healthy", "healthy", OutputGroups::MOTION),
+        ("OR3", "OR3", OutputGroups::MOTION),
+        ("IR3", "IR3", OutputGroups::MOTION),
+        ("BALL", "BALL", OutputGroups::MOTION),
+        ("OR3 all", "OR3", OutputGroups::ALL),
+    ];
+    for (label, case, groups) in runs {
         if !only.is_empty() && !only.iter().any(|o| o == case) {
             continue;
         }
@@ -140,7 +153,7 @@ fn main() {
         // Not with --quick: one repetition is for profilers (callgrind would count the loop).
         let clock_before = if quick { None } else { reference_clock_hz() };
         for _ in 0..reps {
-            let (cpu, e, a, r) = run_once(&p);
+            let (cpu, e, a, r) = run_once(&p, groups);
             best = best.min(cpu);
             stats = (e, a, r);
         }
@@ -148,7 +161,7 @@ fn main() {
             .and_then(|a| reference_clock_hz().map(|b| (a, b)))
             .map(|(a, b)| 0.5 * (a + b));
         println!(
-            "{case:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1} {:>9} {:>9}",
+            "{label:<8} {:>10.2} {:>12.0} {:>12} {:>10} {:>10} {:>10.1} {:>9} {:>9}",
             best * 1e3,
             1.0 / best,
             stats.0,
@@ -158,7 +171,7 @@ fn main() {
             clock.map_or("-".into(), |c| format!("{:.2}", c * 1e-9)),
             clock.map_or("-".into(), |c| format!("{:.1}", best * c * 1e-6)),
         );
-        if case == "OR3" {
+        if label == "OR3" {
             or3_best = best;
         }
     }

@@ -506,6 +506,42 @@ fn bearing_element_directional_derivatives_match_finite_differences() {
 }
 
 #[test]
+fn outputs_read_one_at_a_time_equal_outputs_read_together() {
+    // The FMU computes an output group (motion, contact, cage, settings) when one of its
+    // variables is first read after a step: a group read late, or after steps where only the
+    // sensor was read, must still be that of the current state.
+    let api = api();
+    let together = Host::new(&api, ModelKind::RollingBearing, "together");
+    let apart = Host::new(&api, ModelKind::RollingBearing, "apart");
+    for h in [&together, &apart] {
+        assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
+        h.initialize();
+    }
+    let names: Vec<&str> = variables::model_variables(ModelKind::RollingBearing)
+        .filter(|v| v.is_real() && v.causality == variables::Causality::Output)
+        .map(|v| v.name)
+        .collect();
+    for k in 0..120 {
+        let (t, dt) = grid_step(k);
+        assert_eq!(together.step(t, dt), fmi2Status::fmi2OK);
+        assert_eq!(apart.step(t, dt), fmi2Status::fmi2OK);
+        if k % 3 != 2 {
+            // only the sensor, as a host recording vibration does
+            let ay = apart.get_real(&["sensor.ay"])[0];
+            assert_eq!(ay.to_bits(), together.get_real(&["sensor.ay"])[0].to_bits());
+            continue;
+        }
+        let all = together.get_real(&names);
+        // one name per call, starting at a different name each time
+        for i in 0..names.len() {
+            let j = (i + k as usize) % names.len();
+            let got = apart.get_real(&[names[j]])[0];
+            assert_eq!(got.to_bits(), all[j].to_bits(), "{} at step {k}", names[j]);
+        }
+    }
+}
+
+#[test]
 fn two_instances_are_independent() {
     let api = api();
     let a = Host::new(&api, ModelKind::RollingBearing, "a");

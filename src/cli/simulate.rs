@@ -5,7 +5,7 @@ use crate::atomic_file::{AtomicFile, write_f64};
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
-use crate::model::{Inputs, Simulation};
+use crate::model::{Inputs, OutputGroups, Simulation};
 use clap::Args as ClapArgs;
 use std::io::Write;
 use std::path::PathBuf;
@@ -150,9 +150,12 @@ pub fn run(args: Args) -> CliResult {
     let progress = progress_bar(total, args.quiet || spec.duration_s <= 1.0);
     let mut buf = ryu::Buffer::new();
     let mut values = spec.values.clone();
+    let groups = columns
+        .iter()
+        .fold(OutputGroups::NONE, |g, c| g.union(c.needs));
     spec.run(|k, t, sim: &Simulation, inputs: &Inputs| {
         let w = file.writer();
-        values.outputs = sim.outputs(inputs);
+        sim.update_outputs(inputs, groups, &mut values.outputs);
         write_f64(w, t, &mut buf).map_err(io_err)?;
         for c in &columns {
             w.write_all(b",").map_err(io_err)?;

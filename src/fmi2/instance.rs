@@ -7,7 +7,7 @@ use super::machine::{Function, ModelState};
 use super::state::{self, Experiment, Snapshot};
 use super::types::fmi2Status;
 use crate::model::variables::{self, Access, Causality, Variability, Variable};
-use crate::model::{ModelKind, Simulation, StepError, Values};
+use crate::model::{ModelKind, OutputGroups, Simulation, StepError, Values};
 use std::collections::HashSet;
 
 /// Why a call failed.
@@ -51,8 +51,9 @@ pub struct Instance {
     /// From fmi2ExitInitializationMode on; in InitializationMode built on demand (outputs and
     /// calculated parameters may be read there) and dropped again by every set.
     simulation: Option<Simulation>,
-    /// `values.outputs` holds the outputs of the current simulation state and inputs.
-    outputs_valid: bool,
+    /// The groups of `values.outputs` that hold the outputs of the current simulation state
+    /// and inputs (each group is computed when one of its variables is first read).
+    fresh_outputs: OutputGroups,
     /// Addresses of the FMU states this instance created and has not freed.
     pub fmu_states: HashSet<usize>,
 }
@@ -67,7 +68,7 @@ impl Instance {
             values: Values::default(),
             experiment: Experiment::default(),
             simulation: None,
-            outputs_valid: false,
+            fresh_outputs: OutputGroups::NONE,
             fmu_states: HashSet::new(),
         }
     }
@@ -147,7 +148,7 @@ impl Instance {
                 return reject("no simulation: initialization did not complete");
             }
             let sim = self.build_simulation().map_err(Fail::Reject)?;
-            self.outputs_valid = false;
+            self.fresh_outputs = OutputGroups::NONE;
             return Ok(self.simulation.insert(sim));
         }
         self.simulation
@@ -162,12 +163,12 @@ impl Instance {
                 Err(e) => return Err(Fail::Error(format!("invalid parameters: {e}"))),
             }
         }
-        self.outputs_valid = false;
+        self.fresh_outputs = OutputGroups::NONE;
         self.state = ModelState::StepComplete;
-        if let Ok(outputs) = self.refresh_outputs() {
+        if self.refresh_outputs(OutputGroups::SETTINGS).is_ok() {
             self.log_info(&format!(
                 "initialized at t = {}: contact.stiffness_used = {}",
-                self.experiment.start_time, outputs.contact_stiffness_used
+                self.experiment.start_time, self.values.outputs.contact_stiffness_used
             ));
         }
         Ok(())
@@ -182,7 +183,7 @@ impl Instance {
         self.values = Values::default();
         self.experiment = Experiment::default();
         self.simulation = None;
-        self.outputs_valid = false;
+        self.fresh_outputs = OutputGroups::NONE;
         self.state = ModelState::Instantiated;
         self.log_info("reset to the state after fmi2Instantiate");
         Ok(())
@@ -190,14 +191,20 @@ impl Instance {
 
     // ----- values ----------------------------------------------------------------------------
 
-    fn refresh_outputs(&mut self) -> Result<crate::model::Outputs, Fail> {
-        if !self.outputs_valid {
-            let inputs = self.values.inputs;
-            let outputs = self.ensure_simulation()?.outputs(&inputs);
-            self.values.outputs = outputs;
-            self.outputs_valid = true;
+    /// Brings the output groups `groups` of `values.outputs` up to date.
+    fn refresh_outputs(&mut self, groups: OutputGroups) -> Outcome {
+        if groups.minus(self.fresh_outputs).is_empty() {
+            return Ok(());
         }
-        Ok(self.values.outputs)
+        let inputs = self.values.inputs;
+        let mut outputs = self.values.outputs;
+        // All of `groups`, not only the stale ones: a simulation built just now by
+        // ensure_simulation makes every group stale.
+        self.ensure_simulation()?
+            .update_outputs(&inputs, groups, &mut outputs);
+        self.values.outputs = outputs;
+        self.fresh_outputs = self.fresh_outputs.union(groups);
+        Ok(())
     }
 
     fn variable(
@@ -228,17 +235,12 @@ impl Instance {
         type_name: &str,
         getter: fn(&Access) -> Option<Getter<T>>,
     ) -> Outcome {
-        let mut reads_outputs = false;
+        let mut needs = OutputGroups::NONE;
         for &vr in vrs {
             let v = self.variable(vr, type_name, |v| getter(&v.access).is_some())?;
-            reads_outputs |= matches!(
-                v.causality,
-                Causality::Output | Causality::CalculatedParameter
-            );
+            needs = needs.union(v.needs);
         }
-        if reads_outputs {
-            self.refresh_outputs()?;
-        }
+        self.refresh_outputs(needs)?;
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             if let Some(get) = lookup(self.kind, vr).and_then(|v| getter(&v.access)) {
                 *slot = get(&self.values);
@@ -300,7 +302,7 @@ impl Instance {
             // parameters and initial inputs decide the static equilibrium: rebuild on demand
             self.simulation = None;
         }
-        self.outputs_valid = false;
+        self.fresh_outputs = OutputGroups::NONE;
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
@@ -371,7 +373,7 @@ impl Instance {
                 ));
             }
         }
-        self.outputs_valid = false;
+        self.fresh_outputs = OutputGroups::NONE;
         sim.align_time(current);
         match sim.do_step(&self.values.inputs, h) {
             Ok(()) => Ok(()),
@@ -465,7 +467,7 @@ impl Instance {
         self.values = snapshot.values.clone();
         self.experiment = snapshot.experiment;
         self.simulation = snapshot.simulation.clone();
-        self.outputs_valid = false;
+        self.fresh_outputs = OutputGroups::NONE;
     }
 
     pub fn serialize(&self, snapshot: &Snapshot) -> Result<Vec<u8>, Fail> {

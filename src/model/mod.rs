@@ -9,6 +9,6 @@ pub mod validity;
 pub mod variables;
 
 pub use config::ModelError;
-pub use params::{Inputs, Outputs, Params};
+pub use params::{Inputs, OutputGroups, Outputs, Params};
 pub use simulation::{Simulation, StepError};
 pub use variables::{ModelKind, Values};

@@ -133,6 +133,42 @@ impl Default for Inputs {
     }
 }
 
+/// Groups of outputs that cost their own work at a communication point, so that a host
+/// reading only the sensor does not pay for a contact evaluation it never reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct OutputGroups(u8);
+
+impl OutputGroups {
+    pub const NONE: OutputGroups = OutputGroups(0);
+    /// Body positions and the sensor accelerations: the interpolated state.
+    pub const MOTION: OutputGroups = OutputGroups(1);
+    /// Contact and journal forces, ball-load statistics: the interpolated state and a sum over
+    /// the balls.
+    pub const CONTACT: OutputGroups = OutputGroups(2);
+    /// The cage angle, wrapped into [0, 2π).
+    pub const CAGE: OutputGroups = OutputGroups(4);
+    /// Characteristic frequencies and the contact stiffness in use: inputs and parameters only.
+    pub const SETTINGS: OutputGroups = OutputGroups(8);
+    pub const ALL: OutputGroups = OutputGroups(15);
+
+    pub const fn union(self, other: OutputGroups) -> OutputGroups {
+        OutputGroups(self.0 | other.0)
+    }
+
+    /// The groups of `self` not in `other`.
+    pub const fn minus(self, other: OutputGroups) -> OutputGroups {
+        OutputGroups(self.0 & !other.0)
+    }
+
+    pub const fn intersects(self, other: OutputGroups) -> bool {
+        self.0 & other.0 != 0
+    }
+
+    pub const fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+}
+
 /// Everything the models report (SI units; frequencies in Hz).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {

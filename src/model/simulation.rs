@@ -3,7 +3,7 @@
 //! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
 
 use super::config::{Config, ModelError};
-use super::params::{Inputs, Outputs, Params};
+use super::params::{Inputs, OutputGroups, Outputs, Params};
 use super::validity::Limits;
 use super::variables::ModelKind;
 use crate::bearing::contact::{BallSet, ContactModel};
@@ -472,14 +472,22 @@ impl Simulation {
         )
     }
 
-    /// Outputs at the communication time for these inputs.
+    /// All outputs at the communication time for these inputs.
     pub fn outputs(&self, inputs: &Inputs) -> Outputs {
+        let mut out = Outputs::default();
+        self.update_outputs(inputs, OutputGroups::ALL, &mut out);
+        out
+    }
+
+    /// Writes the outputs of `groups` at the communication time into `out`, leaving the other
+    /// fields as they are: a host that reads only the sensor skips the contact evaluation.
+    pub fn update_outputs(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
         #[cfg(target_arch = "x86_64")]
         if crate::cpu::has_avx() {
             // SAFETY: the CPU has AVX (checked just above).
-            return unsafe { self.outputs_avx(inputs) };
+            return unsafe { self.update_outputs_avx(inputs, groups, out) };
         }
-        self.outputs_body(inputs)
+        self.update_outputs_body(inputs, groups, out)
     }
 
     /// The outputs compiled for AVX: the interpolation and the Hertz sum run four states or
@@ -487,41 +495,49 @@ impl Simulation {
     /// operations only, as in the integrator).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    unsafe fn outputs_avx(&self, inputs: &Inputs) -> Outputs {
-        self.outputs_body(inputs)
+    unsafe fn update_outputs_avx(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
+        self.update_outputs_body(inputs, groups, out)
     }
 
     #[inline(always)]
-    fn outputs_body(&self, inputs: &Inputs) -> Outputs {
-        let (pos, vel) = self.bodies(inputs);
-        let c = self
-            .contact()
-            .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
-        let (ax, ay) =
-            resonator_acceleration(&self.structure.resonator, pos[1], pos[2], vel[1], vel[2]);
-        let shaft_hz = inputs.shaft_speed_rad_s / TAU;
-        let f = &self.defect_per_hz;
-        Outputs {
-            inner_x: pos[0].0,
-            inner_y: pos[0].1,
-            outer_x: pos[1].0,
-            outer_y: pos[1].1,
-            resonator_x: pos[2].0,
-            resonator_y: pos[2].1,
-            sensor_ax: ax + self.noise.ax,
-            sensor_ay: ay + self.noise.ay,
-            contact_fx: c.fx,
-            contact_fy: c.fy,
-            max_ball_load: c.max_ball_load,
-            loaded_balls: c.loaded_balls as i32,
-            cage_angle: self.kin.cage_wrapped(self.time),
-            ftf_hz: f.ftf * shaft_hz,
-            bpfo_hz: f.bpfo * shaft_hz,
-            bpfi_hz: f.bpfi * shaft_hz,
-            bsf_hz: f.bsf * shaft_hz,
-            journal_fx: -c.fx,
-            journal_fy: -c.fy,
-            contact_stiffness_used: self.structure.law.stiffness,
+    fn update_outputs_body(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
+        if groups.intersects(OutputGroups::MOTION.union(OutputGroups::CONTACT)) {
+            let (pos, vel) = self.bodies(inputs);
+            if groups.intersects(OutputGroups::MOTION) {
+                let (ax, ay) = resonator_acceleration(
+                    &self.structure.resonator,
+                    pos[1],
+                    pos[2],
+                    vel[1],
+                    vel[2],
+                );
+                (out.inner_x, out.inner_y) = pos[0];
+                (out.outer_x, out.outer_y) = pos[1];
+                (out.resonator_x, out.resonator_y) = pos[2];
+                out.sensor_ax = ax + self.noise.ax;
+                out.sensor_ay = ay + self.noise.ay;
+            }
+            if groups.intersects(OutputGroups::CONTACT) {
+                let c = self
+                    .contact()
+                    .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+                (out.contact_fx, out.contact_fy) = (c.fx, c.fy);
+                (out.journal_fx, out.journal_fy) = (-c.fx, -c.fy);
+                out.max_ball_load = c.max_ball_load;
+                out.loaded_balls = c.loaded_balls as i32;
+            }
+        }
+        if groups.intersects(OutputGroups::CAGE) {
+            out.cage_angle = self.kin.cage_wrapped(self.time);
+        }
+        if groups.intersects(OutputGroups::SETTINGS) {
+            let shaft_hz = inputs.shaft_speed_rad_s / TAU;
+            let f = &self.defect_per_hz;
+            out.ftf_hz = f.ftf * shaft_hz;
+            out.bpfo_hz = f.bpfo * shaft_hz;
+            out.bpfi_hz = f.bpfi * shaft_hz;
+            out.bsf_hz = f.bsf * shaft_hz;
+            out.contact_stiffness_used = self.structure.law.stiffness;
         }
     }
 

@@ -2,7 +2,7 @@
 //! description and accessor, written once. The FMI model description, the get/set dispatch, the
 //! CLI's `--set`, the documentation page and the tests are all derived from it.
 
-use super::params::{Inputs, Outputs, Params};
+use super::params::{Inputs, OutputGroups, Outputs, Params};
 
 /// Which of the two models a variable belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -158,6 +158,9 @@ pub struct Variable {
     pub valid: &'static str,
     pub models: Models,
     pub feedthrough: Feedthrough,
+    /// The output groups a read of this variable needs computed (none for parameters and
+    /// inputs).
+    pub needs: OutputGroups,
     pub access: Access,
 }
 
@@ -191,7 +194,7 @@ macro_rules! real_param {
         Variable {
             name: $name, value_reference: $vr, causality: Causality::Parameter, variability: Variability::Fixed,
             unit: $unit, display_unit: None, enum_type: None, description: $desc, valid: $valid, models: $models,
-            feedthrough: Feedthrough::None,
+            feedthrough: Feedthrough::None, needs: OutputGroups::NONE,
             access: Access::Real { get: |v| v.params.$($field)+, set: Some(|v, x| v.params.$($field)+ = x) },
         }
     };
@@ -202,7 +205,7 @@ macro_rules! int_param {
         Variable {
             name: $name, value_reference: $vr, causality: Causality::Parameter, variability: Variability::Fixed,
             unit: None, display_unit: None, enum_type: $enum, description: $desc, valid: $valid, models: Models::Both,
-            feedthrough: Feedthrough::None,
+            feedthrough: Feedthrough::None, needs: OutputGroups::NONE,
             access: Access::Integer { get: |v| v.params.$($field)+, set: Some(|v, x| v.params.$($field)+ = x) },
         }
     };
@@ -222,6 +225,7 @@ macro_rules! real_input {
             valid: $valid,
             models: $models,
             feedthrough: Feedthrough::None,
+            needs: OutputGroups::NONE,
             access: Access::Real {
                 get: |v| v.inputs.$field,
                 set: Some(|v, x| v.inputs.$field = x),
@@ -231,7 +235,7 @@ macro_rules! real_input {
 }
 
 macro_rules! real_output {
-    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $models:expr, $feed:expr, $field:ident) => {
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $models:expr, $feed:expr, $needs:expr, $field:ident) => {
         Variable {
             name: $name,
             value_reference: $vr,
@@ -244,6 +248,7 @@ macro_rules! real_output {
             valid: "",
             models: $models,
             feedthrough: $feed,
+            needs: $needs,
             access: Access::Real {
                 get: |v| v.outputs.$field,
                 set: None,
@@ -586,6 +591,7 @@ pub static VARIABLES: &[Variable] = &[
         valid: "",
         models: BOTH,
         feedthrough: NO_FEED,
+        needs: OutputGroups::SETTINGS,
         access: Access::Real {
             get: |v| v.outputs.contact_stiffness_used,
             set: None,
@@ -661,6 +667,7 @@ pub static VARIABLES: &[Variable] = &[
         "inner race displacement x",
         RIG,
         NO_FEED,
+        OutputGroups::MOTION,
         inner_x
     ),
     real_output!(
@@ -670,6 +677,7 @@ pub static VARIABLES: &[Variable] = &[
         "inner race displacement y",
         RIG,
         NO_FEED,
+        OutputGroups::MOTION,
         inner_y
     ),
     real_output!(
@@ -679,6 +687,7 @@ pub static VARIABLES: &[Variable] = &[
         "outer race (housing) displacement x",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         outer_x
     ),
     real_output!(
@@ -688,6 +697,7 @@ pub static VARIABLES: &[Variable] = &[
         "outer race (housing) displacement y",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         outer_y
     ),
     real_output!(
@@ -697,6 +707,7 @@ pub static VARIABLES: &[Variable] = &[
         "resonator displacement x",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         resonator_x
     ),
     real_output!(
@@ -706,6 +717,7 @@ pub static VARIABLES: &[Variable] = &[
         "resonator displacement y",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         resonator_y
     ),
     real_output!(
@@ -715,6 +727,7 @@ pub static VARIABLES: &[Variable] = &[
         "resonator acceleration x (sensor)",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         sensor_ax
     ),
     real_output!(
@@ -724,6 +737,7 @@ pub static VARIABLES: &[Variable] = &[
         "resonator acceleration y (sensor, the chapter's accelerometer)",
         BOTH,
         NO_FEED,
+        OutputGroups::MOTION,
         sensor_ay
     ),
     real_output!(
@@ -733,6 +747,7 @@ pub static VARIABLES: &[Variable] = &[
         "total force of the balls on the outer race, x",
         BOTH,
         JOURNAL,
+        OutputGroups::CONTACT,
         contact_fx
     ),
     real_output!(
@@ -742,6 +757,7 @@ pub static VARIABLES: &[Variable] = &[
         "total force of the balls on the outer race, y",
         BOTH,
         JOURNAL,
+        OutputGroups::CONTACT,
         contact_fy
     ),
     real_output!(
@@ -751,6 +767,7 @@ pub static VARIABLES: &[Variable] = &[
         "largest ball load",
         BOTH,
         JOURNAL,
+        OutputGroups::CONTACT,
         max_ball_load
     ),
     Variable {
@@ -765,6 +782,7 @@ pub static VARIABLES: &[Variable] = &[
         valid: "",
         models: BOTH,
         feedthrough: JOURNAL,
+        needs: OutputGroups::CONTACT,
         access: Access::Integer {
             get: |v| v.outputs.loaded_balls,
             set: None,
@@ -777,6 +795,7 @@ pub static VARIABLES: &[Variable] = &[
         "cage angle, wrapped to [0, 2 pi)",
         BOTH,
         NO_FEED,
+        OutputGroups::CAGE,
         cage_angle
     ),
     real_output!(
@@ -786,6 +805,7 @@ pub static VARIABLES: &[Variable] = &[
         "fundamental train frequency at the current speed",
         BOTH,
         SPEED,
+        OutputGroups::SETTINGS,
         ftf_hz
     ),
     real_output!(
@@ -795,6 +815,7 @@ pub static VARIABLES: &[Variable] = &[
         "ball pass frequency, outer race, at the current speed",
         BOTH,
         SPEED,
+        OutputGroups::SETTINGS,
         bpfo_hz
     ),
     real_output!(
@@ -804,6 +825,7 @@ pub static VARIABLES: &[Variable] = &[
         "ball pass frequency, inner race, at the current speed",
         BOTH,
         SPEED,
+        OutputGroups::SETTINGS,
         bpfi_hz
     ),
     real_output!(
@@ -813,6 +835,7 @@ pub static VARIABLES: &[Variable] = &[
         "ball spin frequency at the current speed",
         BOTH,
         SPEED,
+        OutputGroups::SETTINGS,
         bsf_hz
     ),
     real_output!(
@@ -822,6 +845,7 @@ pub static VARIABLES: &[Variable] = &[
         "force of the bearing on the journal, x (= -contact.fx)",
         ELEMENT,
         JOURNAL,
+        OutputGroups::CONTACT,
         journal_fx
     ),
     real_output!(
@@ -831,6 +855,7 @@ pub static VARIABLES: &[Variable] = &[
         "force of the bearing on the journal, y (= -contact.fy)",
         ELEMENT,
         JOURNAL,
+        OutputGroups::CONTACT,
         journal_fy
     ),
 ];
@@ -1018,6 +1043,78 @@ mod tests {
                     var.causality,
                     Causality::Output | Causality::CalculatedParameter
                 )),
+            }
+        }
+    }
+
+    #[test]
+    fn only_outputs_and_calculated_parameters_need_output_groups() {
+        for v in VARIABLES {
+            let computed = matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            );
+            assert_eq!(!v.needs.is_empty(), computed, "{}", v.name);
+        }
+    }
+
+    #[test]
+    fn each_output_is_computed_by_the_group_it_needs() {
+        use crate::model::{Inputs, Simulation, cases};
+        let mut params = Params::default();
+        cases::case("OR3").unwrap().apply(&mut params);
+        for kind in ModelKind::ALL {
+            let inputs = Inputs {
+                journal_vx_m_s: 1e-4,
+                ..Inputs::default()
+            };
+            let mut sim = Simulation::new(kind, &params, &inputs, 0.0, None).unwrap();
+            for _ in 0..50 {
+                sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+            }
+            let all = Values {
+                outputs: sim.outputs(&inputs),
+                ..Values::default()
+            };
+            for v in model_variables(kind).filter(|v| !v.needs.is_empty()) {
+                // Every field starts as garbage: a group that does not write this output shows.
+                let mut only = all.clone();
+                only.outputs = Outputs {
+                    loaded_balls: -1,
+                    ..Outputs::default()
+                };
+                let garbage = f64::NAN;
+                let o = &mut only.outputs;
+                for x in [
+                    &mut o.inner_x,
+                    &mut o.inner_y,
+                    &mut o.outer_x,
+                    &mut o.outer_y,
+                    &mut o.resonator_x,
+                    &mut o.resonator_y,
+                    &mut o.sensor_ax,
+                    &mut o.sensor_ay,
+                    &mut o.contact_fx,
+                    &mut o.contact_fy,
+                    &mut o.max_ball_load,
+                    &mut o.cage_angle,
+                    &mut o.ftf_hz,
+                    &mut o.bpfo_hz,
+                    &mut o.bpfi_hz,
+                    &mut o.bsf_hz,
+                    &mut o.journal_fx,
+                    &mut o.journal_fy,
+                    &mut o.contact_stiffness_used,
+                ] {
+                    *x = garbage;
+                }
+                sim.update_outputs(&inputs, v.needs, &mut only.outputs);
+                match v.access {
+                    Access::Real { get, .. } => {
+                        assert_eq!(get(&only).to_bits(), get(&all).to_bits(), "{}", v.name)
+                    }
+                    Access::Integer { get, .. } => assert_eq!(get(&only), get(&all), "{}", v.name),
+                }
             }
         }
     }
