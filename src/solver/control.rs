@@ -24,20 +24,33 @@ const ERR_FLOOR: f64 = 1e-10;
 /// ...and the remembered error, so that one lucky step does not dominate the next.
 pub const ERR_PREV_FLOOR: f64 = 1e-4;
 
-/// h_old / h_new after an accepted step with scaled error `err` (≤ 1), the previous accepted
-/// step's error being `err_prev`.
+/// The error estimate arrives as the mean square of the scaled errors (err²): the square root
+/// that makes it the RMS norm is needed only by the logarithms of the PI controller, so the
+/// common step, accepted with a small error, does not wait for it.
+///
+/// Whether a step with mean square error `err_sq` is accepted, i.e. √err_sq ≤ 1: the square
+/// root is correctly rounded and monotone, and 1 + ε is the largest double whose root rounds
+/// to 1 (√(1 + ε) = 1 + ε/2 − ε²/8, just below the midpoint between 1 and 1 + ε).
 #[inline]
-pub fn accepted_factor(err: f64, err_prev: f64) -> f64 {
-    if err <= SURE_GROWTH_ERR && err_prev >= ERR_PREV_FLOOR {
+pub fn accepts(err_sq: f64) -> bool {
+    err_sq <= 1.0 + f64::EPSILON
+}
+
+/// h_old / h_new after an accepted step with mean square error `err_sq`, the previous accepted
+/// step's RMS error being `err_prev`.
+#[inline]
+pub fn accepted_factor(err_sq: f64, err_prev: f64) -> f64 {
+    if err_sq <= SURE_GROWTH_ERR * SURE_GROWTH_ERR && err_prev >= ERR_PREV_FLOOR {
         return 1.0 / MAX_GROW;
     }
-    pi_factor(err, err_prev)
+    pi_factor(err_sq.sqrt(), err_prev)
 }
 
 /// Below this error the PI factor is the growth bound whatever the previous error (≥ its
 /// floor): α log₂ err − β log₂ err_prev ≤ α log₂ 0.03 + β log₂ 10⁴ = −0.33 < log₂(SAFETY /
 /// MAX_GROW) = −0.29. That is every step at the step cap, so the logarithms are skipped there
-/// and the next step need not wait for them.
+/// and the next step need not wait for them. (The margin also covers the last ulp of the
+/// squared threshold.)
 const SURE_GROWTH_ERR: f64 = 0.03;
 
 /// The PI controller's h_old / h_new.
@@ -47,10 +60,10 @@ fn pi_factor(err: f64, err_prev: f64) -> f64 {
     (exp2(log_fac) * (1.0 / SAFETY)).clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK)
 }
 
-/// h_old / h_new after a rejected step with a finite scaled error `err` (> 1).
+/// h_old / h_new after a rejected step with a finite mean square error `err_sq` (> 1).
 #[inline]
-pub fn rejected_factor(err: f64) -> f64 {
-    (exp2(ALPHA * log2(err)) * (1.0 / SAFETY)).min(1.0 / MAX_SHRINK)
+pub fn rejected_factor(err_sq: f64) -> f64 {
+    (exp2(ALPHA * log2(err_sq.sqrt())) * (1.0 / SAFETY)).min(1.0 / MAX_SHRINK)
 }
 
 /// log₂ x for a positive, normal, finite x: exponent plus 2·atanh series of the mantissa
@@ -103,13 +116,28 @@ mod tests {
 
     #[test]
     fn the_small_error_shortcut_gives_the_controllers_own_factor() {
-        for i in 0..=2_000 {
-            let err = 10f64.powf(-12.0 + i as f64 * 0.012).min(SURE_GROWTH_ERR);
+        let threshold = SURE_GROWTH_ERR * SURE_GROWTH_ERR;
+        // a grid up to the threshold, and the doubles just around it
+        let grid = (0..=2_000).map(|i| 10f64.powf(-24.0 + i as f64 * 0.024).min(threshold));
+        let edge = (0..64u64).map(|k| f64::from_bits(threshold.to_bits() - 32 + k));
+        for err_sq in grid.chain(edge) {
             for j in 0..=40 {
                 let err_prev = 10f64.powf(-4.0 + j as f64 * 0.1);
-                assert_eq!(accepted_factor(err, err_prev), pi_factor(err, err_prev));
+                assert_eq!(
+                    accepted_factor(err_sq, err_prev),
+                    pi_factor(err_sq.sqrt(), err_prev)
+                );
             }
         }
+    }
+
+    #[test]
+    fn a_step_is_accepted_exactly_when_its_rms_error_is_at_most_one() {
+        let one = 1f64.to_bits();
+        for x in (one - 1000..one + 1000).map(f64::from_bits) {
+            assert_eq!(accepts(x), x.sqrt() <= 1.0, "{x:e}");
+        }
+        assert!(accepts(0.0) && !accepts(f64::NAN) && !accepts(f64::INFINITY));
     }
 
     #[test]
@@ -119,11 +147,11 @@ mod tests {
             for err_prev in [1e-4f64, 0.03, 0.7, 1.0] {
                 let exact = (err.max(ERR_FLOOR).powf(ALPHA) / err_prev.powf(BETA) / SAFETY)
                     .clamp(1.0 / MAX_GROW, 1.0 / MAX_SHRINK);
-                assert!((accepted_factor(err, err_prev) / exact - 1.0).abs() < 1e-7);
+                assert!((accepted_factor(err * err, err_prev) / exact - 1.0).abs() < 1e-7);
             }
             let big = 1.0 + err * 1e6;
             let exact = (big.powf(ALPHA) / SAFETY).min(1.0 / MAX_SHRINK);
-            assert!((rejected_factor(big) / exact - 1.0).abs() < 1e-7);
+            assert!((rejected_factor(big * big) / exact - 1.0).abs() < 1e-7);
         }
     }
 }

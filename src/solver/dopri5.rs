@@ -7,7 +7,7 @@
 // Index loops over the stages read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
-use super::control::{ERR_PREV_FLOOR, MAX_SHRINK, accepted_factor, rejected_factor};
+use super::control::{ERR_PREV_FLOOR, MAX_SHRINK, accepted_factor, accepts, rejected_factor};
 use super::{System, array_serde};
 use serde::{Deserialize, Serialize};
 
@@ -375,8 +375,8 @@ impl<const N: usize> Dopri5<N> {
             if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(self.max_step) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
-            let err = self.try_step::<S, AVX>(sys, h);
-            if !err.is_finite() {
+            let err_sq = self.try_step::<S, AVX>(sys, h);
+            if !err_sq.is_finite() {
                 // A non-finite stage: shrink hard; a finite state can still be reached.
                 if !self.scratch.y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
                     return Err(StepFailure::NonFinite { t: self.t });
@@ -384,15 +384,15 @@ impl<const N: usize> Dopri5<N> {
                 self.h = h * MAX_SHRINK;
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
-            } else if err <= 1.0 {
+            } else if accepts(err_sq) {
                 self.accept::<AVX>(h, clipped && h == remaining, t_stop);
-                let h_new = h / accepted_factor(err, self.err_prev);
-                self.err_prev = err.max(ERR_PREV_FLOOR);
+                let h_new = h / accepted_factor(err_sq, self.err_prev);
+                self.err_prev = err_sq.sqrt().max(ERR_PREV_FLOOR);
                 // A step shortened to meet a stop says nothing against the longer proposal.
                 self.h = if clipped { h_new.max(self.h) } else { h_new };
                 rejections_in_a_row = 0;
             } else {
-                self.h = h / rejected_factor(err);
+                self.h = h / rejected_factor(err_sq);
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             }
@@ -427,7 +427,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Tries a step of size h from the current state; leaves the stages and the candidate in
-    /// the scratch space and returns the scaled RMS error estimate.
+    /// the scratch space and returns the mean square of the scaled error estimate.
     #[inline(always)]
     fn try_step<S: System<N>, const AVX: bool>(&mut self, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
@@ -453,13 +453,14 @@ impl<const N: usize> Dopri5<N> {
         combination::<N, 5, AVX>(Some(y), h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
         sys.rhs_stage(5, times[5], y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
-        self.error_norm::<AVX>(h)
+        self.error_mean_square::<AVX>(h)
     }
 
-    /// Scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in the scratch space, each
-    /// component scaled by atol + rtol·max(|y|, |y_new|) (Hairer's norm).
+    /// The square of Hairer's scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in
+    /// the scratch space, each component scaled by atol + rtol·max(|y|, |y_new|) (the root is
+    /// taken by the controller only when it needs it: see `control`).
     #[inline(always)]
-    fn error_norm<const AVX: bool>(&self, h: f64) -> f64 {
+    fn error_mean_square<const AVX: bool>(&self, h: f64) -> f64 {
         let (y, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
         let mut err = [0.0; N];
@@ -489,7 +490,7 @@ impl<const N: usize> Dopri5<N> {
         if N % 2 == 1 {
             sum[0] += ratio[N - 1] * ratio[N - 1];
         }
-        ((sum[0] + sum[1]) / N as f64).sqrt()
+        (sum[0] + sum[1]) / N as f64
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
