@@ -252,6 +252,8 @@ pub struct ContactModel<'a> {
 }
 
 impl<'a> ContactModel<'a> {
+    // Built at every communication step: inlined, so the model is built in place, not copied.
+    #[inline(always)]
     pub fn new(
         law: &'a ContactLaw,
         balls: &'a BallSet,
@@ -264,7 +266,7 @@ impl<'a> ContactModel<'a> {
             ForceSum::BallPath
         } else if law.exponent == 1.5 {
             ForceSum::Hertz {
-                avx: crate::cpu::has_avx(),
+                avx: crate::cpu::has_avx_fma(),
             }
         } else {
             ForceSum::Law

@@ -78,6 +78,8 @@ pub struct Rhs<'a> {
 }
 
 impl<'a> Rhs<'a> {
+    // Built at every communication step: inlined, so the model is built in place, not copied.
+    #[inline(always)]
     pub fn new(
         structure: &'a Structure,
         kin: &'a Kinematics,
@@ -96,7 +98,7 @@ impl<'a> Rhs<'a> {
             drive,
             inv_mass,
             contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
-            avx: crate::cpu::has_avx(),
+            avx: crate::cpu::has_avx_fma(),
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }

@@ -483,8 +483,8 @@ impl Simulation {
     /// fields as they are: a host that reads only the sensor skips the contact evaluation.
     pub fn update_outputs(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
         #[cfg(target_arch = "x86_64")]
-        if crate::cpu::has_avx() {
-            // SAFETY: the CPU has AVX (checked just above).
+        if crate::cpu::has_avx_fma() {
+            // SAFETY: the CPU has AVX and FMA (checked just above).
             return unsafe { self.update_outputs_avx(inputs, groups, out) };
         }
         self.update_outputs_body(inputs, groups, out)

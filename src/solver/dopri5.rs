@@ -108,11 +108,13 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
-/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`), the sum in the order written: a
-/// stage's state, the error estimate, the dense output's last coefficient. With `AVX` (only
-/// inside the AVX-compiled stepping loop, entered only on a CPU with AVX) four components per
-/// 256-bit operation: the same IEEE operations, so the same bits. (Left to itself, the
-/// compiler narrows these loops to the two lanes of the right-hand side's (x, y) pairs.)
+/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`), the sum in the order written, each
+/// product added by a fused multiply-add: a stage's state, the error estimate, the dense
+/// output's last coefficient. With `AVX` (only inside the stepping loop compiled for AVX and
+/// FMA, entered only on a CPU with both) four components per 256-bit operation; without it
+/// `f64::mul_add`, the same correctly rounded operation, so the bits are the same on every
+/// machine. (Left to itself, the compiler narrows these loops to the two lanes of the
+/// right-hand side's (x, y) pairs, and it never fuses a multiply and an add by itself.)
 #[inline(always)]
 fn combination<const N: usize, const M: usize, const AVX: bool>(
     y: Option<&[f64; N]>,
@@ -127,8 +129,8 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
     #[cfg(target_arch = "x86_64")]
     if AVX {
         use std::arch::x86_64::*;
-        // SAFETY: AVX is detected before the AVX stepping loop is entered; every load and
-        // store is of four f64 at i..i + 4 ≤ N, inside the arrays.
+        // SAFETY: AVX and FMA are detected before the AVX stepping loop is entered; every
+        // load and store is of four f64 at i..i + 4 ≤ N, inside the arrays.
         unsafe {
             let hv = _mm256_set1_pd(h);
             while done + 4 <= N {
@@ -136,12 +138,12 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
                 let load = |m: usize| _mm256_loadu_pd(k[m].as_ptr().add(i));
                 let mut s = _mm256_mul_pd(_mm256_set1_pd(a[0]), load(0));
                 for m in 1..M {
-                    s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_set1_pd(a[m]), load(m)));
+                    s = _mm256_fmadd_pd(_mm256_set1_pd(a[m]), load(m), s);
                 }
-                let mut v = _mm256_mul_pd(hv, s);
-                if let Some(y) = y {
-                    v = _mm256_add_pd(_mm256_loadu_pd(y.as_ptr().add(i)), v);
-                }
+                let v = match y {
+                    Some(y) => _mm256_fmadd_pd(hv, s, _mm256_loadu_pd(y.as_ptr().add(i))),
+                    None => _mm256_mul_pd(hv, s),
+                };
                 _mm256_storeu_pd(out.as_mut_ptr().add(i), v);
                 done += 4;
             }
@@ -150,10 +152,10 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
     for i in done..N {
         let mut s = a[0] * k[0][i];
         for m in 1..M {
-            s += a[m] * k[m][i];
+            s = a[m].mul_add(k[m][i], s);
         }
         out[i] = match y {
-            Some(y) => y[i] + h * s,
+            Some(y) => h.mul_add(s, y[i]),
             None => h * s,
         };
     }
@@ -308,19 +310,20 @@ impl<const N: usize> Dopri5<N> {
         t_stop: f64,
     ) -> Result<(), StepFailure> {
         #[cfg(target_arch = "x86_64")]
-        if crate::cpu::has_avx() {
-            // SAFETY: the CPU has AVX (checked just above).
+        if crate::cpu::has_avx_fma() {
+            // SAFETY: the CPU has AVX and FMA (checked just above).
             return unsafe { self.advance_avx(sys, t_target, t_stop) };
         }
         self.advance_steps::<S, false>(sys, t_target, t_stop)
     }
 
-    /// The stepping loop compiled for AVX: the stage combinations, the error norm and the
-    /// dense output run on four states per instruction instead of two. Only element-wise
-    /// IEEE operations change width (no FMA, sums in source order), so the numbers are the
-    /// same bits as the baseline build's.
+    /// The stepping loop compiled for AVX and FMA: the stage combinations, the error norm and
+    /// the dense output run on four states per instruction instead of two. Only element-wise
+    /// IEEE operations change width (fused multiply-adds exactly where the baseline build
+    /// calls `mul_add`, sums in source order), so the numbers are the same bits as the
+    /// baseline build's.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
+    #[target_feature(enable = "avx,fma")]
     unsafe fn advance_avx<S: System<N>>(
         &mut self,
         sys: &S,
@@ -627,14 +630,14 @@ mod tests {
     #[test]
     fn the_avx_build_of_the_loop_gives_the_same_bits() {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
+        if crate::cpu::has_avx_fma() {
             let y0 = [
                 0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.0, 0.1, 0.0, -0.3, 0.2, 0.0,
             ];
             let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
             let mut b = a.clone();
             a.advance_steps::<_, false>(&Chain, 20.0, 20.0).unwrap();
-            // SAFETY: AVX checked above.
+            // SAFETY: AVX and FMA checked above.
             unsafe { b.advance_avx(&Chain, 20.0, 20.0) }.unwrap();
             assert_eq!(a.stats(), b.stats());
             assert_eq!(a.state(), b.state());
