@@ -1,8 +1,10 @@
 /* Benchmark host: one RollingBearing instance for DURATION s with 1/51200 s communication steps,
  * setting the inputs and reading every output at each step, as a recording co-simulation master
- * does. Prints the elapsed wall time of the stepping loop and a checksum of the outputs.
+ * does (with the word `sensor` after the duration: reading sensor.ay only, as a host recording
+ * the vibration does). Prints the elapsed wall time of the stepping loop and a checksum of the
+ * outputs.
  *
- * usage: fmu_c_host LIBRARY.so GUID DURATION_S */
+ * usage: fmu_c_host LIBRARY.so GUID DURATION_S [sensor] */
 
 #include <dlfcn.h>
 #include <stdio.h>
@@ -60,10 +62,11 @@ int main(int argc, char **argv) {
     fmi2Component c;
     void *lib;
     long k, n;
-    int i;
+    int i, sensor_only;
 
-    if (argc != 4) {
-        fprintf(stderr, "usage: fmu_c_host LIBRARY.so GUID DURATION_S\n");
+    sensor_only = argc == 5 && strcmp(argv[4], "sensor") == 0;
+    if (argc != 4 && !sensor_only) {
+        fprintf(stderr, "usage: fmu_c_host LIBRARY.so GUID DURATION_S [sensor]\n");
         return 2;
     }
     lib = dlopen(argv[1], RTLD_NOW);
@@ -91,8 +94,16 @@ int main(int argc, char **argv) {
     }
     for (k = 0; k < n; k++) {
         fmi2Real t = (fmi2Real)k * h;
-        if (set_real(c, in_vr, 3, in) != fmi2OK || do_step(c, t, (fmi2Real)(k + 1) * h - t, fmi2True) != fmi2OK ||
-            get_real(c, out_vr, 16, out) != fmi2OK || get_integer(c, &balls_vr, 1, &balls) != fmi2OK) {
+        if (set_real(c, in_vr, 3, in) != fmi2OK || do_step(c, t, (fmi2Real)(k + 1) * h - t, fmi2True) != fmi2OK) {
+            fprintf(stderr, "failed at step %ld\n", k);
+            return 1;
+        }
+        if (sensor_only) {
+            if (get_real(c, &out_vr[7], 1, out) != fmi2OK) return 1;
+            checksum += out[0];
+            continue;
+        }
+        if (get_real(c, out_vr, 16, out) != fmi2OK || get_integer(c, &balls_vr, 1, &balls) != fmi2OK) {
             fprintf(stderr, "failed at step %ld\n", k);
             return 1;
         }

@@ -1,7 +1,8 @@
 //! Speed of the FMU under a C host against the CLI: a C host (benches/fmu_c_host.c, compiled
 //! with gcc -O2) runs RollingBearing for 1 s with 1/51200 s communication steps, setting the inputs
 //! and reading all 17 outputs at every step; `bearing simulate` runs the same second and writes
-//! every output as CSV. Both are timed as whole processes (wall clock, best of N runs).
+//! every output as CSV. Both are timed as whole processes (wall clock, best of N runs). Then both
+//! again reading only sensor.ay (the FMU then computes only the motion outputs).
 //! Target: C host ≤ 1.3 × `bearing simulate`.
 //!
 //! Run: `cargo bench --bench fmu_c_host` (add `-- --runs N`; default 5).
@@ -133,6 +134,14 @@ fn main() {
         c.arg(&so).arg(ModelKind::RollingBearing.guid()).arg("1");
         c
     });
+    let (sensor_cpu, sensor_wall, _) = time_best(runs, || {
+        let mut c = Command::new(&host);
+        c.arg(&so)
+            .arg(ModelKind::RollingBearing.guid())
+            .arg("1")
+            .arg("sensor");
+        c
+    });
     let _ = std::fs::remove_dir_all(&dir);
     println!(
         "RollingBearing, healthy, 1 s at 1/51200 s steps, best of {runs} runs, whole processes:"
@@ -148,13 +157,18 @@ fn main() {
         fmu_cpu,
         fmu_wall,
     );
-    println!("  C host says: {report}");
+    row(
+        "C host via the FMI 2 API (reads sensor.ay)",
+        sensor_cpu,
+        sensor_wall,
+    );
+    println!("  C host says (all outputs): {report}");
     println!(
         "  ratio C host / bearing simulate (CPU)          {:.3}  (target <= 1.3)",
         fmu_cpu / cli.0
     );
     println!(
-        "  ratio C host / bearing simulate sensor.ay (CPU) {:.3}",
-        fmu_cpu / cli_one.0
+        "  ratio, both reading sensor.ay only (CPU)       {:.3}",
+        sensor_cpu / cli_one.0
     );
 }
