@@ -2,7 +2,7 @@
 //! default tolerance, RHS evaluations per simulated second, and the cost of one right-hand side
 //! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run. The host
 //! records the sensor at every communication point (the outputs group `MOTION`: what an FMU
-//! host reading `sensor.ay` makes the FMU compute); `OR3 all` reads every output.
+//! host reading `sensor.ay` makes the FMU compute); `OR3-all` reads every output.
 //!
 //! Baseline in the same run: the independent SciPy implementation of the same model
 //! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
@@ -141,10 +141,10 @@ fn main() {
         ("OR3", "OR3", OutputGroups::MOTION),
         ("IR3", "IR3", OutputGroups::MOTION),
         ("BALL", "BALL", OutputGroups::MOTION),
-        ("OR3 all", "OR3", OutputGroups::ALL),
+        ("OR3-all", "OR3", OutputGroups::ALL),
     ];
     for (label, case, groups) in runs {
-        if !only.is_empty() && !only.iter().any(|o| o == case) {
+        if !only.is_empty() && !only.iter().any(|o| o == label) {
             continue;
         }
         let p = params(case);
