@@ -143,41 +143,54 @@ pub(super) struct HertzSums {
     pub(super) loaded: u32,
 }
 
-#[cfg(target_arch = "x86_64")]
-use super::hertz_simd::hertz_sum_quads;
-
-/// Portable version of the same sum, in the same order as the SIMD one (the lower and upper
-/// halves of each quad in separate sums, added at the end).
-#[cfg(not(target_arch = "x86_64"))]
+/// The Hertz sum over the quads: four balls per instruction where the CPU has AVX and FMA
+/// (`avx`, detected at run time), the same operations one ball at a time elsewhere.
 #[inline(always)]
 fn hertz_sum_quads<const STATS: bool>(
-    _avx: bool,
+    avx: bool,
     quads: &[BallQuad],
     u: f64,
     v: f64,
     g: f64,
 ) -> HertzSums {
-    // [half of the quad][lane]
-    let (mut fu, mut fv, mut max_q) = ([[0.0; 2]; 2], [[0.0; 2]; 2], [0.0f64; 2]);
+    #[cfg(target_arch = "x86_64")]
+    if avx {
+        // SAFETY: `avx` is true only where crate::cpu::has_avx_fma() found both.
+        return unsafe { super::hertz_simd::hertz_sum_avx::<STATS>(quads, u, v, g) };
+    }
+    let _ = avx;
+    hertz_sum_portable::<STATS>(quads, u, v, g)
+}
+
+/// The Hertz sum one ball at a time, with the AVX sum's operations in its order, so the bits
+/// are the same: lane b of every quad accumulates apart, lanes 0 + 2 and 1 + 3 are added, then
+/// the two. δ = u cos + v sin − g − depth takes two fused multiply-adds, and so does each
+/// force component's sum (`f64::mul_add` is the correctly rounded fused operation everywhere).
+pub(super) fn hertz_sum_portable<const STATS: bool>(
+    quads: &[BallQuad],
+    u: f64,
+    v: f64,
+    g: f64,
+) -> HertzSums {
+    let (mut fu, mut fv, mut max_q) = ([0.0; 4], [0.0; 4], [0.0f64; 4]);
     let mut loaded = 0;
     for p in quads {
         for b in 0..4 {
-            let (half, l) = (b / 2, b % 2);
-            let delta = u * p.cos[b] + v * p.sin[b] - g - p.depth[b];
+            let delta = u.mul_add(p.cos[b], v.mul_add(p.sin[b], (0.0 - g) - p.depth[b]));
             let d = if delta > 0.0 { delta } else { 0.0 };
             let q = d * d.sqrt();
-            fu[half][l] += q * p.cos[b];
-            fv[half][l] += q * p.sin[b];
+            fu[b] = q.mul_add(p.cos[b], fu[b]);
+            fv[b] = q.mul_add(p.sin[b], fv[b]);
             if STATS {
-                max_q[l] = max_q[l].max(q);
+                max_q[b] = max_q[b].max(q);
                 loaded += u32::from(delta > 0.0);
             }
         }
     }
     HertzSums {
-        fu: (fu[0][0] + fu[1][0]) + (fu[0][1] + fu[1][1]),
-        fv: (fv[0][0] + fv[1][0]) + (fv[0][1] + fv[1][1]),
-        max_q: max_q[0].max(max_q[1]),
+        fu: (fu[0] + fu[2]) + (fu[1] + fu[3]),
+        fv: (fv[0] + fv[2]) + (fv[1] + fv[3]),
+        max_q: max_q[0].max(max_q[2]).max(max_q[1].max(max_q[3])),
         loaded,
     }
 }
@@ -330,20 +343,21 @@ impl ContactModel<'_> {
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
         let quads = &self.balls.quads;
-        let (fu, fv, max_q, loaded) = if let ForceSum::Hertz { avx } = self.sum {
-            let k = self.law.stiffness;
+        // The load constant (Hertz: K; the law's sum is in newtons already) goes into the
+        // rotation back to x, y, so the force is two fused operations after the sums arrive:
+        // it is on the critical path of every stage.
+        let (h, k) = if let ForceSum::Hertz { avx } = self.sum {
             let h = hertz_sum_quads::<STATS>(avx, quads, u, v, self.law.clearance_m);
-            (h.fu * k, h.fv * k, h.max_q * k, h.loaded)
+            (h, self.law.stiffness)
         } else {
-            let h = law_sum_quads::<STATS>(quads, self.law, u, v);
-            (h.fu, h.fv, h.max_q, h.loaded)
+            (law_sum_quads::<STATS>(quads, self.law, u, v), 1.0)
         };
-        // Back from the cage frame to x, y.
+        let (kc, ks) = (k * c, k * s);
         BallLoads {
-            fx: fu * c - fv * s,
-            fy: fu * s + fv * c,
-            max_ball_load: max_q,
-            loaded_balls: loaded,
+            fx: h.fu.mul_add(kc, -(h.fv * ks)),
+            fy: h.fu.mul_add(ks, h.fv * kc),
+            max_ball_load: h.max_q * k,
+            loaded_balls: h.loaded,
         }
     }
 

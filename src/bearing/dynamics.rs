@@ -123,10 +123,10 @@ impl<'a> Rhs<'a> {
         let [pos_o, pos_r] = pos;
         let [vel_o, vel_r] = vel;
         let rel = (vel_r - vel_o) * r.damping + (pos_r - pos_o) * r.stiffness;
-        [
-            (f - vel_o * o.damping - pos_o * o.stiffness + rel) * self.inv_mass[1],
-            -rel * self.inv_mass[2],
-        ]
+        // The contact force arrives last (it is on the critical path of the stage): one fused
+        // multiply-add onto what the housing's own state gives.
+        let own = (rel - vel_o * o.damping - pos_o * o.stiffness) * self.inv_mass[1];
+        [f.mul_add(self.inv_mass[1], own), -rel * self.inv_mass[2]]
     }
 
     /// External force on the shaft: the constant load plus the rotating unbalance.
@@ -188,8 +188,9 @@ impl RigRhs<'_> {
         let f = Xy([f.0, f.1]);
         let load = s.shaft_load(t);
         let i = &s.structure.inner;
-        let acc_i =
-            (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness - f) * s.inv_mass[0];
+        // the contact force last, fused on (see `housing`)
+        let own = (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness) * s.inv_mass[0];
+        let acc_i = f.mul_add(-s.inv_mass[0], own);
         let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
         put_pairs(dy, [vel_i, vel_o, vel_r, acc_i, acc_o, acc_r], s.avx);
     }

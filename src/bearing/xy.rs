@@ -18,6 +18,17 @@ impl Xy {
     }
 }
 
+impl Xy {
+    /// self · k + add, each component by one fused multiply-add.
+    #[inline(always)]
+    pub fn mul_add(self, k: f64, add: Xy) -> Xy {
+        Xy([
+            self.0[0].mul_add(k, add.0[0]),
+            self.0[1].mul_add(k, add.0[1]),
+        ])
+    }
+}
+
 impl std::ops::Add for Xy {
     type Output = Xy;
     #[inline(always)]

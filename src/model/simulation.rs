@@ -490,11 +490,12 @@ impl Simulation {
         self.update_outputs_body(inputs, groups, out)
     }
 
-    /// The outputs compiled for AVX: the interpolation and the Hertz sum run four states or
-    /// balls per instruction, with the same bits as the baseline build (element-wise IEEE
-    /// operations only, as in the integrator).
+    /// The outputs compiled for AVX and FMA: the interpolation and the Hertz sum run four
+    /// states or balls per instruction, with the same bits as the baseline build (element-wise
+    /// IEEE operations, fused multiply-adds where the baseline calls `mul_add`, as in the
+    /// integrator).
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
+    #[target_feature(enable = "avx,fma")]
     unsafe fn update_outputs_avx(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
         self.update_outputs_body(inputs, groups, out)
     }

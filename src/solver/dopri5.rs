@@ -108,13 +108,17 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
-/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`), the sum in the order written, each
-/// product added by a fused multiply-add: a stage's state, the error estimate, the dense
-/// output's last coefficient. With `AVX` (only inside the stepping loop compiled for AVX and
-/// FMA, entered only on a CPU with both) four components per 256-bit operation; without it
-/// `f64::mul_add`, the same correctly rounded operation, so the bits are the same on every
-/// machine. (Left to itself, the compiler narrows these loops to the two lanes of the
-/// right-hand side's (x, y) pairs, and it never fuses a multiply and an add by itself.)
+/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`) by fused multiply-adds: a stage's
+/// state, the error estimate, the dense output's last coefficient. A stage's state is on the
+/// critical path of the step (each stage's right-hand side waits for it), and only its newest
+/// term arrives late: so `y + h Σ_{m<M-1} a_m k_m` is formed first, from the stages known
+/// for a while, and `(h a_{M-1}) k_{M-1}` is fused onto it last.
+///
+/// With `AVX` (only inside the stepping loop compiled for AVX and FMA, entered only on a CPU
+/// with both) four components per 256-bit operation; without it `f64::mul_add`, the same
+/// correctly rounded operation, so the bits are the same on every machine. (Left to itself,
+/// the compiler narrows these loops to the two lanes of the right-hand side's (x, y) pairs,
+/// and it never fuses a multiply and an add by itself.)
 #[inline(always)]
 fn combination<const N: usize, const M: usize, const AVX: bool>(
     y: Option<&[f64; N]>,
@@ -123,6 +127,9 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
     k: [&[f64; N]; M],
     out: &mut [f64; N],
 ) {
+    // With a state the newest term goes last; without one all M go into the sum.
+    let summed = if y.is_some() { M - 1 } else { M };
+    let h_newest = h * a[M - 1];
     // Only the AVX branch advances it; other targets have no such branch.
     #[allow(unused_mut)]
     let mut done = 0;
@@ -137,11 +144,14 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
                 let i = done;
                 let load = |m: usize| _mm256_loadu_pd(k[m].as_ptr().add(i));
                 let mut s = _mm256_mul_pd(_mm256_set1_pd(a[0]), load(0));
-                for m in 1..M {
+                for m in 1..summed {
                     s = _mm256_fmadd_pd(_mm256_set1_pd(a[m]), load(m), s);
                 }
                 let v = match y {
-                    Some(y) => _mm256_fmadd_pd(hv, s, _mm256_loadu_pd(y.as_ptr().add(i))),
+                    Some(y) => {
+                        let base = _mm256_fmadd_pd(hv, s, _mm256_loadu_pd(y.as_ptr().add(i)));
+                        _mm256_fmadd_pd(_mm256_set1_pd(h_newest), load(M - 1), base)
+                    }
                     None => _mm256_mul_pd(hv, s),
                 };
                 _mm256_storeu_pd(out.as_mut_ptr().add(i), v);
@@ -151,11 +161,11 @@ fn combination<const N: usize, const M: usize, const AVX: bool>(
     }
     for i in done..N {
         let mut s = a[0] * k[0][i];
-        for m in 1..M {
+        for m in 1..summed {
             s = a[m].mul_add(k[m][i], s);
         }
         out[i] = match y {
-            Some(y) => h.mul_add(s, y[i]),
+            Some(y) => h_newest.mul_add(k[M - 1][i], h.mul_add(s, y[i])),
             None => h * s,
         };
     }
@@ -438,8 +448,10 @@ impl<const N: usize> Dopri5<N> {
         let times = [t + C2 * h, t + C3 * h, t + C4 * h, t + C5 * h, t + h, t + h];
         sys.begin_step(&times);
         let mut yt = [0.0; N];
+        // k1, the last step's final stage, is the newest term: fused on last, as in `combination`
+        let h21 = h * A21;
         for i in 0..N {
-            yt[i] = y[i] + h * A21 * k1[i];
+            yt[i] = h21.mul_add(k1[i], y[i]);
         }
         sys.rhs_stage(0, times[0], &yt, &mut k[0]);
         combination::<N, 2, AVX>(Some(y), h, [A31, A32], [k1, &k[0]], &mut yt);
