@@ -506,37 +506,58 @@ fn bearing_element_directional_derivatives_match_finite_differences() {
 }
 
 #[test]
-fn outputs_read_one_at_a_time_equal_outputs_read_together() {
+fn outputs_read_one_at_a_time_are_those_of_the_current_step() {
     // The FMU computes an output group (motion, contact, cage, settings) when one of its
-    // variables is first read after a step: a group read late, or after steps where only the
-    // sensor was read, must still be that of the current state.
+    // variables is first read after a step. A group read late, alone, or after steps where only
+    // the sensor was read must still be that of the current state: checked against the core
+    // stepped alongside, which computes every output at every step.
     let api = api();
-    let together = Host::new(&api, ModelKind::RollingBearing, "together");
-    let apart = Host::new(&api, ModelKind::RollingBearing, "apart");
-    for h in [&together, &apart] {
-        assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
-        h.initialize();
-    }
-    let names: Vec<&str> = variables::model_variables(ModelKind::RollingBearing)
-        .filter(|v| v.is_real() && v.causality == variables::Causality::Output)
-        .map(|v| v.name)
+    let h = Host::new(&api, ModelKind::RollingBearing, "apart");
+    assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
+    h.initialize();
+    let params = Params {
+        fault_location: 1,
+        ..Params::default()
+    };
+    let inputs = Inputs::default();
+    let mut sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
+    let outputs: Vec<&variables::Variable> = variables::model_variables(ModelKind::RollingBearing)
+        .filter(|v| v.causality == variables::Causality::Output)
         .collect();
     for k in 0..120 {
         let (t, dt) = grid_step(k);
-        assert_eq!(together.step(t, dt), fmi2Status::fmi2OK);
-        assert_eq!(apart.step(t, dt), fmi2Status::fmi2OK);
-        if k % 3 != 2 {
-            // only the sensor, as a host recording vibration does
-            let ay = apart.get_real(&["sensor.ay"])[0];
-            assert_eq!(ay.to_bits(), together.get_real(&["sensor.ay"])[0].to_bits());
-            continue;
-        }
-        let all = together.get_real(&names);
-        // one name per call, starting at a different name each time
-        for i in 0..names.len() {
-            let j = (i + k as usize) % names.len();
-            let got = apart.get_real(&[names[j]])[0];
-            assert_eq!(got.to_bits(), all[j].to_bits(), "{} at step {k}", names[j]);
+        assert_eq!(h.step(t, dt), fmi2Status::fmi2OK);
+        sim.do_step(&inputs, dt).unwrap();
+        let core = Values {
+            params: params.clone(),
+            inputs,
+            outputs: sim.outputs(&inputs),
+        };
+        // two steps in three only the sensor, as a host recording vibration does
+        let reads: Vec<&variables::Variable> = if k % 3 != 2 {
+            vec![variables::by_name(ModelKind::RollingBearing, "sensor.ay").unwrap()]
+        } else {
+            // every output, one per call, starting at a different one each time
+            (0..outputs.len())
+                .map(|i| outputs[(i + k as usize) % outputs.len()])
+                .collect()
+        };
+        for v in reads {
+            match v.access {
+                variables::Access::Real { get, .. } => {
+                    let got = h.get_real(&[v.name])[0];
+                    assert_eq!(
+                        got.to_bits(),
+                        get(&core).to_bits(),
+                        "{} at step {k}",
+                        v.name
+                    );
+                }
+                variables::Access::Integer { get, .. } => {
+                    let got = h.get_integer(&[v.name])[0];
+                    assert_eq!(got, get(&core), "{} at step {k}", v.name);
+                }
+            }
         }
     }
 }

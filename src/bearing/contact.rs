@@ -247,7 +247,7 @@ pub struct ContactForce {
 /// evaluation (the checks cost as much as the sum over a quad of balls).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum ForceSum {
-    /// n = 3/2, depths constant over the segment; `avx`: the CPU has AVX.
+    /// n = 3/2, depths constant over the segment; `avx`: the CPU has AVX and FMA.
     Hertz { avx: bool },
     /// Any other exponent, depths constant over the segment.
     Law,

@@ -71,7 +71,7 @@ pub struct Rhs<'a> {
     inv_mass: [f64; 3],
     /// The contact model, with its way of summing the force chosen once.
     contact: ContactModel<'a>,
-    /// The CPU has AVX (detected at run time).
+    /// The CPU has AVX and FMA (detected at run time).
     avx: bool,
     /// (sin, cos) of the cage angle at the stage times of the current step.
     cage_at_stages: Cell<[(f64, f64); STAGES]>,
@@ -200,7 +200,9 @@ impl RigRhs<'_> {
 pub struct ElementRhs<'a>(pub Rhs<'a>);
 
 impl System<ELEMENT_STATES> for ElementRhs<'_> {
-    #[inline]
+    // inlined into the stepping loop, as the rig's: out of line it would be compiled without
+    // FMA, and each fused multiply-add would become a libm call
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; ELEMENT_STATES], dy: &mut [f64; ELEMENT_STATES]) {
         self.rhs_with_cage(t, self.0.contact().cage_sin_cos(t), y, dy);
     }
@@ -210,7 +212,7 @@ impl System<ELEMENT_STATES> for ElementRhs<'_> {
         self.0.begin_step(stage_times);
     }
 
-    #[inline]
+    #[inline(always)]
     fn rhs_stage(
         &self,
         stage: usize,

@@ -86,32 +86,58 @@ mod tests {
     use super::*;
     use crate::bearing::contact::hertz_sum_portable;
 
+    fn bits(h: HertzSums) -> (u64, u64, u64, u32) {
+        (h.fu.to_bits(), h.fv.to_bits(), h.max_q.to_bits(), h.loaded)
+    }
+
     #[test]
     fn avx_and_portable_give_the_same_bits() {
         if !crate::cpu::has_avx_fma() {
             return;
         }
-        for n_quads in 1..=5 {
-            let quads: Vec<BallQuad> = (0..n_quads)
-                .map(|k| {
-                    let a: [f64; 4] = std::array::from_fn(|b| (4 * k + b) as f64 * 0.35);
-                    BallQuad {
-                        cos: a.map(f64::cos),
-                        sin: a.map(f64::sin),
-                        depth: std::array::from_fn(|b| if 4 * k + b == 5 { 3e-6 } else { 0.0 }),
-                    }
-                })
-                .collect();
-            for (u, v) in [(1e-5, 2e-6), (-3e-6, 7e-6), (0.0, 0.0)] {
+        // Quads of balls around the bearing, one ball over a spall, and a padding quad (what
+        // BallSet appends) or a quad wholly out of the load zone between loaded ones.
+        let quad = |k: usize| {
+            let a: [f64; 4] = std::array::from_fn(|b| (4 * k + b) as f64 * 0.35);
+            BallQuad {
+                cos: a.map(f64::cos),
+                sin: a.map(f64::sin),
+                depth: std::array::from_fn(|b| if 4 * k + b == 5 { 3e-6 } else { 0.0 }),
+            }
+        };
+        let far = BallQuad {
+            cos: [0.0; 4],
+            sin: [0.0; 4],
+            depth: [1.0; 4],
+        };
+        let mut sets: Vec<Vec<BallQuad>> = (1..=5).map(|n| (0..n).map(quad).collect()).collect();
+        sets.push(vec![quad(0), far, quad(2)]);
+        sets.push(vec![quad(0), quad(1), far]);
+        let loads = [
+            (1e-5, 2e-6),
+            (-3e-6, 7e-6),
+            (0.0, 0.0),
+            (f64::NAN, 1e-6),
+            (f64::INFINITY, 0.0),
+        ];
+        for quads in &sets {
+            for (u, v) in loads {
                 for g in [1e-7, 0.0] {
-                    let a = hertz_sum_portable::<true>(&quads, u, v, g);
+                    let case = format!("{} quads, ({u}, {v}), g {g}", quads.len());
                     // SAFETY: AVX and FMA checked above.
-                    let b = unsafe { hertz_sum_avx::<true>(&quads, u, v, g) };
-                    assert_eq!(a, b, "{n_quads} quads, ({u}, {v}), g {g}");
-                    let b = unsafe { hertz_sum_avx::<false>(&quads, u, v, g) };
+                    let (with, without) = unsafe {
+                        (
+                            hertz_sum_avx::<true>(quads, u, v, g),
+                            hertz_sum_avx::<false>(quads, u, v, g),
+                        )
+                    };
+                    let portable = hertz_sum_portable::<true>(quads, u, v, g);
+                    assert_eq!(bits(with), bits(portable), "{case}");
+                    let portable = hertz_sum_portable::<false>(quads, u, v, g);
                     assert_eq!(
-                        (a.fu.to_bits(), a.fv.to_bits()),
-                        (b.fu.to_bits(), b.fv.to_bits())
+                        (without.fu.to_bits(), without.fv.to_bits()),
+                        (portable.fu.to_bits(), portable.fv.to_bits()),
+                        "{case}, no statistics"
                     );
                 }
             }

@@ -590,3 +590,48 @@ impl Simulation {
         self.slip.jitter()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::cases;
+
+    /// Outputs of `steps` communication steps of 1/51200 s, printed at full precision (Debug
+    /// round-trips every f64, so equal text is equal bits), and the solver's counts.
+    fn run(kind: ModelKind, case: &str, steps: usize) -> (Vec<String>, SolverStats) {
+        let mut params = Params::default();
+        cases::case(case).unwrap().apply(&mut params);
+        let inputs = Inputs {
+            journal_vx_m_s: 1e-4,
+            ..Inputs::default()
+        };
+        let mut sim = Simulation::new(kind, &params, &inputs, 0.0, None).unwrap();
+        let mut out = Vec::with_capacity(steps);
+        for _ in 0..steps {
+            sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+            out.push(format!("{:?}", sim.outputs(&inputs)));
+        }
+        (out, sim.solver_stats())
+    }
+
+    #[test]
+    fn the_baseline_gives_the_bits_of_the_simd_paths() {
+        // The baseline (CPUs without AVX and FMA) must reproduce the SIMD paths exactly: the
+        // whole model, integrator, contact sums, dynamics and outputs, through spall edges.
+        if !crate::cpu::has_avx_fma() {
+            return;
+        }
+        for (kind, case) in [
+            (ModelKind::RollingBearing, "OR3"),
+            (ModelKind::RollingBearing, "BALL"),
+            (ModelKind::BearingElement, "IR3"),
+        ] {
+            let simd = run(kind, case, 2000);
+            let baseline = crate::cpu::with_baseline(|| run(kind, case, 2000));
+            assert_eq!(simd.1, baseline.1, "{case}: solver counts");
+            for (k, (a, b)) in simd.0.iter().zip(&baseline.0).enumerate() {
+                assert_eq!(a, b, "{case}, step {k}");
+            }
+        }
+    }
+}

@@ -266,10 +266,22 @@ impl<'a> Host<'a> {
     }
 
     pub fn get_real(&self, names: &[&str]) -> Vec<f64> {
+        self.get(names, self.api.fmi2GetReal)
+    }
+
+    pub fn get_integer(&self, names: &[&str]) -> Vec<i32> {
+        self.get(names, self.api.fmi2GetInteger)
+    }
+
+    /// Reads `names` through an fmi2Get* function, asserting fmi2OK.
+    fn get<T: Default + Clone>(
+        &self,
+        names: &[&str],
+        getter: unsafe extern "C" fn(C, Vr, usize, *mut T) -> fmi2Status,
+    ) -> Vec<T> {
         let vrs: Vec<_> = names.iter().map(|n| self.vr(n)).collect();
-        let mut out = vec![0.0; vrs.len()];
-        let st =
-            unsafe { (self.api.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let mut out = vec![T::default(); vrs.len()];
+        let st = unsafe { getter(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         assert_eq!(
             st,
             fmi2Status::fmi2OK,
