@@ -634,4 +634,31 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn events_closer_than_a_step_can_take_are_stopped_by_the_event_limit() {
+        // The input limits (shaft.speed ≤ 3.04e3 rad/s) keep a host from getting here, so the
+        // inputs are applied past them: at 3e9 rad/s the balls cross the outer-race spall's
+        // edges ≈ 2e10 times a second, a few hundred thousand times in one communication step.
+        // The step must end with an error naming the events, not run for hours.
+        let mut params = Params::default();
+        cases::case("OR3").unwrap().apply(&mut params);
+        let slow = Inputs::default();
+        let mut sim =
+            Simulation::new(ModelKind::RollingBearing, &params, &slow, 0.0, None).unwrap();
+        let absurd = Inputs {
+            shaft_speed_rad_s: 3e9,
+            ..slow
+        };
+        sim.apply_inputs(0.0, &absurd);
+        let started = std::time::Instant::now();
+        match sim.do_step(&absurd, 1.0 / 51200.0) {
+            Err(StepError::Failed(e)) => assert!(
+                e.contains("events (spall edges, slip redraws) in one step"),
+                "{e}"
+            ),
+            other => panic!("expected the event limit, got {other:?}"),
+        }
+        assert!(started.elapsed().as_secs_f64() < 30.0);
+    }
 }
