@@ -21,17 +21,17 @@ fn grid_step(k: u64) -> (f64, f64) {
     (t, (k + 1) as f64 * H - t)
 }
 
-#[test]
-fn rolling_bearing_matches_the_core_bit_for_bit() {
-    let api = api();
-    let h = Host::new(&api, ModelKind::RollingBearing, "rig");
+/// An initialized RollingBearing FMU with an outer-race fault, its parameters, and the core
+/// simulation of the same parameters, both at t = 0.
+fn faulty_rig_and_core<'a>(api: &'a Api, name: &str) -> (Host<'a>, Params, Simulation) {
+    let h = Host::new(api, ModelKind::RollingBearing, name);
     assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
     h.initialize();
     let params = Params {
         fault_location: 1,
         ..Params::default()
     };
-    let mut sim = Simulation::new(
+    let sim = Simulation::new(
         ModelKind::RollingBearing,
         &params,
         &Inputs::default(),
@@ -39,6 +39,13 @@ fn rolling_bearing_matches_the_core_bit_for_bit() {
         None,
     )
     .unwrap();
+    (h, params, sim)
+}
+
+#[test]
+fn rolling_bearing_matches_the_core_bit_for_bit() {
+    let api = api();
+    let (h, params, mut sim) = faulty_rig_and_core(&api, "rig");
     let names: Vec<&str> = variables::model_variables(ModelKind::RollingBearing)
         .filter(|v| v.is_real() && v.causality == variables::Causality::Output)
         .map(|v| v.name)
@@ -512,15 +519,8 @@ fn outputs_read_one_at_a_time_are_those_of_the_current_step() {
     // the sensor was read must still be that of the current state: checked against the core
     // stepped alongside, which computes every output at every step.
     let api = api();
-    let h = Host::new(&api, ModelKind::RollingBearing, "apart");
-    assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
-    h.initialize();
-    let params = Params {
-        fault_location: 1,
-        ..Params::default()
-    };
+    let (h, params, mut sim) = faulty_rig_and_core(&api, "apart");
     let inputs = Inputs::default();
-    let mut sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
     let outputs: Vec<&variables::Variable> = variables::model_variables(ModelKind::RollingBearing)
         .filter(|v| v.causality == variables::Causality::Output)
         .collect();

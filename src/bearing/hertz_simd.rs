@@ -60,14 +60,14 @@ pub(super) unsafe fn hertz_sum_avx<const STATS: bool>(
         }
     }
     // lanes 0 + 2 and 1 + 3, then the two: in registers, not through memory
-    let pairs = |x: __m256d| _mm256_castpd256_pd128(x);
+    let low = |x: __m256d| _mm256_castpd256_pd128(x);
     let high = |x: __m256d| _mm256_extractf128_pd::<1>(x);
     let sum = |x: __m256d| {
-        let s = _mm_add_pd(pairs(x), high(x));
+        let s = _mm_add_pd(low(x), high(x));
         _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)))
     };
     let (max_q, loaded) = if STATS {
-        let m = _mm_max_pd(pairs(max_q), high(max_q));
+        let m = _mm_max_pd(low(max_q), high(max_q));
         let m = _mm_cvtsd_f64(_mm_max_sd(m, _mm_unpackhi_pd(m, m)));
         (m, sum(loaded) as u32)
     } else {

@@ -16,9 +16,7 @@ impl Xy {
     pub fn put(self, out: &mut [f64], i: usize) {
         out[i..i + 2].copy_from_slice(&self.0);
     }
-}
 
-impl Xy {
     /// self · k + add, each component by one fused multiply-add.
     #[inline(always)]
     pub fn mul_add(self, k: f64, add: Xy) -> Xy {
@@ -61,7 +59,7 @@ impl std::ops::Neg for Xy {
     }
 }
 
-/// Writes the pairs `p` to `out[0..2P]`. With `avx` (only true on a CPU with AVX), two pairs
+/// Writes the pairs `p` to `out[0..2P]`. With `avx` (only true on a CPU with AVX and FMA), two pairs
 /// per 256-bit store: the integrator's AVX stage combinations read four components per load,
 /// and a load is forwarded from one store but waits for two narrower ones to reach the cache.
 #[inline(always)]
@@ -71,7 +69,7 @@ pub fn put_pairs<const P: usize>(out: &mut [f64], p: [Xy; P], avx: bool) {
     if avx && P % 2 == 0 {
         use std::arch::x86_64::*;
         for q in 0..P / 2 {
-            // SAFETY: the caller detected AVX; the store writes out[4q..4q + 4], inside `out`
+            // SAFETY: the caller detected AVX (with FMA); the store writes out[4q..4q + 4], inside `out`
             // (asserted above).
             unsafe {
                 let lo = _mm_loadu_pd(p[2 * q].0.as_ptr());

@@ -343,9 +343,9 @@ impl<const N: usize> Dopri5<N> {
         self.advance_steps::<S, true>(sys, t_target, t_stop)
     }
 
+    /// `AVX`: compiled into a function with AVX and FMA enabled (the stage combinations then
+    /// use 256-bit fused operations).
     #[inline(always)]
-    /// `AVX`: compiled into a function with AVX enabled (the stage combinations then use
-    /// 256-bit operations).
     fn advance_steps<S: System<N>, const AVX: bool>(
         &mut self,
         sys: &S,
