@@ -12,10 +12,14 @@
 //!   models), its model descriptions and FMU states.
 //! - [`case_study`]: the chapter's eight cases simulated, analysed and reported (`bearing case-study`).
 
+#[cfg(feature = "cli")]
 pub mod analysis;
+#[cfg(feature = "cli")]
 pub mod atomic_file;
 pub mod bearing;
+#[cfg(feature = "cli")]
 pub mod case_study;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod cpu;
 pub mod fmi2;

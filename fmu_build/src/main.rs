@@ -1,23 +1,28 @@
-//! Packages the FMUs: builds the bearing-fmu cdylib and writes `target/fmu/RollingBearing.fmu` and
-//! `target/fmu/BearingElement.fmu` (modelDescription.xml, binaries/linux64/<id>.so,
-//! documentation/index.html), reproducibly (fixed order, timestamps and permissions).
+//! Packages the FMUs: builds the bearing-fmu library for every platform (src/platforms.rs) and
+//! writes `target/fmu/RollingBearing.fmu` and `target/fmu/BearingElement.fmu`
+//! (modelDescription.xml, `binaries/<platform>/<id>.{so,dll,dylib}`, documentation/index.html),
+//! reproducibly (fixed order, timestamps and permissions).
 //!
 //! ```text
-//! cargo run --release -p fmu_build                      # release cdylib, both FMUs
-//! cargo run -p fmu_build -- --profile dev               # debug cdylib (quicker to build)
-//! cargo run -p fmu_build -- --write-generated           # refresh modelDescription/*.xml and include/bearing_fmu.h
+//! bash scripts/setup-cross.sh                          # once: targets, zig, mingw-w64, wine, qemu
+//! cargo run --release -p fmu_build                     # every platform, stripped, both FMUs
+//! cargo run --release -p fmu_build -- --platforms linux64   # only some platforms
+//! cargo run -p fmu_build -- --profile dev              # debug libraries (quicker to build)
+//! cargo run -p fmu_build -- --write-generated          # refresh modelDescription/*.xml and include/bearing_fmu.h
 //! ```
+
+mod platforms;
 
 use bearing_fmu::fmi2::{GENERATED_HEADER, documentation, model_description};
 use bearing_fmu::model::ModelKind;
+use platforms::Platform;
 use std::fs;
-use std::io::{BufRead, BufReader, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-const USAGE: &str = "usage: fmu_build [--profile release|dev] | --write-generated";
+const USAGE: &str = "usage: fmu_build [--profile release|dev] [--platforms linux64,win64,aarch64-linux,darwin64] | --write-generated";
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -59,72 +64,31 @@ fn write_generated() -> Result<(), String> {
     Ok(())
 }
 
-/// Builds the cdylib with cargo and returns its path (from cargo's JSON messages).
-fn build_cdylib(profile: &str) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    let mut cmd = Command::new(cargo);
-    // The whole workspace, as scripts/test.sh builds it: selecting only the library would give
-    // it another fingerprint and rebuild it on every alternation.
-    cmd.current_dir(repo_root()).args([
-        "build",
-        "--workspace",
-        "--message-format=json-render-diagnostics",
-    ]);
-    match profile {
-        "release" => {
-            cmd.arg("--release");
-        }
-        "dev" => {}
-        other => {
-            return Err(format!(
-                "unknown profile {other:?}: release or dev\n{USAGE}"
-            ));
-        }
-    }
-    let mut child = cmd
-        .stdout(Stdio::piped())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let mut found = None;
-    let stdout = child.stdout.take().ok_or("no cargo output")?;
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| e.to_string())?;
-        let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else {
-            continue;
-        };
-        if msg["reason"] == "compiler-artifact"
-            && msg["target"]["name"] == "bearing_fmu"
-            && let Some(files) = msg["filenames"].as_array()
-        {
-            found = files
-                .iter()
-                .filter_map(|f| f.as_str())
-                .find(|f| f.ends_with(".so"))
-                .map(PathBuf::from);
-        }
-    }
-    let status = child.wait().map_err(|e| e.to_string())?;
-    if !status.success() {
-        return Err(format!("cargo build of the cdylib failed ({status})"));
-    }
-    found.ok_or_else(|| "cargo built no bearing_fmu .so".to_string())
-}
-
-fn write_fmu(path: &Path, kind: ModelKind, library: &[u8]) -> Result<(), String> {
+/// Writes one FMU: the model description, one library per platform (`libraries`: platform and
+/// the library's bytes, in the FMU's order) and the documentation page.
+fn write_fmu(
+    path: &Path,
+    kind: ModelKind,
+    libraries: &[(Platform, Vec<u8>)],
+) -> Result<(), String> {
     let id = kind.identifier();
-    let entries: [(String, Vec<u8>, u32); 3] = [
-        (
-            "modelDescription.xml".to_string(),
-            model_description::to_xml(kind)?.into_bytes(),
-            0o644,
-        ),
-        (format!("binaries/linux64/{id}.so"), library.to_vec(), 0o755),
-        (
-            "documentation/index.html".to_string(),
-            documentation::index_html(kind).into_bytes(),
-            0o644,
-        ),
-    ];
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
+        "modelDescription.xml".to_string(),
+        model_description::to_xml(kind)?.into_bytes(),
+        0o644,
+    )];
+    for (platform, library) in libraries {
+        entries.push((
+            format!("binaries/{}/{id}{}", platform.folder, platform.extension),
+            library.clone(),
+            0o755,
+        ));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        documentation::index_html(kind).into_bytes(),
+        0o644,
+    ));
     let tmp = path.with_extension("fmu.tmp");
     let file = fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
@@ -143,41 +107,70 @@ fn write_fmu(path: &Path, kind: ModelKind, library: &[u8]) -> Result<(), String>
     Ok(())
 }
 
-fn package(profile: &str) -> Result<(), String> {
-    let so = build_cdylib(profile)?;
-    let library = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-    // <target>/<profile>/libbearing_fmu.so → <target>/fmu
-    let target = so
-        .parent()
-        .and_then(Path::parent)
-        .ok_or("unexpected cdylib location")?;
-    let out = target.join("fmu");
+/// The cargo profile of the packaged libraries: `dist` (release code, stripped) or `dev`.
+fn cargo_profile(profile: &str) -> Result<&'static str, String> {
+    match profile {
+        "release" => Ok("dist"),
+        "dev" => Ok("dev"),
+        other => Err(format!(
+            "unknown profile {other:?}: release or dev\n{USAGE}"
+        )),
+    }
+}
+
+fn package(profile: &str, folders: &[String]) -> Result<(), String> {
+    let repo = repo_root();
+    let cargo_profile = cargo_profile(profile)?;
+    let mut libraries = Vec::new();
+    for folder in folders {
+        let platform = platforms::by_folder(folder).ok_or_else(|| {
+            let known: Vec<_> = platforms::ALL.iter().map(|p| p.folder).collect();
+            format!("unknown platform {folder:?}: one of {}", known.join(", "))
+        })?;
+        let so = platforms::build(&repo, &platform, cargo_profile)?;
+        let bytes = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+        println!(
+            "built {} ({} bytes) from {}",
+            platform.folder,
+            bytes.len(),
+            so.display()
+        );
+        libraries.push((platform, bytes));
+    }
+    let out = platforms::target_dir(&repo).join("fmu");
     fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     for kind in ModelKind::ALL {
         let path = out.join(format!("{}.fmu", kind.identifier()));
-        write_fmu(&path, kind, &library)?;
-        println!("wrote {} (from {})", path.display(), so.display());
+        write_fmu(&path, kind, &libraries)?;
+        let size = fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+        println!("wrote {} ({size} bytes)", path.display());
     }
     Ok(())
 }
 
 fn run() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args
+    let mut profile = "release".to_string();
+    let mut folders: Vec<String> = platforms::ALL
         .iter()
-        .map(String::as_str)
-        .collect::<Vec<_>>()
-        .as_slice()
-    {
-        [] => package("release"),
-        ["--profile", p] => package(p),
-        ["--write-generated"] => write_generated(),
-        ["--help" | "-h"] => {
-            println!("{USAGE}");
-            Ok(())
+        .map(|p| p.folder.to_string())
+        .collect();
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--profile" => profile = args.next().ok_or(USAGE)?,
+            "--platforms" => {
+                let list = args.next().ok_or(USAGE)?;
+                folders = list.split(',').map(str::to_string).collect();
+            }
+            "--write-generated" => return write_generated(),
+            "--help" | "-h" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            _ => return Err(USAGE.to_string()),
         }
-        _ => Err(USAGE.to_string()),
     }
+    package(&profile, &folders)
 }
 
 fn main() {
@@ -195,11 +188,19 @@ mod tests {
     fn packaging_is_reproducible_and_complete() {
         let dir = std::env::temp_dir().join(format!("fmu_build_test_{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
-        let library = b"not really a shared object".to_vec();
+        let libraries: Vec<_> = platforms::ALL
+            .iter()
+            .map(|p| {
+                (
+                    *p,
+                    format!("not really a {} library", p.folder).into_bytes(),
+                )
+            })
+            .collect();
         let (a, b) = (dir.join("a.fmu"), dir.join("b.fmu"));
-        write_fmu(&a, ModelKind::BearingElement, &library).unwrap();
+        write_fmu(&a, ModelKind::BearingElement, &libraries).unwrap();
         std::thread::sleep(std::time::Duration::from_millis(1100));
-        write_fmu(&b, ModelKind::BearingElement, &library).unwrap();
+        write_fmu(&b, ModelKind::BearingElement, &libraries).unwrap();
         let (bytes_a, bytes_b) = (fs::read(&a).unwrap(), fs::read(&b).unwrap());
         assert_eq!(bytes_a, bytes_b, "two builds differ");
         let mut zip = zip::ZipArchive::new(fs::File::open(&a).unwrap()).unwrap();
@@ -211,6 +212,9 @@ mod tests {
             [
                 "modelDescription.xml",
                 "binaries/linux64/BearingElement.so",
+                "binaries/win64/BearingElement.dll",
+                "binaries/aarch64-linux/BearingElement.so",
+                "binaries/darwin64/BearingElement.dylib",
                 "documentation/index.html"
             ]
         );
