@@ -78,106 +78,106 @@
   <DefaultExperiment startTime="0" stopTime="1" tolerance="0.0000005" stepSize="0.00001953125"/>
   <ModelVariables>
     <ScalarVariable name="bearing.n_balls" valueReference="1" description="number of balls N_b" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="12"/>
+      <Integer min="3" start="12"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.pitch_diameter" valueReference="2" description="pitch diameter D_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03444"/>
+      <Real unit="m" min="0.0" start="0.03444"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.ball_diameter" valueReference="3" description="ball diameter D_b" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.00712"/>
+      <Real unit="m" min="0.0" start="0.00712"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.contact_angle" valueReference="4" description="contact angle alpha" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.radial_clearance" valueReference="5" description="radial clearance per ball g (half the diametral clearance)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.inner_groove_curvature" valueReference="6" description="inner groove curvature ratio f_i = r_groove/D_b" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.52"/>
+      <Real min="0.5" max="1.0" start="0.52"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.outer_raceway" valueReference="7" description="outer raceway shape" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="OuterRaceway" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="bearing.outer_groove_curvature" valueReference="8" description="outer groove curvature ratio f_o (groove raceway only)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.53"/>
+      <Real min="0.5" max="1.0" start="0.53"/>
     </ScalarVariable>
     <ScalarVariable name="material.youngs_modulus" valueReference="9" description="Young's modulus of balls and races" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="208000000000.0"/>
+      <Real unit="Pa" min="0.0" start="208000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="material.poisson_ratio" valueReference="10" description="Poisson's ratio of balls and races" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="0.0" max="0.5" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="contact.stiffness" valueReference="11" description="load-deflection constant K of Q = K delta^n; 0 = from geometry and material" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m^n" start="0.0"/>
+      <Real unit="N/m^n" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="contact.exponent" valueReference="12" description="load-deflection exponent n (1.5 for balls)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5"/>
+      <Real min="1.0" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="outer.mass" valueReference="13" description="mass of outer race and housing m_o" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.043"/>
+      <Real unit="kg" min="0.0" start="1.043"/>
     </ScalarVariable>
     <ScalarVariable name="outer.stiffness" valueReference="14" description="housing support stiffness k_o" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="313000000.0"/>
+      <Real unit="N/m" min="0.0" start="313000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="outer.damping" valueReference="15" description="housing support damping c_o" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="2210.7"/>
+      <Real unit="N.s/m" min="0.0" start="2210.7"/>
     </ScalarVariable>
     <ScalarVariable name="resonator.mass" valueReference="16" description="unit resonator mass m_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.0"/>
+      <Real unit="kg" min="0.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="resonator.stiffness" valueReference="17" description="resonator stiffness k_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="4535000000.0"/>
+      <Real unit="N/m" min="0.0" start="4535000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="resonator.damping" valueReference="18" description="resonator damping c_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="4812.0"/>
+      <Real unit="N.s/m" min="0.0" start="4812.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.location" valueReference="19" description="where the spall is" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FaultLocation" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.width" valueReference="20" description="circumferential spall width W" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.001"/>
+      <Real unit="m" min="0.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="fault.depth" valueReference="21" description="spall depth D" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.00075"/>
+      <Real unit="m" min="0.0" start="0.00075"/>
     </ScalarVariable>
     <ScalarVariable name="fault.angle" valueReference="22" description="angle of the outer spall centre / of the inner spall centre at t = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="fault.ball" valueReference="23" description="the ball that carries a ball spall (1-based)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="fault.profile" valueReference="24" description="depth profile across the spall" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SpallProfile" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="slip.amplitude" valueReference="25" description="slip jitter amplitude phi_slip (redrawn on the unloaded side)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.01"/>
+      <Real unit="rad" min="0.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="slip.seed" valueReference="26" description="seed of the slip generator (ChaCha8)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="sensor.noise_rms" valueReference="27" description="RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5e-7"/>
+      <Real min="0.0" max="1.0" start="5e-7"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.953125e-5"/>
+      <Real unit="s" min="1e-9" start="1.953125e-5"/>
     </ScalarVariable>
     <ScalarVariable name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.507"/>
+      <Real unit="kg" min="0.0" start="1.507"/>
     </ScalarVariable>
     <ScalarVariable name="inner.stiffness" valueReference="32" description="shaft centring stiffness k_i" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="147000.0"/>
+      <Real unit="N/m" min="0.0" start="147000.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner.damping" valueReference="33" description="shaft damping c_i" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1376.8"/>
+      <Real unit="N.s/m" min="0.0" start="1376.8"/>
     </ScalarVariable>
     <ScalarVariable name="unbalance.mass_eccentricity" valueReference="34" description="rotating unbalance m_u e on the shaft" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m" start="0.0"/>
+      <Real unit="kg.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m^n"/>

@@ -3,7 +3,8 @@
 #   - Rust targets (rustup): Windows GNU, aarch64 Linux, macOS x86_64 and aarch64;
 #   - Debian packages: mingw-w64 (Windows linker and C compiler), wine64 (runs the Windows host),
 #     qemu-user and the aarch64 cross gcc with its glibc (runs the aarch64 host), binutils for
-#     reading symbol versions and import tables;
+#     reading symbol versions and import tables, and the libraries of the prebuilt importers
+#     (fmusim: libxml2, libminizip1, libsundials-cvode6);
 #   - PyPI: ziglang (zig, the linker that targets glibc 2.17), into ./venv;
 #   - crates.io: cargo-zigbuild, into target/tools.
 # Any tool that cannot be installed stops the script with one line naming it.
@@ -20,6 +21,10 @@ command -v wine64 >/dev/null || [ -x /usr/lib/wine/wine64 ] || need_apt+=(wine64
 command -v qemu-aarch64 >/dev/null || need_apt+=(qemu-user)
 command -v aarch64-linux-gnu-gcc >/dev/null || need_apt+=(gcc-aarch64-linux-gnu libc6-dev-arm64-cross)
 command -v unzip >/dev/null || need_apt+=(unzip)
+# the libraries of the prebuilt third-party importers in ../shared/tools/fmi-importers (fmusim)
+for pkg in libxml2 libminizip1 libsundials-cvode6; do
+  dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
+done
 if [ ${#need_apt[@]} -gt 0 ]; then
   [ "$(id -u)" = 0 ] || command -v sudo >/dev/null || fail "need root (or sudo) to apt-get install ${need_apt[*]}"
   SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo

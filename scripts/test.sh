@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
+# cross targets, zig, mingw-w64, wine, qemu: the FMUs carry Windows, aarch64 and macOS binaries
+bash scripts/setup-cross.sh
 export BEARING_PYTHON="$PWD/venv/bin/python"
 cargo build --release --workspace --bins --examples
 target/release/fmu_build

@@ -413,3 +413,60 @@ fn aarch64_binary_runs_the_cycle_under_qemu() {
 /// the adaptive integrator carries such round-off along: 6e-13 over the 0.1 s measured. 1e-9 is
 /// far above that and far below anything physical (the integrator's own tolerance is 5e-7).
 const PLATFORM_TOLERANCE: f64 = 1e-9;
+
+/// The load commands of one thin Mach-O image: (cpu type, [(command, offset of its data)]).
+fn mach_o_commands(image: &[u8]) -> (u32, Vec<(u32, usize)>) {
+    let word = |at: usize| u32::from_le_bytes(image[at..at + 4].try_into().unwrap());
+    assert_eq!(word(0), 0xfeed_facf, "not a 64-bit Mach-O image");
+    let (cpu, ncmds) = (word(4), word(16) as usize);
+    let mut at = 32;
+    let mut commands = Vec::with_capacity(ncmds);
+    for _ in 0..ncmds {
+        commands.push((word(at), at + 8));
+        at += word(at + 4) as usize;
+    }
+    (cpu, commands)
+}
+
+#[test]
+fn macos_binary_is_universal_signed_and_for_macos_13() {
+    // It cannot be run here; what decides whether macOS loads it can be read: both
+    // architectures, the arm64 slice's (ad-hoc) code signature, without which arm64 macOS
+    // refuses any code, and the minimum OS version.
+    let fat = fmu_entry(
+        ModelKind::RollingBearing,
+        &Platform::Darwin64.library_entry(ModelKind::RollingBearing),
+    );
+    let be = |at: usize| u32::from_be_bytes(fat[at..at + 4].try_into().unwrap());
+    assert_eq!(be(0), 0xcafe_babe, "not a universal binary");
+    const CPU_X86_64: u32 = 0x0100_0007;
+    const CPU_ARM64: u32 = 0x0100_000c;
+    const LC_CODE_SIGNATURE: u32 = 0x1d;
+    const LC_BUILD_VERSION: u32 = 0x32;
+    let mut cpus = Vec::new();
+    for k in 0..be(4) as usize {
+        let entry = 8 + 20 * k;
+        let (offset, size) = (be(entry + 8) as usize, be(entry + 12) as usize);
+        let image = &fat[offset..offset + size];
+        let (cpu, commands) = mach_o_commands(image);
+        assert_eq!(cpu, be(entry));
+        cpus.push(cpu);
+        // x86_64 macOS loads unsigned code; arm64 macOS refuses it
+        if cpu == CPU_ARM64 {
+            assert!(
+                commands.iter().any(|c| c.0 == LC_CODE_SIGNATURE),
+                "arm64 slice not signed"
+            );
+        }
+        let &(_, data) = commands
+            .iter()
+            .find(|c| c.0 == LC_BUILD_VERSION)
+            .expect("LC_BUILD_VERSION");
+        let minos = u32::from_le_bytes(image[data + 4..data + 8].try_into().unwrap());
+        // zig's stamp (it ignores MACOSX_DEPLOYMENT_TARGET: ziglang/zig#14651); the README
+        // quotes it
+        assert_eq!(minos >> 16, 13, "{cpu:#x}: minimum macOS {}", minos >> 16);
+    }
+    cpus.sort_unstable();
+    assert_eq!(cpus, [CPU_X86_64, CPU_ARM64]);
+}

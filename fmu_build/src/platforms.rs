@@ -34,6 +34,8 @@ pub struct Platform {
     pub extension: &'static str,
     /// Built here but never run here (no emulator): the README says so.
     pub run_here: bool,
+    /// Environment the build needs (the oldest OS release the library supports).
+    pub env: &'static [(&'static str, &'static str)],
 }
 
 impl Platform {
@@ -60,6 +62,7 @@ pub const ALL: [Platform; 4] = [
         artifact: "libbearing_fmu.so",
         extension: ".so",
         run_here: true,
+        env: &[],
     },
     Platform {
         folder: "win64",
@@ -68,6 +71,7 @@ pub const ALL: [Platform; 4] = [
         artifact: "bearing_fmu.dll",
         extension: ".dll",
         run_here: true,
+        env: &[],
     },
     Platform {
         folder: "aarch64-linux",
@@ -76,6 +80,7 @@ pub const ALL: [Platform; 4] = [
         artifact: "libbearing_fmu.so",
         extension: ".so",
         run_here: true,
+        env: &[],
     },
     // One universal (x86_64 + arm64) dylib: FMI 2.0 has a single darwin64 folder for both.
     Platform {
@@ -85,6 +90,9 @@ pub const ALL: [Platform; 4] = [
         artifact: "libbearing_fmu.dylib",
         extension: ".dylib",
         run_here: false,
+        // zig stamps macOS 13.0 as the minimum and ignores deployment-target settings
+        // (ziglang/zig#14651), so none is passed
+        env: &[],
     },
 ];
 
@@ -153,6 +161,7 @@ pub fn build(repo: &Path, platform: &Platform, profile: &str) -> Result<PathBuf,
     };
     cmd.current_dir(repo)
         .env("PATH", path_with_venv(repo))
+        .envs(platform.env.iter().copied())
         .args(["--lib", "-p", "bearing-fmu", "--no-default-features"])
         .args(["--profile", profile, "--target", platform.cargo_target])
         .arg("--message-format=json-render-diagnostics")

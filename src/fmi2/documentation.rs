@@ -36,7 +36,7 @@ pub fn index_html(kind: ModelKind) -> String {
             escape(&ty),
             escape(v.unit.unwrap_or("")),
             escape(&v.start_value().unwrap_or_default()),
-            escape(v.valid),
+            escape(&v.valid_text()),
             escape(v.description),
         ));
     }

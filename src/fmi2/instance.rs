@@ -6,6 +6,7 @@ use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::state::{self, Experiment, Snapshot};
 use super::types::fmi2Status;
+use crate::model::config::effective_rel_tol;
 use crate::model::variables::{self, Access, Causality, Variability, Variable};
 use crate::model::{ModelKind, OutputGroups, Simulation, StepError, Values};
 use std::collections::HashSet;
@@ -166,9 +167,18 @@ impl Instance {
         self.fresh_outputs = OutputGroups::NONE;
         self.state = ModelState::StepComplete;
         if self.refresh_outputs(OutputGroups::SETTINGS).is_ok() {
+            let solver_rel_tol = self.values.params.rel_tol;
+            let host = match self.experiment.tolerance {
+                Some(t) => format!("the host's tolerance {t:e}"),
+                None => "no host tolerance".to_string(),
+            };
             self.log_info(&format!(
-                "initialized at t = {}: contact.stiffness_used = {}",
-                self.experiment.start_time, self.values.outputs.contact_stiffness_used
+                "initialized at t = {}: contact.stiffness_used = {}; integrating to a relative \
+                 tolerance of {:e} (solver.rel_tol = {solver_rel_tol:e}, {host}: a host's \
+                 tolerance can only tighten it)",
+                self.experiment.start_time,
+                self.values.outputs.contact_stiffness_used,
+                effective_rel_tol(solver_rel_tol, self.experiment.tolerance),
             ));
         }
         Ok(())
@@ -333,7 +343,9 @@ impl Instance {
                 if !e.items.iter().any(|item| item.0 == x) {
                     return reject(format!(
                         "{} = {x} is not a {} value: valid {}",
-                        var.name, e.name, var.valid
+                        var.name,
+                        e.name,
+                        var.valid_text()
                     ));
                 }
             }

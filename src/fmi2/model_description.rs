@@ -4,7 +4,7 @@
 use super::logger::CATEGORIES;
 use crate::model::params::{DEFAULT_MAX_STEP_S, DEFAULT_REL_TOL};
 use crate::model::variables::{
-    self, Access, Causality, ENUM_TYPES, EnumType, ModelKind, Variability, Variable,
+    self, Access, Causality, ENUM_TYPES, EnumType, ModelKind, Variability, Variable, settable,
 };
 use serde::Serialize;
 
@@ -290,12 +290,20 @@ pub struct RealAttributes {
     pub unit: Option<&'static str>,
     #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
     pub display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    pub min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    pub max: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
 
 #[derive(Debug, Serialize)]
 pub struct IntegerAttributes {
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    pub min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    pub max: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
@@ -359,19 +367,40 @@ fn initial_attr(v: &Variable) -> Option<&'static str> {
     }
 }
 
+/// `min` and `max` of a parameter or input: its table range's bounds, the widest that are
+/// true (FMI's bounds are inclusive; an open end gives its limit). Outputs carry none.
+fn bounds(v: &Variable, format: fn(f64) -> String) -> (Option<String>, Option<String>) {
+    if !settable(v) {
+        return (None, None);
+    }
+    (
+        v.range.lo.limit().map(format),
+        v.range.hi.limit().map(format),
+    )
+}
+
 fn scalar_variable(v: &'static Variable) -> ScalarVariable {
     let start = v.start_value();
     let ty = match (v.access, v.enum_type) {
-        (Access::Real { .. }, _) => VariableType::Real(RealAttributes {
-            unit: v.unit,
-            display_unit: v.display_unit,
-            start,
-        }),
+        (Access::Real { .. }, _) => {
+            let (min, max) = bounds(v, |x| format!("{x:?}"));
+            VariableType::Real(RealAttributes {
+                unit: v.unit,
+                display_unit: v.display_unit,
+                min,
+                max,
+                start,
+            })
+        }
+        // The items bound an enumeration already.
         (Access::Integer { .. }, Some(e)) => VariableType::Enumeration(EnumerationAttributes {
             declared_type: e.name,
             start,
         }),
-        (Access::Integer { .. }, None) => VariableType::Integer(IntegerAttributes { start }),
+        (Access::Integer { .. }, None) => {
+            let (min, max) = bounds(v, |x| format!("{}", x as i64));
+            VariableType::Integer(IntegerAttributes { min, max, start })
+        }
     };
     ScalarVariable {
         name: v.name,

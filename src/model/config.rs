@@ -3,7 +3,7 @@
 
 use super::params::{Inputs, Params};
 use super::validity::Limits;
-use super::variables::ModelKind;
+use super::variables::{self, Access, Causality, ModelKind, Values, Variable};
 use crate::bearing::contact::ContactLaw;
 use crate::bearing::dynamics::{BodyProps, Structure};
 use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
@@ -44,7 +44,8 @@ pub struct Config {
     pub limits: Limits,
 }
 
-/// The smallest `solver.max_step` accepted (s).
+/// The smallest `solver.max_step` accepted (s): below a nanosecond (a 1 GHz rate, far beyond
+/// any mode the model has) a step cap only makes a run take forever.
 pub const MIN_MAX_STEP_S: f64 = 1e-9;
 
 /// A value as a message shows it: short even when it is 1e300 (Rust's `Display` for f64 writes
@@ -76,32 +77,71 @@ fn check(ok: bool, name: &str, value: impl ValueText, valid: &str) -> Result<(),
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), ModelError> {
-    check(v.is_finite() && v > 0.0, name, v, "> 0 (finite)")
-}
-
-fn non_negative(name: &str, v: f64) -> Result<(), ModelError> {
-    check(v.is_finite() && v >= 0.0, name, v, ">= 0 (finite)")
-}
-
-fn open_interval(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ModelError> {
-    check(
-        v.is_finite() && v > lo && v < hi,
-        name,
-        v,
-        &format!("({lo}, {hi})"),
-    )
-}
-
-fn body(prefix: &str, b: &super::params::Body) -> Result<BodyProps, ModelError> {
-    positive(&format!("{prefix}.mass"), b.mass_kg)?;
-    positive(&format!("{prefix}.stiffness"), b.stiffness_n_per_m)?;
-    non_negative(&format!("{prefix}.damping"), b.damping_ns_per_m)?;
-    Ok(BodyProps {
+fn body(b: &super::params::Body) -> BodyProps {
+    BodyProps {
         mass: b.mass_kg,
         stiffness: b.stiffness_n_per_m,
         damping: b.damping_ns_per_m,
-    })
+    }
+}
+
+/// The message of a value outside its table range.
+fn out_of_range(var: &Variable, value: &str) -> ModelError {
+    let kind = if var.enum_type.is_some() {
+        "values"
+    } else {
+        "range"
+    };
+    ModelError(format!(
+        "{} = {value} is invalid: valid {kind} {}",
+        var.name,
+        var.valid_text()
+    ))
+}
+
+/// Every parameter of `kind` within the range of its table row, whether or not the
+/// configuration uses it (a spall's size is checked with no fault selected too). The
+/// conditions on other parameters follow in [`Config::new`].
+pub fn check_table_ranges(kind: ModelKind, p: &Params) -> Result<(), ModelError> {
+    let values = Values {
+        params: p.clone(),
+        ..Values::default()
+    };
+    let parameters =
+        variables::model_variables(kind).filter(|v| v.causality == Causality::Parameter);
+    for var in parameters {
+        match var.access {
+            Access::Real { get, .. } => {
+                let x = get(&values);
+                if !var.range.contains(x) {
+                    return Err(out_of_range(var, &x.text()));
+                }
+            }
+            Access::Integer { get, .. } => {
+                let x = get(&values);
+                let ok = match var.enum_type {
+                    Some(e) => e.items.iter().any(|item| item.0 == x),
+                    None => var.range.contains(f64::from(x)),
+                };
+                if !ok {
+                    return Err(out_of_range(var, &x.text()));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The relative tolerance the integrator works to: the tighter of `solver.rel_tol` and the
+/// host's fmi2SetupExperiment tolerance. A host's default (OMSimulator always passes 1e-4)
+/// may tighten the physics but never loosen it; a user who wants a looser tolerance sets
+/// `solver.rel_tol` and passes none. A tolerance below what double precision resolves cannot be
+/// met (the step size collapses to where round-off dominates and fmi2DoStep never returns;
+/// fuzzing found 1.3e-71), so it is raised to [`MIN_REL_TOL`].
+pub fn effective_rel_tol(solver_rel_tol: f64, host_tolerance: Option<f64>) -> f64 {
+    host_tolerance
+        .map_or(solver_rel_tol, |t| t.min(solver_rel_tol))
+        .max(MIN_REL_TOL)
 }
 
 impl Config {
@@ -117,10 +157,9 @@ impl Config {
             ball_diameter_m: p.ball_diameter_m,
             contact_angle_rad: p.contact_angle_rad,
         };
-        check(p.n_balls >= 3, "bearing.n_balls", p.n_balls, ">= 3")?;
-        positive("bearing.ball_diameter", p.ball_diameter_m)?;
+        check_table_ranges(kind, p)?;
         check(
-            p.pitch_diameter_m.is_finite() && p.pitch_diameter_m > p.ball_diameter_m,
+            p.pitch_diameter_m > p.ball_diameter_m,
             "bearing.pitch_diameter",
             p.pitch_diameter_m,
             &format!("> bearing.ball_diameter ({})", p.ball_diameter_m),
@@ -128,48 +167,35 @@ impl Config {
         geometry.validate().map_err(ModelError)?;
         // A clearance as large as the ball lets it fall out between the races.
         check(
-            p.radial_clearance_m >= 0.0 && p.radial_clearance_m < p.ball_diameter_m,
+            p.radial_clearance_m < p.ball_diameter_m,
             "bearing.radial_clearance",
             p.radial_clearance_m,
             &format!("[0, bearing.ball_diameter = {})", p.ball_diameter_m),
         )?;
-        open_interval(
-            "bearing.inner_groove_curvature",
-            p.inner_groove_curvature,
-            0.5,
-            1.0,
-        )?;
-        let outer = match p.outer_raceway {
-            1 => OuterRaceway::Spherical,
-            2 => OuterRaceway::Groove,
-            v => {
-                return Err(ModelError(format!(
-                    "bearing.outer_raceway = {v} is invalid: valid values 1 (spherical), 2 (groove)"
-                )));
-            }
+        let outer = if p.outer_raceway == 1 {
+            OuterRaceway::Spherical
+        } else {
+            OuterRaceway::Groove
         };
-        if outer == OuterRaceway::Groove {
-            open_interval(
-                "bearing.outer_groove_curvature",
-                p.outer_groove_curvature,
-                0.5,
-                1.0,
-            )?;
-        }
-        positive("material.youngs_modulus", p.youngs_modulus_pa)?;
-        open_interval("material.poisson_ratio", p.poisson_ratio, 0.0, 0.5)?;
-        non_negative("contact.stiffness", p.contact_stiffness)?;
-        check(
-            p.contact_exponent.is_finite() && p.contact_exponent > 1.0,
-            "contact.exponent",
-            p.contact_exponent,
-            "> 1",
-        )?;
         check(
             p.contact_exponent == 1.5 || p.contact_stiffness > 0.0,
             "contact.exponent",
             p.contact_exponent,
             "1.5 unless contact.stiffness > 0 is given (K from geometry is defined for n = 1.5 only)",
+        )?;
+        // The spall's size and the ball that carries it are checked whatever the fault: a
+        // value out of range is an error, not something that waits for the fault to be chosen.
+        check(
+            p.fault_width_m < p.ball_diameter_m,
+            "fault.width",
+            p.fault_width_m,
+            &format!("(0, bearing.ball_diameter = {})", p.ball_diameter_m),
+        )?;
+        check(
+            p.fault_ball <= p.n_balls,
+            "fault.ball",
+            p.fault_ball,
+            &format!("1..{}", p.n_balls),
         )?;
         let stiffness = if p.contact_stiffness > 0.0 {
             p.contact_stiffness
@@ -187,7 +213,7 @@ impl Config {
                 .effective
         };
         let inner = if kind == ModelKind::RollingBearing {
-            body("inner", &p.inner)?
+            body(&p.inner)
         } else {
             BodyProps {
                 mass: 1.0,
@@ -195,85 +221,48 @@ impl Config {
                 damping: 0.0,
             }
         };
-        let outer_body = body("outer", &p.outer)?;
-        let resonator = body("resonator", &p.resonator)?;
-        non_negative("unbalance.mass_eccentricity", p.unbalance_kg_m)?;
+        let outer_body = body(&p.outer);
+        let resonator = body(&p.resonator);
+        // The enumerations are within their items (check_table_ranges).
         let location = match p.fault_location {
-            0 => FaultLocation::None,
             1 => FaultLocation::OuterRace,
             2 => FaultLocation::InnerRace,
-            3 => {
-                check(
-                    (1..=p.n_balls).contains(&p.fault_ball),
-                    "fault.ball",
-                    p.fault_ball,
-                    &format!("1..{}", p.n_balls),
-                )?;
-                FaultLocation::Ball((p.fault_ball - 1) as usize)
-            }
-            v => {
-                return Err(ModelError(format!(
-                    "fault.location = {v} is invalid: valid values 0 (none), 1 (outer_race), 2 (inner_race), 3 (ball)"
-                )));
-            }
+            3 => FaultLocation::Ball((p.fault_ball - 1) as usize),
+            _ => FaultLocation::None,
         };
-        let spall = if location == FaultLocation::None {
-            None
-        } else {
-            check(
-                p.fault_width_m.is_finite()
-                    && p.fault_width_m > 0.0
-                    && p.fault_width_m < p.ball_diameter_m,
-                "fault.width",
-                p.fault_width_m,
-                &format!("(0, bearing.ball_diameter = {})", p.ball_diameter_m),
-            )?;
-            positive("fault.depth", p.fault_depth_m)?;
-            check(
-                p.fault_angle_rad.is_finite(),
-                "fault.angle",
-                p.fault_angle_rad,
-                "finite",
-            )?;
-            let profile = match p.fault_profile {
-                1 => SpallProfile::Rectangular,
-                2 => SpallProfile::BallPath,
-                v => {
-                    return Err(ModelError(format!(
-                        "fault.profile = {v} is invalid: valid values 1 (rectangular), 2 (ball_path)"
-                    )));
-                }
-            };
-            let spec = SpallSpec {
-                location,
-                width_m: p.fault_width_m,
-                depth_m: p.fault_depth_m,
-                angle_rad: p.fault_angle_rad,
-                profile,
-            };
-            Spall::new(&geometry, &spec)
-        };
+        let spall = (location != FaultLocation::None)
+            .then_some(())
+            .and_then(|()| {
+                let profile = if p.fault_profile == 2 {
+                    SpallProfile::BallPath
+                } else {
+                    SpallProfile::Rectangular
+                };
+                let spec = SpallSpec {
+                    location,
+                    width_m: p.fault_width_m,
+                    depth_m: p.fault_depth_m,
+                    angle_rad: p.fault_angle_rad,
+                    profile,
+                };
+                Spall::new(&geometry, &spec)
+            });
         // A jitter of a ball spacing would let neighbouring balls pass each other.
         let ball_spacing = std::f64::consts::TAU / geometry.n_balls as f64;
         check(
-            p.slip_amplitude_rad >= 0.0 && p.slip_amplitude_rad < ball_spacing,
+            p.slip_amplitude_rad < ball_spacing,
             "slip.amplitude",
             p.slip_amplitude_rad,
             &format!("[0, 2*pi/bearing.n_balls = {ball_spacing})"),
         )?;
-        non_negative("sensor.noise_rms", p.noise_rms_m_per_s2)?;
-        open_interval("solver.rel_tol", p.rel_tol, 0.0, 1.0)?;
         if let Some(tol) = tolerance {
-            open_interval("tolerance (fmi2SetupExperiment)", tol, 0.0, 1.0)?;
+            check(
+                tol > 0.0 && tol < 1.0,
+                "tolerance (fmi2SetupExperiment)",
+                tol,
+                "(0, 1)",
+            )?;
         }
-        // Below a nanosecond (a 1 GHz rate, far beyond any mode the model has) a step cap
-        // only makes a run take forever.
-        check(
-            p.max_step_s.is_finite() && p.max_step_s >= MIN_MAX_STEP_S,
-            "solver.max_step",
-            p.max_step_s,
-            &format!(">= {MIN_MAX_STEP_S:e} s (finite)"),
-        )?;
         let law = ContactLaw {
             stiffness,
             exponent: p.contact_exponent,
@@ -292,15 +281,7 @@ impl Config {
                     inputs.load_y_n.atan2(inputs.load_x_n)
                 }
             }
-            ModelKind::BearingElement => {
-                check(
-                    p.load_angle_rad.is_finite(),
-                    "load.angle",
-                    p.load_angle_rad,
-                    "finite",
-                )?;
-                p.load_angle_rad
-            }
+            ModelKind::BearingElement => p.load_angle_rad,
         };
         Ok(Config {
             geometry,
@@ -321,12 +302,118 @@ impl Config {
             load_zone_centre,
             noise_rms: p.noise_rms_m_per_s2,
             noise_seed: p.noise_seed,
-            // A relative tolerance below what double precision resolves cannot be met: the
-            // step size collapses to where round-off dominates and fmi2DoStep never returns
-            // (fuzzing: fmi2SetupExperiment tolerance 1.3e-71). Raised to the floor instead.
-            rel_tol: tolerance.unwrap_or(p.rel_tol).max(MIN_REL_TOL),
+            rel_tol: effective_rel_tol(p.rel_tol, tolerance),
             max_step_s: p.max_step_s,
             limits,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::range::Bound;
+
+    fn config_with(kind: ModelKind, set: impl FnOnce(&mut Params)) -> Result<Config, ModelError> {
+        let mut p = Params::default();
+        set(&mut p);
+        Config::new(kind, &p, &Inputs::default(), None)
+    }
+
+    fn rejected(kind: ModelKind, name: &str, set: impl FnOnce(&mut Params)) -> bool {
+        match config_with(kind, set) {
+            Err(e) => e.0.starts_with(&format!("{name} = ")),
+            Ok(_) => false,
+        }
+    }
+
+    #[test]
+    fn the_defaults_are_valid_for_both_models() {
+        for kind in ModelKind::ALL {
+            assert!(config_with(kind, |_| {}).is_ok());
+        }
+    }
+
+    #[test]
+    fn spall_parameters_out_of_range_are_rejected_with_no_fault_selected() {
+        let healthy = |p: &mut Params| p.fault_location = 0;
+        assert!(rejected(ModelKind::RollingBearing, "fault.width", |p| {
+            healthy(p);
+            p.fault_width_m = -1.0;
+        }));
+        assert!(rejected(ModelKind::RollingBearing, "fault.ball", |p| {
+            healthy(p);
+            p.fault_ball = 99;
+        }));
+        assert!(rejected(ModelKind::BearingElement, "fault.depth", |p| {
+            healthy(p);
+            p.fault_depth_m = 0.0;
+        }));
+        assert!(rejected(ModelKind::RollingBearing, "fault.profile", |p| {
+            healthy(p);
+            p.fault_profile = 7;
+        }));
+    }
+
+    #[test]
+    fn the_outer_groove_curvature_is_checked_with_a_spherical_raceway_too() {
+        assert!(rejected(
+            ModelKind::RollingBearing,
+            "bearing.outer_groove_curvature",
+            |p| {
+                p.outer_raceway = 1;
+                p.outer_groove_curvature = 2.0;
+            }
+        ));
+    }
+
+    /// Every bound of every table range is enforced: a value just past it is rejected naming
+    /// the variable, and the limit itself is accepted exactly when the bound is inclusive.
+    #[test]
+    fn validation_enforces_every_table_bound() {
+        for kind in ModelKind::ALL {
+            let parameters =
+                variables::model_variables(kind).filter(|v| v.causality == Causality::Parameter);
+            for var in parameters {
+                let Access::Real { set: Some(set), .. } = var.access else {
+                    continue;
+                };
+                for (bound, outward) in [(var.range.lo, -1.0), (var.range.hi, 1.0)] {
+                    let (limit, inclusive) = match bound {
+                        Bound::Unbounded => continue,
+                        Bound::Inclusive(x) => (x, true),
+                        Bound::Exclusive(x) => (x, false),
+                    };
+                    let past = limit + outward * limit.abs().max(1e-3) * 1e-6;
+                    let at = |x: f64| {
+                        let mut values = Values::default();
+                        set(&mut values, x);
+                        Config::new(kind, &values.params, &values.inputs, None)
+                    };
+                    let err = at(past).expect_err(var.name);
+                    assert!(err.0.starts_with(var.name), "{}: {err}", var.name);
+                    assert!(err.0.contains(&var.valid_text()), "{}: {err}", var.name);
+                    let at_limit = at(limit);
+                    if inclusive {
+                        // other conditions (e.g. a clearance below the ball) may still fail, but
+                        // not this bound
+                        if let Err(e) = at_limit {
+                            assert!(!e.0.contains(&var.range.bounds_text()), "{}: {e}", var.name);
+                        }
+                    } else {
+                        assert!(at_limit.is_err(), "{} = {limit} accepted", var.name);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_hosts_tolerance_only_tightens_the_integration() {
+        // OMSimulator's default 1e-4 must not loosen the 5e-7 default
+        assert_eq!(effective_rel_tol(5e-7, Some(1e-4)), 5e-7);
+        assert_eq!(effective_rel_tol(5e-7, Some(1e-9)), 1e-9);
+        assert_eq!(effective_rel_tol(1e-3, None), 1e-3);
+        assert_eq!(effective_rel_tol(5e-7, Some(1e-300)), MIN_REL_TOL);
     }
 }

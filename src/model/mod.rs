@@ -4,6 +4,7 @@ pub mod cases;
 pub mod config;
 pub mod driver;
 pub mod params;
+pub mod range;
 pub mod simulation;
 pub mod validity;
 pub mod variables;

@@ -2,7 +2,10 @@
 //! description and accessor, written once. The FMI model description, the get/set dispatch, the
 //! CLI's `--set`, the documentation page and the tests are all derived from it.
 
+use super::config::MIN_MAX_STEP_S;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
+pub use super::range::{Bound, Range};
+use std::f64::consts::FRAC_PI_2;
 
 /// Which of the two models a variable belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -154,8 +157,9 @@ pub struct Variable {
     pub display_unit: Option<&'static str>,
     pub enum_type: Option<&'static EnumType>,
     pub description: &'static str,
-    /// Valid range in words, quoted by error messages and the documentation.
-    pub valid: &'static str,
+    /// The valid range: checked by the configuration, quoted by error messages and the
+    /// documentation, and `min`/`max` in modelDescription.xml (parameters and inputs).
+    pub range: Range,
     pub models: Models,
     pub feedthrough: Feedthrough,
     /// The output groups a read of this variable needs computed (none for parameters and
@@ -165,6 +169,26 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// The valid range in words: enumeration items by value and name, "any" for an integer
+    /// without bounds, else the range ("" for outputs, which take no value).
+    pub fn valid_text(&self) -> String {
+        if !settable(self) {
+            return String::new();
+        }
+        if let Some(e) = self.enum_type {
+            return e
+                .items
+                .iter()
+                .map(|(v, name, _)| format!("{v} {name}"))
+                .collect::<Vec<_>>()
+                .join(", ");
+        }
+        if self.is_integer_typed() && self.range == Range::FINITE {
+            return "any".to_string();
+        }
+        self.range.to_string()
+    }
+
     pub fn is_real(&self) -> bool {
         matches!(self.access, Access::Real { .. })
     }
@@ -190,10 +214,10 @@ impl Variable {
 }
 
 macro_rules! real_param {
-    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $valid:literal, $models:expr, $($field:tt)+) => {
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $range:expr, $models:expr, $($field:tt)+) => {
         Variable {
             name: $name, value_reference: $vr, causality: Causality::Parameter, variability: Variability::Fixed,
-            unit: $unit, display_unit: None, enum_type: None, description: $desc, valid: $valid, models: $models,
+            unit: $unit, display_unit: None, enum_type: None, description: $desc, range: $range, models: $models,
             feedthrough: Feedthrough::None, needs: OutputGroups::NONE,
             access: Access::Real { get: |v| v.params.$($field)+, set: Some(|v, x| v.params.$($field)+ = x) },
         }
@@ -201,10 +225,10 @@ macro_rules! real_param {
 }
 
 macro_rules! int_param {
-    ($name:literal, $vr:literal, $enum:expr, $desc:literal, $valid:literal, $($field:tt)+) => {
+    ($name:literal, $vr:literal, $enum:expr, $desc:literal, $range:expr, $($field:tt)+) => {
         Variable {
             name: $name, value_reference: $vr, causality: Causality::Parameter, variability: Variability::Fixed,
-            unit: None, display_unit: None, enum_type: $enum, description: $desc, valid: $valid, models: Models::Both,
+            unit: None, display_unit: None, enum_type: $enum, description: $desc, range: $range, models: Models::Both,
             feedthrough: Feedthrough::None, needs: OutputGroups::NONE,
             access: Access::Integer { get: |v| v.params.$($field)+, set: Some(|v, x| v.params.$($field)+ = x) },
         }
@@ -212,7 +236,7 @@ macro_rules! int_param {
 }
 
 macro_rules! real_input {
-    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $valid:literal, $models:expr, $field:ident) => {
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $range:expr, $models:expr, $field:ident) => {
         Variable {
             name: $name,
             value_reference: $vr,
@@ -222,7 +246,7 @@ macro_rules! real_input {
             display_unit: None,
             enum_type: None,
             description: $desc,
-            valid: $valid,
+            range: $range,
             models: $models,
             feedthrough: Feedthrough::None,
             needs: OutputGroups::NONE,
@@ -245,7 +269,7 @@ macro_rules! real_output {
             display_unit: None,
             enum_type: None,
             description: $desc,
-            valid: "",
+            range: Range::FINITE,
             models: $models,
             feedthrough: $feed,
             needs: $needs,
@@ -276,7 +300,7 @@ pub static VARIABLES: &[Variable] = &[
         1,
         None,
         "number of balls N_b",
-        "3 <= n_balls and n_balls*ball_diameter < pi*pitch_diameter",
+        Range::at_least(3.0).and("bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter"),
         n_balls
     ),
     real_param!(
@@ -284,7 +308,7 @@ pub static VARIABLES: &[Variable] = &[
         2,
         M,
         "pitch diameter D_p",
-        "> ball_diameter",
+        Range::POSITIVE.and("> bearing.ball_diameter"),
         BOTH,
         pitch_diameter_m
     ),
@@ -293,7 +317,7 @@ pub static VARIABLES: &[Variable] = &[
         3,
         M,
         "ball diameter D_b",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         ball_diameter_m
     ),
@@ -302,7 +326,7 @@ pub static VARIABLES: &[Variable] = &[
         4,
         RAD,
         "contact angle alpha",
-        "[0, pi/2)",
+        Range::closed_open(0.0, FRAC_PI_2),
         BOTH,
         contact_angle_rad
     ),
@@ -311,7 +335,7 @@ pub static VARIABLES: &[Variable] = &[
         5,
         M,
         "radial clearance per ball g (half the diametral clearance)",
-        "[0, bearing.ball_diameter)",
+        Range::NON_NEGATIVE.and("< bearing.ball_diameter"),
         BOTH,
         radial_clearance_m
     ),
@@ -320,7 +344,7 @@ pub static VARIABLES: &[Variable] = &[
         6,
         NONE,
         "inner groove curvature ratio f_i = r_groove/D_b",
-        "(0.5, 1)",
+        Range::open(0.5, 1.0),
         BOTH,
         inner_groove_curvature
     ),
@@ -329,7 +353,7 @@ pub static VARIABLES: &[Variable] = &[
         7,
         Some(&OUTER_RACEWAY),
         "outer raceway shape",
-        "1 spherical or 2 groove",
+        Range::closed(1.0, 2.0),
         outer_raceway
     ),
     real_param!(
@@ -337,7 +361,7 @@ pub static VARIABLES: &[Variable] = &[
         8,
         NONE,
         "outer groove curvature ratio f_o (groove raceway only)",
-        "(0.5, 1)",
+        Range::open(0.5, 1.0),
         BOTH,
         outer_groove_curvature
     ),
@@ -346,7 +370,7 @@ pub static VARIABLES: &[Variable] = &[
         9,
         PA,
         "Young's modulus of balls and races",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         youngs_modulus_pa
     ),
@@ -355,7 +379,7 @@ pub static VARIABLES: &[Variable] = &[
         10,
         NONE,
         "Poisson's ratio of balls and races",
-        "(0, 0.5)",
+        Range::open(0.0, 0.5),
         BOTH,
         poisson_ratio
     ),
@@ -364,7 +388,7 @@ pub static VARIABLES: &[Variable] = &[
         11,
         Some("N/m^n"),
         "load-deflection constant K of Q = K delta^n; 0 = from geometry and material",
-        ">= 0",
+        Range::NON_NEGATIVE,
         BOTH,
         contact_stiffness
     ),
@@ -373,7 +397,7 @@ pub static VARIABLES: &[Variable] = &[
         12,
         NONE,
         "load-deflection exponent n (1.5 for balls)",
-        "> 1; != 1.5 requires contact.stiffness > 0",
+        Range::above(1.0).and("!= 1.5 requires contact.stiffness > 0"),
         BOTH,
         contact_exponent
     ),
@@ -382,7 +406,7 @@ pub static VARIABLES: &[Variable] = &[
         13,
         KG,
         "mass of outer race and housing m_o",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         outer.mass_kg
     ),
@@ -391,7 +415,7 @@ pub static VARIABLES: &[Variable] = &[
         14,
         N_PER_M,
         "housing support stiffness k_o",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         outer.stiffness_n_per_m
     ),
@@ -400,7 +424,7 @@ pub static VARIABLES: &[Variable] = &[
         15,
         NS_PER_M,
         "housing support damping c_o",
-        ">= 0",
+        Range::NON_NEGATIVE,
         BOTH,
         outer.damping_ns_per_m
     ),
@@ -409,7 +433,7 @@ pub static VARIABLES: &[Variable] = &[
         16,
         KG,
         "unit resonator mass m_r",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         resonator.mass_kg
     ),
@@ -418,7 +442,7 @@ pub static VARIABLES: &[Variable] = &[
         17,
         N_PER_M,
         "resonator stiffness k_r",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         resonator.stiffness_n_per_m
     ),
@@ -427,7 +451,7 @@ pub static VARIABLES: &[Variable] = &[
         18,
         NS_PER_M,
         "resonator damping c_r",
-        ">= 0",
+        Range::NON_NEGATIVE,
         BOTH,
         resonator.damping_ns_per_m
     ),
@@ -436,7 +460,7 @@ pub static VARIABLES: &[Variable] = &[
         19,
         Some(&FAULT_LOCATION),
         "where the spall is",
-        "0 none, 1 outer_race, 2 inner_race, 3 ball",
+        Range::closed(0.0, 3.0),
         fault_location
     ),
     real_param!(
@@ -444,7 +468,7 @@ pub static VARIABLES: &[Variable] = &[
         20,
         M,
         "circumferential spall width W",
-        "(0, ball_diameter)",
+        Range::POSITIVE.and("< bearing.ball_diameter"),
         BOTH,
         fault_width_m
     ),
@@ -453,7 +477,7 @@ pub static VARIABLES: &[Variable] = &[
         21,
         M,
         "spall depth D",
-        "> 0",
+        Range::POSITIVE,
         BOTH,
         fault_depth_m
     ),
@@ -462,7 +486,7 @@ pub static VARIABLES: &[Variable] = &[
         22,
         RAD,
         "angle of the outer spall centre / of the inner spall centre at t = 0",
-        "finite",
+        Range::FINITE,
         BOTH,
         fault_angle_rad
     ),
@@ -471,7 +495,7 @@ pub static VARIABLES: &[Variable] = &[
         23,
         None,
         "the ball that carries a ball spall (1-based)",
-        "1..n_balls",
+        Range::at_least(1.0).and("<= bearing.n_balls"),
         fault_ball
     ),
     int_param!(
@@ -479,7 +503,7 @@ pub static VARIABLES: &[Variable] = &[
         24,
         Some(&SPALL_PROFILE),
         "depth profile across the spall",
-        "1 rectangular or 2 ball_path",
+        Range::closed(1.0, 2.0),
         fault_profile
     ),
     real_param!(
@@ -487,7 +511,7 @@ pub static VARIABLES: &[Variable] = &[
         25,
         RAD,
         "slip jitter amplitude phi_slip (redrawn on the unloaded side)",
-        "[0, 2*pi/bearing.n_balls)",
+        Range::NON_NEGATIVE.and("< 2*pi/bearing.n_balls"),
         BOTH,
         slip_amplitude_rad
     ),
@@ -496,7 +520,7 @@ pub static VARIABLES: &[Variable] = &[
         26,
         None,
         "seed of the slip generator (ChaCha8)",
-        "any",
+        Range::FINITE,
         slip_seed
     ),
     real_param!(
@@ -504,7 +528,7 @@ pub static VARIABLES: &[Variable] = &[
         27,
         Some("m/s2"),
         "RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point",
-        ">= 0",
+        Range::NON_NEGATIVE,
         BOTH,
         noise_rms_m_per_s2
     ),
@@ -513,7 +537,7 @@ pub static VARIABLES: &[Variable] = &[
         28,
         None,
         "seed of the sensor-noise generator",
-        "any",
+        Range::FINITE,
         noise_seed
     ),
     real_param!(
@@ -521,7 +545,7 @@ pub static VARIABLES: &[Variable] = &[
         29,
         NONE,
         "integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)",
-        "(0, 1)",
+        Range::open(0.0, 1.0),
         BOTH,
         rel_tol
     ),
@@ -530,7 +554,7 @@ pub static VARIABLES: &[Variable] = &[
         30,
         Some("s"),
         "largest integrator step",
-        ">= 1e-9",
+        Range::at_least(MIN_MAX_STEP_S),
         BOTH,
         max_step_s
     ),
@@ -539,7 +563,7 @@ pub static VARIABLES: &[Variable] = &[
         31,
         KG,
         "mass of shaft and inner race m_i",
-        "> 0",
+        Range::POSITIVE,
         RIG,
         inner.mass_kg
     ),
@@ -548,7 +572,7 @@ pub static VARIABLES: &[Variable] = &[
         32,
         N_PER_M,
         "shaft centring stiffness k_i",
-        "> 0",
+        Range::POSITIVE,
         RIG,
         inner.stiffness_n_per_m
     ),
@@ -557,7 +581,7 @@ pub static VARIABLES: &[Variable] = &[
         33,
         NS_PER_M,
         "shaft damping c_i",
-        ">= 0",
+        Range::NON_NEGATIVE,
         RIG,
         inner.damping_ns_per_m
     ),
@@ -566,7 +590,7 @@ pub static VARIABLES: &[Variable] = &[
         34,
         Some("kg.m"),
         "rotating unbalance m_u e on the shaft",
-        ">= 0",
+        Range::NON_NEGATIVE,
         RIG,
         unbalance_kg_m
     ),
@@ -575,7 +599,7 @@ pub static VARIABLES: &[Variable] = &[
         35,
         RAD,
         "nominal load direction psi_W (load-zone centre; slip redrawn opposite it)",
-        "finite",
+        Range::FINITE,
         ELEMENT,
         load_angle_rad
     ),
@@ -588,7 +612,7 @@ pub static VARIABLES: &[Variable] = &[
         display_unit: None,
         enum_type: None,
         description: "the load-deflection constant K actually used",
-        valid: "",
+        range: Range::FINITE,
         models: BOTH,
         feedthrough: NO_FEED,
         needs: OutputGroups::SETTINGS,
@@ -602,7 +626,7 @@ pub static VARIABLES: &[Variable] = &[
         100,
         "rad/s",
         "shaft angular speed omega_s",
-        "finite; |shaft.speed| <= n*d_m limit of 1e6 mm/min (3.04e3 rad/s for the chapter bearing)",
+        Range::FINITE.and("|shaft.speed| <= the n*d_m limit of 1e6 mm/min (3.04e3 rad/s for the chapter bearing)"),
         BOTH,
         shaft_speed_rad_s
     ),
@@ -611,7 +635,7 @@ pub static VARIABLES: &[Variable] = &[
         101,
         "N",
         "external load on the inner race, x",
-        "finite; |(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)",
+        Range::FINITE.and("|(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)"),
         RIG,
         load_x_n
     ),
@@ -620,7 +644,7 @@ pub static VARIABLES: &[Variable] = &[
         102,
         "N",
         "external load on the inner race, y",
-        "finite; |(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)",
+        Range::FINITE.and("|(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)"),
         RIG,
         load_y_n
     ),
@@ -629,7 +653,7 @@ pub static VARIABLES: &[Variable] = &[
         103,
         "m",
         "journal (inner race) position x at the communication point",
-        "finite; the journal may not press into the housing by more than 1 % of bearing.ball_diameter",
+        Range::FINITE.and("the journal may not press into the housing by more than 1 % of bearing.ball_diameter"),
         ELEMENT,
         journal_x_m
     ),
@@ -638,7 +662,7 @@ pub static VARIABLES: &[Variable] = &[
         104,
         "m",
         "journal (inner race) position y at the communication point",
-        "finite; the journal may not press into the housing by more than 1 % of bearing.ball_diameter",
+        Range::FINITE.and("the journal may not press into the housing by more than 1 % of bearing.ball_diameter"),
         ELEMENT,
         journal_y_m
     ),
@@ -647,7 +671,7 @@ pub static VARIABLES: &[Variable] = &[
         105,
         "m/s",
         "journal velocity x, held over the communication step",
-        "finite",
+        Range::FINITE,
         ELEMENT,
         journal_vx_m_s
     ),
@@ -656,7 +680,7 @@ pub static VARIABLES: &[Variable] = &[
         106,
         "m/s",
         "journal velocity y, held over the communication step",
-        "finite",
+        Range::FINITE,
         ELEMENT,
         journal_vy_m_s
     ),
@@ -779,7 +803,7 @@ pub static VARIABLES: &[Variable] = &[
         display_unit: None,
         enum_type: None,
         description: "number of balls in contact",
-        valid: "",
+        range: Range::FINITE,
         models: BOTH,
         feedthrough: JOURNAL,
         needs: OutputGroups::CONTACT,
@@ -930,7 +954,7 @@ pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> R
             let x: f64 = text.parse().map_err(|_| {
                 format!(
                     "{name} = '{text}' is not a number (valid range {})",
-                    var.valid
+                    var.valid_text()
                 )
             })?;
             set(values, x);
@@ -954,7 +978,7 @@ pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> R
                     });
                     format!(
                         "{name} = '{text}' is not an integer ({})",
-                        items.unwrap_or_else(|| var.valid.to_string())
+                        items.unwrap_or_else(|| var.valid_text())
                     )
                 })?,
             };

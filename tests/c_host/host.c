@@ -6,101 +6,12 @@
  * usage: host LIBRARY.so ROLLING_BEARING_GUID BEARING_ELEMENT_GUID
  * The value references come from vrs.h, generated from the variable table by the Rust test. */
 
-#include <dlfcn.h>
-#include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
 #include "bearing_fmu.h"
+#include "host_support.h"
 #include "vrs.h"
 
-static int checks = 0;
-static int failures = 0;
-
-#define CHECK(cond)                                                                 \
-    do {                                                                            \
-        checks++;                                                                   \
-        if (!(cond)) {                                                              \
-            failures++;                                                             \
-            fprintf(stderr, "host.c:%d: CHECK failed: %s (last log: %s)\n",        \
-                    __LINE__, #cond, last_message);                                 \
-        }                                                                           \
-    } while (0)
-
-/* ---- a logger as hosts write it: the message is a printf format ---- */
-static char last_message[4096];
-static int messages = 0;
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
-                   fmi2String category, fmi2String message, ...) {
-    char text[2048];
-    va_list args;
-    (void)env;
-    va_start(args, message);
-    vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    snprintf(last_message, sizeof last_message, "[%s|%d|%s] %s", name ? name : "?", (int)status,
-             category ? category : "?", text);
-    messages++;
-}
-
-static int logged(const char *needle) { return strstr(last_message, needle) != NULL; }
-
-/* ---- the API, resolved with dlsym ---- */
-#define API(X)                                                                     \
-    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate)            \
-    X(FreeInstance) X(SetupExperiment) X(EnterInitializationMode)                 \
-    X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger)       \
-    X(GetBoolean) X(GetString) X(SetReal) X(SetInteger) X(SetBoolean) X(SetString) \
-    X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate) X(SerializedFMUstateSize)        \
-    X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)        \
-    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) \
-    X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)          \
-    X(GetStringStatus)
-
-#define DECLARE(name) static fmi2##name##TYPE *p_##name;
-API(DECLARE)
-
-static int load(void *lib) {
-    int missing = 0;
-    void *sym;
-#define RESOLVE(name)                                                              \
-    sym = dlsym(lib, "fmi2" #name);                                                \
-    if (!sym) {                                                                    \
-        fprintf(stderr, "missing symbol fmi2%s\n", #name);                         \
-        missing++;                                                                 \
-    }                                                                              \
-    memcpy(&p_##name, &sym, sizeof sym);
-    API(RESOLVE)
-    return missing;
-}
-
-static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
-
-static const fmi2Real H = 1.0 / 51200.0;
-
-/* the communication grid a host uses: t_k = k*h */
-static fmi2Status step(fmi2Component c, long k) {
-    fmi2Real t = (fmi2Real)k * H;
-    return p_DoStep(c, t, (fmi2Real)(k + 1) * H - t, fmi2True);
-}
-
-static fmi2Real get1(fmi2Component c, fmi2ValueReference vr) {
-    fmi2Real v = NAN;
-    CHECK(p_GetReal(c, &vr, 1, &v) == fmi2OK);
-    return v;
-}
-
-static void initialize(fmi2Component c) {
-    CHECK(p_SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 1.0) == fmi2OK);
-    CHECK(p_EnterInitializationMode(c) == fmi2OK);
-    CHECK(p_ExitInitializationMode(c) == fmi2OK);
-}
-
 int main(int argc, char **argv) {
-    void *lib;
+    library_t lib;
     fmi2Component rig, element, bad;
     fmi2FMUstate state = NULL, restored = NULL;
     size_t size = 0;
@@ -112,9 +23,9 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: host LIBRARY.so RB_GUID BE_GUID\n");
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = open_library(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
+        fprintf(stderr, "cannot load %s: %s\n", argv[1], library_error());
         return 2;
     }
     CHECK(load(lib) == 0);
@@ -282,6 +193,6 @@ int main(int argc, char **argv) {
     p_FreeInstance(NULL);
 
     printf("c_host: %d checks, %d failed\n", checks, failures);
-    dlclose(lib);
+    close_library(lib);
     return failures == 0 ? 0 : 1;
 }

@@ -11,110 +11,11 @@
  * SENSOR_AY.bin receives the 5120 sensor.ay samples as little-endian IEEE doubles, so that the
  * test compares platforms bit for bit. Prints "platform_host: N checks, M failed". */
 
-#include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library_t;
-static library_t open_library(const char *path) { return LoadLibraryA(path); }
-static void *symbol(library_t lib, const char *name) {
-    FARPROC f = GetProcAddress(lib, name);
-    void *p;
-    memcpy(&p, &f, sizeof p);
-    return p;
-}
-static void close_library(library_t lib) { FreeLibrary(lib); }
-static const char *library_error(void) { return "LoadLibraryA failed"; }
-#else
-#include <dlfcn.h>
-typedef void *library_t;
-static library_t open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); }
-static void close_library(library_t lib) { dlclose(lib); }
-static const char *library_error(void) { return dlerror(); }
-#endif
-
-#include "fmi2FunctionTypes.h"
+#include "host_support.h"
 #include "vrs.h"
-
-static int checks = 0;
-static int failures = 0;
-static char last_message[4096];
-
-#define CHECK(cond)                                                                 \
-    do {                                                                            \
-        checks++;                                                                   \
-        if (!(cond)) {                                                              \
-            failures++;                                                             \
-            fprintf(stderr, "platform_host.c:%d: CHECK failed: %s (last log: %s)\n", \
-                    __LINE__, #cond, last_message);                                 \
-        }                                                                           \
-    } while (0)
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
-                   fmi2String category, fmi2String message, ...) {
-    char text[2048];
-    va_list args;
-    (void)env;
-    va_start(args, message);
-    vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    snprintf(last_message, sizeof last_message, "[%s|%d|%s] %s", name ? name : "?", (int)status,
-             category ? category : "?", text);
-}
-
-static int logged(const char *needle) { return strstr(last_message, needle) != NULL; }
-
-#define API(X)                                                                     \
-    X(GetVersion) X(Instantiate) X(FreeInstance) X(SetupExperiment)                \
-    X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) X(Reset)     \
-    X(GetReal) X(SetReal) X(GetInteger) X(SetInteger) X(GetFMUstate)               \
-    X(SetFMUstate) X(FreeFMUstate) X(SerializedFMUstateSize) X(SerializeFMUstate)  \
-    X(DeSerializeFMUstate) X(GetDirectionalDerivative) X(DoStep)
-
-#define DECLARE(name) static fmi2##name##TYPE *p_##name;
-API(DECLARE)
-
-static int load(library_t lib) {
-    int missing = 0;
-    void *sym;
-#define RESOLVE(name)                                                              \
-    sym = symbol(lib, "fmi2" #name);                                               \
-    if (!sym) {                                                                    \
-        fprintf(stderr, "missing symbol fmi2%s\n", #name);                         \
-        missing++;                                                                 \
-    }                                                                              \
-    memcpy(&p_##name, &sym, sizeof sym);
-    API(RESOLVE)
-    return missing;
-}
-
-static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
 #define RATE 51200
 #define SAMPLES (RATE / 10)
-static const fmi2Real H = 1.0 / RATE;
-
-static fmi2Status step(fmi2Component c, long k) {
-    fmi2Real t = (fmi2Real)k * H;
-    return p_DoStep(c, t, (fmi2Real)(k + 1) * H - t, fmi2True);
-}
-
-static fmi2Real get1(fmi2Component c, fmi2ValueReference vr) {
-    fmi2Real v = NAN;
-    CHECK(p_GetReal(c, &vr, 1, &v) == fmi2OK);
-    return v;
-}
-
-static void initialize(fmi2Component c) {
-    CHECK(p_SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
-    CHECK(p_EnterInitializationMode(c) == fmi2OK);
-    CHECK(p_ExitInitializationMode(c) == fmi2OK);
-}
 
 /* OR3 of the chapter's Table 3.2: outer-race spall, W = 1 mm, D = 0.75 mm. */
 static void set_or3(fmi2Component c) {

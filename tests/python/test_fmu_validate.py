@@ -49,8 +49,10 @@ def test_value_references_unique_per_type(built, model):
 @pytest.mark.parametrize("model", MODELS)
 def test_fmu_layout_and_documentation(built, model):
     with zipfile.ZipFile(built[model]) as z:
-        assert sorted(z.namelist()) == sorted(["modelDescription.xml", f"binaries/linux64/{model}.so",
-                                               "documentation/index.html"])
+        assert sorted(z.namelist()) == sorted([
+            "modelDescription.xml", f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll",
+            f"binaries/aarch64-linux/{model}.so", f"binaries/darwin64/{model}.dylib",
+            "documentation/index.html"])
         html = z.read("documentation/index.html").decode()
         md_xml = z.read("modelDescription.xml").decode()
     md = read_model_description(str(built[model]))
