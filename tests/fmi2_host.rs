@@ -674,6 +674,29 @@ fn tolerances_below_double_precision_are_raised_not_a_hang() {
 }
 
 #[test]
+fn a_hosts_default_tolerance_does_not_loosen_the_physics() {
+    // OMSimulator passes its default 1e-4 to every fmi2SetupExperiment; it once replaced
+    // solver.rel_tol (5e-7) and put the OR3 signal 2.6 % off. A looser host tolerance now
+    // leaves the run exactly as without one; a tighter one is used.
+    let api = api();
+    let run = |tol: Option<f64>| {
+        let h = Host::new(&api, ModelKind::RollingBearing, "host tolerance");
+        assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
+        h.initialize_at(0.0, tol);
+        (0..400)
+            .map(|k| {
+                let (t, dt) = grid_step(k);
+                assert_eq!(h.step(t, dt), fmi2Status::fmi2OK, "{}", h.last_message());
+                h.get_real(&["sensor.ay"])[0].to_bits()
+            })
+            .collect::<Vec<u64>>()
+    };
+    let own = run(None);
+    assert_eq!(run(Some(1e-4)), own);
+    assert_ne!(run(Some(1e-9)), own);
+}
+
+#[test]
 fn a_journal_crushed_into_the_housing_is_refused_at_initialization() {
     // fuzz/fmi2_calls (a timeout): a journal displaced by -2.3e77 m (finite, so accepted by
     // fmi2SetReal) made the integrator's step size collapse and one fmi2DoStep never returned.
