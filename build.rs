@@ -1,23 +1,28 @@
-//! Generates the C header of the exported fmi2 functions into OUT_DIR (the library embeds it as
-//! `fmi2::GENERATED_HEADER`; a test compares it with the checked-in include/bearing_fmu.h and
-//! `cargo run -p fmu_build -- --write-generated` refreshes that copy).
+//! Generates the C headers of the exported fmi2 and fmi3 functions into OUT_DIR (the library
+//! embeds them as `fmi2::GENERATED_HEADER` and `fmi3::GENERATED_HEADER`; a test compares them
+//! with the checked-in include/bearing_fmu.h and include/bearing_fmu3.h, and
+//! `cargo run -p fmu_build -- --write-generated` refreshes those copies).
 
 use std::env;
 use std::path::PathBuf;
 
 fn main() {
     let crate_dir = PathBuf::from(env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
-    let out = PathBuf::from(env::var("OUT_DIR").expect("OUT_DIR")).join("bearing_fmu.h");
-    println!("cargo:rerun-if-changed=src/fmi2");
-    println!("cargo:rerun-if-changed=cbindgen.toml");
-    let config =
-        cbindgen::Config::from_file(crate_dir.join("cbindgen.toml")).expect("cbindgen.toml");
-    let bindings = cbindgen::Builder::new()
-        .with_crate(&crate_dir)
-        .with_config(config)
-        .generate()
-        .expect("cbindgen could not generate the header");
-    bindings.write_to_file(&out);
+    let out_dir = PathBuf::from(env::var("OUT_DIR").expect("OUT_DIR"));
+    for (source, config, header) in [
+        ("src/fmi2/ffi.rs", "cbindgen.toml", "bearing_fmu.h"),
+        ("src/fmi3/ffi.rs", "cbindgen-fmi3.toml", "bearing_fmu3.h"),
+    ] {
+        println!("cargo:rerun-if-changed={source}");
+        println!("cargo:rerun-if-changed={config}");
+        let config = cbindgen::Config::from_file(crate_dir.join(config)).expect(config);
+        let bindings = cbindgen::Builder::new()
+            .with_src(crate_dir.join(source))
+            .with_config(config)
+            .generate()
+            .expect("cbindgen could not generate the header");
+        bindings.write_to_file(out_dir.join(header));
+    }
     git_describe();
 }
 

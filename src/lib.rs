@@ -23,5 +23,7 @@ pub mod case_study;
 pub mod cli;
 pub mod cpu;
 pub mod fmi2;
+pub mod fmi3;
+pub mod fmu;
 pub mod model;
 pub mod solver;

@@ -101,7 +101,16 @@ fn per_ball_loads_add_up_to_the_contact_force() {
         .success()
     );
     let (header, rows) = read_csv(&out_path(d.path()));
-    assert_eq!(header.len(), 3 + 12);
+    assert_eq!(header.len(), 3 + 3 * 12);
+    assert_eq!(
+        [&header[3], &header[15], &header[27], &header[38]],
+        [
+            "ball1.load",
+            "ball1.deflection",
+            "ball1.angle",
+            "ball12.angle"
+        ]
+    );
     for r in &rows {
         // f_y = Σ Q_j sin φ_j with φ_j = θ_c + 2π(j−1)/12 (slip off).
         let fy: f64 = (0..12)
@@ -112,6 +121,42 @@ fn per_ball_loads_add_up_to_the_contact_force() {
             "{fy} vs {}",
             r[1]
         );
+    }
+}
+
+#[test]
+fn per_ball_angles_are_the_cage_angle_plus_the_ball_spacing_and_loads_follow_deflections() {
+    let d = temp_dir();
+    assert!(
+        simulate(
+            d.path(),
+            &[
+                "--per-ball",
+                "--set",
+                "slip.amplitude=0",
+                "--outputs",
+                "cage.angle"
+            ]
+        )
+        .status
+        .success()
+    );
+    let (_, rows) = read_csv(&out_path(d.path()));
+    for r in &rows {
+        for j in 0..12 {
+            let (load, deflection, angle) = (r[2 + j], r[14 + j], r[26 + j]);
+            let expected =
+                (r[1] + std::f64::consts::TAU * j as f64 / 12.0).rem_euclid(std::f64::consts::TAU);
+            assert!(
+                (angle - expected).abs() < 1e-12,
+                "ball {j}: {angle} vs {expected}"
+            );
+            assert_eq!(
+                load > 0.0,
+                deflection > 0.0,
+                "ball {j}: {load} N at {deflection} m"
+            );
+        }
     }
 }
 

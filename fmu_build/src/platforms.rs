@@ -23,8 +23,11 @@ pub enum Linker {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Platform {
-    /// The folder under `binaries/` (FMI 2.0 names where FMI 2 has one).
+    /// The folder under `binaries/` in the FMI 2 FMUs (FMI 2.0 names where FMI 2 has one).
     pub folder: &'static str,
+    /// The folders under `binaries/` in the FMI 3 FMUs: FMI 3.0 platform tuples
+    /// (`<arch>-<os>`), one per architecture the library runs on.
+    pub fmi3_folders: &'static [&'static str],
     /// What `cargo --target` is given (cargo-zigbuild reads a glibc version off the end).
     pub cargo_target: &'static str,
     pub linker: Linker,
@@ -57,6 +60,7 @@ impl Platform {
 pub const ALL: [Platform; 4] = [
     Platform {
         folder: "linux64",
+        fmi3_folders: &["x86_64-linux"],
         cargo_target: "x86_64-unknown-linux-gnu.2.17",
         linker: Linker::Zig,
         artifact: "libbearing_fmu.so",
@@ -66,6 +70,7 @@ pub const ALL: [Platform; 4] = [
     },
     Platform {
         folder: "win64",
+        fmi3_folders: &["x86_64-windows"],
         cargo_target: "x86_64-pc-windows-gnu",
         linker: Linker::Gcc("x86_64-w64-mingw32-gcc"),
         artifact: "bearing_fmu.dll",
@@ -75,6 +80,7 @@ pub const ALL: [Platform; 4] = [
     },
     Platform {
         folder: "aarch64-linux",
+        fmi3_folders: &["aarch64-linux"],
         cargo_target: "aarch64-unknown-linux-gnu.2.17",
         linker: Linker::Zig,
         artifact: "libbearing_fmu.so",
@@ -82,9 +88,12 @@ pub const ALL: [Platform; 4] = [
         run_here: true,
         env: &[],
     },
-    // One universal (x86_64 + arm64) dylib: FMI 2.0 has a single darwin64 folder for both.
+    // One universal (x86_64 + arm64) dylib: FMI 2.0 has a single darwin64 folder for both;
+    // FMI 3.0 has one folder per architecture, and the same universal library goes into each
+    // (a loader picks its slice), so macOS is built once for both standards.
     Platform {
         folder: "darwin64",
+        fmi3_folders: &["x86_64-darwin", "aarch64-darwin"],
         cargo_target: UNIVERSAL_MACOS,
         linker: Linker::Zig,
         artifact: "libbearing_fmu.dylib",

@@ -34,7 +34,8 @@ pub struct Args {
     /// Shaft speed profile: constant, or ramp:F0_HZ:F1_HZ:T_S
     #[arg(long = "speed-profile", default_value = "constant")]
     pub speed_profile: String,
-    /// Also write each ball's load (ball1.load ... ballN.load, N)
+    /// Also write each ball's load (ball1.load ... ballN.load, N), contact deflection
+    /// (ball<j>.deflection, m) and angular position (ball<j>.angle, rad)
     #[arg(long = "per-ball")]
     pub per_ball: bool,
     /// Keep only these output columns (comma-separated names), besides `time`
@@ -139,8 +140,10 @@ pub fn run(args: Args) -> CliResult {
         header.push_str(c.name);
     }
     if args.per_ball {
-        for j in 1..=n_balls {
-            header.push_str(&format!(",ball{j}.load"));
+        for a in variables::ball_arrays(ModelKind::RollingBearing) {
+            for j in 1..=n_balls {
+                header.push_str(&format!(",ball{j}.{}", a.column));
+            }
         }
     }
     header.push('\n');
@@ -165,9 +168,11 @@ pub fn run(args: Args) -> CliResult {
             }
         }
         if args.per_ball {
-            for q in sim.ball_loads(inputs) {
-                w.write_all(b",").map_err(io_err)?;
-                write_f64(w, q, &mut buf).map_err(io_err)?;
+            for a in variables::ball_arrays(ModelKind::RollingBearing) {
+                for x in (a.values)(sim, inputs) {
+                    w.write_all(b",").map_err(io_err)?;
+                    write_f64(w, x, &mut buf).map_err(io_err)?;
+                }
             }
         }
         w.write_all(b"\n").map_err(io_err)?;

@@ -2,59 +2,89 @@
 //! unit, default and valid range, from the variable table.
 
 use super::model_description::{causality_attr, variability_attr};
-use crate::model::variables::{self, Access, ModelKind};
+use crate::model::variables::{self, Access, ModelKind, Variable};
 
-fn escape(s: &str) -> String {
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
 
-/// The documentation page of `kind`.
-pub fn index_html(kind: ModelKind) -> String {
-    let mut rows = String::new();
-    for v in variables::model_variables(kind) {
-        let ty = match (v.access, v.enum_type) {
-            (Access::Real { .. }, _) => "Real".to_string(),
-            (Access::Integer { .. }, Some(e)) => {
-                let items: Vec<String> = e
-                    .items
-                    .iter()
-                    .map(|(val, name, _)| format!("{val} {name}"))
-                    .collect();
-                format!("Enumeration {} ({})", e.name, items.join(", "))
-            }
-            (Access::Integer { .. }, None) => "Integer".to_string(),
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(v.name),
-            v.value_reference,
-            causality_attr(v.causality),
-            variability_attr(v.variability),
-            escape(&ty),
-            escape(v.unit.unwrap_or("")),
-            escape(&v.start_value().unwrap_or_default()),
-            escape(&v.valid_text()),
-            escape(v.description),
+/// One row of the variable table on a documentation page: name, value reference, causality,
+/// variability, type, unit, default, valid range, description.
+pub type Row = [String; 9];
+
+/// The table's row of `v`, with its type and causality as the standard names them.
+pub fn row(v: &Variable, ty: String, causality: &str) -> Row {
+    [
+        v.name.to_string(),
+        v.value_reference.to_string(),
+        causality.to_string(),
+        variability_attr(v.variability).to_string(),
+        ty,
+        v.unit.unwrap_or("").to_string(),
+        v.start_value().unwrap_or_default(),
+        v.valid_text(),
+        v.description.to_string(),
+    ]
+}
+
+/// "Enumeration FaultLocation (0 none, ...)" for an enumeration, else None.
+pub fn enumeration_text(v: &Variable) -> Option<String> {
+    v.enum_type.map(|e| {
+        let items: Vec<String> = e
+            .items
+            .iter()
+            .map(|(val, name, _)| format!("{val} {name}"))
+            .collect();
+        format!("Enumeration {} ({})", e.name, items.join(", "))
+    })
+}
+
+/// A documentation page: the model's name and description, `intro` (HTML) and the rows.
+pub fn page(kind: ModelKind, intro: &str, rows: &[Row]) -> String {
+    let mut table = String::new();
+    for r in rows {
+        let cells: Vec<String> = r.iter().map(|c| escape(c)).collect();
+        table.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td></tr>\n",
+            cells[0],
+            cells[1..].join("</td><td>")
         ));
     }
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{id}</title>\n\
 <style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left;vertical-align:top}}</style>\n\
-</head>\n<body>\n<h1>{id}</h1>\n<p>{desc}</p>\n\
-<p>FMI 2.0 Co-Simulation, GUID <code>{guid}</code>, bearing-fmu {version}. Parameters are fixed: set them before \
-fmi2ExitInitializationMode; invalid values make fmi2ExitInitializationMode return fmi2Error with a message naming \
-the variable and its valid range. Inputs are held over each communication step. Outputs are valid from \
-fmi2ExitInitializationMode on (the static equilibrium at the start time).</p>\n\
+</head>\n<body>\n<h1>{id}</h1>\n<p>{desc}</p>\n<p>{intro}</p>\n\
 <table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th>\
-<th>default</th><th>valid</th><th>description</th></tr>\n{rows}</table>\n</body>\n</html>\n",
+<th>default</th><th>valid</th><th>description</th></tr>\n{table}</table>\n</body>\n</html>\n",
         id = kind.identifier(),
         desc = escape(kind.description()),
+    )
+}
+
+/// The documentation page of `kind`.
+pub fn index_html(kind: ModelKind) -> String {
+    let rows: Vec<Row> = variables::model_variables(kind)
+        .map(|v| {
+            let ty = match (v.access, enumeration_text(v)) {
+                (_, Some(e)) => e,
+                (Access::Real { .. }, None) => "Real".to_string(),
+                (Access::Integer { .. }, None) => "Integer".to_string(),
+            };
+            row(v, ty, causality_attr(v.causality))
+        })
+        .collect();
+    let intro = format!(
+        "FMI 2.0 Co-Simulation, GUID <code>{guid}</code>, bearing-fmu {version}. Parameters are fixed: set them before \
+fmi2ExitInitializationMode; invalid values make fmi2ExitInitializationMode return fmi2Error with a message naming \
+the variable and its valid range. Inputs are held over each communication step. Outputs are valid from \
+fmi2ExitInitializationMode on (the static equilibrium at the start time).",
         guid = kind.guid(),
         version = env!("CARGO_PKG_VERSION"),
-    )
+    );
+    page(kind, &intro, &rows)
 }
 
 /// `#define VR_<NAME> <value reference>u` for every variable of both models (dots become

@@ -18,6 +18,7 @@ use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::state::Snapshot;
 use super::types::*;
+use crate::fmu::ffi::{c_str, null, out_ref, panic_text, slice_in, slice_out};
 use crate::model::ModelKind;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -35,14 +36,6 @@ fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
 
 fn is_live(c: fmi2Component) -> bool {
     !c.is_null() && registry().contains(&(c as usize))
-}
-
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_string())
 }
 
 /// Runs `body` on the instance behind `c` if `f` is allowed in its state.
@@ -86,65 +79,6 @@ fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Outco
         }
     }));
     outer.unwrap_or(fmi2Status::fmi2Fatal)
-}
-
-fn null(what: &str) -> Fail {
-    Fail::Reject(format!("{what} is NULL"))
-}
-
-/// `n` elements at `p` (any pointer when `n` is 0).
-unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(Fail::Reject(format!(
-            "{what} is NULL but {n} elements were announced"
-        )));
-    }
-    if !p.is_aligned() || n > isize::MAX as usize / size_of::<T>().max(1) {
-        return Err(Fail::Reject(format!(
-            "{what} is not a valid array of {n} elements"
-        )));
-    }
-    // SAFETY: non-null, aligned, and the host promises `n` elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(Fail::Reject(format!(
-            "{what} is NULL but {n} elements were announced"
-        )));
-    }
-    if !p.is_aligned() || n > isize::MAX as usize / size_of::<T>().max(1) {
-        return Err(Fail::Reject(format!(
-            "{what} is not a valid array of {n} elements"
-        )));
-    }
-    // SAFETY: non-null, aligned, and the host promises `n` writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fail> {
-    if p.is_null() || !p.is_aligned() {
-        return Err(null(what));
-    }
-    // SAFETY: non-null and aligned; the host passes a pointer to writable storage.
-    Ok(unsafe { &mut *p })
-}
-
-unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, Fail> {
-    if p.is_null() {
-        return Err(null(what));
-    }
-    // SAFETY: a NUL-terminated string from the host.
-    unsafe { CStr::from_ptr(p) }
-        .to_str()
-        .map_err(|_| Fail::Reject(format!("{what} is not valid UTF-8")))
 }
 
 /// The snapshot behind `state` if this instance created it.

@@ -1,45 +1,29 @@
-//! One FMU instance: the state machine, the logger, get/set through the variable table, the
-//! experiment, fmi2DoStep and the FMU states it owns. Everything here is safe Rust on Rust
-//! values; `ffi` turns C pointers into slices and calls in.
+//! One FMI 2.0 instance: its state machine, logger and FMU states around the standard-neutral
+//! [`Core`] (get/set through the variable table, the experiment, fmi2DoStep), which FMI 3 shares.
+//! Everything here is safe Rust on Rust values; `ffi` turns C pointers into slices and calls in.
 
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
-use super::state::{self, Experiment, Snapshot};
+use super::state::{self, Snapshot};
 use super::types::fmi2Status;
-use crate::model::config::effective_rel_tol;
-use crate::model::variables::{self, Access, Causality, Variability, Variable};
-use crate::model::{ModelKind, OutputGroups, Simulation, StepError, Values};
+use crate::fmu::core::{Core, Dialect, Phase, reject};
+pub use crate::fmu::core::{Fail, Outcome};
+use crate::model::ModelKind;
 use std::collections::HashSet;
 
-/// Why a call failed.
-#[derive(Debug)]
-pub enum Fail {
-    /// Bad arguments or a call in the wrong state: fmi2Error, the call had no effect and the
-    /// instance stays in its state.
-    Reject(String),
-    /// The model could not do what was asked (invalid parameters at initialization, a failed
-    /// step): fmi2Error, and the instance enters the Error state (fmi2SetFMUstate, fmi2Reset or
-    /// fmi2FreeInstance lead out of it).
-    Error(String),
-}
+/// How FMI 2.0 names the functions the shared messages mention.
+pub static FMI2: Dialect = Dialect {
+    exit_initialization: "fmi2ExitInitializationMode",
+};
 
-pub type Outcome = Result<(), Fail>;
-
-/// A variable's getter in the table.
-type Getter<T> = fn(&Values) -> T;
-
-fn reject<T>(msg: impl Into<String>) -> Result<T, Fail> {
-    Err(Fail::Reject(msg.into()))
-}
-
-/// Two communication points closer than this are the same point. Hosts compute t = start + n·h
-/// and this instance ends each step at the host's t + h, so the two differ by rounding only: a
-/// nanosecond per second of simulated time, but never more than a thousandth of the step (at
-/// hour nine a nanosecond per second would be more than a whole step of 20 µs, and a host that
-/// skipped a step would go unnoticed) and never less than 16 ulps of t.
-pub fn time_tolerance(t: f64, h: f64) -> f64 {
-    let ulp = f64::EPSILON * t.abs();
-    (1e-9 * t.abs().max(1.0)).min(1e-3 * h).max(16.0 * ulp)
+/// The shared logic's view of an FMI 2 state.
+pub fn phase(state: ModelState) -> Phase {
+    match state {
+        ModelState::StartAndEnd | ModelState::Instantiated => Phase::Instantiated,
+        ModelState::InitializationMode => Phase::Initialization,
+        ModelState::StepComplete => Phase::Stepping,
+        _ => Phase::Ended,
+    }
 }
 
 pub struct Instance {
@@ -47,14 +31,7 @@ pub struct Instance {
     pub name: String,
     pub logger: Logger,
     pub state: ModelState,
-    values: Values,
-    experiment: Experiment,
-    /// From fmi2ExitInitializationMode on; in InitializationMode built on demand (outputs and
-    /// calculated parameters may be read there) and dropped again by every set.
-    simulation: Option<Simulation>,
-    /// The groups of `values.outputs` that hold the outputs of the current simulation state
-    /// and inputs (each group is computed when one of its variables is first read).
-    fresh_outputs: OutputGroups,
+    core: Core,
     /// Addresses of the FMU states this instance created and has not freed.
     pub fmu_states: HashSet<usize>,
 }
@@ -66,10 +43,7 @@ impl Instance {
             name: name.to_string(),
             logger,
             state: ModelState::Instantiated,
-            values: Values::default(),
-            experiment: Experiment::default(),
-            simulation: None,
-            fresh_outputs: OutputGroups::NONE,
+            core: Core::new(kind, &FMI2),
             fmu_states: HashSet::new(),
         }
     }
@@ -95,6 +69,10 @@ impl Instance {
         self.logger.log(fmi2Status::fmi2OK, msg);
     }
 
+    fn phase(&self) -> Phase {
+        phase(self.state)
+    }
+
     // ----- lifecycle -------------------------------------------------------------------------
 
     pub fn setup_experiment(
@@ -103,26 +81,7 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Outcome {
-        if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol < 1.0) {
-                return reject(format!("tolerance {tol} is invalid: valid (0, 1)"));
-            }
-        }
-        if !start_time.is_finite() {
-            return reject(format!("startTime {start_time} is not finite"));
-        }
-        if let Some(stop) = stop_time {
-            if stop.is_nan() || stop < start_time {
-                return reject(format!("stopTime {stop} is before startTime {start_time}"));
-            }
-        }
-        self.experiment = Experiment {
-            tolerance,
-            start_time,
-            stop_time,
-        };
-        self.simulation = None;
-        Ok(())
+        self.core.setup_experiment(tolerance, start_time, stop_time)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
@@ -130,56 +89,11 @@ impl Instance {
         Ok(())
     }
 
-    fn build_simulation(&self) -> Result<Simulation, String> {
-        Simulation::new(
-            self.kind,
-            &self.values.params,
-            &self.values.inputs,
-            self.experiment.start_time,
-            self.experiment.tolerance,
-        )
-        .map_err(|e| e.to_string())
-    }
-
-    /// Makes sure there is a simulation: in InitializationMode it is built from the current
-    /// parameters when there is none yet; afterwards it exists unless initialization failed.
-    fn ensure_simulation(&mut self) -> Result<&Simulation, Fail> {
-        if self.simulation.is_none() {
-            if self.state != ModelState::InitializationMode {
-                return reject("no simulation: initialization did not complete");
-            }
-            let sim = self.build_simulation().map_err(Fail::Reject)?;
-            self.fresh_outputs = OutputGroups::NONE;
-            return Ok(self.simulation.insert(sim));
-        }
-        self.simulation
-            .as_ref()
-            .ok_or_else(|| Fail::Reject("no simulation".to_string()))
-    }
-
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        if self.simulation.is_none() {
-            match self.build_simulation() {
-                Ok(sim) => self.simulation = Some(sim),
-                Err(e) => return Err(Fail::Error(format!("invalid parameters: {e}"))),
-            }
-        }
-        self.fresh_outputs = OutputGroups::NONE;
+        let info = self.core.exit_initialization_mode()?;
         self.state = ModelState::StepComplete;
-        if self.refresh_outputs(OutputGroups::SETTINGS).is_ok() {
-            let solver_rel_tol = self.values.params.rel_tol;
-            let host = match self.experiment.tolerance {
-                Some(t) => format!("the host's tolerance {t:e}"),
-                None => "no host tolerance".to_string(),
-            };
-            self.log_info(&format!(
-                "initialized at t = {}: contact.stiffness_used = {}; integrating to a relative \
-                 tolerance of {:e} (solver.rel_tol = {solver_rel_tol:e}, {host}: a host's \
-                 tolerance can only tighten it)",
-                self.experiment.start_time,
-                self.values.outputs.contact_stiffness_used,
-                effective_rel_tol(solver_rel_tol, self.experiment.tolerance),
-            ));
+        if let Some(info) = info {
+            self.log_info(&info);
         }
         Ok(())
     }
@@ -190,10 +104,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Outcome {
-        self.values = Values::default();
-        self.experiment = Experiment::default();
-        self.simulation = None;
-        self.fresh_outputs = OutputGroups::NONE;
+        self.core.reset();
         self.state = ModelState::Instantiated;
         self.log_info("reset to the state after fmi2Instantiate");
         Ok(())
@@ -201,214 +112,46 @@ impl Instance {
 
     // ----- values ----------------------------------------------------------------------------
 
-    /// Brings the output groups `groups` of `values.outputs` up to date.
-    fn refresh_outputs(&mut self, groups: OutputGroups) -> Outcome {
-        if groups.minus(self.fresh_outputs).is_empty() {
-            return Ok(());
-        }
-        let inputs = self.values.inputs;
-        let mut outputs = self.values.outputs;
-        // All of `groups`, not only the stale ones: a simulation built just now by
-        // ensure_simulation makes every group stale.
-        self.ensure_simulation()?
-            .update_outputs(&inputs, groups, &mut outputs);
-        self.values.outputs = outputs;
-        self.fresh_outputs = self.fresh_outputs.union(groups);
-        Ok(())
-    }
-
-    fn variable(
-        &self,
-        vr: u32,
-        type_name: &str,
-        is_type: impl Fn(&Variable) -> bool,
-    ) -> Result<&'static Variable, Fail> {
-        match lookup(self.kind, vr) {
-            Some(v) if is_type(v) => Ok(v),
-            Some(v) => reject(format!(
-                "value reference {vr} is {}, not a {type_name} variable",
-                v.name
-            )),
-            None => reject(format!(
-                "no {type_name} variable with value reference {vr} in {}",
-                self.kind.identifier()
-            )),
-        }
-    }
-
-    /// Reads `vrs` into `out` through the table's getters: all references are checked first
-    /// (nothing is written on error), the outputs are brought up to date only when read.
-    fn read<T>(
-        &mut self,
-        vrs: &[u32],
-        out: &mut [T],
-        type_name: &str,
-        getter: fn(&Access) -> Option<Getter<T>>,
-    ) -> Outcome {
-        let mut needs = OutputGroups::NONE;
-        for &vr in vrs {
-            let v = self.variable(vr, type_name, |v| getter(&v.access).is_some())?;
-            needs = needs.union(v.needs);
-        }
-        self.refresh_outputs(needs)?;
-        for (slot, &vr) in out.iter_mut().zip(vrs) {
-            if let Some(get) = lookup(self.kind, vr).and_then(|v| getter(&v.access)) {
-                *slot = get(&self.values);
-            }
-        }
-        Ok(())
-    }
-
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        self.read(vrs, out, "Real", |a| match a {
-            Access::Real { get, .. } => Some(*get),
-            Access::Integer { .. } => None,
-        })
+        let phase = self.phase();
+        self.core.get_real(phase, vrs, out)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        self.read(vrs, out, "Integer", |a| match a {
-            Access::Integer { get, .. } => Some(*get),
-            Access::Real { .. } => None,
-        })
+        let phase = self.phase();
+        self.core.get_integer(phase, vrs, out)
     }
 
     /// Neither model has Boolean or String variables: any value reference is unknown.
     pub fn no_variables_of_type(&self, vrs: &[u32], type_name: &str) -> Outcome {
-        match vrs.first() {
-            None => Ok(()),
-            Some(vr) => reject(format!(
-                "no {type_name} variable with value reference {vr} in {}",
-                self.kind.identifier()
-            )),
-        }
-    }
-
-    /// Whether `var` may be set now; the reason when not.
-    fn check_settable(&self, var: &Variable) -> Outcome {
-        match var.causality {
-            Causality::Output | Causality::CalculatedParameter => reject(format!(
-                "{} is {} and cannot be set",
-                var.name,
-                causality_name(var.causality)
-            )),
-            Causality::Parameter => match (var.variability, self.state) {
-                (_, ModelState::Instantiated | ModelState::InitializationMode) => Ok(()),
-                (Variability::Tunable, ModelState::StepComplete) => Ok(()),
-                _ => reject(format!(
-                    "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
-                    var.name
-                )),
-            },
-            Causality::Input => Ok(()),
-        }
-    }
-
-    fn after_set(&mut self) {
-        if matches!(
-            self.state,
-            ModelState::Instantiated | ModelState::InitializationMode
-        ) {
-            // parameters and initial inputs decide the static equilibrium: rebuild on demand
-            self.simulation = None;
-        }
-        self.fresh_outputs = OutputGroups::NONE;
+        self.core.no_variables_of_type(vrs, type_name)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
-        let mut setters = Vec::with_capacity(vrs.len());
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let var = self.variable(vr, "Real", Variable::is_real)?;
-            self.check_settable(var)?;
-            if !x.is_finite() {
-                return reject(format!("{} = {x} is not a finite number", var.name));
-            }
-            if let Access::Real { set: Some(set), .. } = var.access {
-                setters.push((set, x));
-            }
-        }
-        for (set, x) in setters {
-            set(&mut self.values, x);
-        }
-        self.after_set();
-        Ok(())
+        let phase = self.phase();
+        self.core.set_real(phase, vrs, vals)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Outcome {
-        let mut setters = Vec::with_capacity(vrs.len());
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let var = self.variable(vr, "Integer", Variable::is_integer_typed)?;
-            self.check_settable(var)?;
-            if let Some(e) = var.enum_type {
-                if !e.items.iter().any(|item| item.0 == x) {
-                    return reject(format!(
-                        "{} = {x} is not a {} value: valid {}",
-                        var.name,
-                        e.name,
-                        var.valid_text()
-                    ));
-                }
-            }
-            if let Access::Integer { set: Some(set), .. } = var.access {
-                setters.push((set, x));
-            }
-        }
-        for (set, x) in setters {
-            set(&mut self.values, x);
-        }
-        self.after_set();
-        Ok(())
+        let phase = self.phase();
+        self.core.set_integer(phase, vrs, vals)
     }
 
     // ----- stepping --------------------------------------------------------------------------
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
-        if !(h > 0.0 && h.is_finite()) {
-            return reject(format!(
-                "communication step size {h} is invalid: it must be > 0 and finite"
-            ));
-        }
-        let Some(sim) = self.simulation.as_mut() else {
-            return reject("no simulation: initialization did not complete");
-        };
-        let t = sim.time();
-        if !current.is_finite() || (current - t).abs() > time_tolerance(t, h) {
-            return reject(format!(
-                "currentCommunicationPoint {current} differs from the instance's time {t}"
-            ));
-        }
-        if let Some(stop) = self.experiment.stop_time {
-            if current + h > stop + time_tolerance(stop, h) {
-                return reject(format!(
-                    "step to {} goes beyond the stop time {stop}",
-                    current + h
-                ));
-            }
-        }
-        self.fresh_outputs = OutputGroups::NONE;
-        sim.align_time(current);
-        match sim.do_step(&self.values.inputs, h) {
-            Ok(()) => Ok(()),
-            Err(StepError::Rejected(e)) => reject(format!("step from t = {t} rejected: {e}")),
-            Err(StepError::Failed(e)) => Err(Fail::Error(format!(
-                "step from t = {t} with h = {h} failed: {e}"
-            ))),
-        }
+        self.core.do_step(current, h)
     }
 
     /// The time of the last completed communication point.
     pub fn time(&self) -> f64 {
-        self.simulation
-            .as_ref()
-            .map_or(self.experiment.start_time, Simulation::time)
+        self.core.time()
     }
 
     // ----- directional derivatives -----------------------------------------------------------
 
     /// fmi2GetDirectionalDerivative: dvUnknown = J·dvKnown with J = ∂(unknown outputs)/∂(known
-    /// inputs) at the current time. The force outputs use the bearing's tangent stiffness; other
-    /// outputs with a direct dependency (ModelStructure) use a central difference of the outputs;
-    /// outputs without one have zero partials.
+    /// inputs) at the current time ([`Core::jacobian`]).
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -416,49 +159,18 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Outcome {
-        if self.kind != ModelKind::BearingElement {
-            return reject(format!(
-                "{} provides no directional derivatives (providesDirectionalDerivative=\"false\")",
-                self.kind.identifier()
-            ));
-        }
-        let unknown_vars = unknowns
-            .iter()
-            .map(|&vr| {
-                let v = self.variable(vr, "Real", Variable::is_real)?;
-                if v.causality == Causality::Output {
-                    Ok(v)
-                } else {
-                    reject(format!("unknown {} is not an output", v.name))
-                }
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let known_vars = knowns
-            .iter()
-            .map(|&vr| {
-                let v = self.variable(vr, "Real", Variable::is_real)?;
-                if v.causality == Causality::Input {
-                    Ok(v)
-                } else {
-                    reject(format!("known {} is not an input", v.name))
-                }
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        if let Some(x) = dv_known.iter().find(|x| !x.is_finite()) {
-            return reject(format!("dvKnown contains {x}"));
-        }
-        let inputs = self.values.inputs;
-        self.ensure_simulation()?;
-        let Some(sim) = self.simulation.as_ref() else {
-            return reject("no simulation");
-        };
-        let stiffness = sim.journal_stiffness(&inputs);
-        for (slot, u) in dv_unknown.iter_mut().zip(&unknown_vars) {
-            let mut sum = 0.0;
-            for (k, &dv) in known_vars.iter().zip(dv_known) {
-                sum += partial(self.kind, sim, &self.values, &stiffness, u, k) * dv;
+        if self.kind == ModelKind::BearingElement {
+            if let Some(x) = dv_known.iter().find(|x| !x.is_finite()) {
+                return reject(format!("dvKnown contains {x}"));
             }
-            *slot = sum;
+        }
+        let phase = self.phase();
+        let j = self.core.jacobian(phase, unknowns, knowns)?;
+        for (slot, row) in dv_unknown.iter_mut().zip(&j) {
+            *slot = row
+                .iter()
+                .zip(dv_known)
+                .fold(0.0, |sum, (d, dv)| sum + d * dv);
         }
         Ok(())
     }
@@ -466,20 +178,19 @@ impl Instance {
     // ----- FMU states ------------------------------------------------------------------------
 
     pub fn snapshot(&self) -> Snapshot {
+        let (values, experiment, simulation) = self.core.parts();
         Snapshot {
             machine: self.state,
-            values: self.values.clone(),
-            experiment: self.experiment,
-            simulation: self.simulation.clone(),
+            values,
+            experiment,
+            simulation,
         }
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot) {
         self.state = snapshot.machine;
-        self.values = snapshot.values.clone();
-        self.experiment = snapshot.experiment;
-        self.simulation = snapshot.simulation.clone();
-        self.fresh_outputs = OutputGroups::NONE;
+        self.core
+            .restore(&snapshot.values, snapshot.experiment, &snapshot.simulation);
     }
 
     pub fn serialize(&self, snapshot: &Snapshot) -> Result<Vec<u8>, Fail> {
@@ -489,75 +200,4 @@ impl Instance {
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, Fail> {
         state::deserialize(self.kind, bytes).map_err(Fail::Reject)
     }
-}
-
-/// The variable of `kind` with value reference `vr`.
-fn lookup(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
-    variables::by_value_reference(kind, vr)
-}
-
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "a parameter",
-        Causality::CalculatedParameter => "a calculated parameter",
-        Causality::Input => "an input",
-        Causality::Output => "an output",
-    }
-}
-
-/// ∂u/∂k for an output u and an input k of `kind` at the current simulation state.
-fn partial(
-    kind: ModelKind,
-    sim: &Simulation,
-    values: &Values,
-    stiffness: &[[f64; 2]; 2],
-    u: &Variable,
-    k: &Variable,
-) -> f64 {
-    // rows: journal.fx, journal.fy; columns: journal.x, journal.y (contact.f = -journal.f)
-    let row = match u.name {
-        "journal.fx" => Some((0, 1.0)),
-        "journal.fy" => Some((1, 1.0)),
-        "contact.fx" => Some((0, -1.0)),
-        "contact.fy" => Some((1, -1.0)),
-        _ => None,
-    };
-    let col = match k.name {
-        "journal.x" => Some(0),
-        "journal.y" => Some(1),
-        _ => None,
-    };
-    if let (Some((r, sign)), Some(c)) = (row, col) {
-        return sign * stiffness[r][c];
-    }
-    if row.is_some() || !variables::direct_dependencies(kind, u).contains(&k.name) {
-        return 0.0;
-    }
-    central_difference(sim, values, u, k)
-}
-
-/// Central difference of output `u` with respect to input `k`, the outputs being a pure function
-/// of the inputs at a fixed simulation state.
-fn central_difference(sim: &Simulation, values: &Values, u: &Variable, k: &Variable) -> f64 {
-    let (
-        Access::Real { get: get_u, .. },
-        Access::Real {
-            get: get_k,
-            set: Some(set_k),
-        },
-    ) = (u.access, k.access)
-    else {
-        return 0.0;
-    };
-    let x = get_k(values);
-    // displacements live on the micrometre scale of ball deflections
-    let scale = if k.unit == Some("m") { 1e-6 } else { 1.0 };
-    let d = 1e-6 * x.abs().max(scale);
-    let eval = |xk: f64| {
-        let mut v = values.clone();
-        set_k(&mut v, xk);
-        v.outputs = sim.outputs(&v.inputs);
-        get_u(&v)
-    };
-    (eval(x + d) - eval(x - d)) / (2.0 * d)
 }

@@ -359,7 +359,7 @@ pub fn variability_attr(v: Variability) -> &'static str {
     }
 }
 
-fn initial_attr(v: &Variable) -> Option<&'static str> {
+pub fn initial_attr(v: &Variable) -> Option<&'static str> {
     match v.causality {
         Causality::Parameter => Some("exact"),
         Causality::CalculatedParameter => Some("calculated"),
@@ -369,7 +369,7 @@ fn initial_attr(v: &Variable) -> Option<&'static str> {
 
 /// `min` and `max` of a parameter or input: its table range's bounds, the widest that are
 /// true (FMI's bounds are inclusive; an open end gives its limit). Outputs carry none.
-fn bounds(v: &Variable, format: fn(f64) -> String) -> (Option<String>, Option<String>) {
+pub fn bounds(v: &Variable, format: fn(f64) -> String) -> (Option<String>, Option<String>) {
     if !settable(v) {
         return (None, None);
     }
@@ -413,7 +413,8 @@ fn scalar_variable(v: &'static Variable) -> ScalarVariable {
     }
 }
 
-fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, String> {
+/// The definitions of the units `vars` use (FMI 3 writes them the same way).
+pub fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, String> {
     let mut units = Vec::new();
     for spec in UNITS {
         if vars.iter().any(|v| v.unit == Some(spec.name)) {
@@ -454,6 +455,29 @@ fn simple_type(e: &'static EnumType) -> SimpleType {
                 })
                 .collect(),
         },
+    }
+}
+
+/// The logger's categories (FMI 3 declares the same).
+pub fn log_categories() -> LogCategories {
+    LogCategories {
+        categories: CATEGORIES
+            .iter()
+            .map(|c| Category {
+                name: c.name,
+                description: c.description,
+            })
+            .collect(),
+    }
+}
+
+/// The default experiment (FMI 3 declares the same).
+pub fn default_experiment() -> DefaultExperiment {
+    DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 1.0,
+        tolerance: DEFAULT_REL_TOL,
+        step_size: DEFAULT_MAX_STEP_S,
     }
 }
 
@@ -528,21 +552,8 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
         type_definitions: TypeDefinitions {
             simple_types: used_enums,
         },
-        log_categories: LogCategories {
-            categories: CATEGORIES
-                .iter()
-                .map(|c| Category {
-                    name: c.name,
-                    description: c.description,
-                })
-                .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            tolerance: DEFAULT_REL_TOL,
-            step_size: DEFAULT_MAX_STEP_S,
-        },
+        log_categories: log_categories(),
+        default_experiment: default_experiment(),
         model_variables: ModelVariables {
             variables: vars.iter().map(|v| scalar_variable(v)).collect(),
         },

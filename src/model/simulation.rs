@@ -225,6 +225,11 @@ impl Simulation {
             .check_deflection(t, inner, outer, self.structure.law.clearance_m)
     }
 
+    /// The number of balls (the length of the per-ball outputs).
+    pub fn n_balls(&self) -> usize {
+        self.balls.len()
+    }
+
     pub fn kind(&self) -> ModelKind {
         self.kind
     }
@@ -555,6 +560,22 @@ impl Simulation {
 
     /// Per-ball loads Q_j (N) at the communication time (ball 1 first).
     pub fn ball_loads(&self, inputs: &Inputs) -> Vec<f64> {
+        self.ball_deflections(inputs)
+            .iter()
+            .map(|&x| {
+                if x > 0.0 {
+                    self.structure.law.load(x)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+
+    /// Per-ball contact deflections δ_j (m) at the communication time (ball 1 first): the
+    /// approach of the races along ball j's line of contact less clearance and spall depth;
+    /// negative is the gap of an unloaded ball.
+    pub fn ball_deflections(&self, inputs: &Inputs) -> Vec<f64> {
         let (pos, _) = self.bodies(inputs);
         let mut d = Vec::new();
         self.contact().ball_deflections(
@@ -563,14 +584,17 @@ impl Simulation {
             pos[0].1 - pos[1].1,
             &mut d,
         );
-        d.iter()
-            .map(|&x| {
-                if x > 0.0 {
-                    self.structure.law.load(x)
-                } else {
-                    0.0
-                }
-            })
+        d
+    }
+
+    /// Per-ball angular positions (rad, wrapped to [0, 2π)) at the communication time: the cage
+    /// angle plus each ball's offset in the cage (slip jitter included), ball 1 first.
+    pub fn ball_angles(&self) -> Vec<f64> {
+        let cage = self.kin.cage_wrapped(self.time);
+        self.balls
+            .offset
+            .iter()
+            .map(|&offset| (cage + offset).rem_euclid(TAU))
             .collect()
     }
 

@@ -5,6 +5,7 @@
 use super::config::MIN_MAX_STEP_S;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
 pub use super::range::{Bound, Range};
+use super::simulation::Simulation;
 use std::f64::consts::FRAC_PI_2;
 
 /// Which of the two models a variable belongs to.
@@ -884,6 +885,71 @@ pub static VARIABLES: &[Variable] = &[
     ),
 ];
 
+/// A per-ball output: one value per ball, ball 1 first. FMI 3 exposes each as a 1-D array
+/// variable whose dimension is [`BALL_COUNT`]; the CLI's `simulate --per-ball` writes it as the
+/// columns `ball1.<column>` ... `ballN.<column>`. FMI 2 has no arrays and does not list them.
+#[derive(Clone, Copy)]
+pub struct BallArray {
+    pub name: &'static str,
+    /// The CLI's column suffix: `ball<j>.<column>`.
+    pub column: &'static str,
+    pub value_reference: u32,
+    pub unit: Option<&'static str>,
+    pub description: &'static str,
+    pub models: Models,
+    pub feedthrough: Feedthrough,
+    /// The values at the communication time, from the simulation state and the inputs.
+    pub values: fn(&Simulation, &Inputs) -> Vec<f64>,
+}
+
+/// The parameter that counts the balls: the dimension of every [`BallArray`] (an FMI 3
+/// structural parameter).
+pub const BALL_COUNT: &str = "bearing.n_balls";
+
+/// The per-ball outputs (value references in the outputs' range, after the scalar ones).
+pub static BALL_ARRAYS: &[BallArray] = &[
+    BallArray {
+        name: "ball.load",
+        column: "load",
+        value_reference: 219,
+        unit: Some("N"),
+        description: "contact load Q_j of each ball",
+        models: BOTH,
+        feedthrough: JOURNAL,
+        values: |sim, inputs| sim.ball_loads(inputs),
+    },
+    BallArray {
+        name: "ball.deflection",
+        column: "deflection",
+        value_reference: 220,
+        unit: M,
+        description: "contact deflection delta_j of each ball (negative: the gap of an unloaded ball)",
+        models: BOTH,
+        feedthrough: JOURNAL,
+        values: |sim, inputs| sim.ball_deflections(inputs),
+    },
+    BallArray {
+        name: "ball.angle",
+        column: "angle",
+        value_reference: 221,
+        unit: RAD,
+        description: "angular position of each ball (cage angle plus its place in the cage), wrapped to [0, 2 pi)",
+        models: BOTH,
+        feedthrough: NO_FEED,
+        values: |sim, _| sim.ball_angles(),
+    },
+];
+
+/// The per-ball outputs of one model, in table order.
+pub fn ball_arrays(kind: ModelKind) -> impl Iterator<Item = &'static BallArray> {
+    BALL_ARRAYS.iter().filter(move |a| a.models.contains(kind))
+}
+
+/// The input names an array output depends on directly in the given model.
+pub fn array_dependencies(kind: ModelKind, array: &BallArray) -> &'static [&'static str] {
+    feedthrough_inputs(kind, array.feedthrough)
+}
+
 /// The variables of one model, in table order.
 pub fn model_variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
     VARIABLES.iter().filter(move |v| v.models.contains(kind))
@@ -921,7 +987,11 @@ pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable>
 
 /// The input names an output depends on directly in the given model.
 pub fn direct_dependencies(kind: ModelKind, var: &Variable) -> &'static [&'static str] {
-    match (var.feedthrough, kind) {
+    feedthrough_inputs(kind, var.feedthrough)
+}
+
+fn feedthrough_inputs(kind: ModelKind, feedthrough: Feedthrough) -> &'static [&'static str] {
+    match (feedthrough, kind) {
         (Feedthrough::ShaftSpeed, _) => &["shaft.speed"],
         (Feedthrough::JournalPosition, ModelKind::BearingElement) => &["journal.x", "journal.y"],
         _ => &[],
@@ -1017,6 +1087,23 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn ball_arrays_share_no_name_or_value_reference_with_the_scalars() {
+        for kind in ModelKind::ALL {
+            for a in ball_arrays(kind) {
+                assert!(
+                    by_value_reference(kind, a.value_reference).is_none(),
+                    "{}",
+                    a.name
+                );
+                assert!(by_name(kind, a.name).is_none(), "{}", a.name);
+            }
+        }
+        assert!(
+            by_name(ModelKind::RollingBearing, BALL_COUNT).is_some_and(Variable::is_integer_typed)
+        );
     }
 
     #[test]

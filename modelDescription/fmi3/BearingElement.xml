@@ -1,0 +1,183 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="BearingElement" instantiationToken="{8c4e0f4a-3b9e-4c61-9d52-6a1f2b7e0c02}" description="The same bearing as a force element for a host rotor model: journal motion in, bearing force out; housing and resonator simulated inside." version="0.1.0" license="MIT" generationTool="bearing-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="BearingElement" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m^n"/>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="GPa" factor="0.000000001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="OuterRaceway">
+      <Item name="spherical" value="1" description="self-aligning spherical outer raceway"/>
+      <Item name="groove" value="2" description="deep-groove outer raceway"/>
+    </EnumerationType>
+    <EnumerationType name="FaultLocation">
+      <Item name="none" value="0" description="healthy bearing"/>
+      <Item name="outer_race" value="1" description="spall on the outer race"/>
+      <Item name="inner_race" value="2" description="spall on the inner race"/>
+      <Item name="ball" value="3" description="spall on one ball"/>
+    </EnumerationType>
+    <EnumerationType name="SpallProfile">
+      <Item name="rectangular" value="1" description="full effective depth across the spall, sharp edges (the chapter)"/>
+      <Item name="ball_path" value="2" description="depth follows the ball over the edges"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="informational messages: initialization results, resets"/>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.0000005" stepSize="0.00001953125"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <UInt64 name="bearing.n_balls" valueReference="1" description="number of balls N_b" causality="structuralParameter" variability="fixed" initial="exact" min="3" start="12"/>
+    <Float64 name="bearing.pitch_diameter" valueReference="2" description="pitch diameter D_p" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.03444"/>
+    <Float64 name="bearing.ball_diameter" valueReference="3" description="ball diameter D_b" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.00712"/>
+    <Float64 name="bearing.contact_angle" valueReference="4" description="contact angle alpha" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" max="1.5707963267948966" start="0.0"/>
+    <Float64 name="bearing.radial_clearance" valueReference="5" description="radial clearance per ball g (half the diametral clearance)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.0"/>
+    <Float64 name="bearing.inner_groove_curvature" valueReference="6" description="inner groove curvature ratio f_i = r_groove/D_b" causality="parameter" variability="fixed" initial="exact" min="0.5" max="1.0" start="0.52"/>
+    <Enumeration name="bearing.outer_raceway" valueReference="7" description="outer raceway shape" causality="parameter" variability="fixed" initial="exact" declaredType="OuterRaceway" start="1"/>
+    <Float64 name="bearing.outer_groove_curvature" valueReference="8" description="outer groove curvature ratio f_o (groove raceway only)" causality="parameter" variability="fixed" initial="exact" min="0.5" max="1.0" start="0.53"/>
+    <Float64 name="material.youngs_modulus" valueReference="9" description="Young's modulus of balls and races" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0.0" start="208000000000.0"/>
+    <Float64 name="material.poisson_ratio" valueReference="10" description="Poisson's ratio of balls and races" causality="parameter" variability="fixed" initial="exact" min="0.0" max="0.5" start="0.3"/>
+    <Float64 name="contact.stiffness" valueReference="11" description="load-deflection constant K of Q = K delta^n; 0 = from geometry and material" causality="parameter" variability="fixed" initial="exact" unit="N/m^n" min="0.0" start="0.0"/>
+    <Float64 name="contact.exponent" valueReference="12" description="load-deflection exponent n (1.5 for balls)" causality="parameter" variability="fixed" initial="exact" min="1.0" start="1.5"/>
+    <Float64 name="outer.mass" valueReference="13" description="mass of outer race and housing m_o" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="1.043"/>
+    <Float64 name="outer.stiffness" valueReference="14" description="housing support stiffness k_o" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="313000000.0"/>
+    <Float64 name="outer.damping" valueReference="15" description="housing support damping c_o" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="2210.7"/>
+    <Float64 name="resonator.mass" valueReference="16" description="unit resonator mass m_r" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="1.0"/>
+    <Float64 name="resonator.stiffness" valueReference="17" description="resonator stiffness k_r" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="4535000000.0"/>
+    <Float64 name="resonator.damping" valueReference="18" description="resonator damping c_r" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="4812.0"/>
+    <Enumeration name="fault.location" valueReference="19" description="where the spall is" causality="parameter" variability="fixed" initial="exact" declaredType="FaultLocation" start="0"/>
+    <Float64 name="fault.width" valueReference="20" description="circumferential spall width W" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.001"/>
+    <Float64 name="fault.depth" valueReference="21" description="spall depth D" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.00075"/>
+    <Float64 name="fault.angle" valueReference="22" description="angle of the outer spall centre / of the inner spall centre at t = 0" causality="parameter" variability="fixed" initial="exact" unit="rad" start="1.5707963267948966"/>
+    <Int32 name="fault.ball" valueReference="23" description="the ball that carries a ball spall (1-based)" causality="parameter" variability="fixed" initial="exact" min="1" start="1"/>
+    <Enumeration name="fault.profile" valueReference="24" description="depth profile across the spall" causality="parameter" variability="fixed" initial="exact" declaredType="SpallProfile" start="1"/>
+    <Float64 name="slip.amplitude" valueReference="25" description="slip jitter amplitude phi_slip (redrawn on the unloaded side)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" start="0.01"/>
+    <Int32 name="slip.seed" valueReference="26" description="seed of the slip generator (ChaCha8)" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Float64 name="sensor.noise_rms" valueReference="27" description="RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" start="0.0"/>
+    <Int32 name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
+    <Float64 name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" start="1.953125e-5"/>
+    <Float64 name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="1.5707963267948966"/>
+    <Float64 name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m^n"/>
+    <Float64 name="shaft.speed" valueReference="100" description="shaft angular speed omega_s" causality="input" variability="continuous" unit="rad/s" start="157.07963267948966"/>
+    <Float64 name="journal.x" valueReference="103" description="journal (inner race) position x at the communication point" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="journal.y" valueReference="104" description="journal (inner race) position y at the communication point" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="journal.vx" valueReference="105" description="journal velocity x, held over the communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="journal.vy" valueReference="106" description="journal velocity y, held over the communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="outer.x" valueReference="202" description="outer race (housing) displacement x" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="outer.y" valueReference="203" description="outer race (housing) displacement y" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="resonator.x" valueReference="204" description="resonator displacement x" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="resonator.y" valueReference="205" description="resonator displacement y" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="sensor.ax" valueReference="206" description="resonator acceleration x (sensor)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="sensor.ay" valueReference="207" description="resonator acceleration y (sensor, the chapter's accelerometer)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="contact.fx" valueReference="208" description="total force of the balls on the outer race, x" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="contact.fy" valueReference="209" description="total force of the balls on the outer race, y" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="contact.max_ball_load" valueReference="210" description="largest ball load" causality="output" variability="continuous" unit="N"/>
+    <Int32 name="contact.loaded_balls" valueReference="211" description="number of balls in contact" causality="output" variability="discrete"/>
+    <Float64 name="cage.angle" valueReference="212" description="cage angle, wrapped to [0, 2 pi)" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="freq.ftf" valueReference="213" description="fundamental train frequency at the current speed" causality="output" variability="continuous" unit="Hz"/>
+    <Float64 name="freq.bpfo" valueReference="214" description="ball pass frequency, outer race, at the current speed" causality="output" variability="continuous" unit="Hz"/>
+    <Float64 name="freq.bpfi" valueReference="215" description="ball pass frequency, inner race, at the current speed" causality="output" variability="continuous" unit="Hz"/>
+    <Float64 name="freq.bsf" valueReference="216" description="ball spin frequency at the current speed" causality="output" variability="continuous" unit="Hz"/>
+    <Float64 name="journal.fx" valueReference="217" description="force of the bearing on the journal, x (= -contact.fx)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="journal.fy" valueReference="218" description="force of the bearing on the journal, y (= -contact.fy)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="ball.load" valueReference="219" description="contact load Q_j of each ball" causality="output" variability="continuous" unit="N">
+      <Dimension valueReference="1"/>
+    </Float64>
+    <Float64 name="ball.deflection" valueReference="220" description="contact deflection delta_j of each ball (negative: the gap of an unloaded ball)" causality="output" variability="continuous" unit="m">
+      <Dimension valueReference="1"/>
+    </Float64>
+    <Float64 name="ball.angle" valueReference="221" description="angular position of each ball (cage angle plus its place in the cage), wrapped to [0, 2 pi)" causality="output" variability="continuous" unit="rad">
+      <Dimension valueReference="1"/>
+    </Float64>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="202" dependencies="" dependenciesKind=""/>
+    <Output valueReference="203" dependencies="" dependenciesKind=""/>
+    <Output valueReference="204" dependencies="" dependenciesKind=""/>
+    <Output valueReference="205" dependencies="" dependenciesKind=""/>
+    <Output valueReference="206" dependencies="" dependenciesKind=""/>
+    <Output valueReference="207" dependencies="" dependenciesKind=""/>
+    <Output valueReference="208" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="209" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="210" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="211" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="212" dependencies="" dependenciesKind=""/>
+    <Output valueReference="213" dependencies="100" dependenciesKind="dependent"/>
+    <Output valueReference="214" dependencies="100" dependenciesKind="dependent"/>
+    <Output valueReference="215" dependencies="100" dependenciesKind="dependent"/>
+    <Output valueReference="216" dependencies="100" dependenciesKind="dependent"/>
+    <Output valueReference="217" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="218" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="219" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="220" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="221" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="206"/>
+    <InitialUnknown valueReference="207"/>
+    <InitialUnknown valueReference="208"/>
+    <InitialUnknown valueReference="209"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="211"/>
+    <InitialUnknown valueReference="212"/>
+    <InitialUnknown valueReference="213"/>
+    <InitialUnknown valueReference="214"/>
+    <InitialUnknown valueReference="215"/>
+    <InitialUnknown valueReference="216"/>
+    <InitialUnknown valueReference="217"/>
+    <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="219"/>
+    <InitialUnknown valueReference="220"/>
+    <InitialUnknown valueReference="221"/>
+  </ModelStructure>
+</fmiModelDescription>

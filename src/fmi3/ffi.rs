@@ -1,0 +1,1490 @@
+//! The C boundary: every function of the FMI 3.0 API, with the guarantees of the FMI 2 layer.
+//!
+//! Each export checks its pointers, looks the instance up among the live FMI 3 instances (a
+//! freed, foreign or FMI 2 pointer is rejected, not dereferenced), checks the state machine,
+//! delegates to [`Instance`], logs the reason of every non-OK status through the host's
+//! fmi3LogMessageCallback and never lets a panic cross into the host (a panic becomes
+//! fmi3Fatal and puts the instance into the Fatal state).
+//!
+//! Statuses: a call in the wrong state, a NULL pointer, an unknown value reference, a wrong
+//! number of values or a bad value returns fmi3Error and has no effect; a model failure (invalid
+//! parameters at fmi3ExitInitializationMode, a failed step) returns fmi3Error and enters the
+//! Error state. The functions of Model Exchange, Scheduled Execution, clocks, Event Mode and the
+//! types neither model has (Float32, the small integers, Boolean, String, Binary) return
+//! fmi3Error with a message saying so.
+//!
+//! The functions are `unsafe`: the host must pass pointers to as many elements as it announces.
+
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use super::instance::{Fail, Instance, Outcome};
+use super::logger::Logger;
+use super::machine::{Function, ModelState};
+use super::types::*;
+use super::variables::Fmi3Type;
+use crate::fmi2::state::Snapshot;
+use crate::fmu::ffi::{c_str, name_lossy, null, out_ref, panic_text, slice_in, slice_out};
+use crate::model::ModelKind;
+use std::ffi::c_char;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ptr;
+use std::sync::Mutex;
+
+/// Addresses of the live FMI 3 instances (apart from FMI 2's: an fmi2Component passed here is
+/// not one of them).
+static INSTANCES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    INSTANCES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn is_live(c: fmi3Instance) -> bool {
+    !c.is_null() && registry().contains(&(c as usize))
+}
+
+/// Runs `body` on the instance behind `c` if `f` is allowed in its state.
+fn call(c: fmi3Instance, f: Function, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi3Status {
+    if !is_live(c) {
+        return fmi3Status::fmi3Error;
+    }
+    let inst = c.cast::<Instance>();
+    let outer = catch_unwind(AssertUnwindSafe(|| {
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: `c` is a live instance created by fmi3InstantiateCoSimulation; the host
+            // calls one function of an instance at a time.
+            let inst = unsafe { &mut *inst };
+            inst.check_state(f)?;
+            body(inst)
+        }));
+        // SAFETY: as above; the body has returned.
+        let inst = unsafe { &mut *inst };
+        match result {
+            Ok(Ok(())) => fmi3Status::fmi3OK,
+            Ok(Err(Fail::Reject(msg))) => {
+                inst.logger
+                    .log(fmi3Status::fmi3Error, &format!("{}: {msg}", f.name()));
+                fmi3Status::fmi3Error
+            }
+            Ok(Err(Fail::Error(msg))) => {
+                inst.state = ModelState::Error;
+                inst.logger
+                    .log(fmi3Status::fmi3Error, &format!("{}: {msg}", f.name()));
+                fmi3Status::fmi3Error
+            }
+            Err(payload) => {
+                inst.state = ModelState::Fatal;
+                let text = panic_text(payload.as_ref());
+                inst.logger.log(
+                    fmi3Status::fmi3Fatal,
+                    &format!("{}: internal error: {text}", f.name()),
+                );
+                fmi3Status::fmi3Fatal
+            }
+        }
+    }));
+    outer.unwrap_or(fmi3Status::fmi3Fatal)
+}
+
+/// A function this FMU does not provide: fmi3Error with the reason (after the state check).
+fn unsupported(c: fmi3Instance, f: Function, why: &str) -> fmi3Status {
+    call(c, f, |_| Err(Fail::Reject(format!("not supported: {why}"))))
+}
+
+const NO_EVENT_MODE: &str = "the FMU has no Event Mode (hasEventMode=\"false\")";
+const NO_CLOCKS: &str = "the FMU has no clocks";
+const CO_SIMULATION_ONLY: &str =
+    "this is a Co-Simulation instance (the FMU implements Co-Simulation only)";
+
+/// The snapshot behind `state` if this instance created it.
+fn owned_state<'a>(inst: &Instance, state: fmi3FMUState) -> Result<&'a mut Snapshot, Fail> {
+    if state.is_null() {
+        return Err(null("FMUState"));
+    }
+    if !inst.fmu_states.contains(&(state as usize)) {
+        return Err(Fail::Reject(
+            "FMUState was not created by this instance, or was freed".to_string(),
+        ));
+    }
+    // SAFETY: created by Box::into_raw in this module and not freed (it is in the set).
+    Ok(unsafe { &mut *state.cast::<Snapshot>() })
+}
+
+/// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
+fn store_state(inst: &mut Instance, target: &mut fmi3FMUState, snapshot: Snapshot) -> Outcome {
+    if target.is_null() {
+        let p = Box::into_raw(Box::new(snapshot));
+        inst.fmu_states.insert(p as usize);
+        *target = p.cast();
+    } else {
+        *owned_state(inst, *target)? = snapshot;
+    }
+    Ok(())
+}
+
+// ----- inquiry ---------------------------------------------------------------------------------
+
+/// Returns "3.0".
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// Switches debug logging on or off, for the given categories (all when nCategories is 0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    call(instance, Function::SetDebugLogging, |inst| {
+        let cats = unsafe { slice_in(categories, nCategories, "categories[]") }?;
+        let names = cats
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| unsafe { c_str(p, &format!("categories[{i}]")) })
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.logger
+            .set_debug_logging(loggingOn, &names)
+            .map_err(Fail::Reject)
+    })
+}
+
+// ----- creation and destruction ---------------------------------------------------------------
+
+/// Not supported: the FMU implements Co-Simulation only (NULL, with a logged reason).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let _ = (
+        instanceName,
+        instantiationToken,
+        resourcePath,
+        visible,
+        loggingOn,
+    );
+    refuse_interface(instanceEnvironment, logMessage, "Model Exchange")
+}
+
+/// Not supported: the FMU implements Co-Simulation only (NULL, with a logged reason).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    clockUpdate: fmi3ClockUpdateCallback,
+    lockPreemption: fmi3LockPreemptionCallback,
+    unlockPreemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    let _ = (
+        instanceName,
+        instantiationToken,
+        resourcePath,
+        visible,
+        loggingOn,
+        clockUpdate,
+        lockPreemption,
+        unlockPreemption,
+    );
+    refuse_interface(instanceEnvironment, logMessage, "Scheduled Execution")
+}
+
+fn refuse_interface(
+    environment: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+    interface: &str,
+) -> fmi3Instance {
+    let _ = catch_unwind(|| {
+        Logger::new(log, environment, false).log(
+            fmi3Status::fmi3Error,
+            &format!("{interface} is not supported: the FMU implements Co-Simulation only"),
+        )
+    });
+    ptr::null_mut()
+}
+
+/// Creates a Co-Simulation instance of the model whose instantiation token is given
+/// (RollingBearing or BearingElement: the tokens are the FMI 2 GUIDs); NULL, with a logged
+/// reason, for an unknown token or an empty name. Event Mode and intermediate updates are not
+/// used whatever the host offers (the model description declares neither).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
+    requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let _ = (
+        resourcePath,
+        visible,
+        eventModeUsed,
+        earlyReturnAllowed,
+        requiredIntermediateVariables,
+        nRequiredIntermediateVariables,
+        intermediateUpdate,
+    );
+    catch_unwind(|| unsafe {
+        instantiate(
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+        )
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+unsafe fn instantiate(
+    instance_name: fmi3String,
+    token: fmi3String,
+    logging_on: bool,
+    environment: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    // SAFETY: NULL or a NUL-terminated string from the host.
+    let name = unsafe { name_lossy(instance_name) };
+    let logger = Logger::new(log, environment, logging_on);
+    let fail = |msg: String| {
+        logger.log(
+            fmi3Status::fmi3Error,
+            &format!("fmi3InstantiateCoSimulation: {msg}"),
+        );
+        ptr::null_mut()
+    };
+    if name.is_empty() {
+        return fail("instanceName is NULL or empty".to_string());
+    }
+    // SAFETY: as above.
+    let token = match unsafe { c_str(token, "instantiationToken") } {
+        Ok(g) => g,
+        Err(Fail::Reject(m) | Fail::Error(m)) => return fail(m),
+    };
+    let Some(kind) = ModelKind::from_guid(token) else {
+        let known: Vec<String> = ModelKind::ALL
+            .iter()
+            .map(|k| format!("{} {}", k.identifier(), k.guid()))
+            .collect();
+        return fail(format!(
+            "unknown instantiationToken {token} (this library serves {})",
+            known.join(", ")
+        ));
+    };
+    let inst = Instance::new(kind, &name, logger);
+    inst.log_info(&format!(
+        "instantiated {} ({})",
+        kind.identifier(),
+        kind.guid()
+    ));
+    let p = Box::into_raw(Box::new(inst));
+    registry().push(p as usize);
+    p.cast()
+}
+
+/// Frees the instance and every FMU state it still owns.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+    if !is_live(instance) {
+        return;
+    }
+    let _ = catch_unwind(|| {
+        {
+            let mut live = registry();
+            live.retain(|&p| p != instance as usize);
+            if live.is_empty() {
+                // a host may unload the library after its last instance
+                *live = Vec::new();
+            }
+        }
+        // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
+        let inst = unsafe { Box::from_raw(instance.cast::<Instance>()) };
+        for &s in &inst.fmu_states {
+            // SAFETY: every address in the set came from Box::into_raw of a Snapshot.
+            drop(unsafe { Box::from_raw(s as *mut Snapshot) });
+        }
+    });
+}
+
+// ----- initialization, termination, reset -----------------------------------------------------
+
+/// Sets up the experiment (as fmi2SetupExperiment: a tolerance in (0, 1) can only tighten
+/// solver.rel_tol; a finite start time; a stop time not before it) and enters Initialization Mode.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    call(instance, Function::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode(
+            toleranceDefined.then_some(tolerance),
+            startTime,
+            stopTimeDefined.then_some(stopTime),
+        )
+    })
+}
+
+/// Validates the parameters (fmi3Error naming the variable and its valid range), computes the
+/// contact stiffness and the static equilibrium, and enters Step Mode.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+    call(
+        instance,
+        Function::ExitInitializationMode,
+        Instance::exit_initialization_mode,
+    )
+}
+
+/// Not supported (hasEventMode="false"): fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(instance, Function::EnterEventMode, NO_EVENT_MODE)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::Terminate, Instance::terminate)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+    call(instance, Function::Reset, Instance::reset)
+}
+
+// ----- getting and setting values -------------------------------------------------------------
+
+/// Every Real of the table, the per-ball arrays (one value per ball) and `time` (value
+/// reference 0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::GetFloat64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let out = unsafe { slice_out(values, nValues, "values[]") }?;
+        inst.get_float64(vr, out)
+    })
+}
+
+/// The integer parameters and contact.loaded_balls.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::GetInt32, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let out = unsafe { slice_out(values, nValues, "values[]") }?;
+        inst.get_integers(vr, Fmi3Type::Int32, out, |x| x)
+    })
+}
+
+/// The enumerations (FMI 3 reads them as Int64).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::GetInt64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let out = unsafe { slice_out(values, nValues, "values[]") }?;
+        inst.get_integers(vr, Fmi3Type::Enumeration, out, i64::from)
+    })
+}
+
+/// The structural parameter bearing.n_balls.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::GetUInt64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let out = unsafe { slice_out(values, nValues, "values[]") }?;
+        inst.get_integers(vr, Fmi3Type::UInt64, out, |x| x.max(0) as u64)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::SetFloat64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let vals = unsafe { slice_in(values, nValues, "values[]") }?;
+        inst.set_float64(vr, vals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::SetInt32, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let vals = unsafe { slice_in(values, nValues, "values[]") }?;
+        inst.set_integers(vr, Fmi3Type::Int32, vals, Some)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::SetInt64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let vals = unsafe { slice_in(values, nValues, "values[]") }?;
+        inst.set_integers(vr, Fmi3Type::Enumeration, vals, |x| i32::try_from(x).ok())
+    })
+}
+
+/// bearing.n_balls, in Configuration Mode only (fmi3EnterConfigurationMode after instantiation).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3UInt64,
+    nValues: usize,
+) -> fmi3Status {
+    call(instance, Function::SetUInt64, |inst| {
+        let vr = unsafe { slice_in(valueReferences, nValueReferences, "valueReferences[]") }?;
+        let vals = unsafe { slice_in(values, nValues, "values[]") }?;
+        inst.set_integers(vr, Fmi3Type::UInt64, vals, |x| i32::try_from(x).ok())
+    })
+}
+
+/// A getter of a type neither model has: the arrays are checked, then any value reference is
+/// an error.
+fn absent_get<T>(
+    instance: fmi3Instance,
+    f: Function,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut T,
+    n_values: usize,
+    ty: &str,
+) -> fmi3Status {
+    call(instance, f, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "valueReferences[]") }?;
+        unsafe { slice_out(values, n_values, "values[]") }?;
+        inst.no_variables_of_type(vr, ty)
+    })
+}
+
+/// A setter of a type neither model has (as [`absent_get`]).
+fn absent_set<T>(
+    instance: fmi3Instance,
+    f: Function,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const T,
+    n_values: usize,
+    ty: &str,
+) -> fmi3Status {
+    call(instance, f, |inst| {
+        let vr = unsafe { slice_in(vr, nvr, "valueReferences[]") }?;
+        unsafe { slice_in(values, n_values, "values[]") }?;
+        inst.no_variables_of_type(vr, ty)
+    })
+}
+
+/// Neither model has Float32 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetFloat32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float32,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetFloat32,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Float32",
+    )
+}
+
+/// Neither model has Int8 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int8,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetInt8,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Int8",
+    )
+}
+
+/// Neither model has UInt8 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt8,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetUInt8,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt8",
+    )
+}
+
+/// Neither model has Int16 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int16,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetInt16,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Int16",
+    )
+}
+
+/// Neither model has UInt16 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt16,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetUInt16,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt16",
+    )
+}
+
+/// Neither model has UInt32 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt32,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetUInt32,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt32",
+    )
+}
+
+/// Neither model has Boolean variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetBoolean,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Boolean",
+    )
+}
+
+/// Neither model has String variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    absent_get(
+        instance,
+        Function::GetString,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "String",
+    )
+}
+
+/// Neither model has Binary variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *mut usize,
+    values: *mut fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    let _ = valueSizes;
+    absent_get(
+        instance,
+        Function::GetBinary,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Binary",
+    )
+}
+
+/// Not supported (no clocks): fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Clock,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, values);
+    unsupported(instance, Function::GetClock, NO_CLOCKS)
+}
+
+/// Neither model has Float32 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetFloat32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float32,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetFloat32,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Float32",
+    )
+}
+
+/// Neither model has Int8 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int8,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetInt8,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Int8",
+    )
+}
+
+/// Neither model has UInt8 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3UInt8,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetUInt8,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt8",
+    )
+}
+
+/// Neither model has Int16 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int16,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetInt16,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Int16",
+    )
+}
+
+/// Neither model has UInt16 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3UInt16,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetUInt16,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt16",
+    )
+}
+
+/// Neither model has UInt32 variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3UInt32,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetUInt32,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "UInt32",
+    )
+}
+
+/// Neither model has Boolean variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetBoolean,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Boolean",
+    )
+}
+
+/// Neither model has String variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    absent_set(
+        instance,
+        Function::SetString,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "String",
+    )
+}
+
+/// Neither model has Binary variables: fmi3Error for any value reference.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *const usize,
+    values: *const fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    let _ = valueSizes;
+    absent_set(
+        instance,
+        Function::SetBinary,
+        valueReferences,
+        nValueReferences,
+        values,
+        nValues,
+        "Binary",
+    )
+}
+
+/// Not supported (no clocks): fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Clock,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, values);
+    unsupported(instance, Function::SetClock, NO_CLOCKS)
+}
+
+// ----- variable dependencies ------------------------------------------------------------------
+
+/// The number of direct dependencies of an output on inputs (as in ModelStructure; per element
+/// for the per-ball arrays).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    valueReference: fmi3ValueReference,
+    nDependencies: *mut usize,
+) -> fmi3Status {
+    call(
+        instance,
+        Function::GetNumberOfVariableDependencies,
+        |inst| {
+            let n = unsafe { out_ref(nDependencies, "nDependencies") }?;
+            *n = inst.dependencies(valueReference)?.len();
+            Ok(())
+        },
+    )
+}
+
+/// The direct dependencies themselves: all of kind fmi3Dependent.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    dependent: fmi3ValueReference,
+    elementIndicesOfDependent: *mut usize,
+    independents: *mut fmi3ValueReference,
+    elementIndicesOfIndependents: *mut usize,
+    dependencyKinds: *mut fmi3DependencyKind,
+    nDependencies: usize,
+) -> fmi3Status {
+    call(instance, Function::GetVariableDependencies, |inst| {
+        let deps = inst.dependencies(dependent)?;
+        if deps.len() != nDependencies {
+            return Err(Fail::Reject(format!(
+                "nDependencies is {nDependencies}, the variable has {} \
+                 (fmi3GetNumberOfVariableDependencies)",
+                deps.len()
+            )));
+        }
+        let n = nDependencies;
+        let elements =
+            unsafe { slice_out(elementIndicesOfDependent, n, "elementIndicesOfDependent[]") }?;
+        let inputs = unsafe { slice_out(independents, n, "independents[]") }?;
+        let input_elements = unsafe {
+            slice_out(
+                elementIndicesOfIndependents,
+                n,
+                "elementIndicesOfIndependents[]",
+            )
+        }?;
+        let kinds = unsafe { slice_out(dependencyKinds, n, "dependencyKinds[]") }?;
+        for (i, (element, input)) in deps.into_iter().enumerate() {
+            elements[i] = element;
+            inputs[i] = input;
+            input_elements[i] = 0;
+            kinds[i] = fmi3DependencyKind::fmi3Dependent;
+        }
+        Ok(())
+    })
+}
+
+// ----- FMU states -----------------------------------------------------------------------------
+
+/// Copies the instance's state into `*FMUState` (a new state when it is NULL).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    call(instance, Function::GetFMUState, |inst| {
+        let target = unsafe { out_ref(FMUState, "FMUState") }?;
+        let snapshot = inst.snapshot()?;
+        store_state(inst, target, snapshot)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+) -> fmi3Status {
+    call(instance, Function::SetFMUState, |inst| {
+        let snapshot = owned_state(inst, FMUState)?.clone();
+        inst.restore(&snapshot)
+    })
+}
+
+/// Frees `*FMUState` and sets it to NULL (a NULL state is fine).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    call(instance, Function::FreeFMUState, |inst| {
+        let target = unsafe { out_ref(FMUState, "FMUState") }?;
+        if target.is_null() {
+            return Ok(());
+        }
+        owned_state(inst, *target)?;
+        inst.fmu_states.remove(&(*target as usize));
+        // SAFETY: owned by this instance (checked above) and now removed from its set.
+        drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });
+        *target = ptr::null_mut();
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    call(instance, Function::SerializedFMUStateSize, |inst| {
+        let size = unsafe { out_ref(size, "size") }?;
+        let bytes = inst.serialize(owned_state(inst, FMUState)?)?;
+        *size = bytes.len();
+        Ok(())
+    })
+}
+
+/// Writes the serialized state (the FMI 2 FMUs' format, src/fmi2/state.rs); `size` must be at
+/// least fmi3SerializedFMUStateSize (the rest is zeroed).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    call(instance, Function::SerializeFMUState, |inst| {
+        let bytes = inst.serialize(owned_state(inst, FMUState)?)?;
+        if size < bytes.len() {
+            return Err(Fail::Reject(format!(
+                "buffer of {size} bytes is too small: the state needs {} (fmi3SerializedFMUStateSize)",
+                bytes.len()
+            )));
+        }
+        let out = unsafe { slice_out(serializedState, size, "serializedState[]") }?;
+        out[..bytes.len()].copy_from_slice(&bytes);
+        out[bytes.len()..].fill(0);
+        Ok(())
+    })
+}
+
+/// Reads a serialized state into `*FMUState` (a new state when it is NULL); a garbled, truncated
+/// or foreign buffer is fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    instance: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    call(instance, Function::DeserializeFMUState, |inst| {
+        let bytes = unsafe { slice_in(serializedState, size, "serializedState[]") }?;
+        let target = unsafe { out_ref(FMUState, "FMUState") }?;
+        let snapshot = inst.deserialize(bytes)?;
+        store_state(inst, target, snapshot)
+    })
+}
+
+// ----- derivatives ----------------------------------------------------------------------------
+
+/// BearingElement: sensitivity = J·seed, J the derivatives of its scalar outputs with respect
+/// to its inputs (journal.fx/fy from the bearing's tangent stiffness). RollingBearing: fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    call(instance, Function::GetDirectionalDerivative, |inst| {
+        let unknowns = unsafe { slice_in(unknowns, nUnknowns, "unknowns[]") }?;
+        let knowns = unsafe { slice_in(knowns, nKnowns, "knowns[]") }?;
+        let seed = unsafe { slice_in(seed, nSeed, "seed[]") }?;
+        let sensitivity = unsafe { slice_out(sensitivity, nSensitivity, "sensitivity[]") }?;
+        check_seed(seed)?;
+        inst.directional_derivative(unknowns, knowns, seed, sensitivity)
+    })
+}
+
+/// BearingElement: sensitivity = seedᵀ·J (the same J). RollingBearing: fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    call(instance, Function::GetAdjointDerivative, |inst| {
+        let unknowns = unsafe { slice_in(unknowns, nUnknowns, "unknowns[]") }?;
+        let knowns = unsafe { slice_in(knowns, nKnowns, "knowns[]") }?;
+        let seed = unsafe { slice_in(seed, nSeed, "seed[]") }?;
+        let sensitivity = unsafe { slice_out(sensitivity, nSensitivity, "sensitivity[]") }?;
+        check_seed(seed)?;
+        inst.adjoint_derivative(unknowns, knowns, seed, sensitivity)
+    })
+}
+
+fn check_seed(seed: &[f64]) -> Outcome {
+    match seed.iter().find(|x| !x.is_finite()) {
+        Some(x) => Err(Fail::Reject(format!("seed contains {x}"))),
+        None => Ok(()),
+    }
+}
+
+// ----- configuration --------------------------------------------------------------------------
+
+/// From Instantiated: bearing.n_balls (the structural parameter) may be set until
+/// fmi3ExitConfigurationMode.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    call(
+        instance,
+        Function::EnterConfigurationMode,
+        Instance::enter_configuration_mode,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    call(
+        instance,
+        Function::ExitConfigurationMode,
+        Instance::exit_configuration_mode,
+    )
+}
+
+// ----- clocks and discrete states: not supported ----------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    intervals: *mut fmi3Float64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, intervals, qualifiers);
+    unsupported(instance, Function::GetIntervalDecimal, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetIntervalFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *mut fmi3UInt64,
+    resolutions: *mut fmi3UInt64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    let _ = (
+        valueReferences,
+        nValueReferences,
+        counters,
+        resolutions,
+        qualifiers,
+    );
+    unsupported(instance, Function::GetIntervalFraction, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    shifts: *mut fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, shifts);
+    unsupported(instance, Function::GetShiftDecimal, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetShiftFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *mut fmi3UInt64,
+    resolutions: *mut fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(instance, Function::GetShiftFraction, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    intervals: *const fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, intervals);
+    unsupported(instance, Function::SetIntervalDecimal, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetIntervalFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *const fmi3UInt64,
+    resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(instance, Function::SetIntervalFraction, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetShiftDecimal(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    shifts: *const fmi3Float64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, shifts);
+    unsupported(instance, Function::SetShiftDecimal, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetShiftFraction(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    counters: *const fmi3UInt64,
+    resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, counters, resolutions);
+    unsupported(instance, Function::SetShiftFraction, NO_CLOCKS)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    unsupported(instance, Function::EvaluateDiscreteStates, NO_EVENT_MODE)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    let _ = (
+        discreteStatesNeedUpdate,
+        terminateSimulation,
+        nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged,
+        nextEventTimeDefined,
+        nextEventTime,
+    );
+    unsupported(instance, Function::UpdateDiscreteStates, NO_EVENT_MODE)
+}
+
+// ----- Model Exchange: not supported ----------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        Function::EnterContinuousTimeMode,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    let _ = (
+        noSetFMUStatePriorToCurrentPoint,
+        enterEventMode,
+        terminateSimulation,
+    );
+    unsupported(
+        instance,
+        Function::CompletedIntegratorStep,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    let _ = time;
+    unsupported(instance, Function::SetTime, CO_SIMULATION_ONLY)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let _ = (continuousStates, nContinuousStates);
+    unsupported(instance, Function::SetContinuousStates, CO_SIMULATION_ONLY)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let _ = (derivatives, nContinuousStates);
+    unsupported(
+        instance,
+        Function::GetContinuousStateDerivatives,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    eventIndicators: *mut fmi3Float64,
+    nEventIndicators: usize,
+) -> fmi3Status {
+    let _ = (eventIndicators, nEventIndicators);
+    unsupported(instance, Function::GetEventIndicators, CO_SIMULATION_ONLY)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let _ = (continuousStates, nContinuousStates);
+    unsupported(instance, Function::GetContinuousStates, CO_SIMULATION_ONLY)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let _ = (nominals, nContinuousStates);
+    unsupported(
+        instance,
+        Function::GetNominalsOfContinuousStates,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> fmi3Status {
+    let _ = nEventIndicators;
+    unsupported(
+        instance,
+        Function::GetNumberOfEventIndicators,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> fmi3Status {
+    let _ = nContinuousStates;
+    unsupported(
+        instance,
+        Function::GetNumberOfContinuousStates,
+        CO_SIMULATION_ONLY,
+    )
+}
+
+// ----- Co-Simulation --------------------------------------------------------------------------
+
+/// Only from Event Mode, which this FMU never enters: fmi3ExitInitializationMode ends in Step
+/// Mode already.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(instance, Function::EnterStepMode, NO_EVENT_MODE)
+}
+
+/// Not supported (maxOutputDerivativeOrder="0"): fmi3Error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let _ = (valueReferences, nValueReferences, orders, values, nValues);
+    unsupported(
+        instance,
+        Function::GetOutputDerivatives,
+        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+    )
+}
+
+/// Advances from currentCommunicationPoint (which must equal the instance's time within 1e-9 s
+/// per second) by communicationStepSize (> 0, not beyond the stop time), inputs held. Never asks
+/// for event handling, termination or an early return; lastSuccessfulTime is the instance's
+/// time after the call. The four output arguments may be NULL.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    call(instance, Function::DoStep, |inst| {
+        let result = inst.do_step(currentCommunicationPoint, communicationStepSize);
+        for flag in [eventHandlingNeeded, terminateSimulation, earlyReturn] {
+            if let Ok(flag) = unsafe { out_ref(flag, "flag") } {
+                *flag = false;
+            }
+        }
+        if let Ok(t) = unsafe { out_ref(lastSuccessfulTime, "lastSuccessfulTime") } {
+            *t = inst.time();
+        }
+        result
+    })
+}
+
+// ----- Scheduled Execution: not supported -----------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    instance: fmi3Instance,
+    clockReference: fmi3ValueReference,
+    activationTime: fmi3Float64,
+) -> fmi3Status {
+    let _ = (clockReference, activationTime);
+    unsupported(
+        instance,
+        Function::ActivateModelPartition,
+        CO_SIMULATION_ONLY,
+    )
+}

@@ -1,0 +1,450 @@
+//! The FMI 3.0 modelDescription.xml, derived from the same variable table as FMI 2's: serde
+//! structs shaped like the FMI 3.0 schema, written with quick-xml. Units, log categories and the
+//! default experiment are FMI 2's (the elements are the same in both schemas).
+//!
+//! What FMI 3 adds: the independent variable `time`, typed elements (Float64, Int32, UInt64,
+//! Enumeration), bearing.n_balls as a structural parameter, the per-ball arrays dimensioned by
+//! it, and a ModelStructure addressed by value reference.
+
+use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
+use crate::fmi2::model_description::{
+    DefaultExperiment, LogCategories, UnitDefinitions, bounds, causality_attr, default_experiment,
+    initial_attr, log_categories, unit_definitions, variability_attr,
+};
+use crate::model::variables::{
+    self, BallArray, Causality, ENUM_TYPES, EnumType, ModelKind, Variable, by_name,
+};
+use serde::Serialize;
+
+#[derive(Debug, Serialize)]
+#[serde(rename = "fmiModelDescription")]
+pub struct FmiModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    pub model_name: &'static str,
+    #[serde(rename = "@instantiationToken")]
+    pub instantiation_token: &'static str,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+    #[serde(rename = "@version")]
+    pub version: &'static str,
+    #[serde(rename = "@license")]
+    pub license: &'static str,
+    #[serde(rename = "@generationTool")]
+    pub generation_tool: String,
+    #[serde(rename = "@variableNamingConvention")]
+    pub variable_naming_convention: &'static str,
+    #[serde(rename = "CoSimulation")]
+    pub co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    pub unit_definitions: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions")]
+    pub type_definitions: TypeDefinitions,
+    #[serde(rename = "LogCategories")]
+    pub log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    pub default_experiment: DefaultExperiment,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    pub provides_directional_derivatives: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    pub provides_adjoint_derivatives: bool,
+    #[serde(rename = "@providesPerElementDependencies")]
+    pub provides_per_element_dependencies: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    pub can_handle_variable_communication_step_size: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    pub max_output_derivative_order: u32,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    pub provides_intermediate_update: bool,
+    #[serde(rename = "@mightReturnEarlyFromDoStep")]
+    pub might_return_early_from_do_step: bool,
+    #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
+    pub can_return_early_after_intermediate_update: bool,
+    #[serde(rename = "@hasEventMode")]
+    pub has_event_mode: bool,
+    #[serde(rename = "@providesEvaluateDiscreteStates")]
+    pub provides_evaluate_discrete_states: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "EnumerationType")]
+    pub enumeration_types: Vec<EnumerationType>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct EnumerationType {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "Item")]
+    pub items: Vec<Item>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ModelVariables {
+    #[serde(rename = "$value")]
+    pub variables: Vec<ModelVariable>,
+}
+
+/// One variable: the element name is its type.
+#[derive(Debug, Serialize)]
+pub enum ModelVariable {
+    Float64(Attributes),
+    Int32(Attributes),
+    UInt64(Attributes),
+    Enumeration(Attributes),
+}
+
+impl ModelVariable {
+    pub fn attributes(&self) -> &Attributes {
+        match self {
+            ModelVariable::Float64(a)
+            | ModelVariable::Int32(a)
+            | ModelVariable::UInt64(a)
+            | ModelVariable::Enumeration(a) => a,
+        }
+    }
+}
+
+#[derive(Debug, Default, Serialize)]
+pub struct Attributes {
+    #[serde(rename = "@name")]
+    pub name: &'static str,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description")]
+    pub description: &'static str,
+    #[serde(rename = "@causality")]
+    pub causality: &'static str,
+    #[serde(rename = "@variability")]
+    pub variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    pub initial: Option<&'static str>,
+    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none")]
+    pub declared_type: Option<&'static str>,
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    pub unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    pub display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    pub min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    pub max: Option<String>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+    #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
+    pub dimensions: Vec<Dimension>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Dimension {
+    /// The structural parameter that holds the size.
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Output")]
+    pub outputs: Vec<Unknown>,
+    #[serde(rename = "InitialUnknown")]
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Unknown {
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    pub dependencies: Option<String>,
+    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
+    pub dependencies_kind: Option<String>,
+}
+
+fn causality(v: &Variable) -> &'static str {
+    if is_structural(v) {
+        "structuralParameter"
+    } else {
+        causality_attr(v.causality)
+    }
+}
+
+fn scalar(v: &'static Variable) -> ModelVariable {
+    let ty = type_of(v);
+    let (min, max) = match ty {
+        Fmi3Type::Float64 => bounds(v, |x| format!("{x:?}")),
+        // The items bound an enumeration already.
+        Fmi3Type::Enumeration => (None, None),
+        Fmi3Type::Int32 | Fmi3Type::UInt64 => bounds(v, |x| format!("{}", x as i64)),
+    };
+    let a = Attributes {
+        name: v.name,
+        value_reference: v.value_reference,
+        description: v.description,
+        causality: causality(v),
+        variability: variability_attr(v.variability),
+        initial: initial_attr(v),
+        declared_type: v.enum_type.map(|e| e.name),
+        unit: v.unit,
+        display_unit: v.display_unit,
+        min,
+        max,
+        start: v.start_value(),
+        dimensions: Vec::new(),
+    };
+    match ty {
+        Fmi3Type::Float64 => ModelVariable::Float64(a),
+        Fmi3Type::Int32 => ModelVariable::Int32(a),
+        Fmi3Type::UInt64 => ModelVariable::UInt64(a),
+        Fmi3Type::Enumeration => ModelVariable::Enumeration(a),
+    }
+}
+
+fn array(a: &'static BallArray, dimension: u32) -> ModelVariable {
+    ModelVariable::Float64(Attributes {
+        name: a.name,
+        value_reference: a.value_reference,
+        description: a.description,
+        causality: "output",
+        variability: "continuous",
+        unit: a.unit,
+        dimensions: vec![Dimension {
+            value_reference: dimension,
+        }],
+        ..Attributes::default()
+    })
+}
+
+fn enumeration_type(e: &'static EnumType) -> EnumerationType {
+    EnumerationType {
+        name: e.name,
+        items: e
+            .items
+            .iter()
+            .map(|&(value, name, description)| Item {
+                name,
+                value,
+                description,
+            })
+            .collect(),
+    }
+}
+
+/// An Output element: the inputs it depends on directly, by value reference.
+fn output(kind: ModelKind, vr: u32, inputs: &[&str]) -> Result<Unknown, String> {
+    let mut deps = inputs
+        .iter()
+        .map(|n| {
+            by_name(kind, n)
+                .map(|v| v.value_reference)
+                .ok_or_else(|| format!("value reference {vr} depends on {n}, not in {kind:?}"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    deps.sort_unstable();
+    let list =
+        |item: &dyn Fn(u32) -> String| deps.iter().map(|&d| item(d)).collect::<Vec<_>>().join(" ");
+    Ok(Unknown {
+        value_reference: vr,
+        dependencies: Some(list(&|d| d.to_string())),
+        dependencies_kind: Some(list(&|_| "dependent".to_string())),
+    })
+}
+
+fn initial_unknown(vr: u32) -> Unknown {
+    Unknown {
+        value_reference: vr,
+        dependencies: None,
+        dependencies_kind: None,
+    }
+}
+
+/// The FMI 3 model description of `kind`.
+pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String> {
+    let vars: Vec<&'static Variable> = variables::model_variables(kind).collect();
+    let arrays: Vec<&'static BallArray> = variables::ball_arrays(kind).collect();
+    let dimension = by_name(kind, variables::BALL_COUNT)
+        .ok_or_else(|| format!("{kind:?} has no {}", variables::BALL_COUNT))?
+        .value_reference;
+    let mut model_variables = vec![ModelVariable::Float64(Attributes {
+        name: "time",
+        value_reference: TIME_VALUE_REFERENCE,
+        description: TIME_DESCRIPTION,
+        causality: "independent",
+        variability: "continuous",
+        unit: Some("s"),
+        ..Attributes::default()
+    })];
+    model_variables.extend(vars.iter().map(|v| scalar(v)));
+    model_variables.extend(arrays.iter().map(|a| array(a, dimension)));
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for v in &vars {
+        if v.causality == Causality::Output {
+            outputs.push(output(
+                kind,
+                v.value_reference,
+                variables::direct_dependencies(kind, v),
+            )?);
+        }
+        if matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) {
+            initial_unknowns.push(initial_unknown(v.value_reference));
+        }
+    }
+    for a in &arrays {
+        outputs.push(output(
+            kind,
+            a.value_reference,
+            variables::array_dependencies(kind, a),
+        )?);
+        initial_unknowns.push(initial_unknown(a.value_reference));
+    }
+    let enumeration_types = ENUM_TYPES
+        .iter()
+        .filter(|e| {
+            vars.iter()
+                .any(|v| v.enum_type.is_some_and(|t| std::ptr::eq(t, **e)))
+        })
+        .map(|e| enumeration_type(e))
+        .collect();
+    Ok(FmiModelDescription {
+        fmi_version: "3.0",
+        model_name: kind.identifier(),
+        instantiation_token: kind.guid(),
+        description: kind.description(),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
+        generation_tool: format!("bearing-fmu {}", env!("CARGO_PKG_VERSION")),
+        variable_naming_convention: "structured",
+        co_simulation: CoSimulation {
+            model_identifier: kind.identifier(),
+            needs_execution_tool: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: kind == ModelKind::BearingElement,
+            provides_adjoint_derivatives: kind == ModelKind::BearingElement,
+            provides_per_element_dependencies: false,
+            can_handle_variable_communication_step_size: true,
+            max_output_derivative_order: 0,
+            provides_intermediate_update: false,
+            might_return_early_from_do_step: false,
+            can_return_early_after_intermediate_update: false,
+            has_event_mode: false,
+            provides_evaluate_discrete_states: false,
+        },
+        unit_definitions: unit_definitions(&vars)?,
+        type_definitions: TypeDefinitions { enumeration_types },
+        log_categories: log_categories(),
+        default_experiment: default_experiment(),
+        model_variables: ModelVariables {
+            variables: model_variables,
+        },
+        model_structure: ModelStructure {
+            outputs,
+            initial_unknowns,
+        },
+    })
+}
+
+/// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
+pub fn to_xml(kind: ModelKind) -> Result<String, String> {
+    let md = model_description(kind)?;
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let mut ser = quick_xml::se::Serializer::new(&mut out);
+    ser.indent(' ', 2);
+    md.serialize(ser)
+        .map_err(|e| format!("cannot write the model description: {e}"))?;
+    out.push('\n');
+    Ok(out)
+}
+
+/// Where the checked-in copy lives, relative to the repository root.
+pub fn checked_in_path(kind: ModelKind) -> String {
+    format!("modelDescription/fmi3/{}.xml", kind.identifier())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_table_variable_and_array_is_described_with_its_value_reference() {
+        for kind in ModelKind::ALL {
+            let md = model_description(kind).unwrap();
+            let described: Vec<(&str, u32)> = md
+                .model_variables
+                .variables
+                .iter()
+                .map(|v| (v.attributes().name, v.attributes().value_reference))
+                .collect();
+            for v in variables::model_variables(kind) {
+                assert!(
+                    described.contains(&(v.name, v.value_reference)),
+                    "{}",
+                    v.name
+                );
+            }
+            for a in variables::ball_arrays(kind) {
+                assert!(
+                    described.contains(&(a.name, a.value_reference)),
+                    "{}",
+                    a.name
+                );
+            }
+            assert_eq!(described[0], ("time", 0));
+        }
+    }
+
+    #[test]
+    fn arrays_are_dimensioned_by_the_structural_ball_count() {
+        let xml = to_xml(ModelKind::RollingBearing).unwrap();
+        assert!(xml.contains(
+            "<UInt64 name=\"bearing.n_balls\" valueReference=\"1\" description=\"number of balls N_b\" causality=\"structuralParameter\" variability=\"fixed\" initial=\"exact\" min=\"3\" start=\"12\"/>"
+        ), "{xml}");
+        assert!(xml.contains("<Dimension valueReference=\"1\"/>"));
+    }
+
+    #[test]
+    fn journal_forces_depend_on_journal_position_by_value_reference() {
+        let md = model_description(ModelKind::BearingElement).unwrap();
+        let fx = md
+            .model_structure
+            .outputs
+            .iter()
+            .find(|u| u.value_reference == 217)
+            .unwrap();
+        assert_eq!(fx.dependencies.as_deref(), Some("103 104"));
+    }
+}
