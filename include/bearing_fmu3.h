@@ -75,7 +75,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName,
 void fmi3FreeInstance(fmi3Instance instance);
 
 /*
- Sets up the experiment (as fmi2SetupExperiment: a tolerance in (0, 1) can only tighten
+ Sets up the experiment (as FMI 2 does: a tolerance in (0, 1) can only tighten
  solver.rel_tol; a finite start time; a stop time not before it) and enters Initialization Mode.
  */
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance,
@@ -378,7 +378,7 @@ fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState);
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size);
 
 /*
- Writes the serialized state (the FMI 2 FMUs' format, src/fmi2/state.rs); `size` must be at
+ Writes the serialized state (the FMI 2 FMUs' format); `size` must be at
  least fmi3SerializedFMUStateSize (the rest is zeroed).
  */
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance,

@@ -1,5 +1,6 @@
 //! The checked-in generated files must equal what the code generates now:
-//! include/bearing_fmu.h (cbindgen, build.rs) and modelDescription/*.xml (the variable table).
+//! include/bearing_fmu.h and include/bearing_fmu3.h (cbindgen, build.rs) and
+//! modelDescription/*.xml, modelDescription/fmi3/*.xml (the variable table).
 //! Refresh them with `cargo run -p fmu_build -- --write-generated`.
 
 use bearing_fmu::fmi2::{GENERATED_HEADER, model_description};
@@ -66,5 +67,40 @@ fn model_descriptions_are_fresh() {
             &model_description::checked_in_path(kind),
             &model_description::to_xml(kind).unwrap(),
         );
+    }
+}
+
+#[test]
+fn fmi3_c_header_is_fresh() {
+    let header = bearing_fmu::fmi3::GENERATED_HEADER;
+    assert!(header.contains("#include \"fmi3Functions.h\""));
+    assert_fresh("include/bearing_fmu3.h", header);
+}
+
+#[test]
+fn fmi3_header_declares_every_fmi3_function_and_no_fmi2_one() {
+    let header = bearing_fmu::fmi3::GENERATED_HEADER;
+    for f in bearing_fmu::fmi3::machine::Function::ALL {
+        assert!(
+            header.contains(&format!("{}(", f.name())),
+            "{} missing",
+            f.name()
+        );
+    }
+    assert!(
+        !header.contains("fmi2"),
+        "FMI 2 functions belong in bearing_fmu.h"
+    );
+    assert!(
+        !GENERATED_HEADER.contains("fmi3"),
+        "FMI 3 functions belong in bearing_fmu3.h"
+    );
+}
+
+#[test]
+fn fmi3_model_descriptions_are_fresh() {
+    use bearing_fmu::fmi3::model_description as fmi3;
+    for kind in ModelKind::ALL {
+        assert_fresh(&fmi3::checked_in_path(kind), &fmi3::to_xml(kind).unwrap());
     }
 }

@@ -2,11 +2,12 @@
 //! builds them before the tests; scripts/setup-cross.sh installs the cross tools and emulators).
 //!
 //! Each binary is checked for what decides whether it loads on a user's machine (glibc symbol
-//! versions, Windows DLL imports, stripped size), and each is run: tests/c_host/platform_host.c,
-//! compiled for the platform, steps OR3 for 0.1 s through the whole FMI cycle, natively on
-//! linux64, under wine for win64 and under qemu-user for aarch64-linux. The sensor signals are
-//! compared with the library `cargo test` built here. A missing tool fails the test with the
-//! command that installs it: nothing is skipped.
+//! versions, Windows DLL imports, stripped size), and each is run: tests/c_host/platform_host.c
+//! (FMI 2) and tests/c_host/platform_host3.c (FMI 3), compiled for the platform, step OR3 for
+//! 0.1 s through the whole FMI cycle, natively on linux64, under wine for win64 and under
+//! qemu-user for aarch64-linux, each with the library of its standard's FMU. The sensor signals
+//! are compared with the FMI 2 cycle of the library `cargo test` built here. A missing tool
+//! fails the test with the command that installs it: nothing is skipped.
 
 mod fmu_host;
 
@@ -16,13 +17,39 @@ use fmu_host::{cdylib_path, fmi2_headers, repo_root};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The FMI version of an FMU and of the C host that runs it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    /// Where fmu_build puts its FMUs under target/fmu.
+    fn subdirectory(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "",
+            Standard::Fmi3 => "fmi3",
+        }
+    }
+
+    /// The C host of the standard's cycle.
+    fn host(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "platform_host",
+            Standard::Fmi3 => "platform_host3",
+        }
+    }
+}
+
 /// Where fmu_build writes the FMUs.
-fn fmu_path(kind: ModelKind) -> PathBuf {
+fn fmu_path(standard: Standard, kind: ModelKind) -> PathBuf {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| repo_root().join("target"));
     let path = target
         .join("fmu")
+        .join(standard.subdirectory())
         .join(format!("{}.fmu", kind.identifier()));
     assert!(
         path.exists(),
@@ -33,8 +60,8 @@ fn fmu_path(kind: ModelKind) -> PathBuf {
 }
 
 /// The bytes of one file inside an FMU.
-fn fmu_entry(kind: ModelKind, name: &str) -> Vec<u8> {
-    let file = std::fs::File::open(fmu_path(kind)).unwrap();
+fn fmu_entry(standard: Standard, kind: ModelKind, name: &str) -> Vec<u8> {
+    let file = std::fs::File::open(fmu_path(standard, kind)).unwrap();
     let mut zip = zip::ZipArchive::new(file).unwrap();
     let mut entry = zip
         .by_name(name)
@@ -87,13 +114,23 @@ impl Platform {
         Platform::Darwin64,
     ];
 
-    fn folder(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "linux64",
-            Platform::Win64 => "win64",
-            Platform::Aarch64Linux => "aarch64-linux",
-            Platform::Darwin64 => "darwin64",
+    /// The platform's folders under binaries/: FMI 2's name, FMI 3's platform tuples (one per
+    /// architecture: the universal macOS library is in both).
+    fn folders(self, standard: Standard) -> &'static [&'static str] {
+        match (standard, self) {
+            (Standard::Fmi2, Platform::Linux64) => &["linux64"],
+            (Standard::Fmi2, Platform::Win64) => &["win64"],
+            (Standard::Fmi2, Platform::Aarch64Linux) => &["aarch64-linux"],
+            (Standard::Fmi2, Platform::Darwin64) => &["darwin64"],
+            (Standard::Fmi3, Platform::Linux64) => &["x86_64-linux"],
+            (Standard::Fmi3, Platform::Win64) => &["x86_64-windows"],
+            (Standard::Fmi3, Platform::Aarch64Linux) => &["aarch64-linux"],
+            (Standard::Fmi3, Platform::Darwin64) => &["x86_64-darwin", "aarch64-darwin"],
         }
+    }
+
+    fn folder(self) -> &'static str {
+        self.folders(Standard::Fmi2)[0]
     }
 
     fn extension(self) -> &'static str {
@@ -105,32 +142,53 @@ impl Platform {
     }
 
     fn library_entry(self, kind: ModelKind) -> String {
+        self.library_entry_in(self.folder(), kind)
+    }
+
+    fn library_entry_in(self, folder: &str, kind: ModelKind) -> String {
         format!(
-            "binaries/{}/{}{}",
-            self.folder(),
+            "binaries/{folder}/{}{}",
             kind.identifier(),
             self.extension()
         )
     }
 }
 
-/// The library of `platform` from the RollingBearing FMU, written into `dir`.
-fn extract_library(platform: Platform, dir: &Path) -> PathBuf {
+/// The library of `platform` from the standard's RollingBearing FMU, written into `dir`.
+fn extract_library(standard: Standard, platform: Platform, dir: &Path) -> PathBuf {
     let kind = ModelKind::RollingBearing;
     let path = dir.join(format!("{}{}", kind.identifier(), platform.extension()));
-    std::fs::write(&path, fmu_entry(kind, &platform.library_entry(kind))).unwrap();
+    let entry = platform.library_entry_in(platform.folders(standard)[0], kind);
+    std::fs::write(&path, fmu_entry(standard, kind, &entry)).unwrap();
     path
 }
 
 #[test]
 fn every_fmu_carries_a_binary_for_every_platform() {
     for kind in ModelKind::ALL {
-        let file = std::fs::File::open(fmu_path(kind)).unwrap();
+        let file = std::fs::File::open(fmu_path(Standard::Fmi2, kind)).unwrap();
         let zip = zip::ZipArchive::new(file).unwrap();
         let names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
         for platform in Platform::ALL {
             let entry = platform.library_entry(kind);
             assert!(names.contains(&entry), "{entry} missing: {names:?}");
+        }
+    }
+}
+
+#[test]
+fn every_fmi3_platform_folder_carries_the_fmi2_fmus_library_built_once() {
+    for kind in ModelKind::ALL {
+        for platform in Platform::ALL {
+            let fmi2 = fmu_entry(Standard::Fmi2, kind, &platform.library_entry(kind));
+            for folder in platform.folders(Standard::Fmi3) {
+                let entry = platform.library_entry_in(folder, kind);
+                assert!(
+                    fmu_entry(Standard::Fmi3, kind, &entry) == fmi2,
+                    "{entry} of the FMI 3 {} differs from the FMI 2 library",
+                    kind.identifier()
+                );
+            }
         }
     }
 }
@@ -163,7 +221,7 @@ fn linux_binaries_need_no_glibc_symbol_newer_than_2_17() {
             tool("aarch64-linux-gnu-objdump", None),
         ),
     ] {
-        let library = extract_library(platform, dir.path());
+        let library = extract_library(Standard::Fmi2, platform, dir.path());
         let versions = glibc_versions(&objdump, &library);
         assert!(!versions.is_empty(), "{platform:?}: no GLIBC versions read");
         let newest = *versions.last().unwrap();
@@ -179,7 +237,7 @@ fn linux_binaries_need_no_glibc_symbol_newer_than_2_17() {
 #[test]
 fn windows_binary_imports_only_dlls_that_every_windows_has() {
     let dir = tempfile::tempdir().unwrap();
-    let library = extract_library(Platform::Win64, dir.path());
+    let library = extract_library(Standard::Fmi2, Platform::Win64, dir.path());
     let headers = stdout_of(
         Command::new(tool("x86_64-w64-mingw32-objdump", None))
             .arg("-p")
@@ -222,7 +280,7 @@ fn packaged_binaries_are_stripped() {
             tool("aarch64-linux-gnu-objdump", None),
         ),
     ] {
-        let library = extract_library(platform, dir.path());
+        let library = extract_library(Standard::Fmi2, platform, dir.path());
         let sections = stdout_of(Command::new(&objdump).arg("-h").arg(&library));
         assert!(
             !sections.contains(".debug_") && !sections.contains(".symtab"),
@@ -235,24 +293,21 @@ fn packaged_binaries_are_stripped() {
     }
 }
 
-/// The C host compiled for `platform` into `dir` (with vrs.h from the variable table).
-fn build_platform_host(platform: Platform, dir: &Path) -> PathBuf {
+/// The standard's C host compiled for `platform` into `dir` (with vrs.h from the variable table).
+fn build_platform_host(standard: Standard, platform: Platform, dir: &Path) -> PathBuf {
+    let host = standard.host();
     std::fs::write(dir.join("vrs.h"), c_value_references()).unwrap();
     let (compiler, exe, libs): (PathBuf, PathBuf, &[&str]) = match platform {
-        Platform::Linux64 => (
-            tool("gcc", None),
-            dir.join("platform_host"),
-            &["-ldl", "-lm"],
-        ),
+        Platform::Linux64 => (tool("gcc", None), dir.join(host), &["-ldl", "-lm"]),
         Platform::Win64 => (
             tool("x86_64-w64-mingw32-gcc", None),
-            dir.join("platform_host.exe"),
+            dir.join(format!("{host}.exe")),
             // a self-contained executable: no libgcc or libwinpthread DLLs to find under wine
             &["-static"],
         ),
         Platform::Aarch64Linux => (
             tool("aarch64-linux-gnu-gcc", None),
-            dir.join("platform_host"),
+            dir.join(host),
             &["-ldl", "-lm"],
         ),
         Platform::Darwin64 => panic!("macOS binaries are built here but cannot be run"),
@@ -263,7 +318,7 @@ fn build_platform_host(platform: Platform, dir: &Path) -> PathBuf {
         .arg(dir)
         .arg("-I")
         .arg(fmi2_headers())
-        .arg(repo_root().join("tests/c_host/platform_host.c"))
+        .arg(repo_root().join(format!("tests/c_host/{host}.c")))
         .arg("-o")
         .arg(&exe)
         .args(libs));
@@ -292,9 +347,9 @@ fn build_bcryptprimitives_standin(dir: &Path) {
     );
 }
 
-/// Runs the FMI cycle with `library` on its platform and returns sensor.ay.
-fn run_cycle(platform: Platform, library: &Path, dir: &Path) -> Vec<f64> {
-    let exe = build_platform_host(platform, dir);
+/// Runs the standard's FMI cycle with `library` on its platform and returns sensor.ay.
+fn run_cycle(standard: Standard, platform: Platform, library: &Path, dir: &Path) -> Vec<f64> {
+    let exe = build_platform_host(standard, platform, dir);
     let samples = dir.join("sensor_ay.bin");
     let guids = [
         ModelKind::RollingBearing.guid(),
@@ -328,7 +383,7 @@ fn run_cycle(platform: Platform, library: &Path, dir: &Path) -> Vec<f64> {
                 .env("WINEDEBUG", "-all")
                 // no Mono or Gecko installer on first start; the stand-in before wine's own
                 .env("WINEDLLOVERRIDES", "mscoree,mshtml=;bcryptprimitives=n")
-                .arg("platform_host.exe")
+                .arg(format!("{}.exe", standard.host()))
                 .arg("RollingBearing.dll")
                 .args(guids)
                 .arg("sensor_ay.bin"))
@@ -353,7 +408,12 @@ fn run_cycle(platform: Platform, library: &Path, dir: &Path) -> Vec<f64> {
 /// The reference: the same cycle with the library this `cargo test` built, on this machine.
 fn reference_cycle() -> Vec<f64> {
     let dir = tempfile::tempdir().unwrap();
-    run_cycle(Platform::Linux64, &cdylib_path(), dir.path())
+    run_cycle(
+        Standard::Fmi2,
+        Platform::Linux64,
+        &cdylib_path(),
+        dir.path(),
+    )
 }
 
 fn relative_rms_difference(a: &[f64], b: &[f64]) -> f64 {
@@ -369,8 +429,8 @@ fn identical_bits(a: &[f64], b: &[f64]) -> bool {
 #[test]
 fn linux64_binary_runs_the_cycle_with_the_bits_of_the_tested_library() {
     let dir = tempfile::tempdir().unwrap();
-    let library = extract_library(Platform::Linux64, dir.path());
-    let ay = run_cycle(Platform::Linux64, &library, dir.path());
+    let library = extract_library(Standard::Fmi2, Platform::Linux64, dir.path());
+    let ay = run_cycle(Standard::Fmi2, Platform::Linux64, &library, dir.path());
     // The same code and the same libm (the host's glibc): linked against older symbol
     // versions, without the CLI, but the same arithmetic.
     assert!(identical_bits(&ay, &reference_cycle()));
@@ -379,8 +439,8 @@ fn linux64_binary_runs_the_cycle_with_the_bits_of_the_tested_library() {
 #[test]
 fn win64_binary_runs_the_cycle_under_wine() {
     let dir = tempfile::tempdir().unwrap();
-    let library = extract_library(Platform::Win64, dir.path());
-    let ay = run_cycle(Platform::Win64, &library, dir.path());
+    let library = extract_library(Standard::Fmi2, Platform::Win64, dir.path());
+    let ay = run_cycle(Standard::Fmi2, Platform::Win64, &library, dir.path());
     let reference = reference_cycle();
     let rms = relative_rms_difference(&ay, &reference);
     println!(
@@ -393,8 +453,8 @@ fn win64_binary_runs_the_cycle_under_wine() {
 #[test]
 fn aarch64_binary_runs_the_cycle_under_qemu() {
     let dir = tempfile::tempdir().unwrap();
-    let library = extract_library(Platform::Aarch64Linux, dir.path());
-    let ay = run_cycle(Platform::Aarch64Linux, &library, dir.path());
+    let library = extract_library(Standard::Fmi2, Platform::Aarch64Linux, dir.path());
+    let ay = run_cycle(Standard::Fmi2, Platform::Aarch64Linux, &library, dir.path());
     let reference = reference_cycle();
     let rms = relative_rms_difference(&ay, &reference);
     println!(
@@ -406,6 +466,41 @@ fn aarch64_binary_runs_the_cycle_under_qemu() {
     // and glibc's libm gives the same results on both architectures. A difference means one of
     // the two stopped being true.
     assert!(identical_bits(&ay, &reference), "relative RMS {rms:e}");
+}
+
+#[test]
+fn linux64_fmi3_host_gives_the_bits_of_the_fmi2_cycle() {
+    let dir = tempfile::tempdir().unwrap();
+    let library = extract_library(Standard::Fmi3, Platform::Linux64, dir.path());
+    let ay = run_cycle(Standard::Fmi3, Platform::Linux64, &library, dir.path());
+    assert!(identical_bits(&ay, &reference_cycle()));
+}
+
+#[test]
+fn win64_fmi3_host_runs_the_cycle_under_wine() {
+    let dir = tempfile::tempdir().unwrap();
+    let library = extract_library(Standard::Fmi3, Platform::Win64, dir.path());
+    let ay = run_cycle(Standard::Fmi3, Platform::Win64, &library, dir.path());
+    let reference = reference_cycle();
+    let rms = relative_rms_difference(&ay, &reference);
+    println!(
+        "win64 FMI 3 under wine: sensor.ay relative RMS difference {rms:.3e} (bits identical: {})",
+        identical_bits(&ay, &reference)
+    );
+    assert!(rms < PLATFORM_TOLERANCE, "{rms:e}");
+}
+
+#[test]
+fn aarch64_fmi3_host_gives_the_bits_of_the_fmi2_cycle_under_qemu() {
+    let dir = tempfile::tempdir().unwrap();
+    let library = extract_library(Standard::Fmi3, Platform::Aarch64Linux, dir.path());
+    let ay = run_cycle(Standard::Fmi3, Platform::Aarch64Linux, &library, dir.path());
+    let reference = reference_cycle();
+    assert!(
+        identical_bits(&ay, &reference),
+        "relative RMS {:e}",
+        relative_rms_difference(&ay, &reference)
+    );
 }
 
 /// How far Windows' sensor.ay may be from Linux's. The code is the same; the C runtime's libm is
@@ -434,6 +529,7 @@ fn macos_binary_is_universal_signed_and_for_macos_13() {
     // architectures, the arm64 slice's (ad-hoc) code signature, without which arm64 macOS
     // refuses any code, and the minimum OS version.
     let fat = fmu_entry(
+        Standard::Fmi2,
         ModelKind::RollingBearing,
         &Platform::Darwin64.library_entry(ModelKind::RollingBearing),
     );

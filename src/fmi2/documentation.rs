@@ -87,17 +87,22 @@ fmi2ExitInitializationMode on (the static equilibrium at the start time).",
     page(kind, &intro, &rows)
 }
 
-/// `#define VR_<NAME> <value reference>u` for every variable of both models (dots become
-/// underscores): for C hosts that address variables by name.
+/// `#define VR_<NAME> <value reference>u` for every variable of both models and the per-ball
+/// arrays of the FMI 3 FMUs (dots become underscores): for C hosts that address variables by name.
 pub fn c_value_references() -> String {
     let mut out = String::from(
         "/* Value references of the bearing-fmu variables (from the variable table). */\n",
     );
     let mut seen = std::collections::HashSet::new();
-    for v in variables::VARIABLES {
-        if seen.insert(v.name) {
-            let name: String = v
-                .name
+    let scalars = variables::VARIABLES
+        .iter()
+        .map(|v| (v.name, v.value_reference));
+    let arrays = variables::BALL_ARRAYS
+        .iter()
+        .map(|a| (a.name, a.value_reference));
+    for (name, vr) in scalars.chain(arrays) {
+        if seen.insert(name) {
+            let name: String = name
                 .chars()
                 .map(|c| {
                     if c.is_ascii_alphanumeric() {
@@ -107,7 +112,7 @@ pub fn c_value_references() -> String {
                     }
                 })
                 .collect();
-            out.push_str(&format!("#define VR_{name} {}u\n", v.value_reference));
+            out.push_str(&format!("#define VR_{name} {vr}u\n"));
         }
     }
     out

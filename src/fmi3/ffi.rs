@@ -328,7 +328,7 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
 
 // ----- initialization, termination, reset -----------------------------------------------------
 
-/// Sets up the experiment (as fmi2SetupExperiment: a tolerance in (0, 1) can only tighten
+/// Sets up the experiment (as FMI 2 does: a tolerance in (0, 1) can only tighten
 /// solver.rel_tol; a finite start time; a stop time not before it) and enters Initialization Mode.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
@@ -1049,7 +1049,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     })
 }
 
-/// Writes the serialized state (the FMI 2 FMUs' format, src/fmi2/state.rs); `size` must be at
+/// Writes the serialized state (the FMI 2 FMUs' format); `size` must be at
 /// least fmi3SerializedFMUStateSize (the rest is zeroed).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SerializeFMUState(
@@ -1487,4 +1487,196 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
         Function::ActivateModelPartition,
         CO_SIMULATION_ONLY,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::variables::by_name;
+
+    fn instance(kind: ModelKind) -> fmi3Instance {
+        let token = std::ffi::CString::new(kind.guid()).unwrap();
+        let c = unsafe {
+            fmi3InstantiateCoSimulation(
+                c"t".as_ptr(),
+                token.as_ptr(),
+                ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                ptr::null(),
+                0,
+                ptr::null_mut(),
+                None,
+                None,
+            )
+        };
+        assert!(!c.is_null());
+        c
+    }
+
+    fn vr(name: &str) -> u32 {
+        let kind = ModelKind::BearingElement;
+        by_name(kind, name)
+            .map(|v| v.value_reference)
+            .or_else(|| {
+                crate::model::variables::ball_arrays(kind)
+                    .find(|a| a.name == name)
+                    .map(|a| a.value_reference)
+            })
+            .unwrap()
+    }
+
+    fn initialize(c: fmi3Instance) {
+        assert_eq!(
+            unsafe { fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) },
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(unsafe { fmi3ExitInitializationMode(c) }, fmi3Status::fmi3OK);
+    }
+
+    #[test]
+    fn a_panic_becomes_fmi3_fatal_and_only_free_is_left() {
+        let c = instance(ModelKind::RollingBearing);
+        let st = call(c, Function::EnterInitializationMode, |_| panic!("boom"));
+        assert_eq!(st, fmi3Status::fmi3Fatal);
+        assert_eq!(unsafe { &*c.cast::<Instance>() }.state, ModelState::Fatal);
+        assert_eq!(unsafe { fmi3Reset(c) }, fmi3Status::fmi3Error);
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
+    fn freed_foreign_and_fmi2_instances_are_not_dereferenced() {
+        let c = instance(ModelKind::BearingElement);
+        unsafe { fmi3FreeInstance(c) };
+        assert_eq!(unsafe { fmi3Terminate(c) }, fmi3Status::fmi3Error);
+        let mut local = 0u64;
+        let foreign = (&mut local as *mut u64).cast();
+        assert_eq!(unsafe { fmi3Reset(foreign) }, fmi3Status::fmi3Error);
+        let callbacks = crate::fmi2::types::fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        let guid = std::ffi::CString::new(ModelKind::BearingElement.guid()).unwrap();
+        let fmi2 = unsafe {
+            crate::fmi2::ffi::fmi2Instantiate(
+                c"t".as_ptr(),
+                crate::fmi2::types::fmi2Type::fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &callbacks,
+                0,
+                0,
+            )
+        };
+        assert_eq!(unsafe { fmi3Reset(fmi2) }, fmi3Status::fmi3Error);
+        unsafe { crate::fmi2::ffi::fmi2FreeInstance(fmi2) };
+    }
+
+    #[test]
+    fn the_ball_count_is_set_in_configuration_mode_only_and_sizes_the_arrays() {
+        let c = instance(ModelKind::BearingElement);
+        let (n, load) = ([vr("bearing.n_balls")], [vr("ball.load")]);
+        let nine = [9u64];
+        let set = |c| unsafe { fmi3SetUInt64(c, n.as_ptr(), 1, nine.as_ptr(), 1) };
+        assert_eq!(set(c), fmi3Status::fmi3Error, "Instantiated");
+        assert_eq!(unsafe { fmi3EnterConfigurationMode(c) }, fmi3Status::fmi3OK);
+        let mass = [vr("outer.mass")];
+        let one = [1.0];
+        assert_eq!(
+            unsafe { fmi3SetFloat64(c, mass.as_ptr(), 1, one.as_ptr(), 1) },
+            fmi3Status::fmi3Error,
+            "a non-structural parameter in Configuration Mode"
+        );
+        assert_eq!(set(c), fmi3Status::fmi3OK);
+        assert_eq!(unsafe { fmi3ExitConfigurationMode(c) }, fmi3Status::fmi3OK);
+        initialize(c);
+        let mut loads = [f64::NAN; 12];
+        let p = loads.as_mut_ptr();
+        let get = |n| unsafe { fmi3GetFloat64(c, load.as_ptr(), 1, p, n) };
+        assert_eq!(get(12), fmi3Status::fmi3Error);
+        assert_eq!(get(9), fmi3Status::fmi3OK);
+        assert!(loads[..9].iter().all(|q| q.is_finite()));
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
+    fn the_adjoint_derivative_is_the_transposed_directional_derivative() {
+        let c = instance(ModelKind::BearingElement);
+        let y = [vr("journal.y")];
+        let minus = [-3e-6];
+        assert_eq!(
+            unsafe { fmi3SetFloat64(c, y.as_ptr(), 1, minus.as_ptr(), 1) },
+            fmi3Status::fmi3OK
+        );
+        initialize(c);
+        let unknowns = [vr("journal.fx"), vr("journal.fy")];
+        let knowns = [vr("journal.x"), vr("journal.y")];
+        let mut jacobian = [[0.0; 2]; 2];
+        for (k, column) in [[1.0, 0.0], [0.0, 1.0]].iter().enumerate() {
+            let mut out = [0.0; 2];
+            let st = unsafe {
+                fmi3GetDirectionalDerivative(
+                    c,
+                    unknowns.as_ptr(),
+                    2,
+                    knowns.as_ptr(),
+                    2,
+                    column.as_ptr(),
+                    2,
+                    out.as_mut_ptr(),
+                    2,
+                )
+            };
+            assert_eq!(st, fmi3Status::fmi3OK);
+            (jacobian[0][k], jacobian[1][k]) = (out[0], out[1]);
+        }
+        assert!(jacobian[1][1] < 0.0, "{jacobian:?}");
+        for (u, row) in [[1.0, 0.0], [0.0, 1.0]].iter().enumerate() {
+            let mut out = [0.0; 2];
+            let st = unsafe {
+                fmi3GetAdjointDerivative(
+                    c,
+                    unknowns.as_ptr(),
+                    2,
+                    knowns.as_ptr(),
+                    2,
+                    row.as_ptr(),
+                    2,
+                    out.as_mut_ptr(),
+                    2,
+                )
+            };
+            assert_eq!(st, fmi3Status::fmi3OK);
+            assert_eq!(out, jacobian[u]);
+        }
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
+    fn types_neither_model_has_are_refused_and_values_are_not_readable_before_initialization() {
+        let c = instance(ModelKind::RollingBearing);
+        let sensor = [207u32];
+        let mut x = [0.0f64];
+        assert_eq!(
+            unsafe { fmi3GetFloat64(c, sensor.as_ptr(), 1, x.as_mut_ptr(), 1) },
+            fmi3Status::fmi3Error,
+            "Instantiated"
+        );
+        initialize(c);
+        let mut f = [0.0f32];
+        assert_eq!(
+            unsafe { fmi3GetFloat32(c, sensor.as_ptr(), 1, f.as_mut_ptr(), 1) },
+            fmi3Status::fmi3Error
+        );
+        assert_eq!(
+            unsafe { fmi3GetFloat64(c, sensor.as_ptr(), 1, x.as_mut_ptr(), 1) },
+            fmi3Status::fmi3OK
+        );
+        unsafe { fmi3FreeInstance(c) };
+    }
 }

@@ -5,49 +5,9 @@
 #ifndef BEARING_FMU_HOST_SUPPORT_H
 #define BEARING_FMU_HOST_SUPPORT_H
 
-#include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library_t;
-static library_t open_library(const char *path) { return LoadLibraryA(path); }
-static void *symbol(library_t lib, const char *name) {
-    FARPROC f = GetProcAddress(lib, name);
-    void *p;
-    memcpy(&p, &f, sizeof p);
-    return p;
-}
-static void close_library(library_t lib) { FreeLibrary(lib); }
-static const char *library_error(void) { return "LoadLibraryA failed"; }
-#else
-#include <dlfcn.h>
-typedef void *library_t;
-static library_t open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); }
-static void close_library(library_t lib) { dlclose(lib); }
-static const char *library_error(void) { return dlerror(); }
-#endif
+#include "host_common.h"
 
 #include "fmi2FunctionTypes.h"
-
-static int checks = 0;
-static int failures = 0;
-static char last_message[4096];
-static int messages = 0;
-
-#define CHECK(cond)                                                                 \
-    do {                                                                            \
-        checks++;                                                                   \
-        if (!(cond)) {                                                              \
-            failures++;                                                             \
-            fprintf(stderr, "%s:%d: CHECK failed: %s (last log: %s)\n", __FILE__,   \
-                    __LINE__, #cond, last_message);                                 \
-        }                                                                           \
-    } while (0)
 
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
@@ -61,8 +21,6 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
              category ? category : "?", text);
     messages++;
 }
-
-static int logged(const char *needle) { return strstr(last_message, needle) != NULL; }
 
 #define API(X)                                                                     \
     X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate)            \

@@ -31,6 +31,8 @@ def built():
     paths = {
         "RollingBearing": TARGET / "fmu" / "RollingBearing.fmu",
         "BearingElement": TARGET / "fmu" / "BearingElement.fmu",
+        "fmi3/RollingBearing": TARGET / "fmu" / "fmi3" / "RollingBearing.fmu",
+        "fmi3/BearingElement": TARGET / "fmu" / "fmi3" / "BearingElement.fmu",
         "bearing": BIN_DIR / "bearing",
         "element_core": BIN_DIR / "examples" / "bearing_element_core",
     }
