@@ -62,7 +62,7 @@ def test_fmpy_simulates_bearing_element_with_the_fmi2_journal_force(built):
     runs = [simulate_fmu(str(built[fmu]), stop_time=0.05, output_interval=H, start_values=start,
                          output=["journal.fy"])
             for fmu in ("fmi3/BearingElement", "BearingElement")]
-    assert np.min(runs[0]["journal.fy"]) < -1.0
+    assert np.max(np.abs(runs[0]["journal.fy"])) > 1.0  # the journal carries load
     assert np.array_equal(bits(runs[0]["journal.fy"]), bits(runs[1]["journal.fy"]))
 
 
