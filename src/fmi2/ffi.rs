@@ -16,9 +16,9 @@
 use super::instance::{Fail, Instance, Outcome};
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
-use super::state::Snapshot;
 use super::types::*;
-use crate::fmu::ffi::{c_str, null, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::ffi::{c_str, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::states::write_serialized;
 use crate::model::ModelKind;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -79,32 +79,6 @@ fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Outco
         }
     }));
     outer.unwrap_or(fmi2Status::fmi2Fatal)
-}
-
-/// The snapshot behind `state` if this instance created it.
-fn owned_state<'a>(inst: &Instance, state: fmi2FMUstate) -> Result<&'a mut Snapshot, Fail> {
-    if state.is_null() {
-        return Err(null("FMUstate"));
-    }
-    if !inst.fmu_states.contains(&(state as usize)) {
-        return Err(Fail::Reject(
-            "FMUstate was not created by this instance, or was freed".to_string(),
-        ));
-    }
-    // SAFETY: created by Box::into_raw in this module and not freed (it is in the set).
-    Ok(unsafe { &mut *state.cast::<Snapshot>() })
-}
-
-/// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
-fn store_state(inst: &mut Instance, target: &mut fmi2FMUstate, snapshot: Snapshot) -> Outcome {
-    if target.is_null() {
-        let p = Box::into_raw(Box::new(snapshot));
-        inst.fmu_states.insert(p as usize);
-        *target = p.cast();
-    } else {
-        *owned_state(inst, *target)? = snapshot;
-    }
-    Ok(())
 }
 
 // ----- inquiry ---------------------------------------------------------------------------------
@@ -243,11 +217,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             }
         }
         // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
-        let inst = unsafe { Box::from_raw(c.cast::<Instance>()) };
-        for &s in &inst.fmu_states {
-            // SAFETY: every address in the set came from Box::into_raw of a Snapshot.
-            drop(unsafe { Box::from_raw(s as *mut Snapshot) });
-        }
+        // (the FMU states it still owns go with it)
+        drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
     });
 }
 
@@ -424,14 +395,14 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     call(c, Function::GetFMUstate, |inst| {
         let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
         let snapshot = inst.snapshot();
-        store_state(inst, target, snapshot)
+        inst.fmu_states.store(target, snapshot)
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call(c, Function::SetFMUstate, |inst| {
-        let snapshot = owned_state(inst, FMUstate)?.clone();
+        let snapshot = inst.fmu_states.get(FMUstate)?.clone();
         inst.restore(&snapshot);
         Ok(())
     })
@@ -445,15 +416,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> fmi2Status {
     call(c, Function::FreeFMUstate, |inst| {
         let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
-        if target.is_null() {
-            return Ok(());
-        }
-        owned_state(inst, *target)?;
-        inst.fmu_states.remove(&(*target as usize));
-        // SAFETY: owned by this instance (checked above) and now removed from its set.
-        drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });
-        *target = ptr::null_mut();
-        Ok(())
+        inst.fmu_states.free(target)
     })
 }
 
@@ -465,7 +428,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ) -> fmi2Status {
     call(c, Function::SerializedFMUstateSize, |inst| {
         let size = unsafe { out_ref(size, "size") }?;
-        let bytes = inst.serialize(owned_state(inst, FMUstate)?)?;
+        let bytes = inst.serialize(inst.fmu_states.get(FMUstate)?)?;
         *size = bytes.len();
         Ok(())
     })
@@ -481,17 +444,15 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     call(c, Function::SerializeFMUstate, |inst| {
-        let bytes = inst.serialize(owned_state(inst, FMUstate)?)?;
-        if size < bytes.len() {
-            return Err(Fail::Reject(format!(
-                "buffer of {size} bytes is too small: the state needs {} (fmi2SerializedFMUstateSize)",
-                bytes.len()
-            )));
+        let bytes = inst.serialize(inst.fmu_states.get(FMUstate)?)?;
+        unsafe {
+            write_serialized(
+                &bytes,
+                serializedState.cast::<u8>(),
+                size,
+                "fmi2SerializedFMUstateSize",
+            )
         }
-        let out = unsafe { slice_out(serializedState.cast::<u8>(), size, "serializedState[]") }?;
-        out[..bytes.len()].copy_from_slice(&bytes);
-        out[bytes.len()..].fill(0);
-        Ok(())
     })
 }
 
@@ -508,7 +469,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes = unsafe { slice_in(serializedState.cast::<u8>(), size, "serializedState[]") }?;
         let target = unsafe { out_ref(FMUstate, "FMUstate") }?;
         let snapshot = inst.deserialize(bytes)?;
-        store_state(inst, target, snapshot)
+        inst.fmu_states.store(target, snapshot)
     })
 }
 

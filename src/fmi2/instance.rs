@@ -8,8 +8,8 @@ use super::state::{self, Snapshot};
 use super::types::fmi2Status;
 use crate::fmu::core::{Core, Dialect, Phase, reject};
 pub use crate::fmu::core::{Fail, Outcome};
+use crate::fmu::states::OwnedStates;
 use crate::model::ModelKind;
-use std::collections::HashSet;
 
 /// How FMI 2.0 names the functions the shared messages mention.
 pub static FMI2: Dialect = Dialect {
@@ -32,8 +32,8 @@ pub struct Instance {
     pub logger: Logger,
     pub state: ModelState,
     core: Core,
-    /// Addresses of the FMU states this instance created and has not freed.
-    pub fmu_states: HashSet<usize>,
+    /// The FMU states this instance created and has not freed.
+    pub fmu_states: OwnedStates,
 }
 
 impl Instance {
@@ -44,7 +44,7 @@ impl Instance {
             logger,
             state: ModelState::Instantiated,
             core: Core::new(kind, &FMI2),
-            fmu_states: HashSet::new(),
+            fmu_states: OwnedStates::default(),
         }
     }
 

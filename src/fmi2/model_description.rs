@@ -568,7 +568,12 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
 
 /// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
 pub fn to_xml(kind: ModelKind) -> Result<String, String> {
-    let md = model_description(kind)?;
+    xml_text(&model_description(kind)?)
+}
+
+/// A model description (of either standard) as text, with the XML declaration and a trailing
+/// newline.
+pub fn xml_text(md: &impl Serialize) -> Result<String, String> {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let mut ser = quick_xml::se::Serializer::new(&mut out);
     ser.indent(' ', 2);

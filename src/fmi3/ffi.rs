@@ -22,8 +22,8 @@ use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::types::*;
 use super::variables::Fmi3Type;
-use crate::fmi2::state::Snapshot;
-use crate::fmu::ffi::{c_str, name_lossy, null, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::ffi::{c_str, name_lossy, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::states::write_serialized;
 use crate::model::ModelKind;
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -96,32 +96,6 @@ const NO_EVENT_MODE: &str = "the FMU has no Event Mode (hasEventMode=\"false\")"
 const NO_CLOCKS: &str = "the FMU has no clocks";
 const CO_SIMULATION_ONLY: &str =
     "this is a Co-Simulation instance (the FMU implements Co-Simulation only)";
-
-/// The snapshot behind `state` if this instance created it.
-fn owned_state<'a>(inst: &Instance, state: fmi3FMUState) -> Result<&'a mut Snapshot, Fail> {
-    if state.is_null() {
-        return Err(null("FMUState"));
-    }
-    if !inst.fmu_states.contains(&(state as usize)) {
-        return Err(Fail::Reject(
-            "FMUState was not created by this instance, or was freed".to_string(),
-        ));
-    }
-    // SAFETY: created by Box::into_raw in this module and not freed (it is in the set).
-    Ok(unsafe { &mut *state.cast::<Snapshot>() })
-}
-
-/// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
-fn store_state(inst: &mut Instance, target: &mut fmi3FMUState, snapshot: Snapshot) -> Outcome {
-    if target.is_null() {
-        let p = Box::into_raw(Box::new(snapshot));
-        inst.fmu_states.insert(p as usize);
-        *target = p.cast();
-    } else {
-        *owned_state(inst, *target)? = snapshot;
-    }
-    Ok(())
-}
 
 // ----- inquiry ---------------------------------------------------------------------------------
 
@@ -318,11 +292,8 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
             }
         }
         // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
-        let inst = unsafe { Box::from_raw(instance.cast::<Instance>()) };
-        for &s in &inst.fmu_states {
-            // SAFETY: every address in the set came from Box::into_raw of a Snapshot.
-            drop(unsafe { Box::from_raw(s as *mut Snapshot) });
-        }
+        // (the FMU states it still owns go with it)
+        drop(unsafe { Box::from_raw(instance.cast::<Instance>()) });
     });
 }
 
@@ -1000,7 +971,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     call(instance, Function::GetFMUState, |inst| {
         let target = unsafe { out_ref(FMUState, "FMUState") }?;
         let snapshot = inst.snapshot()?;
-        store_state(inst, target, snapshot)
+        inst.fmu_states.store(target, snapshot)
     })
 }
 
@@ -1010,7 +981,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
     call(instance, Function::SetFMUState, |inst| {
-        let snapshot = owned_state(inst, FMUState)?.clone();
+        let snapshot = inst.fmu_states.get(FMUState)?.clone();
         inst.restore(&snapshot)
     })
 }
@@ -1023,15 +994,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
 ) -> fmi3Status {
     call(instance, Function::FreeFMUState, |inst| {
         let target = unsafe { out_ref(FMUState, "FMUState") }?;
-        if target.is_null() {
-            return Ok(());
-        }
-        owned_state(inst, *target)?;
-        inst.fmu_states.remove(&(*target as usize));
-        // SAFETY: owned by this instance (checked above) and now removed from its set.
-        drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });
-        *target = ptr::null_mut();
-        Ok(())
+        inst.fmu_states.free(target)
     })
 }
 
@@ -1043,7 +1006,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
 ) -> fmi3Status {
     call(instance, Function::SerializedFMUStateSize, |inst| {
         let size = unsafe { out_ref(size, "size") }?;
-        let bytes = inst.serialize(owned_state(inst, FMUState)?)?;
+        let bytes = inst.serialize(inst.fmu_states.get(FMUState)?)?;
         *size = bytes.len();
         Ok(())
     })
@@ -1059,17 +1022,8 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     call(instance, Function::SerializeFMUState, |inst| {
-        let bytes = inst.serialize(owned_state(inst, FMUState)?)?;
-        if size < bytes.len() {
-            return Err(Fail::Reject(format!(
-                "buffer of {size} bytes is too small: the state needs {} (fmi3SerializedFMUStateSize)",
-                bytes.len()
-            )));
-        }
-        let out = unsafe { slice_out(serializedState, size, "serializedState[]") }?;
-        out[..bytes.len()].copy_from_slice(&bytes);
-        out[bytes.len()..].fill(0);
-        Ok(())
+        let bytes = inst.serialize(inst.fmu_states.get(FMUState)?)?;
+        unsafe { write_serialized(&bytes, serializedState, size, "fmi3SerializedFMUStateSize") }
     })
 }
 
@@ -1086,7 +1040,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         let bytes = unsafe { slice_in(serializedState, size, "serializedState[]") }?;
         let target = unsafe { out_ref(FMUState, "FMUState") }?;
         let snapshot = inst.deserialize(bytes)?;
-        store_state(inst, target, snapshot)
+        inst.fmu_states.store(target, snapshot)
     })
 }
 

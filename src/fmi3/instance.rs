@@ -10,8 +10,8 @@ use super::variables::{Fmi3Type, TIME_VALUE_REFERENCE, Target, target};
 use crate::fmi2::state::{self, Snapshot};
 use crate::fmu::core::{Core, Dialect, reject};
 pub use crate::fmu::core::{Fail, Outcome};
+use crate::fmu::states::OwnedStates;
 use crate::model::ModelKind;
-use std::collections::HashSet;
 
 /// How FMI 3.0 names the functions the shared messages mention.
 pub static FMI3: Dialect = Dialect {
@@ -24,8 +24,8 @@ pub struct Instance {
     pub logger: Logger,
     pub state: ModelState,
     core: Core,
-    /// Addresses of the FMU states this instance created and has not freed.
-    pub fmu_states: HashSet<usize>,
+    /// The FMU states this instance created and has not freed.
+    pub fmu_states: OwnedStates,
 }
 
 /// One value reference resolved against the type of the call.
@@ -42,7 +42,7 @@ impl Instance {
             logger,
             state: ModelState::Instantiated,
             core: Core::new(kind, &FMI3),
-            fmu_states: HashSet::new(),
+            fmu_states: OwnedStates::default(),
         }
     }
 

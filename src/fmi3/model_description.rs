@@ -9,7 +9,7 @@
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
 use crate::fmi2::model_description::{
     DefaultExperiment, LogCategories, UnitDefinitions, bounds, causality_attr, default_experiment,
-    initial_attr, log_categories, unit_definitions, variability_attr,
+    initial_attr, log_categories, unit_definitions, variability_attr, xml_text,
 };
 use crate::model::variables::{
     self, BallArray, Causality, ENUM_TYPES, EnumType, ModelKind, Variable, by_name,
@@ -380,14 +380,7 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
 
 /// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
 pub fn to_xml(kind: ModelKind) -> Result<String, String> {
-    let md = model_description(kind)?;
-    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let mut ser = quick_xml::se::Serializer::new(&mut out);
-    ser.indent(' ', 2);
-    md.serialize(ser)
-        .map_err(|e| format!("cannot write the model description: {e}"))?;
-    out.push('\n');
-    Ok(out)
+    xml_text(&model_description(kind)?)
 }
 
 /// Where the checked-in copy lives, relative to the repository root.

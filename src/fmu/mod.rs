@@ -5,3 +5,4 @@
 
 pub mod core;
 pub mod ffi;
+pub mod states;

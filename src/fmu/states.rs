@@ -1,0 +1,97 @@
+//! The FMU states one instance owns, for both standards' exports: each is a boxed
+//! [`Snapshot`] known by its address, so that a pointer the instance did not create, or has
+//! freed, is refused instead of dereferenced; whatever is left is freed with the instance.
+
+use super::core::Fail;
+use super::ffi::null;
+use crate::fmi2::state::Snapshot;
+use std::collections::HashSet;
+use std::ffi::c_void;
+use std::ptr;
+
+#[derive(Default)]
+pub struct OwnedStates {
+    addresses: HashSet<usize>,
+}
+
+impl OwnedStates {
+    /// The snapshot behind `state` if this instance created it and has not freed it.
+    pub fn get<'a>(&self, state: *mut c_void) -> Result<&'a mut Snapshot, Fail> {
+        if state.is_null() {
+            return Err(null("FMU state"));
+        }
+        if !self.addresses.contains(&(state as usize)) {
+            return Err(Fail::Reject(
+                "the FMU state was not created by this instance, or was freed".to_string(),
+            ));
+        }
+        // SAFETY: created by Box::into_raw in `store` and not freed (it is in the set).
+        Ok(unsafe { &mut *state.cast::<Snapshot>() })
+    }
+
+    /// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
+    pub fn store(&mut self, target: &mut *mut c_void, snapshot: Snapshot) -> Result<(), Fail> {
+        if target.is_null() {
+            let p = Box::into_raw(Box::new(snapshot));
+            self.addresses.insert(p as usize);
+            *target = p.cast();
+        } else {
+            *self.get(*target)? = snapshot;
+        }
+        Ok(())
+    }
+
+    /// Frees `*target` and sets it to NULL (a NULL state is fine).
+    pub fn free(&mut self, target: &mut *mut c_void) -> Result<(), Fail> {
+        if target.is_null() {
+            return Ok(());
+        }
+        self.get(*target)?;
+        self.addresses.remove(&(*target as usize));
+        // SAFETY: owned by this instance (checked above) and now removed from its set.
+        drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });
+        *target = ptr::null_mut();
+        Ok(())
+    }
+
+    pub fn len(&self) -> usize {
+        self.addresses.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.addresses.is_empty()
+    }
+}
+
+impl Drop for OwnedStates {
+    fn drop(&mut self) {
+        for &s in &self.addresses {
+            // SAFETY: every address in the set came from Box::into_raw of a Snapshot.
+            drop(unsafe { Box::from_raw(s as *mut Snapshot) });
+        }
+    }
+}
+
+/// Writes `bytes` into the host's buffer of `size` bytes (the rest zeroed); `size_function`
+/// names the function that tells the size.
+///
+/// # Safety
+/// A non-NULL `buffer` must point to `size` writable bytes.
+pub unsafe fn write_serialized(
+    bytes: &[u8],
+    buffer: *mut u8,
+    size: usize,
+    size_function: &str,
+) -> Result<(), Fail> {
+    if size < bytes.len() {
+        return Err(Fail::Reject(format!(
+            "buffer of {size} bytes is too small: the state needs {} ({size_function})",
+            bytes.len()
+        )));
+    }
+    // SAFETY: as the caller promises.
+    let out = unsafe { super::ffi::slice_out(buffer, size, "serializedState[]") }?;
+    out[..bytes.len()].copy_from_slice(bytes);
+    out[bytes.len()..].fill(0);
+    Ok(())
+}
