@@ -1,6 +1,8 @@
 //! Generates the C header of the exported fmi2 functions into OUT_DIR (the library embeds it as
 //! `fmi2::GENERATED_HEADER`; a test compares it with the checked-in include/bearing_fmu.h and
-//! `cargo run -p fmu_build -- --write-generated` refreshes that copy).
+//! `cargo run -p fmu_build -- --write-generated` refreshes that copy). It reruns only when the
+//! FMI layer or the cbindgen configuration changes: nothing here depends on git, so a commit
+//! does not rebuild the library.
 
 use std::env;
 use std::path::PathBuf;
@@ -18,28 +20,4 @@ fn main() {
         .generate()
         .expect("cbindgen could not generate the header");
     bindings.write_to_file(&out);
-    git_describe();
-}
-
-/// `BEARING_GIT_DESCRIBE` for the case-study report's code version (empty outside a git checkout).
-fn git_describe() {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let describe = git(&["describe", "--always", "--dirty", "--tags"]).unwrap_or_default();
-    println!("cargo:rustc-env=BEARING_GIT_DESCRIBE={describe}");
-    // Rebuild when HEAD moves (in a worktree HEAD lives in the worktree's git dir).
-    if let Some(head) = git(&["rev-parse", "--git-path", "HEAD"]) {
-        println!("cargo:rerun-if-changed={head}");
-    }
-    if let Some(reference) = git(&["symbolic-ref", "-q", "HEAD"])
-        && let Some(path) = git(&["rev-parse", "--git-path", &reference])
-    {
-        println!("cargo:rerun-if-changed={path}");
-    }
 }

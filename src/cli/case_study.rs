@@ -28,11 +28,20 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// The code version written into the report: crate version and, when the build saw a git
-/// checkout, `git describe`.
+/// The code version written into the report: the crate version and, when the checkout the
+/// binary was built in is still there, its `git describe --dirty` now. It is read when the
+/// report is written rather than baked in at build time, so that a commit does not rebuild the
+/// library; a checkout changed since the build shows as such only through `-dirty`.
 pub fn version() -> String {
     let crate_version = env!("CARGO_PKG_VERSION");
-    match option_env!("BEARING_GIT_DESCRIBE") {
+    let describe = std::process::Command::new("git")
+        .args(["-C", env!("CARGO_MANIFEST_DIR")])
+        .args(["describe", "--always", "--dirty", "--tags"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    match describe {
         Some(d) if !d.is_empty() => format!("{crate_version} ({d})"),
         _ => crate_version.to_string(),
     }

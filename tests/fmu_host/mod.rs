@@ -1,5 +1,5 @@
-//! Shared helpers of the FMU host tests: the freshly built cdylib, the venv's Python and the
-//! official FMI 2 headers it ships (fmpy), and a libloading host with a capturing logger.
+//! Shared helpers of the FMU host tests: the freshly built cdylib, the venv's Python, the
+//! official FMI 2 headers (vendored in include/), and a libloading host with a capturing logger.
 
 #![allow(dead_code, non_snake_case)]
 
@@ -36,28 +36,9 @@ pub fn python() -> PathBuf {
 }
 
 /// The directory with the official fmi2Functions.h, fmi2FunctionTypes.h, fmi2TypesPlatform.h
-/// (shipped in the fmpy wheel; not copied into this repository).
+/// (vendored in include/, beside the generated bearing_fmu.h; include/README.md).
 pub fn fmi2_headers() -> PathBuf {
-    let py = python();
-    let out = Command::new(&py)
-        .args([
-            "-c",
-            "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))",
-        ])
-        .output()
-        .unwrap_or_else(|e| {
-            panic!(
-                "cannot run {} (run scripts/setup-venv.sh): {e}",
-                py.display()
-            )
-        });
-    assert!(
-        out.status.success(),
-        "fmpy not importable by {}: {}",
-        py.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let dir = PathBuf::from(String::from_utf8(out.stdout).expect("utf-8").trim());
+    let dir = repo_root().join("include");
     assert!(
         dir.join("fmi2Functions.h").exists(),
         "no fmi2Functions.h in {}",

@@ -82,3 +82,12 @@ def test_model_structure(built):
     rig = read_model_description(str(built["RollingBearing"]))
     assert not rig.coSimulation.providesDirectionalDerivative
     assert md.guid != rig.guid
+
+
+@pytest.mark.parametrize("header", ["fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h",
+                                    "fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"])
+def test_vendored_fmi_headers_are_the_official_ones(header):
+    import fmpy
+    official = Path(fmpy.__file__).parent / "c-code" / header
+    vendored = Path(__file__).resolve().parents[2] / "include" / header
+    assert vendored.read_bytes() == official.read_bytes()
