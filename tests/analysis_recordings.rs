@@ -1,133 +1,193 @@
-//! Diagnosis of real recordings (CWRU 12k drive end, MFPT) in ../shared/data/recordings, with the
-//! default options for every file: no tuning per record.
+//! Diagnosis of the 32 real recordings in ../shared/data/recordings (CWRU 12 kHz and 48 kHz drive
+//! end, CWRU 12 kHz fan end, MFPT, HIT-SM MFS), with the default options for every file: no
+//! tuning per record. The required verdict of each comes from the data README: a fault that a
+//! plain squared-envelope analysis shows clearly must be named; a healthy record must be
+//! healthy; the README's hard cases must be inconclusive (never a wrong fault, never healthy
+//! for a faulty bearing).
 
-use bearing_fmu::analysis::diagnose::{DiagnoseOptions, Diagnosis, Verdict, diagnose};
-use bearing_fmu::analysis::io::{ReadOptions, read_signal};
-use bearing_fmu::bearing::geometry::BearingGeometry;
-use std::path::PathBuf;
+use bearing_fmu::analysis::diagnose::{Diagnosis, Verdict};
+use bearing_fmu::analysis::recordings::{
+    benchmark_table, default_dir, diagnose_recording, load, names, splice_table,
+};
 
-fn recordings() -> PathBuf {
-    PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/data/recordings"
-    ))
-}
-
-/// Reads a recording and its sidecar (geometry in inches, sampling rate, shaft speed) and diagnoses it.
-fn diagnose_recording(name: &str) -> Diagnosis {
-    let dir = recordings();
-    let meta: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join(format!("{name}.json"))).unwrap())
-            .unwrap();
-    let b = &meta["bearing"];
-    let inch = 0.0254;
-    let geometry = BearingGeometry {
-        n_balls: b["n_balls"].as_u64().or(b["n_rollers"].as_u64()).unwrap() as usize,
-        ball_diameter_m: b["ball_diameter_in"]
-            .as_f64()
-            .or(b["roller_diameter_in"].as_f64())
-            .unwrap()
-            * inch,
-        pitch_diameter_m: b["pitch_diameter_in"].as_f64().unwrap() * inch,
-        contact_angle_rad: b["contact_angle_deg"].as_f64().unwrap().to_radians(),
-    };
-    let fs = meta["fs_hz"].as_f64().unwrap();
-    let signal = read_signal(
-        &dir.join(format!("{name}.csv")),
-        &ReadOptions {
-            fs: Some(fs),
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    diagnose(
-        &signal.samples,
-        fs,
-        &geometry,
-        meta["shaft_hz"].as_f64().unwrap(),
-        &DiagnoseOptions::default(),
-    )
-    .unwrap()
+fn diagnose(name: &str) -> Diagnosis {
+    let r = load(&default_dir(), name).unwrap();
+    diagnose_recording(&r).unwrap()
 }
 
 fn summary(d: &Diagnosis) -> String {
-    serde_json::to_string(&d.faults).unwrap()
+    format!(
+        "{:?} {:?} {}",
+        d.verdict,
+        d.reasons,
+        serde_json::to_string(&d.families).unwrap()
+    )
+}
+
+/// What the data README requires of each recording.
+fn required(name: &str) -> Verdict {
+    use Verdict::*;
+    match name {
+        "1797_Normal_0_DE12" | "HITMFS_Normal_900" => Healthy,
+        // Hard cases: the published benchmark rates 197 not diagnosable, 201 is weak "like
+        // 197"; the fan-end ball records show only the rig line near 2×BSF; record 222's 2×BSF
+        // line is weak beside a stronger BPFI-like pattern.
+        "1797_ORat6_14_DE12" | "1797_ORat6_14_DE48" | "1772_B_7_FE12" | "1750_B_14_FE12"
+        | "1750_B_21_FE12" | "1797_B_21_DE12" => Inconclusive,
+        n if n.contains("_IR") || n.contains("InnerRace") => InnerRace,
+        n if n.contains("_OR") || n.contains("OuterRace") => OuterRace,
+        n => panic!("{n}: no requirement stated for this recording"),
+    }
 }
 
 #[test]
-fn cwru_105_inner_race_7_mils_is_inner_race() {
-    let d = diagnose_recording("1797_IR_7_DE12");
-    assert_eq!(d.verdict, Verdict::InnerRace, "{}", summary(&d));
-    // BPFI is 162.2 Hz; real lines sit within 1 % of it.
-    assert!((d.faults.inner_race.detected_hz / 162.19 - 1.0).abs() < 0.01);
+fn every_recording_gets_the_verdict_its_evidence_allows() {
+    let mut failures = Vec::new();
+    let all = names(&default_dir()).unwrap();
+    assert_eq!(all.len(), 32, "{all:?}");
+    for name in &all {
+        let d = diagnose(name);
+        let want = required(name);
+        if d.verdict != want {
+            failures.push(format!("{name}: {} (want {})", summary(&d), want.as_str()));
+        }
+    }
+    assert!(failures.is_empty(), "\n{}", failures.join("\n"));
 }
 
 #[test]
-fn cwru_209_inner_race_21_mils_is_inner_race() {
-    let d = diagnose_recording("1797_IR_21_DE12");
-    assert_eq!(d.verdict, Verdict::InnerRace, "{}", summary(&d));
-    // The ±f_s sidebands are part of the evidence (the spall passes the load zone once per turn).
-    assert!(
-        d.faults.inner_race.sidebands.iter().any(|l| l.significant),
-        "{}",
-        summary(&d)
-    );
-}
-
-#[test]
-fn mfpt_inner_race_is_inner_race() {
-    let d = diagnose_recording("MFPT_InnerRaceFault_vload_1");
-    assert_eq!(d.verdict, Verdict::InnerRace, "{}", summary(&d));
-    assert!((d.faults.inner_race.detected_hz / 118.88 - 1.0).abs() < 0.01);
-}
-
-#[test]
-fn cwru_130_outer_race_7_mils_is_outer_race() {
-    let d = diagnose_recording("1797_ORat6_7_DE12");
-    assert_eq!(d.verdict, Verdict::OuterRace, "{}", summary(&d));
-    assert!((d.faults.outer_race.detected_hz / 107.30 - 1.0).abs() < 0.01);
-}
-
-#[test]
-fn cwru_97_normal_is_healthy() {
-    let d = diagnose_recording("1797_Normal_0_DE12");
+fn cwru_97_normal_at_its_true_48_khz_is_healthy() {
+    let r = load(&default_dir(), "1797_Normal_0_DE12").unwrap();
+    assert_eq!(r.fs, 48000.0);
+    let d = diagnose_recording(&r).unwrap();
     assert_eq!(d.verdict, Verdict::Healthy, "{}", summary(&d));
+    assert!(d.families.iter().all(|f| f.status == "not_found"));
 }
 
 #[test]
-fn cwru_197_outer_race_14_mils_is_not_a_confident_wrong_answer() {
-    // The published benchmark rates it not diagnosable.
-    let d = diagnose_recording("1797_ORat6_14_DE12");
-    assert!(
-        matches!(d.verdict, Verdict::Inconclusive | Verdict::OuterRace),
-        "{:?} {}",
-        d.verdict,
-        summary(&d)
-    );
+fn the_shaft_speed_is_measured_from_the_raw_spectrum() {
+    // HIT-SM IR2_1200 runs at 20.07 Hz by its shaft line and BPFI line (sidecar), not at the
+    // nominal 20 Hz of its name: the estimate must land within 0.1 Hz (0.3 bins of 3 s).
+    let d = diagnose("HITMFS_IR2_1200");
+    assert_eq!(d.speed.method, "raw_spectrum_harmonics");
+    assert!((d.speed.shaft_hz - 20.07).abs() < 0.1, "{:?}", d.speed);
+    assert!(d.speed.lines.len() >= 2);
+    // Its uncertainty is honest: smaller than the 0.35 % by which the name is off.
+    assert!(d.speed.uncertainty_hz < 0.07, "{:?}", d.speed);
 }
 
 #[test]
-fn cwru_222_ball_21_mils_is_ball_or_inconclusive_with_the_two_bsf_evidence() {
-    let d = diagnose_recording("1797_B_21_DE12");
-    assert!(
-        matches!(d.verdict, Verdict::Ball | Verdict::Inconclusive),
-        "{:?} {}",
-        d.verdict,
-        summary(&d)
-    );
-    // 2·BSF = 141.2 Hz (CWRU's "BSF" column): its line is reported whatever the verdict.
+fn without_shaft_lines_the_nominal_speed_is_used_and_said() {
+    // MFPT_OuterRaceFault_vload_7's raw spectrum has no two shaft lines above the floor.
+    let d = diagnose("MFPT_OuterRaceFault_vload_7");
+    assert_eq!(d.speed.method, "nominal");
+    assert!(d.reasons.iter().any(|r| r.starts_with("speed uncertain")));
+    // The fault was still found, and its line implies the 24.8 Hz the README quotes (slip and
+    // speed together: within 1 %).
+    assert_eq!(d.verdict, Verdict::OuterRace, "{}", summary(&d));
+    let implied = d.speed.implied_by_fault_hz.unwrap();
+    assert!((implied / 24.8 - 1.0).abs() < 0.01, "{implied}");
+}
+
+#[test]
+fn a_weaker_bpfo_line_does_not_veto_a_clear_inner_race_fault() {
+    // MFPT inner-race records carry a weaker line at BPFO (README: s≈11–14 against ≈100).
+    for name in [
+        "MFPT_InnerRaceFault_vload_2",
+        "MFPT_InnerRaceFault_vload_5",
+        "MFPT_InnerRaceFault_vload_7",
+        "HITMFS_IR8_900",
+    ] {
+        let d = diagnose(name);
+        assert_eq!(d.verdict, Verdict::InnerRace, "{name}: {}", summary(&d));
+        let kept = d.families.iter().find(|f| f.status == "kept").unwrap();
+        assert_eq!(kept.fault, "inner_race");
+        assert!(
+            d.families
+                .iter()
+                .all(|f| f.status != "kept" || f.fault == "inner_race")
+        );
+    }
+}
+
+#[test]
+fn inner_race_evidence_includes_shaft_rate_sidebands() {
+    let d = diagnose("1797_IR_21_DE12");
+    assert_eq!(d.verdict, Verdict::InnerRace, "{}", summary(&d));
+    assert!(d.faults.inner_race.sidebands.iter().all(|l| l.significant));
+    // BPFI = 5.4152 f_s; the measured line sits within 1 % (slip).
+    let e = &d.faults.inner_race;
+    assert!((e.detected_hz / (5.4152 * d.shaft_hz) - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn fan_end_ball_records_are_inconclusive_not_healthy() {
+    // The rig line near 4× shaft speed lies within 0.6 % of 2×BSF: neither a ball verdict nor
+    // healthy is honest.
+    for name in ["1772_B_7_FE12", "1750_B_14_FE12", "1750_B_21_FE12"] {
+        let d = diagnose(name);
+        assert_eq!(d.verdict, Verdict::Inconclusive, "{name}: {}", summary(&d));
+        assert!(!d.reasons.is_empty());
+    }
+}
+
+#[test]
+fn cwru_222_reports_both_the_two_bsf_line_and_the_bpfi_like_pattern() {
+    let d = diagnose("1797_B_21_DE12");
+    assert_eq!(d.verdict, Verdict::Inconclusive, "{}", summary(&d));
+    // 2·BSF = 4.7135 f_s (CWRU's "BSF" column), at the measured speed.
     let ball = &d.faults.ball;
-    assert!((ball.expected_hz - 141.17).abs() < 0.05);
+    assert!((ball.expected_hz / (4.7135 * d.shaft_hz) - 1.0).abs() < 1e-3);
     assert!(ball.harmonics[0].significant, "{}", summary(&d));
-    // Its raw (not pre-whitened) envelope also carries a BPFI-like pattern at ≈161.9 Hz with
-    // ±f_s sidebands (CWRU's own data note): pre-whitening removes it, the diagnosis reports it.
+    assert!(
+        d.reasons.iter().any(|r| r.starts_with("ball")),
+        "{:?}",
+        d.reasons
+    );
+    // Without pre-whitening its envelope carries a BPFI-like pattern at ≈161.9 Hz with ±f_s
+    // sidebands (README): reported, not used for a verdict.
     let raw = d.without_prewhitening.as_ref().unwrap();
     let ir = &raw.faults.inner_race;
-    assert!(
-        ir.detected && (ir.detected_hz - 161.9).abs() < 0.5,
-        "{}",
-        serde_json::to_string(raw).unwrap()
-    );
+    assert!(ir.detected && (ir.detected_hz - 161.9).abs() < 0.5);
     assert!(ir.sidebands.iter().all(|l| l.significant));
     assert!(d.reasons.iter().any(|r| r.contains("inner_race pattern")));
+}
+
+#[test]
+fn cwru_197_is_inconclusive_with_the_reason() {
+    // Nothing in the pre-whitened signal, a clear BPFI-like pattern without pre-whitening.
+    let d = diagnose("1797_ORat6_14_DE12");
+    assert_eq!(d.verdict, Verdict::Inconclusive, "{}", summary(&d));
+    assert!(
+        d.reasons
+            .iter()
+            .any(|r| r.contains("without pre-whitening"))
+    );
+}
+
+#[test]
+fn chosen_bands_hold_energy_and_lie_above_the_shaft_harmonics() {
+    for name in ["HITMFS_IR2_1200", "HITMFS_OR5_1200", "1797_ORat6_7_DE12"] {
+        let d = diagnose(name);
+        let fmax = d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf);
+        for b in &d.bands {
+            // Above (harmonics + 1) × the highest fault line; the tolerance is the speed
+            // estimate's effect on that product (well under 1 %).
+            assert!(b.band_hz[0] >= 0.99 * 4.0 * fmax, "{name}: {b:?}");
+            assert!(b.energy_density >= 0.01, "{name}: {b:?}");
+        }
+        assert_eq!(d.bands.iter().filter(|b| b.chosen).count(), 1);
+    }
+}
+
+#[test]
+fn the_benchmark_table_in_the_docs_is_current() {
+    let doc_path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/analysis-usage.md");
+    let doc = std::fs::read_to_string(doc_path).unwrap();
+    let table = benchmark_table(&default_dir()).unwrap();
+    let fresh = splice_table(&doc, &table).unwrap();
+    assert!(
+        fresh == doc,
+        "docs/analysis-usage.md's table is stale: run `cargo run --release --example diagnose_table -- --write`"
+    );
 }

@@ -1,55 +1,83 @@
-//! Automatic bearing diagnosis from an envelope spectrum.
+//! Automatic bearing diagnosis from envelope spectra: fault families, kinship, dominance.
 //!
-//! 1. Fault frequencies from the geometry and the shaft speed ([`BearingGeometry::defect_frequencies`]):
-//!    outer race BPFO, inner race BPFI, ball 2·BSF (a ball spall strikes both races once per
-//!    spin), cage FTF.
-//! 2. Demodulation band: the fast kurtogram's most impulsive band among those wide enough to carry
-//!    the third harmonic of the fastest fault frequency (or a band given by the user).
-//! 3. Envelope spectrum of the cepstrally pre-whitened signal in that band (squared envelope by
-//!    default), and a second one of the pre-whitened full band; each line is looked up in both and
-//!    the stronger reading counts.
-//! 4. Each expected line is searched within ±`slip_tolerance` (2 %: measured lines sit 0.1–0.8 %
-//!    off the kinematic values) but never wider than half the distance to the nearest line of
-//!    another fault family (for the chapter's bearing 2·BSF and BPFO are only 2.8 % apart).
-//!    Strength = peak amplitude / median amplitude of the surrounding spectrum (the local noise
-//!    floor), the search window itself excluded.
-//! 5. Evidence per fault: the fundamental and its harmonics; sidebands ±f_s around BPFI (the
-//!    inner-race spall enters the load zone once per turn), ±FTF around 2·BSF (the ball is carried
-//!    by the cage). A fault is *detected* when its fundamental is strong and at least one more line
-//!    (harmonic or sideband) supports it: a ball verdict always needs more than one line.
-//! 6. Verdict: exactly one detected fault → that fault; several → `inconclusive` (all evidence is
-//!    reported); none → `healthy` when the signal is not impulsive (kurtosis and the kurtogram's best
-//!    spectral kurtosis below their limits) and no fault fundamental stands out, else `inconclusive`.
+//! 1. **Shaft speed from the signal.** The nominal speed (nameplate, file name) is a starting
+//!    point: the 1× line is looked for within ±3 nominal uncertainties in the raw spectrum, then
+//!    its harmonics 2×…5× each within the window the previous estimate predicts; the speed is
+//!    the least-squares fit k·f_s to the lines found, its uncertainty the larger of half a bin
+//!    over the highest order used and the scatter of f_k/k. Without two shaft lines the nominal
+//!    speed is kept with its uncertainty (1 %). Every fault line is then searched within
+//!    ±(slip + 2 uncertainties) of its kinematic value.
+//! 2. **Candidate bands.** The record is tapered (Tukey, 1 % each end) and cepstrally
+//!    pre-whitened; the fast kurtogram (record edges left out of each band's kurtosis) ranks its
+//!    bands. A demodulation band must lie above the envelope frequencies it is to carry (its
+//!    lower edge at least (harmonics + 1) × the highest fault frequency, which keeps it clear of
+//!    the shaft harmonics and of 0 Hz) and hold energy (its mean power density in the raw
+//!    signal at least 1 % of the record's: a band 20 dB below the average carries no
+//!    mechanical vibration, only quantisation and edge effects). The most impulsive eligible
+//!    bands and the whole eligible range are all demodulated; their evidence is compared, no
+//!    single band decides.
+//! 3. **Fault families** in each band's squared-envelope spectrum: outer race BPFO and its
+//!    harmonics; inner race BPFI with harmonics and ±f_s sidebands (the spall passes the load
+//!    zone once per turn); ball 2·BSF (a ball spall strikes both races once per spin) with
+//!    harmonics, ±FTF sidebands (the cage carries the ball through the load zone) and BSF.
+//!    Strength = peak / median of the surrounding spectrum; bins at shaft harmonics are no
+//!    fault evidence and are left out of the search. A family is found when its fundamental is
+//!    strong and another line of the family supports it; a ball family needs a cage sideband
+//!    and one more line.
+//! 4. **Kinship.** Families are examined strongest first; a line of a weaker family that a
+//!    found family's pattern explains (its harmonics with ±f_s and, for the ball, ±FTF
+//!    sidebands; for the inner race the multiples of f_s − FTF = BPFI/N, the rate at which the
+//!    spall meets one particular ball) is that family's line, not evidence of another fault.
+//! 5. **Verdict.** One family, or one that dominates every other (family strength at least
+//!    twice the next: two faults of comparable severity give comparable lines) → that fault.
+//!    Two unrelated families of comparable strength → inconclusive. A fault whose kinematic
+//!    line lies within its search window of a shaft harmonic needs a clear pattern (fundamental
+//!    at twice the detection strength and its 2nd harmonic). No family → healthy, unless a band
+//!    with energy is impulsive (spectral kurtosis ≥ 2 in a band at least fs/16 wide), a fault
+//!    fundamental stands alone, or the signal without pre-whitening carries a clear fault
+//!    pattern (strictly periodic, which pre-whitening removes): then inconclusive, with the
+//!    reason.
 
-use super::envelope::{BandFilter, envelope, prewhiten, spectrum_of_envelope};
+use super::envelope::{BandFilter, EnvelopeOptions, envelope_spectrum, prewhiten};
 use super::indicators::{Indicators, band_energy, indicators};
-use super::kurtogram::{Kurtogram, KurtogramOptions, kurtogram};
+use super::kurtogram::{Kurtogram, KurtogramBand, KurtogramOptions, kurtogram_trimmed};
 use super::spectrum::{SpectrumOptions, Window, amplitude_spectrum};
-use super::{AnalysisError, AnalysisResult, Spectrum};
+use super::{AnalysisError, AnalysisResult, Spectrum, rfft};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use serde::Serialize;
 
 /// Settings of [`diagnose`]; the defaults are the ones every test uses.
 #[derive(Debug, Clone)]
 pub struct DiagnoseOptions {
-    /// Relative search half-width around each expected line (slip).
+    /// Relative search half-width around each expected line for slip (rolling elements slip
+    /// 1–2 %); the speed's own uncertainty is added to it.
     pub slip_tolerance: f64,
     /// Harmonics examined per fault (including the fundamental).
     pub harmonics: usize,
-    /// Demodulation band; `None`: the kurtogram chooses.
+    /// Demodulation band; `None`: the candidate bands of the kurtogram are compared.
     pub band: Option<(f64, f64)>,
     /// Squared envelope (Randall) instead of the envelope.
     pub squared: bool,
     /// Cepstral pre-whitening before demodulation.
     pub prewhiten: bool,
-    /// A fundamental counts when its strength (peak / local floor) reaches this.
+    /// A fundamental counts when its strength (peak / local floor) reaches this. Noise bins of
+    /// an envelope spectrum are Rayleigh-distributed: the median is 1.18 σ, and a bin reaches
+    /// 5× the median with probability exp(−(5·1.18)²/2) ≈ 3e-8.
     pub detect_strength: f64,
-    /// A harmonic or sideband supports a fault when its strength reaches this.
+    /// A harmonic or sideband (searched in a narrow window) supports a fault at this strength
+    /// (a noise bin reaches 3.5× the median with probability 2e-4).
     pub support_strength: f64,
-    /// Above this kurtosis (3 for Gaussian noise) a signal is impulsive: never called healthy.
-    pub healthy_max_kurtosis: f64,
-    /// Above this spectral kurtosis in the best kurtogram band: never called healthy.
-    pub healthy_max_spectral_kurtosis: f64,
+    /// A band at least fs/16 wide with this spectral kurtosis is impulsive: never healthy.
+    /// Gaussian noise gives 0 ± 0.1 at these record lengths; a healthy machine's isolated
+    /// spikes and quantisation stay near 1.
+    pub impulsive_spectral_kurtosis: f64,
+    /// Relative uncertainty of the nominal speed when the signal gives none.
+    pub nominal_speed_uncertainty: f64,
+    /// A family dominates when its strength is at least this multiple of the next one's.
+    pub dominance: f64,
+    /// How many of the most impulsive eligible kurtogram bands are compared (besides the
+    /// whole eligible range).
+    pub candidate_bands: usize,
     /// Deepest kurtogram level.
     pub kurtogram_max_level: usize,
 }
@@ -64,17 +92,29 @@ impl Default for DiagnoseOptions {
             prewhiten: true,
             detect_strength: 5.0,
             support_strength: 3.5,
-            healthy_max_kurtosis: 4.0,
-            healthy_max_spectral_kurtosis: 1.0,
+            impulsive_spectral_kurtosis: 2.0,
+            nominal_speed_uncertainty: 0.01,
+            dominance: 2.0,
+            candidate_bands: 4,
             kurtogram_max_level: 6,
         }
     }
 }
 
+/// Fraction of the record tapered at each end before the FFT-based band filters.
+const TAPER: f64 = 0.01;
+/// Fraction of each band's complex envelope left out of the kurtogram at each end.
+const EDGE: f64 = 0.02;
+/// A band's mean power density must reach this fraction of the record's.
+const MIN_ENERGY_DENSITY: f64 = 0.01;
+/// A shaft line counts for the speed at this strength (it is searched in a window of a few bins
+/// only, but the raw spectrum is full of lines: 6 keeps the weak ones out).
+const SPEED_LINE_STRENGTH: f64 = 6.0;
+
 /// What was found at one expected line.
 #[derive(Debug, Clone, Serialize)]
 pub struct Line {
-    /// "1x", "2x", … for harmonics; "1x-fs", "1x+ftf", … for sidebands.
+    /// "1x", "2x", … for harmonics; "1x-fs", "1x+ftf", "bsf" … for sidebands and BSF.
     pub label: String,
     pub expected_hz: f64,
     /// Search window actually used.
@@ -84,11 +124,15 @@ pub struct Line {
     pub amplitude: f64,
     /// amplitude / local noise floor.
     pub strength: f64,
-    /// strength reached the threshold that applies to this line.
+    /// strength reached the threshold that applies to this line, and no stronger family
+    /// explains it.
     pub significant: bool,
+    /// The found family whose pattern this line belongs to, when it is not this fault's own.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub explained_by: Option<String>,
 }
 
-/// The evidence for one fault.
+/// The evidence for one fault in one band.
 #[derive(Debug, Clone, Serialize)]
 pub struct FaultEvidence {
     pub expected_hz: f64,
@@ -100,6 +144,12 @@ pub struct FaultEvidence {
     pub sidebands: Vec<Line>,
     /// Significant lines, fundamental included.
     pub lines_significant: usize,
+    /// Sum of the strengths of the significant lines (0 without a significant fundamental).
+    pub family_strength: f64,
+    /// The fundamental's search window contains this shaft harmonic (order): a verdict needs a
+    /// clear pattern.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near_shaft_harmonic: Option<u32>,
     pub detected: bool,
 }
 
@@ -110,7 +160,13 @@ pub struct Faults {
     pub ball: FaultEvidence,
 }
 
-/// Evidence without pre-whitening, in its own kurtogram band.
+impl Faults {
+    fn get(&self, i: usize) -> &FaultEvidence {
+        [&self.outer_race, &self.inner_race, &self.ball][i]
+    }
+}
+
+/// Evidence without pre-whitening, in its own bands (the best one reported).
 #[derive(Debug, Clone, Serialize)]
 pub struct CrossCheck {
     pub band_hz: [f64; 2],
@@ -139,6 +195,8 @@ impl Verdict {
     }
 }
 
+const FAULTS: [Verdict; 3] = [Verdict::OuterRace, Verdict::InnerRace, Verdict::Ball];
+
 /// Indicators reported with a diagnosis.
 #[derive(Debug, Clone, Serialize)]
 pub struct DiagnosisIndicators {
@@ -147,28 +205,87 @@ pub struct DiagnosisIndicators {
     pub crest_factor: f64,
     pub kurtosis: f64,
     pub skewness: f64,
-    /// Kurtosis of the complex envelope in the demodulation band (kurtogram value).
+    /// Kurtosis of the complex envelope in the chosen band (kurtogram value).
     pub spectral_kurtosis: f64,
+    /// Largest spectral kurtosis among the eligible bands at least fs/16 wide.
+    pub broadband_spectral_kurtosis: f64,
     /// Mean-square energy per band of the amplitude spectrum: `[lo_hz, hi_hz, energy]`.
     pub band_energies: Vec<[f64; 3]>,
+}
+
+/// One shaft line used for the speed.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ShaftLine {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub strength: f64,
+}
+
+/// The shaft speed the diagnosis used and how it was found.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedEstimate {
+    pub nominal_hz: f64,
+    pub shaft_hz: f64,
+    /// One standard uncertainty.
+    pub uncertainty_hz: f64,
+    /// "raw_spectrum_harmonics" or "nominal".
+    pub method: &'static str,
+    pub lines: Vec<ShaftLine>,
+    /// The speed the verdict's fault line implies (its frequency over its kinematic multiple;
+    /// slip makes it read a little low), when a fault was called.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub implied_by_fault_hz: Option<f64>,
+}
+
+/// A demodulation band that was compared.
+#[derive(Debug, Clone, Serialize)]
+pub struct CandidateBand {
+    pub band_hz: [f64; 2],
+    /// Kurtogram value (`None` for the whole eligible range and user bands).
+    pub spectral_kurtosis: Option<f64>,
+    /// Mean power density in the raw signal relative to the record's.
+    pub energy_density: f64,
+    /// Why the band was examined.
+    pub why: String,
+    /// The strongest family found in it ("none" when none).
+    pub best_family: String,
+    pub best_family_strength: f64,
+    pub chosen: bool,
+}
+
+/// Every fault family with its strongest reading over the bands and what became of it.
+#[derive(Debug, Clone, Serialize)]
+pub struct FamilyFinding {
+    pub fault: &'static str,
+    pub band_hz: [f64; 2],
+    pub fundamental_strength: f64,
+    pub family_strength: f64,
+    pub lines_significant: usize,
+    /// "kept" (the verdict rests on it), "set_aside", "not_found".
+    pub status: &'static str,
+    pub why: String,
 }
 
 /// The result of [`diagnose`].
 #[derive(Debug, Clone, Serialize)]
 pub struct Diagnosis {
     pub verdict: Verdict,
+    /// The evidence in the chosen band.
     pub faults: Faults,
     pub band_hz: [f64; 2],
+    pub bands: Vec<CandidateBand>,
+    pub families: Vec<FamilyFinding>,
+    pub speed: SpeedEstimate,
     pub indicators: DiagnosisIndicators,
     pub shaft_hz: f64,
     pub frequencies_hz: FrequenciesHz,
     pub envelope: &'static str,
     /// One sentence per reason behind the verdict.
     pub reasons: Vec<String>,
-    /// The same evidence read without pre-whitening (when pre-whitening is on): not used for
-    /// the verdict, reported so that what pre-whitening removed is visible.
+    /// The same evidence read without pre-whitening (when pre-whitening is on): it may turn a
+    /// "healthy" into "inconclusive", never into a fault.
     pub without_prewhitening: Option<CrossCheck>,
-    /// The envelope spectrum the evidence was read from (band-limited one), for plots.
+    /// The envelope spectrum of the chosen band, for plots.
     #[serde(skip)]
     pub envelope_spectrum: Spectrum,
     #[serde(skip)]
@@ -184,9 +301,9 @@ pub struct FrequenciesHz {
     pub two_bsf: f64,
 }
 
-/// Local noise floor at `f`: the median amplitude over [f − w, f + w] outside the `exclude` window.
+/// Median amplitude over [f − w, f + w], w = max(10 Hz, 25 % of f, 40 bins), outside `exclude`.
 fn noise_floor(s: &Spectrum, f: f64, exclude: [f64; 2]) -> f64 {
-    let w = (0.15 * f).max(40.0 * s.df());
+    let w = (0.25 * f).max(10.0).max(40.0 * s.df());
     let lo = s.bin_of((f - w).max(s.df()));
     let hi = s.bin_of(f + w);
     let mut v: Vec<f64> = (lo..=hi)
@@ -199,8 +316,9 @@ fn noise_floor(s: &Spectrum, f: f64, exclude: [f64; 2]) -> f64 {
     if v.is_empty() {
         return f64::MIN_POSITIVE;
     }
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    v[v.len() / 2].max(f64::MIN_POSITIVE)
+    let mid = v.len() / 2;
+    v.select_nth_unstable_by(mid, |a, b| a.total_cmp(b));
+    v[mid].max(f64::MIN_POSITIVE)
 }
 
 /// The search half-width for a line at `f`: ±tol·f, never more than half the distance to the
@@ -216,67 +334,101 @@ fn half_width(f: f64, tol: f64, others: &[f64], df: f64) -> f64 {
     w.max(2.0 * df)
 }
 
-/// Looks up a line in several spectra; the strongest reading wins.
-fn look(spectra: &[&Spectrum], label: String, f: f64, hw: f64, threshold: f64) -> Line {
-    let mut best: Option<Line> = None;
-    for s in spectra {
-        let window = [f - hw, f + hw];
-        let Some(p) = s.peak_in(window[0], window[1]) else {
+/// The largest bin of `s` in [lo, hi] outside the `excluded` intervals, refined.
+fn peak_outside(s: &Spectrum, lo: f64, hi: f64, excluded: &[[f64; 2]]) -> Option<(f64, f64)> {
+    let df = s.df();
+    let n = s.amplitude.len();
+    let a = ((lo / df).ceil().max(1.0) as usize).min(n);
+    let b = ((hi / df).floor().max(0.0) as usize).min(n.saturating_sub(1));
+    let mut best: Option<usize> = None;
+    for k in a..=b {
+        let fk = k as f64 * df;
+        if excluded.iter().any(|e| fk >= e[0] && fk <= e[1]) {
             continue;
-        };
-        let floor = noise_floor(s, f, window);
-        let strength = p.amplitude / floor;
-        if best.as_ref().is_none_or(|b| strength > b.strength) {
-            best = Some(Line {
-                label: label.clone(),
-                expected_hz: f,
-                search_hz: window,
-                detected_hz: p.frequency_hz,
-                amplitude: p.amplitude,
-                strength,
-                significant: strength >= threshold,
-            });
+        }
+        if best.is_none_or(|j| s.amplitude[k] > s.amplitude[j]) {
+            best = Some(k);
         }
     }
-    best.unwrap_or(Line {
-        label,
-        expected_hz: f,
-        search_hz: [f - hw, f + hw],
-        detected_hz: f,
-        amplitude: 0.0,
-        strength: 0.0,
-        significant: false,
+    best.map(|k| {
+        let p = s.refine_peak(k);
+        (p.frequency_hz, p.amplitude)
     })
 }
 
-/// Evidence for the three faults (outer race, inner race, ball) read from `spectra`.
-fn collect_evidence(
-    spectra: &[&Spectrum],
-    f: &DefectFrequencies,
-    shaft_hz: f64,
-    opts: &DiagnoseOptions,
-) -> [FaultEvidence; 3] {
-    let two_bsf = 2.0 * f.bsf;
-    let df = spectra[0].df();
-    // Every fault line, for the neighbour rule.
-    let families = [f.bpfo, f.bpfi, two_bsf];
-    let all_lines: Vec<(usize, f64)> = (0..3)
-        .flat_map(|fam| (1..=opts.harmonics).map(move |k| (fam, k as f64 * families[fam])))
-        .collect();
-    let neighbours = |fam: usize| -> Vec<f64> {
-        all_lines
-            .iter()
-            .filter(|(g, _)| *g != fam)
-            .map(|(_, v)| *v)
-            .collect()
+/// Looks up a line at `f` ± `hw` (shaft harmonics in `excluded` left out).
+fn look(s: &Spectrum, label: &str, f: f64, hw: f64, threshold: f64, excluded: &[[f64; 2]]) -> Line {
+    let window = [f - hw, f + hw];
+    let (detected_hz, amplitude, strength) = match peak_outside(s, window[0], window[1], excluded) {
+        Some((fp, a)) => (fp, a, a / noise_floor(s, f, window)),
+        None => (f, 0.0, 0.0),
     };
-    let evidence = |fam: usize, sidebands: &[(String, f64)]| -> FaultEvidence {
-        let base = families[fam];
-        let others = neighbours(fam);
-        let wide = half_width(base, opts.slip_tolerance, &others, df);
-        let first = look(spectra, "1x".into(), base, wide, opts.detect_strength);
+    Line {
+        label: label.to_string(),
+        expected_hz: f,
+        search_hz: window,
+        detected_hz,
+        amplitude,
+        strength,
+        significant: strength >= threshold,
+        explained_by: None,
+    }
+}
+
+/// The kinematic setting of one analysis: frequencies at the estimated speed and its uncertainty.
+struct Kinematics {
+    f: DefectFrequencies,
+    n_balls: usize,
+    shaft_hz: f64,
+    /// Relative standard uncertainty of the speed.
+    u: f64,
+}
+
+impl Kinematics {
+    fn fundamentals(&self) -> [f64; 3] {
+        [self.f.bpfo, self.f.bpfi, 2.0 * self.f.bsf]
+    }
+
+    /// Relative search half-width of a fundamental: slip plus two speed uncertainties.
+    fn tolerance(&self, opts: &DiagnoseOptions) -> f64 {
+        opts.slip_tolerance + 2.0 * self.u
+    }
+
+    /// Intervals around the shaft harmonics up to `f_max`: envelope lines there are shaft
+    /// modulation (unbalance, misalignment, the coupling), not bearing evidence. Half-width:
+    /// 1.5 bins, or three speed uncertainties when the speed was measured (at most 0.3 %).
+    fn shaft_exclusions(&self, f_max: f64, df: f64) -> Vec<[f64; 2]> {
+        let kmax = (f_max / self.shaft_hz).ceil() as usize + 1;
+        (1..=kmax)
+            .map(|k| {
+                let c = k as f64 * self.shaft_hz;
+                let w = (1.5 * df).max((3.0 * self.u * c).min(0.003 * c));
+                [c - w, c + w]
+            })
+            .collect()
+    }
+}
+
+/// Evidence for the three faults (outer race, inner race, ball) in one envelope spectrum, with
+/// kinship applied (strongest fundamental first).
+fn collect_evidence(s: &Spectrum, k: &Kinematics, opts: &DiagnoseOptions) -> [FaultEvidence; 3] {
+    let df = s.df();
+    let fam = k.fundamentals();
+    let h = opts.harmonics.max(1);
+    let tol = k.tolerance(opts);
+    let excluded = k.shaft_exclusions((h + 2) as f64 * fam[1].max(fam[0]).max(fam[2]), df);
+    let fs_ = k.shaft_hz;
+    let ftf = k.f.ftf;
+    let evidence = |i: usize| -> FaultEvidence {
+        let base = fam[i];
+        let others: Vec<f64> = (0..3)
+            .filter(|&j| j != i)
+            .flat_map(|j| (1..=h).map(move |m| m as f64 * fam[j]))
+            .collect();
+        let wide = half_width(base, tol, &others, df);
+        let first = look(s, "1x", base, wide, opts.detect_strength, &excluded);
         // Harmonics and sidebands follow the detected fundamental (slip scales every line of a
-        // fault alike): they are searched narrowly around k·f1 and f1 ± offset.
+        // fault alike): they are searched narrowly, ±0.5 % or 3 bins.
         let f1 = if first.significant {
             first.detected_hz
         } else {
@@ -284,82 +436,447 @@ fn collect_evidence(
         };
         let narrow = |f: f64| (0.005 * f).max(3.0 * df);
         let mut harmonics = vec![first];
-        for k in 2..=opts.harmonics {
-            let fk = k as f64 * f1;
-            let hw = narrow(fk).min(half_width(fk, opts.slip_tolerance, &others, df));
+        for m in 2..=h {
+            let fm = m as f64 * f1;
             harmonics.push(look(
-                spectra,
-                format!("{k}x"),
-                fk,
-                hw,
+                s,
+                &format!("{m}x"),
+                fm,
+                narrow(fm),
                 opts.support_strength,
+                &excluded,
             ));
         }
-        let sbs: Vec<Line> = sidebands
-            .iter()
-            .map(|(label, off)| {
-                let hw = (opts.slip_tolerance * off.abs())
-                    .max(3.0 * df)
-                    .min(0.5 * off.abs());
-                look(spectra, label.clone(), f1 + off, hw, opts.support_strength)
-            })
-            .collect();
+        let mut sidebands = Vec::new();
+        match i {
+            1 => {
+                // The sideband spacing is the shaft speed itself: its uncertainty widens them.
+                for (label, off) in [("1x-fs", -fs_), ("1x+fs", fs_)] {
+                    let hw = narrow(f1) + 2.0 * k.u * fs_;
+                    sidebands.push(look(s, label, f1 + off, hw, opts.support_strength, &[]));
+                }
+            }
+            2 => {
+                for (label, off) in [("1x-ftf", -ftf), ("1x+ftf", ftf)] {
+                    sidebands.push(look(
+                        s,
+                        label,
+                        f1 + off,
+                        narrow(f1),
+                        opts.support_strength,
+                        &[],
+                    ));
+                }
+                // BSF itself: a spall that strikes the two races unequally.
+                let b = f1 / 2.0;
+                sidebands.push(look(
+                    s,
+                    "bsf",
+                    b,
+                    narrow(b),
+                    opts.support_strength,
+                    &excluded,
+                ));
+            }
+            _ => {}
+        }
+        let near_shaft_harmonic = {
+            let order = (base / fs_).round();
+            (order >= 1.0 && (base - order * fs_).abs() <= tol * base).then_some(order as u32)
+        };
         FaultEvidence {
             expected_hz: base,
             detected_hz: harmonics[0].detected_hz,
             strength: harmonics[0].strength,
-            lines_significant: 0,
-            detected: false,
             harmonics,
-            sidebands: sbs,
+            sidebands,
+            lines_significant: 0,
+            family_strength: 0.0,
+            near_shaft_harmonic,
+            detected: false,
         }
     };
-    let mut ev = [
-        evidence(0, &[]),
-        evidence(
-            1,
-            &[("1x-fs".into(), -shaft_hz), ("1x+fs".into(), shaft_hz)],
-        ),
-        evidence(2, &[("1x-ftf".into(), -f.ftf), ("1x+ftf".into(), f.ftf)]),
-    ];
-    // A line that another, stronger fault's pattern explains (its harmonics k·f1, with ±f_s
-    // sidebands for the inner race or ±FTF for the ball) is no evidence of its own: an inner-race
-    // spectrum is full of n·BPFI ± m·f_s lines that fall near other faults' frequencies.
+    let mut ev = [evidence(0), evidence(1), evidence(2)];
     let mut order = [0usize, 1, 2];
-    order.sort_by(|a, b| ev[*b].strength.partial_cmp(&ev[*a].strength).unwrap());
-    let modulation = [0.0, shaft_hz, f.ftf];
+    order.sort_by(|a, b| ev[*b].strength.total_cmp(&ev[*a].strength));
+    let names = ["outer_race", "inner_race", "ball"];
     for (rank, &a) in order.iter().enumerate() {
         for &b in &order[..rank] {
             if !ev[b].detected {
                 continue;
             }
-            let f1 = ev[b].detected_hz;
-            let pattern: Vec<f64> = (1..=opts.harmonics + 1)
-                .flat_map(|k| (-2i32..=2).map(move |m| k as f64 * f1 + m as f64 * modulation[b]))
-                .collect();
-            let owner = ["outer_race", "inner_race", "ball"][b];
+            let pattern = kin_pattern(b, ev[b].detected_hz, k, h);
             for line in ev[a].harmonics.iter_mut().chain(ev[a].sidebands.iter_mut()) {
-                let tol = (0.003 * line.detected_hz).max(2.0 * df);
-                if line.significant && pattern.iter().any(|p| (p - line.detected_hz).abs() <= tol) {
+                if line.explained_by.is_some() || line.strength < opts.support_strength {
+                    continue;
+                }
+                let f = line.detected_hz;
+                let explained = pattern.iter().any(|(p, bins)| {
+                    (p - f).abs()
+                        <= if *bins {
+                            2.0 * df
+                        } else {
+                            (0.003 * f).max(2.0 * df)
+                        }
+                });
+                if explained {
                     line.significant = false;
-                    line.label = format!("{} (explained by {owner})", line.label);
+                    line.explained_by = Some(names[b].to_string());
                 }
             }
         }
         let e = &mut ev[a];
         let fundamental = e.harmonics[0].significant;
-        let support = e.harmonics[1..]
+        let sig: Vec<&Line> = e.harmonics[1..]
             .iter()
             .chain(&e.sidebands)
             .filter(|l| l.significant)
-            .count();
-        e.lines_significant = if fundamental { 1 + support } else { 0 };
-        e.detected = fundamental && support >= 1;
+            .collect();
+        let cage = e
+            .sidebands
+            .iter()
+            .any(|l| l.significant && l.label.contains("ftf"));
+        e.detected = fundamental
+            && match a {
+                // The ball: a cage sideband and one more line.
+                2 => cage && sig.len() >= 2,
+                _ => !sig.is_empty(),
+            };
+        e.lines_significant = if fundamental { 1 + sig.len() } else { 0 };
+        e.family_strength = if fundamental {
+            e.harmonics[0].strength + sig.iter().map(|l| l.strength).sum::<f64>()
+        } else {
+            0.0
+        };
     }
     ev
 }
 
-/// Diagnoses a bearing from a vibration signal `x` sampled at `fs`.
+/// The lines a found family `fault` with fundamental `f1` puts into an envelope spectrum:
+/// harmonics with ±1, ±2 shaft-rate sidebands (the shaft modulates every line); for the ball
+/// ±1, ±2 FTF sidebands; for the inner race the multiples of BPFI/N = f_s − FTF (the spall meets
+/// one particular ball at that rate: unequal balls make it a period of the impact train).
+/// The flag marks lines whose match tolerance is two bins (the dense BPFI/N series).
+fn kin_pattern(fault: usize, f1: f64, k: &Kinematics, h: usize) -> Vec<(f64, bool)> {
+    let mut p = Vec::new();
+    for m in 1..=h + 1 {
+        for j in -2i32..=2 {
+            p.push((m as f64 * f1 + j as f64 * k.shaft_hz, false));
+            if fault == 2 {
+                p.push((m as f64 * f1 + j as f64 * k.f.ftf, false));
+            }
+        }
+    }
+    if fault == 1 {
+        let per_ball = f1 / k.n_balls as f64;
+        for j in 1..=(h + 1) * k.n_balls {
+            p.push((j as f64 * per_ball, true));
+        }
+    }
+    p
+}
+
+/// Estimates the shaft speed from the raw spectrum's 1× line and harmonics (module docs, 1).
+fn estimate_speed(
+    x: &[f64],
+    fs: f64,
+    nominal: f64,
+    opts: &DiagnoseOptions,
+) -> AnalysisResult<SpeedEstimate> {
+    let raw = amplitude_spectrum(
+        x,
+        fs,
+        &SpectrumOptions {
+            window: Window::Hann,
+            ..Default::default()
+        },
+    )?;
+    let df = raw.df();
+    let fallback = SpeedEstimate {
+        nominal_hz: nominal,
+        shaft_hz: nominal,
+        uncertainty_hz: opts.nominal_speed_uncertainty * nominal,
+        method: "nominal",
+        lines: Vec::new(),
+        implied_by_fault_hz: None,
+    };
+    // A line at `f` ± `hw`: log-parabolic (Gaussian) interpolation, exact for a Hann-windowed
+    // tone's main lobe to a few hundredths of a bin.
+    let line = |f: f64, hw: f64| -> Option<(f64, f64)> {
+        let hw = hw.max(1.5 * df);
+        let p = raw.peak_in(f - hw, f + hw)?;
+        let k = p.bin;
+        let a = &raw.amplitude;
+        let mut fk = k as f64 * df;
+        if k > 0 && k + 1 < a.len() && a[k] >= a[k - 1] && a[k] >= a[k + 1] && a[k - 1] > 0.0 {
+            let (y0, y1, y2) = (a[k - 1].ln(), a[k].ln(), a[k + 1].max(1e-300).ln());
+            let d = y0 - 2.0 * y1 + y2;
+            if d < 0.0 {
+                fk += 0.5 * (y0 - y2) / d * df;
+            }
+        }
+        Some((fk, a[k] / noise_floor(&raw, f, [f - hw, f + hw])))
+    };
+    let r = 3.0 * opts.nominal_speed_uncertainty * nominal;
+    if 5.0 * (nominal + r) >= fs / 2.0 {
+        return Ok(fallback);
+    }
+    let Some((f1, s1)) = line(nominal, r) else {
+        return Ok(fallback);
+    };
+    if s1 < SPEED_LINE_STRENGTH {
+        return Ok(fallback);
+    }
+    let mut used = vec![ShaftLine {
+        order: 1,
+        frequency_hz: f1,
+        strength: s1,
+    }];
+    let (mut est, mut sigma) = (f1, 0.5 * df);
+    for order in 2..=5u32 {
+        let c = order as f64 * est;
+        let Some((fk, sk)) = line(c, 3.0 * order as f64 * sigma) else {
+            continue;
+        };
+        if sk < SPEED_LINE_STRENGTH {
+            continue;
+        }
+        used.push(ShaftLine {
+            order,
+            frequency_hz: fk,
+            strength: sk,
+        });
+        let (num, den) = used.iter().fold((0.0, 0.0), |(n, d), l| {
+            let o = l.order as f64;
+            (n + l.frequency_hz * o, d + o * o)
+        });
+        est = num / den;
+        let omax = used.iter().map(|l| l.order).max().unwrap_or(1) as f64;
+        sigma = 0.5 * df / omax;
+    }
+    if used.len() < 2 {
+        return Ok(fallback);
+    }
+    let scatter = if used.len() > 2 {
+        let v: Vec<f64> = used
+            .iter()
+            .map(|l| l.frequency_hz / l.order as f64)
+            .collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        (v.iter().map(|a| (a - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+    } else {
+        0.0
+    };
+    Ok(SpeedEstimate {
+        nominal_hz: nominal,
+        shaft_hz: est,
+        uncertainty_hz: sigma.max(scatter),
+        method: "raw_spectrum_harmonics",
+        lines: used,
+        implied_by_fault_hz: None,
+    })
+}
+
+/// A Tukey taper (`TAPER` of the record cosine-tapered at each end) applied in place.
+fn taper(x: &mut [f64]) {
+    let n = x.len();
+    let k = ((TAPER * n as f64) as usize).min(n / 2);
+    for i in 0..k {
+        let w = 0.5 * (1.0 - (std::f64::consts::PI * i as f64 / k as f64).cos());
+        x[i] *= w;
+        x[n - 1 - i] *= w;
+    }
+}
+
+/// Cumulative power of the raw record's spectrum, for band energy densities.
+struct PowerProfile {
+    cum: Vec<f64>,
+    df: f64,
+    nyquist: f64,
+}
+
+impl PowerProfile {
+    fn new(x: &[f64], fs: f64) -> Self {
+        let spec = rfft(x);
+        let mut cum = Vec::with_capacity(spec.len() + 1);
+        let mut s = 0.0;
+        cum.push(0.0);
+        for c in &spec {
+            s += c.norm_sqr();
+            cum.push(s);
+        }
+        PowerProfile {
+            cum,
+            df: fs / x.len() as f64,
+            nyquist: fs / 2.0,
+        }
+    }
+
+    /// Mean power density in [lo, hi] relative to the whole record's.
+    fn density(&self, lo: f64, hi: f64) -> f64 {
+        let n = self.cum.len() - 1;
+        let a = ((lo / self.df).ceil() as usize).min(n);
+        let b = ((hi / self.df).floor() as usize + 1).min(n);
+        let total = self.cum[n];
+        if total <= 0.0 || b <= a {
+            return 0.0;
+        }
+        ((self.cum[b] - self.cum[a]) / total) / ((hi - lo) / self.nyquist)
+    }
+}
+
+/// One demodulated band and its evidence.
+struct BandReading {
+    band: (f64, f64),
+    spectral_kurtosis: Option<f64>,
+    density: f64,
+    why: String,
+    spectrum: Spectrum,
+    faults: [FaultEvidence; 3],
+}
+
+impl BandReading {
+    /// The strongest found family: (fault index, strength).
+    fn best(&self) -> Option<(usize, f64)> {
+        (0..3)
+            .filter(|&i| self.faults[i].detected)
+            .map(|i| (i, self.faults[i].family_strength))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
+    /// The strongest fundamental of any fault (for a choice among bands without a family).
+    fn best_fundamental(&self) -> f64 {
+        self.faults
+            .iter()
+            .map(|e| {
+                if e.harmonics[0].significant {
+                    e.strength
+                } else {
+                    0.0
+                }
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Candidate bands of a kurtogram: eligible (lower edge ≥ `lo_min`, energy density ≥ 1 %),
+/// the `count` most impulsive, plus the whole eligible range [lo_min, fs/2].
+fn candidate_bands(
+    k: &Kurtogram,
+    power: &PowerProfile,
+    lo_min: f64,
+    fs: f64,
+    count: usize,
+) -> Vec<(f64, f64, Option<f64>, String)> {
+    let mut eligible: Vec<&KurtogramBand> = k
+        .levels
+        .iter()
+        .flatten()
+        .filter(|b| b.level > 0.0 && b.lo_hz >= lo_min)
+        .filter(|b| power.density(b.lo_hz, b.hi_hz) >= MIN_ENERGY_DENSITY)
+        .collect();
+    eligible.sort_by(|a, b| b.kurtosis.total_cmp(&a.kurtosis));
+    let mut out: Vec<(f64, f64, Option<f64>, String)> = eligible
+        .iter()
+        .take(count)
+        .enumerate()
+        .map(|(r, b)| {
+            (
+                b.lo_hz,
+                b.hi_hz,
+                Some(b.kurtosis),
+                format!(
+                    "kurtogram rank {} among bands above {lo_min:.0} Hz holding energy (level {})",
+                    r + 1,
+                    b.level
+                ),
+            )
+        })
+        .collect();
+    if lo_min < fs / 2.0 {
+        out.push((
+            lo_min,
+            fs / 2.0,
+            None,
+            format!("the whole range above {lo_min:.0} Hz ((harmonics + 1) x the highest fault frequency)"),
+        ));
+    }
+    out
+}
+
+/// Largest spectral kurtosis among eligible bands at least fs/16 wide.
+fn broadband_sk(k: &Kurtogram, power: &PowerProfile, lo_min: f64, fs: f64) -> f64 {
+    k.levels
+        .iter()
+        .flatten()
+        .filter(|b| b.level > 0.0 && b.hi_hz - b.lo_hz >= fs / 16.0 - 1e-9)
+        .filter(|b| b.lo_hz >= lo_min && power.density(b.lo_hz, b.hi_hz) >= MIN_ENERGY_DENSITY)
+        .map(|b| b.kurtosis)
+        .fold(0.0, f64::max)
+}
+
+/// Demodulates `x` in each band and reads the evidence.
+fn read_bands(
+    x: &[f64],
+    fs: f64,
+    bands: Vec<(f64, f64, Option<f64>, String)>,
+    power: &PowerProfile,
+    kin: &Kinematics,
+    opts: &DiagnoseOptions,
+) -> AnalysisResult<Vec<BandReading>> {
+    bands
+        .into_iter()
+        .map(|(lo, hi, sk, why)| {
+            let e = envelope_spectrum(
+                x,
+                fs,
+                &EnvelopeOptions {
+                    band: Some((lo, hi)),
+                    filter: BandFilter::Fft,
+                    squared: opts.squared,
+                    ..Default::default()
+                },
+            )?;
+            let faults = collect_evidence(&e.spectrum, kin, opts);
+            Ok(BandReading {
+                band: (lo, hi),
+                spectral_kurtosis: sk,
+                density: power.density(lo, hi),
+                why,
+                spectrum: e.spectrum,
+                faults,
+            })
+        })
+        .collect()
+}
+
+/// The index of the band the verdict rests on: the strongest family, else the strongest
+/// fundamental.
+fn choose(readings: &[BandReading]) -> usize {
+    let by_family = readings
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| r.best().map(|(_, s)| (i, s)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    by_family.map(|(i, _)| i).unwrap_or_else(|| {
+        readings
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.best_fundamental().total_cmp(&b.1.best_fundamental()))
+            .map_or(0, |(i, _)| i)
+    })
+}
+
+/// A family is clear when its fundamental reaches twice the detection strength and its 2nd
+/// harmonic is significant (the plain envelope analysis's "clear").
+fn clear(e: &FaultEvidence, opts: &DiagnoseOptions) -> bool {
+    e.detected
+        && e.strength >= 2.0 * opts.detect_strength
+        && e.harmonics.get(1).is_some_and(|l| l.significant)
+}
+
+/// Diagnoses a bearing from a vibration signal `x` sampled at `fs`; `shaft_hz` is the nominal
+/// speed (the diagnosis measures the actual one when the signal shows it).
 pub fn diagnose(
     x: &[f64],
     fs: f64,
@@ -373,67 +890,209 @@ pub fn diagnose(
             "shaft speed {shaft_hz} Hz must be positive"
         )));
     }
-    let f: DefectFrequencies = geometry.defect_frequencies(shaft_hz);
-    let two_bsf = 2.0 * f.bsf;
+    let nominal_f = geometry.defect_frequencies(shaft_hz);
     let h = opts.harmonics.max(1) as f64;
-    let fmax = f.bpfi.max(f.bpfo).max(two_bsf);
-    if (h + 1.0) * fmax >= fs / 2.0 {
+    let fmax = nominal_f.bpfi.max(nominal_f.bpfo).max(2.0 * nominal_f.bsf);
+    if (h + 1.0) * fmax * 1.05 >= fs / 2.0 {
         return Err(AnalysisError(format!(
             "fs = {fs} Hz is too low for {h} harmonics of {fmax:.1} Hz"
         )));
     }
     // The envelope spectrum must resolve FTF sidebands: at least 8 bins per FTF.
     let duration = x.len() as f64 / fs;
-    if duration * f.ftf < 8.0 {
+    if duration * nominal_f.ftf < 8.0 {
         return Err(AnalysisError(format!(
             "{duration:.3} s of signal is too short: the diagnosis needs at least {:.3} s (8 cage periods)",
-            8.0 / f.ftf
+            8.0 / nominal_f.ftf
         )));
     }
-    let ind: Indicators = indicators(x);
-    let white = if opts.prewhiten {
-        prewhiten(x)
-    } else {
-        x.to_vec()
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let mut x0: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let mut speed = estimate_speed(&x0, fs, shaft_hz, opts)?;
+    let kin = Kinematics {
+        f: geometry.defect_frequencies(speed.shaft_hz),
+        n_balls: geometry.n_balls,
+        shaft_hz: speed.shaft_hz,
+        u: speed.uncertainty_hz / speed.shaft_hz,
     };
-    // Bands must carry the harmonics and the sidebands: wider than (harmonics + 1)·fmax.
+    let f = kin.f;
+    let ind: Indicators = indicators(x);
+    taper(&mut x0);
+    let power = PowerProfile::new(&x0, fs);
+    let lo_min = (h + 1.0) * fmax;
     let kopts = KurtogramOptions {
         max_level: opts.kurtogram_max_level,
         min_bandwidth_hz: (h + 1.0) * fmax,
     };
-    let kurt = kurtogram(&white, fs, &kopts)?;
-    let band = opts.band.unwrap_or_else(|| kurt.best_band_hz());
-    let sk = band_kurtosis(&kurt, band);
-    let env_band = spectrum_of_envelope(
-        &envelope(&white, fs, band, BandFilter::Fft, opts.squared)?,
-        fs,
-        None,
-    )?;
-    let env_full = spectrum_of_envelope(
-        &envelope(&white, fs, (0.0, fs / 2.0), BandFilter::Fft, opts.squared)?,
-        fs,
-        None,
-    )?;
-    let spectra = [&env_band, &env_full];
-    let [outer, inner, ball] = collect_evidence(&spectra, &f, shaft_hz, opts);
-    // Cross-check without pre-whitening: reported, not used for the verdict (pre-whitening removes
-    // discrete, strictly periodic components; what it removed is worth showing).
+    let white = if opts.prewhiten {
+        let mut w = prewhiten(&x0);
+        taper(&mut w);
+        w
+    } else {
+        x0.clone()
+    };
+    let kurt = kurtogram_trimmed(&white, fs, &kopts, EDGE)?;
+    let broadband = broadband_sk(&kurt, &power, lo_min, fs);
+    let bands = match opts.band {
+        Some((lo, hi)) => vec![(lo, hi, None, "given by the user".to_string())],
+        None => candidate_bands(&kurt, &power, lo_min, fs, opts.candidate_bands),
+    };
+    let readings = read_bands(&white, fs, bands, &power, &kin, opts)?;
+    let chosen = choose(&readings);
+
+    // Each fault's strongest reading over the bands.
+    let best_of = |i: usize| -> (usize, &FaultEvidence) {
+        readings
+            .iter()
+            .enumerate()
+            .map(|(b, r)| (b, &r.faults[i]))
+            .max_by(|a, b| {
+                (a.1.detected, a.1.family_strength, a.1.strength)
+                    .partial_cmp(&(b.1.detected, b.1.family_strength, b.1.strength))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+            .expect("at least one band")
+    };
+    let best: Vec<(usize, &FaultEvidence)> = (0..3).map(best_of).collect();
+    let names = ["outer_race", "inner_race", "ball"];
+    let band_txt = |b: usize| {
+        let (lo, hi) = readings[b].band;
+        format!("{lo:.0}-{hi:.0} Hz")
+    };
+    let mut found: Vec<usize> = (0..3).filter(|&i| best[i].1.detected).collect();
+    found.sort_by(|a, b| {
+        best[*b]
+            .1
+            .family_strength
+            .total_cmp(&best[*a].1.family_strength)
+    });
+
+    let mut reasons = Vec::new();
+    let mut status: [(&'static str, String); 3] = Default::default();
+    for i in 0..3 {
+        let e = best[i].1;
+        status[i] = ("not_found", {
+            let fund = &e.harmonics[0];
+            if let Some(by) = &fund.explained_by {
+                format!(
+                    "its fundamental at {:.2} Hz belongs to the {by} pattern",
+                    fund.detected_hz
+                )
+            } else if !fund.significant {
+                format!(
+                    "no line stands out within {:.2}-{:.2} Hz (strongest {:.1}x the floor at {:.2} Hz)",
+                    fund.search_hz[0], fund.search_hz[1], fund.strength, fund.detected_hz
+                )
+            } else if i == 2 {
+                format!(
+                    "2xBSF line at {:.2} Hz (strength {:.1}) without the cage sideband and second line a ball fault needs",
+                    fund.detected_hz, fund.strength
+                )
+            } else {
+                format!(
+                    "a lone line at {:.2} Hz (strength {:.1}): no harmonic or sideband of the family supports it",
+                    fund.detected_hz, fund.strength
+                )
+            }
+        });
+    }
+    let verdict = if let Some(&top) = found.first() {
+        let e = best[top].1;
+        let second = found.get(1).copied();
+        let ambiguous = e.near_shaft_harmonic.is_some() && !clear(e, opts);
+        for &i in &found[1..] {
+            let r = e.family_strength / best[i].1.family_strength;
+            status[i] = (
+                "set_aside",
+                if r >= opts.dominance {
+                    format!(
+                        "a weaker second pattern ({:.1} against {:.1} for {}, {r:.1}x): not a fault of comparable severity",
+                        best[i].1.family_strength, e.family_strength, names[top]
+                    )
+                } else {
+                    format!(
+                        "comparable to {} ({:.1} against {:.1}): the evidence does not single one out",
+                        names[top], best[i].1.family_strength, e.family_strength
+                    )
+                },
+            );
+        }
+        let comparable =
+            second.filter(|&s| best[s].1.family_strength * opts.dominance > e.family_strength);
+        if let Some(s) = comparable {
+            status[top] = ("set_aside", format!("comparable to {}", names[s]));
+            reasons.push(format!(
+                "two unrelated families: {} (strength {:.1} in {}) and {} (strength {:.1} in {}); neither dominates",
+                names[top],
+                e.family_strength,
+                band_txt(best[top].0),
+                names[s],
+                best[s].1.family_strength,
+                band_txt(best[s].0)
+            ));
+            Verdict::Inconclusive
+        } else if ambiguous {
+            let order = e.near_shaft_harmonic.unwrap_or(0);
+            status[top] = (
+                "set_aside",
+                format!(
+                    "its kinematic line lies within the search window of {order}x shaft speed and the pattern is not clear"
+                ),
+            );
+            reasons.push(format!(
+                "{} pattern at {:.2} Hz (strength {:.1}), but {:.2} Hz lies within the slip window of {order}x shaft speed ({:.2} Hz) and the pattern is not clear enough to tell them apart",
+                names[top],
+                e.detected_hz,
+                e.family_strength,
+                e.expected_hz,
+                order as f64 * kin.shaft_hz
+            ));
+            Verdict::Inconclusive
+        } else {
+            let lines: Vec<String> = e
+                .harmonics
+                .iter()
+                .chain(&e.sidebands)
+                .filter(|l| l.significant)
+                .map(|l| format!("{} {:.2} Hz x{:.1}", l.label, l.detected_hz, l.strength))
+                .collect();
+            status[top] = (
+                "kept",
+                format!(
+                    "the strongest family, {} significant lines",
+                    e.lines_significant
+                ),
+            );
+            reasons.push(format!(
+                "{}: fundamental at {:.2} Hz (expected {:.2}) in {}, family strength {:.1}: {}",
+                names[top],
+                e.detected_hz,
+                e.expected_hz,
+                band_txt(best[top].0),
+                e.family_strength,
+                lines.join(", ")
+            ));
+            let mult = [f.bpfo, f.bpfi, 2.0 * f.bsf][top] / kin.shaft_hz;
+            speed.implied_by_fault_hz = Some(e.detected_hz / mult);
+            FAULTS[top]
+        }
+    } else {
+        Verdict::Healthy
+    };
+
+    // Without pre-whitening: the most impulsive eligible band of the raw record's kurtogram and
+    // the whole eligible range.
     let cross_check = if opts.prewhiten {
-        let k_raw = kurtogram(x, fs, &kopts)?;
-        let band_raw = opts.band.unwrap_or_else(|| k_raw.best_band_hz());
-        let raw_band = spectrum_of_envelope(
-            &envelope(x, fs, band_raw, BandFilter::Fft, opts.squared)?,
-            fs,
-            None,
-        )?;
-        let raw_full = spectrum_of_envelope(
-            &envelope(x, fs, (0.0, fs / 2.0), BandFilter::Fft, opts.squared)?,
-            fs,
-            None,
-        )?;
-        let [o, i, b] = collect_evidence(&[&raw_band, &raw_full], &f, shaft_hz, opts);
+        let k_raw = kurtogram_trimmed(&x0, fs, &kopts, EDGE)?;
+        let bands = match opts.band {
+            Some((lo, hi)) => vec![(lo, hi, None, String::new())],
+            None => candidate_bands(&k_raw, &power, lo_min, fs, 1),
+        };
+        let raw = read_bands(&x0, fs, bands, &power, &kin, opts)?;
+        let c = choose(&raw);
+        let [o, i, b] = raw[c].faults.clone();
         Some(CrossCheck {
-            band_hz: [band_raw.0, band_raw.1],
+            band_hz: [raw[c].band.0, raw[c].band.1],
             faults: Faults {
                 outer_race: o,
                 inner_race: i,
@@ -443,81 +1102,103 @@ pub fn diagnose(
     } else {
         None
     };
+    let raw_clear: Vec<usize> = cross_check.as_ref().map_or(Vec::new(), |c| {
+        (0..3).filter(|&i| clear(c.faults.get(i), opts)).collect()
+    });
 
-    let mut reasons = Vec::new();
-    let detected: Vec<(Verdict, &FaultEvidence)> = [
-        (Verdict::OuterRace, &outer),
-        (Verdict::InnerRace, &inner),
-        (Verdict::Ball, &ball),
-    ]
-    .into_iter()
-    .filter(|(_, e)| e.detected)
-    .collect();
-    for (v, e) in &detected {
+    let verdict = if verdict == Verdict::Healthy {
+        let lone: Vec<usize> = (0..3)
+            .filter(|&i| best[i].1.harmonics[0].significant && !best[i].1.detected)
+            .collect();
+        let before = reasons.len();
+        if broadband >= opts.impulsive_spectral_kurtosis {
+            reasons.push(format!(
+                "no fault family, but the signal is impulsive: spectral kurtosis {broadband:.2} in a band at least fs/16 wide that holds energy (healthy needs below {:.1})",
+                opts.impulsive_spectral_kurtosis
+            ));
+        }
+        for &i in &lone {
+            reasons.push(format!(
+                "{}: {}; not enough for a fault, too much for healthy",
+                names[i], status[i].1
+            ));
+        }
+        if let Some(c) = cross_check.as_ref() {
+            for &i in &raw_clear {
+                let e = c.faults.get(i);
+                reasons.push(format!(
+                    "no family in the pre-whitened signal, but without pre-whitening ({:.0}-{:.0} Hz) a clear {} pattern at {:.2} Hz (strength {:.1}): strictly periodic, unlike a slipping bearing, yet not a healthy signature",
+                    c.band_hz[0], c.band_hz[1], names[i], e.detected_hz, e.strength
+                ));
+            }
+        }
+        if reasons.len() > before {
+            Verdict::Inconclusive
+        } else {
+            reasons.push(format!(
+                "no fault family in any band and no broadband impulsiveness (spectral kurtosis {broadband:.2}, kurtosis {:.2})",
+                ind.kurtosis
+            ));
+            Verdict::Healthy
+        }
+    } else {
+        verdict
+    };
+    let raw_reported = reasons.iter().any(|r| r.contains("without pre-whitening"));
+    if verdict != Verdict::Healthy && !raw_reported {
+        if let Some(c) = &cross_check {
+            for (i, name) in names.iter().enumerate() {
+                let e = c.faults.get(i);
+                if e.detected && *name != verdict.as_str() {
+                    reasons.push(format!(
+                        "without pre-whitening ({:.0}-{:.0} Hz) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
+                        c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
+                    ));
+                }
+            }
+        }
+    }
+    if speed.method == "nominal" {
         reasons.push(format!(
-            "{}: fundamental at {:.2} Hz (expected {:.2}) with strength {:.1}, {} significant lines",
-            v.as_str(),
-            e.detected_hz,
-            e.expected_hz,
-            e.strength,
-            e.lines_significant
+            "speed uncertain: no two shaft lines in the raw spectrum, the nominal {:.3} Hz is used with ±{:.1} % and the fault windows widened to ±{:.1} %",
+            shaft_hz,
+            100.0 * opts.nominal_speed_uncertainty,
+            100.0 * kin.tolerance(opts)
         ));
     }
-    let impulsive =
-        ind.kurtosis > opts.healthy_max_kurtosis || sk > opts.healthy_max_spectral_kurtosis;
-    let lone = [
-        ("outer_race", &outer),
-        ("inner_race", &inner),
-        ("ball", &ball),
-    ]
-    .into_iter()
-    .filter(|(_, e)| e.harmonics[0].significant && !e.detected)
-    .map(|(n, _)| n)
-    .collect::<Vec<_>>();
-    let verdict = match detected.len() {
-        1 => detected[0].0,
-        0 => {
-            if impulsive {
-                reasons.push(format!(
-                    "no fault pattern, but the signal is impulsive (kurtosis {:.2}, spectral kurtosis {:.2} in {:.0}-{:.0} Hz)",
-                    ind.kurtosis, sk, band.0, band.1
-                ));
-                Verdict::Inconclusive
-            } else if !lone.is_empty() {
-                reasons.push(format!(
-                    "an unsupported fundamental line ({}): not enough for a verdict",
-                    lone.join(", ")
-                ));
-                Verdict::Inconclusive
-            } else {
-                reasons.push(format!(
-                    "no fault line stands out and the signal is not impulsive (kurtosis {:.2}, spectral kurtosis {:.2})",
-                    ind.kurtosis, sk
-                ));
-                Verdict::Healthy
-            }
-        }
-        _ => {
-            reasons
-                .push("more than one fault pattern: the evidence does not single one out".into());
-            Verdict::Inconclusive
-        }
-    };
 
-    if let Some(c) = &cross_check {
-        for (name, e) in [
-            ("outer_race", &c.faults.outer_race),
-            ("inner_race", &c.faults.inner_race),
-            ("ball", &c.faults.ball),
-        ] {
-            if e.detected && name != verdict.as_str() {
-                reasons.push(format!(
-                    "without pre-whitening ({:.0}-{:.0} Hz) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
-                    c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
-                ));
+    let families = (0..3)
+        .map(|i| {
+            let (b, e) = best[i];
+            FamilyFinding {
+                fault: names[i],
+                band_hz: [readings[b].band.0, readings[b].band.1],
+                fundamental_strength: e.strength,
+                family_strength: e.family_strength,
+                lines_significant: e.lines_significant,
+                status: status[i].0,
+                why: status[i].1.clone(),
             }
-        }
-    }
+        })
+        .collect();
+    let band_list = readings
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let (bf, bs) = r.best().map_or(("none".to_string(), 0.0), |(f, s)| {
+                (names[f].to_string(), s)
+            });
+            CandidateBand {
+                band_hz: [r.band.0, r.band.1],
+                spectral_kurtosis: r.spectral_kurtosis,
+                energy_density: r.density,
+                why: r.why.clone(),
+                best_family: bf,
+                best_family_strength: bs,
+                chosen: i == chosen,
+            }
+        })
+        .collect();
     let raw = amplitude_spectrum(
         x,
         fs,
@@ -531,6 +1212,12 @@ pub fn diagnose(
         .windows(2)
         .map(|w| [w[0], w[1], band_energy(&raw, w[0], w[1])])
         .collect();
+    let mut readings = readings;
+    let r = readings.swap_remove(chosen);
+    let sk = r
+        .spectral_kurtosis
+        .unwrap_or_else(|| band_kurtosis(&kurt, r.band));
+    let [outer, inner, ball] = r.faults;
     Ok(Diagnosis {
         verdict,
         faults: Faults {
@@ -538,7 +1225,11 @@ pub fn diagnose(
             inner_race: inner,
             ball,
         },
-        band_hz: [band.0, band.1],
+        band_hz: [r.band.0, r.band.1],
+        bands: band_list,
+        families,
+        shaft_hz: speed.shaft_hz,
+        speed,
         indicators: DiagnosisIndicators {
             rms: ind.rms,
             peak: ind.peak,
@@ -546,31 +1237,31 @@ pub fn diagnose(
             kurtosis: ind.kurtosis,
             skewness: ind.skewness,
             spectral_kurtosis: sk,
+            broadband_spectral_kurtosis: broadband,
             band_energies,
         },
-        shaft_hz,
         frequencies_hz: FrequenciesHz {
             ftf: f.ftf,
             bpfo: f.bpfo,
             bpfi: f.bpfi,
             bsf: f.bsf,
-            two_bsf,
+            two_bsf: 2.0 * f.bsf,
         },
         envelope: if opts.squared { "squared" } else { "envelope" },
         reasons,
         without_prewhitening: cross_check,
-        envelope_spectrum: env_band,
+        envelope_spectrum: r.spectrum,
         kurtogram: Some(kurt),
     })
 }
 
-/// The kurtogram value of the band `band` (its best match), or of the best band.
+/// The kurtogram value of the band `band` (exact match), or 0 when it is not a kurtogram band.
 fn band_kurtosis(k: &Kurtogram, band: (f64, f64)) -> f64 {
     k.levels
         .iter()
         .flatten()
         .find(|b| (b.lo_hz - band.0).abs() < 1e-9 && (b.hi_hz - band.1).abs() < 1e-9)
-        .map_or(k.best.kurtosis, |b| b.kurtosis)
+        .map_or(0.0, |b| b.kurtosis)
 }
 
 #[cfg(test)]

@@ -56,6 +56,20 @@ impl Kurtogram {
 
 /// Computes the fast kurtogram of `x` sampled at `fs`.
 pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<Kurtogram> {
+    kurtogram_trimmed(x, fs, opts, 0.0)
+}
+
+/// The fast kurtogram with the first and last `edge_fraction` of every band's complex envelope
+/// left out of its kurtosis. The band filter is ideal in the FFT, which treats the record as
+/// periodic: the jump from the last sample to the first rings in every band as one "impulse"
+/// at the record edges, and in a band that holds almost no energy that impulse alone makes a
+/// large kurtosis. Trimming the edges (after tapering the record) leaves only what repeats.
+pub fn kurtogram_trimmed(
+    x: &[f64],
+    fs: f64,
+    opts: &KurtogramOptions,
+    edge_fraction: f64,
+) -> AnalysisResult<Kurtogram> {
     let n = x.len();
     if n < 64 {
         return Err(AnalysisError(format!(
@@ -96,7 +110,8 @@ pub fn kurtogram(x: &[f64], fs: f64, opts: &KurtogramOptions) -> AnalysisResult<
                 continue;
             }
             complex_fft(m, true).process(&mut c);
-            let kurt = complex_kurtosis(&c);
+            let trim = ((edge_fraction.clamp(0.0, 0.25) * m as f64) as usize).min(m / 4);
+            let kurt = complex_kurtosis(&c[trim..m - trim]);
             let band = KurtogramBand {
                 level,
                 lo_hz: lo,

@@ -21,6 +21,7 @@ pub mod io;
 pub mod kurtogram;
 pub mod limits;
 pub mod plot;
+pub mod recordings;
 pub mod spectrum;
 pub mod wavelet;
 
