@@ -4,8 +4,10 @@
 //!
 //! Run: `cargo bench --bench analysis` (add `-- --quick` for fewer repetitions).
 
+use bearing_fmu::analysis::diagnose::{DiagnoseOptions, diagnose};
 use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};
 use bearing_fmu::analysis::wavelet::{CwtOptions, Wavelet, cwt, log_scales};
+use bearing_fmu::bearing::geometry::BearingGeometry;
 use std::process::Command;
 use std::time::Instant;
 
@@ -28,6 +30,30 @@ fn median_time(reps: usize, mut f: impl FnMut()) -> f64 {
             let t0 = Instant::now();
             f();
             t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    t[t.len() / 2]
+}
+
+/// CPU time of this process (all threads), seconds.
+fn cpu_seconds() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes one timespec through a valid pointer.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+fn median_cpu_time(reps: usize, mut f: impl FnMut()) -> f64 {
+    f();
+    let mut t: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t0 = cpu_seconds();
+            f();
+            cpu_seconds() - t0
         })
         .collect();
     t.sort_by(|a, b| a.partial_cmp(b).unwrap());
@@ -70,6 +96,28 @@ fn main() {
     };
     let env_k = median_time(reps, || {
         std::hint::black_box(envelope_spectrum(&x10, fs, &EnvelopeOptions::default()).unwrap());
+    });
+
+    // `diagnose` on 10 s at 51.2 kHz: noise with impacts at BPFO ringing 6 kHz (so that a
+    // family is found and every step runs), CPU time of the process (one thread).
+    let g = BearingGeometry::CHAPTER_1204;
+    let bpfo = g.defect_frequencies(25.0).bpfo;
+    let mut xd = x10.clone();
+    let period = fs / bpfo;
+    let mut t0 = 0.0;
+    while (t0 as usize) < xd.len() {
+        for i in 0..200usize {
+            let j = t0 as usize + i;
+            if j >= xd.len() {
+                break;
+            }
+            let t = i as f64 / fs;
+            xd[j] += 2.0 * (-1500.0 * t).exp() * (2.0 * std::f64::consts::PI * 6000.0 * t).sin();
+        }
+        t0 += period;
+    }
+    let diag_cpu = median_cpu_time(reps, || {
+        std::hint::black_box(diagnose(&xd, fs, &g, 25.0, &DiagnoseOptions::default()).unwrap());
     });
 
     let python = std::env::var("BEARING_PYTHON")
@@ -129,6 +177,10 @@ fn main() {
         ms(env_k),
         pyms(get("envelope_scipy_hilbert_s")),
         ratio(get("envelope_scipy_hilbert_s"), env_k)
+    );
+    println!(
+        "| diagnose, 512000 samples (10 s at 51.2 kHz), default options | {} CPU | | |",
+        ms(diag_cpu)
     );
     if let Some(v) = &py {
         println!(

@@ -69,7 +69,10 @@ fn finish(path: &Path, tmp: &Path, result: R) -> AnalysisResult<()> {
 }
 
 macro_rules! render {
-    ($path:expr, $root:ident => $body:expr) => {{
+    ($path:expr, $root:ident => $body:expr) => {
+        render!($path, SIZE, $root => $body)
+    };
+    ($path:expr, $size:expr, $root:ident => $body:expr) => {{
         ensure_font();
         let path: &Path = $path;
         let ext_ok = path
@@ -83,11 +86,11 @@ macro_rules! render {
         }
         let tmp = temp_path(path);
         let result: R = if is_svg(path) {
-            let $root = SVGBackend::new(&tmp, SIZE).into_drawing_area();
+            let $root = SVGBackend::new(&tmp, $size).into_drawing_area();
             let r: R = $body;
             r.and_then(|_| Ok($root.present()?))
         } else {
-            let $root = BitMapBackend::new(&tmp, SIZE).into_drawing_area();
+            let $root = BitMapBackend::new(&tmp, $size).into_drawing_area();
             let r: R = $body;
             r.and_then(|_| Ok($root.present()?))
         };
@@ -192,6 +195,29 @@ fn draw_spectrum<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
+    draw_spectrum_with_peaks(root, s, title, y_desc, markers, f_max, &[])
+}
+
+/// A found peak on a spectrum plot: frequency, amplitude and a short label.
+#[derive(Debug, Clone)]
+pub struct FoundPeak {
+    pub frequency_hz: f64,
+    pub amplitude: f64,
+    pub label: String,
+}
+
+fn draw_spectrum_with_peaks<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Spectrum,
+    title: &str,
+    y_desc: &str,
+    markers: &[Marker],
+    f_max: f64,
+    peaks: &[FoundPeak],
+) -> R
+where
+    DB::ErrorType: 'static,
+{
     root.fill(&WHITE)?;
     let kmax = s.bin_of(f_max).max(1);
     let amax = s.amplitude[1.min(kmax)..=kmax]
@@ -249,7 +275,29 @@ where
         .map(|k| (s.frequency_hz[k], s.amplitude[k]))
         .collect();
     chart.draw_series(LineSeries::new(pts, &BLACK))?;
-    if !markers.is_empty() {
+    let shown: Vec<&FoundPeak> = peaks
+        .iter()
+        .filter(|p| p.frequency_hz <= s.frequency_hz[kmax])
+        .collect();
+    if !shown.is_empty() {
+        let red = RGBColor(214, 39, 40);
+        chart
+            .draw_series(
+                shown
+                    .iter()
+                    .map(|p| Circle::new((p.frequency_hz, p.amplitude), 5, red.stroke_width(2))),
+            )?
+            .label("found peak")
+            .legend(move |(x, y)| Circle::new((x + 10, y), 5, red.stroke_width(2)));
+        chart.draw_series(shown.iter().map(|p| {
+            Text::new(
+                p.label.clone(),
+                (p.frequency_hz, p.amplitude),
+                ("sans-serif", 13).into_font().color(&BLACK),
+            )
+        }))?;
+    }
+    if !markers.is_empty() || !shown.is_empty() {
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.9))
@@ -527,6 +575,19 @@ fn draw_kurtogram<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
+    draw_kurtogram_band(root, k, fs, title, None)
+}
+
+fn draw_kurtogram_band<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    k: &Kurtogram,
+    fs: f64,
+    title: &str,
+    band: Option<(f64, f64)>,
+) -> R
+where
+    DB::ErrorType: 'static,
+{
     root.fill(&WHITE)?;
     let (main, side) = root.split_horizontally(SIZE.0 - 150);
     let vmax = k
@@ -570,6 +631,22 @@ where
             ("sans-serif", 14).into_font().color(&WHITE),
         )
     }))?;
+    if let Some((lo, hi)) = band {
+        // The band's own cell when it is a kurtogram band, else its span over every level.
+        let row = k.levels.iter().position(|l| {
+            l.iter()
+                .any(|b| (b.lo_hz - lo).abs() < 1e-6 && (b.hi_hz - hi).abs() < 1e-6)
+        });
+        let (y0, y1) = match row {
+            Some(i) => (nl - i as f64 - 1.0, nl - i as f64),
+            None => (0.0, nl),
+        };
+        let red = RGBColor(214, 39, 40);
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(lo, y0), (hi, y1)],
+            red.stroke_width(3),
+        )))?;
+    }
     draw_colour_bar(&side, vmax, "spectral kurtosis")?;
     Ok(())
 }
@@ -577,6 +654,34 @@ where
 /// The kurtogram as a map of levels (rows, coarse on top) against frequency.
 pub fn plot_kurtogram(path: &Path, k: &Kurtogram, fs: f64, title: &str) -> AnalysisResult<()> {
     render!(path, root => draw_kurtogram(&root, k, fs, title))
+}
+
+/// The evidence of a diagnosis in one figure: the envelope spectrum of the chosen band with the
+/// expected lines (and their search windows) and the found peaks marked, above the kurtogram
+/// with the band outlined.
+#[allow(clippy::too_many_arguments)]
+pub fn plot_diagnosis(
+    path: &Path,
+    s: &Spectrum,
+    title: &str,
+    markers: &[Marker],
+    peaks: &[FoundPeak],
+    f_max_hz: f64,
+    k: &Kurtogram,
+    fs: f64,
+    band: (f64, f64),
+) -> AnalysisResult<()> {
+    if s.amplitude.len() < 2 {
+        return Err(AnalysisError(format!(
+            "{}: nothing to plot",
+            path.display()
+        )));
+    }
+    render!(path, (SIZE.0, 2 * SIZE.1), root => {
+        let (top, bottom) = root.split_vertically(SIZE.1);
+        draw_spectrum_with_peaks(&top, s, title, "amplitude", markers, f_max_hz, peaks)
+            .and_then(|_| draw_kurtogram_band(&bottom, k, fs, "Kurtogram, chosen band outlined", Some(band)))
+    })
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! `bearing diagnose`: fault frequencies, envelope evidence and a verdict.
 
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
-use crate::analysis::plot::{Marker, plot_spectrum};
+use crate::analysis::plot::{FoundPeak, Marker, plot_diagnosis};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
 use crate::cli::{CliError, CliResult};
 use clap::Args;
@@ -54,6 +54,30 @@ fn markers(d: &Diagnosis) -> Vec<Marker> {
     m
 }
 
+/// The significant lines of the chosen band: the peaks the verdict rests on.
+fn found_peaks(d: &Diagnosis) -> Vec<FoundPeak> {
+    let mut p = Vec::new();
+    for (name, e) in [
+        ("BPFO", &d.faults.outer_race),
+        ("BPFI", &d.faults.inner_race),
+        ("2xBSF", &d.faults.ball),
+    ] {
+        for l in e
+            .harmonics
+            .iter()
+            .chain(&e.sidebands)
+            .filter(|l| l.significant)
+        {
+            p.push(FoundPeak {
+                frequency_hz: l.detected_hz,
+                amplitude: l.amplitude,
+                label: format!("{name} {} x{:.0}", l.label, l.strength),
+            });
+        }
+    }
+    p
+}
+
 fn describe(name: &str, e: &FaultEvidence) -> String {
     let lines: Vec<String> = e
         .harmonics
@@ -104,13 +128,20 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             d.band_hz[0],
             d.band_hz[1]
         );
-        plot_spectrum(
+        let kurtogram = d
+            .kurtogram
+            .as_ref()
+            .ok_or_else(|| CliError("no kurtogram to plot".into()))?;
+        plot_diagnosis(
             p,
             &d.envelope_spectrum,
             &title,
-            "amplitude",
             &markers(&d),
+            &found_peaks(&d),
             fmax,
+            kurtogram,
+            sig.fs,
+            (d.band_hz[0], d.band_hz[1]),
         )?;
     }
     if args.json {
@@ -128,6 +159,16 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})",
             d.band_hz[0], d.band_hz[1], d.envelope
         );
+        println!(
+            "shaft speed: {:.3} Hz ± {:.3} ({}; nominal {:.3})",
+            d.speed.shaft_hz, d.speed.uncertainty_hz, d.speed.method, d.speed.nominal_hz
+        );
+        for f in &d.families {
+            println!(
+                "family {:<10} {:<9} strength {:5.1}: {}",
+                f.fault, f.status, f.family_strength, f.why
+            );
+        }
         println!("{}", describe("outer_race", &d.faults.outer_race));
         println!("{}", describe("inner_race", &d.faults.inner_race));
         println!("{}", describe("ball", &d.faults.ball));

@@ -1,4 +1,5 @@
-"""`bearing diagnose --json` on a real recording: the fields INTERFACE.md promises."""
+"""`bearing diagnose --json` on real recordings: the fields INTERFACE.md promises, the evidence the
+verdict rests on (speed, families, bands) and the evidence plot."""
 import json
 
 import pytest
@@ -6,23 +7,64 @@ import pytest
 from analysis_helpers import ROOT, run
 
 REC = ROOT.parent / "shared" / "data" / "recordings"
+needs_data = pytest.mark.skipif(not REC.exists(), reason="../shared/data beside the repository")
 
 
-@pytest.mark.skipif(not REC.exists(), reason="../shared/data beside the repository")
-def test_diagnose_json_has_the_interface_fields():
-    meta = json.loads((REC / "1797_ORat6_7_DE12.json").read_text())
+def diagnose(name, *extra):
+    meta = json.loads((REC / f"{name}.json").read_text())
     b = meta["bearing"]
-    r = run("diagnose", REC / "1797_ORat6_7_DE12.csv", "--fs", meta["fs_hz"],
+    r = run("diagnose", REC / f"{name}.csv", "--fs", meta["fs_hz"],
             "--balls", b["n_balls"], "--ball-diameter", b["ball_diameter_in"] * 0.0254,
             "--pitch-diameter", b["pitch_diameter_in"] * 0.0254, "--shaft-hz", meta["shaft_hz"],
-            "--json")
-    d = json.loads(r.stdout)
+            "--json", *extra)
+    return meta, json.loads(r.stdout)
+
+
+@needs_data
+def test_diagnose_json_has_the_interface_fields():
+    meta, d = diagnose("1797_ORat6_7_DE12")
     assert d["verdict"] == "outer_race"
     for fault in ("outer_race", "inner_race", "ball"):
-        for key in ("expected_hz", "detected_hz", "strength", "harmonics", "sidebands"):
+        for key in ("expected_hz", "detected_hz", "strength", "harmonics", "sidebands",
+                    "family_strength", "detected"):
             assert key in d["faults"][fault]
     assert len(d["band_hz"]) == 2 and d["band_hz"][0] < d["band_hz"][1]
     for key in ("rms", "peak", "crest_factor", "kurtosis"):
         assert d["indicators"][key] > 0
-    # BPFO of this record: 3.5848 × shaft speed (the sidecar's multiple).
-    assert abs(d["faults"]["outer_race"]["expected_hz"] / meta["shaft_hz"] - 3.5848) < 1e-3
+    # BPFO of this record: 3.5848 × shaft speed (the sidecar's multiple), at the measured speed.
+    assert abs(d["faults"]["outer_race"]["expected_hz"] / d["shaft_hz"] - 3.5848) < 1e-3
+
+
+@needs_data
+def test_diagnose_json_says_how_the_speed_was_found_and_what_each_family_became():
+    meta, d = diagnose("1797_ORat6_7_DE12")
+    s = d["speed"]
+    assert s["method"] == "raw_spectrum_harmonics"
+    # Within 0.5 % of the file's 1796 rpm (the motor's slip between load states is about that).
+    assert abs(s["shaft_hz"] / meta["shaft_hz"] - 1) < 0.005
+    assert s["uncertainty_hz"] > 0 and len(s["lines"]) >= 2
+    statuses = {f["fault"]: f["status"] for f in d["families"]}
+    assert statuses["outer_race"] == "kept"
+    assert all(v in ("set_aside", "not_found") for k, v in statuses.items() if k != "outer_race")
+    assert all(f["why"] for f in d["families"])
+    chosen = [b for b in d["bands"] if b["chosen"]]
+    assert len(chosen) == 1 and chosen[0]["band_hz"] == d["band_hz"] and chosen[0]["why"]
+
+
+@needs_data
+def test_the_healthy_baseline_at_48_khz_is_healthy():
+    meta, d = diagnose("1797_Normal_0_DE12")
+    assert meta["fs_hz"] == 48000.0
+    assert d["verdict"] == "healthy", d["reasons"]
+
+
+@needs_data
+def test_plot_draws_the_evidence(tmp_path):
+    png = tmp_path / "evidence.png"
+    svg = tmp_path / "evidence.svg"
+    diagnose("1797_IR_7_DE12", "--plot", png)
+    assert png.read_bytes()[1:4] == b"PNG"
+    diagnose("1797_IR_7_DE12", "--plot", svg)
+    text = svg.read_text()
+    # The envelope spectrum with found peaks, and the kurtogram below it.
+    assert "found peak" in text and "Kurtogram" in text and "BPFI" in text
