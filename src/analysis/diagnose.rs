@@ -1346,6 +1346,28 @@ mod tests {
     }
 
     #[test]
+    fn the_speed_comes_from_the_shaft_lines_not_the_nominal_value() {
+        // Shaft lines 1×–3× at 25.4 Hz (1.6 % above the nominal 25 Hz) in noise: 4 s give 0.25 Hz
+        // bins, and the fit over three orders is good to a few hundredths of a bin.
+        let n = (FS * 4.0) as usize;
+        let mut x = noise(n, 3);
+        for (i, v) in x.iter_mut().enumerate() {
+            let t = i as f64 / FS;
+            for k in 1..=3 {
+                *v += 0.5 / k as f64 * (2.0 * PI * 25.4 * k as f64 * t).sin();
+            }
+        }
+        let s = estimate_speed(&x, FS, 25.0, &DiagnoseOptions::default()).unwrap();
+        assert_eq!(s.method, "raw_spectrum_harmonics");
+        assert!((s.shaft_hz - 25.4).abs() < 0.02, "{s:?}");
+        assert!(s.uncertainty_hz < 0.05, "{s:?}");
+        // Noise alone: no shaft line, the nominal speed with its uncertainty.
+        let s = estimate_speed(&noise(n, 4), FS, 25.0, &DiagnoseOptions::default()).unwrap();
+        assert_eq!(s.method, "nominal");
+        assert!((s.uncertainty_hz - 0.25).abs() < 1e-12);
+    }
+
+    #[test]
     fn gaussian_noise_is_healthy() {
         let x = noise(80000, 5);
         let d = diagnose(&x, FS, &G, 25.0, &DiagnoseOptions::default()).unwrap();
