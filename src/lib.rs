@@ -1,6 +1,6 @@
 //! # bearing-fmu
 //!
-//! A non-linear rolling-element bearing vibration model (MODEL.md), exported as FMI 2.0
+//! A non-linear rolling-element bearing vibration model (docs/model.md), exported as FMI 2.0
 //! Co-Simulation FMUs, with signal-analysis tools for the vibration it produces.
 //!
 //! - [`bearing`]: the physics, plain Rust in SI units: geometry, Hertz contact, kinematics,

@@ -1,7 +1,7 @@
 //! Diagnosis of signals from the model itself (`bearing simulate`, sensor.ay at 51.2 kHz) with
-//! measurement noise added (sensor.noise_rms = 0.01 m/s²; MODEL.md §6: a noise-free healthy
+//! measurement noise added (sensor.noise_rms = 0.01 m/s²; docs/model.md §6: a noise-free healthy
 //! bearing shows a real but tiny BPFO line, so "healthy" is judged on noisy signals). The first
-//! 50 ms are skipped: the start-up transient of MODEL.md §2.
+//! 50 ms are skipped: the start-up transient of docs/model.md §2.
 
 use bearing_fmu::analysis::diagnose::{DiagnoseOptions, Diagnosis, Verdict, diagnose};
 use bearing_fmu::analysis::io::{ReadOptions, read_signal};

@@ -138,7 +138,7 @@ fn entry_exit_interval_is_w_over_ro_omega_c_within_five_percent() {
         assert!(f(&e["passages"]) >= 50.0, "{name}");
         assert!((measured - theory).abs() / theory < 0.05, "{name}");
     }
-    // MODEL.md §4: 0.386 / 0.579 / 0.772 ms at 25 Hz.
+    // docs/model.md §4: 0.386 / 0.579 / 0.772 ms at 25 Hz.
     for (name, reference) in [("OR1", 0.386e-3), ("OR2", 0.579e-3), ("OR3", 0.772e-3)] {
         let t = f(&case(s, name)["entry_exit"]["theory_s"]);
         assert!((t - reference).abs() < 0.0015e-3, "{name}: {t}");

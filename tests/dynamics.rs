@@ -1,5 +1,5 @@
 //! The simulated bearing against theory and against itself: spall passage times, fault
-//! severity, convergence to a tight-tolerance reference, and reproducibility (MODEL.md §4, §7).
+//! severity, convergence to a tight-tolerance reference, and reproducibility (docs/model.md §4, §7).
 
 mod common;
 
@@ -51,7 +51,7 @@ fn outer_spall_passage_lasts_w_over_r_o_omega_c() {
 
 #[test]
 fn sensor_rms_grows_with_spall_width_and_matches_the_reference() {
-    // MODEL.md §4 reference (slip 0, after 50 ms): OR1 3.84 → OR3 6.65, IR1 1.93 → IR3 3.30 m/s².
+    // docs/model.md §4 reference (slip 0, after 50 ms): OR1 3.84 → OR3 6.65, IR1 1.93 → IR3 3.30 m/s².
     // The references come from an independent implementation over 1 s; 0.5 s here, so 5 %.
     let level = |case: &str| {
         rms(&sensor_signal(&case_params(case, false), 0.5, FS)[(0.05 * FS) as usize..])
@@ -70,7 +70,7 @@ fn sensor_rms_grows_with_spall_width_and_matches_the_reference() {
 
 #[test]
 fn healthy_bearing_vibrates_five_orders_below_a_faulty_one() {
-    // MODEL.md §6: healthy sensor RMS ≈ 5.2e-5 m/s² (varying compliance only).
+    // docs/model.md §6: healthy sensor RMS ≈ 5.2e-5 m/s² (varying compliance only).
     let healthy =
         rms(&sensor_signal(&case_params("healthy", false), 0.3, FS)[(0.05 * FS) as usize..]);
     assert!(healthy > 2e-5 && healthy < 1e-4, "healthy RMS {healthy}");
@@ -143,7 +143,7 @@ fn slip_jitter_stays_within_half_the_amplitude_and_is_redrawn() {
 
 #[test]
 fn the_ball_on_the_redraw_line_at_start_waits_a_full_cage_turn() {
-    // Ball 10 starts exactly at 3π/2 = ψ_W + π: it must not redraw at t = 0+ (MODEL.md §2).
+    // Ball 10 starts exactly at 3π/2 = ψ_W + π: it must not redraw at t = 0+ (docs/model.md §2).
     let p = case_params("healthy", true);
     let inputs = Inputs::default();
     let mut sim = Simulation::new(ModelKind::RollingBearing, &p, &inputs, 0.0, None).unwrap();

@@ -1,4 +1,4 @@
-//! BearingElement's journal semantics (INTERFACE.md): within a step the journal moves as
+//! BearingElement's journal semantics (docs/interface.md): within a step the journal moves as
 //! x + v·(t − t_c); the force output follows the journal position at once (direct feedthrough).
 
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};

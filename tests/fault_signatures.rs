@@ -1,5 +1,5 @@
 //! Each simulated fault shows its own line in the envelope spectrum of the sensor signal
-//! (MODEL.md §6): outer race at BPFO, inner race at BPFI, ball at 2·BSF; and the healthy
+//! (docs/model.md §6): outer race at BPFO, inner race at BPFI, ball at 2·BSF; and the healthy
 //! bearing's BPFO line is tiny in absolute terms.
 
 mod common;

@@ -1,4 +1,4 @@
-//! Static load sharing and the linearised modes of the healthy bearing (MODEL.md §6).
+//! Static load sharing and the linearised modes of the healthy bearing (docs/model.md §6).
 
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
 

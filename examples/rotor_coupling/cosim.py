@@ -6,7 +6,7 @@ degrees of freedom include, for every bearing b, the journal displacements (x_b,
 Each bearing is one BearingElement instance: journal position and velocity in, the bearing's force
 on the journal f_b = (journal.fx, journal.fy) out, with direct feedthrough. Within a
 communication step [t_c, t_c + h] the FMU moves the journal linearly,
-x(t) = journal.x + journal.vx (t - t_c) (docs/fmu-usage.md, INTERFACE.md).
+x(t) = journal.x + journal.vx (t - t_c) (docs/fmu-usage.md, docs/interface.md).
 
 Coupling schemes (`scheme=`):
 - ``jacobi``: both sides step from the values at t_c. The FMU gets (x_c, v_c), the host holds the
@@ -327,7 +327,7 @@ def cosimulate(host: LinearHost, bearings: list, z0, t_end: float, h: float, sch
 
 def rigid_race_host(mass=1.507, stiffness=1.47e5, damping=1376.8, load=(0.0, 50.0)):
     """The chapter's inner race + shaft as a host model: one rigid body (x, y) on the centring
-    spring k_i, c_i, loaded by a constant force (MODEL.md eq. 3.1 without the contact)."""
+    spring k_i, c_i, loaded by a constant force (docs/model.md eq. 3.1 without the contact)."""
     I2 = np.eye(2)
     return LinearHost(M=mass * I2, C=damping * I2, K=stiffness * I2, journals=[(0, 1)],
                       force=lambda t: np.asarray(load, dtype=float), names=["x", "y"])

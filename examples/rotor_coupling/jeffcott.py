@@ -88,7 +88,7 @@ class Ramp:
 def equilibrium(rotor: Jeffcott, element: Fmu, params, speed0, iterations=30, tol=1e-13):
     """Static equilibrium of the rotor on its bearings (weights only): Newton's method on
     K q = W + S^T f(S q), each bearing force from a fresh BearingElement initialised at the journal
-    position (housing and resonator then in equilibrium with it, INTERFACE.md); the Jacobian uses
+    position (housing and resonator then in equilibrium with it, docs/interface.md); the Jacobian uses
     the directional derivatives in series with the housing spring."""
     host = rotor.host
     S = np.zeros((4, 6))

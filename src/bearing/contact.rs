@@ -1,4 +1,4 @@
-//! Ball deflections, load-zone switching and the total contact force (MODEL.md §3).
+//! Ball deflections, load-zone switching and the total contact force (docs/model.md §3).
 //!
 //! This is the hot path of every right-hand side: one sin/cos of the cage angle per call, each
 //! ball's direction by rotating its stored offset, and δ·√δ instead of powf for n = 3/2.

@@ -1,4 +1,4 @@
-//! Right-hand sides (MODEL.md §1, eq. 3.1): the 6-DOF rig (RollingBearing) and the 4-DOF force
+//! Right-hand sides (docs/model.md §1, eq. 3.1): the 6-DOF rig (RollingBearing) and the 4-DOF force
 //! element whose inner race follows a journal motion given from outside (BearingElement).
 
 use super::contact::{BallSet, ContactLaw, ContactModel};

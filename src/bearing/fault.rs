@@ -1,5 +1,5 @@
 //! Localized spalls: where they are, when a ball is over one, and how deep the ball drops
-//! (MODEL.md §4). A ball of radius R_b cannot reach the bottom of a narrow spall, so the felt
+//! (docs/model.md §4). A ball of radius R_b cannot reach the bottom of a narrow spall, so the felt
 //! depth is limited by the sagittas of ball and race over the half-width.
 
 use super::geometry::{BearingGeometry, wrap_pi};

@@ -1,4 +1,4 @@
-//! Bearing geometry and the kinematic characteristic frequencies (MODEL.md §2, §6).
+//! Bearing geometry and the kinematic characteristic frequencies (docs/model.md §2, §6).
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

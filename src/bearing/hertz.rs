@@ -1,5 +1,5 @@
 //! The Hertzian load–deflection constant K of Q = K δ^{3/2} from geometry and material
-//! (Harris; MODEL.md §3). The chapter's eqs. 3.9–3.13 are this formula's steel special case in mm.
+//! (Harris; docs/model.md §3). The chapter's eqs. 3.9–3.13 are this formula's steel special case in mm.
 
 use super::geometry::{BearingGeometry, OuterRaceway};
 use std::f64::consts::PI;
@@ -168,7 +168,7 @@ pub fn ellipticity(curv: &ContactCurvature, method: EllipticMethod) -> (f64, f64
     }
 }
 
-/// K_k = π κ E' √(2ℰ R / 9) / 𝓕^{3/2} with R = 1/Σρ, in N/m^1.5 (MODEL.md §3).
+/// K_k = π κ E' √(2ℰ R / 9) / 𝓕^{3/2} with R = 1/Σρ, in N/m^1.5 (docs/model.md §3).
 pub fn contact_constant(
     curv: &ContactCurvature,
     material: &Material,

@@ -1,4 +1,4 @@
-//! Shaft, cage and ball-spin angles, integrated exactly from the shaft speed (MODEL.md §2).
+//! Shaft, cage and ball-spin angles, integrated exactly from the shaft speed (docs/model.md §2).
 //!
 //! Speeds are inputs held constant between communication points, so within a span of constant
 //! speed every angle is linear in time: θ(t) = θ(t_ref) + ω (t − t_ref). The angles are kept as
@@ -49,7 +49,7 @@ pub struct Kinematics {
 }
 
 impl Kinematics {
-    /// All angles zero at `t0` (MODEL.md §2 initial conditions).
+    /// All angles zero at `t0` (docs/model.md §2 initial conditions).
     pub fn new(geometry: &BearingGeometry, t0: f64, shaft_speed: f64) -> Kinematics {
         let (cage_ratio, spin_ratio) = (geometry.cage_ratio(), geometry.spin_ratio());
         Kinematics {

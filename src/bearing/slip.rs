@@ -1,4 +1,4 @@
-//! Seeded slip jitter (MODEL.md §2, eqs. 3.4–3.6): each ball's angle carries a random offset
+//! Seeded slip jitter (docs/model.md §2, eqs. 3.4–3.6): each ball's angle carries a random offset
 //! ε_j that is redrawn whenever its jitter-free angle crosses ψ_W + π, the unloaded side, so a
 //! redraw never puts a jump into a force. Draws happen between integration segments, never
 //! inside the right-hand side.

@@ -1,11 +1,11 @@
-//! The chapter's published numbers, quoted as data with their source (the thesis chapter kept in
-//! the project's shared seed, `bearing-model-chapter.txt`). Nothing here is computed: these are
+//! The chapter's published numbers, quoted as data with their source (the source chapter,
+//! Chapter 3 of the thesis the model comes from; docs/model.md says what it is). Nothing here is computed: these are
 //! what the report compares the runs with.
 
 use serde::Serialize;
 
 /// Where every quoted number comes from.
-pub const SOURCE: &str = "thesis chapter 3 (shared seed bearing-model-chapter.txt)";
+pub const SOURCE: &str = "the source chapter (Chapter 3 of the thesis; see docs/model.md)";
 
 /// Table 3.3 "Calculated defect frequencies of bearing components at 1500 RPM" (Hz).
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -124,7 +124,7 @@ pub fn cwt_reading(case: &str) -> Option<&'static CwtReading> {
     CWT_READINGS.iter().find(|r| r.cases.contains(&case))
 }
 
-/// The chapter's Table 3.1 values that MODEL.md replaces (SI as printed).
+/// The chapter's Table 3.1 values that docs/model.md replaces (SI as printed).
 pub struct Table31 {
     pub contact_stiffness_printed: f64,
     pub outer_stiffness_n_per_m: f64,

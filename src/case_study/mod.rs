@@ -1,5 +1,5 @@
 //! The chapter's case study in one call: the eight cases of Table 3.2 simulated with the default
-//! parameters (MODEL.md §5: slip on, seed 0), each analysed as the chapter does (time signal, FFT,
+//! parameters (docs/model.md §5: slip on, seed 0), each analysed as the chapter does (time signal, FFT,
 //! envelope, sym12 scalogram and its burst interval T), plus the entry–exit interval of the spall
 //! passage, the Tables 3.3/3.4 analogues, the severity trend and the differences from the chapter.
 //!
@@ -29,7 +29,7 @@ use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The start-up transient is left out of every reading (MODEL.md §2: judge signals after 50 ms).
+/// The start-up transient is left out of every reading (docs/model.md §2: judge signals after 50 ms).
 pub const SETTLE_S: f64 = 0.05;
 /// Shaft turns shown in the time-signal and scalogram figures.
 pub const TURNS_SHOWN: f64 = 4.0;
@@ -90,7 +90,7 @@ pub struct Setting {
     pub params: Params,
 }
 
-/// Characteristic frequencies at the run's shaft speed (eq. 3.27, MODEL.md §6).
+/// Characteristic frequencies at the run's shaft speed (eq. 3.27, docs/model.md §6).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Frequencies {
     pub ftf: f64,
@@ -168,7 +168,7 @@ impl Setting {
         })
     }
 
-    /// The spall passage time W / (r_o ω_c) (MODEL.md §4; the same on the inner race).
+    /// The spall passage time W / (r_o ω_c) (docs/model.md §4; the same on the inner race).
     pub fn race_passage_s(&self, width_m: f64) -> f64 {
         width_m / (self.geometry.outer_race_radius_m() * TAU * self.frequencies_hz.ftf)
     }

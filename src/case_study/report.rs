@@ -237,7 +237,7 @@ fn differences(
             topic: "contact stiffness K",
             chapter: format!("K_h = {:.3e} \"N/m\" (Table 3.1)", c31.contact_stiffness_printed),
             used: format!(
-                "K = {:.4e} N/m^1.5 from geometry and material (Harris/Hamrock, MODEL.md §3)",
+                "K = {:.4e} N/m^1.5 from geometry and material (Harris/Hamrock, docs/model.md §3)",
                 s.contact_stiffness_n_per_m1_5
             ),
             consequence: format!(
@@ -285,7 +285,7 @@ fn differences(
                 s.frequencies_hz.bsf, s.frequencies_hz.two_bsf
             ),
             consequence: format!(
-                "57.438 is a typo: eq. 3.27(c) gives {:.3} Hz; 58.59 Hz is {:.0} × 1.953125 Hz, the bin nearest {:.2} Hz on the grid of a 0.512 s record (MODEL.md §6)",
+                "57.438 is a typo: eq. 3.27(c) gives {:.3} Hz; 58.59 Hz is {:.0} × 1.953125 Hz, the bin nearest {:.2} Hz on the grid of a 0.512 s record (docs/model.md §6)",
                 s.frequencies_hz.bsf,
                 (s.frequencies_hz.bsf * 0.512).round(),
                 s.frequencies_hz.bsf
@@ -499,7 +499,7 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
     let mut d = vec![
         Heading(1, "Case study: the chapter's eight bearing cases".into()),
         Para(format!(
-            "Eight cases of the chapter's Table 3.2 simulated with the default parameters (MODEL.md §5) at {} Hz shaft speed, {} N load; each analysed as the chapter does — time signal, FFT, envelope spectrum and sym12 scalogram — plus the entry–exit interval of the spall passage. The chapter's own numbers are quoted with their source: {}.",
+            "Eight cases of the chapter's Table 3.2 simulated with the default parameters (docs/model.md §5) at {} Hz shaft speed, {} N load; each analysed as the chapter does — time signal, FFT, envelope spectrum and sym12 scalogram — plus the entry–exit interval of the spall passage. The chapter's own numbers are quoted with their source: {}.",
             st.shaft_hz, st.load_y_n, chapter::SOURCE
         )),
         Heading(2, "Run".into()),
@@ -574,13 +574,13 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                 .collect(),
         ),
         Para(format!(
-            "Chapter values quoted from its Table 3.4 ({}). Its amplitudes are raw FFT lines of an accelerometer; ours are far smaller in the raw FFT (the stiff housing passes little low-frequency motion, MODEL.md §4) and the fault shows in the envelope of the resonance band.",
+            "Chapter values quoted from its Table 3.4 ({}). Its amplitudes are raw FFT lines of an accelerometer; ours are far smaller in the raw FFT (the stiff housing passes little low-frequency motion, docs/model.md §4) and the fault shows in the envelope of the resonance band.",
             chapter::SOURCE
         )),
         Para({
             let (h, o) = (find(&s.cases, "healthy"), find(&s.cases, "OR1"));
             format!(
-                "The healthy bearing's RMS is {} m/s², {:.2e} of OR1's, with kurtosis {:.2}; `bearing diagnose` weighs impulsiveness and calls it {}. A noise-free healthy signal is judged by its absolute level (MODEL.md §6): its BPFO line is the varying compliance of the balls passing the load zone, {:.2e} of OR1's.",
+                "The healthy bearing's RMS is {} m/s², {:.2e} of OR1's, with kurtosis {:.2}; `bearing diagnose` weighs impulsiveness and calls it {}. A noise-free healthy signal is judged by its absolute level (docs/model.md §6): its BPFO line is the varying compliance of the balls passing the load zone, {:.2e} of OR1's.",
                 sig(h.severity.rms_m_s2),
                 h.severity.rms_m_s2 / o.severity.rms_m_s2,
                 h.severity.kurtosis,

@@ -16,7 +16,7 @@ pub struct Args {
     /// Fault case of the chapter's Table 3.2: healthy, OR1, OR2, OR3, IR1, IR2, IR3, BALL
     #[arg(long, default_value = "healthy")]
     pub case: String,
-    /// Parameter preset: default (MODEL.md) or chapter (the chapter's resonator values)
+    /// Parameter preset: default (docs/model.md) or chapter (the chapter's resonator values)
     #[arg(long, default_value = "default")]
     pub preset: String,
     /// Set a parameter or input: NAME=VALUE (repeatable; enumerations by number or item name)

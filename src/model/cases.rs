@@ -77,7 +77,7 @@ impl Case {
 
 pub const PRESETS: [&str; 2] = ["default", "chapter"];
 
-/// Parameters of a preset: `default` (MODEL.md §5) or `chapter` (the chapter's literal resonator
+/// Parameters of a preset: `default` (docs/model.md §5) or `chapter` (the chapter's literal resonator
 /// values 8.88e9 N/m and 9424.8 N·s/m, which put the resonance near 21 kHz on the housing).
 pub fn preset(name: &str) -> Option<Params> {
     let mut p = Params::default();

@@ -12,7 +12,7 @@ pub struct Body {
     pub damping_ns_per_m: f64,
 }
 
-/// Every parameter of both models (MODEL.md §5 defaults; INTERFACE.md names).
+/// Every parameter of both models (docs/model.md §5 defaults; docs/interface.md names).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     pub n_balls: i32,
@@ -52,11 +52,11 @@ pub struct Params {
     pub load_angle_rad: f64,
 }
 
-/// Default relative tolerance of the integrator (MODEL.md §7: absolute tolerances scale with it,
+/// Default relative tolerance of the integrator (docs/model.md §7: absolute tolerances scale with it,
 /// 5e-13 m and 5e-9 m/s). 5e-7 keeps every case within 5.4e-4 relative RMS of a rtol-1e-10
 /// reference (the 1e-3 requirement with a factor-two margin; 1e-6 gives 1.0e-3 for BALL).
 pub const DEFAULT_REL_TOL: f64 = 5e-7;
-/// Default cap on the integrator step (MODEL.md §7).
+/// Default cap on the integrator step (docs/model.md §7).
 pub const DEFAULT_MAX_STEP_S: f64 = 1.0 / 51200.0;
 
 impl Default for Params {

@@ -119,7 +119,7 @@ impl Simulation {
         let n = cfg.geometry.n_balls;
         let kin = Kinematics::new(&cfg.geometry, start_time, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
-        // Absolute tolerances per component (MODEL.md §7): 1e-6 m and 1e-2 m/s times rtol.
+        // Absolute tolerances per component (docs/model.md §7): 1e-6 m and 1e-2 m/s times rtol.
         let (atol_x, atol_v) = (1e-6 * rtol, 1e-2 * rtol);
         let placeholder = Integrator::Element(Dopri5::new(
             start_time,
@@ -445,7 +445,7 @@ impl Simulation {
                 let y = s.interpolate(self.time);
                 // Direct feedthrough: new inputs put the journal where the host says it is now;
                 // the inputs held over the last step put it where their motion x + v·(t − t_c)
-                // has carried it (INTERFACE.md), which is where the housing was integrated to.
+                // has carried it (docs/interface.md), which is where the housing was integrated to.
                 let j = if *inputs == self.inputs {
                     self.drive.journal_at(self.time)
                 } else {

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent NumPy/SciPy reference implementation ("oracle") of the RollingBearing model.
 
-Implements MODEL.md (../shared/design/MODEL.md beside the repository) sections 1-4 with the section 5 defaults:
+Implements docs/model.md sections 1-4 with the section 5 defaults:
 
 * six degrees of freedom (inner race + shaft, outer race + housing, unit resonator; x and y),
 * Hertz contact of N_b balls, K from geometry and material with exact elliptic integrals,
@@ -13,7 +13,7 @@ Implements MODEL.md (../shared/design/MODEL.md beside the repository) sections 1
 * integration with scipy.integrate.solve_ivp (DOP853), piecewise between the exact spall
   entry/exit times, so that every discontinuity of the right-hand side is a step boundary.
 
-It was written from MODEL.md / INTERFACE.md only, without reading the project's Rust sources.
+It was written from the project's original specification (now docs/model.md and docs/interface.md) only, without reading the project's Rust sources.
 
 Command line::
 
@@ -34,7 +34,7 @@ from scipy.optimize import brentq
 
 TWO_PI = 2.0 * math.pi
 
-# Output columns, named as in INTERFACE.md.
+# Output columns, named as in docs/interface.md.
 OUTPUTS = (
     "sensor.ay", "sensor.ax",
     "inner.x", "inner.y", "outer.x", "outer.y", "resonator.x", "resonator.y",
@@ -84,7 +84,7 @@ class Params:
     load_x: float = 0.0
     load_y: float = 50.0
     unbalance_mass_eccentricity: float = 0.0
-    # initial cage position phi_0 (MODEL.md: 0); used by the "straddling" check
+    # initial cage position phi_0 (docs/model.md: 0); used by the "straddling" check
     phi0: float = 0.0
 
 
@@ -147,7 +147,7 @@ def _ellipticity_hamrock_brewe(rx: float, ry: float):
 
 
 def hertz_constants(p: Params, method: str = "exact"):
-    """Return (K_i, K_o, K) in N/m^1.5 for the ball contacts of p (MODEL.md §3)."""
+    """Return (K_i, K_o, K) in N/m^1.5 for the ball contacts of p (docs/model.md §3)."""
     Db, Dp, alpha = p.ball_diameter, p.pitch_diameter, p.contact_angle
     gam = Db * math.cos(alpha) / Dp
     Eprime = p.youngs_modulus / (1.0 - p.poisson_ratio ** 2)
@@ -192,7 +192,7 @@ def contact_stiffness(p: Params) -> float:
 # Kinematics and frequencies
 # --------------------------------------------------------------------------------------------
 def kinematics(p: Params):
-    """(omega_c, omega_spin) for constant shaft speed (MODEL.md §2)."""
+    """(omega_c, omega_spin) for constant shaft speed (docs/model.md §2)."""
     gam = p.ball_diameter / p.pitch_diameter * math.cos(p.contact_angle)
     ws = p.shaft_speed
     wc = 0.5 * ws * (1.0 - gam)
@@ -217,7 +217,7 @@ def _wrap_pi(a):
 
 
 # --------------------------------------------------------------------------------------------
-# Faults (MODEL.md §4)
+# Faults (docs/model.md §4)
 # --------------------------------------------------------------------------------------------
 @dataclass
 class FaultGeometry:

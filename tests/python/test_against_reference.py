@@ -87,7 +87,7 @@ def test_sensor_ay_matches_reference(case, cli_dir):
     print(f"{case}: sensor.ay rel RMS error {err:.3e}; " + ", ".join(notes))
     if err > MAX_REL_RMS and case[:2] in ("OR", "IR"):
         # a common cause: the race spall placed to *start* at fault.angle (the chapter's
-        # beta_j) instead of being *centred* there (MODEL.md §2/§4). Say so if that fits.
+        # beta_j) instead of being *centred* there (docs/model.md §2/§4). Say so if that fits.
         p = rm.case_params(case)
         r = (p.pitch_diameter + p.ball_diameter) / 2 if case[:2] == "OR" else \
             (p.pitch_diameter - p.ball_diameter) / 2

@@ -1,4 +1,4 @@
-"""`bearing diagnose --json` on a real recording: the fields INTERFACE.md promises."""
+"""`bearing diagnose --json` on a real recording: the fields docs/interface.md promises."""
 import json
 
 import pytest

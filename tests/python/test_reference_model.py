@@ -1,4 +1,4 @@
-"""Tests of the Python reference model (the oracle) against MODEL.md's reference numbers.
+"""Tests of the Python reference model (the oracle) against docs/model.md's reference numbers.
 
 They check the oracle itself, not the Rust code. Kept short (simulations of 0.1-0.2 s, shared
 through reference_model.cached_run with test_against_reference.py).
@@ -21,7 +21,7 @@ def test_hertz_constants_exact_elliptic_integrals():
     assert rel(Ki, 2.420e10) < 1e-3
     assert rel(Ko, 9.988e9) < 1e-3
     assert rel(K, 5.154e9) < 1e-3
-    # deep-groove outer race f_o = 0.53 (MODEL.md §3)
+    # deep-groove outer race f_o = 0.53 (docs/model.md §3)
     assert rel(rm.hertz_constants(rm.Params(outer_raceway="groove"))[2], 8.23e9) < 2e-3
     # Hamrock-Brewe approximations agree within ~2 %
     Ki_hb, Ko_hb, K_hb = rm.hertz_constants(rm.Params(), method="hamrock_brewe")
@@ -114,7 +114,7 @@ def test_entry_exit_interval_from_sensor_bursts(case, duration, ms):
     assert abs(np.median(gaps) * 1e3 - ms) < 0.01, np.median(gaps) * 1e3
 
 
-# MODEL.md's references are RMS after 50 ms (over 1 s, we assume); here over the window given, to
+# docs/model.md's references are RMS after 50 ms (over 1 s, we assume); here over the window given, to
 # stay fast (docs/reference-model.md has the 1 s values). Outer-race cases are stationary per ball
 # pass; inner-race cases need whole shaft turns (40 ms): [0.05, 0.13) = 2 turns for IR1 and
 # [0.05, 0.17) = 3 turns for IR3. Measured: OR1 3.838, OR3 6.690, IR1 1.891 (-2.0 %),
@@ -204,7 +204,7 @@ def test_initial_state_is_an_equilibrium_with_the_fault(case):
 
 @pytest.mark.parametrize("case,line", [("OR3", "bpfo"), ("IR3", "bpfi")])
 def test_envelope_spectrum_line(case, line):
-    # MODEL.md §6: the fault shows in the envelope of the resonance band
+    # docs/model.md §6: the fault shows in the envelope of the resonance band
     from scipy.signal import butter, hilbert, sosfiltfilt
     t, out, _ = rm.cached_run(case, 0.2)
     y = out["sensor.ay"][t >= 0.05]
