@@ -544,7 +544,7 @@ pub static VARIABLES: &[Variable] = &[
         "solver.rel_tol",
         29,
         NONE,
-        "integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)",
+        "integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)",
         Range::open(0.0, 1.0),
         BOTH,
         rel_tol

@@ -1,5 +1,5 @@
-"""`bearing diagnose --json` on real recordings: the fields INTERFACE.md promises, the evidence the
-verdict rests on (speed, families, bands) and the evidence plot."""
+"""`bearing diagnose --json` on real recordings: the fields docs/interface.md promises, the
+evidence the verdict rests on (speed, families, bands) and the evidence plot."""
 import json
 
 import pytest
