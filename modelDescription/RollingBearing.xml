@@ -161,7 +161,7 @@
     <ScalarVariable name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="5e-7"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
