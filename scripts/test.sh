@@ -6,6 +6,10 @@ bash scripts/setup-venv.sh
 # cross targets, zig, mingw-w64, wine, qemu: the FMUs carry Windows, aarch64 and macOS binaries
 bash scripts/setup-cross.sh
 export BEARING_PYTHON="$PWD/venv/bin/python"
+# the house style, checked first: formatting, lints on every target, documentation
+cargo fmt --all --check
+cargo clippy --release --workspace --all-targets -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
 cargo build --release --workspace --bins --examples
 target/release/fmu_build
 cargo test --release --workspace

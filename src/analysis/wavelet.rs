@@ -55,7 +55,7 @@ pub struct FilterBank {
 }
 
 impl FilterBank {
-    /// rec_lo = reversed dec_lo; rec_hi[i] = (−1)^i dec_lo[i]; dec_hi[i] = (−1)^(i+1) rec_lo[i].
+    /// `rec_lo` = reversed `dec_lo`; `rec_hi[i] = (−1)^i dec_lo[i]`; `dec_hi[i] = (−1)^(i+1) rec_lo[i]`.
     pub fn orthogonal(dec_lo: &[f64]) -> FilterBank {
         let rec_lo: Vec<f64> = dec_lo.iter().rev().copied().collect();
         let sign = |i: usize| if i % 2 == 0 { 1.0 } else { -1.0 };
@@ -108,7 +108,7 @@ impl Wavelet {
     }
 }
 
-/// Full up-sampling convolution: out[i] = Σ_k c[k]·f[i − 2k], length 2·len(c) + len(f) − 2.
+/// Full up-sampling convolution: `out[i] = Σ_k c[k]·f[i − 2k]`, length 2·len(c) + len(f) − 2.
 fn upsampling_convolution_full(c: &[f64], f: &[f64]) -> Vec<f64> {
     let mut out = vec![0.0; 2 * c.len() + f.len() - 2];
     for (k, ck) in c.iter().enumerate() {
@@ -162,7 +162,7 @@ pub fn wavefun(bank: &FilterBank, level: u32) -> (Vec<f64>, Vec<f64>, Vec<f64>) 
     (phi, psi, x)
 }
 
-/// NumPy's `linspace(start, stop, num)` to the last bit: x[i] = i·step + start, x[last] = stop.
+/// NumPy's `linspace(start, stop, num)` to the last bit: `x[i] = i·step + start`, `x[last] = stop`.
 pub fn linspace(start: f64, stop: f64, num: usize) -> Vec<f64> {
     if num == 1 {
         return vec![start];
