@@ -1,58 +1,368 @@
-//! Output files that appear whole or not at all: written to a temporary sibling and renamed on
-//! success, removed on drop otherwise (an error leaves no partial file behind).
+//! Output files the CLI writes, such that a user's data is never damaged.
+//!
+//! [`Output::create`] looks at the destination before any work is done:
+//! - a regular file or a new name: written to a hidden temporary sibling `.NAME.partial-PID-N`
+//!   and renamed over the destination on [`Output::commit`]; the destination appears whole or
+//!   not at all, and keeps the permissions it had;
+//! - a symbolic link: followed; its final target is treated as above (a regular target is
+//!   replaced atomically in its own folder, the link stays a link);
+//! - a character device or a FIFO (`/dev/null`, `/dev/stdout`, a named pipe): written through,
+//!   streaming, never replaced;
+//! - a directory, a block device, a socket, a missing folder, a read-only file: refused, one line.
+//!
+//! The temporary file is removed on every error (on drop without commit) and on SIGINT, SIGTERM
+//! and SIGHUP (a signal handler unlinks the temporaries still registered, then lets the signal
+//! end the process as it would have). Only SIGKILL or a power cut can leave one behind.
 
-use std::fs::File;
+use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
-pub struct AtomicFile {
-    target: PathBuf,
-    temp: PathBuf,
+/// An output file being written (see the module documentation).
+pub struct Output {
+    /// The path as the user gave it, for messages.
+    shown: PathBuf,
+    mode: Mode,
     writer: Option<BufWriter<File>>,
 }
 
-impl AtomicFile {
-    pub fn create(target: &Path) -> Result<AtomicFile, String> {
-        let name = target
+enum Mode {
+    /// Written to `temp`, renamed over `target` on commit.
+    Replace {
+        target: PathBuf,
+        temp: PathBuf,
+        permissions: Option<fs::Permissions>,
+        slot: Option<usize>,
+    },
+    /// Written straight to the destination (a device or a pipe).
+    Stream,
+}
+
+/// Previously called `AtomicFile`: every output goes through [`Output`].
+pub type AtomicFile = Output;
+
+/// Symbolic links followed before giving up (as the kernel's ELOOP limit).
+const MAX_LINKS: usize = 40;
+
+/// The final destination of `path`, following symbolic links (a dangling link's target is the
+/// file to create).
+fn resolve_links(path: &Path) -> Result<PathBuf, String> {
+    let mut p = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let link = fs::read_link(&p)
+                    .map_err(|e| format!("{}: cannot read the link: {e}", path.display()))?;
+                p = match p.parent() {
+                    Some(dir) if link.is_relative() => dir.join(link),
+                    _ => link,
+                };
+            }
+            _ => return Ok(p),
+        }
+    }
+    Err(format!(
+        "{}: more than {MAX_LINKS} symbolic links in a row (a loop?)",
+        path.display()
+    ))
+}
+
+/// What a destination that exists and is not a regular file or a directory is.
+#[cfg(unix)]
+fn special_kind(m: &fs::Metadata) -> Option<&'static str> {
+    use std::os::unix::fs::FileTypeExt;
+    let t = m.file_type();
+    if t.is_fifo() || t.is_char_device() {
+        None
+    } else if t.is_block_device() {
+        Some("a block device")
+    } else if t.is_socket() {
+        Some("a socket")
+    } else {
+        Some("not a regular file")
+    }
+}
+
+#[cfg(not(unix))]
+fn special_kind(_: &fs::Metadata) -> Option<&'static str> {
+    None
+}
+
+#[cfg(unix)]
+fn writable(path: &Path) -> bool {
+    use std::os::unix::ffi::OsStrExt;
+    let Ok(c) = std::ffi::CString::new(path.as_os_str().as_bytes()) else {
+        return false;
+    };
+    // SAFETY: `c` is a NUL-terminated path that lives for the call.
+    unsafe { libc::access(c.as_ptr(), libc::W_OK) == 0 }
+}
+
+#[cfg(not(unix))]
+fn writable(path: &Path) -> bool {
+    fs::metadata(path).is_ok_and(|m| !m.permissions().readonly())
+}
+
+impl Output {
+    /// Checks the destination and opens the output (see the module documentation). Call it
+    /// before the work whose result it receives, so that a bad destination costs nothing.
+    pub fn create(path: &Path) -> Result<Output, String> {
+        let shown = path.to_path_buf();
+        let name = shown.display();
+        if path.as_os_str().is_empty() {
+            return Err("an output path is empty".into());
+        }
+        let target = resolve_links(path)?;
+        match fs::metadata(&target) {
+            Ok(m) if m.is_dir() => Err(format!("{name}: is a directory, not a file")),
+            Ok(m) if m.is_file() => {
+                if !writable(&target) {
+                    return Err(format!("{name}: the file is not writable"));
+                }
+                Self::replace(shown, target, Some(m.permissions()))
+            }
+            Ok(m) => match special_kind(&m) {
+                Some(kind) => Err(format!(
+                    "{name}: is {kind}; write to a regular file, a pipe or a character device"
+                )),
+                None => {
+                    let file = OpenOptions::new()
+                        .write(true)
+                        .open(&target)
+                        .map_err(|e| format!("{name}: cannot write: {e}"))?;
+                    Ok(Output {
+                        shown,
+                        mode: Mode::Stream,
+                        writer: Some(BufWriter::with_capacity(1 << 16, file)),
+                    })
+                }
+            },
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                let dir = match target.parent() {
+                    Some(d) if !d.as_os_str().is_empty() => d,
+                    _ => Path::new("."),
+                };
+                match fs::metadata(dir) {
+                    Ok(m) if m.is_dir() => Self::replace(shown, target, None),
+                    Ok(_) => Err(format!("{name}: {} is not a folder", dir.display())),
+                    Err(_) => Err(format!(
+                        "{name}: the folder {} does not exist",
+                        dir.display()
+                    )),
+                }
+            }
+            Err(e) => Err(format!("{name}: cannot write: {e}")),
+        }
+    }
+
+    fn replace(
+        shown: PathBuf,
+        target: PathBuf,
+        permissions: Option<fs::Permissions>,
+    ) -> Result<Output, String> {
+        static COUNTER: AtomicU64 = AtomicU64::new(0);
+        let file_name = target
             .file_name()
-            .ok_or_else(|| format!("{}: not a file path", target.display()))?;
-        let temp = target.with_file_name(format!(
-            ".{}.partial-{}",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
-        let file =
-            File::create(&temp).map_err(|e| format!("{}: cannot create: {e}", target.display()))?;
-        Ok(AtomicFile {
-            target: target.to_path_buf(),
-            temp,
+            .ok_or_else(|| format!("{}: not a file path", shown.display()))?
+            .to_string_lossy()
+            .into_owned();
+        let (file, temp) = loop {
+            let temp = target.with_file_name(format!(
+                ".{file_name}.partial-{}-{}",
+                std::process::id(),
+                COUNTER.fetch_add(1, Ordering::Relaxed)
+            ));
+            // create_new: never write through a file (or a link) someone else put at that name
+            match OpenOptions::new().write(true).create_new(true).open(&temp) {
+                Ok(f) => break (f, temp),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => {
+                    let dir = temp.parent().unwrap_or(Path::new("."));
+                    return Err(format!(
+                        "{}: cannot create a file in {}: {e}",
+                        shown.display(),
+                        dir.display()
+                    ));
+                }
+            }
+        };
+        let slot = cleanup::register(&temp);
+        Ok(Output {
+            shown,
+            mode: Mode::Replace {
+                target,
+                temp,
+                permissions,
+                slot,
+            },
             writer: Some(BufWriter::with_capacity(1 << 20, file)),
         })
+    }
+
+    /// The path as given to [`Output::create`].
+    pub fn path(&self) -> &Path {
+        &self.shown
     }
 
     pub fn writer(&mut self) -> &mut BufWriter<File> {
         self.writer.as_mut().expect("writer present until commit")
     }
 
-    /// Flushes and moves the file into place.
+    /// Writes out what is buffered and, for a regular file, syncs it: the step that can fail
+    /// for lack of space. The output is not yet in place.
+    fn flush(&mut self) -> Result<(), String> {
+        let w = self.writer.as_mut().expect("writer present until commit");
+        let failed = |e: std::io::Error| format!("{}: write failed: {e}", self.shown.display());
+        w.flush().map_err(failed)?;
+        if let Mode::Replace { permissions, .. } = &self.mode {
+            if let Some(p) = permissions {
+                w.get_ref().set_permissions(p.clone()).map_err(failed)?;
+            }
+            w.get_ref().sync_all().map_err(failed)?;
+        }
+        Ok(())
+    }
+
+    /// Moves the flushed file into place.
+    fn finish(mut self) -> Result<(), String> {
+        drop(self.writer.take());
+        if let Mode::Replace {
+            target, temp, slot, ..
+        } = &self.mode
+        {
+            let r = fs::rename(temp, target);
+            if r.is_err() {
+                let _ = fs::remove_file(temp);
+            }
+            if let Some(s) = slot {
+                cleanup::unregister(*s);
+            }
+            r.map_err(|e| format!("{}: cannot write: {e}", self.shown.display()))?;
+        }
+        Ok(())
+    }
+
+    /// Flushes and moves the file into place (for a device or a pipe: flushes).
     pub fn commit(mut self) -> Result<(), String> {
-        let w = self.writer.take().expect("writer present until commit");
-        let file = w
-            .into_inner()
-            .map_err(|e| format!("{}: write failed: {}", self.target.display(), e.error()))?;
-        file.sync_all().ok();
-        drop(file);
-        std::fs::rename(&self.temp, &self.target)
-            .map_err(|e| format!("{}: cannot write: {e}", self.target.display()))
+        self.flush()?;
+        self.finish()
     }
 }
 
-impl Drop for AtomicFile {
+/// Commits several outputs as one: all are flushed first (where a full disk shows), and only
+/// when every one succeeded are they moved into place, so a failure leaves none of them.
+pub fn commit_all(outputs: Vec<Output>) -> Result<(), String> {
+    let mut outputs = outputs;
+    for o in &mut outputs {
+        o.flush()?;
+    }
+    for o in outputs {
+        o.finish()?;
+    }
+    Ok(())
+}
+
+impl Drop for Output {
     fn drop(&mut self) {
         if self.writer.take().is_some() {
-            let _ = std::fs::remove_file(&self.temp);
+            if let Mode::Replace { temp, slot, .. } = &self.mode {
+                let _ = fs::remove_file(temp);
+                if let Some(s) = slot {
+                    cleanup::unregister(*s);
+                }
+            }
         }
     }
+}
+
+/// The temporaries to unlink when a signal ends the process.
+#[cfg(unix)]
+mod cleanup {
+    use std::ffi::CString;
+    use std::os::unix::ffi::OsStrExt;
+    use std::path::Path;
+    use std::ptr::null_mut;
+    use std::sync::Once;
+    use std::sync::atomic::{AtomicPtr, Ordering};
+
+    /// Temporaries open at once (the case study writes a few per worker); beyond, a temporary is
+    /// still removed on error, only not on a signal.
+    const SLOTS: usize = 256;
+    static TEMPS: [AtomicPtr<libc::c_char>; SLOTS] = [const { AtomicPtr::new(null_mut()) }; SLOTS];
+    const SIGNALS: [libc::c_int; 3] = [libc::SIGINT, libc::SIGTERM, libc::SIGHUP];
+
+    extern "C" fn on_signal(sig: libc::c_int) {
+        // Only async-signal-safe calls: unlink, signal, raise.
+        for slot in &TEMPS {
+            let p = slot.load(Ordering::SeqCst);
+            if !p.is_null() {
+                // SAFETY: a registered pointer is a leaked, never freed, NUL-terminated string.
+                unsafe { libc::unlink(p) };
+            }
+        }
+        // SAFETY: restoring the default action and re-raising ends the process as the signal
+        // would have (the exit status shows the signal); it is delivered when the handler returns.
+        unsafe {
+            libc::signal(sig, libc::SIG_DFL);
+            libc::raise(sig);
+        }
+    }
+
+    fn install() {
+        static ONCE: Once = Once::new();
+        ONCE.call_once(|| {
+            for sig in SIGNALS {
+                // SAFETY: plain sigaction calls with a zeroed, filled-in struct; a signal the
+                // parent ignores (nohup) stays ignored.
+                unsafe {
+                    let mut old: libc::sigaction = std::mem::zeroed();
+                    if libc::sigaction(sig, std::ptr::null(), &mut old) != 0
+                        || old.sa_sigaction == libc::SIG_IGN
+                    {
+                        continue;
+                    }
+                    let mut act: libc::sigaction = std::mem::zeroed();
+                    act.sa_sigaction = on_signal as extern "C" fn(libc::c_int) as usize;
+                    libc::sigemptyset(&mut act.sa_mask);
+                    for s in SIGNALS {
+                        libc::sigaddset(&mut act.sa_mask, s);
+                    }
+                    libc::sigaction(sig, &act, std::ptr::null_mut());
+                }
+            }
+        });
+    }
+
+    pub fn register(path: &Path) -> Option<usize> {
+        install();
+        let c = CString::new(path.as_os_str().as_bytes()).ok()?.into_raw();
+        for (i, slot) in TEMPS.iter().enumerate() {
+            if slot
+                .compare_exchange(null_mut(), c, Ordering::SeqCst, Ordering::SeqCst)
+                .is_ok()
+            {
+                return Some(i);
+            }
+        }
+        // SAFETY: `c` came from into_raw above and was never shared.
+        drop(unsafe { CString::from_raw(c) });
+        None
+    }
+
+    pub fn unregister(slot: usize) {
+        // The string is leaked, not freed: a handler running on another thread may still read
+        // it. A few bytes per output file, for the life of a command.
+        TEMPS[slot].store(null_mut(), Ordering::SeqCst);
+    }
+}
+
+#[cfg(not(unix))]
+mod cleanup {
+    pub fn register(_: &std::path::Path) -> Option<usize> {
+        None
+    }
+    pub fn unregister(_: usize) {}
 }
 
 /// Writes an f64 at round-trip precision (shortest representation that parses back exactly).

@@ -199,7 +199,7 @@ fn noise_floor(s: &Spectrum, f: f64, exclude: [f64; 2]) -> f64 {
     if v.is_empty() {
         return f64::MIN_POSITIVE;
     }
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v.sort_by(f64::total_cmp);
     v[v.len() / 2].max(f64::MIN_POSITIVE)
 }
 
@@ -326,7 +326,7 @@ fn collect_evidence(
     // sidebands for the inner race or ±FTF for the ball) is no evidence of its own: an inner-race
     // spectrum is full of n·BPFI ± m·f_s lines that fall near other faults' frequencies.
     let mut order = [0usize, 1, 2];
-    order.sort_by(|a, b| ev[*b].strength.partial_cmp(&ev[*a].strength).unwrap());
+    order.sort_by(|a, b| ev[*b].strength.total_cmp(&ev[*a].strength));
     let modulation = [0.0, shaft_hz, f.ftf];
     for (rank, &a) in order.iter().enumerate() {
         for &b in &order[..rank] {

@@ -335,7 +335,7 @@ pub fn butter_bandpass_sos(order: usize, lo: f64, hi: f64, fs: f64) -> Vec<[f64;
     let zpoles: Vec<Complex64> = poles.iter().map(|p| (fs2 + p) / (fs2 - p)).collect();
     // Pair each pole with its conjugate (keep the ones with positive imaginary part).
     let mut upper: Vec<Complex64> = zpoles.into_iter().filter(|p| p.im > 0.0).collect();
-    upper.sort_by(|a, b| a.norm().partial_cmp(&b.norm()).unwrap());
+    upper.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
     upper
         .iter()
         .enumerate()

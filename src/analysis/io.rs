@@ -41,12 +41,19 @@ pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Anal
         }
     }
     let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
-        read_wav(name, &bytes, opts)?
+        match canonical_wav(&bytes) {
+            Some(canonical) => {
+                drop(bytes);
+                read_wav(name, &canonical, opts)?
+            }
+            None => read_wav(name, &bytes, opts)?,
+        }
     } else {
         let text = String::from_utf8(bytes)
             .map_err(|_| AnalysisError(format!("{name}: not a text (CSV) file nor a WAV file")))?;
         read_csv_text(name, &text, opts)?
     };
+    super::limits::check_sample_range(name, &signal.samples)?;
     let min = opts.min_samples.max(2);
     if signal.samples.len() < min {
         return Err(AnalysisError(format!(
@@ -81,6 +88,8 @@ fn parse_cell(name: &str, line_no: usize, col_name: &str, cell: &str) -> Analysi
 
 /// Parses CSV text (see the module documentation); `name` is used in messages.
 pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResult<Signal> {
+    // Excel's "CSV UTF-8" starts with a byte-order mark.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     // Lines with their 1-based numbers; trailing blank lines are ignored, inner ones are errors.
     let mut lines: Vec<(usize, &str)> = text
         .lines()
@@ -138,7 +147,7 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
         .iter()
         .map(|f| unquote(f).to_string())
         .collect();
-    let time_col = header.iter().position(|h| h.eq_ignore_ascii_case("time"));
+    let time_col = header.iter().position(|h| is_time_name(h));
     let col = match &opts.column {
         Some(c) => header.iter().position(|h| h == c).ok_or_else(|| {
             AnalysisError(format!(
@@ -173,6 +182,9 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
             times.push((no, parse_cell(name, no, "time", fields[t])?));
         }
     }
+    if time_col.is_none() && opts.column.is_none() {
+        refuse_evident_time(name, &header[col], &samples)?;
+    }
     let fs = match (opts.fs, time_col) {
         (Some(fs), _) => fs,
         (None, Some(_)) => fs_from_time(name, &times)?,
@@ -183,6 +195,102 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
         }
     };
     Ok(Signal::new(samples, fs))
+}
+
+/// Whether a header names the time column: `time`, `t`, `seconds`, `sec`, `timestamp`,
+/// with or without a unit (`time [s]`, `Time (s)`, `time_s`, `time/s`, `t_s`), any case.
+pub fn is_time_name(header: &str) -> bool {
+    let h = header.trim().to_ascii_lowercase();
+    let base = h
+        .split(['[', '('])
+        .next()
+        .unwrap_or("")
+        .trim()
+        .trim_end_matches("_s")
+        .trim_end_matches("/s")
+        .trim_end_matches(" s")
+        .trim();
+    matches!(
+        base,
+        "time" | "t" | "seconds" | "second" | "secs" | "sec" | "timestamp"
+    )
+}
+
+/// The column chosen by default must not be time under another name: strictly increasing in
+/// uniform steps (within 1e-6) over at least 16 rows is time, not a vibration signal.
+fn refuse_evident_time(name: &str, column: &str, x: &[f64]) -> AnalysisResult<()> {
+    if x.len() < 16 {
+        return Ok(());
+    }
+    let dt = (x[x.len() - 1] - x[0]) / (x.len() - 1) as f64;
+    if !(dt > 0.0 && dt.is_finite()) {
+        return Ok(());
+    }
+    if x.windows(2)
+        .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-6 * dt)
+    {
+        return Err(AnalysisError(format!(
+            "{name}: column {column:?} increases in uniform steps of {dt} like a time column: name it `time`, or choose the signal with --column"
+        )));
+    }
+    Ok(())
+}
+
+/// A WAV file hound reads as it is, rebuilt from the fmt and data chunks when it is not: chunks
+/// of odd size padded to even (RIFF), and a streaming header whose data size is 0xFFFFFFFF or 0
+/// (the data runs to the end of the file). `None` when the file needs no rebuilding, or when it
+/// is malformed in a way hound reports itself.
+fn canonical_wav(bytes: &[u8]) -> Option<Vec<u8>> {
+    let u32_at = |p: usize| u32::from_le_bytes(bytes[p..p + 4].try_into().expect("4 bytes"));
+    let (mut pos, mut fmt, mut rebuild) = (12usize, None, false);
+    while pos + 8 <= bytes.len() {
+        let id = &bytes[pos..pos + 4];
+        let size = u32_at(pos + 4) as usize;
+        let body = pos + 8;
+        let rest = bytes.len() - body;
+        if id == b"data" {
+            let streaming = size == 0xFFFF_FFFF || (size == 0 && !looks_like_chunk(&bytes[body..]));
+            let len = if streaming { rest } else { size };
+            if !(streaming || rebuild) || len > rest {
+                return None;
+            }
+            let fmt: &[u8] = fmt?;
+            let align = usize::from(u16::from_le_bytes([*fmt.get(12)?, *fmt.get(13)?])).max(1);
+            let data = &bytes[body..body + len - len % align];
+            let mut out = Vec::with_capacity(data.len() + fmt.len() + 28);
+            let riff = 4 + 8 + fmt.len() + fmt.len() % 2 + 8 + data.len();
+            out.extend_from_slice(b"RIFF");
+            out.extend_from_slice(&u32::try_from(riff).ok()?.to_le_bytes());
+            out.extend_from_slice(b"WAVE");
+            out.extend_from_slice(b"fmt ");
+            out.extend_from_slice(&(fmt.len() as u32).to_le_bytes());
+            out.extend_from_slice(fmt);
+            if fmt.len() % 2 == 1 {
+                out.push(0);
+            }
+            out.extend_from_slice(b"data");
+            out.extend_from_slice(&(data.len() as u32).to_le_bytes());
+            out.extend_from_slice(data);
+            return Some(out);
+        }
+        if size > rest {
+            return None;
+        }
+        if id == b"fmt " {
+            fmt = Some(&bytes[body..body + size]);
+        }
+        rebuild |= size % 2 == 1;
+        pos = body + size + size % 2;
+    }
+    None
+}
+
+/// Whether `b` starts with a plausible chunk header (four printable ASCII bytes and a size that
+/// fits): after a data chunk of size 0, such bytes are the next chunk, not streamed samples.
+fn looks_like_chunk(b: &[u8]) -> bool {
+    b.len() >= 8
+        && b[..4].iter().all(|c| c.is_ascii_graphic() || *c == b' ')
+        && u32::from_le_bytes([b[4], b[5], b[6], b[7]]) as usize <= b.len() - 8
 }
 
 /// Sampling rate from a time column: uniform steps within 1e-6 of the mean step.
@@ -297,7 +405,7 @@ pub fn write_atomic(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> AnalysisResult<()> {
-    let mut file = crate::atomic_file::AtomicFile::create(path).map_err(AnalysisError)?;
+    let mut file = crate::atomic_file::Output::create(path).map_err(AnalysisError)?;
     write(file.writer())
         .map_err(|e| AnalysisError(format!("{}: cannot write: {e}", path.display())))?;
     file.commit().map_err(AnalysisError)
@@ -313,15 +421,13 @@ pub fn fmt_f64(v: f64) -> String {
     }
 }
 
-/// Writes `frequency_hz,amplitude` rows.
-pub fn write_spectrum_csv(path: &Path, s: &super::Spectrum) -> AnalysisResult<()> {
-    write_atomic(path, |w| {
-        writeln!(w, "frequency_hz,amplitude")?;
-        for (f, a) in s.frequency_hz.iter().zip(&s.amplitude) {
-            writeln!(w, "{},{}", fmt_f64(*f), fmt_f64(*a))?;
-        }
-        Ok(())
-    })
+/// Writes a spectrum as CSV: `frequency_hz,amplitude` and one row per bin.
+pub fn write_spectrum_csv(w: &mut dyn Write, s: &super::Spectrum) -> std::io::Result<()> {
+    writeln!(w, "frequency_hz,amplitude")?;
+    for (f, a) in s.frequency_hz.iter().zip(&s.amplitude) {
+        writeln!(w, "{},{}", fmt_f64(*f), fmt_f64(*a))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -408,6 +514,24 @@ mod tests {
     }
 
     #[test]
+    fn time_column_names_with_units_are_time_and_signal_names_are_not() {
+        for h in [
+            "time", "t", "T", "time [s]", "Time (s)", "time_s", "time/s", "seconds", "sec",
+        ] {
+            assert!(is_time_name(h), "{h}");
+        }
+        for h in ["a", "temperature", "sensor.ay", "ts1", "times", "x [m]"] {
+            assert!(!is_time_name(h), "{h}");
+        }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_the_first_name() {
+        let s = read_csv_text("b.csv", "\u{feff}time,a\n0,1\n0.5,2\n", &opts()).unwrap();
+        assert_eq!((s.samples, s.fs), (vec![1.0, 2.0], 2.0));
+    }
+
+    #[test]
     fn empty_file_is_an_error() {
         let e = read_csv_text("e.csv", "\n\n", &opts()).unwrap_err();
         assert!(e.0.contains("e.csv: the file is empty"), "{e}");
@@ -450,7 +574,7 @@ mod tests {
 
     #[test]
     fn wav_integer_samples_are_scaled_by_full_scale_and_channels_are_chosen() {
-        for bits in [16u16, 24, 32] {
+        for bits in [8u16, 16, 24, 32] {
             let spec = hound::WavSpec {
                 channels: 2,
                 sample_rate: 12000,

@@ -13,20 +13,54 @@ pub const MAX_FFT_LEN: usize = 1 << 27;
 /// Most CWT coefficients computed (scales × samples; 0.8 GB of f64).
 pub const MAX_CWT_COEFFICIENTS: usize = 100_000_000;
 
+/// Largest sample magnitude analysed. The analysis forms powers of the samples up to the eighth
+/// (the kurtosis of a squared envelope) and sums them over up to 2^27 samples: 1e30^8 · 2^27
+/// stays finite, 1e77^4 did not (`diagnose` panicked, `spectrum` wrote NaN).
+pub const MAX_SAMPLE_MAGNITUDE: f64 = 1e30;
+/// Smallest peak magnitude of a signal that is not all zeros: 1e-30^8 is still a normal number,
+/// so no power underflows to 0 (a kurtosis of 0/0).
+pub const MIN_PEAK_MAGNITUDE: f64 = 1e-30;
+
+/// A signal whose samples the analysis can compute with: every |x| ≤ [`MAX_SAMPLE_MAGNITUDE`]
+/// and, unless all are 0, a peak ≥ [`MIN_PEAK_MAGNITUDE`]. `name` is used in messages.
+pub fn check_sample_range(name: &str, samples: &[f64]) -> AnalysisResult<()> {
+    let Some((i, peak)) = samples
+        .iter()
+        .map(|v| v.abs())
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+    else {
+        return Ok(());
+    };
+    if peak > MAX_SAMPLE_MAGNITUDE {
+        return Err(AnalysisError(format!(
+            "{name}: sample {i} is {:e}: the analysis takes |x| <= {MAX_SAMPLE_MAGNITUDE:e} (powers of the samples up to the 8th must stay finite): give the signal in a smaller unit",
+            samples[i]
+        )));
+    }
+    if peak > 0.0 && peak < MIN_PEAK_MAGNITUDE {
+        return Err(AnalysisError(format!(
+            "{name}: the largest sample is {peak:e}: the analysis needs a peak of at least {MIN_PEAK_MAGNITUDE:e} (powers of the samples up to the 8th must not underflow): give the signal in a larger unit"
+        )));
+    }
+    Ok(())
+}
+
 /// Reads a whole file, refusing one larger than [`MAX_INPUT_BYTES`]. The limit is enforced on
 /// the bytes actually read, so that a pipe or a device that reports no size (`/dev/zero`) is
 /// refused too.
 pub fn read_file_bounded(path: &Path) -> AnalysisResult<Vec<u8>> {
-    read_at_most(path, MAX_INPUT_BYTES)
+    read_at_most(path, MAX_INPUT_BYTES, "analyse a shorter excerpt")
 }
 
-fn read_at_most(path: &Path, limit: u64) -> AnalysisResult<Vec<u8>> {
+/// Reads a whole file of at most `limit` bytes; a larger one is refused with `advice`.
+pub fn read_at_most(path: &Path, limit: u64, advice: &str) -> AnalysisResult<Vec<u8>> {
     let name = path.display();
     let file = std::fs::File::open(path)
         .map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
     let too_large = || {
         AnalysisError(format!(
-            "{name}: larger than {limit} bytes, the most the analysis reads: analyse a shorter excerpt"
+            "{name}: larger than {limit} bytes, the most read: {advice}"
         ))
     };
     if file.metadata().is_ok_and(|m| m.len() > limit) {
@@ -72,8 +106,21 @@ mod tests {
     #[test]
     fn a_device_without_a_size_is_cut_off_at_the_limit() {
         // /dev/zero reports length 0 and never ends: the bounded read must stop and refuse it
-        let e = read_at_most(Path::new("/dev/zero"), 1 << 20).unwrap_err();
+        let e = read_at_most(Path::new("/dev/zero"), 1 << 20, "").unwrap_err();
         assert!(e.0.contains("larger than 1048576 bytes"), "{e}");
+    }
+
+    #[test]
+    fn samples_beyond_the_magnitude_limits_are_refused_naming_the_limit() {
+        assert!(check_sample_range("s", &[0.0, -1e30, 1e-300]).is_ok());
+        assert!(check_sample_range("s", &[0.0; 4]).is_ok());
+        let e = check_sample_range("s.csv", &[1.0, -1e77, 2.0]).unwrap_err();
+        assert!(
+            e.0.contains("s.csv: sample 1 is -1e77") && e.0.contains("1e30"),
+            "{e}"
+        );
+        let e = check_sample_range("s.csv", &[1e-40, -3e-35]).unwrap_err();
+        assert!(e.0.contains("3e-35") && e.0.contains("1e-30"), "{e}");
     }
 
     #[test]

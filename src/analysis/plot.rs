@@ -1,16 +1,18 @@
 //! Figures as PNG or SVG (chosen by the file extension) with plotters and an embedded font
 //! (DejaVu Sans, Bitstream Vera licence, `assets/fonts/`): no system font is needed.
 //!
-//! Each function takes the data and an output path; the file is written through a temporary
-//! file and a rename, so a failed plot leaves nothing behind.
+//! Each function draws in memory and writes the figure into an [`Output`] (opened by the caller
+//! before the work, committed with the other outputs of the command); [`save_plot`] does all
+//! three for one figure. A failed plot leaves nothing behind.
 
 use super::kurtogram::Kurtogram;
 use super::wavelet::Cwt;
 use super::{AnalysisError, AnalysisResult, Spectrum};
+use crate::atomic_file::Output;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Once;
 
 const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
@@ -36,62 +38,89 @@ pub struct Marker {
     pub half_width_hz: f64,
 }
 
-fn temp_path(path: &Path) -> PathBuf {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    // Keep the extension last: the bitmap encoder chooses the format by it.
-    dir.join(format!(".tmp{}-{name}", std::process::id()))
-}
-
 fn is_svg(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
 }
 
-fn finish(path: &Path, tmp: &Path, result: R) -> AnalysisResult<()> {
-    let result = result
-        .map_err(|e| e.to_string())
-        .and_then(|_| std::fs::rename(tmp, path).map_err(|e| e.to_string()));
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(tmp);
-        return Err(AnalysisError(format!(
-            "{}: cannot write the plot: {e}",
+/// A plot path must end in .png or .svg (the format follows the extension): checked before any
+/// work, so that a bad name costs nothing.
+pub fn check_plot_path(path: &Path) -> AnalysisResult<()> {
+    let ext_ok = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png") || e.eq_ignore_ascii_case("svg"));
+    if ext_ok {
+        Ok(())
+    } else {
+        Err(AnalysisError(format!(
+            "{}: plots are written as .png or .svg",
             path.display()
-        )));
+        )))
     }
-    Ok(())
 }
 
+/// Opens a plot output: checks the extension and the destination (see [`Output::create`]).
+pub fn open_plot(path: &Path) -> AnalysisResult<Output> {
+    check_plot_path(path)?;
+    Output::create(path).map_err(AnalysisError)
+}
+
+/// Draws a figure, writes it to `path` and moves it into place (nothing left on failure).
+pub fn save_plot(
+    path: &Path,
+    draw: impl FnOnce(&mut Output) -> AnalysisResult<()>,
+) -> AnalysisResult<()> {
+    let mut out = open_plot(path)?;
+    draw(&mut out)?;
+    out.commit().map_err(AnalysisError)
+}
+
+fn failed(out: &Output, e: impl std::fmt::Display) -> AnalysisError {
+    AnalysisError(format!(
+        "{}: cannot write the plot: {e}",
+        out.path().display()
+    ))
+}
+
+/// PNG bytes of an RGB image of [`SIZE`].
+fn encode_png(out: &mut Output, rgb: &[u8]) -> AnalysisResult<()> {
+    use image::ImageEncoder;
+    let r = image::codecs::png::PngEncoder::new(&mut *out.writer()).write_image(
+        rgb,
+        SIZE.0,
+        SIZE.1,
+        image::ColorType::Rgb8,
+    );
+    r.map_err(|e| failed(out, e))
+}
+
+/// Draws into memory (an SVG string or an RGB buffer) and writes the figure to the output.
 macro_rules! render {
-    ($path:expr, $root:ident => $body:expr) => {{
+    ($out:expr, $root:ident => $body:expr) => {{
         ensure_font();
-        let path: &Path = $path;
-        let ext_ok = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("png") || e.eq_ignore_ascii_case("svg"));
-        if !ext_ok {
-            return Err(AnalysisError(format!(
-                "{}: plots are written as .png or .svg",
-                path.display()
-            )));
-        }
-        let tmp = temp_path(path);
-        let result: R = if is_svg(path) {
-            let $root = SVGBackend::new(&tmp, SIZE).into_drawing_area();
-            let r: R = $body;
-            r.and_then(|_| Ok($root.present()?))
+        let out: &mut Output = $out;
+        check_plot_path(out.path())?;
+        if is_svg(out.path()) {
+            let mut svg = String::new();
+            let result: R = {
+                let $root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+                let r: R = $body;
+                r.and_then(|_| Ok($root.present()?))
+            };
+            result.map_err(|e| failed(out, e))?;
+            use std::io::Write;
+            let r = out.writer().write_all(svg.as_bytes());
+            r.map_err(|e| failed(out, e))
         } else {
-            let $root = BitMapBackend::new(&tmp, SIZE).into_drawing_area();
-            let r: R = $body;
-            r.and_then(|_| Ok($root.present()?))
-        };
-        finish(path, &tmp, result)
+            let mut rgb = vec![0u8; SIZE.0 as usize * SIZE.1 as usize * 3];
+            let result: R = {
+                let $root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+                let r: R = $body;
+                r.and_then(|_| Ok($root.present()?))
+            };
+            result.map_err(|e| failed(out, e))?;
+            encode_png(out, &rgb)
+        }
     }};
 }
 
@@ -177,8 +206,14 @@ where
 }
 
 /// Time signal.
-pub fn plot_signal(path: &Path, x: &[f64], fs: f64, title: &str, unit: &str) -> AnalysisResult<()> {
-    render!(path, root => draw_signal(&root, x, fs, title, unit))
+pub fn plot_signal(
+    out: &mut Output,
+    x: &[f64],
+    fs: f64,
+    title: &str,
+    unit: &str,
+) -> AnalysisResult<()> {
+    render!(out, root => draw_signal(&root, x, fs, title, unit))
 }
 
 fn draw_spectrum<DB: DrawingBackend>(
@@ -262,7 +297,7 @@ where
 
 /// Spectrum (or envelope spectrum) up to `f_max_hz`, with fault-frequency markers and their bands.
 pub fn plot_spectrum(
-    path: &Path,
+    out: &mut Output,
     s: &Spectrum,
     title: &str,
     y_desc: &str,
@@ -272,10 +307,10 @@ pub fn plot_spectrum(
     if s.amplitude.len() < 2 {
         return Err(AnalysisError(format!(
             "{}: nothing to plot",
-            path.display()
+            out.path().display()
         )));
     }
-    render!(path, root => draw_spectrum(&root, s, title, y_desc, markers, f_max_hz))
+    render!(out, root => draw_spectrum(&root, s, title, y_desc, markers, f_max_hz))
 }
 
 /// Viridis-like colour map on [0, 1].
@@ -405,14 +440,14 @@ where
 }
 
 /// Scalogram |CWT| with a time axis, a (log) frequency axis and a colour bar.
-pub fn plot_scalogram(path: &Path, c: &Cwt, fs: f64, title: &str) -> AnalysisResult<()> {
+pub fn plot_scalogram(out: &mut Output, c: &Cwt, fs: f64, title: &str) -> AnalysisResult<()> {
     if c.coefficients.is_empty() || c.coefficients[0].is_empty() {
         return Err(AnalysisError(format!(
             "{}: nothing to plot",
-            path.display()
+            out.path().display()
         )));
     }
-    render!(path, root => draw_scalogram(&root, c, fs, title))
+    render!(out, root => draw_scalogram(&root, c, fs, title))
 }
 
 /// One series of an x–y plot: points joined by a line (or markers only) with a legend label.
@@ -503,7 +538,7 @@ where
 
 /// An x–y plot of a few labelled series (lines and/or markers) with a legend.
 pub fn plot_xy(
-    path: &Path,
+    out: &mut Output,
     title: &str,
     x_desc: &str,
     y_desc: &str,
@@ -512,10 +547,10 @@ pub fn plot_xy(
     if series.iter().all(|s| s.points.is_empty()) {
         return Err(AnalysisError(format!(
             "{}: nothing to plot",
-            path.display()
+            out.path().display()
         )));
     }
-    render!(path, root => draw_xy(&root, title, x_desc, y_desc, series))
+    render!(out, root => draw_xy(&root, title, x_desc, y_desc, series))
 }
 
 fn draw_kurtogram<DB: DrawingBackend>(
@@ -575,14 +610,15 @@ where
 }
 
 /// The kurtogram as a map of levels (rows, coarse on top) against frequency.
-pub fn plot_kurtogram(path: &Path, k: &Kurtogram, fs: f64, title: &str) -> AnalysisResult<()> {
-    render!(path, root => draw_kurtogram(&root, k, fs, title))
+pub fn plot_kurtogram(out: &mut Output, k: &Kurtogram, fs: f64, title: &str) -> AnalysisResult<()> {
+    render!(out, root => draw_kurtogram(&root, k, fs, title))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::analysis::wavelet::{CwtOptions, Wavelet, cwt, log_scales};
+    use std::path::PathBuf;
 
     fn tmpdir(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("bearing-plot-{name}-{}", std::process::id()));
@@ -601,7 +637,10 @@ mod tests {
         let d = tmpdir("sig");
         let x = sine(4000, 1000.0);
         for name in ["s.png", "s.svg"] {
-            plot_signal(&d.join(name), &x, 1000.0, "Signal", "m/s²").unwrap();
+            save_plot(&d.join(name), |o| {
+                plot_signal(o, &x, 1000.0, "Signal", "m/s²")
+            })
+            .unwrap();
         }
         let png = std::fs::read(d.join("s.png")).unwrap();
         assert_eq!(&png[1..4], b"PNG");
@@ -633,28 +672,18 @@ mod tests {
                 half_width_hz: 2.0,
             },
         ];
-        plot_spectrum(
-            &d.join("e.svg"),
-            &s,
-            "Envelope spectrum",
-            "amplitude",
-            &m,
-            400.0,
-        )
+        save_plot(&d.join("e.svg"), |o| {
+            plot_spectrum(o, &s, "Envelope spectrum", "amplitude", &m, 400.0)
+        })
         .unwrap();
         assert!(
             std::fs::read_to_string(d.join("e.svg"))
                 .unwrap()
                 .contains("BPFO")
         );
-        plot_spectrum(
-            &d.join("e.png"),
-            &s,
-            "Envelope spectrum",
-            "amplitude",
-            &m,
-            400.0,
-        )
+        save_plot(&d.join("e.png"), |o| {
+            plot_spectrum(o, &s, "Envelope spectrum", "amplitude", &m, 400.0)
+        })
         .unwrap();
         std::fs::remove_dir_all(&d).unwrap();
     }
@@ -671,21 +700,30 @@ mod tests {
             &CwtOptions::default(),
         )
         .unwrap();
-        plot_scalogram(&d.join("c.svg"), &c, 1000.0, "Scalogram").unwrap();
+        save_plot(&d.join("c.svg"), |o| {
+            plot_scalogram(o, &c, 1000.0, "Scalogram")
+        })
+        .unwrap();
         let svg = std::fs::read_to_string(d.join("c.svg")).unwrap();
         assert!(
             svg.contains("time (s)")
                 && svg.contains("frequency (Hz)")
                 && svg.contains("|coefficient|")
         );
-        plot_scalogram(&d.join("c.png"), &c, 1000.0, "Scalogram").unwrap();
+        save_plot(&d.join("c.png"), |o| {
+            plot_scalogram(o, &c, 1000.0, "Scalogram")
+        })
+        .unwrap();
         std::fs::remove_dir_all(&d).unwrap();
     }
 
     #[test]
     fn unknown_extension_is_refused_before_anything_is_written() {
         let d = tmpdir("ext");
-        let e = plot_signal(&d.join("s.jpg"), &sine(100, 100.0), 100.0, "x", "y").unwrap_err();
+        let e = save_plot(&d.join("s.jpg"), |o| {
+            plot_signal(o, &sine(100, 100.0), 100.0, "x", "y")
+        })
+        .unwrap_err();
         assert!(e.0.contains(".png or .svg"), "{e}");
         assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
         std::fs::remove_dir_all(&d).unwrap();

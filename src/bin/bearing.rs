@@ -59,19 +59,25 @@ fn parse() -> Cli {
                 .filter(|l| !l.is_empty())
                 .collect();
             let message = message.join(" ");
-            eprintln!(
-                "bearing: {} (see --help)",
+            say(&format!(
+                "{} (see --help)",
                 message.trim_start_matches("error: ")
-            );
+            ));
             std::process::exit(2);
         }
     }
 }
 
+/// One line on standard error (a closed or full standard error is no reason to panic).
+fn say(message: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "bearing: {message}");
+}
+
 fn main() {
     let cli = parse();
     if let Err(e) = run(cli.command) {
-        eprintln!("bearing: {e}");
+        say(&e.to_string());
         std::process::exit(2);
     }
 }

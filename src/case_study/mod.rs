@@ -16,7 +16,7 @@ pub mod report;
 use crate::analysis::Spectrum;
 use crate::analysis::diagnose::{DiagnoseOptions, diagnose};
 use crate::analysis::indicators::indicators;
-use crate::analysis::plot::{Marker, plot_scalogram, plot_signal, plot_spectrum};
+use crate::analysis::plot::{Marker, plot_scalogram, plot_signal, plot_spectrum, save_plot};
 use crate::analysis::wavelet::{CwtOptions, Wavelet, cwt};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
@@ -112,6 +112,9 @@ impl From<DefectFrequencies> for Frequencies {
     }
 }
 
+/// Simulated seconds held in memory at once (duration × threads): about 4.8 GB.
+pub const MAX_SECONDS_IN_MEMORY: f64 = 120.0;
+
 impl Setting {
     pub fn new(opts: &StudyOptions) -> Result<Setting, String> {
         if !(opts.duration_s.is_finite() && opts.duration_s >= SETTLE_S + 0.25) {
@@ -119,6 +122,19 @@ impl Setting {
                 "--duration {} is invalid: the study needs at least {} s (the first {SETTLE_S} s are the start-up transient)",
                 opts.duration_s,
                 SETTLE_S + 0.25
+            ));
+        }
+        // Each worker holds its case's signals and their analysis in memory: about 40 MB per
+        // simulated second (measured: 236 MB peak for 3 s on 2 threads). A 1e5 s request
+        // used to abort on a 40 GB allocation.
+        let workers = opts.threads.clamp(1, 16) as f64;
+        if opts.duration_s * workers > MAX_SECONDS_IN_MEMORY {
+            return Err(format!(
+                "--duration {} s on {} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
+                opts.duration_s,
+                opts.threads,
+                opts.duration_s * workers * 0.04,
+                MAX_SECONDS_IN_MEMORY * 0.04
             ));
         }
         if !(opts.noise_variant_rms_m_s2.is_finite() && opts.noise_variant_rms_m_s2 >= 0.0) {
@@ -499,54 +515,62 @@ fn draw_case(
     let t1 = SETTLE_S + window.len() as f64 / fs;
     let names = figure_names(case.name);
     let marks = markers(&setting.frequencies_hz);
-    plot_signal(
-        &dir.join(&names[0]),
-        window,
-        fs,
-        &format!(
-            "{}: sensor.ay, t = {SETTLE_S:.3}–{t1:.3} s ({TURNS_SHOWN} shaft turns; axis from {SETTLE_S} s)",
-            case.name
-        ),
-        "acceleration (m/s²)",
-    )?;
-    plot_spectrum(
-        &dir.join(&names[1]),
-        fft,
-        &format!(
-            "{}: FFT of sensor.ay (Hann, {:.2} s)",
-            case.name,
-            x.len() as f64 / fs
-        ),
-        "amplitude (m/s²)",
-        &marks,
-        SPECTRUM_F_MAX_HZ,
-    )?;
-    plot_spectrum(
-        &dir.join(&names[2]),
-        env,
-        &format!(
-            "{}: envelope spectrum, band {:.0}–{:.0} Hz",
-            case.name, setting.band_hz[0], setting.band_hz[1]
-        ),
-        "envelope amplitude (m/s²)",
-        &marks,
-        SPECTRUM_F_MAX_HZ,
-    )?;
+    save_plot(&dir.join(&names[0]), |o| {
+        plot_signal(
+            o,
+            window,
+            fs,
+            &format!(
+                "{}: sensor.ay, t = {SETTLE_S:.3}–{t1:.3} s ({TURNS_SHOWN} shaft turns; axis from {SETTLE_S} s)",
+                case.name
+            ),
+            "acceleration (m/s²)",
+        )
+    })?;
+    save_plot(&dir.join(&names[1]), |o| {
+        plot_spectrum(
+            o,
+            fft,
+            &format!(
+                "{}: FFT of sensor.ay (Hann, {:.2} s)",
+                case.name,
+                x.len() as f64 / fs
+            ),
+            "amplitude (m/s²)",
+            &marks,
+            SPECTRUM_F_MAX_HZ,
+        )
+    })?;
+    save_plot(&dir.join(&names[2]), |o| {
+        plot_spectrum(
+            o,
+            env,
+            &format!(
+                "{}: envelope spectrum, band {:.0}–{:.0} Hz",
+                case.name, setting.band_hz[0], setting.band_hz[1]
+            ),
+            "envelope amplitude (m/s²)",
+            &marks,
+            SPECTRUM_F_MAX_HZ,
+        )
+    })?;
     // From 4 kHz up: below, the housing modes near 2 kHz would outshine the resonance band
     // in which T is read.
     let scales = measure::sym12_scales(fs, SCALOGRAM_LO_HZ, 0.47 * fs, 40)?;
     let c = cwt(window, fs, Wavelet::Sym12, &scales, &CwtOptions::default())?;
-    plot_scalogram(
-        &dir.join(&names[3]),
-        &c,
-        fs,
-        &format!(
-            "{}: sym12 scalogram of sensor.ay (time from {SETTLE_S} s; T read in {:.1}–{:.1} kHz)",
-            case.name,
-            setting.band_hz[0] / 1e3,
-            setting.band_hz[1] / 1e3
-        ),
-    )?;
+    save_plot(&dir.join(&names[3]), |o| {
+        plot_scalogram(
+            o,
+            &c,
+            fs,
+            &format!(
+                "{}: sym12 scalogram of sensor.ay (time from {SETTLE_S} s; T read in {:.1}–{:.1} kHz)",
+                case.name,
+                setting.band_hz[0] / 1e3,
+                setting.band_hz[1] / 1e3
+            ),
+        )
+    })?;
     Ok(())
 }
 

@@ -5,7 +5,7 @@ use super::chapter::{self, CwtReading, Table33, Table34Row};
 use super::measure::LineReading;
 use super::{CaseResult, NoisyResult, Setting, figure_names};
 use crate::analysis::io::write_atomic;
-use crate::analysis::plot::{Series, plot_xy};
+use crate::analysis::plot::{Series, plot_xy, save_plot};
 use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
 use crate::model::cases::preset;
 use crate::model::{Inputs, ModelKind, Simulation};
@@ -406,22 +406,24 @@ pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
         line: true,
         markers: true,
     };
-    plot_xy(
-        &dir.join(TREND_FIGURES[0]),
-        "Fault-line amplitude (envelope spectrum) against spall width",
-        "spall width W (mm)",
-        "envelope line amplitude (m/s²)",
-        &[
-            series(
-                "outer race, BPFO (OR1–OR3)",
-                pts(&mm(&or.widths_m), &or.envelope_amplitude_m_s2),
-            ),
-            series(
-                "inner race, BPFI (IR1–IR3)",
-                pts(&mm(&ir.widths_m), &ir.envelope_amplitude_m_s2),
-            ),
-        ],
-    )?;
+    save_plot(&dir.join(TREND_FIGURES[0]), |o| {
+        plot_xy(
+            o,
+            "Fault-line amplitude (envelope spectrum) against spall width",
+            "spall width W (mm)",
+            "envelope line amplitude (m/s²)",
+            &[
+                series(
+                    "outer race, BPFO (OR1–OR3)",
+                    pts(&mm(&or.widths_m), &or.envelope_amplitude_m_s2),
+                ),
+                series(
+                    "inner race, BPFI (IR1–IR3)",
+                    pts(&mm(&ir.widths_m), &ir.envelope_amplitude_m_s2),
+                ),
+            ],
+        )
+    })?;
     let ms = |v: &[f64]| v.iter().map(|t| t * 1e3).collect::<Vec<_>>();
     let lo = or
         .passage_theory_s
@@ -435,28 +437,30 @@ pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
         .chain(&ir.passage_theory_s)
         .copied()
         .fold(0.0, f64::max);
-    plot_xy(
-        &dir.join(TREND_FIGURES[1]),
-        "Entry–exit interval (per-ball loads) against W/(r_o ω_c)",
-        "W / (r_o ω_c) (ms)",
-        "measured entry–exit interval (ms)",
-        &[
-            series(
-                "outer race (OR1–OR3)",
-                pts(&ms(&or.passage_theory_s), &ms(&or.entry_exit_s)),
-            ),
-            series(
-                "inner race (IR1–IR3)",
-                pts(&ms(&ir.passage_theory_s), &ms(&ir.entry_exit_s)),
-            ),
-            Series {
-                label: "measured = W/(r_o ω_c)".into(),
-                points: vec![(lo * 1e3, lo * 1e3), (hi * 1e3, hi * 1e3)],
-                line: true,
-                markers: false,
-            },
-        ],
-    )?;
+    save_plot(&dir.join(TREND_FIGURES[1]), |o| {
+        plot_xy(
+            o,
+            "Entry–exit interval (per-ball loads) against W/(r_o ω_c)",
+            "W / (r_o ω_c) (ms)",
+            "measured entry–exit interval (ms)",
+            &[
+                series(
+                    "outer race (OR1–OR3)",
+                    pts(&ms(&or.passage_theory_s), &ms(&or.entry_exit_s)),
+                ),
+                series(
+                    "inner race (IR1–IR3)",
+                    pts(&ms(&ir.passage_theory_s), &ms(&ir.entry_exit_s)),
+                ),
+                Series {
+                    label: "measured = W/(r_o ω_c)".into(),
+                    points: vec![(lo * 1e3, lo * 1e3), (hi * 1e3, hi * 1e3)],
+                    line: true,
+                    markers: false,
+                },
+            ],
+        )
+    })?;
     Ok(())
 }
 

@@ -49,8 +49,18 @@ pub fn run(args: Args) -> CliResult {
         ..StudyOptions::default()
     };
     let setting = Setting::new(&opts).map_err(CliError)?;
+    let created = !args.out.exists();
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;
+    let r = study(&args, &opts, setting);
+    if r.is_err() && created {
+        // A folder this run made and left empty is no output either (only ever removes it empty).
+        let _ = std::fs::remove_dir(&args.out);
+    }
+    r
+}
+
+fn study(args: &Args, opts: &StudyOptions, setting: Setting) -> CliResult {
     let samples = (opts.duration_s * opts.sample_rate_hz).round() as u64;
     // Analysis and figures of one case cost about as much as a third of its simulation.
     let analysis_weight = samples / 3;
@@ -58,7 +68,7 @@ pub fn run(args: Args) -> CliResult {
     let bar = progress_bar(runs * (samples + analysis_weight), args.quiet);
     bar.set_message(format!("simulating and analysing {runs} runs"));
     let (clean, noisy) =
-        case_study::run_cases(&setting, &opts, &args.out, &|n| bar.inc(n), analysis_weight)
+        case_study::run_cases(&setting, opts, &args.out, &|n| bar.inc(n), analysis_weight)
             .map_err(CliError)?;
     bar.set_message("writing the report");
     let summary = report::summary(setting, clean, noisy).map_err(CliError)?;

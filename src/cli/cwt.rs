@@ -1,13 +1,14 @@
 //! `bearing cwt`: continuous wavelet transform (sym12 or morl) and its scalogram.
 
-use crate::analysis::io::{fmt_f64, write_atomic};
+use crate::analysis::io::fmt_f64;
 use crate::analysis::plot::plot_scalogram;
 use crate::analysis::wavelet::{
     CwtOptions, Wavelet, central_frequency, cwt, integrate_wavelet, linear_scales, log_scales,
     wavelet_function,
 };
+use crate::atomic_file::Output;
 use crate::cli::signal_input::{SignalArgs, parse_numbers};
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, commit, open_out, open_plot};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -66,10 +67,30 @@ pub fn run(args: CwtArgs) -> CliResult {
             args.precision
         )));
     }
-    if let Some(p) = &args.wavefun {
+    if args.scales.is_none()
+        && args.log_scales.is_none()
+        && args.frequencies.is_none()
+        && args.wavefun.is_none()
+    {
+        return Err(CliError(
+            "give the scales: --scales A:B[:STEP], --log-scales A:B:N or --frequencies LO:HI:N"
+                .into(),
+        ));
+    }
+    if args.out.is_none() && args.plot.is_none() && args.wavefun.is_none() {
+        return Err(CliError(
+            "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
+        ));
+    }
+    let mut files = Files {
+        wavefun: open_out(args.wavefun.as_deref())?,
+        out: open_out(args.out.as_deref())?,
+        plot: open_plot(args.plot.as_deref())?,
+    };
+    if let Some(o) = &mut files.wavefun {
         let (psi, x) = wavelet_function(wavelet, args.precision);
         let w = integrate_wavelet(wavelet, args.precision);
-        write_atomic(p, |out| {
+        write_to(o, |out| {
             writeln!(out, "x,psi,int_psi")?;
             for i in 0..psi.len() {
                 writeln!(
@@ -83,53 +104,64 @@ pub fn run(args: CwtArgs) -> CliResult {
             Ok(())
         })?;
     }
-    let scales =
-        match (&args.scales, &args.log_scales, &args.frequencies) {
-            (Some(s), _, _) => match parse_numbers(s)?[..] {
-                [a, b] => linear_scales(a, b, 1.0)?,
-                [a, b, step] => linear_scales(a, b, step)?,
-                _ => {
-                    return Err(CliError(format!(
-                        "--scales {s:?}: expected A:B or A:B:STEP"
-                    )));
+    let scales = match (&args.scales, &args.log_scales, &args.frequencies) {
+        (Some(s), _, _) => match parse_numbers(s)?[..] {
+            [a, b] => linear_scales(a, b, 1.0)?,
+            [a, b, step] => linear_scales(a, b, step)?,
+            _ => {
+                return Err(CliError(format!(
+                    "--scales {s:?}: expected A:B or A:B:STEP"
+                )));
+            }
+        },
+        (_, Some(s), _) => match parse_numbers(s)?[..] {
+            [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
+            _ => return Err(CliError(format!("--log-scales {s:?}: expected A:B:N"))),
+        },
+        (_, _, Some(s)) => match parse_numbers(s)?[..] {
+            [lo, hi, n] => {
+                if !(lo > 0.0 && hi > lo) {
+                    return Err(CliError(format!("--frequencies {s:?}: need 0 < LO < HI")));
                 }
-            },
-            (_, Some(s), _) => match parse_numbers(s)?[..] {
-                [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
-                _ => return Err(CliError(format!("--log-scales {s:?}: expected A:B:N"))),
-            },
-            (_, _, Some(s)) => match parse_numbers(s)?[..] {
-                [lo, hi, n] => {
-                    if !(lo > 0.0 && hi > lo) {
-                        return Err(CliError(format!("--frequencies {s:?}: need 0 < LO < HI")));
-                    }
-                    let n = count(n, "--frequencies")?;
-                    // Scales follow from the sampling rate, known only once the file is read.
-                    return run_with(args.signal.read(MIN_SAMPLES)?, wavelet, &args, |rate| {
-                        let cf = central_frequency(wavelet, args.precision);
-                        let mut v = log_scales(cf * rate / hi, cf * rate / lo, n)?;
-                        v.reverse();
-                        Ok(v)
-                    });
-                }
-                _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
-            },
-            // --wavefun alone: the wavelet function was all that was asked for.
-            _ if args.wavefun.is_some() => return Ok(()),
-            _ => return Err(CliError(
-                "give the scales: --scales A:B[:STEP], --log-scales A:B:N or --frequencies LO:HI:N"
-                    .into(),
-            )),
-        };
-    run_with(args.signal.read(MIN_SAMPLES)?, wavelet, &args, |_| {
-        Ok(scales.clone())
-    })
+                let n = count(n, "--frequencies")?;
+                // Scales follow from the sampling rate, known only once the file is read.
+                let sig = args.signal.read(MIN_SAMPLES)?;
+                return run_with(sig, wavelet, &args, files, |rate| {
+                    let cf = central_frequency(wavelet, args.precision);
+                    let mut v = log_scales(cf * rate / hi, cf * rate / lo, n)?;
+                    v.reverse();
+                    Ok(v)
+                });
+            }
+            _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
+        },
+        // --wavefun alone: the wavelet function was all that was asked for.
+        _ => return commit([files.wavefun, files.out, files.plot]),
+    };
+    let sig = args.signal.read(MIN_SAMPLES)?;
+    run_with(sig, wavelet, &args, files, |_| Ok(scales.clone()))
+}
+
+/// The output files of a run, opened before the work.
+struct Files {
+    wavefun: Option<Output>,
+    out: Option<Output>,
+    plot: Option<Output>,
+}
+
+fn write_to(
+    o: &mut Output,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> CliResult {
+    let r = write(o.writer());
+    r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))
 }
 
 fn run_with(
     sig: crate::analysis::Signal,
     wavelet: Wavelet,
     args: &CwtArgs,
+    mut files: Files,
     scales: impl Fn(f64) -> Result<Vec<f64>, crate::analysis::AnalysisError>,
 ) -> CliResult {
     let scales = scales(sig.fs)?;
@@ -143,16 +175,16 @@ fn run_with(
         },
     )
     .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
-    if let Some(p) = &args.plot {
+    if let Some(o) = &mut files.plot {
         let title = format!(
             "Scalogram ({}) of {}",
             wavelet.name(),
             args.signal.file.display()
         );
-        plot_scalogram(p, &c, sig.fs, &title)?;
+        plot_scalogram(o, &c, sig.fs, &title)?;
     }
-    match &args.out {
-        Some(p) => write_atomic(p, |w| {
+    if let Some(o) = &mut files.out {
+        write_to(o, |w| {
             write!(w, "scale,frequency_hz")?;
             for i in 0..sig.samples.len() {
                 write!(w, ",c{i}")?;
@@ -166,13 +198,7 @@ fn run_with(
                 writeln!(w)?;
             }
             Ok(())
-        })?,
-        None if args.plot.is_none() && args.wavefun.is_none() => {
-            return Err(CliError(
-                "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
-            ));
-        }
-        None => {}
+        })?;
     }
-    Ok(())
+    commit([files.wavefun, files.out, files.plot])
 }

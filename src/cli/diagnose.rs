@@ -3,7 +3,7 @@
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
 use crate::analysis::plot::{Marker, plot_spectrum};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, commit, open_plot, print};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -79,6 +79,7 @@ fn describe(name: &str, e: &FaultEvidence) -> String {
 
 pub fn run(args: DiagnoseArgs) -> CliResult {
     let (g, shaft) = args.bearing.require()?;
+    let mut plot = open_plot(args.plot.as_deref())?;
     let sig = args.signal.read(64)?;
     let opts = DiagnoseOptions {
         band: args.band,
@@ -95,7 +96,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     }
     let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
         .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
-    if let Some(p) = &args.plot {
+    if let Some(o) = &mut plot {
         let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
         let title = format!(
             "Verdict {}: {} spectrum, band {:.0}-{:.0} Hz",
@@ -105,7 +106,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             d.band_hz[1]
         );
         plot_spectrum(
-            p,
+            o,
             &d.envelope_spectrum,
             &title,
             "amplitude",
@@ -113,29 +114,27 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             fmax,
         )?;
     }
+    commit([plot])?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?
-        );
-    } else {
-        println!("verdict: {}", d.verdict.as_str());
-        for r in &d.reasons {
-            println!("  {r}");
-        }
-        let white = if opts.prewhiten { ", pre-whitened" } else { "" };
-        println!(
-            "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})",
-            d.band_hz[0], d.band_hz[1], d.envelope
-        );
-        println!("{}", describe("outer_race", &d.faults.outer_race));
-        println!("{}", describe("inner_race", &d.faults.inner_race));
-        println!("{}", describe("ball", &d.faults.ball));
-        let i = &d.indicators;
-        println!(
-            "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}",
-            i.rms, i.peak, i.crest_factor, i.kurtosis, i.spectral_kurtosis
-        );
+        let json = serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?;
+        return print(&(json + "\n"));
     }
-    Ok(())
+    let mut text = format!("verdict: {}\n", d.verdict.as_str());
+    for r in &d.reasons {
+        text += &format!("  {r}\n");
+    }
+    let white = if opts.prewhiten { ", pre-whitened" } else { "" };
+    text += &format!(
+        "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})\n",
+        d.band_hz[0], d.band_hz[1], d.envelope
+    );
+    text += &format!("{}\n", describe("outer_race", &d.faults.outer_race));
+    text += &format!("{}\n", describe("inner_race", &d.faults.inner_race));
+    text += &format!("{}\n", describe("ball", &d.faults.ball));
+    let i = &d.indicators;
+    text += &format!(
+        "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}\n",
+        i.rms, i.peak, i.crest_factor, i.kurtosis, i.spectral_kurtosis
+    );
+    print(&text)
 }

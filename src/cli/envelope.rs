@@ -6,7 +6,7 @@ use crate::analysis::kurtogram::KurtogramOptions;
 use crate::analysis::plot::plot_spectrum;
 use crate::cli::signal_input::{BearingArgs, SignalArgs, fault_markers, parse_pair};
 use crate::cli::spectrum::write_output;
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, open_out, open_plot};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -57,6 +57,8 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
         "butter4" => BandFilter::Butterworth4,
         f => return Err(CliError(format!("--filter {f:?}: expected fft or butter4"))),
     };
+    let mut plot = open_plot(args.plot.as_deref())?;
+    let out = open_out(args.out.as_deref())?;
     let sig = args.signal.read(64)?;
     let opts = EnvelopeOptions {
         band: args.band,
@@ -79,7 +81,7 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
             amplitude: s.amplitude[..k].to_vec(),
         };
     }
-    if let Some(p) = &args.plot {
+    if let Some(o) = &mut plot {
         let markers = bearing
             .map(|(g, f)| fault_markers(&g, f))
             .unwrap_or_default();
@@ -93,7 +95,7 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
             e.band_hz.0, e.band_hz.1
         );
         plot_spectrum(
-            p,
+            o,
             &s,
             &title,
             "amplitude",
@@ -101,8 +103,9 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
             args.fmax.unwrap_or(1000.0).min(sig.fs / 2.0),
         )?;
     }
-    if args.out.is_some() {
-        println!("band_hz: {}:{}", e.band_hz.0, e.band_hz.1);
-    }
-    write_output(args.out.as_deref(), &s)
+    let report = match out {
+        Some(_) => format!("band_hz: {}:{}\n", e.band_hz.0, e.band_hz.1),
+        None => String::new(),
+    };
+    write_output(out, plot, &s, &report)
 }

@@ -1,11 +1,12 @@
 //! `bearing kurtogram`: the fast kurtogram and the band it chooses.
 
-use crate::analysis::io::{fmt_f64, write_atomic};
+use crate::analysis::io::fmt_f64;
 use crate::analysis::kurtogram::{KurtogramOptions, kurtogram};
 use crate::analysis::plot::plot_kurtogram;
 use crate::cli::signal_input::SignalArgs;
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, commit, open_out, open_plot, print};
 use clap::Args;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Fast kurtogram (Antoni 2007): spectral kurtosis over the 1/3-binary tree of bands. Prints the
@@ -29,6 +30,8 @@ pub struct KurtogramArgs {
 }
 
 pub fn run(args: KurtogramArgs) -> CliResult {
+    let mut plot = open_plot(args.plot.as_deref())?;
+    let mut out = open_out(args.out.as_deref())?;
     let sig = args.signal.read(64)?;
     let opts = KurtogramOptions {
         max_level: args.max_level,
@@ -36,11 +39,12 @@ pub fn run(args: KurtogramArgs) -> CliResult {
     };
     let k = kurtogram(&sig.samples, sig.fs, &opts)
         .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
-    if let Some(p) = &args.plot {
-        plot_kurtogram(p, &k, sig.fs, "Fast kurtogram")?;
+    if let Some(o) = &mut plot {
+        plot_kurtogram(o, &k, sig.fs, "Fast kurtogram")?;
     }
-    if let Some(p) = &args.out {
-        write_atomic(p, |w| {
+    if let Some(o) = &mut out {
+        let w = o.writer();
+        let r = (|| -> std::io::Result<()> {
             writeln!(w, "level,lo_hz,hi_hz,kurtosis")?;
             for b in k.levels.iter().flatten() {
                 writeln!(
@@ -53,14 +57,15 @@ pub fn run(args: KurtogramArgs) -> CliResult {
                 )?;
             }
             Ok(())
-        })?;
+        })();
+        r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))?;
     }
-    println!(
-        "best band: {}:{} Hz (level {}, spectral kurtosis {:.4})",
+    commit([plot, out])?;
+    print(&format!(
+        "best band: {}:{} Hz (level {}, spectral kurtosis {:.4})\n",
         fmt_f64(k.best.lo_hz),
         fmt_f64(k.best.hi_hz),
         k.best.level,
         k.best.kurtosis
-    );
-    Ok(())
+    ))
 }

@@ -37,3 +37,40 @@ impl From<&str> for CliError {
 }
 
 pub type CliResult<T = ()> = Result<T, CliError>;
+
+/// Opens an optional `--out` file (destination checked now, before the work; see
+/// [`crate::atomic_file`]).
+pub fn open_out(path: Option<&std::path::Path>) -> CliResult<Option<crate::atomic_file::Output>> {
+    path.map(crate::atomic_file::Output::create)
+        .transpose()
+        .map_err(CliError)
+}
+
+/// Opens an optional `--plot` file (extension and destination checked now).
+pub fn open_plot(path: Option<&std::path::Path>) -> CliResult<Option<crate::atomic_file::Output>> {
+    Ok(path.map(crate::analysis::plot::open_plot).transpose()?)
+}
+
+/// Moves a command's output files into place together: none is kept unless all are complete.
+pub fn commit(outputs: impl IntoIterator<Item = Option<crate::atomic_file::Output>>) -> CliResult {
+    crate::atomic_file::commit_all(outputs.into_iter().flatten().collect()).map_err(CliError)
+}
+
+/// Writes to standard output, buffered; a closed or full standard output (`| head`,
+/// `>/dev/full`) is an error of one line, never a panic. Commands write their files first, so
+/// that a failing standard output does not cost them.
+pub fn write_stdout(
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> CliResult {
+    use std::io::Write;
+    let stdout = std::io::stdout();
+    let mut w = std::io::BufWriter::new(stdout.lock());
+    write(&mut w)
+        .and_then(|_| w.flush())
+        .map_err(|e| CliError(format!("standard output: {e}")))
+}
+
+/// Prints text to standard output (see [`write_stdout`]).
+pub fn print(text: &str) -> CliResult {
+    write_stdout(|w| w.write_all(text.as_bytes()))
+}

@@ -1,14 +1,15 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
 use super::{CliError, CliResult};
-use crate::atomic_file::{AtomicFile, write_f64};
+use crate::analysis::limits::read_at_most;
+use crate::atomic_file::{Output, write_f64};
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
 use crate::model::{Inputs, OutputGroups, Simulation};
 use clap::Args as ClapArgs;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(ClapArgs, Debug)]
 #[command(about = "Simulate the bearing rig (RollingBearing) and write its outputs as CSV")]
@@ -22,7 +23,7 @@ pub struct Args {
     /// Set a parameter or input: NAME=VALUE (repeatable; enumerations by number or item name)
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Simulated time in seconds
+    /// Simulated time in seconds: a whole number of samples at the sample rate
     #[arg(long, default_value_t = 1.0)]
     pub duration: f64,
     /// Output sample rate = communication rate (Hz)
@@ -31,7 +32,8 @@ pub struct Args {
     /// CSV of inputs over time: a `time` column plus input names; each row is held until the next
     #[arg(long)]
     pub input: Option<PathBuf>,
-    /// Shaft speed profile: constant, or ramp:F0_HZ:F1_HZ:T_S
+    /// Shaft speed profile: constant, or ramp:F0_HZ:F1_HZ:T_S (not with a shaft.speed from --set
+    /// or --input)
     #[arg(long = "speed-profile", default_value = "constant")]
     pub speed_profile: String,
     /// Also write each ball's load (ball1.load ... ballN.load, N)
@@ -40,7 +42,8 @@ pub struct Args {
     /// Keep only these output columns (comma-separated names), besides `time`
     #[arg(long, value_delimiter = ',')]
     pub outputs: Option<Vec<String>>,
-    /// Output CSV file
+    /// Output CSV file: a regular file is replaced atomically (a symbolic link: its target); a
+    /// pipe or a character device such as /dev/null is written through
     #[arg(long)]
     pub out: PathBuf,
     /// Show no progress bar
@@ -80,18 +83,94 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     let input_table = match &args.input {
         None => None,
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError(format!("{}: cannot read: {e}", path.display())))?;
-            Some(InputTable::parse_csv(&text, &path.display().to_string()).map_err(CliError)?)
+            let bytes = read_at_most(path, MAX_INPUT_TABLE_BYTES, "give a shorter input table")?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| CliError(format!("{}: not a text (CSV) file", path.display())))?;
+            // Excel's "CSV UTF-8" starts with a byte-order mark
+            let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+            Some(InputTable::parse_csv(text, &path.display().to_string()).map_err(CliError)?)
         }
     };
+    let speed_profile = SpeedProfile::parse(&args.speed_profile).map_err(CliError)?;
+    if speed_profile != SpeedProfile::Constant {
+        let set_speed = args
+            .set
+            .iter()
+            .any(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == SPEED));
+        let table_speed = input_table
+            .as_ref()
+            .is_some_and(|t| t.columns.iter().any(|c| c.name == SPEED));
+        let other = match (set_speed, table_speed) {
+            (true, _) => Some(format!("--set {SPEED}")),
+            (_, true) => Some(format!(
+                "the {SPEED} column of --input {}",
+                args.input.as_deref().unwrap_or(Path::new("")).display()
+            )),
+            _ => None,
+        };
+        if let Some(other) = other {
+            return Err(CliError(format!(
+                "--speed-profile {} and {other} both set the shaft speed: give one of them",
+                args.speed_profile
+            )));
+        }
+    }
+    check_samples(args.duration, args.sample_rate)?;
     Ok(RunSpec {
         values,
         duration_s: args.duration,
         sample_rate_hz: args.sample_rate,
         input_table,
-        speed_profile: SpeedProfile::parse(&args.speed_profile).map_err(CliError)?,
+        speed_profile,
     })
+}
+
+/// The input the speed profile sets.
+const SPEED: &str = "shaft.speed";
+
+/// Largest `--input` table read (its rows are held in memory: about 3 bytes per byte of CSV).
+pub const MAX_INPUT_TABLE_BYTES: u64 = 256 << 20;
+
+/// Most samples one run writes: 1e10 (54 hours at 51.2 kHz, several TB of CSV). Beyond, the
+/// sample times would no longer be exact multiples of the step either (2^53).
+pub const MAX_SAMPLES: f64 = 1e10;
+
+/// The run must be a whole number of samples (duration × rate, within 1e-9 relative, which
+/// tolerates a duration written as n/rate in decimal) and at most [`MAX_SAMPLES`].
+fn check_samples(duration: f64, rate: f64) -> CliResult {
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(CliError(format!(
+            "--duration {duration} is invalid: must be > 0"
+        )));
+    }
+    if !(rate.is_finite() && rate > 0.0) {
+        return Err(CliError(format!(
+            "--sample-rate {rate} is invalid: must be > 0"
+        )));
+    }
+    let n = duration * rate;
+    if n > MAX_SAMPLES {
+        return Err(CliError(format!(
+            "--duration {duration} s at --sample-rate {rate} Hz is {n:e} samples, more than the {MAX_SAMPLES:e} one run writes"
+        )));
+    }
+    let whole = n.round();
+    if whole < 1.0 || (n - whole).abs() > 1e-9 * whole {
+        let (below, above) = (n.floor(), n.ceil());
+        let nearest = if below >= 1.0 {
+            format!(
+                "{} s ({below} samples) or {} s ({above} samples)",
+                below / rate,
+                above / rate
+            )
+        } else {
+            format!("at least {} s (1 sample)", 1.0 / rate)
+        };
+        return Err(CliError(format!(
+            "--duration {duration} s is {n} samples at {rate} Hz, not a whole number: use {nearest}"
+        )));
+    }
+    Ok(())
 }
 
 /// The output columns: every RollingBearing output in table order, or the chosen ones.
@@ -104,17 +183,20 @@ fn output_columns(selected: Option<&[String]>) -> CliResult<Vec<&'static variabl
     };
     names
         .iter()
-        .filter(|n| n.as_str() != "time" && !n.starts_with("ball"))
+        .map(|n| n.trim())
+        .filter(|n| *n != "time")
         .map(|n| {
-            all.iter()
-                .copied()
-                .find(|v| v.name == n.trim())
-                .ok_or_else(|| {
-                    CliError(format!(
-                        "--outputs: '{n}' is not an output (outputs: {})",
-                        all.iter().map(|v| v.name).collect::<Vec<_>>().join(", ")
-                    ))
-                })
+            all.iter().copied().find(|v| v.name == n).ok_or_else(|| {
+                let hint = if n.starts_with("ball") && n.ends_with(".load") {
+                    " (each ball's load is written with --per-ball)"
+                } else {
+                    ""
+                };
+                CliError(format!(
+                    "--outputs: '{n}' is not an output{hint} (outputs: {})",
+                    all.iter().map(|v| v.name).collect::<Vec<_>>().join(", ")
+                ))
+            })
         })
         .collect()
 }
@@ -132,7 +214,7 @@ pub fn run(args: Args) -> CliResult {
     .map_err(|e| CliError(e.0))?;
     let columns = output_columns(args.outputs.as_deref())?;
     let n_balls = spec.values.params.n_balls.max(0) as usize;
-    let mut file = AtomicFile::create(&args.out).map_err(CliError)?;
+    let mut file = Output::create(&args.out).map_err(CliError)?;
     let mut header = String::from("time");
     for c in &columns {
         header.push(',');

@@ -3,8 +3,9 @@
 use crate::analysis::io::write_spectrum_csv;
 use crate::analysis::plot::plot_spectrum;
 use crate::analysis::spectrum::{SpectrumOptions, Window, amplitude_spectrum};
+use crate::atomic_file::Output;
 use crate::cli::signal_input::{BearingArgs, SignalArgs, fault_markers};
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, commit, open_out, open_plot, print, write_stdout};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -44,6 +45,8 @@ pub struct SpectrumArgs {
 pub fn run(args: SpectrumArgs) -> CliResult {
     let bearing = args.bearing.get()?;
     let window = Window::parse(&args.window)?;
+    let mut plot = open_plot(args.plot.as_deref())?;
+    let out = open_out(args.out.as_deref())?;
     let min = args.segment.unwrap_or(16).max(16);
     let sig = args.signal.read(min)?;
     let opts = SpectrumOptions {
@@ -55,7 +58,7 @@ pub fn run(args: SpectrumArgs) -> CliResult {
     };
     let s = amplitude_spectrum(&sig.samples, sig.fs, &opts)
         .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
-    if let Some(p) = &args.plot {
+    if let Some(o) = &mut plot {
         let markers = bearing
             .map(|(g, f)| fault_markers(&g, f))
             .unwrap_or_default();
@@ -65,7 +68,7 @@ pub fn run(args: SpectrumArgs) -> CliResult {
             args.signal.file.display()
         );
         plot_spectrum(
-            p,
+            o,
             &s,
             &title,
             "amplitude",
@@ -73,30 +76,30 @@ pub fn run(args: SpectrumArgs) -> CliResult {
             args.fmax.unwrap_or(sig.fs / 2.0),
         )?;
     }
-    write_output(args.out.as_deref(), &s)
+    write_output(out, plot, &s, "")
 }
 
-/// Writes the spectrum CSV to the file (atomically) or to standard output.
-pub fn write_output(out: Option<&std::path::Path>, s: &crate::analysis::Spectrum) -> CliResult {
+/// Writes the spectrum CSV to `out` (or, without it, to standard output after the files), with
+/// the other files of the command, and then `report` to standard output.
+pub fn write_output(
+    out: Option<Output>,
+    plot: Option<Output>,
+    s: &crate::analysis::Spectrum,
+    report: &str,
+) -> CliResult {
     match out {
-        Some(p) => Ok(write_spectrum_csv(p, s)?),
+        Some(mut o) => {
+            let r = write_spectrum_csv(o.writer(), s);
+            r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))?;
+            commit([Some(o), plot])?;
+            print(report)
+        }
         None => {
-            use std::io::Write;
-            let stdout = std::io::stdout();
-            let mut w = std::io::BufWriter::new(stdout.lock());
-            let r = (|| -> std::io::Result<()> {
-                writeln!(w, "frequency_hz,amplitude")?;
-                for (f, a) in s.frequency_hz.iter().zip(&s.amplitude) {
-                    writeln!(
-                        w,
-                        "{},{}",
-                        crate::analysis::io::fmt_f64(*f),
-                        crate::analysis::io::fmt_f64(*a)
-                    )?;
-                }
-                w.flush()
-            })();
-            r.map_err(|e| CliError(format!("standard output: {e}")))
+            commit([plot])?;
+            write_stdout(|w| {
+                w.write_all(report.as_bytes())?;
+                write_spectrum_csv(w, s)
+            })
         }
     }
 }
