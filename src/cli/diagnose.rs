@@ -3,7 +3,7 @@
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
 use crate::analysis::plot::{FoundPeak, Marker, plot_diagnosis};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
-use crate::cli::{CliError, CliResult};
+use crate::cli::{CliError, CliResult, commit, open_plot, print};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -103,6 +103,7 @@ fn describe(name: &str, e: &FaultEvidence) -> String {
 
 pub fn run(args: DiagnoseArgs) -> CliResult {
     let (g, shaft) = args.bearing.require()?;
+    let mut plot = open_plot(args.plot.as_deref())?;
     let sig = args.signal.read(64)?;
     let opts = DiagnoseOptions {
         band: args.band,
@@ -119,7 +120,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     }
     let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
         .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
-    if let Some(p) = &args.plot {
+    if let Some(o) = &mut plot {
         let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
         let title = format!(
             "Verdict {}: {} spectrum, band {:.0}-{:.0} Hz",
@@ -133,7 +134,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             .as_ref()
             .ok_or_else(|| CliError("no kurtogram to plot".into()))?;
         plot_diagnosis(
-            p,
+            o,
             &d.envelope_spectrum,
             &title,
             &markers(&d),
@@ -144,39 +145,37 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             (d.band_hz[0], d.band_hz[1]),
         )?;
     }
+    commit([plot])?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?
-        );
-    } else {
-        println!("verdict: {}", d.verdict.as_str());
-        for r in &d.reasons {
-            println!("  {r}");
-        }
-        let white = if opts.prewhiten { ", pre-whitened" } else { "" };
-        println!(
-            "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})",
-            d.band_hz[0], d.band_hz[1], d.envelope
-        );
-        println!(
-            "shaft speed: {:.3} Hz ± {:.3} ({}; nominal {:.3})",
-            d.speed.shaft_hz, d.speed.uncertainty_hz, d.speed.method, d.speed.nominal_hz
-        );
-        for f in &d.families {
-            println!(
-                "family {:<10} {:<9} strength {:5.1}: {}",
-                f.fault, f.status, f.family_strength, f.why
-            );
-        }
-        println!("{}", describe("outer_race", &d.faults.outer_race));
-        println!("{}", describe("inner_race", &d.faults.inner_race));
-        println!("{}", describe("ball", &d.faults.ball));
-        let i = &d.indicators;
-        println!(
-            "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}",
-            i.rms, i.peak, i.crest_factor, i.kurtosis, i.spectral_kurtosis
+        let json = serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?;
+        return print(&(json + "\n"));
+    }
+    let mut text = format!("verdict: {}\n", d.verdict.as_str());
+    for r in &d.reasons {
+        text += &format!("  {r}\n");
+    }
+    let white = if opts.prewhiten { ", pre-whitened" } else { "" };
+    text += &format!(
+        "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})\n",
+        d.band_hz[0], d.band_hz[1], d.envelope
+    );
+    text += &format!(
+        "shaft speed: {:.3} Hz ± {:.3} ({}; nominal {:.3})\n",
+        d.speed.shaft_hz, d.speed.uncertainty_hz, d.speed.method, d.speed.nominal_hz
+    );
+    for f in &d.families {
+        text += &format!(
+            "family {:<10} {:<9} strength {:5.1}: {}\n",
+            f.fault, f.status, f.family_strength, f.why
         );
     }
-    Ok(())
+    text += &format!("{}\n", describe("outer_race", &d.faults.outer_race));
+    text += &format!("{}\n", describe("inner_race", &d.faults.inner_race));
+    text += &format!("{}\n", describe("ball", &d.faults.ball));
+    let i = &d.indicators;
+    text += &format!(
+        "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}\n",
+        i.rms, i.peak, i.crest_factor, i.kurtosis, i.spectral_kurtosis
+    );
+    print(&text)
 }
