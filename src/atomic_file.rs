@@ -265,12 +265,12 @@ pub fn commit_all(outputs: Vec<Output>) -> Result<(), String> {
 
 impl Drop for Output {
     fn drop(&mut self) {
-        if self.writer.take().is_some() {
-            if let Mode::Replace { temp, slot, .. } = &self.mode {
-                let _ = fs::remove_file(temp);
-                if let Some(s) = slot {
-                    cleanup::unregister(*s);
-                }
+        if self.writer.take().is_some()
+            && let Mode::Replace { temp, slot, .. } = &self.mode
+        {
+            let _ = fs::remove_file(temp);
+            if let Some(s) = slot {
+                cleanup::unregister(*s);
             }
         }
     }

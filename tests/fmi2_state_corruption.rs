@@ -138,7 +138,7 @@ impl Receiver {
         self.steps += 1;
         prop_assert_eq!(bits(&self.inst), bits(&self.twin), "after a rejected state");
         // every 32 cases: the held state restores the receiver to its step, like a fresh replay
-        if self.steps % 32 == 0 {
+        if self.steps.is_multiple_of(32) {
             unsafe {
                 prop_assert_eq!(
                     (api().fmi2SetFMUstate)(self.inst.c, self.held),

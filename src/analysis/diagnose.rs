@@ -1145,16 +1145,17 @@ pub fn diagnose(
         verdict
     };
     let raw_reported = reasons.iter().any(|r| r.contains("without pre-whitening"));
-    if verdict != Verdict::Healthy && !raw_reported {
-        if let Some(c) = &cross_check {
-            for (i, name) in names.iter().enumerate() {
-                let e = c.faults.get(i);
-                if e.detected && *name != verdict.as_str() {
-                    reasons.push(format!(
+    if verdict != Verdict::Healthy
+        && !raw_reported
+        && let Some(c) = &cross_check
+    {
+        for (i, name) in names.iter().enumerate() {
+            let e = c.faults.get(i);
+            if e.detected && *name != verdict.as_str() {
+                reasons.push(format!(
                         "without pre-whitening ({:.0}-{:.0} Hz) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
                         c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
                     ));
-                }
             }
         }
     }

@@ -71,7 +71,7 @@ pub struct EnvelopeSpectrum {
 
 /// The one-sided spectrum multiplier of the analytic signal: 1 at DC (and Nyquist), 2 between.
 fn analytic_weight(k: usize, n: usize) -> f64 {
-    if k == 0 || (n % 2 == 0 && k == n / 2) {
+    if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
         1.0
     } else {
         2.0
@@ -137,7 +137,7 @@ pub fn prewhiten(x: &[f64]) -> Vec<f64> {
             Complex64::new(0.0, 0.0)
         };
         // The DC and Nyquist bins of a real signal must stay real.
-        if k == 0 || (n % 2 == 0 && k == n / 2) {
+        if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
             c.im = 0.0;
         }
     }
@@ -210,7 +210,7 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
         .enumerate()
         .map(|(k, c)| {
             c.norm_sqr().sqrt() / n as f64
-                * if k == 0 || (nfft % 2 == 0 && k == nfft / 2) {
+                * if k == 0 || (nfft.is_multiple_of(2) && k == nfft / 2) {
                     1.0
                 } else {
                     2.0

@@ -33,12 +33,12 @@ pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
 
 /// [`read_signal`] on the contents of a file already in memory; `name` is used in messages.
 pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> AnalysisResult<Signal> {
-    if let Some(fs) = opts.fs {
-        if !(fs.is_finite() && fs > 0.0) {
-            return Err(AnalysisError(format!(
-                "--fs {fs}: the sampling rate must be a positive number"
-            )));
-        }
+    if let Some(fs) = opts.fs
+        && !(fs.is_finite() && fs > 0.0)
+    {
+        return Err(AnalysisError(format!(
+            "--fs {fs}: the sampling rate must be a positive number"
+        )));
     }
     let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
         match canonical_wav(&bytes) {

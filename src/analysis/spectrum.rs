@@ -135,7 +135,7 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
         .iter()
         .enumerate()
         .map(|(k, p)| {
-            let edge = k == 0 || (nfft % 2 == 0 && k == nfft / 2);
+            let edge = k == 0 || (nfft.is_multiple_of(2) && k == nfft / 2);
             (p / count as f64).sqrt() / wsum * if edge { 1.0 } else { 2.0 }
         })
         .collect();

@@ -58,7 +58,7 @@ impl FilterBank {
     /// `rec_lo` = reversed `dec_lo`; `rec_hi[i] = (−1)^i dec_lo[i]`; `dec_hi[i] = (−1)^(i+1) rec_lo[i]`.
     pub fn orthogonal(dec_lo: &[f64]) -> FilterBank {
         let rec_lo: Vec<f64> = dec_lo.iter().rev().copied().collect();
-        let sign = |i: usize| if i % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = |i: usize| if i.is_multiple_of(2) { 1.0 } else { -1.0 };
         let rec_hi = dec_lo
             .iter()
             .enumerate()
@@ -366,7 +366,7 @@ pub fn cwt(
         }
         // The imaginary parts of DC and Nyquist are rounding noise of a real product.
         spec[0].im = 0.0;
-        if len % 2 == 0 {
+        if len.is_multiple_of(2) {
             let last = spec.len() - 1;
             spec[last].im = 0.0;
         }

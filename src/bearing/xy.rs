@@ -66,7 +66,7 @@ impl std::ops::Neg for Xy {
 pub fn put_pairs<const P: usize>(out: &mut [f64], p: [Xy; P], avx: bool) {
     assert!(out.len() >= 2 * P);
     #[cfg(target_arch = "x86_64")]
-    if avx && P % 2 == 0 {
+    if avx && P.is_multiple_of(2) {
         use std::arch::x86_64::*;
         for q in 0..P / 2 {
             // SAFETY: the caller detected AVX (with FMA); the store writes out[4q..4q + 4], inside `out`

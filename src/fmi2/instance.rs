@@ -103,18 +103,18 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Outcome {
-        if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol < 1.0) {
-                return reject(format!("tolerance {tol} is invalid: valid (0, 1)"));
-            }
+        if let Some(tol) = tolerance
+            && !(tol > 0.0 && tol < 1.0)
+        {
+            return reject(format!("tolerance {tol} is invalid: valid (0, 1)"));
         }
         if !start_time.is_finite() {
             return reject(format!("startTime {start_time} is not finite"));
         }
-        if let Some(stop) = stop_time {
-            if stop.is_nan() || stop < start_time {
-                return reject(format!("stopTime {stop} is before startTime {start_time}"));
-            }
+        if let Some(stop) = stop_time
+            && (stop.is_nan() || stop < start_time)
+        {
+            return reject(format!("stopTime {stop} is before startTime {start_time}"));
         }
         self.experiment = Experiment {
             tolerance,
@@ -339,15 +339,15 @@ impl Instance {
         for (&vr, &x) in vrs.iter().zip(vals) {
             let var = self.variable(vr, "Integer", Variable::is_integer_typed)?;
             self.check_settable(var)?;
-            if let Some(e) = var.enum_type {
-                if !e.items.iter().any(|item| item.0 == x) {
-                    return reject(format!(
-                        "{} = {x} is not a {} value: valid {}",
-                        var.name,
-                        e.name,
-                        var.valid_text()
-                    ));
-                }
+            if let Some(e) = var.enum_type
+                && !e.items.iter().any(|item| item.0 == x)
+            {
+                return reject(format!(
+                    "{} = {x} is not a {} value: valid {}",
+                    var.name,
+                    e.name,
+                    var.valid_text()
+                ));
             }
             if let Access::Integer { set: Some(set), .. } = var.access {
                 setters.push((set, x));
@@ -377,13 +377,13 @@ impl Instance {
                 "currentCommunicationPoint {current} differs from the instance's time {t}"
             ));
         }
-        if let Some(stop) = self.experiment.stop_time {
-            if current + h > stop + time_tolerance(stop, h) {
-                return reject(format!(
-                    "step to {} goes beyond the stop time {stop}",
-                    current + h
-                ));
-            }
+        if let Some(stop) = self.experiment.stop_time
+            && current + h > stop + time_tolerance(stop, h)
+        {
+            return reject(format!(
+                "step to {} goes beyond the stop time {stop}",
+                current + h
+            ));
         }
         self.fresh_outputs = OutputGroups::NONE;
         sim.align_time(current);

@@ -164,10 +164,10 @@ pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
             payload.snapshot.machine
         ));
     }
-    if let Some(sim) = &payload.snapshot.simulation {
-        if sim.kind() != kind {
-            return Err("serialized FMU state holds a simulation of another model".to_string());
-        }
+    if let Some(sim) = &payload.snapshot.simulation
+        && sim.kind() != kind
+    {
+        return Err("serialized FMU state holds a simulation of another model".to_string());
     }
     Ok(payload.snapshot)
 }

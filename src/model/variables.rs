@@ -906,10 +906,10 @@ pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable>
             ModelKind::ALL.map(|k| {
                 let mut index = [None; VR_SLOTS];
                 for (i, v) in VARIABLES.iter().enumerate() {
-                    if v.models.contains(k) {
-                        if let Some(slot) = index.get_mut(v.value_reference as usize) {
-                            *slot = Some(i as u16);
-                        }
+                    if v.models.contains(k)
+                        && let Some(slot) = index.get_mut(v.value_reference as usize)
+                    {
+                        *slot = Some(i as u16);
                     }
                 }
                 index
