@@ -2,7 +2,7 @@
 //! (MODEL.md §4). A ball of radius R_b cannot reach the bottom of a narrow spall, so the felt
 //! depth is limited by the sagittas of ball and race over the half-width.
 
-use super::geometry::{BearingGeometry, wrap_pi};
+use super::geometry::{BearingGeometry, reduce_angle, wrap_pi};
 use super::kinematics::{Kinematics, next_crossing};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -98,7 +98,7 @@ impl Spall {
             depth_outer_m: depth_outer,
             path_curvature_inner: 0.5 * (1.0 / rb + 1.0 / ri),
             path_curvature_outer: 0.5 * (1.0 / rb - 1.0 / ro),
-            centre_rad: spec.angle_rad,
+            centre_rad: reduce_angle(spec.angle_rad),
         })
     }
 
@@ -226,6 +226,23 @@ mod tests {
             "{}",
             s.depth_inner_m
         );
+    }
+
+    #[test]
+    fn a_centre_of_any_size_is_where_its_direction_points() {
+        // fault.angle = 1e15 rad (ulp 0.125 rad) used to be subtracted from the ball angles
+        // as it was: the spall window's position was lost in rounding.
+        let mut spec = SpallSpec {
+            location: FaultLocation::OuterRace,
+            width_m: 1.0e-3,
+            depth_m: 0.75e-3,
+            angle_rad: 1e15,
+            profile: SpallProfile::Rectangular,
+        };
+        let far = Spall::new(&BearingGeometry::CHAPTER_1204, &spec).unwrap();
+        spec.angle_rad = 1e15f64.sin().atan2(1e15f64.cos());
+        let near = Spall::new(&BearingGeometry::CHAPTER_1204, &spec).unwrap();
+        assert_eq!(far, near);
     }
 
     #[test]

@@ -130,6 +130,22 @@ pub fn wrap_pi(angle: f64) -> f64 {
     wrap_2pi(angle + PI) - PI
 }
 
+/// A finite angle of any size as the same direction within one turn, reduced by 2π itself, not
+/// by the double nearest it (whose error of 2.4e-16 rad times 1.6e14 turns is 0.04 rad at
+/// 1e15 rad). `sin` and `cos` reduce their argument exactly, so `atan2(sin, cos)` is the
+/// direction to an ulp or two. An angle of a turn or less is returned unchanged (its bits).
+///
+/// Without this a fault.angle of 1e15 rad (ulp 0.125 rad) swallowed every digit of the ball
+/// angles it was subtracted from, and the spall silently disappeared.
+pub fn reduce_angle(angle: f64) -> f64 {
+    if angle.abs() <= 2.0 * PI {
+        angle
+    } else {
+        let (s, c) = angle.sin_cos();
+        s.atan2(c)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,6 +157,22 @@ mod tests {
         assert!((f.bpfo - 118.99).abs() < 0.01, "{f:?}");
         assert!((f.bpfi - 181.01).abs() < 0.01, "{f:?}");
         assert!((f.bsf - 57.88).abs() < 0.01, "{f:?}");
+    }
+
+    #[test]
+    fn huge_angles_reduce_to_their_direction() {
+        assert_eq!(
+            reduce_angle(PI / 2.0),
+            PI / 2.0,
+            "a quarter turn keeps its bits"
+        );
+        assert_eq!(reduce_angle(-6.0), -6.0);
+        // 1e15 mod 2π = 2.1096981170701 rad (by 2π to 50 digits); 1e15 % TAU in doubles gives
+        // 2.14868 rad, 0.039 rad off.
+        let r = reduce_angle(1e15);
+        assert!((r - 2.109_698_117_070_1).abs() < 1e-12, "{r}");
+        assert!((r.sin() - 1e15f64.sin()).abs() < 1e-15);
+        assert!(reduce_angle(1e300).abs() <= PI);
     }
 
     #[test]

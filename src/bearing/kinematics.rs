@@ -124,6 +124,12 @@ fn wrap_turns(angle: f64) -> f64 {
 /// The first time after `t` at which an angle moving as `angle_now + rate·(τ − t)` reaches
 /// `target` (mod 2π), or ∞ if it does not move. A crossing closer than `min_gap` radians
 /// ahead counts as the one just passed and is skipped.
+///
+/// The time returned is always a double strictly after `t`: a crossing that rounds onto `t`
+/// is the one being processed at `t`, whatever `min_gap` says. (Late in a run one ulp of time
+/// is a larger angle than `min_gap`: at t = 4096 s, 9e-13 s is 6e-11 rad of cage angle, when
+/// the gap of a 1 mm spall's edge is 2.5e-11 rad. The crossing just processed then came back
+/// at `t` itself and the step never moved on.)
 #[inline]
 pub fn next_crossing(t: f64, angle_now: f64, rate: f64, target: f64, min_gap: f64) -> f64 {
     if rate == 0.0 {
@@ -135,7 +141,12 @@ pub fn next_crossing(t: f64, angle_now: f64, rate: f64, target: f64, min_gap: f6
         wrap_2pi(angle_now - target)
     };
     let ahead = if ahead < min_gap { ahead + TAU } else { ahead };
-    t + ahead / rate.abs()
+    let next = t + ahead / rate.abs();
+    if next > t {
+        next
+    } else {
+        t + (ahead + TAU) / rate.abs()
+    }
 }
 
 #[cfg(test)]
@@ -185,5 +196,19 @@ mod tests {
         assert!(next_crossing(0.0, 0.0, 0.0, 1.0, 1e-12).is_infinite());
         // A crossing just passed is not repeated.
         assert!((next_crossing(0.0, 1.0, 1.0, 1.0, 1e-9) - TAU).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_crossing_that_rounds_onto_now_is_the_one_being_processed() {
+        // At t = 1e6 s one ulp of time (1.2e-10 s) is 7e-9 rad of a 63 rad/s cage: a crossing
+        // 1e-9 rad ahead (above the gap) is less than half an ulp away and rounds onto t.
+        let t = 1e6;
+        let rate = 63.0;
+        let next = next_crossing(t, 1.0 - 1e-9, rate, 1.0, 1e-11);
+        assert!(next > t, "{next}");
+        assert!(
+            (next - t - TAU / rate).abs() < 1e-9,
+            "the next turn's crossing: {next}"
+        );
     }
 }

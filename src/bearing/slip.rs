@@ -4,6 +4,7 @@
 //! inside the right-hand side.
 
 use super::contact::BallSet;
+use super::geometry::reduce_angle;
 use super::kinematics::{Kinematics, next_crossing};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -18,7 +19,7 @@ const ON_LINE_RAD: f64 = 1e-9;
 pub struct SlipJitter {
     amplitude_rad: f64,
     rng: ChaCha8Rng,
-    /// ψ_W + π.
+    /// ψ_W + π (ψ_W reduced to one turn: load.angle may be any finite angle).
     redraw_angle: f64,
     /// ε_j.
     jitter: Vec<f64>,
@@ -31,7 +32,7 @@ impl SlipJitter {
         SlipJitter {
             amplitude_rad,
             rng: ChaCha8Rng::seed_from_u64(seed as i64 as u64),
-            redraw_angle: load_zone_centre + PI,
+            redraw_angle: reduce_angle(load_zone_centre) + PI,
             jitter: vec![0.0; n_balls],
             next_redraw: vec![f64::INFINITY; n_balls],
         }

@@ -24,8 +24,9 @@ use serde::{Deserialize, Serialize};
 
 pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// 2: the balls are stored in quads of four (was: pairs), so a version-1 payload would decode
-/// into the wrong fields; it is refused instead.
-pub const FORMAT_VERSION: u16 = 2;
+/// into the wrong fields; it is refused instead. 3: the simulation counts its time from an
+/// epoch (its start time), stored after the communication time.
+pub const FORMAT_VERSION: u16 = 3;
 pub const HEADER_LEN: usize = 32;
 
 /// What fmi2SetupExperiment set.

@@ -83,8 +83,13 @@ pub struct Simulation {
     slip: SlipJitter,
     drive: Drive,
     integrator: Integrator,
-    /// Communication time (the integrator may be up to one step ahead of it).
+    /// Communication time, the host's (the integrator may be up to one step ahead of it).
     time: f64,
+    /// The start time: every time inside (integrator, angles, events, journal motion) is
+    /// counted from it, so a run started at t = 1e6 s computes with the resolution of t = 0
+    /// (ulp(1e6 s) = 1.2e-10 s is 7e-9 rad of cage angle; a model that counted from zero lost
+    /// its spall edges from t ≈ 4096 s). See [`MAX_RUN_S`].
+    epoch: f64,
     /// The inputs in force since the kinematics were last re-referenced.
     inputs: Inputs,
     next_edge: f64,
@@ -101,6 +106,14 @@ const EVENT_LIMIT_FLOOR: u64 = 100_000;
 /// Rebase the angle reference every this many shaft turns (keeps θ(t_ref) + ω·Δt precise).
 const REBASE_TURNS: f64 = 64.0;
 
+/// The longest run (s after its start time, ≈ 116 days): a step that would end later is
+/// refused. The model's clock counts from the start time, and 1e7 s into a run its resolution
+/// is 1.9e-9 s (0.2 µrad of a 100 Hz cage); there every case's signal statistics (RMS and
+/// kurtosis of sensor.ay, the defect line) are still those of the run's first second to 1e-3
+/// (tests/long_runs.rs; at 1e6 s to 1e-5), while at 1e9 s the defect lines are off by 30 % and
+/// at 1e10 s the integrator fails. Any finite start time is fine.
+pub const MAX_RUN_S: f64 = 1e7;
+
 impl Simulation {
     /// Validates the parameters, computes K and starts at rest in static equilibrium at `start_time`.
     pub fn new(
@@ -110,19 +123,41 @@ impl Simulation {
         start_time: f64,
         tolerance: Option<f64>,
     ) -> Result<Simulation, ModelError> {
+        Self::with_epoch(kind, params, inputs, start_time, start_time, tolerance)
+    }
+
+    /// As [`Simulation::new`], with the model's clock counting from `epoch` ≤ `start_time`
+    /// instead of from the start: the state of a run from `epoch` that has reached
+    /// `start_time`, as far as the arithmetic of time and angles goes (tests start at hour ten
+    /// of a run without simulating ten hours).
+    #[doc(hidden)]
+    pub fn with_epoch(
+        kind: ModelKind,
+        params: &Params,
+        inputs: &Inputs,
+        start_time: f64,
+        epoch: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Simulation, ModelError> {
         if !start_time.is_finite() {
             return Err(ModelError(format!(
                 "start time {start_time} is invalid: must be finite"
             )));
         }
+        let local_start = start_time - epoch;
+        if !(epoch.is_finite() && (0.0..=MAX_RUN_S).contains(&local_start)) {
+            return Err(ModelError(format!(
+                "epoch {epoch} is invalid for start time {start_time}: must be at most {MAX_RUN_S:e} s before it"
+            )));
+        }
         let cfg = Config::new(kind, params, inputs, tolerance)?;
         let n = cfg.geometry.n_balls;
-        let kin = Kinematics::new(&cfg.geometry, start_time, inputs.shaft_speed_rad_s);
+        let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
         // Absolute tolerances per component (MODEL.md §7): 1e-6 m and 1e-2 m/s times rtol.
         let (atol_x, atol_v) = (1e-6 * rtol, 1e-2 * rtol);
         let placeholder = Integrator::Element(Dopri5::new(
-            start_time,
+            local_start,
             [0.0; ELEMENT_STATES],
             rtol,
             [atol_x; ELEMENT_STATES],
@@ -143,6 +178,7 @@ impl Simulation {
             drive: Drive::default(),
             integrator: placeholder,
             time: start_time,
+            epoch,
             inputs: *inputs,
             next_edge: f64::INFINITY,
             next_rebase: f64::INFINITY,
@@ -155,7 +191,7 @@ impl Simulation {
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
             limits: cfg.limits,
         };
-        sim.apply_inputs(start_time, inputs);
+        sim.apply_inputs(local_start, inputs);
         let contact = ContactModel::new(
             &sim.structure.law,
             &sim.balls,
@@ -166,7 +202,7 @@ impl Simulation {
             ModelKind::RollingBearing => {
                 let eq = rig_equilibrium(
                     &contact,
-                    start_time,
+                    local_start,
                     &sim.structure.inner,
                     &sim.structure.outer,
                     (inputs.load_x_n, inputs.load_y_n),
@@ -178,12 +214,12 @@ impl Simulation {
                 ]);
                 let mut atol = [atol_v; RIG_STATES];
                 atol[..6].fill(atol_x);
-                Integrator::Rig(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+                Integrator::Rig(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
             }
             ModelKind::BearingElement => {
                 let o = element_equilibrium(
                     &contact,
-                    start_time,
+                    local_start,
                     &sim.structure.outer,
                     (inputs.journal_x_m, inputs.journal_y_m),
                 )
@@ -192,7 +228,7 @@ impl Simulation {
                 y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
                 let mut atol = [atol_v; ELEMENT_STATES];
                 atol[..4].fill(atol_x);
-                Integrator::Element(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+                Integrator::Element(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
             }
         };
         sim.check_deflection()?;
@@ -222,7 +258,13 @@ impl Simulation {
             }
         };
         self.limits
-            .check_deflection(t, inner, outer, self.structure.law.clearance_m)
+            .check_deflection(self.epoch + t, inner, outer, self.structure.law.clearance_m)
+    }
+
+    /// The communication time on the model's clock (counted from the start time).
+    #[inline(always)]
+    fn now(&self) -> f64 {
+        self.time - self.epoch
     }
 
     pub fn kind(&self) -> ModelKind {
@@ -324,7 +366,8 @@ impl Simulation {
             redraws += 1;
             if redraws > 2 * self.geometry.n_balls + 2 {
                 return Err(format!(
-                    "the slip redraws at t = {t} do not move on: the inputs are beyond what the model resolves"
+                    "the slip redraws at t = {} do not move on: the inputs are beyond what the model resolves",
+                    self.epoch + t
                 ));
             }
             self.slip.redraw(j, &self.kin, tr, &mut self.balls);
@@ -344,13 +387,15 @@ impl Simulation {
         }
     }
 
-    /// Integrates until `t_target`, never past `t_stop`.
-    fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), StepFailure> {
+    /// Integrates until `t_target`, never past `t_stop` (the model's clock); a failure names
+    /// the host's time.
+    fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), String> {
         let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
             Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
             Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
         }
+        .map_err(|e: StepFailure| e.after(self.epoch).to_string())
     }
 
     /// Takes the host's communication time `t` as the current time. A host that passes a
@@ -381,10 +426,21 @@ impl Simulation {
                 "communication step size {step_size} is invalid: must be > 0 and finite"
             )));
         }
-        let (t0, t1) = (self.time, self.time + step_size);
-        if t1 == t0 {
+        let t_end = self.time + step_size;
+        // On the model's clock: counted from the start time.
+        let (t0, t1) = (self.now(), t_end - self.epoch);
+        if t1 <= t0 {
             return Err(StepError::Rejected(format!(
-                "communication step size {step_size} is below the time resolution at t = {t0}"
+                "communication step size {step_size} is below the time resolution at t = {}",
+                self.time
+            )));
+        }
+        if t1 > MAX_RUN_S {
+            return Err(StepError::Rejected(format!(
+                "a step to t = {t_end} ends {t1:e} s after the start of the run, beyond the longest \
+                 run of {MAX_RUN_S:e} s (116 days), past which the model's clock no longer keeps \
+                 the signal what it is at the start: start a new run (fmi2SetupExperiment's \
+                 startTime may be any time)"
             )));
         }
         let moving_journal = self.kind == ModelKind::BearingElement
@@ -408,23 +464,23 @@ impl Simulation {
                 let max_events = EVENT_LIMIT_FLOOR + (step_size * 1e6).min(1e15) as u64;
                 if events > max_events {
                     return Err(StepError::Failed(format!(
-                        "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
+                        "more than {max_events} events (spall edges, slip redraws) in one step from t = {}: the inputs are beyond what the model resolves",
+                        self.time
                     )));
                 }
             }
             let t_event = self.next_event();
             let result = if t_event <= t1 {
                 self.advance(t_event, t_event)
-                    .map_err(|e| e.to_string())
                     .and_then(|_| self.process_events(t_event))
             } else {
-                self.advance(t1, t_event).map_err(|e| e.to_string())
+                self.advance(t1, t_event)
             };
             result.map_err(StepError::Failed)?;
         }
         self.check_deflection()
             .map_err(|e| StepError::Failed(e.0))?;
-        self.time = t1;
+        self.time = t_end;
         self.noise.draw();
         Ok(())
     }
@@ -435,19 +491,19 @@ impl Simulation {
     fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
-                let y = s.interpolate(self.time);
+                let y = s.interpolate(self.now());
                 (
                     [(y[0], y[1]), (y[2], y[3]), (y[4], y[5])],
                     [(y[6], y[7]), (y[8], y[9]), (y[10], y[11])],
                 )
             }
             Integrator::Element(s) => {
-                let y = s.interpolate(self.time);
+                let y = s.interpolate(self.now());
                 // Direct feedthrough: new inputs put the journal where the host says it is now;
                 // the inputs held over the last step put it where their motion x + v·(t − t_c)
                 // has carried it (INTERFACE.md), which is where the housing was integrated to.
                 let j = if *inputs == self.inputs {
-                    self.drive.journal_at(self.time)
+                    self.drive.journal_at(self.now())
                 } else {
                     (inputs.journal_x_m, inputs.journal_y_m)
                 };
@@ -521,7 +577,7 @@ impl Simulation {
             if groups.intersects(OutputGroups::CONTACT) {
                 let c = self
                     .contact()
-                    .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+                    .loads(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
                 (out.contact_fx, out.contact_fy) = (c.fx, c.fy);
                 (out.journal_fx, out.journal_fy) = (-c.fx, -c.fy);
                 out.max_ball_load = c.max_ball_load;
@@ -529,7 +585,7 @@ impl Simulation {
             }
         }
         if groups.intersects(OutputGroups::CAGE) {
-            out.cage_angle = self.kin.cage_wrapped(self.time);
+            out.cage_angle = self.kin.cage_wrapped(self.now());
         }
         if groups.intersects(OutputGroups::SETTINGS) {
             let shaft_hz = inputs.shaft_speed_rad_s / TAU;
@@ -542,13 +598,33 @@ impl Simulation {
         }
     }
 
+    /// Whether the outputs that follow the inputs at once can be evaluated for `inputs`: for
+    /// BearingElement, the journal force and the contact outputs (direct feedthrough) and their
+    /// derivatives need the journal, where `bodies` puts it, within the model's validity range
+    /// about the housing at the communication time (1 mm into the housing gave −448 kN, 1e300 m
+    /// NaN, both with fmi2OK, to an implicit master iterating on them). The rig's outputs do not
+    /// depend on its inputs until the next step, which checks them.
+    pub fn check_feedthrough(&self, inputs: &Inputs) -> Result<(), ModelError> {
+        if self.kind != ModelKind::BearingElement {
+            return Ok(());
+        }
+        let (pos, _) = self.bodies(inputs);
+        let at = Inputs {
+            journal_x_m: pos[0].0,
+            journal_y_m: pos[0].1,
+            ..*inputs
+        };
+        self.limits
+            .check_inputs(self.kind, &at, pos[1], self.structure.law.clearance_m)
+    }
+
     /// ∂(journal.fx, journal.fy)/∂(journal.x, journal.y) at the communication time: the negative
     /// of the bearing's tangent stiffness (the journal force opposes the contact force).
     pub fn journal_stiffness(&self, inputs: &Inputs) -> [[f64; 2]; 2] {
         let (pos, _) = self.bodies(inputs);
         let k = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .detail(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
             .stiffness;
         [[-k[0][0], -k[0][1]], [-k[1][0], -k[1][1]]]
     }
@@ -558,7 +634,7 @@ impl Simulation {
         let (pos, _) = self.bodies(inputs);
         let mut d = Vec::new();
         self.contact().ball_deflections(
-            self.time,
+            self.now(),
             pos[0].0 - pos[1].0,
             pos[0].1 - pos[1].1,
             &mut d,
@@ -579,7 +655,7 @@ impl Simulation {
         let (pos, _) = self.bodies(inputs);
         let k = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .detail(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
             .stiffness;
         let s = &self.structure;
         crate::bearing::equilibrium::rig_modes(&s.inner, &s.outer, &s.resonator, k)

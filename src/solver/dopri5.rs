@@ -77,7 +77,7 @@ pub enum StepFailure {
 /// cap, e.g. under contact forces from an absurd input (a journal displaced by 1e77 m), where
 /// fmi2DoStep would otherwise take ~forever (found by fuzzing); like CVODE's mxstep.
 pub fn work_limit(span: f64, max_step: f64) -> u64 {
-    let cap_steps = (span / max_step).ceil();
+    let cap_steps = (span / max_step.min(STEP_SCALE_CAP)).ceil();
     if cap_steps.is_finite() {
         (1000.0 * cap_steps).min(1e15) as u64 + WORK_LIMIT_FLOOR
     } else {
@@ -87,6 +87,31 @@ pub fn work_limit(span: f64, max_step: f64) -> u64 {
 
 /// The smallest [`work_limit`].
 const WORK_LIMIT_FLOOR: u64 = 100_000;
+
+/// The largest step cap the work limit and the underflow test take as the scale of a step (s).
+/// The bearing's stiff modes (the 10 kHz resonator, the contacts) hold the error-controlled
+/// step near 1e-5 s, so a larger `max_step` caps nothing; taken at its word, a cap of 1.7e10 s
+/// made 3e-5 s (a normal first step) an "underflow", and one of 1e12 s would have allowed only
+/// 1e5 steps per advance (one second of 1e-5 s steps). Above 1 ms the scale stays at 1 ms.
+const STEP_SCALE_CAP: f64 = 1e-3;
+
+impl StepFailure {
+    /// The failure with its time counted from `epoch` (the caller's clock, where the
+    /// integrator's counts from a start time).
+    pub fn after(self, epoch: f64) -> StepFailure {
+        match self {
+            StepFailure::StepSizeUnderflow { t, h } => {
+                StepFailure::StepSizeUnderflow { t: epoch + t, h }
+            }
+            StepFailure::NonFinite { t } => StepFailure::NonFinite { t: epoch + t },
+            StepFailure::TooManyRejections { t } => StepFailure::TooManyRejections { t: epoch + t },
+            StepFailure::TooMuchWork { t, steps } => StepFailure::TooMuchWork {
+                t: epoch + t,
+                steps,
+            },
+        }
+    }
+}
 
 impl std::fmt::Display for StepFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -375,17 +400,26 @@ impl<const N: usize> Dopri5<N> {
             }
             let remaining = t_stop - self.t;
             let proposed = self.h.min(self.max_step);
-            // Land exactly on the stop, and avoid a sliver step just before it.
+            // Land exactly on the stop, and avoid a sliver step just before it (unless half
+            // the way is below the time's resolution: then the whole way).
             let (h, clipped) = if proposed >= remaining * (1.0 - 1e-9) {
                 (remaining, true)
             } else if proposed > 0.5 * remaining && remaining <= self.max_step {
-                (0.5 * remaining, true)
+                if self.t + 0.5 * remaining > self.t {
+                    (0.5 * remaining, true)
+                } else {
+                    (remaining, true)
+                }
             } else {
                 (proposed, false)
             };
-            // Near t = 0 the time itself gives no scale: the step cap does, so that a step
-            // that can no longer make progress is caught at any t.
-            if h.is_nan() || h <= f64::EPSILON * 8.0 * self.t.abs().max(self.max_step) {
+            // A step the controller chose that is a few ulps of t has collapsed. Near t = 0 the
+            // time itself gives no scale: the step cap does (up to STEP_SCALE_CAP: a cap beyond
+            // any step the error control allows, even 1e300 s, means no cap). A step shortened to
+            // land on a stop is as short as the stop is near, which can be an ulp late in a run
+            // (two events a nanosecond apart at t = 1e6 s): it is taken.
+            let scale = self.t.abs().max(self.max_step.min(STEP_SCALE_CAP));
+            if h.is_nan() || (!clipped && h <= f64::EPSILON * 8.0 * scale) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
             let err_sq = self.try_step::<S, AVX>(sys, h);
