@@ -10,6 +10,9 @@
 //! from t ≈ 4096 s ("more than … events in one step": an edge stepped past by an angle below
 //! one ulp of time), a healthy one with slip from t ≈ 2.6e5 s.
 
+mod fmu_host;
+
+use bearing_fmu::fmi2::types::fmi2Status;
 use bearing_fmu::model::cases;
 use bearing_fmu::model::simulation::MAX_RUN_S;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation, StepError};
@@ -184,6 +187,61 @@ fn every_case_started_at_hour_ten_or_at_1e6_s_gives_the_signal_of_t_0() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
+/// sensor.ay of the FMU started at `start` by fmi2SetupExperiment, stepped as an FMI host does.
+fn fmu_sensor_ay(api: &fmu_host::Api, run: Run, start: f64) -> Vec<f64> {
+    let h = fmu_host::Host::new(api, run.kind, "late");
+    let case = cases::case(run.case).unwrap();
+    let ok = fmi2Status::fmi2OK;
+    assert_eq!(
+        h.set_integer(&["fault.location"], &[case.fault_location]),
+        ok
+    );
+    let names = ["fault.width", "fault.depth", "slip.amplitude"];
+    let slip = params(run).slip_amplitude_rad;
+    assert_eq!(h.set_real(&names, &[case.width_m, case.depth_m, slip]), ok);
+    if run.kind == ModelKind::BearingElement {
+        assert_eq!(
+            h.set_real(&["journal.y"], &[inputs(run.kind).journal_y_m]),
+            ok
+        );
+    }
+    h.initialize_at(start, None);
+    (0..SAMPLES)
+        .map(|k| {
+            let t = start + k as f64 / FS;
+            let st = h.step(t, start + (k + 1) as f64 / FS - t);
+            assert_eq!(st, ok, "{run:?} from {start}: {}", h.last_message());
+            h.get_real(&["sensor.ay"])[0]
+        })
+        .collect()
+}
+
+#[test]
+fn every_case_of_an_fmu_started_at_hour_ten_or_at_1e6_s_gives_the_signal_of_t_0() {
+    let api = fmu_host::Api::load(&fmu_host::cdylib_path());
+    let mut failures = Vec::new();
+    for run in every_run() {
+        let s0 = stats(run, &sensor_ay(run, (0.0, 0.0)).unwrap());
+        for start in [36000.0, 1e6] {
+            let s = stats(run, &fmu_sensor_ay(&api, run, start));
+            // As for the core above: the same run on a coarser grid of the host's time.
+            let ok = close(s.rms, s0.rms, 1e-4)
+                && close(s.kurtosis, s0.kurtosis, 1e-4)
+                && match (s.line_ratio, s0.line_ratio) {
+                    (Some(a), Some(b)) => close(a, b, 1e-4),
+                    _ => true,
+                };
+            if !ok {
+                failures.push(format!(
+                    "{run:?} from {start}: rms {} vs {}, kurtosis {} vs {}",
+                    s.rms, s0.rms, s.kurtosis, s0.kurtosis
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
 #[test]
 fn a_step_beyond_the_longest_run_is_refused_naming_the_limit() {
     // Past MAX_RUN_S after its start the model's clock is too coarse to keep the signal: the
@@ -206,4 +264,74 @@ fn a_step_beyond_the_longest_run_is_refused_naming_the_limit() {
     let mut fresh = Simulation::new(run.kind, &params(run), &u, start, None).unwrap();
     fresh.do_step(&u, 1.0 / FS).unwrap();
     assert!(fresh.outputs(&u).sensor_ay.is_finite());
+}
+
+/// sensor.ay over `n` communication points from t = 1 s (past the start from rest) and over
+/// the last `n` of a run of `hours` from t = 0, with one-second communication steps between.
+fn early_and_late(run: Run, hours: f64, n: u64) -> (Vec<f64>, Vec<f64>) {
+    let u = inputs(run.kind);
+    let mut sim = Simulation::new(run.kind, &params(run), &u, 0.0, None).unwrap();
+    let sample = |sim: &mut Simulation, from: f64| -> Vec<f64> {
+        (1..=n)
+            .map(|k| {
+                let t_next = from + k as f64 / FS;
+                sim.do_step(&u, t_next - sim.time()).unwrap();
+                sim.outputs(&u).sensor_ay
+            })
+            .collect()
+    };
+    let run_to = |sim: &mut Simulation, until: f64| {
+        let mut t = sim.time();
+        while t < until {
+            let next = (t.floor() + 1.0).min(until);
+            sim.do_step(&u, next - t)
+                .unwrap_or_else(|e| panic!("{run:?} at t = {t}: {e}"));
+            t = sim.time();
+        }
+    };
+    run_to(&mut sim, 1.0);
+    let early = sample(&mut sim, 1.0);
+    let last_start = hours * 3600.0 - n as f64 / FS;
+    run_to(&mut sim, last_start);
+    (early, sample(&mut sim, last_start))
+}
+
+#[test]
+#[ignore = "simulates ten hours per case: about 12 minutes each (cargo test --release --test long_runs -- --ignored)"]
+fn ten_hours_from_t_0_end_with_the_signal_they_began_with() {
+    let which = std::env::var("LONG_RUN_CASES").unwrap_or_else(|_| "all".to_string());
+    for run in every_run() {
+        let name = format!("{:?}/{}/{}", run.kind, run.case, run.slip);
+        if which != "all" && !which.split(',').any(|w| w == name) {
+            continue;
+        }
+        let started = std::time::Instant::now();
+        let hours = std::env::var("LONG_RUN_HOURS").map_or(10.0, |h| h.parse().unwrap());
+        // Four seconds: the ball spall's impacts depend on where its spin puts it as it passes
+        // the load zone, a pattern a quarter second does not average out (its RMS differs by
+        // 20 % between two quarter seconds).
+        let (first, last) = early_and_late(run, hours, 4 * 51200);
+        let (a, b) = (stats(run, &first), stats(run, &last));
+        eprintln!(
+            "{name}: {:.0} s; rms {:e} -> {:e}, kurtosis {} -> {}, line {:?} -> {:?}",
+            started.elapsed().as_secs_f64(),
+            a.rms,
+            b.rms,
+            a.kurtosis,
+            b.kurtosis,
+            a.line_ratio,
+            b.line_ratio
+        );
+        // The angles at hour ten are not those at t = 1 s (the balls sit elsewhere relative
+        // to the spall, slip has drawn other offsets), so the signal is another stretch of
+        // the same stationary process: the statistics agree to their scatter over four
+        // seconds (a few per cent), not to the bits.
+        assert!(close(a.rms, b.rms, 0.05), "{name}: rms");
+        assert!(close(a.kurtosis, b.kurtosis, 0.1), "{name}: kurtosis");
+        // The line's height over its neighbours depends on where the stretch's impacts fall
+        // in its quarter second (100 to 300 for OR3): present is what is asked.
+        if let (Some(x), Some(y)) = (a.line_ratio, b.line_ratio) {
+            assert!(x > 3.0 && y > 3.0, "{name}: the defect line");
+        }
+    }
 }
