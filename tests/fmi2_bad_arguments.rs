@@ -559,3 +559,98 @@ fn absurd_finite_values_get_a_defined_status_and_a_reason_promptly() {
         }
     }
 }
+
+/// Status and last message of fmi2GetReal on `names`, without asserting OK.
+fn try_get_real(h: &Host, names: &[&str]) -> (fmi2Status, String) {
+    let vrs: Vec<_> = names.iter().map(|n| h.vr(n)).collect();
+    let mut out = vec![0.0; vrs.len()];
+    h.clear_log();
+    let st = unsafe { (h.api.fmi2GetReal)(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+    (st, h.last_message())
+}
+
+#[test]
+fn feedthrough_outputs_and_derivatives_of_a_journal_beyond_validity_are_fmi2_error() {
+    // They were −448 kN (1 mm into the housing) and NaN (1e300 m) with fmi2OK: an implicit
+    // master reads them while it iterates, before any fmi2DoStep could reject the input.
+    let api = api();
+    let h = Host::new(&api, ModelKind::BearingElement, "feedthrough");
+    assert_eq!(h.set_real(&["journal.y"], &[3e-6]), fmi2Status::fmi2OK);
+    h.initialize();
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2OK);
+    let (fx, fy) = (h.vr("journal.fx"), h.vr("journal.fy"));
+    let (jx, jy) = (h.vr("journal.x"), h.vr("journal.y"));
+    for (name, value) in [("journal.y", -1e-3), ("journal.x", 1e300)] {
+        assert_eq!(h.set_real(&[name], &[value]), fmi2Status::fmi2OK);
+        for outputs in [&["journal.fx"][..], &["journal.fy", "contact.fx"][..]] {
+            let (st, msg) = try_get_real(&h, outputs);
+            assert_eq!(st, fmi2Status::fmi2Error, "{name} = {value}: {outputs:?}");
+            assert!(msg.contains("journal") && msg.contains("invalid"), "{msg}");
+        }
+        let mut d = [0.0; 2];
+        h.clear_log();
+        let st = unsafe {
+            (api.fmi2GetDirectionalDerivative)(
+                h.c,
+                [fx, fy].as_ptr(),
+                2,
+                [jx, jy].as_ptr(),
+                2,
+                [1.0, 0.0].as_ptr(),
+                d.as_mut_ptr(),
+            )
+        };
+        assert_eq!(st, fmi2Status::fmi2Error, "{name} = {value}: derivatives");
+        assert!(h.last_message().contains("journal"), "{}", h.last_message());
+        // The sensor does not follow the journal at once: still readable.
+        assert!(h.get_real(&["sensor.ay"])[0].is_finite());
+        assert_eq!(h.machine_state(), ModelState::StepComplete);
+        assert_eq!(
+            h.set_real(&[name], &[if name == "journal.y" { 3e-6 } else { 0.0 }]),
+            fmi2Status::fmi2OK
+        );
+        assert!(h.get_real(&["journal.fy"])[0].is_finite());
+    }
+}
+
+#[test]
+fn a_misaligned_fmu_state_pointer_is_called_misaligned() {
+    // It was reported as "FMUstate is NULL".
+    let api = api();
+    let h = Host::new(&api, ModelKind::RollingBearing, "misaligned");
+    h.initialize();
+    let mut buffer = [0u64; 4];
+    let misaligned = unsafe { buffer.as_mut_ptr().cast::<u8>().add(1) }.cast::<fmi2FMUstate>();
+    h.clear_log();
+    assert_eq!(
+        unsafe { (api.fmi2GetFMUstate)(h.c, misaligned) },
+        fmi2Status::fmi2Error
+    );
+    let msg = h.last_message();
+    assert!(msg.contains("misaligned") && !msg.contains("NULL"), "{msg}");
+    assert_eq!(buffer, [0; 4], "nothing written");
+}
+
+#[test]
+fn a_log_category_switched_off_with_logging_off_stays_silent() {
+    // fmi2SetDebugLogging(c, fmi2False, 1, {"logStatusError"}) returned OK, but errors were
+    // still logged (with debug logging off every status category counted as on).
+    let api = api();
+    let h = Host::new(&api, ModelKind::RollingBearing, "silenced");
+    let cats = [c"logStatusError".as_ptr()];
+    assert_eq!(
+        unsafe { (api.fmi2SetDebugLogging)(h.c, fmi2False, 1, cats.as_ptr()) },
+        fmi2Status::fmi2OK
+    );
+    h.clear_log();
+    // fmi2DoStep before initialization: an illegal call sequence, fmi2Error.
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2Error);
+    assert!(h.messages().is_empty(), "{:?}", h.messages());
+    // No categories: all of them are on again.
+    assert_eq!(
+        unsafe { (api.fmi2SetDebugLogging)(h.c, fmi2False, 0, null()) },
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(h.step(0.0, H), fmi2Status::fmi2Error);
+    assert!(h.last_message().contains("illegal call sequence"));
+}

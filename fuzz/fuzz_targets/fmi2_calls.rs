@@ -38,14 +38,13 @@ const MIN_SOLVER_MAX_STEP_S: f64 = 1e-7;
 /// host's side, kept by the harness from its own fmi2Instantiate/fmi2SetDebugLogging calls.
 #[derive(Clone, Copy)]
 struct Filter {
-    debug: bool,
+    /// Status categories (warning, error, fatal at 1..=3) not switched off by the host.
     enabled: [bool; 4],
 }
 
 impl Filter {
-    fn new(logging_on: bool) -> Filter {
+    fn new() -> Filter {
         Filter {
-            debug: logging_on,
             enabled: [true; 4],
         }
     }
@@ -58,7 +57,7 @@ impl Filter {
             fmi2Status::fmi2Error => 2,
             fmi2Status::fmi2Fatal => 3,
         };
-        !self.debug || self.enabled[category]
+        self.enabled[category]
     }
 }
 
@@ -438,12 +437,8 @@ fn run(h: &mut Harness, op: Op) {
                 if st == fmi2Status::fmi2OK {
                     let f = &mut h.slots[i].as_mut().expect("live").filter;
                     if categories.is_empty() {
-                        *f = Filter {
-                            debug: on,
-                            enabled: [true; 4],
-                        };
+                        *f = Filter::new();
                     } else {
-                        f.debug |= on;
                         for &k in &categories {
                             f.enabled[k as usize] = on;
                         }
@@ -577,7 +572,7 @@ fn instantiate(h: &mut Harness, kind: u8, name: u8, fmu_type: u8, flags: u8) {
     h.slots[slot] = Some(Inst {
         c,
         kind: model.expect("valid"),
-        filter: Filter::new(logging_on),
+        filter: Filter::new(),
     });
 }
 

@@ -110,6 +110,44 @@ impl BallSet {
         (q.cos[j % 4], q.sin[j % 4], q.depth[j % 4])
     }
 
+    /// Checks a ball set restored from bytes: `n` balls with finite offsets, the quads holding
+    /// their sines and cosines (and never-touching padding), depths only where a ball is over
+    /// the spall, none deeper than it. The reason when not.
+    pub fn check_restored(&self, n: usize, spall: Option<&Spall>) -> Result<(), String> {
+        if self.offset.len() != n || self.quads.len() != n.div_ceil(4) || self.windowed.len() > n {
+            return Err(format!(
+                "the ball set has {} offsets and {} quads, for {n} balls",
+                self.offset.len(),
+                self.quads.len()
+            ));
+        }
+        let deepest = spall.map_or(0.0, |s| s.depth_inner_m.max(s.depth_outer_m));
+        for j in 0..4 * self.quads.len() {
+            let (c, s, depth) = self.ball(j);
+            let ok = if j < n {
+                let (sin, cos) = self.offset[j].sin_cos();
+                let windowed = self.windowed.iter().any(|w| w.0 == j);
+                self.offset[j].is_finite()
+                    && c == cos
+                    && s == sin
+                    && if windowed {
+                        (0.0..=deepest).contains(&depth)
+                    } else {
+                        depth == 0.0
+                    }
+            } else {
+                c == 0.0 && s == 0.0 && depth == NEVER_TOUCHES
+            };
+            if !ok {
+                return Err(format!("ball {} of the ball set is inconsistent", j + 1));
+            }
+        }
+        if spall.is_none() && !self.windowed.is_empty() {
+            return Err("the ball set has balls over a spall the bearing does not have".into());
+        }
+        Ok(())
+    }
+
     /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
     /// (the segment's midpoint: never ambiguous at an edge).
     pub fn classify(&mut self, spall: Option<&Spall>, kin: &Kinematics, t_probe: f64) {

@@ -93,6 +93,33 @@ impl Kinematics {
         self.spin_speed = self.spin_ratio * shaft_speed;
     }
 
+    /// Checks kinematics restored from bytes against the geometry and the shaft speed in
+    /// force: the ratios and speeds as `new` and `rebase` make them, the fractions in [0, 2π).
+    pub fn check_restored(
+        &self,
+        geometry: &BearingGeometry,
+        shaft_speed: f64,
+    ) -> Result<(), String> {
+        let (cage_ratio, spin_ratio) = (geometry.cage_ratio(), geometry.spin_ratio());
+        if self.cage_ratio != cage_ratio
+            || self.spin_ratio != spin_ratio
+            || self.shaft_speed != shaft_speed
+            || self.cage_speed != cage_ratio * shaft_speed
+            || self.spin_speed != spin_ratio * shaft_speed
+        {
+            return Err("the kinematics' speeds differ from the geometry and shaft.speed".into());
+        }
+        let in_turn = |a: &Angle| (0.0..TAU).contains(&a.frac);
+        if !(self.t_ref.is_finite()
+            && in_turn(&self.shaft)
+            && in_turn(&self.cage)
+            && in_turn(&self.spin))
+        {
+            return Err("the kinematics' reference time or angles are invalid".into());
+        }
+        Ok(())
+    }
+
     /// Cage angle at t wrapped to [0, 2π) (an output at every communication point).
     pub fn cage_wrapped(&self, t: f64) -> f64 {
         wrap_turns(self.cage_at(t))

@@ -94,4 +94,39 @@ impl SlipJitter {
     pub fn jitter(&self) -> &[f64] {
         &self.jitter
     }
+
+    /// Checks slip restored from bytes: the amplitude of the parameters, one jitter and one
+    /// redraw time per ball, each jitter within ±amplitude/2 and in the ball's offset, no redraw
+    /// before `not_before` (none at all without slip). The reason when not.
+    pub fn check_restored(
+        &self,
+        amplitude_rad: f64,
+        balls: &BallSet,
+        not_before: f64,
+    ) -> Result<(), String> {
+        let n = balls.len();
+        if self.amplitude_rad != amplitude_rad
+            || self.jitter.len() != n
+            || self.next_redraw.len() != n
+            || !self.redraw_angle.is_finite()
+        {
+            return Err("the slip state differs from the parameters or the ball count".into());
+        }
+        for j in 0..n {
+            let e = self.jitter[j];
+            let offset = TAU * j as f64 / n as f64 + e;
+            let t = self.next_redraw[j];
+            let ok = e.abs() <= 0.5 * amplitude_rad
+                && balls.offset[j] == offset
+                && if self.enabled() {
+                    t >= not_before
+                } else {
+                    t == f64::INFINITY
+                };
+            if !ok {
+                return Err(format!("the slip of ball {} is inconsistent", j + 1));
+            }
+        }
+        Ok(())
+    }
 }

@@ -200,8 +200,13 @@ impl Instance {
         let mut outputs = self.values.outputs;
         // All of `groups`, not only the stale ones: a simulation built just now by
         // ensure_simulation makes every group stale.
-        self.ensure_simulation()?
-            .update_outputs(&inputs, groups, &mut outputs);
+        let sim = self.ensure_simulation()?;
+        if groups.intersects(OutputGroups::CONTACT) {
+            sim.check_feedthrough(&inputs).map_err(|e| {
+                Fail::Reject(format!("the contact outputs cannot be evaluated: {e}"))
+            })?;
+        }
+        sim.update_outputs(&inputs, groups, &mut outputs);
         self.values.outputs = outputs;
         self.fresh_outputs = self.fresh_outputs.union(groups);
         Ok(())
@@ -440,6 +445,8 @@ impl Instance {
         let Some(sim) = self.simulation.as_ref() else {
             return reject("no simulation");
         };
+        sim.check_feedthrough(&inputs)
+            .map_err(|e| Fail::Reject(format!("the derivatives cannot be evaluated: {e}")))?;
         let stiffness = sim.journal_stiffness(&inputs);
         for (slot, u) in dv_unknown.iter_mut().zip(&unknown_vars) {
             let mut sum = 0.0;

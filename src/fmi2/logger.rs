@@ -86,7 +86,7 @@ pub struct Logger {
     instance_name: CString,
     /// Debug logging switched on (fmi2Instantiate's loggingOn, fmi2SetDebugLogging).
     debug: bool,
-    /// Per category (indices into [`CATEGORIES`]): enabled while debug logging is on.
+    /// Per category (indices into [`CATEGORIES`]): not switched off by fmi2SetDebugLogging.
     enabled: [bool; CATEGORIES.len()],
 }
 
@@ -108,6 +108,10 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging: `categories` empty means all of them; an unknown name is an error.
+    /// With categories, `on` switches exactly those on or off (FMI 2.0 §2.1.5: "otherwise it is
+    /// disabled"), whether or not debug logging was on: `(false, ["logStatusError"])` silences
+    /// the error messages. Without categories, `on` switches debug logging as a whole and
+    /// re-enables every category.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
@@ -136,16 +140,16 @@ impl Logger {
         Ok(())
     }
 
-    /// Whether a message of this status reaches the host. Warnings, errors and fatal errors always
-    /// do unless debug logging is on with their category switched off; informational messages only
-    /// with debug logging on.
+    /// Whether a message of this status reaches the host. Warnings, errors and fatal errors do
+    /// unless their category was switched off; informational messages only with debug logging
+    /// on and their category not switched off.
     pub fn wants(&self, status: fmi2Status) -> bool {
         let cat = category_of(status);
         let i = CATEGORIES.iter().position(|c| *c == cat).unwrap_or(0);
         if cat == LOG_EVENTS {
             self.debug && self.enabled[i]
         } else {
-            !self.debug || self.enabled[i]
+            self.enabled[i]
         }
     }
 
@@ -208,5 +212,24 @@ mod tests {
         l.set_debug_logging(false, &["logEvents"]).unwrap();
         assert!(!l.wants(fmi2Status::fmi2OK));
         assert!(l.wants(fmi2Status::fmi2Error));
+    }
+
+    #[test]
+    fn a_category_switched_off_with_logging_off_is_silenced() {
+        // fmi2SetDebugLogging(c, fmi2False, 1, {"logStatusError"}) returned OK, but errors were
+        // still logged: with debug logging off every status category counted as on.
+        let mut l = Logger::new(None, std::ptr::null_mut(), "x", false);
+        l.set_debug_logging(false, &["logStatusError"]).unwrap();
+        assert!(!l.wants(fmi2Status::fmi2Error));
+        assert!(l.wants(fmi2Status::fmi2Warning), "only that category");
+        assert!(l.wants(fmi2Status::fmi2Fatal), "only that category");
+        l.set_debug_logging(true, &["logStatusError"]).unwrap();
+        assert!(l.wants(fmi2Status::fmi2Error), "switched on again");
+        l.set_debug_logging(false, &["logStatusError"]).unwrap();
+        l.set_debug_logging(false, &[]).unwrap();
+        assert!(
+            l.wants(fmi2Status::fmi2Error),
+            "no categories: all of them again"
+        );
     }
 }

@@ -19,6 +19,7 @@
 //! | 32..   | payload: postcard encoding of the package version and the [`Snapshot`] |
 
 use super::machine::{Function, ModelState};
+use crate::model::variables::{self, Access, Causality};
 use crate::model::{ModelKind, Simulation, Values};
 use serde::{Deserialize, Serialize};
 
@@ -170,7 +171,69 @@ pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
             return Err("serialized FMU state holds a simulation of another model".to_string());
         }
     }
+    check_invariants(kind, &payload.snapshot)
+        .map_err(|e| format!("serialized FMU state is inconsistent: {e}"))?;
     Ok(payload.snapshot)
+}
+
+/// What every snapshot an instance can take satisfies, checked on a decoded one: the checksum
+/// only says the bytes are the ones written, and a host can re-seal forged ones (one made
+/// fmi2GetReal panic, one made fmi2DoStep loop). Values as fmi2SetReal/fmi2SetInteger accept
+/// them, an experiment as fmi2SetupExperiment does, a simulation wherever the machine state
+/// needs one, and the simulation consistent with its parameters (see
+/// `Simulation::check_restored`; a state taken in the Error state may hold the non-finite
+/// numbers that made the step fail).
+fn check_invariants(kind: ModelKind, snapshot: &Snapshot) -> Result<(), String> {
+    for var in variables::model_variables(kind) {
+        if !matches!(var.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        match var.access {
+            Access::Real { get, .. } => {
+                let x = get(&snapshot.values);
+                if !x.is_finite() {
+                    return Err(format!("{} = {x} is not finite", var.name));
+                }
+            }
+            Access::Integer { get, .. } => {
+                let x = get(&snapshot.values);
+                if let Some(e) = var.enum_type {
+                    if !e.items.iter().any(|item| item.0 == x) {
+                        return Err(format!("{} = {x} is not a {} value", var.name, e.name));
+                    }
+                }
+            }
+        }
+    }
+    let ex = &snapshot.experiment;
+    let tolerance_ok = ex.tolerance.is_none_or(|t| t > 0.0 && t < 1.0);
+    let stop_ok = ex.stop_time.is_none_or(|t| t >= ex.start_time);
+    if !(tolerance_ok && ex.start_time.is_finite() && stop_ok) {
+        return Err(format!("the experiment {ex:?} is invalid"));
+    }
+    let needs_simulation = matches!(
+        snapshot.machine,
+        ModelState::StepComplete
+            | ModelState::StepFailed
+            | ModelState::StepCanceled
+            | ModelState::Terminated
+    );
+    match &snapshot.simulation {
+        None if needs_simulation => Err(format!(
+            "the machine state {:?} needs a simulation and there is none",
+            snapshot.machine
+        )),
+        None => Ok(()),
+        Some(_) if snapshot.machine == ModelState::Instantiated => {
+            Err("an instantiated instance holds no simulation".into())
+        }
+        Some(sim) => sim.check_restored(
+            &snapshot.values.params,
+            ex.tolerance,
+            ex.start_time,
+            snapshot.machine != ModelState::Error,
+        ),
+    }
 }
 
 #[cfg(test)]

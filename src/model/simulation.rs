@@ -114,6 +114,11 @@ const REBASE_TURNS: f64 = 64.0;
 /// at 1e10 s the integrator fails. Any finite start time is fine.
 pub const MAX_RUN_S: f64 = 1e7;
 
+/// Absolute tolerances per component (MODEL.md §7): 1e-6 m and 1e-2 m/s times rtol.
+fn abs_tolerances(rtol: f64) -> (f64, f64) {
+    (1e-6 * rtol, 1e-2 * rtol)
+}
+
 impl Simulation {
     /// Validates the parameters, computes K and starts at rest in static equilibrium at `start_time`.
     pub fn new(
@@ -154,8 +159,7 @@ impl Simulation {
         let n = cfg.geometry.n_balls;
         let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
-        // Absolute tolerances per component (MODEL.md §7): 1e-6 m and 1e-2 m/s times rtol.
-        let (atol_x, atol_v) = (1e-6 * rtol, 1e-2 * rtol);
+        let (atol_x, atol_v) = abs_tolerances(rtol);
         let placeholder = Integrator::Element(Dopri5::new(
             local_start,
             [0.0; ELEMENT_STATES],
@@ -234,6 +238,109 @@ impl Simulation {
         sim.check_deflection()?;
         sim.noise.draw();
         Ok(sim)
+    }
+
+    /// Checks a simulation restored from bytes (a deserialized FMU state, which a host may have
+    /// forged and re-sealed): what `new` derives from the parameters (`params`, `tolerance`,
+    /// started at `start_time`) must be what it holds, the sizes must agree with the ball count,
+    /// and with `usable` (a state that may be stepped on, i.e. not one taken in the Error
+    /// state) every time, angle and state must be finite and in order: the integrator's last
+    /// step around the communication time, no pending event before the integrator. A forged
+    /// state once made fmi2GetReal panic (a ball count off by one) and fmi2DoStep loop.
+    pub fn check_restored(
+        &self,
+        params: &Params,
+        tolerance: Option<f64>,
+        start_time: f64,
+        usable: bool,
+    ) -> Result<(), String> {
+        let cfg = Config::new(self.kind, params, &self.inputs, tolerance)
+            .map_err(|e| format!("its parameters or inputs are invalid: {e}"))?;
+        let n = cfg.geometry.n_balls;
+        let derived = self.geometry == cfg.geometry
+            && self.structure == cfg.structure
+            && self.limits == cfg.limits
+            && self.defect_per_hz == cfg.geometry.defect_frequencies(1.0)
+            && self.noise.rms == cfg.noise_rms
+            && self.epoch == start_time;
+        if !derived {
+            return Err(
+                "the simulation's bearing, structure, limits or start differ from its parameters"
+                    .into(),
+            );
+        }
+        self.balls
+            .check_restored(n, self.structure.spall.as_ref())?;
+        self.kin
+            .check_restored(&cfg.geometry, self.inputs.shaft_speed_rad_s)?;
+        let (atol_x, atol_v) = abs_tolerances(cfg.rel_tol);
+        let t_int = match &self.integrator {
+            Integrator::Rig(s) if self.kind == ModelKind::RollingBearing => {
+                let mut atol = [atol_v; RIG_STATES];
+                atol[..6].fill(atol_x);
+                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.time()
+            }
+            Integrator::Element(s) if self.kind == ModelKind::BearingElement => {
+                let mut atol = [atol_v; ELEMENT_STATES];
+                atol[..4].fill(atol_x);
+                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.time()
+            }
+            _ => return Err("the integrator is of the other model".into()),
+        };
+        let d = &self.drive;
+        let u = &self.inputs;
+        if (
+            d.load_x,
+            d.load_y,
+            d.journal_x,
+            d.journal_y,
+            d.journal_vx,
+            d.journal_vy,
+        ) != (
+            u.load_x_n,
+            u.load_y_n,
+            u.journal_x_m,
+            u.journal_y_m,
+            u.journal_vx_m_s,
+            u.journal_vy_m_s,
+        ) || !d.journal_t.is_finite()
+        {
+            return Err("the drive differs from the inputs in force".into());
+        }
+        if !usable {
+            return self.slip.check_restored(
+                cfg.slip_amplitude_rad,
+                &self.balls,
+                f64::NEG_INFINITY,
+            );
+        }
+        self.slip
+            .check_restored(cfg.slip_amplitude_rad, &self.balls, t_int)?;
+        let now = self.now();
+        let (t_prev, t_int) = match &self.integrator {
+            Integrator::Rig(s) => (s.last_step_start(), s.time()),
+            Integrator::Element(s) => (s.last_step_start(), s.time()),
+        };
+        let ordered = self.time.is_finite()
+            && (0.0..=MAX_RUN_S).contains(&now)
+            && t_prev <= now
+            && now <= t_int
+            && self.kin.t_ref <= t_int
+            && d.journal_t <= t_int
+            && self.next_edge >= t_int
+            && self.next_rebase >= t_int
+            && self.noise.ax.is_finite()
+            && self.noise.ay.is_finite();
+        if !ordered {
+            return Err(format!(
+                "the simulation's times are out of order or not finite (communication time {}, \
+                 integrator at {t_int} after its start)",
+                self.time
+            ));
+        }
+        Ok(())
     }
 
     /// Where the integrator has the housing (outer race) now: no interpolation, the validity
@@ -688,6 +795,125 @@ mod tests {
             out.push(format!("{:?}", sim.outputs(&inputs)));
         }
         (out, sim.solver_stats())
+    }
+
+    /// A snapshot of a running OR3 model with slip, as fmi2GetFMUstate takes it.
+    fn running_snapshot() -> crate::fmi2::state::Snapshot {
+        let mut params = Params::default();
+        cases::case("OR3").unwrap().apply(&mut params);
+        let inputs = Inputs::default();
+        let mut sim =
+            Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
+        for _ in 0..200 {
+            sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+        }
+        crate::fmi2::state::Snapshot {
+            machine: crate::fmi2::machine::ModelState::StepComplete,
+            values: crate::model::Values {
+                params,
+                inputs,
+                outputs: Default::default(),
+            },
+            experiment: Default::default(),
+            simulation: Some(sim),
+        }
+    }
+
+    /// Serializes `snapshot` (a valid checksum over whatever it holds) and reads it back.
+    fn reread(snapshot: &crate::fmi2::state::Snapshot) -> Result<(), String> {
+        use crate::fmi2::state;
+        let bytes = state::serialize(ModelKind::RollingBearing, snapshot)?;
+        state::deserialize(ModelKind::RollingBearing, &bytes).map(|_| ())
+    }
+
+    #[test]
+    fn forged_states_with_a_valid_checksum_are_refused() {
+        type Forgery = (&'static str, fn(&mut Simulation));
+        let forgeries: [Forgery; 16] = [
+            ("a ball too few", |s| {
+                s.balls.offset.pop();
+            }),
+            ("a jitter too many", |s| {
+                let n = s.balls.len();
+                s.slip = SlipJitter::new(0.01, 0, 1.0, n + 1);
+            }),
+            ("a ball's sine", |s| s.balls.set_offset(0, 0.5)),
+            ("a negative step size", |s| match &mut s.integrator {
+                Integrator::Rig(d) => {
+                    let mut v = serde_json::to_value(&*d).unwrap();
+                    v["h"] = serde_json::json!(-1.0);
+                    *d = serde_json::from_value(v).unwrap();
+                }
+                Integrator::Element(_) => unreachable!(),
+            }),
+            ("a NaN communication time", |s| s.time = f64::NAN),
+            ("a communication time after the integrator", |s| {
+                s.time += 1.0
+            }),
+            ("another start", |s| s.epoch = 5.0),
+            ("a spall edge in the past", |s| s.next_edge = -1.0),
+            ("a rebase in the past", |s| s.next_rebase = -1.0),
+            ("NaN redraw times", |s| {
+                let mut k = s.kin;
+                k.t_ref = f64::NAN;
+                s.slip.schedule_all(&k, 0.0);
+            }),
+            ("a doubled cage speed", |s| s.kin.cage_speed *= 2.0),
+            ("a cage angle beyond a turn", |s| s.kin.cage.frac = 7.0),
+            ("a stiffer contact", |s| s.structure.law.stiffness *= 2.0),
+            ("another drive", |s| s.drive.load_y = 1e4),
+            ("infinite noise", |s| s.noise.ax = f64::INFINITY),
+            ("a NaN ball offset", |s| s.balls.offset[0] = f64::NAN),
+        ];
+        let genuine = running_snapshot();
+        assert_eq!(reread(&genuine), Ok(()), "the genuine state");
+        for (what, forge) in forgeries {
+            let mut snapshot = genuine.clone();
+            forge(snapshot.simulation.as_mut().unwrap());
+            match reread(&snapshot) {
+                Err(e) => assert!(e.contains("inconsistent"), "{what}: {e}"),
+                Ok(()) => panic!("{what}: accepted"),
+            }
+        }
+    }
+
+    #[test]
+    fn a_state_taken_in_the_error_state_may_hold_what_made_the_step_fail() {
+        // A step that failed (a non-finite state) leaves the instance in the Error state with
+        // that simulation, and fmi2GetFMUstate may be called there: such a state is genuine.
+        let mut snapshot = running_snapshot();
+        snapshot.machine = crate::fmi2::machine::ModelState::Error;
+        snapshot.simulation.as_mut().unwrap().noise.ax = f64::NAN;
+        assert_eq!(reread(&snapshot), Ok(()));
+        // Its structure is still checked.
+        snapshot.simulation.as_mut().unwrap().balls.offset.pop();
+        assert!(reread(&snapshot).is_err());
+    }
+
+    #[test]
+    fn a_step_cap_beyond_any_step_the_error_control_takes_is_no_cap() {
+        // solver.max_step >= 1.7e10 s failed the first step with "step size underflow" (the
+        // underflow test scaled with the cap). A cap above the model's steps (≈ 1e-5 s) caps
+        // nothing: 1e12 s and f64::MAX give the bits of 1 ms, also over a one-second step.
+        let run = |max_step: f64| {
+            let mut params = Params::default();
+            cases::case("OR3").unwrap().apply(&mut params);
+            params.max_step_s = max_step;
+            let inputs = Inputs::default();
+            let mut sim =
+                Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
+            let mut out = Vec::new();
+            for _ in 0..100 {
+                sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+                out.push(sim.outputs(&inputs).sensor_ay.to_bits());
+            }
+            sim.do_step(&inputs, 1.0).unwrap();
+            out.push(sim.outputs(&inputs).sensor_ay.to_bits());
+            out
+        };
+        let reference = run(1e-3);
+        assert_eq!(run(1e12), reference);
+        assert_eq!(run(f64::MAX), reference);
     }
 
     #[test]

@@ -292,6 +292,51 @@ impl<const N: usize> Dopri5<N> {
         self.t
     }
 
+    /// Checks an integrator restored from bytes: the settings must be those given, and with
+    /// `usable` (a state it can step on from) every number finite, the last step ordered and the
+    /// step size non-negative. The reason when not.
+    pub fn check_restored(
+        &self,
+        rel_tol: f64,
+        abs_tol: &[f64; N],
+        max_step: f64,
+        usable: bool,
+    ) -> Result<(), String> {
+        if self.rel_tol != rel_tol || self.abs_tol != *abs_tol || self.max_step != max_step {
+            return Err(
+                "the integrator's tolerances or step cap differ from the parameters".into(),
+            );
+        }
+        if !usable {
+            return Ok(());
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(self.t.is_finite() && self.t_prev.is_finite() && self.t_prev <= self.t) {
+            return Err(format!(
+                "the integrator's last step [{}, {}] is not an ordered finite interval",
+                self.t_prev, self.t
+            ));
+        }
+        if !(self.h.is_finite() && self.h >= 0.0) {
+            return Err(format!("the integrator's step size {} is invalid", self.h));
+        }
+        if !(self.err_prev.is_finite() && self.err_prev >= ERR_PREV_FLOOR) {
+            return Err(format!(
+                "the integrator's previous error {} is invalid",
+                self.err_prev
+            ));
+        }
+        if !(finite(&self.y) && finite(&self.k1) && self.dense.iter().all(|r| finite(r))) {
+            return Err("the integrator's state is not finite".into());
+        }
+        Ok(())
+    }
+
+    /// Where the last accepted step began (its dense output covers [this, time()]).
+    pub fn last_step_start(&self) -> f64 {
+        self.t_prev
+    }
+
     pub fn state(&self) -> &[f64; N] {
         &self.y
     }
