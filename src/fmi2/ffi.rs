@@ -16,25 +16,16 @@
 use super::instance::{Fail, Instance, Outcome};
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
+use super::registry;
 use super::state::Snapshot;
 use super::types::*;
 use crate::model::ModelKind;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
-use std::sync::Mutex;
-
-/// Addresses of the live instances.
-static INSTANCES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
-
-fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
-    INSTANCES
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
-}
 
 fn is_live(c: fmi2Component) -> bool {
-    !c.is_null() && registry().contains(&(c as usize))
+    !c.is_null() && registry::contains(c as usize)
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
@@ -130,8 +121,14 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 }
 
 unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fail> {
-    if p.is_null() || !p.is_aligned() {
+    if p.is_null() {
         return Err(null(what));
+    }
+    if !p.is_aligned() {
+        return Err(Fail::Reject(format!(
+            "{what} ({p:p}) is misaligned: it must be aligned to {} bytes",
+            align_of::<T>()
+        )));
     }
     // SAFETY: non-null and aligned; the host passes a pointer to writable storage.
     Ok(unsafe { &mut *p })
@@ -288,26 +285,19 @@ unsafe fn instantiate(
         kind.guid()
     ));
     let p = Box::into_raw(Box::new(inst));
-    registry().push(p as usize);
+    registry::insert(p as usize);
     p.cast()
 }
 
 /// Frees the instance and every FMU state it still owns.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if !is_live(c) {
+    // Taken out of the registry first, and only once: a second free of the same pointer (or
+    // one from another thread at the same time) finds it gone and does nothing.
+    if c.is_null() || !registry::remove(c as usize) {
         return;
     }
     let _ = catch_unwind(|| {
-        {
-            let mut live = registry();
-            live.retain(|&p| p != c as usize);
-            if live.is_empty() {
-                // Give the allocation back: a host may dlclose the library after its last
-                // instance, and nothing would ever free what only this static pointed to.
-                *live = Vec::new();
-            }
-        }
         // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
         let inst = unsafe { Box::from_raw(c.cast::<Instance>()) };
         for &s in &inst.fmu_states {

@@ -6,6 +6,7 @@
 //! - [`instance`]: one instance: experiment, get/set through the variable table, stepping.
 //! - [`state`]: FMU state snapshots and their checked byte format.
 //! - [`logger`]: messages to the host, escaped and bounded.
+//! - [`registry`]: the live instances (O(1) lookup, safe across fork).
 //! - [`model_description`]: the modelDescription.xml, derived from the variable table.
 //! - [`documentation`]: the FMU's documentation/index.html, from the same table.
 
@@ -15,6 +16,7 @@ pub mod instance;
 pub mod logger;
 pub mod machine;
 pub mod model_description;
+pub mod registry;
 pub mod state;
 pub mod types;
 
