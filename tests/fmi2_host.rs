@@ -704,33 +704,28 @@ fn a_journal_crushed_into_the_housing_is_refused_at_initialization() {
 }
 
 #[test]
-fn a_run_far_out_in_time_fails_its_step_promptly_instead_of_running_forever() {
+fn a_run_far_out_in_time_runs_on_the_clock_of_its_start() {
     // fuzz/fmi2_calls (a timeout): shaft.speed = -5.5e303 rad/s put the spall edges and slip
-    // redraws closer than time resolves, and fmi2DoStep never returned. Such a speed is now
-    // refused by the validity limit; time itself stops resolving the model far out (at
-    // t = 1e12 s a double resolves 0.12 ms, more than the step cap and a spall passage), and
-    // there the step must fail at once (the integrator's underflow check catches it first; the
-    // event guard of Simulation::do_step stands behind it).
+    // redraws closer than time resolves, and fmi2DoStep never returned; such a speed is now
+    // refused by the validity limit, and the event guard of Simulation::do_step stands behind
+    // it. Far out in time the model no longer runs out of resolution: it counts its clock from
+    // the start time, so at t = 1e12 s (where a double resolves 0.12 ms, more than the step cap
+    // and a spall passage) a faulted model steps as at t = 0. Only a step the host's own clock
+    // cannot resolve is refused.
     let api = api();
     let h = Host::new(&api, ModelKind::RollingBearing, "far-out");
     assert_eq!(h.set_integer(&["fault.location"], &[1]), fmi2Status::fmi2OK);
     let t0 = 1e12;
     h.initialize_at(t0, None);
     let start = std::time::Instant::now();
-    let mut status = fmi2Status::fmi2OK;
     let mut t = t0;
     for _ in 0..100 {
-        status = h.step(t, 1e-2);
-        if status != fmi2Status::fmi2OK {
-            break;
-        }
+        assert_eq!(h.step(t, 1e-2), fmi2Status::fmi2OK, "{:?}", h.messages());
         t += 1e-2;
     }
-    assert_eq!(status, fmi2Status::fmi2Error, "{:?}", h.messages());
     assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
+    assert!(h.get_real(&["sensor.ay"])[0].is_finite());
+    assert_eq!(h.step(t, 1e-5), fmi2Status::fmi2Error);
     let msg = h.last_message();
-    assert!(
-        msg.contains("underflow") || msg.contains("beyond what the model resolves"),
-        "{msg}"
-    );
+    assert!(msg.contains("below the time resolution"), "{msg}");
 }

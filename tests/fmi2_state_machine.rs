@@ -308,9 +308,11 @@ fn cases() -> Vec<Case> {
         Case {
             name: "fmi2GetDirectionalDerivative",
             allowed: &[M, C, T, E],
-            // after a failed initialization there is no simulation to differentiate
+            // after a failed initialization there is no simulation to differentiate; after a
+            // failed step the housing is 0.26 mm from the journal, beyond the validity of the
+            // contact model, and the journal force is not evaluated there
             outcome: |s| {
-                if s == E {
+                if s == E || s == S::StepFailed {
                     Allowed::Unsupported
                 } else {
                     Allowed::Ok
