@@ -64,13 +64,16 @@ fn calls_and_frees_cost_the_same_with_thirty_thousand_live_instances_as_with_ten
     let few: Vec<_> = (0..10).map(|_| instantiate()).collect();
     let per_call_few = seconds_per_call(few[5]);
     let per_free_few = seconds_per_free((0..1000).map(|_| instantiate()).collect());
-    let many: Vec<_> = (0..30_000).map(|_| instantiate()).collect();
-    let per_call_many = seconds_per_call(many[15_000]);
+    // BEARING_MANY_INSTANCES=100000 measures the figure.
+    let n = std::env::var("BEARING_MANY_INSTANCES").map_or(30_000, |v| v.parse().unwrap());
+    let many: Vec<_> = (0..n).map(|_| instantiate()).collect();
+    let per_call_many = seconds_per_call(many[n / 2]);
     let per_free_many = seconds_per_free(many);
     eprintln!(
-        "per call: {:.3} µs with 10, {:.3} µs with 30010 live; per free: {:.3} µs of 1000, {:.3} µs of 30000",
+        "per call: {:.3} µs with 10, {:.3} µs with {} live; per free: {:.3} µs of 1000, {:.3} µs of {n}",
         per_call_few * 1e6,
         per_call_many * 1e6,
+        n + 10,
         per_free_few * 1e6,
         per_free_many * 1e6
     );
