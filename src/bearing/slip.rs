@@ -4,6 +4,7 @@
 //! inside the right-hand side.
 
 use super::contact::BallSet;
+use super::geometry::reduce_angle;
 use super::kinematics::{Kinematics, next_crossing};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -18,7 +19,7 @@ const ON_LINE_RAD: f64 = 1e-9;
 pub struct SlipJitter {
     amplitude_rad: f64,
     rng: ChaCha8Rng,
-    /// ψ_W + π.
+    /// ψ_W + π (ψ_W reduced to one turn: load.angle may be any finite angle).
     redraw_angle: f64,
     /// ε_j.
     jitter: Vec<f64>,
@@ -31,7 +32,7 @@ impl SlipJitter {
         SlipJitter {
             amplitude_rad,
             rng: ChaCha8Rng::seed_from_u64(seed as i64 as u64),
-            redraw_angle: load_zone_centre + PI,
+            redraw_angle: reduce_angle(load_zone_centre) + PI,
             jitter: vec![0.0; n_balls],
             next_redraw: vec![f64::INFINITY; n_balls],
         }
@@ -92,5 +93,40 @@ impl SlipJitter {
 
     pub fn jitter(&self) -> &[f64] {
         &self.jitter
+    }
+
+    /// Checks slip restored from bytes: the amplitude of the parameters, one jitter and one
+    /// redraw time per ball, each jitter within ±amplitude/2 and in the ball's offset, no redraw
+    /// before `not_before` (none at all without slip). The reason when not.
+    pub fn check_restored(
+        &self,
+        amplitude_rad: f64,
+        balls: &BallSet,
+        not_before: f64,
+    ) -> Result<(), String> {
+        let n = balls.len();
+        if self.amplitude_rad != amplitude_rad
+            || self.jitter.len() != n
+            || self.next_redraw.len() != n
+            || !self.redraw_angle.is_finite()
+        {
+            return Err("the slip state differs from the parameters or the ball count".into());
+        }
+        for j in 0..n {
+            let e = self.jitter[j];
+            let offset = TAU * j as f64 / n as f64 + e;
+            let t = self.next_redraw[j];
+            let ok = e.abs() <= 0.5 * amplitude_rad
+                && balls.offset[j] == offset
+                && if self.enabled() {
+                    t >= not_before
+                } else {
+                    t == f64::INFINITY
+                };
+            if !ok {
+                return Err(format!("the slip of ball {} is inconsistent", j + 1));
+            }
+        }
+        Ok(())
     }
 }

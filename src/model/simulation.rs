@@ -83,8 +83,13 @@ pub struct Simulation {
     slip: SlipJitter,
     drive: Drive,
     integrator: Integrator,
-    /// Communication time (the integrator may be up to one step ahead of it).
+    /// Communication time, the host's (the integrator may be up to one step ahead of it).
     time: f64,
+    /// The start time: every time inside (integrator, angles, events, journal motion) is
+    /// counted from it, so a run started at t = 1e6 s computes with the resolution of t = 0
+    /// (ulp(1e6 s) = 1.2e-10 s is 7e-9 rad of cage angle; a model that counted from zero lost
+    /// its spall edges from t ≈ 4096 s). See [`MAX_RUN_S`].
+    epoch: f64,
     /// The inputs in force since the kinematics were last re-referenced.
     inputs: Inputs,
     next_edge: f64,
@@ -101,6 +106,19 @@ const EVENT_LIMIT_FLOOR: u64 = 100_000;
 /// Rebase the angle reference every this many shaft turns (keeps θ(t_ref) + ω·Δt precise).
 const REBASE_TURNS: f64 = 64.0;
 
+/// The longest run (s after its start time, ≈ 116 days): a step that would end later is
+/// refused. The model's clock counts from the start time, and 1e7 s into a run its resolution
+/// is 1.9e-9 s (0.2 µrad of a 100 Hz cage); there every case's signal statistics (RMS and
+/// kurtosis of sensor.ay, the defect line) are still those of the run's first second to 1e-3
+/// (tests/long_runs.rs; at 1e6 s to 1e-5), while at 1e9 s the defect lines are off by 30 % and
+/// at 1e10 s the integrator fails. Any finite start time is fine.
+pub const MAX_RUN_S: f64 = 1e7;
+
+/// Absolute tolerances per component (docs/model.md §7): 1e-6 m and 1e-2 m/s times rtol.
+fn abs_tolerances(rtol: f64) -> (f64, f64) {
+    (1e-6 * rtol, 1e-2 * rtol)
+}
+
 impl Simulation {
     /// Validates the parameters, computes K and starts at rest in static equilibrium at `start_time`.
     pub fn new(
@@ -110,19 +128,40 @@ impl Simulation {
         start_time: f64,
         tolerance: Option<f64>,
     ) -> Result<Simulation, ModelError> {
+        Self::with_epoch(kind, params, inputs, start_time, start_time, tolerance)
+    }
+
+    /// As [`Simulation::new`], with the model's clock counting from `epoch` ≤ `start_time`
+    /// instead of from the start: the state of a run from `epoch` that has reached
+    /// `start_time`, as far as the arithmetic of time and angles goes (tests start at hour ten
+    /// of a run without simulating ten hours).
+    #[doc(hidden)]
+    pub fn with_epoch(
+        kind: ModelKind,
+        params: &Params,
+        inputs: &Inputs,
+        start_time: f64,
+        epoch: f64,
+        tolerance: Option<f64>,
+    ) -> Result<Simulation, ModelError> {
         if !start_time.is_finite() {
             return Err(ModelError(format!(
                 "start time {start_time} is invalid: must be finite"
             )));
         }
+        let local_start = start_time - epoch;
+        if !(epoch.is_finite() && (0.0..=MAX_RUN_S).contains(&local_start)) {
+            return Err(ModelError(format!(
+                "epoch {epoch} is invalid for start time {start_time}: must be at most {MAX_RUN_S:e} s before it"
+            )));
+        }
         let cfg = Config::new(kind, params, inputs, tolerance)?;
         let n = cfg.geometry.n_balls;
-        let kin = Kinematics::new(&cfg.geometry, start_time, inputs.shaft_speed_rad_s);
+        let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
-        // Absolute tolerances per component (docs/model.md §7): 1e-6 m and 1e-2 m/s times rtol.
-        let (atol_x, atol_v) = (1e-6 * rtol, 1e-2 * rtol);
+        let (atol_x, atol_v) = abs_tolerances(rtol);
         let placeholder = Integrator::Element(Dopri5::new(
-            start_time,
+            local_start,
             [0.0; ELEMENT_STATES],
             rtol,
             [atol_x; ELEMENT_STATES],
@@ -143,6 +182,7 @@ impl Simulation {
             drive: Drive::default(),
             integrator: placeholder,
             time: start_time,
+            epoch,
             inputs: *inputs,
             next_edge: f64::INFINITY,
             next_rebase: f64::INFINITY,
@@ -155,7 +195,7 @@ impl Simulation {
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
             limits: cfg.limits,
         };
-        sim.apply_inputs(start_time, inputs);
+        sim.apply_inputs(local_start, inputs);
         let contact = ContactModel::new(
             &sim.structure.law,
             &sim.balls,
@@ -166,7 +206,7 @@ impl Simulation {
             ModelKind::RollingBearing => {
                 let eq = rig_equilibrium(
                     &contact,
-                    start_time,
+                    local_start,
                     &sim.structure.inner,
                     &sim.structure.outer,
                     (inputs.load_x_n, inputs.load_y_n),
@@ -178,12 +218,12 @@ impl Simulation {
                 ]);
                 let mut atol = [atol_v; RIG_STATES];
                 atol[..6].fill(atol_x);
-                Integrator::Rig(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+                Integrator::Rig(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
             }
             ModelKind::BearingElement => {
                 let o = element_equilibrium(
                     &contact,
-                    start_time,
+                    local_start,
                     &sim.structure.outer,
                     (inputs.journal_x_m, inputs.journal_y_m),
                 )
@@ -192,12 +232,115 @@ impl Simulation {
                 y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
                 let mut atol = [atol_v; ELEMENT_STATES];
                 atol[..4].fill(atol_x);
-                Integrator::Element(Dopri5::new(start_time, y, rtol, atol, cfg.max_step_s))
+                Integrator::Element(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
             }
         };
         sim.check_deflection()?;
         sim.noise.draw();
         Ok(sim)
+    }
+
+    /// Checks a simulation restored from bytes (a deserialized FMU state, which a host may have
+    /// forged and re-sealed): what `new` derives from the parameters (`params`, `tolerance`,
+    /// started at `start_time`) must be what it holds, the sizes must agree with the ball count,
+    /// and with `usable` (a state that may be stepped on, i.e. not one taken in the Error
+    /// state) every time, angle and state must be finite and in order: the integrator's last
+    /// step around the communication time, no pending event before the integrator. A forged
+    /// state once made fmi2GetReal panic (a ball count off by one) and fmi2DoStep loop.
+    pub fn check_restored(
+        &self,
+        params: &Params,
+        tolerance: Option<f64>,
+        start_time: f64,
+        usable: bool,
+    ) -> Result<(), String> {
+        let cfg = Config::new(self.kind, params, &self.inputs, tolerance)
+            .map_err(|e| format!("its parameters or inputs are invalid: {e}"))?;
+        let n = cfg.geometry.n_balls;
+        let derived = self.geometry == cfg.geometry
+            && self.structure == cfg.structure
+            && self.limits == cfg.limits
+            && self.defect_per_hz == cfg.geometry.defect_frequencies(1.0)
+            && self.noise.rms == cfg.noise_rms
+            && self.epoch == start_time;
+        if !derived {
+            return Err(
+                "the simulation's bearing, structure, limits or start differ from its parameters"
+                    .into(),
+            );
+        }
+        self.balls
+            .check_restored(n, self.structure.spall.as_ref())?;
+        self.kin
+            .check_restored(&cfg.geometry, self.inputs.shaft_speed_rad_s)?;
+        let (atol_x, atol_v) = abs_tolerances(cfg.rel_tol);
+        let t_int = match &self.integrator {
+            Integrator::Rig(s) if self.kind == ModelKind::RollingBearing => {
+                let mut atol = [atol_v; RIG_STATES];
+                atol[..6].fill(atol_x);
+                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.time()
+            }
+            Integrator::Element(s) if self.kind == ModelKind::BearingElement => {
+                let mut atol = [atol_v; ELEMENT_STATES];
+                atol[..4].fill(atol_x);
+                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.time()
+            }
+            _ => return Err("the integrator is of the other model".into()),
+        };
+        let d = &self.drive;
+        let u = &self.inputs;
+        if (
+            d.load_x,
+            d.load_y,
+            d.journal_x,
+            d.journal_y,
+            d.journal_vx,
+            d.journal_vy,
+        ) != (
+            u.load_x_n,
+            u.load_y_n,
+            u.journal_x_m,
+            u.journal_y_m,
+            u.journal_vx_m_s,
+            u.journal_vy_m_s,
+        ) || !d.journal_t.is_finite()
+        {
+            return Err("the drive differs from the inputs in force".into());
+        }
+        if !usable {
+            return self.slip.check_restored(
+                cfg.slip_amplitude_rad,
+                &self.balls,
+                f64::NEG_INFINITY,
+            );
+        }
+        self.slip
+            .check_restored(cfg.slip_amplitude_rad, &self.balls, t_int)?;
+        let now = self.now();
+        let (t_prev, t_int) = match &self.integrator {
+            Integrator::Rig(s) => (s.last_step_start(), s.time()),
+            Integrator::Element(s) => (s.last_step_start(), s.time()),
+        };
+        let ordered = self.time.is_finite()
+            && (0.0..=MAX_RUN_S).contains(&now)
+            && t_prev <= now
+            && now <= t_int
+            && self.kin.t_ref <= t_int
+            && d.journal_t <= t_int
+            && self.next_edge >= t_int
+            && self.next_rebase >= t_int
+            && self.noise.ax.is_finite()
+            && self.noise.ay.is_finite();
+        if !ordered {
+            return Err(format!(
+                "the simulation's times are out of order or not finite (communication time {}, \
+                 integrator at {t_int} after its start)",
+                self.time
+            ));
+        }
+        Ok(())
     }
 
     /// Where the integrator has the housing (outer race) now: no interpolation, the validity
@@ -222,7 +365,13 @@ impl Simulation {
             }
         };
         self.limits
-            .check_deflection(t, inner, outer, self.structure.law.clearance_m)
+            .check_deflection(self.epoch + t, inner, outer, self.structure.law.clearance_m)
+    }
+
+    /// The communication time on the model's clock (counted from the start time).
+    #[inline(always)]
+    fn now(&self) -> f64 {
+        self.time - self.epoch
     }
 
     pub fn kind(&self) -> ModelKind {
@@ -324,7 +473,8 @@ impl Simulation {
             redraws += 1;
             if redraws > 2 * self.geometry.n_balls + 2 {
                 return Err(format!(
-                    "the slip redraws at t = {t} do not move on: the inputs are beyond what the model resolves"
+                    "the slip redraws at t = {} do not move on: the inputs are beyond what the model resolves",
+                    self.epoch + t
                 ));
             }
             self.slip.redraw(j, &self.kin, tr, &mut self.balls);
@@ -344,13 +494,15 @@ impl Simulation {
         }
     }
 
-    /// Integrates until `t_target`, never past `t_stop`.
-    fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), StepFailure> {
+    /// Integrates until `t_target`, never past `t_stop` (the model's clock); a failure names
+    /// the host's time.
+    fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), String> {
         let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
             Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
             Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
         }
+        .map_err(|e: StepFailure| e.after(self.epoch).to_string())
     }
 
     /// Takes the host's communication time `t` as the current time. A host that passes a
@@ -381,10 +533,21 @@ impl Simulation {
                 "communication step size {step_size} is invalid: must be > 0 and finite"
             )));
         }
-        let (t0, t1) = (self.time, self.time + step_size);
-        if t1 == t0 {
+        let t_end = self.time + step_size;
+        // On the model's clock: counted from the start time.
+        let (t0, t1) = (self.now(), t_end - self.epoch);
+        if t1 <= t0 {
             return Err(StepError::Rejected(format!(
-                "communication step size {step_size} is below the time resolution at t = {t0}"
+                "communication step size {step_size} is below the time resolution at t = {}",
+                self.time
+            )));
+        }
+        if t1 > MAX_RUN_S {
+            return Err(StepError::Rejected(format!(
+                "a step to t = {t_end} ends {t1:e} s after the start of the run, beyond the longest \
+                 run of {MAX_RUN_S:e} s (116 days), past which the model's clock no longer keeps \
+                 the signal what it is at the start: start a new run (fmi2SetupExperiment's \
+                 startTime may be any time)"
             )));
         }
         let moving_journal = self.kind == ModelKind::BearingElement
@@ -408,23 +571,23 @@ impl Simulation {
                 let max_events = EVENT_LIMIT_FLOOR + (step_size * 1e6).min(1e15) as u64;
                 if events > max_events {
                     return Err(StepError::Failed(format!(
-                        "more than {max_events} events (spall edges, slip redraws) in one step from t = {t0}: the inputs are beyond what the model resolves"
+                        "more than {max_events} events (spall edges, slip redraws) in one step from t = {}: the inputs are beyond what the model resolves",
+                        self.time
                     )));
                 }
             }
             let t_event = self.next_event();
             let result = if t_event <= t1 {
                 self.advance(t_event, t_event)
-                    .map_err(|e| e.to_string())
                     .and_then(|_| self.process_events(t_event))
             } else {
-                self.advance(t1, t_event).map_err(|e| e.to_string())
+                self.advance(t1, t_event)
             };
             result.map_err(StepError::Failed)?;
         }
         self.check_deflection()
             .map_err(|e| StepError::Failed(e.0))?;
-        self.time = t1;
+        self.time = t_end;
         self.noise.draw();
         Ok(())
     }
@@ -435,19 +598,19 @@ impl Simulation {
     fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
-                let y = s.interpolate(self.time);
+                let y = s.interpolate(self.now());
                 (
                     [(y[0], y[1]), (y[2], y[3]), (y[4], y[5])],
                     [(y[6], y[7]), (y[8], y[9]), (y[10], y[11])],
                 )
             }
             Integrator::Element(s) => {
-                let y = s.interpolate(self.time);
+                let y = s.interpolate(self.now());
                 // Direct feedthrough: new inputs put the journal where the host says it is now;
                 // the inputs held over the last step put it where their motion x + v·(t − t_c)
                 // has carried it (docs/interface.md), which is where the housing was integrated to.
                 let j = if *inputs == self.inputs {
-                    self.drive.journal_at(self.time)
+                    self.drive.journal_at(self.now())
                 } else {
                     (inputs.journal_x_m, inputs.journal_y_m)
                 };
@@ -521,7 +684,7 @@ impl Simulation {
             if groups.intersects(OutputGroups::CONTACT) {
                 let c = self
                     .contact()
-                    .loads(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+                    .loads(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
                 (out.contact_fx, out.contact_fy) = (c.fx, c.fy);
                 (out.journal_fx, out.journal_fy) = (-c.fx, -c.fy);
                 out.max_ball_load = c.max_ball_load;
@@ -529,7 +692,7 @@ impl Simulation {
             }
         }
         if groups.intersects(OutputGroups::CAGE) {
-            out.cage_angle = self.kin.cage_wrapped(self.time);
+            out.cage_angle = self.kin.cage_wrapped(self.now());
         }
         if groups.intersects(OutputGroups::SETTINGS) {
             let shaft_hz = inputs.shaft_speed_rad_s / TAU;
@@ -542,13 +705,33 @@ impl Simulation {
         }
     }
 
+    /// Whether the outputs that follow the inputs at once can be evaluated for `inputs`: for
+    /// BearingElement, the journal force and the contact outputs (direct feedthrough) and their
+    /// derivatives need the journal, where `bodies` puts it, within the model's validity range
+    /// about the housing at the communication time (1 mm into the housing gave −448 kN, 1e300 m
+    /// NaN, both with fmi2OK, to an implicit master iterating on them). The rig's outputs do not
+    /// depend on its inputs until the next step, which checks them.
+    pub fn check_feedthrough(&self, inputs: &Inputs) -> Result<(), ModelError> {
+        if self.kind != ModelKind::BearingElement {
+            return Ok(());
+        }
+        let (pos, _) = self.bodies(inputs);
+        let at = Inputs {
+            journal_x_m: pos[0].0,
+            journal_y_m: pos[0].1,
+            ..*inputs
+        };
+        self.limits
+            .check_inputs(self.kind, &at, pos[1], self.structure.law.clearance_m)
+    }
+
     /// ∂(journal.fx, journal.fy)/∂(journal.x, journal.y) at the communication time: the negative
     /// of the bearing's tangent stiffness (the journal force opposes the contact force).
     pub fn journal_stiffness(&self, inputs: &Inputs) -> [[f64; 2]; 2] {
         let (pos, _) = self.bodies(inputs);
         let k = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .detail(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
             .stiffness;
         [[-k[0][0], -k[0][1]], [-k[1][0], -k[1][1]]]
     }
@@ -558,7 +741,7 @@ impl Simulation {
         let (pos, _) = self.bodies(inputs);
         let mut d = Vec::new();
         self.contact().ball_deflections(
-            self.time,
+            self.now(),
             pos[0].0 - pos[1].0,
             pos[0].1 - pos[1].1,
             &mut d,
@@ -579,7 +762,7 @@ impl Simulation {
         let (pos, _) = self.bodies(inputs);
         let k = self
             .contact()
-            .detail(self.time, pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
+            .detail(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1)
             .stiffness;
         let s = &self.structure;
         crate::bearing::equilibrium::rig_modes(&s.inner, &s.outer, &s.resonator, k)
@@ -612,6 +795,125 @@ mod tests {
             out.push(format!("{:?}", sim.outputs(&inputs)));
         }
         (out, sim.solver_stats())
+    }
+
+    /// A snapshot of a running OR3 model with slip, as fmi2GetFMUstate takes it.
+    fn running_snapshot() -> crate::fmi2::state::Snapshot {
+        let mut params = Params::default();
+        cases::case("OR3").unwrap().apply(&mut params);
+        let inputs = Inputs::default();
+        let mut sim =
+            Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
+        for _ in 0..200 {
+            sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+        }
+        crate::fmi2::state::Snapshot {
+            machine: crate::fmi2::machine::ModelState::StepComplete,
+            values: crate::model::Values {
+                params,
+                inputs,
+                outputs: Default::default(),
+            },
+            experiment: Default::default(),
+            simulation: Some(sim),
+        }
+    }
+
+    /// Serializes `snapshot` (a valid checksum over whatever it holds) and reads it back.
+    fn reread(snapshot: &crate::fmi2::state::Snapshot) -> Result<(), String> {
+        use crate::fmi2::state;
+        let bytes = state::serialize(ModelKind::RollingBearing, snapshot)?;
+        state::deserialize(ModelKind::RollingBearing, &bytes).map(|_| ())
+    }
+
+    #[test]
+    fn forged_states_with_a_valid_checksum_are_refused() {
+        type Forgery = (&'static str, fn(&mut Simulation));
+        let forgeries: [Forgery; 16] = [
+            ("a ball too few", |s| {
+                s.balls.offset.pop();
+            }),
+            ("a jitter too many", |s| {
+                let n = s.balls.len();
+                s.slip = SlipJitter::new(0.01, 0, 1.0, n + 1);
+            }),
+            ("a ball's sine", |s| s.balls.set_offset(0, 0.5)),
+            ("a negative step size", |s| match &mut s.integrator {
+                Integrator::Rig(d) => {
+                    let mut v = serde_json::to_value(&*d).unwrap();
+                    v["h"] = serde_json::json!(-1.0);
+                    *d = serde_json::from_value(v).unwrap();
+                }
+                Integrator::Element(_) => unreachable!(),
+            }),
+            ("a NaN communication time", |s| s.time = f64::NAN),
+            ("a communication time after the integrator", |s| {
+                s.time += 1.0
+            }),
+            ("another start", |s| s.epoch = 5.0),
+            ("a spall edge in the past", |s| s.next_edge = -1.0),
+            ("a rebase in the past", |s| s.next_rebase = -1.0),
+            ("NaN redraw times", |s| {
+                let mut k = s.kin;
+                k.t_ref = f64::NAN;
+                s.slip.schedule_all(&k, 0.0);
+            }),
+            ("a doubled cage speed", |s| s.kin.cage_speed *= 2.0),
+            ("a cage angle beyond a turn", |s| s.kin.cage.frac = 7.0),
+            ("a stiffer contact", |s| s.structure.law.stiffness *= 2.0),
+            ("another drive", |s| s.drive.load_y = 1e4),
+            ("infinite noise", |s| s.noise.ax = f64::INFINITY),
+            ("a NaN ball offset", |s| s.balls.offset[0] = f64::NAN),
+        ];
+        let genuine = running_snapshot();
+        assert_eq!(reread(&genuine), Ok(()), "the genuine state");
+        for (what, forge) in forgeries {
+            let mut snapshot = genuine.clone();
+            forge(snapshot.simulation.as_mut().unwrap());
+            match reread(&snapshot) {
+                Err(e) => assert!(e.contains("inconsistent"), "{what}: {e}"),
+                Ok(()) => panic!("{what}: accepted"),
+            }
+        }
+    }
+
+    #[test]
+    fn a_state_taken_in_the_error_state_may_hold_what_made_the_step_fail() {
+        // A step that failed (a non-finite state) leaves the instance in the Error state with
+        // that simulation, and fmi2GetFMUstate may be called there: such a state is genuine.
+        let mut snapshot = running_snapshot();
+        snapshot.machine = crate::fmi2::machine::ModelState::Error;
+        snapshot.simulation.as_mut().unwrap().noise.ax = f64::NAN;
+        assert_eq!(reread(&snapshot), Ok(()));
+        // Its structure is still checked.
+        snapshot.simulation.as_mut().unwrap().balls.offset.pop();
+        assert!(reread(&snapshot).is_err());
+    }
+
+    #[test]
+    fn a_step_cap_beyond_any_step_the_error_control_takes_is_no_cap() {
+        // solver.max_step >= 1.7e10 s failed the first step with "step size underflow" (the
+        // underflow test scaled with the cap). A cap above the model's steps (≈ 1e-5 s) caps
+        // nothing: 1e12 s and f64::MAX give the bits of 1 ms, also over a one-second step.
+        let run = |max_step: f64| {
+            let mut params = Params::default();
+            cases::case("OR3").unwrap().apply(&mut params);
+            params.max_step_s = max_step;
+            let inputs = Inputs::default();
+            let mut sim =
+                Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None).unwrap();
+            let mut out = Vec::new();
+            for _ in 0..100 {
+                sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+                out.push(sim.outputs(&inputs).sensor_ay.to_bits());
+            }
+            sim.do_step(&inputs, 1.0).unwrap();
+            out.push(sim.outputs(&inputs).sensor_ay.to_bits());
+            out
+        };
+        let reference = run(1e-3);
+        assert_eq!(run(1e12), reference);
+        assert_eq!(run(f64::MAX), reference);
     }
 
     #[test]
