@@ -152,10 +152,10 @@ fn every_case_started_at_hour_ten_or_at_1e6_s_gives_the_signal_of_t_0() {
         let reference = sensor_ay(run, (0.0, 0.0)).unwrap();
         let s0 = stats(run, &reference);
         assert!(s0.rms > 0.0, "{run:?}: no signal at t = 0");
-        if let Some(r) = s0.line_ratio {
-            if r < 3.0 {
-                failures.push(format!("{run:?}: no defect line at t = 0 (ratio {r})"));
-            }
+        if let Some(r) = s0.line_ratio
+            && r < 3.0
+        {
+            failures.push(format!("{run:?}: no defect line at t = 0 (ratio {r})"));
         }
         for start in LATE_STARTS {
             let late = match sensor_ay(run, start) {

@@ -197,10 +197,10 @@ fn check_invariants(kind: ModelKind, snapshot: &Snapshot) -> Result<(), String> 
             }
             Access::Integer { get, .. } => {
                 let x = get(&snapshot.values);
-                if let Some(e) = var.enum_type {
-                    if !e.items.iter().any(|item| item.0 == x) {
-                        return Err(format!("{} = {x} is not a {} value", var.name, e.name));
-                    }
+                if let Some(e) = var.enum_type
+                    && !e.items.iter().any(|item| item.0 == x)
+                {
+                    return Err(format!("{} = {x} is not a {} value", var.name, e.name));
                 }
             }
         }
