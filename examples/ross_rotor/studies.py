@@ -95,9 +95,10 @@ def whirl_poles(z, dt, order=8):
     return s.imag / (2 * np.pi), -s.real / np.abs(s), amp
 
 
-def ring_down(rotor, stations, element, speed, duration, h=1 / rb.FS, impulse=2.0, equilibrium=None):
-    """Free response of the coupled model at constant speed after a force impulse on the disks
-    (x and y, one step): returns (t, complex whirl of disk 1, run)."""
+def ring_down(rotor, stations, element, speed, duration, h=1 / rb.FS, impulse=0.02, equilibrium=None):
+    """Free response of the coupled model at constant speed after a force impulse (N s) on the
+    disks, x and y, in one step; small (a few um of whirl), as a linearisation is compared:
+    returns (t, complex whirl of disk 1, run)."""
     dofs = [rotor.number_dof * n + k for n in DISKS for k in (0, 1)]
 
     def kick(t):
@@ -112,16 +113,17 @@ def ring_down(rotor, stations, element, speed, duration, h=1 / rb.FS, impulse=2.
     return run.t, z, run
 
 
-def first_mode_frequencies(t, z, band=(5.0, 60.0), fs_out=512.0, order=10):
-    """Forward and backward whirl frequency (Hz) of the strongest pole pair in `band`: the whirl
-    signal band-limited, decimated, ESPRIT."""
+def first_mode_frequencies(t, z, band=(5.0, 60.0), fs_out=512.0, order=6):
+    """Forward and backward whirl frequency (Hz) of the strongest lightly damped poles in `band`
+    (damping ratio below 0.2: ESPRIT's noise poles are heavily damped): the whirl signal
+    band-limited, decimated, ESPRIT."""
     fs = 1 / (t[1] - t[0])
     sos = butter(6, band[1], btype="lowpass", fs=fs, output="sos")
     zf = sosfiltfilt(sos, z.real) + 1j * sosfiltfilt(sos, z.imag)
     step = int(round(fs / fs_out))
     zd = zf[step::step]  # the impulse sample left out
     f, zeta, amp = whirl_poles(zd - zd.mean(), step / fs, order)
-    inband = (np.abs(f) > band[0]) & (np.abs(f) < band[1])
+    inband = (np.abs(f) > band[0]) & (np.abs(f) < band[1]) & (zeta > -0.01) & (zeta < 0.2)
     fwd = [(a, fr) for a, fr in zip(amp[inband], f[inband]) if fr > 0]
     bwd = [(a, fr) for a, fr in zip(amp[inband], f[inband]) if fr < 0]
     return max(fwd)[1], -max(bwd)[1]
@@ -143,7 +145,7 @@ def critical_check(rotor, stations, element, duration=0.25, equilibrium=None):
     lin = rb.linear_reference(rotor, stations, kc)
     crit = lin.run_critical_speed(num_modes=12)
     wd = crit.wd()[:2] / (2 * np.pi)
-    whirl = list(crit.whirl_direction())[:2]
+    whirl = list(crit.whirl_direction)[:2]
     speed_hz = wd[whirl.index("Forward")] if "Forward" in whirl else wd.max()
     omega = 2 * np.pi * speed_hz
     lin_at, lin_whirl = linear_modes(lin, omega, 2)
@@ -172,38 +174,50 @@ def critical_check(rotor, stations, element, duration=0.25, equilibrium=None):
 
 # ---- convergence -------------------------------------------------------------------------------
 
-def convergence(rotor, stations, element, duration=0.1, speed_hz=20.0, steps=(4, 2, 1), ref=0.25, unbalance=2e-4,
-                predictor=1):
-    """Relative RMS error of journal A's y and of bearing A's sensor.ay at h = s/51200 against a
-    run at ref/51200 (on the common grid, the first 10 ms left out as the unbalance's start)."""
+def convergence(rotor, stations, element, duration=0.1, speed_hz=20.0, steps=(4, 2, 1), ref=0.25, unbalance=5e-4,
+                schemes=(("tangent", 2),)):
+    """Relative RMS error of journal A's y (from equilibrium) and of bearing A's sensor.ay at
+    h = s/51200 against the run at ref/51200 (tangent scheme), on the common grid, the first
+    10 ms (the unbalance's start) left out. ``schemes``: (scheme, predictor) pairs; a run whose FMU
+    step fails (deflection limit: the coupling went unstable) is reported as such."""
     omega = 2 * np.pi * speed_hz
     eq = rb.static_equilibrium(rotor, stations, element, omega)
 
     def load(t):
         return rotor.unbalance_force_over_time([DISKS[0]], [unbalance], [0.0], omega, t).T
 
-    runs = {}
-    for s in (ref, *steps):
-        runs[s] = rb.run_coupled(rotor, stations, element, duration, s / rb.FS, omega, force=load,
-                                 predictor=predictor, equilibrium=eq)
+    def run(s, scheme, predictor):
+        try:
+            return rb.run_coupled(rotor, stations, element, duration, s / rb.FS, omega, force=load,
+                                  predictor=predictor, equilibrium=eq, scheme=scheme)
+        except Exception as e:  # fmpy raises on the failed fmi2DoStep
+            return str(e)
+
+    r = run(ref, "tangent", 2)
     dof = stations[0].dofs(rotor)[1]
-    r = runs[ref]
-    rows = []
-    for s in steps:
-        k = int(round(s / ref))
-        run = runs[s]
-        keep = run.t >= 0.01
-        ref_y, y = (r.q[::k, dof] - r.q0[dof])[: len(run.t)][keep], (run.q[:, dof] - run.q0[dof])[keep]
-        ref_a = r.bearings["outputs"][0]["sensor.ay"][::k][: len(run.t)][keep]
-        a = run.bearings["outputs"][0]["sensor.ay"][keep]
-        rows.append({"h_times_51200": s, "journal_y": rb.rel_rms(y, ref_y), "sensor_ay": rb.rel_rms(a, ref_a),
-                     "cpu_per_sim_s": run.cpu_s / duration})
+    rows, runs = [], {"ref": r}
+    for scheme, predictor in schemes:
+        for s in steps:
+            out = run(s, scheme, predictor)
+            runs[scheme, predictor, s] = out
+            row = {"scheme": scheme, "predictor": predictor, "h_times_51200": s}
+            if isinstance(out, str):
+                rows.append({**row, "failed": out})
+                continue
+            k = int(round(s / ref))
+            keep = out.t >= 0.01
+            ref_y = (r.q[::k, dof] - r.q0[dof])[: len(out.t)][keep]
+            ref_a = r.bearings["outputs"][0]["sensor.ay"][::k][: len(out.t)][keep]
+            y = (out.q[:, dof] - out.q0[dof])[keep]
+            a = out.bearings["outputs"][0]["sensor.ay"][keep]
+            rows.append({**row, "journal_y": rb.rel_rms(y, ref_y), "sensor_ay": rb.rel_rms(a, ref_a),
+                         "cpu_per_sim_s": out.cpu_s / duration})
     return rows, runs
 
 
 # ---- run-up ------------------------------------------------------------------------------------
 
-def run_up(rotor, stations, element, f0=10.0, f1=30.0, duration=1.0, unbalance=2e-4, h=1 / rb.FS):
+def run_up(rotor, stations, element, f0=10.0, f1=30.0, duration=1.0, unbalance=5e-4, h=1 / rb.FS):
     """Linear speed ramp f0 -> f1 Hz over the run: ROSS gets the speed per step (gyroscopic and
     Ksdt terms), the FMUs their shaft.speed; the unbalance by ROSS's unbalance_force_over_time."""
     speed = lambda t: 2 * np.pi * (f0 + (f1 - f0) * t / duration)
@@ -238,7 +252,9 @@ def main(argv=None):
         print(json.dumps(c, indent=1))
     if args.study in ("convergence", "all"):
         conv_rotor, conv_st, _ = example_setup(args.fmu_dir, slip=0.0)
-        rows, _ = convergence(conv_rotor, conv_st, element, **({"duration": args.duration} if args.duration else {}))
+        rows, _ = convergence(conv_rotor, conv_st, element,
+                              schemes=(("tangent", 2), ("tangent", 1), ("add_to_RHS", 1), ("add_to_RHS", 2)),
+                              **({"duration": args.duration} if args.duration else {}))
         results["convergence"] = rows
         for row in rows:
             print(row)

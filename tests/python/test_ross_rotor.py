@@ -72,7 +72,7 @@ def test_coupling_from_rest_is_stable_and_converged_at_51200(setup, equilibrium)
     conv_rotor, conv_st, _ = studies.example_setup(slip=0.0)
     rows, runs = studies.convergence(conv_rotor, conv_st, element, duration=0.03, speed_hz=20.0,
                                      steps=(1,), ref=0.25)
-    run = runs[1]
+    run = runs["tangent", 2, 1]
     y = run.q - run.q0
     assert np.all(np.isfinite(y))
     dof = conv_st[0].dofs(conv_rotor)[1]
