@@ -61,12 +61,14 @@ class Station:
         return [rotor.number_dof * self.node, rotor.number_dof * self.node + 1]
 
 
-def faulty_and_healthy(node_a, node_b, spall=(1.0e-3, 0.75e-3)):
-    """Station A with an outer-race spall (W, D) centred in the load zone, station B healthy.
-    Slip on (the FMU's default 0.01 rad), different seeds per bearing."""
+def faulty_and_healthy(node_a, node_b, spall=(1.0e-3, 0.75e-3), n_balls=12):
+    """Station A with an outer-race spall (W, D) in the load zone, station B healthy; slip on (the
+    FMU's default 0.01 rad), a seed per bearing. The spall is centred half a ball pitch past the
+    bottom: at t = 0 a ball sits at the bottom (ball 1 at angle 0), and the equilibrium is that of
+    t = 0, which should not be the rare instant with a ball in the spall."""
     common = {"load.angle": LOAD_DOWN}
     a = {**common, "fault.location": 1, "fault.width": spall[0], "fault.depth": spall[1],
-         "fault.angle": LOAD_DOWN, "slip.seed": 1}
+         "fault.angle": LOAD_DOWN + np.pi / n_balls, "slip.seed": 1}
     return [Station(node_a, a, "A (outer-race spall)"), Station(node_b, {**common, "slip.seed": 2}, "B (healthy)")]
 
 
@@ -270,6 +272,7 @@ class CoupledRun:
     q0: np.ndarray
     bearings: dict  # FmuBearings.finish(): force, remainder, outputs per station
     cpu_s: float
+    wall_s: float
     response: object = None  # ross TimeResponseResults of y (from equilibrium)
 
 
@@ -302,7 +305,7 @@ def run_coupled(rotor, stations, element, t_end, h, speed, force=None, predictor
     model = coupled_rotor(rotor, stations, K_L if scheme == "add_to_RHS" else [0 * k for k in K_L])
     hook = FmuBearings(element, stations, model, q0, K_L, h, w, predictor, record)
     F = np.zeros((n + 1, model.ndof)) if force is None else np.asarray(force(t), dtype=float)
-    cpu = time.process_time()
+    cpu, wall = time.process_time(), time.perf_counter()
     try:
         if scheme == "add_to_RHS":
             res = model.run_time_response(w, F, t, method="newmark", add_to_RHS=hook, tol=tol)
@@ -317,8 +320,8 @@ def run_coupled(rotor, stations, element, t_end, h, speed, force=None, predictor
         out = hook.finish(yout)
     finally:
         hook.close()
-    cpu = time.process_time() - cpu
-    return CoupledRun(t, q0 + yout, q0, out, cpu, res)
+    cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
+    return CoupledRun(t, q0 + yout, q0, out, cpu, wall, res)
 
 
 def linear_reference(rotor, stations, kc):

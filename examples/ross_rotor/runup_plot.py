@@ -19,22 +19,17 @@ def shaft_angle(t, omega):
     return np.concatenate([[0.0], np.cumsum(0.5 * (omega[1:] + omega[:-1]) * np.diff(t))])
 
 
-def whirl_amplitude(t, z, omega, cycles=4):
-    """Synchronous (1x) whirl amplitude of the complex displacement z, cycles-long windows."""
+def whirl_amplitude(t, z, omega):
+    """Synchronous (1x) whirl amplitude of the complex displacement z at every sample: z turned
+    back by the shaft angle, averaged over the last revolution (the rest of the whirl, other
+    orders and the static offset, averages out)."""
     theta = shaft_angle(t, omega)
-    demod = z * np.exp(-1j * theta)
-    n = len(t)
-    centres, amps, speeds = [], [], []
-    i = 0
-    while i < n:
-        j = np.searchsorted(theta, theta[i] + 2 * np.pi * cycles)
-        if j >= n:
-            break
-        centres.append(t[(i + j) // 2])
-        amps.append(np.abs(np.mean(demod[i:j] - np.mean(z[i:j]) * np.exp(-1j * theta[i:j]))))
-        speeds.append(omega[(i + j) // 2] / (2 * np.pi))
-        i = j
-    return np.array(centres), np.array(speeds), np.array(amps)
+    c = np.concatenate([[0.0], np.cumsum(z * np.exp(-1j * theta))])
+    start = np.searchsorted(theta, theta - 2 * np.pi)
+    idx = np.arange(len(t))
+    ok = theta >= theta[0] + 2 * np.pi
+    amp = np.abs((c[idx + 1] - c[start]) / np.maximum(idx + 1 - start, 1))
+    return t[ok], omega[ok] / (2 * np.pi), amp[ok]
 
 
 def bpfo_family(env, t, theta, bpfo_order, fs):
@@ -51,7 +46,9 @@ def bpfo_family(env, t, theta, bpfo_order, fs):
     return o, spec, rows
 
 
-def analyse(run, rotor, stations, speed, out: Path, plot=True):
+def analyse(run, rotor, stations, speed, out: Path, plot=True, y_linear=None):
+    """Summary numbers of the run-up (and runup.png); y_linear: the same run-up of ROSS's linear
+    reference (displacements from equilibrium), drawn for comparison."""
     t = run.t
     omega = speed(t)
     theta = shaft_angle(t, omega)
@@ -61,6 +58,9 @@ def analyse(run, rotor, stations, speed, out: Path, plot=True):
     z_disk = y[:, nd * disk] + 1j * y[:, nd * disk + 1]
     tc, f_shaft, amp = whirl_amplitude(t, z_disk, omega)
     peak = int(np.argmax(amp))
+    lin = None
+    if y_linear is not None:
+        lin = whirl_amplitude(t, y_linear[:, nd * disk] + 1j * y_linear[:, nd * disk + 1], omega)
     a = run.bearings["outputs"][0]
     sensor, bpfo = a["sensor.ay"], a["freq.bpfo"]
     env = orders.envelope(sensor, rb.FS)
@@ -73,16 +73,18 @@ def analyse(run, rotor, stations, speed, out: Path, plot=True):
         "peak_whirl_um": float(amp[peak] * 1e6), "peak_at_shaft_hz": float(f_shaft[peak]),
         "bpfo_order": bpfo_order, "bpfo_family": family,
         "bpfo_track": [{"t": r[0], "expected_hz": r[1], "found_hz": r[2]} for r in tracks],
+        **({"linear_peak_whirl_um": float(lin[2].max() * 1e6),
+            "linear_peak_at_shaft_hz": float(lin[1][np.argmax(lin[2])])} if lin is not None else {}),
         "sensor_ay_rms": float(np.sqrt(np.mean(sensor[keep] ** 2))),
-        "cpu_s": run.cpu_s, "cpu_per_sim_s": run.cpu_s / t[-1],
+        "cpu_s": run.cpu_s, "cpu_per_sim_s": run.cpu_s / t[-1], "wall_per_sim_s": run.wall_s / t[-1],
     }
     if plot:
         _plot(t, omega, tc, f_shaft, amp, y, nd, stations, rotor, sensor, env, bpfo, o, spec, bpfo_order,
-              out / "runup.png")
+              out / "runup.png", lin)
     return summary
 
 
-def _plot(t, omega, tc, f_shaft, amp, y, nd, stations, rotor, sensor, env, bpfo, o, spec, bpfo_order, path):
+def _plot(t, omega, tc, f_shaft, amp, y, nd, stations, rotor, sensor, env, bpfo, o, spec, bpfo_order, path, lin):
     try:
         import matplotlib
 
@@ -91,8 +93,11 @@ def _plot(t, omega, tc, f_shaft, amp, y, nd, stations, rotor, sensor, env, bpfo,
         from scipy.signal import spectrogram
     except ImportError:
         return
-    fig, ax = plt.subplots(2, 2, figsize=(10, 6.4), dpi=80)
-    ax[0, 0].plot(f_shaft, amp * 1e6, "k")
+    fig, ax = plt.subplots(2, 2, figsize=(10, 6.4), dpi=72)
+    ax[0, 0].plot(f_shaft[::64], amp[::64] * 1e6, "k", label="BearingElement FMUs")
+    if lin is not None:
+        ax[0, 0].plot(lin[1][::64], lin[2][::64] * 1e6, "r--", lw=0.8, label="ROSS linear (FMU tangent)")
+        ax[0, 0].legend(fontsize=7)
     ax[0, 0].set(xlabel="shaft speed (Hz)", ylabel="1x whirl of disk 1 (um)",
                  title="unbalance response through the first critical")
     for st in stations:
@@ -102,7 +107,8 @@ def _plot(t, omega, tc, f_shaft, amp, y, nd, stations, rotor, sensor, env, bpfo,
     ax[0, 1].legend(fontsize=7)
     f, tt, S = spectrogram(env, fs=rb.FS, nperseg=4096, noverlap=2048)
     sel = f < 600
-    ax[1, 0].pcolormesh(tt, f[sel], 10 * np.log10(S[sel] + 1e-30), shading="auto", cmap="magma")
+    level = 10 * np.log10(S[sel] + 1e-30)
+    ax[1, 0].pcolormesh(tt, f[sel], level, shading="auto", cmap="magma", vmin=np.percentile(level, 50))
     for k in range(1, 4):
         ax[1, 0].plot(t[::512], k * bpfo[::512], "c--", lw=0.7)
     ax[1, 0].set(xlabel="t (s)", ylabel="Hz", title="envelope of sensor.ay, A (dashed: k x freq.bpfo)")

@@ -211,7 +211,7 @@ def convergence(rotor, stations, element, duration=0.1, speed_hz=20.0, steps=(4,
             y = (out.q[:, dof] - out.q0[dof])[keep]
             a = out.bearings["outputs"][0]["sensor.ay"][keep]
             rows.append({**row, "journal_y": rb.rel_rms(y, ref_y), "sensor_ay": rb.rel_rms(a, ref_a),
-                         "cpu_per_sim_s": out.cpu_s / duration})
+                         "cpu_per_sim_s": out.cpu_s / duration, "wall_per_sim_s": out.wall_s / duration})
     return rows, runs
 
 
@@ -219,7 +219,9 @@ def convergence(rotor, stations, element, duration=0.1, speed_hz=20.0, steps=(4,
 
 def run_up(rotor, stations, element, f0=10.0, f1=30.0, duration=1.0, unbalance=5e-4, h=1 / rb.FS):
     """Linear speed ramp f0 -> f1 Hz over the run: ROSS gets the speed per step (gyroscopic and
-    Ksdt terms), the FMUs their shaft.speed; the unbalance by ROSS's unbalance_force_over_time."""
+    Ksdt terms), the FMUs their shaft.speed; the unbalance by ROSS's unbalance_force_over_time.
+    The same run-up of ROSS's linear reference (Rotor.run_time_response, Newmark) for comparison:
+    returns (coupled run, speed(t), linear displacements from equilibrium)."""
     speed = lambda t: 2 * np.pi * (f0 + (f1 - f0) * t / duration)
 
     def load(t):
@@ -227,7 +229,12 @@ def run_up(rotor, stations, element, f0=10.0, f1=30.0, duration=1.0, unbalance=5
 
     run = rb.run_coupled(rotor, stations, element, duration, h, speed, force=load,
                          record=("sensor.ay", "freq.bpfo", "outer.y"))
-    return run, speed
+    _, _, kc = rb.static_equilibrium(rotor, stations, element, speed(0.0))
+    lin = rb.linear_reference(rotor, stations, kc)
+    F = np.zeros((len(run.t), lin.ndof))
+    F[:, : rotor.ndof] = load(run.t)
+    y_lin = lin.run_time_response(speed(run.t), F, run.t, method="newmark", tol=1e-9).yout[:, : rotor.ndof]
+    return run, speed, y_lin
 
 
 def main(argv=None):
@@ -261,8 +268,8 @@ def main(argv=None):
     if args.study in ("runup", "all"):
         import runup_plot
 
-        run, speed = run_up(rotor, stations, element, **({"duration": args.duration} if args.duration else {}))
-        results["runup"] = runup_plot.analyse(run, rotor, stations, speed, out)
+        run, speed, y_lin = run_up(rotor, stations, element, **({"duration": args.duration} if args.duration else {}))
+        results["runup"] = runup_plot.analyse(run, rotor, stations, speed, out, y_linear=y_lin)
         print(json.dumps(results["runup"], indent=1))
     (out / f"results_{args.study}.json").write_text(json.dumps(results, indent=1))
     element.close()
