@@ -34,14 +34,18 @@ def example_rotor(alpha=8.0501, beta=1.0e-5):
     return rs.Rotor(shaft, ex.disk_elements, ex.bearing_elements)
 
 
-def example_setup(fmu_dir=rb.FMU_DIR, slip=None):
-    """The example rotor, its stations and the extracted BearingElement FMU."""
-    rotor = example_rotor()
+def example_stations(slip=None):
+    """Bearing A (spall) at node 0, B at node 6; slip.amplitude overridden when given."""
     stations = rb.faulty_and_healthy(0, 6)
     if slip is not None:
         for st in stations:
             st.params["slip.amplitude"] = slip
-    return rotor, stations, rb.Fmu(Path(fmu_dir) / "BearingElement.fmu")
+    return stations
+
+
+def example_setup(fmu_dir=rb.FMU_DIR, slip=None):
+    """The example rotor, its stations and the extracted BearingElement FMU."""
+    return example_rotor(), example_stations(slip), rb.Fmu(Path(fmu_dir) / "BearingElement.fmu")
 
 
 # ---- static equilibrium ------------------------------------------------------------------------
@@ -258,8 +262,7 @@ def main(argv=None):
         results["critical"] = c
         print(json.dumps(c, indent=1))
     if args.study in ("convergence", "all"):
-        conv_rotor, conv_st, _ = example_setup(args.fmu_dir, slip=0.0)
-        rows, _ = convergence(conv_rotor, conv_st, element,
+        rows, _ = convergence(rotor, example_stations(slip=0.0), element,
                               schemes=(("tangent", 2), ("tangent", 1), ("add_to_RHS", 1), ("add_to_RHS", 2)),
                               **({"duration": args.duration} if args.duration else {}))
         results["convergence"] = rows

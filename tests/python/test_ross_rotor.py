@@ -70,14 +70,14 @@ def test_coupling_from_rest_is_stable_and_converged_at_51200(setup, equilibrium)
     coupling grows until the FMU stops at its deflection limit), and journal displacement and
     sensor.ay within a few per cent."""
     rotor, stations, element = setup
-    conv_rotor, conv_st, _ = studies.example_setup(slip=0.0)
-    rows, runs = studies.convergence(conv_rotor, conv_st, element, duration=0.03, speed_hz=20.0,
+    conv_st = studies.example_stations(slip=0.0)  # slip off: the runs compare sample by sample
+    rows, runs = studies.convergence(rotor, conv_st, element, duration=0.03, speed_hz=20.0,
                                      steps=(1,), ref=0.25)
     run = runs["tangent", 2, 1]
     assert not isinstance(run, str), run  # the FMU's step failed: the coupling went unstable
     y = run.q - run.q0
     assert np.all(np.isfinite(y))
-    dof = conv_st[0].dofs(conv_rotor)[1]
+    dof = conv_st[0].dofs(rotor)[1]
     assert np.max(np.abs(y[:, dof])) < 5e-6, np.max(np.abs(y[:, dof]))
     # at rest in equilibrium: the first steps move the journal by far less than its static sag
     assert np.max(np.abs(y[:20, dof])) < 1e-3 * abs(run.q0[dof])
