@@ -17,7 +17,7 @@ impl From<AnalysisError> for CliError {
 #[derive(Args, Debug, Clone)]
 pub struct SignalArgs {
     /// Signal file: CSV with a header (fmpy's result CSV works as is; a time column is named
-    /// time, t, seconds, time [s], Time (s), time_s ...), headerless one-column CSV (needs --fs),
+    /// time, t, seconds, Time (s), time_s ...), headerless one-column CSV (needs --fs),
     /// or WAV (8/16/24/32-bit integer or 32-bit float PCM; streaming headers are read to the end).
     pub file: PathBuf,
     /// Column to analyse (CSV with header; default: the first column that is not `time`), or
