@@ -101,7 +101,7 @@
     <Int32 name="slip.seed" valueReference="26" description="seed of the slip generator (ChaCha8)" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="sensor.noise_rms" valueReference="27" description="RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" start="0.0"/>
     <Int32 name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
+    <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
     <Float64 name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" start="1.953125e-5"/>
     <Float64 name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="1.5707963267948966"/>
     <Float64 name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m^n"/>

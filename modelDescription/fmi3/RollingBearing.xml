@@ -100,7 +100,7 @@
     <Int32 name="slip.seed" valueReference="26" description="seed of the slip generator (ChaCha8)" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="sensor.noise_rms" valueReference="27" description="RMS of Gaussian noise added to sensor.ax and sensor.ay at each communication point" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" start="0.0"/>
     <Int32 name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
+    <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
     <Float64 name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" start="1.953125e-5"/>
     <Float64 name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="1.507"/>
     <Float64 name="inner.stiffness" valueReference="32" description="shaft centring stiffness k_i" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="147000.0"/>

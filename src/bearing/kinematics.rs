@@ -1,4 +1,4 @@
-//! Shaft, cage and ball-spin angles, integrated exactly from the shaft speed (MODEL.md §2).
+//! Shaft, cage and ball-spin angles, integrated exactly from the shaft speed (docs/model.md §2).
 //!
 //! Speeds are inputs held constant between communication points, so within a span of constant
 //! speed every angle is linear in time: θ(t) = θ(t_ref) + ω (t − t_ref). The angles are kept as
@@ -49,7 +49,7 @@ pub struct Kinematics {
 }
 
 impl Kinematics {
-    /// All angles zero at `t0` (MODEL.md §2 initial conditions).
+    /// All angles zero at `t0` (docs/model.md §2 initial conditions).
     pub fn new(geometry: &BearingGeometry, t0: f64, shaft_speed: f64) -> Kinematics {
         let (cage_ratio, spin_ratio) = (geometry.cage_ratio(), geometry.spin_ratio());
         Kinematics {
@@ -93,6 +93,33 @@ impl Kinematics {
         self.spin_speed = self.spin_ratio * shaft_speed;
     }
 
+    /// Checks kinematics restored from bytes against the geometry and the shaft speed in
+    /// force: the ratios and speeds as `new` and `rebase` make them, the fractions in [0, 2π).
+    pub fn check_restored(
+        &self,
+        geometry: &BearingGeometry,
+        shaft_speed: f64,
+    ) -> Result<(), String> {
+        let (cage_ratio, spin_ratio) = (geometry.cage_ratio(), geometry.spin_ratio());
+        if self.cage_ratio != cage_ratio
+            || self.spin_ratio != spin_ratio
+            || self.shaft_speed != shaft_speed
+            || self.cage_speed != cage_ratio * shaft_speed
+            || self.spin_speed != spin_ratio * shaft_speed
+        {
+            return Err("the kinematics' speeds differ from the geometry and shaft.speed".into());
+        }
+        let in_turn = |a: &Angle| (0.0..TAU).contains(&a.frac);
+        if !(self.t_ref.is_finite()
+            && in_turn(&self.shaft)
+            && in_turn(&self.cage)
+            && in_turn(&self.spin))
+        {
+            return Err("the kinematics' reference time or angles are invalid".into());
+        }
+        Ok(())
+    }
+
     /// Cage angle at t wrapped to [0, 2π) (an output at every communication point).
     pub fn cage_wrapped(&self, t: f64) -> f64 {
         wrap_turns(self.cage_at(t))
@@ -124,6 +151,12 @@ fn wrap_turns(angle: f64) -> f64 {
 /// The first time after `t` at which an angle moving as `angle_now + rate·(τ − t)` reaches
 /// `target` (mod 2π), or ∞ if it does not move. A crossing closer than `min_gap` radians
 /// ahead counts as the one just passed and is skipped.
+///
+/// The time returned is always a double strictly after `t`: a crossing that rounds onto `t`
+/// is the one being processed at `t`, whatever `min_gap` says. (Late in a run one ulp of time
+/// is a larger angle than `min_gap`: at t = 4096 s, 9e-13 s is 6e-11 rad of cage angle, when
+/// the gap of a 1 mm spall's edge is 2.5e-11 rad. The crossing just processed then came back
+/// at `t` itself and the step never moved on.)
 #[inline]
 pub fn next_crossing(t: f64, angle_now: f64, rate: f64, target: f64, min_gap: f64) -> f64 {
     if rate == 0.0 {
@@ -135,7 +168,12 @@ pub fn next_crossing(t: f64, angle_now: f64, rate: f64, target: f64, min_gap: f6
         wrap_2pi(angle_now - target)
     };
     let ahead = if ahead < min_gap { ahead + TAU } else { ahead };
-    t + ahead / rate.abs()
+    let next = t + ahead / rate.abs();
+    if next > t {
+        next
+    } else {
+        t + (ahead + TAU) / rate.abs()
+    }
 }
 
 #[cfg(test)]
@@ -185,5 +223,19 @@ mod tests {
         assert!(next_crossing(0.0, 0.0, 0.0, 1.0, 1e-12).is_infinite());
         // A crossing just passed is not repeated.
         assert!((next_crossing(0.0, 1.0, 1.0, 1.0, 1e-9) - TAU).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_crossing_that_rounds_onto_now_is_the_one_being_processed() {
+        // At t = 1e6 s one ulp of time (1.2e-10 s) is 7e-9 rad of a 63 rad/s cage: a crossing
+        // 1e-9 rad ahead (above the gap) is less than half an ulp away and rounds onto t.
+        let t = 1e6;
+        let rate = 63.0;
+        let next = next_crossing(t, 1.0 - 1e-9, rate, 1.0, 1e-11);
+        assert!(next > t, "{next}");
+        assert!(
+            (next - t - TAU / rate).abs() < 1e-9,
+            "the next turn's crossing: {next}"
+        );
     }
 }

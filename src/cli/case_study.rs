@@ -28,11 +28,20 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// The code version written into the report: crate version and, when the build saw a git
-/// checkout, `git describe`.
+/// The code version written into the report: the crate version and, when the checkout the
+/// binary was built in is still there, its `git describe --dirty` now. It is read when the
+/// report is written rather than baked in at build time, so that a commit does not rebuild the
+/// library; a checkout changed since the build shows as such only through `-dirty`.
 pub fn version() -> String {
     let crate_version = env!("CARGO_PKG_VERSION");
-    match option_env!("BEARING_GIT_DESCRIBE") {
+    let describe = std::process::Command::new("git")
+        .args(["-C", env!("CARGO_MANIFEST_DIR")])
+        .args(["describe", "--always", "--dirty", "--tags"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    match describe {
         Some(d) if !d.is_empty() => format!("{crate_version} ({d})"),
         _ => crate_version.to_string(),
     }
@@ -49,8 +58,18 @@ pub fn run(args: Args) -> CliResult {
         ..StudyOptions::default()
     };
     let setting = Setting::new(&opts).map_err(CliError)?;
+    let created = !args.out.exists();
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;
+    let r = study(&args, &opts, setting);
+    if r.is_err() && created {
+        // A folder this run made and left empty is no output either (only ever removes it empty).
+        let _ = std::fs::remove_dir(&args.out);
+    }
+    r
+}
+
+fn study(args: &Args, opts: &StudyOptions, setting: Setting) -> CliResult {
     let samples = (opts.duration_s * opts.sample_rate_hz).round() as u64;
     // Analysis and figures of one case cost about as much as a third of its simulation.
     let analysis_weight = samples / 3;
@@ -58,7 +77,7 @@ pub fn run(args: Args) -> CliResult {
     let bar = progress_bar(runs * (samples + analysis_weight), args.quiet);
     bar.set_message(format!("simulating and analysing {runs} runs"));
     let (clean, noisy) =
-        case_study::run_cases(&setting, &opts, &args.out, &|n| bar.inc(n), analysis_weight)
+        case_study::run_cases(&setting, opts, &args.out, &|n| bar.inc(n), analysis_weight)
             .map_err(CliError)?;
     bar.set_message("writing the report");
     let summary = report::summary(setting, clean, noisy).map_err(CliError)?;

@@ -159,10 +159,10 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Outcome {
-        if self.kind == ModelKind::BearingElement {
-            if let Some(x) = dv_known.iter().find(|x| !x.is_finite()) {
-                return reject(format!("dvKnown contains {x}"));
-            }
+        if self.kind == ModelKind::BearingElement
+            && let Some(x) = dv_known.iter().find(|x| !x.is_finite())
+        {
+            return reject(format!("dvKnown contains {x}"));
         }
         let phase = self.phase();
         let j = self.core.jacobian(phase, unknowns, knowns)?;

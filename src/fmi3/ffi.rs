@@ -23,25 +23,15 @@ use super::machine::{Function, ModelState};
 use super::types::*;
 use super::variables::Fmi3Type;
 use crate::fmu::ffi::{c_str, name_lossy, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::registry::FMI3 as LIVE;
 use crate::fmu::states::write_serialized;
 use crate::model::ModelKind;
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
-use std::sync::Mutex;
-
-/// Addresses of the live FMI 3 instances (apart from FMI 2's: an fmi2Component passed here is
-/// not one of them).
-static INSTANCES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
-
-fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
-    INSTANCES
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
-}
 
 fn is_live(c: fmi3Instance) -> bool {
-    !c.is_null() && registry().contains(&(c as usize))
+    !c.is_null() && LIVE.contains(c as usize)
 }
 
 /// Runs `body` on the instance behind `c` if `f` is allowed in its state.
@@ -272,25 +262,19 @@ unsafe fn instantiate(
         kind.guid()
     ));
     let p = Box::into_raw(Box::new(inst));
-    registry().push(p as usize);
+    LIVE.insert(p as usize);
     p.cast()
 }
 
 /// Frees the instance and every FMU state it still owns.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    if !is_live(instance) {
+    // Taken out of the registry first, and only once: a second free of the same pointer (or
+    // one from another thread at the same time) finds it gone and does nothing.
+    if instance.is_null() || !LIVE.remove(instance as usize) {
         return;
     }
     let _ = catch_unwind(|| {
-        {
-            let mut live = registry();
-            live.retain(|&p| p != instance as usize);
-            if live.is_empty() {
-                // a host may unload the library after its last instance
-                *live = Vec::new();
-            }
-        }
         // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
         // (the FMU states it still owns go with it)
         drop(unsafe { Box::from_raw(instance.cast::<Instance>()) });

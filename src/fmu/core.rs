@@ -94,18 +94,18 @@ impl Core {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Outcome {
-        if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol < 1.0) {
-                return reject(format!("tolerance {tol} is invalid: valid (0, 1)"));
-            }
+        if let Some(tol) = tolerance
+            && !(tol > 0.0 && tol < 1.0)
+        {
+            return reject(format!("tolerance {tol} is invalid: valid (0, 1)"));
         }
         if !start_time.is_finite() {
             return reject(format!("startTime {start_time} is not finite"));
         }
-        if let Some(stop) = stop_time {
-            if stop.is_nan() || stop < start_time {
-                return reject(format!("stopTime {stop} is before startTime {start_time}"));
-            }
+        if let Some(stop) = stop_time
+            && (stop.is_nan() || stop < start_time)
+        {
+            return reject(format!("stopTime {stop} is before startTime {start_time}"));
         }
         self.experiment = Experiment {
             tolerance,
@@ -189,8 +189,13 @@ impl Core {
         let mut outputs = self.values.outputs;
         // All of `groups`, not only the stale ones: a simulation built just now by
         // ensure_simulation makes every group stale.
-        self.ensure_simulation(phase)?
-            .update_outputs(&inputs, groups, &mut outputs);
+        let sim = self.ensure_simulation(phase)?;
+        if groups.intersects(OutputGroups::CONTACT) {
+            sim.check_feedthrough(&inputs).map_err(|e| {
+                Fail::Reject(format!("the contact outputs cannot be evaluated: {e}"))
+            })?;
+        }
+        sim.update_outputs(&inputs, groups, &mut outputs);
         self.values.outputs = outputs;
         self.fresh_outputs = self.fresh_outputs.union(groups);
         Ok(())
@@ -330,15 +335,15 @@ impl Core {
         for (&vr, &x) in vrs.iter().zip(vals) {
             let var = self.variable(vr, "Integer", Variable::is_integer_typed)?;
             self.check_settable(phase, var)?;
-            if let Some(e) = var.enum_type {
-                if !e.items.iter().any(|item| item.0 == x) {
-                    return reject(format!(
-                        "{} = {x} is not a {} value: valid {}",
-                        var.name,
-                        e.name,
-                        var.valid_text()
-                    ));
-                }
+            if let Some(e) = var.enum_type
+                && !e.items.iter().any(|item| item.0 == x)
+            {
+                return reject(format!(
+                    "{} = {x} is not a {} value: valid {}",
+                    var.name,
+                    e.name,
+                    var.valid_text()
+                ));
             }
             if let Access::Integer { set: Some(set), .. } = var.access {
                 setters.push((set, x));
@@ -368,13 +373,13 @@ impl Core {
                 "currentCommunicationPoint {current} differs from the instance's time {t}"
             ));
         }
-        if let Some(stop) = self.experiment.stop_time {
-            if current + h > stop + time_tolerance(stop, h) {
-                return reject(format!(
-                    "step to {} goes beyond the stop time {stop}",
-                    current + h
-                ));
-            }
+        if let Some(stop) = self.experiment.stop_time
+            && current + h > stop + time_tolerance(stop, h)
+        {
+            return reject(format!(
+                "step to {} goes beyond the stop time {stop}",
+                current + h
+            ));
         }
         self.fresh_outputs = OutputGroups::NONE;
         sim.align_time(current);
@@ -433,6 +438,8 @@ impl Core {
         let Some(sim) = self.simulation.as_ref() else {
             return reject("no simulation");
         };
+        sim.check_feedthrough(&inputs)
+            .map_err(|e| Fail::Reject(format!("the derivatives cannot be evaluated: {e}")))?;
         let stiffness = sim.journal_stiffness(&inputs);
         Ok(unknown_vars
             .iter()

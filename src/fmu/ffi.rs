@@ -62,8 +62,14 @@ pub unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mu
 /// # Safety
 /// A non-NULL, aligned `p` must point to writable storage of a `T`.
 pub unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fail> {
-    if p.is_null() || !p.is_aligned() {
+    if p.is_null() {
         return Err(null(what));
+    }
+    if !p.is_aligned() {
+        return Err(Fail::Reject(format!(
+            "{what} ({p:p}) is misaligned: it must be aligned to {} bytes",
+            align_of::<T>()
+        )));
     }
     // SAFETY: non-null and aligned; the host passes a pointer to writable storage.
     Ok(unsafe { &mut *p })

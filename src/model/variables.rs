@@ -545,7 +545,7 @@ pub static VARIABLES: &[Variable] = &[
         "solver.rel_tol",
         29,
         NONE,
-        "integrator relative tolerance (overridden by fmi2SetupExperiment's tolerance)",
+        "integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)",
         Range::open(0.0, 1.0),
         BOTH,
         rel_tol
@@ -972,10 +972,10 @@ pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable>
             ModelKind::ALL.map(|k| {
                 let mut index = [None; VR_SLOTS];
                 for (i, v) in VARIABLES.iter().enumerate() {
-                    if v.models.contains(k) {
-                        if let Some(slot) = index.get_mut(v.value_reference as usize) {
-                            *slot = Some(i as u16);
-                        }
+                    if v.models.contains(k)
+                        && let Some(slot) = index.get_mut(v.value_reference as usize)
+                    {
+                        *slot = Some(i as u16);
                     }
                 }
                 index
