@@ -170,15 +170,9 @@ unsafe fn instantiate(
         Ok(g) => g,
         Err(Fail::Reject(m) | Fail::Error(m)) => return fail(m),
     };
-    let Some(kind) = ModelKind::from_guid(guid) else {
-        let known: Vec<String> = ModelKind::ALL
-            .iter()
-            .map(|k| format!("{} {}", k.identifier(), k.guid()))
-            .collect();
-        return fail(format!(
-            "unknown GUID {guid} (this library serves {})",
-            known.join(", ")
-        ));
+    let kind = match ModelKind::from_token(guid, "GUID") {
+        Ok(kind) => kind,
+        Err(m) => return fail(m),
     };
     let inst = Instance::new(kind, &name, logger);
     inst.log_info(&format!(
@@ -186,24 +180,15 @@ unsafe fn instantiate(
         kind.identifier(),
         kind.guid()
     ));
-    let p = Box::into_raw(Box::new(inst));
-    LIVE.insert(p as usize);
-    p.cast()
+    LIVE.adopt(inst).cast()
 }
 
 /// Frees the instance and every FMU state it still owns.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // Taken out of the registry first, and only once: a second free of the same pointer (or
-    // one from another thread at the same time) finds it gone and does nothing.
-    if c.is_null() || !LIVE.remove(c as usize) {
-        return;
-    }
-    let _ = catch_unwind(|| {
-        // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
-        // (the FMU states it still owns go with it)
-        drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
-    });
+    // SAFETY: LIVE holds only the instances `instantiate` adopted (a foreign, freed or NULL
+    // pointer is ignored).
+    unsafe { LIVE.release(c.cast::<Instance>()) }
 }
 
 // ----- initialization, termination, reset -----------------------------------------------------

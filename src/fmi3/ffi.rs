@@ -245,15 +245,9 @@ unsafe fn instantiate(
         Ok(g) => g,
         Err(Fail::Reject(m) | Fail::Error(m)) => return fail(m),
     };
-    let Some(kind) = ModelKind::from_guid(token) else {
-        let known: Vec<String> = ModelKind::ALL
-            .iter()
-            .map(|k| format!("{} {}", k.identifier(), k.guid()))
-            .collect();
-        return fail(format!(
-            "unknown instantiationToken {token} (this library serves {})",
-            known.join(", ")
-        ));
+    let kind = match ModelKind::from_token(token, "instantiationToken") {
+        Ok(kind) => kind,
+        Err(m) => return fail(m),
     };
     let inst = Instance::new(kind, &name, logger);
     inst.log_info(&format!(
@@ -261,24 +255,15 @@ unsafe fn instantiate(
         kind.identifier(),
         kind.guid()
     ));
-    let p = Box::into_raw(Box::new(inst));
-    LIVE.insert(p as usize);
-    p.cast()
+    LIVE.adopt(inst).cast()
 }
 
 /// Frees the instance and every FMU state it still owns.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    // Taken out of the registry first, and only once: a second free of the same pointer (or
-    // one from another thread at the same time) finds it gone and does nothing.
-    if instance.is_null() || !LIVE.remove(instance as usize) {
-        return;
-    }
-    let _ = catch_unwind(|| {
-        // SAFETY: created by Box::into_raw in `instantiate`, removed from the registry just now.
-        // (the FMU states it still owns go with it)
-        drop(unsafe { Box::from_raw(instance.cast::<Instance>()) });
-    });
+    // SAFETY: LIVE holds only the instances `instantiate` adopted (a foreign, freed or NULL
+    // pointer is ignored).
+    unsafe { LIVE.release(instance.cast::<Instance>()) }
 }
 
 // ----- initialization, termination, reset -----------------------------------------------------

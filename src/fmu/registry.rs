@@ -97,8 +97,33 @@ impl Registry {
         r
     }
 
+    /// Moves a new instance to the heap and records it: the pointer handed to the host.
+    pub fn adopt<T>(&self, instance: T) -> *mut T {
+        let p = Box::into_raw(Box::new(instance));
+        self.insert(p as usize);
+        p
+    }
+
+    /// Frees an instance [`Registry::adopt`] handed out, once: it is taken out of the registry
+    /// first, so a second free of the same pointer (or one from another thread at the same
+    /// time) finds it gone and does nothing, as does a NULL or foreign pointer. A panic in the
+    /// instance's destructor is caught: it must not cross into the host.
+    ///
+    /// # Safety
+    /// Every address in this registry must have come from `adopt::<T>` with this same `T`.
+    pub unsafe fn release<T>(&self, p: *mut T) {
+        if p.is_null() || !self.remove(p as usize) {
+            return;
+        }
+        // SAFETY: created by Box::into_raw in `adopt` (the caller's contract), and removed from
+        // the registry just now, so no other call can free it again.
+        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            drop(unsafe { Box::from_raw(p) })
+        }));
+    }
+
     /// Records a new instance's address.
-    pub fn insert(&self, address: usize) {
+    fn insert(&self, address: usize) {
         install_fork_handlers();
         self.with_set(|set| {
             set.get_or_insert_with(Addresses::default).insert(address);
@@ -111,7 +136,7 @@ impl Registry {
     }
 
     /// Forgets `address`; false if it was not live (already freed, or never an instance).
-    pub fn remove(&self, address: usize) -> bool {
+    fn remove(&self, address: usize) -> bool {
         // The set's allocation is dropped outside the lock.
         let (removed, emptied) = self.with_set(|set| {
             let removed = set.as_mut().is_some_and(|s| s.remove(&address));

@@ -47,6 +47,21 @@ impl ModelKind {
     pub fn from_guid(guid: &str) -> Option<ModelKind> {
         ModelKind::ALL.into_iter().find(|k| k.guid() == guid)
     }
+
+    /// The model a host's GUID (FMI 2) or instantiation token (FMI 3, the same string) names,
+    /// or the message that lists what this library serves; `what` names the argument.
+    pub fn from_token(token: &str, what: &str) -> Result<ModelKind, String> {
+        ModelKind::from_guid(token).ok_or_else(|| {
+            let known: Vec<String> = ModelKind::ALL
+                .iter()
+                .map(|k| format!("{} {}", k.identifier(), k.guid()))
+                .collect();
+            format!(
+                "unknown {what} {token} (this library serves {})",
+                known.join(", ")
+            )
+        })
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
