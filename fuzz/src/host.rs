@@ -22,7 +22,7 @@ pub type Log = RefCell<Vec<Message>>;
 
 /// The logger handed to the FMU. The FMI type is variadic; the FMU calls it with exactly the five
 /// fixed arguments, which on the C ABI reaches a non-variadic function of these five parameters
-/// (as in tests/fmu_host/mod.rs).
+/// (as in tests/suite/fmu_host.rs).
 unsafe extern "C" fn capture(
     env: *mut c_void,
     _name: fmi2String,

@@ -110,7 +110,7 @@ const REBASE_TURNS: f64 = 64.0;
 /// refused. The model's clock counts from the start time, and 1e7 s into a run its resolution
 /// is 1.9e-9 s (0.2 µrad of a 100 Hz cage); there every case's signal statistics (RMS and
 /// kurtosis of sensor.ay, the defect line) are still those of the run's first second to 1e-3
-/// (tests/long_runs.rs; at 1e6 s to 1e-5), while at 1e9 s the defect lines are off by 30 % and
+/// (tests/suite/long_runs.rs; at 1e6 s to 1e-5), while at 1e9 s the defect lines are off by 30 % and
 /// at 1e10 s the integrator fails. Any finite start time is fine.
 pub const MAX_RUN_S: f64 = 1e7;
 

@@ -1,6 +1,6 @@
 /* The FMI 2.0 Co-Simulation cycle of a host, in portable C99, for every platform the FMUs carry:
  * compiled natively, with mingw-w64 for Windows (run under wine) and with the aarch64 cross gcc
- * (run under qemu-user) by tests/platforms.rs, against the library packaged in the FMU.
+ * (run under qemu-user) by tests/suite/platforms.rs, against the library packaged in the FMU.
  *
  *   instantiate (and a wrong GUID), set parameters (an enumeration among them, and a bad value),
  *   initialize, step OR3 for 0.1 s at 51.2 kHz reading sensor.ay, get/set and serialize/deserialize

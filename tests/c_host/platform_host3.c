@@ -1,7 +1,7 @@
 /* The FMI 3.0 Co-Simulation cycle of a host, in portable C99, against the official
  * fmi3FunctionTypes.h: the cycle of platform_host.c (FMI 2) in FMI 3's words, compiled natively,
  * with mingw-w64 (run under wine) and with the aarch64 cross gcc (run under qemu-user) by
- * tests/platforms.rs and tests/fmi3_host.rs, against the library packaged in the FMI 3 FMU.
+ * tests/suite/platforms.rs and tests/suite/fmi3_host.rs, against the library packaged in the FMI 3 FMU.
  *
  *   every fmi3 function resolved; instantiate (and a wrong token, and Model Exchange refused);
  *   Configuration Mode for the structural parameter bearing.n_balls; set parameters (an

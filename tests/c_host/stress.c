@@ -1,4 +1,4 @@
-/* A C99 host for the memory and concurrency checks: run it under valgrind (tests/c_host_memory.rs).
+/* A C99 host for the memory and concurrency checks: run it under valgrind (tests/suite/c_host_memory.rs).
  *
  * usage: stress LIBRARY.so RB_GUID BE_GUID MODE N
  *   cycles N      N instantiate / initialize / step / get / FMU-state / error / free cycles,

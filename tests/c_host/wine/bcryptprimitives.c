@@ -1,7 +1,7 @@
 /* Test-only stand-in for Windows 10's bcryptprimitives.dll, for running the Windows host under
  * wine 8 (Debian 12), whose bcryptprimitives lacks ProcessPrng. Rust's standard library imports
  * ProcessPrng (its HashMap keys and random seeds), so without it the FMU's DLL does not load under
- * wine, although it does on every Windows 10 and later. tests/platforms.rs builds this next to
+ * wine, although it does on every Windows 10 and later. tests/suite/platforms.rs builds this next to
  * the host executable only; it is never packaged into an FMU.
  *
  * ProcessPrng fills the buffer from the system's random generator and always succeeds, as

@@ -3,7 +3,7 @@
 //! fmi3FunctionTypes.h, running its whole cycle with the library this `cargo test` built; its
 //! sensor.ay is the FMI 2 host's, bit for bit.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::documentation::c_value_references;
 use bearing_fmu::model::ModelKind;

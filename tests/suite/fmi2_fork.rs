@@ -3,7 +3,7 @@
 //! forked while another thread held it inherited it locked, with no thread to unlock it, and
 //! hung on its first fmi2 call. (Alone in its test binary: the children copy this process.)
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::ModelKind;

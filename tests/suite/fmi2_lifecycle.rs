@@ -2,7 +2,7 @@
 //! then calling it must be recognised (the address is not dereferenced). Alone in its process so
 //! that no concurrently running test can be handed the freed address.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::ModelKind;

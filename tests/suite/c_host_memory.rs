@@ -2,7 +2,7 @@
 //! FMU-state / free cycles under valgrind with zero leaks and zero invalid accesses; two
 //! interleaved instances and N instances in N threads give exactly one lone instance's outputs.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::model::ModelKind;
 use fmu_host::{build_c_host, cdylib_path};

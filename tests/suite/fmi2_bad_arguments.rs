@@ -5,7 +5,7 @@
 //! through for a NULL component, so that case only checks the status), and leave the instance
 //! where it was.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::machine::ModelState;
 use bearing_fmu::fmi2::types::*;
@@ -461,7 +461,7 @@ fn absurd_values() -> Vec<Absurd> {
             DuringTheStep,
             "contact deflection",
         ),
-        // (solver.rel_tol = 1e-300 is raised to the 100·eps floor: tests/fmi2_host.rs)
+        // (solver.rel_tol = 1e-300 is raised to the 100·eps floor: tests/suite/fmi2_host.rs)
         a(
             RB,
             "outer.mass",

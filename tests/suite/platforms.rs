@@ -9,7 +9,7 @@
 //! are compared with the FMI 2 cycle of the library `cargo test` built here. A missing tool
 //! fails the test with the command that installs it: nothing is skipped.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::documentation::c_value_references;
 use bearing_fmu::model::ModelKind;

@@ -1,7 +1,7 @@
 //! The simulated bearing against theory and against itself: spall passage times, fault
 //! severity, convergence to a tight-tolerance reference, and reproducibility (docs/model.md §4, §7).
 
-mod common;
+use crate::common;
 
 use bearing_fmu::bearing::geometry::BearingGeometry;
 use bearing_fmu::model::{Inputs, ModelKind, Simulation};

@@ -2,7 +2,7 @@
 //! (docs/model.md §6): outer race at BPFO, inner race at BPFI, ball at 2·BSF; and the healthy
 //! bearing's BPFO line is tiny in absolute terms.
 
-mod common;
+use crate::common;
 
 use bearing_fmu::analysis::Spectrum;
 use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};

@@ -1,7 +1,7 @@
 //! Compiles the C host (tests/c_host/host.c, see `fmu_host::build_c_host`), runs it on the
 //! freshly built cdylib, and checks that the header also compiles as C++ and that a drifted signature does not.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::model::ModelKind;
 use fmu_host::{build_c_host, cdylib_path, fmi2_headers, repo_root};

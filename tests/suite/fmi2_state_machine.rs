@@ -4,7 +4,7 @@
 //! returns fmi2Error with "illegal call sequence" and leaves the state unchanged; an allowed call
 //! succeeds, or fails with its own reason where the feature is documented as unsupported.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::machine::ModelState;
 use bearing_fmu::fmi2::types::*;

@@ -1,7 +1,7 @@
 //! A Rust host (libloading) drives the cdylib through the C API: values, parameter rules, FMU
 //! states, directional derivatives, bad arguments, and equality with the physics core.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::types::*;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation, Values, variables};
@@ -383,7 +383,7 @@ fn fmu_state_restores_and_reproduces_the_run_bit_for_bit() {
     }
 }
 
-/// Truncated, garbled and foreign serialized states: tests/fmi2_state_corruption.rs (property
+/// Truncated, garbled and foreign serialized states: tests/suite/fmi2_state_corruption.rs (property
 /// tests). Here: the host's buffer for fmi2SerializeFMUstate is too small.
 #[test]
 fn serializing_into_a_too_small_buffer_is_an_error() {

@@ -8,7 +8,7 @@
 //!
 //! (The exhaustive byte-level checks of the format itself are unit tests in src/fmi2/state.rs.)
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::state::FORMAT_VERSION;
 use bearing_fmu::fmi2::types::*;

@@ -10,7 +10,7 @@
 //! from t ≈ 4096 s ("more than … events in one step": an edge stepped past by an angle below
 //! one ulp of time), a healthy one with slip from t ≈ 2.6e5 s.
 
-mod fmu_host;
+use crate::fmu_host;
 
 use bearing_fmu::fmi2::types::fmi2Status;
 use bearing_fmu::model::cases;
@@ -297,7 +297,7 @@ fn early_and_late(run: Run, hours: f64, n: u64) -> (Vec<f64>, Vec<f64>) {
 }
 
 #[test]
-#[ignore = "simulates ten hours per case: about 12 minutes each (cargo test --release --test long_runs -- --ignored)"]
+#[ignore = "simulates ten hours per case: about 12 minutes each (cargo test --release --test suite -- --ignored long_runs::)"]
 fn ten_hours_from_t_0_end_with_the_signal_they_began_with() {
     let which = std::env::var("LONG_RUN_CASES").unwrap_or_else(|_| "all".to_string());
     for run in every_run() {

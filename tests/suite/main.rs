@@ -1,0 +1,35 @@
+//! Every Rust integration test of bearing-fmu, one test crate: one link of the library instead of
+//! one per file, and one process whose test threads run the modules' tests side by side.
+//!
+//! Run one part with a filter on its module: `cargo test --release --test suite -- dynamics::`
+//! (or any test-name substring); `-- --ignored` runs the long ones (`long_runs::`).
+//!
+//! Shared helpers: [`common`] (simulation set-ups and signal checks), [`fmu_host`] (the built
+//! cdylib, the venv's Python, the official headers, a libloading FMI 2 host).
+
+mod common;
+mod fmu_host;
+
+mod analysis_recordings;
+mod analysis_simulated;
+mod c_host;
+mod c_host_memory;
+mod case_study;
+mod cli_files;
+mod doc_links;
+mod dynamics;
+mod element_journal;
+mod fault_signatures;
+mod fmi2_bad_arguments;
+mod fmi2_fork;
+mod fmi2_host;
+mod fmi2_lifecycle;
+mod fmi2_many_instances;
+mod fmi2_state_corruption;
+mod fmi2_state_machine;
+mod fmi3_host;
+mod generated_files;
+mod long_runs;
+mod platforms;
+mod simulate_cli;
+mod static_equilibrium;
