@@ -15,4 +15,16 @@ target/release/fmu_build
 cargo test --release --workspace
 # a bounded fuzz run (about 20 s per target) on the committed corpus: fuzz/README.md
 FUZZ_SECONDS="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
+# The declared minimum Rust (Cargo.toml's rust-version) must build every target: checked beside
+# pytest, which leaves a core idle (about 2 CPU-minutes).
+msrv=$(sed -n 's/^rust-version = "\(.*\)"$/\1/p' Cargo.toml)
+rustup toolchain install "$msrv" --profile minimal >/dev/null
+cargo +"$msrv" check --workspace --all-targets --target-dir target/msrv >target/msrv.log 2>&1 &
+msrv_check=$!
 venv/bin/python -m pytest -q tests/python
+if ! wait "$msrv_check"; then
+  cat target/msrv.log
+  echo "the code does not build with rust-version $msrv (Cargo.toml)" >&2
+  exit 1
+fi
+echo "builds with the declared rust-version $msrv"
