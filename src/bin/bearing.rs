@@ -28,6 +28,8 @@ enum Command {
     Cwt(cwt::CwtArgs),
     /// Automatic bearing diagnosis with evidence.
     Diagnose(diagnose::DiagnoseArgs),
+    /// Every model variable and output: unit, default, valid range (the variable table).
+    Variables(cli::variables::VariablesArgs),
     /// The chapter's case study: eight cases simulated, analysed and reported (HTML, Markdown, JSON).
     CaseStudy(cli::case_study::Args),
 }
@@ -41,6 +43,7 @@ fn run(command: Command) -> CliResult {
         Command::Cwt(a) => cwt::run(a),
         Command::Diagnose(a) => diagnose::run(a),
         Command::CaseStudy(a) => cli::case_study::run(a),
+        Command::Variables(a) => cli::variables::run(a),
     }
 }
 

@@ -1,6 +1,7 @@
 //! The `bearing` command line: one module per subcommand, each with a clap `Args` struct and
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
+pub mod bearings;
 pub mod case_study;
 pub mod cwt;
 pub mod diagnose;
@@ -9,6 +10,8 @@ pub mod kurtogram;
 pub mod signal_input;
 pub mod simulate;
 pub mod spectrum;
+pub mod units;
+pub mod variables;
 
 use std::fmt;
 
@@ -52,8 +55,18 @@ pub fn open_plot(path: Option<&std::path::Path>) -> CliResult<Option<crate::atom
 }
 
 /// Moves a command's output files into place together: none is kept unless all are complete.
+/// When standard error is a terminal, says which files were written (`wrote FILE`); scripts
+/// reading standard error see only errors.
 pub fn commit(outputs: impl IntoIterator<Item = Option<crate::atomic_file::Output>>) -> CliResult {
-    crate::atomic_file::commit_all(outputs.into_iter().flatten().collect()).map_err(CliError)
+    let outputs: Vec<_> = outputs.into_iter().flatten().collect();
+    let paths: Vec<std::path::PathBuf> = outputs.iter().map(|o| o.path().to_path_buf()).collect();
+    crate::atomic_file::commit_all(outputs).map_err(CliError)?;
+    if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        for p in paths {
+            eprintln!("wrote {}", p.display());
+        }
+    }
+    Ok(())
 }
 
 /// Writes to standard output, buffered; a closed or full standard output (`| head`,

@@ -72,6 +72,10 @@ impl SignalArgs {
 /// Bearing geometry and speed (optional for spectra, where they add fault-band markers).
 #[derive(Args, Debug, Clone, Default)]
 pub struct BearingArgs {
+    /// Bearing geometry by name: 1204 (the chapter's), 6205 (CWRU drive end), 6203 (CWRU fan
+    /// end), or a TOML/JSON geometry file (instead of --balls, --ball-diameter, --pitch-diameter).
+    #[arg(long, value_name = "PRESET|FILE", conflicts_with_all = ["balls", "ball_diameter", "pitch_diameter", "contact_angle"])]
+    pub bearing: Option<String>,
     /// Number of balls.
     #[arg(long)]
     pub balls: Option<usize>,
@@ -81,10 +85,10 @@ pub struct BearingArgs {
     /// Pitch diameter in metres.
     #[arg(long, value_name = "M")]
     pub pitch_diameter: Option<f64>,
-    /// Contact angle in radians.
-    #[arg(long, value_name = "RAD", default_value_t = 0.0)]
-    pub contact_angle: f64,
-    /// Shaft rotation frequency in Hz.
+    /// Contact angle in radians [default: 0].
+    #[arg(long, value_name = "RAD")]
+    pub contact_angle: Option<f64>,
+    /// Shaft rotation frequency in Hz (not rad/s: 1500 rpm is 25).
     #[arg(long, value_name = "HZ")]
     pub shaft_hz: Option<f64>,
 }
@@ -92,36 +96,55 @@ pub struct BearingArgs {
 impl BearingArgs {
     /// The geometry and speed when all are given; `None` when none is; an error when only some are.
     pub fn get(&self) -> CliResult<Option<(BearingGeometry, f64)>> {
+        let check_speed = |f: f64| {
+            if f.is_finite() && f > 0.0 {
+                Ok(f)
+            } else {
+                Err(CliError(format!(
+                    "--shaft-hz {f}: must be a positive number of Hz"
+                )))
+            }
+        };
+        if let Some(b) = &self.bearing {
+            let g = super::bearings::resolve(b)?;
+            let f = self.shaft_hz.ok_or_else(|| {
+                CliError(format!(
+                    "--bearing {b} needs the shaft speed: --shaft-hz HZ"
+                ))
+            })?;
+            return Ok(Some((g, check_speed(f)?)));
+        }
         match (self.balls, self.ball_diameter, self.pitch_diameter, self.shaft_hz) {
             (None, None, None, None) => Ok(None),
             (Some(n), Some(db), Some(dp), Some(fs)) => {
-                let g = BearingGeometry { n_balls: n, ball_diameter_m: db, pitch_diameter_m: dp, contact_angle_rad: self.contact_angle };
+                let g = BearingGeometry { n_balls: n, ball_diameter_m: db, pitch_diameter_m: dp, contact_angle_rad: self.contact_angle.unwrap_or(0.0) };
                 g.validate().map_err(|e| CliError(format!("bad bearing: {e}")))?;
-                if !(fs.is_finite() && fs > 0.0) {
-                    return Err(CliError(format!("--shaft-hz {fs}: must be a positive number")));
-                }
-                Ok(Some((g, fs)))
+                Ok(Some((g, check_speed(fs)?)))
             }
-            _ => Err(CliError("the bearing needs all of --balls, --ball-diameter, --pitch-diameter and --shaft-hz".into())),
+            _ => Err(CliError("the bearing needs --bearing PRESET|FILE, or all of --balls, --ball-diameter and --pitch-diameter; and --shaft-hz".into())),
         }
     }
 
     pub fn require(&self) -> CliResult<(BearingGeometry, f64)> {
         self.get()?.ok_or_else(|| {
             CliError(
-                "give the bearing: --balls N --ball-diameter M --pitch-diameter M --shaft-hz HZ"
+                "give the bearing: --bearing PRESET|FILE (or --balls N --ball-diameter M --pitch-diameter M) and --shaft-hz HZ"
                     .into(),
             )
         })
     }
 }
 
-/// Parses `A:B` as two numbers.
+/// Parses a band `LO:HI` (Hz), or one pasted as the commands print it (`LO–HI Hz`).
 pub fn parse_pair(s: &str) -> Result<(f64, f64), String> {
-    let v = parse_numbers(s)?;
+    let printed = s.trim().trim_end_matches("Hz").trim_end();
+    let v = match printed.split_once('–') {
+        Some((lo, hi)) => parse_numbers(&format!("{lo}:{hi}"))?,
+        None => parse_numbers(s)?,
+    };
     match v[..] {
         [a, b] => Ok((a, b)),
-        _ => Err(format!("{s:?}: expected LO:HI")),
+        _ => Err(format!("{s:?}: expected LO:HI (Hz)")),
     }
 }
 
@@ -138,7 +161,9 @@ pub fn parse_numbers(s: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
-/// Fault-frequency markers (fundamental and two harmonics, ±2 % bands) for spectrum plots.
+/// Fault-frequency markers for spectrum plots: BPFO, BPFI and 2×BSF with two harmonics, each in
+/// its ±[`FAULT_BAND_REL_TOL`](crate::analysis::FAULT_BAND_REL_TOL) band, FTF, and the shaft line
+/// (labelled `shaft`, not `fs`, which is the sampling rate).
 pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis::plot::Marker> {
     let f = g.defect_frequencies(shaft_hz);
     let mut m = Vec::new();
@@ -147,9 +172,13 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
         ("BPFI", f.bpfi),
         ("2xBSF", 2.0 * f.bsf),
         ("FTF", f.ftf),
-        ("fs", shaft_hz),
+        ("shaft", shaft_hz),
     ] {
-        let count = if name == "FTF" || name == "fs" { 1 } else { 3 };
+        let count = if name == "FTF" || name == "shaft" {
+            1
+        } else {
+            3
+        };
         for k in 1..=count {
             m.push(crate::analysis::plot::Marker {
                 label: format!("{name} {k}x"),
@@ -157,7 +186,7 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
                 half_width_hz: if count == 1 {
                     0.0
                 } else {
-                    0.02 * k as f64 * base
+                    crate::analysis::FAULT_BAND_REL_TOL * k as f64 * base
                 },
             });
         }

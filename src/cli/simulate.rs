@@ -1,6 +1,6 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
-use super::{CliError, CliResult};
+use super::{CliError, CliResult, bearings, units};
 use crate::analysis::limits::read_at_most;
 use crate::atomic_file::{Output, write_f64};
 use crate::model::cases::{self, CASES, PRESETS};
@@ -8,6 +8,7 @@ use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
 use crate::model::{Inputs, OutputGroups, Simulation};
 use clap::Args as ClapArgs;
+use std::f64::consts::TAU;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -20,7 +21,14 @@ pub struct Args {
     /// Parameter preset: default (docs/model.md) or chapter (the chapter's resonator values)
     #[arg(long, default_value = "default")]
     pub preset: String,
-    /// Set a parameter or input: NAME=VALUE (repeatable; enumerations by number or item name)
+    /// Bearing geometry: 1204 (the chapter's, default), 6205 (CWRU drive end), 6203 (CWRU fan
+    /// end), or a TOML/JSON file of bearing.n_balls, bearing.ball_diameter, bearing.pitch_diameter
+    /// [, bearing.contact_angle] (m, rad); --set overrides it
+    #[arg(long, value_name = "PRESET|FILE")]
+    pub bearing: Option<String>,
+    /// Set a parameter or input: NAME=VALUE in the variable's unit (`bearing variables` lists
+    /// them; shaft.speed in rad/s), or with a unit: shaft.speed=25Hz, =1500rpm, =157rad/s
+    /// (repeatable; enumerations by number or item name)
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Simulated time in seconds: a whole number of samples at the sample rate
@@ -51,7 +59,7 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// Builds the run from the arguments: preset, then case, then `--set` in order.
+/// Builds the run from the arguments: preset, then case, then `--bearing`, then `--set` in order.
 pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     let params = cases::preset(&args.preset).ok_or_else(|| {
         CliError(format!(
@@ -73,11 +81,21 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
         ))
     })?;
     case.apply(&mut values.params);
+    if let Some(b) = &args.bearing {
+        for (name, value) in bearings::assignments(&bearings::resolve(b)?) {
+            variables::assign(ModelKind::RollingBearing, &mut values, name, &value)
+                .map_err(CliError)?;
+        }
+    }
     for item in &args.set {
         let (name, value) = item
             .split_once('=')
             .ok_or_else(|| CliError(format!("--set '{item}' is not NAME=VALUE")))?;
-        variables::assign(ModelKind::RollingBearing, &mut values, name.trim(), value)
+        let name = name.trim();
+        let unit = variables::by_name(ModelKind::RollingBearing, name).and_then(|v| v.unit);
+        let value =
+            units::to_table_unit(name, unit, value).map_err(|e| CliError(format!("--set {e}")))?;
+        variables::assign(ModelKind::RollingBearing, &mut values, name, &value)
             .map_err(CliError)?;
     }
     let input_table = match &args.input {
@@ -229,7 +247,9 @@ pub fn run(args: Args) -> CliResult {
     let io_err = |e: std::io::Error| CliError(format!("{}: write failed: {e}", args.out.display()));
     file.writer().write_all(header.as_bytes()).map_err(io_err)?;
     let total = spec.samples();
+    let speed = speed_report(&spec, args.input.as_deref());
     let progress = progress_bar(total, args.quiet || spec.duration_s <= 1.0);
+    progress.set_message(speed.clone());
     let mut buf = ryu::Buffer::new();
     let mut values = spec.values.clone();
     let groups = columns
@@ -259,7 +279,56 @@ pub fn run(args: Args) -> CliResult {
         Ok::<(), CliError>(())
     })?;
     progress.finish_and_clear();
-    file.commit().map_err(CliError)
+    file.commit().map_err(CliError)?;
+    if !args.quiet {
+        eprintln!(
+            "simulate: wrote {} ({} rows, t = 0 to {} s at {} Hz, {} columns); {speed}",
+            args.out.display(),
+            total + 1,
+            spec.duration_s,
+            spec.sample_rate_hz,
+            1 + columns.len() + if args.per_ball { n_balls } else { 0 }
+        );
+    }
+    Ok(())
+}
+
+/// The shaft speed the run uses, in Hz, rpm and rad/s: constant, the ramp, or the input table's
+/// range.
+pub fn speed_report(spec: &RunSpec, input: Option<&Path>) -> String {
+    if let SpeedProfile::Ramp {
+        f0_hz,
+        f1_hz,
+        duration_s,
+    } = spec.speed_profile
+    {
+        return format!(
+            "shaft speed ramp from {} to {} over {duration_s} s, then held",
+            units::speed_text(TAU * f0_hz),
+            units::speed_text(TAU * f1_hz)
+        );
+    }
+    let base = spec.values.inputs.shaft_speed_rad_s;
+    let column = spec.input_table.as_ref().and_then(|t| {
+        t.columns
+            .iter()
+            .position(|c| c.name == SPEED)
+            .map(|i| (t, i))
+    });
+    match column {
+        Some((t, i)) => {
+            let speeds = t.rows.iter().map(|(_, r)| r[i]);
+            let lo = speeds.clone().fold(f64::INFINITY, f64::min);
+            let hi = speeds.fold(f64::NEG_INFINITY, f64::max);
+            format!(
+                "shaft speed from the {SPEED} column (rad/s) of --input {}: {} to {}",
+                input.unwrap_or(Path::new("")).display(),
+                units::speed_text(lo),
+                units::speed_text(hi)
+            )
+        }
+        None => format!("shaft speed {}", units::speed_text(base)),
+    }
 }
 
 /// A progress bar on stderr (hidden for short runs or on request).

@@ -1,0 +1,296 @@
+//! `--bearing PRESET|FILE`: named bearing geometries, so that a geometry is not retyped each time.
+//!
+//! Presets: `1204` (the chapter's bearing, the model's default geometry), `6205` (SKF 6205-2RS
+//! JEM, the drive-end bearing of the CWRU rig) and `6203` (SKF 6203-2RS JEM, CWRU's fan-end
+//! bearing). A FILE is JSON (`{"bearing.n_balls": 9, "bearing.ball_diameter": 7.94e-3, ...}`) or a
+//! TOML file of `bearing.NAME = NUMBER` lines (or `NAME = NUMBER` under a `[bearing]` table),
+//! with `bearing.n_balls`, `bearing.ball_diameter` and `bearing.pitch_diameter` required and
+//! `bearing.contact_angle` (rad) 0 unless given. Lengths in metres, angles in radians.
+
+use crate::bearing::geometry::BearingGeometry;
+use crate::cli::{CliError, CliResult};
+use std::path::Path;
+
+/// A named bearing geometry.
+pub struct BearingPreset {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub geometry: BearingGeometry,
+}
+
+/// Inches to metres.
+const IN: f64 = 25.4e-3;
+
+/// The presets. CWRU geometries: the CWRU Bearing Data Center's bearing table
+/// (`CWRU数据说明.doc`, as quoted in ../shared/data/README.md, sections "CWRU 48 kHz drive end" /
+/// "HIT-SM" for the 6205 and "CWRU 12 kHz fan end" for the 6203, and in the recordings' JSON
+/// sidecars, `bearing`): 6205-2RS JEM n = 9, d = 0.3126 in, D = 1.537 in; 6203-2RS JEM n = 8,
+/// d = 0.2656 in, D = 1.122 in; both with contact angle 0.
+pub const PRESETS: [BearingPreset; 3] = [
+    BearingPreset {
+        name: "1204",
+        description: "the chapter's 1204 bearing (the model's default geometry)",
+        geometry: BearingGeometry::CHAPTER_1204,
+    },
+    BearingPreset {
+        name: "6205",
+        description: "SKF 6205-2RS JEM, the CWRU rig's drive-end bearing",
+        geometry: BearingGeometry {
+            n_balls: 9,
+            ball_diameter_m: 0.3126 * IN,
+            pitch_diameter_m: 1.537 * IN,
+            contact_angle_rad: 0.0,
+        },
+    },
+    BearingPreset {
+        name: "6203",
+        description: "SKF 6203-2RS JEM, the CWRU rig's fan-end bearing",
+        geometry: BearingGeometry {
+            n_balls: 8,
+            ball_diameter_m: 0.2656 * IN,
+            pitch_diameter_m: 1.122 * IN,
+            contact_angle_rad: 0.0,
+        },
+    },
+];
+
+/// The geometry variables a preset or file sets, in this order.
+pub const GEOMETRY_VARIABLES: [&str; 4] = [
+    "bearing.n_balls",
+    "bearing.ball_diameter",
+    "bearing.pitch_diameter",
+    "bearing.contact_angle",
+];
+
+/// The geometry of a preset name or a geometry file, validated.
+pub fn resolve(text: &str) -> CliResult<BearingGeometry> {
+    let g = match PRESETS.iter().find(|p| p.name == text) {
+        Some(p) => p.geometry,
+        None => {
+            let path = Path::new(text);
+            if !path.is_file() {
+                return Err(CliError(format!(
+                    "--bearing '{text}' is neither a preset ({}) nor a file",
+                    preset_names()
+                )));
+            }
+            from_file(path)?
+        }
+    };
+    g.validate()
+        .map_err(|e| CliError(format!("--bearing {text}: {e}")))?;
+    Ok(g)
+}
+
+/// `1204, 6205, 6203`.
+pub fn preset_names() -> String {
+    PRESETS
+        .iter()
+        .map(|p| p.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The values a geometry sets, as (variable, text) for `--set`-like assignment.
+pub fn assignments(g: &BearingGeometry) -> [(&'static str, String); 4] {
+    [
+        (GEOMETRY_VARIABLES[0], g.n_balls.to_string()),
+        (GEOMETRY_VARIABLES[1], format!("{:?}", g.ball_diameter_m)),
+        (GEOMETRY_VARIABLES[2], format!("{:?}", g.pitch_diameter_m)),
+        (GEOMETRY_VARIABLES[3], format!("{:?}", g.contact_angle_rad)),
+    ]
+}
+
+fn from_file(path: &Path) -> CliResult<BearingGeometry> {
+    let name = path.display().to_string();
+    let bytes = crate::analysis::limits::read_at_most(path, 1 << 20, "a geometry file is small")?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| CliError(format!("--bearing {name}: not a text file")))?;
+    let entries = if text.trim_start().starts_with('{') {
+        json_entries(&text, &name)?
+    } else {
+        toml_entries(&text, &name)?
+    };
+    let mut values: [Option<f64>; 4] = [None; 4];
+    for (key, value) in entries {
+        let i = GEOMETRY_VARIABLES
+            .iter()
+            .position(|v| *v == key)
+            .ok_or_else(|| {
+                CliError(format!(
+                    "--bearing {name}: '{key}' is not a geometry value (give {})",
+                    GEOMETRY_VARIABLES.join(", ")
+                ))
+            })?;
+        values[i] = Some(value);
+    }
+    let need = |i: usize| {
+        values[i].ok_or_else(|| {
+            CliError(format!(
+                "--bearing {name}: {} is missing",
+                GEOMETRY_VARIABLES[i]
+            ))
+        })
+    };
+    let n = need(0)?;
+    if !(n.fract() == 0.0 && (3.0..=10_000.0).contains(&n)) {
+        return Err(CliError(format!(
+            "--bearing {name}: bearing.n_balls = {n} must be a whole number from 3 to 10000"
+        )));
+    }
+    Ok(BearingGeometry {
+        n_balls: n as usize,
+        ball_diameter_m: need(1)?,
+        pitch_diameter_m: need(2)?,
+        contact_angle_rad: values[3].unwrap_or(0.0),
+    })
+}
+
+/// `{"bearing.n_balls": 9, ...}` or `{"bearing": {"n_balls": 9, ...}}`.
+fn json_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
+    let v: serde_json::Value = serde_json::from_str(text)
+        .map_err(|e| CliError(format!("--bearing {name}: not valid JSON: {e}")))?;
+    let mut out = Vec::new();
+    let object = |v: &serde_json::Value| {
+        v.as_object()
+            .cloned()
+            .ok_or_else(|| CliError(format!("--bearing {name}: expected a JSON object")))
+    };
+    for (key, value) in object(&v)? {
+        let mut put = |key: String, value: &serde_json::Value| {
+            let x = value.as_f64().ok_or_else(|| {
+                CliError(format!("--bearing {name}: {key} = {value} is not a number"))
+            })?;
+            out.push((key, x));
+            Ok::<(), CliError>(())
+        };
+        if key == "bearing" && value.is_object() {
+            for (k, x) in object(&value)? {
+                put(format!("bearing.{k}"), &x)?;
+            }
+        } else {
+            put(key, &value)?;
+        }
+    }
+    Ok(out)
+}
+
+/// The TOML this needs: `bearing.NAME = NUMBER` lines, a `[bearing]` table of `NAME = NUMBER`,
+/// `#` comments and blank lines.
+fn toml_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
+    let mut out = Vec::new();
+    let mut table = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let bad = || {
+            CliError(format!(
+                "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{line}'",
+                i + 1
+            ))
+        };
+        if let Some(t) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            table = format!("{}.", t.trim());
+            continue;
+        }
+        let (key, value) = line.split_once('=').ok_or_else(bad)?;
+        let x: f64 = value.trim().parse().map_err(|_| bad())?;
+        out.push((format!("{table}{}", key.trim()), x));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(dir: &Path, name: &str, text: &str) -> String {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    }
+
+    #[test]
+    fn the_cwru_presets_give_cwru_s_fault_multiples() {
+        // CWRU's table (../shared/data/README.md): 6205 BPFI 5.4152, BPFO 3.5848; 6203 BPFI
+        // 4.9469, BPFO 3.0530 (times the shaft speed)
+        let f = resolve("6205").unwrap().defect_frequencies(1.0);
+        assert!(
+            (f.bpfi - 5.4152).abs() < 1e-3 && (f.bpfo - 3.5848).abs() < 1e-3,
+            "{f:?}"
+        );
+        let f = resolve("6203").unwrap().defect_frequencies(1.0);
+        assert!(
+            (f.bpfi - 4.9469).abs() < 1e-3 && (f.bpfo - 3.0530).abs() < 1e-3,
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn preset_1204_is_the_model_default_geometry() {
+        let p = crate::model::Params::default();
+        let g = resolve("1204").unwrap();
+        assert_eq!(g.n_balls as i32, p.n_balls);
+        assert_eq!(g.ball_diameter_m, p.ball_diameter_m);
+        assert_eq!(g.pitch_diameter_m, p.pitch_diameter_m);
+    }
+
+    #[test]
+    fn a_toml_file_and_a_json_file_give_the_same_geometry() {
+        let d = tempfile::tempdir().unwrap();
+        let toml = write(
+            d.path(),
+            "b.toml",
+            "# my bearing\nbearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n\
+             bearing.pitch_diameter = 39.04e-3 # m\n",
+        );
+        let table = write(
+            d.path(),
+            "t.toml",
+            "[bearing]\nn_balls = 9\nball_diameter = 7.94e-3\npitch_diameter = 39.04e-3\n",
+        );
+        let json = write(
+            d.path(),
+            "b.json",
+            r#"{"bearing.n_balls": 9, "bearing.ball_diameter": 7.94e-3, "bearing.pitch_diameter": 39.04e-3}"#,
+        );
+        let a = resolve(&toml).unwrap();
+        assert_eq!(a, resolve(&table).unwrap());
+        assert_eq!(a, resolve(&json).unwrap());
+        assert_eq!((a.n_balls, a.contact_angle_rad), (9, 0.0));
+    }
+
+    #[test]
+    fn a_bad_geometry_file_is_one_error_naming_the_problem() {
+        let d = tempfile::tempdir().unwrap();
+        for (text, needle) in [
+            ("bearing.n_balls = 9\n", "bearing.ball_diameter is missing"),
+            (
+                "bearing.mass = 1\n",
+                "'bearing.mass' is not a geometry value",
+            ),
+            ("bearing.n_balls: 9\n", ":1: expected bearing.NAME = NUMBER"),
+            ("{\"bearing.n_balls\": \"nine\"}", "is not a number"),
+            (
+                "bearing.n_balls = 9.5\nbearing.ball_diameter = 1e-3\nbearing.pitch_diameter = 1e-2\n",
+                "whole number",
+            ),
+            (
+                "bearing.n_balls = 40\nbearing.ball_diameter = 8e-3\nbearing.pitch_diameter = 39e-3\n",
+                "do not fit",
+            ),
+        ] {
+            let e = resolve(&write(d.path(), "g.toml", text)).unwrap_err().0;
+            assert!(e.contains(needle), "{text:?}: {e}");
+            assert!(!e.contains('\n'), "{e}");
+        }
+    }
+
+    #[test]
+    fn an_unknown_preset_lists_the_presets() {
+        let e = resolve("6207").unwrap_err().0;
+        assert!(e.contains("1204, 6205, 6203"), "{e}");
+    }
+}
