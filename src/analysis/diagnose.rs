@@ -85,7 +85,7 @@ pub struct DiagnoseOptions {
 impl Default for DiagnoseOptions {
     fn default() -> Self {
         DiagnoseOptions {
-            slip_tolerance: 0.02,
+            slip_tolerance: super::FAULT_BAND_REL_TOL,
             harmonics: 3,
             band: None,
             squared: true,
@@ -957,7 +957,7 @@ pub fn diagnose(
     let names = ["outer_race", "inner_race", "ball"];
     let band_txt = |b: usize| {
         let (lo, hi) = readings[b].band;
-        format!("{lo:.0}-{hi:.0} Hz")
+        super::band_text(lo, hi)
     };
     let mut found: Vec<usize> = (0..3).filter(|&i| best[i].1.detected).collect();
     found.sort_by(|a, b| {
@@ -1127,8 +1127,8 @@ pub fn diagnose(
             for &i in &raw_clear {
                 let e = c.faults.get(i);
                 reasons.push(format!(
-                    "no family in the pre-whitened signal, but without pre-whitening ({:.0}-{:.0} Hz) a clear {} pattern at {:.2} Hz (strength {:.1}): strictly periodic, unlike a slipping bearing, yet not a healthy signature",
-                    c.band_hz[0], c.band_hz[1], names[i], e.detected_hz, e.strength
+                    "no family in the pre-whitened signal, but without pre-whitening ({}) a clear {} pattern at {:.2} Hz (strength {:.1}): strictly periodic, unlike a slipping bearing, yet not a healthy signature",
+                    super::band_text(c.band_hz[0], c.band_hz[1]), names[i], e.detected_hz, e.strength
                 ));
             }
         }
@@ -1153,8 +1153,8 @@ pub fn diagnose(
             let e = c.faults.get(i);
             if e.detected && *name != verdict.as_str() {
                 reasons.push(format!(
-                        "without pre-whitening ({:.0}-{:.0} Hz) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
-                        c.band_hz[0], c.band_hz[1], e.detected_hz, e.strength, e.lines_significant
+                        "without pre-whitening ({}) lines fit the {name} pattern at {:.2} Hz (strength {:.1}, {} lines): discrete components that pre-whitening removes, not used for the verdict",
+                        super::band_text(c.band_hz[0], c.band_hz[1]), e.detected_hz, e.strength, e.lines_significant
                     ));
             }
         }

@@ -25,6 +25,21 @@ pub mod recordings;
 pub mod spectrum;
 pub mod wavelet;
 
+/// The relative half-width of a fault-frequency band: a fault line is looked for within
+/// ±2 % of its kinematic frequency (times the harmonic number), the slip a rolling bearing shows
+/// (measured lines sit 0.1–0.8 % off on the CWRU rig, up to 1.3 % on MFPT's). The one value for
+/// every fault band: `diagnose`'s search ([`diagnose::DiagnoseOptions::slip_tolerance`], the CLI's
+/// `--slip-tolerance` default), the fault bands drawn on spectrum and envelope plots, and the case
+/// study's readings.
+pub const FAULT_BAND_REL_TOL: f64 = 0.02;
+
+/// A frequency band as every command prints it: `8533.3–17066.7 Hz` (one decimal, an en dash).
+/// Options take a band as `LO:HI` in Hz; the printed form is accepted too, so that a band can
+/// be pasted back.
+pub fn band_text(lo_hz: f64, hi_hz: f64) -> String {
+    format!("{lo_hz:.1}–{hi_hz:.1} Hz")
+}
+
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use rustfft::{Fft, FftPlanner};
 use std::cell::RefCell;

@@ -634,8 +634,10 @@ where
         .max(f64::MIN_POSITIVE);
     let nl = k.levels.len() as f64;
     let caption = format!(
-        "{title}: best band {:.0}-{:.0} Hz (level {}, SK {:.2})",
-        k.best.lo_hz, k.best.hi_hz, k.best.level, k.best.kurtosis
+        "{title}: best band {} (level {}, SK {:.2})",
+        super::band_text(k.best.lo_hz, k.best.hi_hz),
+        k.best.level,
+        k.best.kurtosis
     );
     let mut chart = ChartBuilder::on(&main)
         .caption(caption, ("sans-serif", 20))

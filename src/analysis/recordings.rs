@@ -145,10 +145,9 @@ pub fn evidence(d: &Diagnosis) -> String {
                 .map(|l| format!("{} {:.1}", l.label, l.strength))
                 .collect();
             format!(
-                "{:.2} Hz in {:.0}-{:.0} Hz: {}",
+                "{:.2} Hz in {}: {}",
                 e.detected_hz,
-                f.band_hz[0],
-                f.band_hz[1],
+                super::band_text(f.band_hz[0], f.band_hz[1]),
                 lines.join(", ")
             )
         }

@@ -67,16 +67,6 @@ pub fn run(args: CwtArgs) -> CliResult {
             args.precision
         )));
     }
-    if args.scales.is_none()
-        && args.log_scales.is_none()
-        && args.frequencies.is_none()
-        && args.wavefun.is_none()
-    {
-        return Err(CliError(
-            "give the scales: --scales A:B[:STEP], --log-scales A:B:N or --frequencies LO:HI:N"
-                .into(),
-        ));
-    }
     if args.out.is_none() && args.plot.is_none() && args.wavefun.is_none() {
         return Err(CliError(
             "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
@@ -126,20 +116,53 @@ pub fn run(args: CwtArgs) -> CliResult {
                 let n = count(n, "--frequencies")?;
                 // Scales follow from the sampling rate, known only once the file is read.
                 let sig = args.signal.read(MIN_SAMPLES)?;
-                return run_with(sig, wavelet, &args, files, |rate| {
-                    let cf = central_frequency(wavelet, args.precision);
-                    let mut v = log_scales(cf * rate / hi, cf * rate / lo, n)?;
-                    v.reverse();
-                    Ok(v)
-                });
+                return run_with(sig, wavelet, &args, files, |_| Ok((lo, hi, n)));
             }
             _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
         },
         // --wavefun alone: the wavelet function was all that was asked for.
-        _ => return commit([files.wavefun, files.out, files.plot]),
+        _ if args.out.is_none() && args.plot.is_none() => {
+            return commit([files.wavefun, files.out, files.plot]);
+        }
+        // no scales given: the default pseudo-frequencies
+        _ => {
+            let sig = args.signal.read(MIN_SAMPLES)?;
+            let (lo, hi, n) = default_frequencies(sig.fs);
+            eprintln!(
+                "cwt: {n} scales, pseudo-frequencies {} log-spaced (the default; choose with --frequencies LO:HI:N)",
+                crate::analysis::band_text(lo, hi)
+            );
+            return run_with(sig, wavelet, &args, files, |_| Ok((lo, hi, n)));
+        }
     };
     let sig = args.signal.read(MIN_SAMPLES)?;
-    run_with(sig, wavelet, &args, files, |_| Ok(scales.clone()))
+    run_scales(sig, wavelet, &args, files, scales)
+}
+
+/// Default scales: 64 pseudo-frequencies log-spaced from 1 kHz (or fs/20, if lower) to fs/2,
+/// the band where bearing resonances ring.
+pub fn default_frequencies(fs: f64) -> (f64, f64, usize) {
+    (DEFAULT_LO_HZ.min(fs / 20.0), fs / 2.0, DEFAULT_SCALES)
+}
+
+/// Lowest default pseudo-frequency, Hz.
+const DEFAULT_LO_HZ: f64 = 1000.0;
+/// Number of default scales.
+const DEFAULT_SCALES: usize = 64;
+
+/// Runs on pseudo-frequencies `lo..hi` (Hz, `n` geometric), converted to scales at the file's rate.
+fn run_with(
+    sig: crate::analysis::Signal,
+    wavelet: Wavelet,
+    args: &CwtArgs,
+    files: Files,
+    frequencies: impl Fn(f64) -> CliResult<(f64, f64, usize)>,
+) -> CliResult {
+    let (lo, hi, n) = frequencies(sig.fs)?;
+    let cf = central_frequency(wavelet, args.precision);
+    let mut scales = log_scales(cf * sig.fs / hi, cf * sig.fs / lo, n)?;
+    scales.reverse();
+    run_scales(sig, wavelet, args, files, scales)
 }
 
 /// The output files of a run, opened before the work.
@@ -157,14 +180,13 @@ fn write_to(
     r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))
 }
 
-fn run_with(
+fn run_scales(
     sig: crate::analysis::Signal,
     wavelet: Wavelet,
     args: &CwtArgs,
     mut files: Files,
-    scales: impl Fn(f64) -> Result<Vec<f64>, crate::analysis::AnalysisError>,
+    scales: Vec<f64>,
 ) -> CliResult {
-    let scales = scales(sig.fs)?;
     let c = cwt(
         &sig.samples,
         sig.fs,

@@ -19,11 +19,12 @@ pub struct DiagnoseArgs {
     /// Print the diagnosis as JSON.
     #[arg(long)]
     pub json: bool,
-    /// Demodulation band in Hz (default: chosen by the fast kurtogram).
+    /// Demodulation band LO:HI in Hz (default: chosen among the fast kurtogram's bands).
     #[arg(long, value_name = "LO:HI", value_parser = parse_pair)]
     pub band: Option<(f64, f64)>,
-    /// Relative search half-width for slip.
-    #[arg(long, default_value_t = 0.02)]
+    /// Relative search half-width of each fault line, for slip (0.02: ±2 %,
+    /// analysis::FAULT_BAND_REL_TOL).
+    #[arg(long, default_value_t = crate::analysis::FAULT_BAND_REL_TOL)]
     pub slip_tolerance: f64,
     /// Skip the cepstral pre-whitening (on by default).
     #[arg(long)]
@@ -123,11 +124,10 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     if let Some(o) = &mut plot {
         let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
         let title = format!(
-            "Verdict {}: {} spectrum, band {:.0}-{:.0} Hz",
+            "Verdict {}: {} spectrum, band {}",
             d.verdict.as_str(),
             d.envelope,
-            d.band_hz[0],
-            d.band_hz[1]
+            crate::analysis::band_text(d.band_hz[0], d.band_hz[1])
         );
         let kurtogram = d
             .kurtogram
@@ -156,8 +156,9 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     }
     let white = if opts.prewhiten { ", pre-whitened" } else { "" };
     text += &format!(
-        "band: {:.1}-{:.1} Hz ({} envelope spectrum{white})\n",
-        d.band_hz[0], d.band_hz[1], d.envelope
+        "band: {} ({} envelope spectrum{white})\n",
+        crate::analysis::band_text(d.band_hz[0], d.band_hz[1]),
+        d.envelope
     );
     text += &format!(
         "shaft speed: {:.3} Hz ± {:.3} ({}; nominal {:.3})\n",

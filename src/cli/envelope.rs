@@ -1,9 +1,9 @@
 //! `bearing envelope`: envelope spectrum in a given or kurtogram-chosen band.
 
-use crate::analysis::Spectrum;
 use crate::analysis::envelope::{BandFilter, EnvelopeOptions, envelope_spectrum};
 use crate::analysis::kurtogram::KurtogramOptions;
 use crate::analysis::plot::plot_spectrum;
+use crate::analysis::{Spectrum, band_text};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, fault_markers, parse_pair};
 use crate::cli::spectrum::write_output;
 use crate::cli::{CliError, CliResult, open_out, open_plot};
@@ -12,17 +12,22 @@ use std::path::PathBuf;
 
 /// Envelope spectrum: band-pass, analytic signal by FFT, |z| (default) or |z|² (--squared),
 /// amplitude spectrum of the mean-removed envelope (rectangular window, 2|FFT|/N).
+///
+/// Defaults: the plain envelope |z| of the signal as given (no pre-whitening), the quantity
+/// scipy.signal.hilbert gives, so that its numbers can be checked against SciPy. `diagnose`
+/// uses the squared envelope of the pre-whitened signal (better for weak faults): `--squared
+/// --prewhiten` gives the spectrum diagnose reads.
 #[derive(Args, Debug)]
 pub struct EnvelopeArgs {
     #[command(flatten)]
     pub signal: SignalArgs,
-    /// Demodulation band in Hz (default: the fast kurtogram's best band).
+    /// Demodulation band LO:HI in Hz (default: the fast kurtogram's best band).
     #[arg(long, value_name = "LO:HI", value_parser = parse_pair)]
     pub band: Option<(f64, f64)>,
-    /// Squared envelope instead of the envelope.
+    /// Squared envelope |z|² instead of the envelope |z| (default: |z|; diagnose uses |z|²).
     #[arg(long)]
     pub squared: bool,
-    /// Cepstral pre-whitening before demodulation.
+    /// Cepstral pre-whitening before demodulation (default: off; diagnose has it on).
     #[arg(long)]
     pub prewhiten: bool,
     /// Band-pass filter: fft (ideal, zero-phase) or butter4 (4th-order Butterworth, filtfilt).
@@ -91,8 +96,8 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
             "envelope"
         };
         let title = format!(
-            "Spectrum of the {kind}, band {:.0}-{:.0} Hz",
-            e.band_hz.0, e.band_hz.1
+            "Spectrum of the {kind}, band {}",
+            band_text(e.band_hz.0, e.band_hz.1)
         );
         plot_spectrum(
             o,
@@ -104,7 +109,7 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
         )?;
     }
     let report = match out {
-        Some(_) => format!("band_hz: {}:{}\n", e.band_hz.0, e.band_hz.1),
+        Some(_) => format!("band: {}\n", band_text(e.band_hz.0, e.band_hz.1)),
         None => String::new(),
     };
     write_output(out, plot, &s, &report)

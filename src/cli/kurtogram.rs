@@ -62,9 +62,8 @@ pub fn run(args: KurtogramArgs) -> CliResult {
     }
     commit([plot, out])?;
     print(&format!(
-        "best band: {}:{} Hz (level {}, spectral kurtosis {:.4})\n",
-        fmt_f64(k.best.lo_hz),
-        fmt_f64(k.best.hi_hz),
+        "best band: {} (level {}, spectral kurtosis {:.4})\n",
+        crate::analysis::band_text(k.best.lo_hz, k.best.hi_hz),
         k.best.level,
         k.best.kurtosis
     ))

@@ -94,6 +94,10 @@ pub fn write_output(
             commit([Some(o), plot])?;
             print(report)
         }
+        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
+            commit([plot])?;
+            print(&format!("{report}{}", terminal_summary(s, PEAKS)))
+        }
         None => {
             commit([plot])?;
             write_stdout(|w| {
@@ -102,4 +106,30 @@ pub fn write_output(
             })
         }
     }
+}
+
+/// Peaks a terminal summary lists.
+const PEAKS: usize = 10;
+
+/// What a terminal gets instead of one line per bin: the size of the table, the highest peaks
+/// (local maxima above 0 Hz, by amplitude) and how to get the whole table.
+pub fn terminal_summary(s: &crate::analysis::Spectrum, peaks: usize) -> String {
+    let a = &s.amplitude;
+    let mut found: Vec<usize> = (1..a.len())
+        .filter(|&k| a[k] > a[k - 1] && a.get(k + 1).is_none_or(|&next| a[k] >= next))
+        .collect();
+    found.sort_by(|&i, &j| a[j].total_cmp(&a[i]));
+    found.truncate(peaks);
+    let last = s.frequency_hz.last().copied().unwrap_or(0.0);
+    let mut text = format!(
+        "{} bins from 0 to {last:.1} Hz ({:.4} Hz apart); the {} highest peaks:\n  frequency_hz  amplitude\n",
+        a.len(),
+        s.frequency_hz.get(1).copied().unwrap_or(0.0),
+        found.len()
+    );
+    for k in found {
+        text += &format!("  {:12.2}  {:.4e}\n", s.frequency_hz[k], a[k]);
+    }
+    text += "the whole table (frequency_hz,amplitude): --out FILE.csv, or pipe the output (| head, > file.csv)\n";
+    text
 }
