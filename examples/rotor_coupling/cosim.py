@@ -236,10 +236,11 @@ class CosimResult:
 
 
 def cosimulate(host: LinearHost, bearings: list, z0, t_end: float, h: float, scheme: str = "corrected",
-               iterations: int = 0, speed=None, record=("sensor.ay",)) -> CosimResult:
+               iterations: int = 0, speed=None, record=("sensor.ay",), progress=None) -> CosimResult:
     """Runs the host coupled to `bearings` (BearingInstance, one per host journal) from t = 0 to
     t_end with communication step h. `speed(t)`: shaft speed set on every bearing at each
-    communication point (held over the step), or None to leave it at its start value."""
+    communication point (held over the step), or None to leave it at its start value.
+    `progress(t, t_end)`: called at t = 0 and then every 5 % of the run, or None."""
     if scheme not in SCHEMES:
         raise ValueError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
     stepper = HostStepper(host)
@@ -267,8 +268,11 @@ def cosimulate(host: LinearHost, bearings: list, z0, t_end: float, h: float, sch
             br.set_journal(x[2 * b:2 * b + 2], v[2 * b:2 * b + 2])
             br.fmu.doStep(t, h)
 
+    every = max(1, n // 20)
     for c in range(n + 1):
         t = c * h
+        if progress is not None and c % every == 0:
+            progress(t, t_end)
         q, qd = z[:n_dof], z[n_dof:]
         x, v = S @ q, S @ qd
         if speed is not None:

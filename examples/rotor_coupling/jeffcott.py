@@ -3,8 +3,12 @@ massless shaft, the journals at its ends each carried by one bearing (two FMU in
 along +y (the bearings' default load direction, load.angle = pi/2). Co-simulated with the
 stiffness-corrected coupling of cosim.py; optionally a run-up (shaft.speed changing in time).
 
-    python examples/rotor_coupling/jeffcott.py --duration 0.5 --out-dir examples/rotor_coupling/results
-    python examples/rotor_coupling/jeffcott.py --run-up 10:40:1.5 --out-dir examples/rotor_coupling/results
+    python examples/rotor_coupling/jeffcott.py --duration 0.5 --out-dir out/rotor_results
+    python examples/rotor_coupling/jeffcott.py --speed-profile ramp:10:40:1.5 --out-dir out/rotor_results
+
+The speed profile is written as for `bearing simulate --speed-profile`: `constant` (at --speed-hz)
+or `ramp:F0_HZ:F1_HZ:T_S`; the older `--run-up F0_HZ:F1_HZ:T_S` is still accepted (deprecated).
+Progress and what was written go to stderr/stdout as the run goes (about 30 s a simulated second).
 
 Writes jeffcott_<tag>.csv (time, disk and journal displacements, bearing forces, sensor.ay of both
 bearings), and with matplotlib installed plots: the orbit/time signals, and for a run-up the
@@ -16,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -126,25 +131,29 @@ def run(args):
     if args.fault != "healthy":
         loc = {"outer": 1, "inner": 2, "ball": 3}[args.fault]
         params.update({"fault.location": loc, "fault.width": args.fault_width, "fault.depth": args.fault_depth})
-    if args.run_up:
-        f0, f1, T = (float(v) for v in args.run_up.split(":"))
-        speed = Ramp(f0, f1, T)
-    else:
-        speed = Ramp(args.speed_hz)
+    ramp = speed_profile(args)
+    speed = Ramp(*ramp) if ramp else Ramp(args.speed_hz)
     rotor = Jeffcott(unbalance=args.unbalance, critical_hz=args.critical_hz, speed=speed)
+    say("static equilibrium of the rotor on its bearings (Newton) ...")
     q0 = equilibrium(rotor, element, params, speed.omega(0.0))
     print(f"static equilibrium: disk y {q0[1]:.4e} m, journals y {q0[3]:.4e} / {q0[5]:.4e} m")
     bearings = [BearingInstance(element, {**params, "slip.seed": k, "sensor.noise_seed": k},
                                 journal0=q0[[2 * k + 2, 2 * k + 3]], speed0=speed.omega(0.0))
                 for k in range(2)]
     h = 1.0 / FS
+    start = time.monotonic()
+
+    def progress(t, t_end):
+        say(f"co-simulating ({args.scheme} coupling, 2 BearingElements): t = {t:.3f} of {t_end:g} s "
+            f"({100 * t / t_end:.0f} %, {time.monotonic() - start:.0f} s elapsed)")
+
     res = cosimulate(rotor.host, bearings, np.concatenate([q0, np.zeros(6)]), args.duration, h,
-                     args.scheme, speed=speed.omega if args.run_up else None,
-                     record=("sensor.ay", "freq.bpfo", "freq.bpfi"))
+                     args.scheme, speed=speed.omega if ramp else None,
+                     record=("sensor.ay", "freq.bpfo", "freq.bpfi"), progress=progress)
     for br in bearings:
         br.close()
     element.close()
-    tag = args.tag or ("runup" if args.run_up else "steady")
+    tag = args.tag or ("runup" if ramp else "steady")
     out = Path(args.out_dir)
     out.mkdir(parents=True, exist_ok=True)
     cols = {"time": res.time}
@@ -161,15 +170,43 @@ def run(args):
     csv = out / f"jeffcott_{tag}.csv"
     np.savetxt(csv, np.column_stack(list(cols.values())), delimiter=",", header=",".join(cols), comments="")
     print(f"wrote {csv}")
+    say("envelope spectrogram and order spectrum ...")
     summary = orders.analyse(cols, fs=FS, out=out, tag=tag, fault=args.fault, plot=not args.no_plot)
     return cols, summary
+
+
+def say(message):
+    print(f"jeffcott: {message}", file=sys.stderr, flush=True)
+
+
+def speed_profile(args):
+    """(f0_hz, f1_hz, t_s) of the ramp, or None for a constant speed; a bad profile ends the run
+    with one line."""
+    text = args.speed_profile
+    if args.run_up:
+        say(f"--run-up is deprecated: use --speed-profile ramp:{args.run_up}")
+        if text != "constant":
+            sys.exit(f"jeffcott: --run-up and --speed-profile {text} both set the speed: give one")
+        text = f"ramp:{args.run_up}"
+    if text == "constant":
+        return None
+    try:
+        f0, f1, t = (float(v) for v in text.removeprefix("ramp:").split(":"))
+        if not text.startswith("ramp:") or not t > 0:
+            raise ValueError
+    except ValueError:
+        sys.exit(f"jeffcott: --speed-profile {text!r} is invalid: use constant or ramp:F0_HZ:F1_HZ:T_S (T_S > 0)")
+    return f0, f1, t
 
 
 def main_parser():
     ap = argparse.ArgumentParser(description="Jeffcott rotor on two BearingElement FMUs")
     ap.add_argument("--duration", type=float, default=0.5)
-    ap.add_argument("--speed-hz", type=float, default=25.0, help="constant speed (without --run-up)")
-    ap.add_argument("--run-up", help="F0_HZ:F1_HZ:T_S speed ramp (shaft.speed input changing in time)")
+    ap.add_argument("--speed-hz", type=float, default=25.0, help="constant shaft speed in Hz (with --speed-profile constant)")
+    ap.add_argument("--speed-profile", default="constant",
+                    help="constant, or ramp:F0_HZ:F1_HZ:T_S: shaft speed linear from F0 to F1 Hz over T_S s, then held "
+                         "(the syntax of bearing simulate --speed-profile)")
+    ap.add_argument("--run-up", help="deprecated: F0_HZ:F1_HZ:T_S, the same as --speed-profile ramp:F0_HZ:F1_HZ:T_S")
     ap.add_argument("--critical-hz", type=float, default=32.0, help="disk-on-shaft critical speed (rigid bearings)")
     ap.add_argument("--unbalance", type=float, default=2.0e-5, help="m_u e of the disk, kg m")
     ap.add_argument("--fault", default="outer", choices=["healthy", "outer", "inner", "ball"])
@@ -179,7 +216,7 @@ def main_parser():
     ap.add_argument("--noise", type=float, default=0.0, help="sensor.noise_rms, m/s^2")
     ap.add_argument("--scheme", default="corrected", choices=["jacobi", "gauss-seidel", "corrected"])
     ap.add_argument("--fmu-dir", default=str(FMU_DIR))
-    ap.add_argument("--out-dir", default="rotor_results")
+    ap.add_argument("--out-dir", default="out/rotor_results", help="where to write (default out/rotor_results, ignored by git)")
     ap.add_argument("--tag")
     ap.add_argument("--no-plot", action="store_true")
     return ap

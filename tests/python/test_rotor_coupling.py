@@ -128,13 +128,29 @@ def test_libcosimpy_master_runs_the_scenario_as_a_lagged_jacobi(built, tmp_path)
                                      (0.0, 3e-6), 9766, 0.001)
 
 
+def test_jeffcott_takes_the_speed_profile_syntax_of_bearing_simulate(capsys):
+    """--speed-profile ramp:F0:F1:T as in `bearing simulate`; the old --run-up F0:F1:T gives the same
+    ramp with a deprecation note; a bad profile is one line."""
+    import jeffcott
+
+    parse = jeffcott.main_parser().parse_args
+    assert jeffcott.speed_profile(parse(["--speed-profile", "ramp:10:40:1.2"])) == (10.0, 40.0, 1.2)
+    assert jeffcott.speed_profile(parse([])) is None
+    assert jeffcott.speed_profile(parse(["--run-up", "10:40:1.2"])) == (10.0, 40.0, 1.2)
+    assert "--run-up is deprecated: use --speed-profile ramp:10:40:1.2" in capsys.readouterr().err
+    for bad in (["--speed-profile", "ramp:10:40"], ["--speed-profile", "10:40:1"], ["--speed-profile", "ramp:1:2:0"]):
+        with pytest.raises(SystemExit) as e:
+            jeffcott.speed_profile(parse(bad))
+        assert "ramp:F0_HZ:F1_HZ:T_S" in str(e.value)
+
+
 def test_jeffcott_run_up_fault_line_follows_the_speed(built, tmp_path):
     """The rotor example: a run-up 20 -> 30 Hz on two BearingElements with an outer-race spall;
     the envelope's order spectrum peaks at BPFO's order and the tracked line follows freq.bpfo."""
     import jeffcott
 
     cols, summary = jeffcott.run(jeffcott.main_parser().parse_args(
-        ["--run-up", "20:30:0.3", "--duration", "0.3", "--fmu-dir", str(built["BearingElement"].parent),
+        ["--speed-profile", "ramp:20:30:0.3", "--duration", "0.3", "--fmu-dir", str(built["BearingElement"].parent),
          "--out-dir", str(tmp_path), "--no-plot", "--slip", "0"]))
     assert abs(summary["detected_order"] - summary["expected_order"]) <= 1.5 * summary["order_resolution"]
     assert summary["peak_over_median"] > 10
