@@ -17,7 +17,7 @@ def bearing_bin():
         p = ROOT / "target" / profile / "bearing"
         if p.exists():
             return str(p)
-    raise RuntimeError("build the CLI first: cargo build --release")
+    raise RuntimeError("build the CLI first: bash scripts/build.sh")
 
 
 def run(*args, check=True):

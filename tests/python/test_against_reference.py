@@ -27,7 +27,7 @@ T_FROM = 0.05
 MAX_REL_RMS = 2e-3
 
 pytestmark = pytest.mark.skipif(not BIN.exists(), reason=f"CLI binary not built: {BIN} does not exist "
-                                "(cargo build --release, or set BEARING_BIN)")
+                                "(bash scripts/build.sh, or set BEARING_BIN)")
 
 
 def read_csv(path):
