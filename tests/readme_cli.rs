@@ -134,7 +134,7 @@ fn bpfo(extra: &[&str]) -> (f64, String) {
     let mut args = vec![
         "simulate",
         "--duration",
-        "0.001",
+        "0.01",
         "--outputs",
         "freq.bpfo",
         "--out",

@@ -142,10 +142,15 @@ def run(args):
                 for k in range(2)]
     h = 1.0 / FS
     start = time.monotonic()
+    last = [-1e9]
 
     def progress(t, t_end):
-        say(f"co-simulating ({args.scheme} coupling, 2 BearingElements): t = {t:.3f} of {t_end:g} s "
-            f"({100 * t / t_end:.0f} %, {time.monotonic() - start:.0f} s elapsed)")
+        # a line at the start, at the end, and about every 3 s of wall time in between
+        now = time.monotonic()
+        if t == 0 or t >= t_end - h / 2 or now - last[0] >= 3:
+            last[0] = now
+            say(f"co-simulating ({args.scheme} coupling, 2 BearingElements): t = {t:.3f} of {t_end:g} s "
+                f"({100 * t / t_end:.0f} %, {now - start:.0f} s elapsed)")
 
     res = cosimulate(rotor.host, bearings, np.concatenate([q0, np.zeros(6)]), args.duration, h,
                      args.scheme, speed=speed.omega if ramp else None,

@@ -28,7 +28,8 @@ pub struct CwtArgs {
     /// N geometrically spaced scales from A to B.
     #[arg(long, value_name = "A:B:N", conflicts_with = "frequencies")]
     pub log_scales: Option<String>,
-    /// N geometrically spaced pseudo-frequencies from LO to HI Hz (converted to scales).
+    /// N geometrically spaced pseudo-frequencies from LO to HI Hz (converted to scales). Without
+    /// any scale option: 64 from 1 kHz (or fs/20, if lower) to fs/2.
     #[arg(long, value_name = "LO:HI:N")]
     pub frequencies: Option<String>,
     /// Resolution of the wavelet function (PyWavelets' `precision`, default 12 as in PyWavelets).
@@ -116,7 +117,7 @@ pub fn run(args: CwtArgs) -> CliResult {
                 let n = count(n, "--frequencies")?;
                 // Scales follow from the sampling rate, known only once the file is read.
                 let sig = args.signal.read(MIN_SAMPLES)?;
-                return run_with(sig, wavelet, &args, files, |_| Ok((lo, hi, n)));
+                return run_with(sig, wavelet, &args, files, (lo, hi, n));
             }
             _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
         },
@@ -128,11 +129,13 @@ pub fn run(args: CwtArgs) -> CliResult {
         _ => {
             let sig = args.signal.read(MIN_SAMPLES)?;
             let (lo, hi, n) = default_frequencies(sig.fs);
+            run_with(sig, wavelet, &args, files, (lo, hi, n))?;
+            // said once the transform is done: an error stays one line
             eprintln!(
                 "cwt: {n} scales, pseudo-frequencies {} log-spaced (the default; choose with --frequencies LO:HI:N)",
                 crate::analysis::band_text(lo, hi)
             );
-            return run_with(sig, wavelet, &args, files, |_| Ok((lo, hi, n)));
+            return Ok(());
         }
     };
     let sig = args.signal.read(MIN_SAMPLES)?;
@@ -156,9 +159,8 @@ fn run_with(
     wavelet: Wavelet,
     args: &CwtArgs,
     files: Files,
-    frequencies: impl Fn(f64) -> CliResult<(f64, f64, usize)>,
+    (lo, hi, n): (f64, f64, usize),
 ) -> CliResult {
-    let (lo, hi, n) = frequencies(sig.fs)?;
     let cf = central_frequency(wavelet, args.precision);
     let mut scales = log_scales(cf * sig.fs / hi, cf * sig.fs / lo, n)?;
     scales.reverse();

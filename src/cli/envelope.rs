@@ -47,7 +47,8 @@ pub struct EnvelopeArgs {
     pub fmax: Option<f64>,
     #[command(flatten)]
     pub bearing: BearingArgs,
-    /// Output CSV `frequency_hz,amplitude` (default: standard output).
+    /// Output CSV `frequency_hz,amplitude` (default: standard output when it is a pipe or a
+    /// file; a terminal gets a summary of the highest peaks instead).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// Plot of the envelope spectrum (PNG or SVG), with fault bands when the bearing is given.

@@ -31,7 +31,8 @@ pub struct SpectrumArgs {
     pub detrend: bool,
     #[command(flatten)]
     pub bearing: BearingArgs,
-    /// Output CSV `frequency_hz,amplitude` (default: standard output).
+    /// Output CSV `frequency_hz,amplitude` (default: standard output when it is a pipe or a
+    /// file; a terminal gets a summary of the highest peaks instead).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// Plot (PNG or SVG by extension), with fault bands when the bearing is given.
