@@ -24,7 +24,7 @@ fn excerpt(source: &str) -> String {
     let begin = source.find("/* README: begin */\n").expect("begin marker");
     let end = source.find("/* README: end */").expect("end marker");
     let body = &source[begin + "/* README: begin */\n".len()..end];
-    let body = body.trim_end_matches(|c| c == ' ');
+    let body = body.trim_end_matches(' ');
     // the excerpt is indented as in the function; the README shows it one level less
     body.lines()
         .map(|l| l.strip_prefix("    ").unwrap_or(l))
