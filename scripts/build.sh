@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The one build command: the CLI (target/release/bearing), fmu_build, the examples, and both FMUs
 # (target/fmu/RollingBearing.fmu, target/fmu/BearingElement.fmu) for every platform.
-#   bash scripts/build.sh                        # everything (the first time about 15 minutes on 2 idle cores)
+#   bash scripts/build.sh                        # everything (the first time 15 to 30 minutes on 2 cores)
 #   bash scripts/build.sh --platforms linux64    # FMUs with only some platforms (fmu_build's options)
 # Every doc and script builds through this, so every build selects the same packages and features
 # and running it again, or any `cargo build --release ...` of the README, rebuilds nothing.
