@@ -334,3 +334,73 @@ fn spectrum_without_out_writes_the_csv_to_a_pipe_and_a_summary_to_a_terminal() {
         "{shown}"
     );
 }
+
+#[test]
+fn simulate_ends_with_one_line_naming_the_file_and_the_speed() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run.csv");
+    let o = bearing(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--outputs",
+        "sensor.ay",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    ok(&o);
+    let said = stderr(&o);
+    assert_eq!(
+        said,
+        format!(
+            "simulate: wrote {} (513 rows, t = 0 to 0.01 s at 51200 Hz, 2 columns); shaft speed 25 Hz = 1500 rpm = 157.08 rad/s\n",
+            out.display()
+        )
+    );
+    let quiet = bearing(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    ok(&quiet);
+    assert_eq!(stderr(&quiet), "", "--quiet says nothing");
+}
+
+#[test]
+fn analysis_commands_name_the_files_they_wrote_when_stderr_is_a_terminal() {
+    let d = tempfile::tempdir().unwrap();
+    let x = or3(d.path());
+    let (csv, png) = (d.path().join("s.csv"), d.path().join("s.png"));
+    let cmd = format!(
+        "{} spectrum {} --out {} --plot {}",
+        env!("CARGO_BIN_EXE_bearing"),
+        x.display(),
+        csv.display(),
+        png.display()
+    );
+    let o = Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .output()
+        .expect("script (util-linux)");
+    let shown = ok(&o);
+    assert!(
+        shown.contains(&format!("wrote {}", csv.display())),
+        "{shown}"
+    );
+    assert!(
+        shown.contains(&format!("wrote {}", png.display())),
+        "{shown}"
+    );
+    // not a terminal: standard error stays empty on success
+    let piped = bearing(&[
+        "spectrum",
+        x.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    ok(&piped);
+    assert_eq!(stderr(&piped), "");
+}
