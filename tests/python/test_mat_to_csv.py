@@ -71,3 +71,20 @@ def test_bad_input_is_one_line_and_exit_code_2(tmp_path):
         assert r.returncode == 2, (args, r.stderr)
         assert len(r.stderr.strip().splitlines()) == 1 and needle in r.stderr, (args, r.stderr)
     assert not (tmp_path / "a.csv").exists()
+
+
+def test_the_commands_of_examples_data_readme_run_as_written(tmp_path):
+    """The sh block of examples/data/README.md, on a CWRU-shaped 105.mat, with out/ in tmp_path."""
+    from analysis_helpers import bearing_bin
+
+    text = (ROOT / "examples" / "data" / "README.md").read_text()
+    block = text.split("```sh\n", 1)[1].split("```", 1)[0]
+    cwru_mat(tmp_path / "105.mat")
+    (tmp_path / "out").mkdir()
+    script = (block.replace("venv/bin/python", sys.executable)
+              .replace("scripts/", f"{ROOT}/scripts/")
+              .replace("target/release/bearing", bearing_bin()))
+    r = subprocess.run(["sh", "-e", "-c", script], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "X105_DE_time: 12000 samples" in r.stdout
+    assert "verdict: inner_race" in r.stdout
