@@ -404,3 +404,24 @@ fn analysis_commands_name_the_files_they_wrote_when_stderr_is_a_terminal() {
     ok(&piped);
     assert_eq!(stderr(&piped), "");
 }
+
+#[test]
+fn bearing_variables_of_one_model_lists_only_that_model_s_variables() {
+    use bearing_fmu::model::ModelKind;
+    use bearing_fmu::model::variables::model_variables;
+    let text = ok(&bearing(&[
+        "variables",
+        "--model",
+        "BearingElement",
+        "--json",
+    ]));
+    let list: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let names: Vec<&str> = list.iter().map(|v| v["name"].as_str().unwrap()).collect();
+    let expected: Vec<&str> = model_variables(ModelKind::BearingElement)
+        .map(|v| v.name)
+        .collect();
+    assert_eq!(names, expected);
+    let o = bearing(&["variables", "--model", "Rotor"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("expected RollingBearing or BearingElement"));
+}
