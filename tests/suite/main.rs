@@ -12,6 +12,7 @@ mod fmu_host;
 
 mod analysis_recordings;
 mod analysis_simulated;
+mod c_example;
 mod c_host;
 mod c_host_memory;
 mod case_study;
@@ -31,5 +32,6 @@ mod fmi3_host;
 mod generated_files;
 mod long_runs;
 mod platforms;
+mod readme_cli;
 mod simulate_cli;
 mod static_equilibrium;
