@@ -1,6 +1,7 @@
 //! From the flat parameter set to the physics: validation with messages that name the variable
 //! and its valid range, and the derived quantities (K from geometry, spall windows).
 
+use super::error::ModelError;
 use super::params::{Inputs, Params};
 use super::validity::Limits;
 use super::variables::{self, Access, Causality, ModelKind, Values, Variable};
@@ -10,19 +11,6 @@ use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
 use crate::bearing::geometry::{BearingGeometry, OuterRaceway};
 use crate::bearing::hertz::{EllipticMethod, Material, Raceways, bearing_hertz_constants};
 use std::f64::consts::FRAC_PI_2;
-use std::fmt;
-
-/// A parameter or input that cannot be simulated; the message names it and its valid range.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModelError(pub String);
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for ModelError {}
 
 /// The smallest relative tolerance the integrator works to: 100·ε (as MATLAB's ode45); smaller
 /// requested tolerances (solver.rel_tol, fmi2SetupExperiment) are raised to it.
@@ -43,10 +31,6 @@ pub struct Config {
     pub max_step_s: f64,
     pub limits: Limits,
 }
-
-/// The smallest `solver.max_step` accepted (s): below a nanosecond (a 1 GHz rate, far beyond
-/// any mode the model has) a step cap only makes a run take forever.
-pub const MIN_MAX_STEP_S: f64 = 1e-9;
 
 /// A value as a message shows it: short even when it is 1e300 (Rust's `Display` for f64 writes
 /// every digit of the decimal expansion; `Debug` switches to exponent notation).

@@ -3,13 +3,14 @@
 pub mod cases;
 pub mod config;
 pub mod driver;
+pub mod error;
 pub mod params;
 pub mod range;
 pub mod simulation;
 pub mod validity;
 pub mod variables;
 
-pub use config::ModelError;
+pub use error::ModelError;
 pub use params::{Inputs, OutputGroups, Outputs, Params};
 pub use simulation::{Simulation, StepError};
 pub use variables::{ModelKind, Values};

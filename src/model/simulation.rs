@@ -2,7 +2,8 @@
 //! and the event loop that steps exactly onto spall edges and slip redraws. Both the FMI layer
 //! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
 
-use super::config::{Config, ModelError};
+use super::config::Config;
+use super::error::ModelError;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
 use super::validity::Limits;
 use super::variables::ModelKind;

@@ -11,7 +11,7 @@
 //!   force of a ball is larger than the static load on it for any load the chapter considers.
 
 use super::ModelKind;
-use super::config::ModelError;
+use super::error::ModelError;
 use super::params::Inputs;
 use crate::bearing::contact::ContactLaw;
 use crate::bearing::geometry::BearingGeometry;

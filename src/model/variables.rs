@@ -2,10 +2,13 @@
 //! description and accessor, written once. The FMI model description, the get/set dispatch, the
 //! CLI's `--set`, the documentation page and the tests are all derived from it.
 
-use super::config::MIN_MAX_STEP_S;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
 pub use super::range::{Bound, Range};
 use std::f64::consts::FRAC_PI_2;
+
+/// The smallest `solver.max_step` accepted (s): below a nanosecond (a 1 GHz rate, far beyond
+/// any mode the model has) a step cap only makes a run take forever.
+pub const MIN_MAX_STEP_S: f64 = 1e-9;
 
 /// Which of the two models a variable belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
