@@ -6,6 +6,8 @@
 //! - [`bearing`]: the physics, plain Rust in SI units: geometry, Hertz contact, kinematics,
 //!   faults, contact forces and the equations of motion.
 //! - [`solver`]: the adaptive Dormand–Prince integrator with breakpoints and snapshot-able state.
+//! - [`simd`]: the hot kernels, portable and with AVX + FMA (same bits), and the token that
+//!   proves the CPU has AVX and FMA.
 //! - [`model`]: the models as sets of named variables ([`model::variables`]) and the
 //!   [`model::Simulation`] that both the FMI layer and the CLI drive.
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation C API over [`model::Simulation`] (one library, both
@@ -21,7 +23,7 @@ pub mod bearing;
 pub mod case_study;
 #[cfg(feature = "cli")]
 pub mod cli;
-pub mod cpu;
 pub mod fmi2;
 pub mod model;
+pub mod simd;
 pub mod solver;

@@ -6,6 +6,7 @@
 use super::fault::{Facing, Spall, SpallProfile};
 use super::kinematics::Kinematics;
 use super::trig;
+use crate::simd::{BallQuad, HertzSums, Isa};
 use serde::{Deserialize, Serialize};
 
 /// Load–deflection law Q = K δⁿ of one ball with radial clearance g.
@@ -38,18 +39,6 @@ impl ContactLaw {
             self.exponent * self.stiffness * delta.powf(self.exponent - 1.0)
         }
     }
-}
-
-/// Four balls side by side, field by field, so that the right-hand side's loop loads each
-/// field of four balls with one instruction (SSE2, in every x86-64, takes a quad as two pairs;
-/// AVX as one register). A ball count that is not a multiple of four is padded with balls that
-/// can never touch (zero direction, huge depth).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[repr(C, align(32))]
-pub(super) struct BallQuad {
-    pub(super) cos: [f64; 4],
-    pub(super) sin: [f64; 4],
-    pub(super) depth: [f64; 4],
 }
 
 /// Depth of the padding ball: it never reaches the race.
@@ -171,68 +160,6 @@ impl BallSet {
     }
 }
 
-/// Σ max(δ,0)^{3/2} (cos, sin) over all balls in the cage frame, and with `STATS` also the
-/// largest max(δ,0)^{3/2} and the number of balls with δ > 0 (what the outputs report).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(super) struct HertzSums {
-    pub(super) fu: f64,
-    pub(super) fv: f64,
-    pub(super) max_q: f64,
-    pub(super) loaded: u32,
-}
-
-/// The Hertz sum over the quads: four balls per instruction where the CPU has AVX and FMA
-/// (`avx`, detected at run time), the same operations one ball at a time elsewhere.
-#[inline(always)]
-fn hertz_sum_quads<const STATS: bool>(
-    avx: bool,
-    quads: &[BallQuad],
-    u: f64,
-    v: f64,
-    g: f64,
-) -> HertzSums {
-    #[cfg(target_arch = "x86_64")]
-    if avx {
-        // SAFETY: `avx` is true only where crate::cpu::has_avx_fma() found both.
-        return unsafe { super::hertz_simd::hertz_sum_avx::<STATS>(quads, u, v, g) };
-    }
-    let _ = avx;
-    hertz_sum_portable::<STATS>(quads, u, v, g)
-}
-
-/// The Hertz sum one ball at a time, with the AVX sum's operations in its order, so the bits
-/// are the same: lane b of every quad accumulates apart, lanes 0 + 2 and 1 + 3 are added, then
-/// the two. δ = u cos + v sin − g − depth takes two fused multiply-adds, and so does each
-/// force component's sum (`f64::mul_add` is the correctly rounded fused operation everywhere).
-pub(super) fn hertz_sum_portable<const STATS: bool>(
-    quads: &[BallQuad],
-    u: f64,
-    v: f64,
-    g: f64,
-) -> HertzSums {
-    let (mut fu, mut fv, mut max_q) = ([0.0; 4], [0.0; 4], [0.0f64; 4]);
-    let mut loaded = 0;
-    for p in quads {
-        for b in 0..4 {
-            let delta = u.mul_add(p.cos[b], v.mul_add(p.sin[b], (0.0 - g) - p.depth[b]));
-            let d = if delta > 0.0 { delta } else { 0.0 };
-            let q = d * d.sqrt();
-            fu[b] = q.mul_add(p.cos[b], fu[b]);
-            fv[b] = q.mul_add(p.sin[b], fv[b]);
-            if STATS {
-                max_q[b] = max_q[b].max(q);
-                loaded += u32::from(delta > 0.0);
-            }
-        }
-    }
-    HertzSums {
-        fu: (fu[0] + fu[2]) + (fu[1] + fu[3]),
-        fv: (fv[0] + fv[2]) + (fv[1] + fv[3]),
-        max_q: max_q[0].max(max_q[2]).max(max_q[1].max(max_q[3])),
-        loaded,
-    }
-}
-
 /// The same sums for any exponent, with the law's loads (not scaled by K afterwards).
 fn law_sum_quads<const STATS: bool>(
     quads: &[BallQuad],
@@ -285,8 +212,8 @@ pub struct ContactForce {
 /// evaluation (the checks cost as much as the sum over a quad of balls).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum ForceSum {
-    /// n = 3/2, depths constant over the segment; `avx`: the CPU has AVX and FMA.
-    Hertz { avx: bool },
+    /// n = 3/2, depths constant over the segment.
+    Hertz,
     /// Any other exponent, depths constant over the segment.
     Law,
     /// The ball-path profile with a ball inside its window: depth varies along the path.
@@ -316,9 +243,7 @@ impl<'a> ContactModel<'a> {
         let sum = if path {
             ForceSum::BallPath
         } else if law.exponent == 1.5 {
-            ForceSum::Hertz {
-                avx: crate::cpu::has_avx_fma(),
-            }
+            ForceSum::Hertz
         } else {
             ForceSum::Law
         };
@@ -334,20 +259,28 @@ impl<'a> ContactModel<'a> {
 
 impl ContactModel<'_> {
     /// (fx, fy) only: the right-hand side's call, inlined into it (the call, its prologue and
-    /// the model's fields spilled for it cost more than the sum over a pair of balls).
+    /// the model's fields spilled for it cost more than the sum over a pair of balls). The
+    /// Hertz sum runs on `isa`, the caller's instruction set.
     #[inline(always)]
-    pub fn force(&self, t: f64, dx: f64, dy: f64) -> (f64, f64) {
-        self.force_with_cage(t, self.cage_sin_cos(t), dx, dy)
+    pub fn force(&self, isa: Isa, t: f64, dx: f64, dy: f64) -> (f64, f64) {
+        self.force_with_cage(isa, t, self.cage_sin_cos(t), dx, dy)
     }
 
     /// The same with the cage angle's (sin, cos) at `t` already computed.
     #[inline(always)]
-    pub fn force_with_cage(&self, t: f64, cage: (f64, f64), dx: f64, dy: f64) -> (f64, f64) {
+    pub fn force_with_cage(
+        &self,
+        isa: Isa,
+        t: f64,
+        cage: (f64, f64),
+        dx: f64,
+        dy: f64,
+    ) -> (f64, f64) {
         if self.sum == ForceSum::BallPath {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
-        let l = self.cage_frame_loads::<false>(cage, dx, dy);
+        let l = self.cage_frame_loads::<false>(isa, cage, dx, dy);
         (l.fx, l.fy)
     }
 
@@ -360,7 +293,7 @@ impl ContactModel<'_> {
     /// Force and ball-load statistics without the stiffness: the outputs' call. Computed as the
     /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
     #[inline(always)]
-    pub fn loads(&self, t: f64, dx: f64, dy: f64) -> BallLoads {
+    pub fn loads(&self, isa: Isa, t: f64, dx: f64, dy: f64) -> BallLoads {
         if self.sum == ForceSum::BallPath {
             let c = self.detail(t, dx, dy);
             return BallLoads {
@@ -370,13 +303,19 @@ impl ContactModel<'_> {
                 loaded_balls: c.loaded_balls,
             };
         }
-        self.cage_frame_loads::<true>(self.cage_sin_cos(t), dx, dy)
+        self.cage_frame_loads::<true>(isa, self.cage_sin_cos(t), dx, dy)
     }
 
     /// The sum over the balls with depths constant over the segment (all but the ball-path
     /// profile inside its window).
     #[inline(always)]
-    fn cage_frame_loads<const STATS: bool>(&self, cage: (f64, f64), dx: f64, dy: f64) -> BallLoads {
+    fn cage_frame_loads<const STATS: bool>(
+        &self,
+        isa: Isa,
+        cage: (f64, f64),
+        dx: f64,
+        dy: f64,
+    ) -> BallLoads {
         let (s, c) = cage;
         // Rotate the displacement into the cage frame once; each ball then needs two products.
         let (u, v) = (dx * c + dy * s, dy * c - dx * s);
@@ -384,8 +323,8 @@ impl ContactModel<'_> {
         // The load constant (Hertz: K; the law's sum is in newtons already) goes into the
         // rotation back to x, y, so the force is two fused operations after the sums arrive:
         // it is on the critical path of every stage.
-        let (h, k) = if let ForceSum::Hertz { avx } = self.sum {
-            let h = hertz_sum_quads::<STATS>(avx, quads, u, v, self.law.clearance_m);
+        let (h, k) = if self.sum == ForceSum::Hertz {
+            let h = isa.hertz_sum::<STATS>(quads, u, v, self.law.clearance_m);
             (h, self.law.stiffness)
         } else {
             (law_sum_quads::<STATS>(quads, self.law, u, v), 1.0)

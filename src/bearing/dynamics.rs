@@ -4,7 +4,8 @@
 use super::contact::{BallSet, ContactLaw, ContactModel};
 use super::fault::Spall;
 use super::kinematics::Kinematics;
-use super::xy::{Xy, put_pairs};
+use super::xy::Xy;
+use crate::simd::Isa;
 use crate::solver::{STAGES, System};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -71,8 +72,6 @@ pub struct Rhs<'a> {
     inv_mass: [f64; 3],
     /// The contact model, with its way of summing the force chosen once.
     contact: ContactModel<'a>,
-    /// The CPU has AVX and FMA (detected at run time).
-    avx: bool,
     /// (sin, cos) of the cage angle at the stage times of the current step.
     cage_at_stages: Cell<[(f64, f64); STAGES]>,
 }
@@ -98,7 +97,6 @@ impl<'a> Rhs<'a> {
             drive,
             inv_mass,
             contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
-            avx: crate::cpu::has_avx_fma(),
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }
@@ -155,56 +153,8 @@ pub struct RigRhs<'a>(pub Rhs<'a>);
 
 impl System<RIG_STATES> for RigRhs<'_> {
     #[inline(always)]
-    fn rhs(&self, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
-        self.rhs_with_cage(t, self.0.contact().cage_sin_cos(t), y, dy);
-    }
-
-    #[inline(always)]
-    fn begin_step(&self, stage_times: &[f64; STAGES]) {
-        self.0.begin_step(stage_times);
-    }
-
-    #[inline(always)]
-    fn rhs_stage(&self, stage: usize, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
-        self.rhs_with_cage(t, self.0.cage_at_stages.get()[stage], y, dy);
-    }
-}
-
-impl RigRhs<'_> {
-    /// f(t, y) with the cage angle's (sin, cos) at t given.
-    #[inline(always)]
-    fn rhs_with_cage(
-        &self,
-        t: f64,
-        cage: (f64, f64),
-        y: &[f64; RIG_STATES],
-        dy: &mut [f64; RIG_STATES],
-    ) {
-        let s = &self.0;
-        let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
-        let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
-        let d = pos_i - pos_o;
-        let f = s.contact().force_with_cage(t, cage, d.0[0], d.0[1]);
-        let f = Xy([f.0, f.1]);
-        let load = s.shaft_load(t);
-        let i = &s.structure.inner;
-        // the contact force last, fused on (see `housing`)
-        let own = (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness) * s.inv_mass[0];
-        let acc_i = f.mul_add(-s.inv_mass[0], own);
-        let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
-        put_pairs(dy, [vel_i, vel_o, vel_r, acc_i, acc_o, acc_r], s.avx);
-    }
-}
-
-/// The force element: the inner race moves with the journal.
-pub struct ElementRhs<'a>(pub Rhs<'a>);
-
-impl System<ELEMENT_STATES> for ElementRhs<'_> {
-    // inlined into the stepping loop, as the rig's: out of line it would be compiled without
-    // FMA, and each fused multiply-add would become a libm call
-    #[inline(always)]
-    fn rhs(&self, t: f64, y: &[f64; ELEMENT_STATES], dy: &mut [f64; ELEMENT_STATES]) {
-        self.rhs_with_cage(t, self.0.contact().cage_sin_cos(t), y, dy);
+    fn rhs(&self, isa: Isa, t: f64, y: &[f64; RIG_STATES], dy: &mut [f64; RIG_STATES]) {
+        self.rhs_with_cage(isa, t, self.0.contact().cage_sin_cos(t), y, dy);
     }
 
     #[inline(always)]
@@ -215,20 +165,79 @@ impl System<ELEMENT_STATES> for ElementRhs<'_> {
     #[inline(always)]
     fn rhs_stage(
         &self,
+        isa: Isa,
+        stage: usize,
+        t: f64,
+        y: &[f64; RIG_STATES],
+        dy: &mut [f64; RIG_STATES],
+    ) {
+        self.rhs_with_cage(isa, t, self.0.cage_at_stages.get()[stage], y, dy);
+    }
+}
+
+impl RigRhs<'_> {
+    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`.
+    #[inline(always)]
+    fn rhs_with_cage(
+        &self,
+        isa: Isa,
+        t: f64,
+        cage: (f64, f64),
+        y: &[f64; RIG_STATES],
+        dy: &mut [f64; RIG_STATES],
+    ) {
+        let s = &self.0;
+        let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
+        let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
+        let d = pos_i - pos_o;
+        let f = s.contact().force_with_cage(isa, t, cage, d.0[0], d.0[1]);
+        let f = Xy([f.0, f.1]);
+        let load = s.shaft_load(t);
+        let i = &s.structure.inner;
+        // the contact force last, fused on (see `housing`)
+        let own = (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness) * s.inv_mass[0];
+        let acc_i = f.mul_add(-s.inv_mass[0], own);
+        let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
+        let pairs = [vel_i.0, vel_o.0, vel_r.0, acc_i.0, acc_o.0, acc_r.0];
+        isa.put_pairs(dy, pairs);
+    }
+}
+
+/// The force element: the inner race moves with the journal.
+pub struct ElementRhs<'a>(pub Rhs<'a>);
+
+impl System<ELEMENT_STATES> for ElementRhs<'_> {
+    // inlined into the stepping loop, as the rig's: out of line it would be compiled without
+    // FMA, and each fused multiply-add would become a libm call
+    #[inline(always)]
+    fn rhs(&self, isa: Isa, t: f64, y: &[f64; ELEMENT_STATES], dy: &mut [f64; ELEMENT_STATES]) {
+        self.rhs_with_cage(isa, t, self.0.contact().cage_sin_cos(t), y, dy);
+    }
+
+    #[inline(always)]
+    fn begin_step(&self, stage_times: &[f64; STAGES]) {
+        self.0.begin_step(stage_times);
+    }
+
+    #[inline(always)]
+    fn rhs_stage(
+        &self,
+        isa: Isa,
         stage: usize,
         t: f64,
         y: &[f64; ELEMENT_STATES],
         dy: &mut [f64; ELEMENT_STATES],
     ) {
-        self.rhs_with_cage(t, self.0.cage_at_stages.get()[stage], y, dy);
+        self.rhs_with_cage(isa, t, self.0.cage_at_stages.get()[stage], y, dy);
     }
 }
 
 impl ElementRhs<'_> {
-    /// f(t, y) with the cage angle's (sin, cos) at t given.
+    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`.
     #[inline(always)]
     fn rhs_with_cage(
         &self,
+        isa: Isa,
         t: f64,
         cage: (f64, f64),
         y: &[f64; ELEMENT_STATES],
@@ -236,11 +245,13 @@ impl ElementRhs<'_> {
     ) {
         let s = &self.0;
         let (jx, jy) = s.drive.journal_at(t);
-        let f = s.contact().force_with_cage(t, cage, jx - y[0], jy - y[1]);
+        let f = s
+            .contact()
+            .force_with_cage(isa, t, cage, jx - y[0], jy - y[1]);
         let (vel_o, vel_r) = (Xy::at(y, 4), Xy::at(y, 6));
         let [acc_o, acc_r] =
             s.housing([Xy::at(y, 0), Xy::at(y, 2)], [vel_o, vel_r], Xy([f.0, f.1]));
-        put_pairs(dy, [vel_o, vel_r, acc_o, acc_r], s.avx);
+        isa.put_pairs(dy, [vel_o.0, vel_r.0, acc_o.0, acc_r.0]);
     }
 }
 

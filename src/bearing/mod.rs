@@ -6,8 +6,6 @@ pub mod equilibrium;
 pub mod fault;
 pub mod geometry;
 pub mod hertz;
-#[cfg(target_arch = "x86_64")]
-mod hertz_simd;
 pub mod kinematics;
 pub mod slip;
 pub mod trig;

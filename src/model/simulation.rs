@@ -15,6 +15,7 @@ use crate::bearing::equilibrium::{element_equilibrium, rig_equilibrium};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::bearing::kinematics::Kinematics;
 use crate::bearing::slip::SlipJitter;
+use crate::simd::{ForIsa, Isa};
 use crate::solver::{Dopri5, SolverStats, StepFailure};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -98,6 +99,10 @@ pub struct Simulation {
     noise: SensorNoise,
     defect_per_hz: DefectFrequencies,
     limits: Limits,
+    /// The instruction set, chosen once when the simulation is made. Not saved: a restored
+    /// state (which a host may have forged) detects the CPU afresh.
+    #[serde(skip, default = "Isa::detect")]
+    isa: Isa,
 }
 
 /// The smallest number of events (spall edges, slip redraws) one communication step may hold
@@ -144,6 +149,21 @@ impl Simulation {
         start_time: f64,
         epoch: f64,
         tolerance: Option<f64>,
+    ) -> Result<Simulation, ModelError> {
+        let isa = Isa::detect();
+        Self::with_isa(kind, params, inputs, start_time, epoch, tolerance, isa)
+    }
+
+    /// As [`Simulation::with_epoch`], computing with `isa` (the tests compare the instruction
+    /// sets' bits).
+    fn with_isa(
+        kind: ModelKind,
+        params: &Params,
+        inputs: &Inputs,
+        start_time: f64,
+        epoch: f64,
+        tolerance: Option<f64>,
+        isa: Isa,
     ) -> Result<Simulation, ModelError> {
         if !start_time.is_finite() {
             return Err(ModelError(format!(
@@ -195,6 +215,7 @@ impl Simulation {
             },
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
             limits: cfg.limits,
+            isa,
         };
         sim.apply_inputs(local_start, inputs);
         let contact = ContactModel::new(
@@ -498,10 +519,11 @@ impl Simulation {
     /// Integrates until `t_target`, never past `t_stop` (the model's clock); a failure names
     /// the host's time.
     fn advance(&mut self, t_target: f64, t_stop: f64) -> Result<(), String> {
+        let isa = self.isa;
         let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
-            Integrator::Rig(s) => s.advance(&RigRhs(rhs), t_target, t_stop),
-            Integrator::Element(s) => s.advance(&ElementRhs(rhs), t_target, t_stop),
+            Integrator::Rig(s) => s.advance(isa, &RigRhs(rhs), t_target, t_stop),
+            Integrator::Element(s) => s.advance(isa, &ElementRhs(rhs), t_target, t_stop),
         }
         .map_err(|e: StepFailure| e.after(self.epoch).to_string())
     }
@@ -646,26 +668,27 @@ impl Simulation {
     /// Writes the outputs of `groups` at the communication time into `out`, leaving the other
     /// fields as they are: a host that reads only the sensor skips the contact evaluation.
     pub fn update_outputs(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
-        #[cfg(target_arch = "x86_64")]
-        if crate::cpu::has_avx_fma() {
-            // SAFETY: the CPU has AVX and FMA (checked just above).
-            return unsafe { self.update_outputs_avx(inputs, groups, out) };
-        }
-        self.update_outputs_body(inputs, groups, out)
+        self.isa.run(OutputsAt {
+            sim: self,
+            inputs,
+            groups,
+            out,
+        })
     }
 
-    /// The outputs compiled for AVX and FMA: the interpolation and the Hertz sum run four
-    /// states or balls per instruction, with the same bits as the baseline build (element-wise
-    /// IEEE operations, fused multiply-adds where the baseline calls `mul_add`, as in the
+    /// The outputs, compiled for the simulation's instruction set by [`Isa::run`] (see
+    /// [`OutputsAt`]): with AVX the interpolation and the Hertz sum run four states or balls
+    /// per instruction, with the same bits as the portable build (element-wise IEEE
+    /// operations, fused multiply-adds where the portable build calls `mul_add`, as in the
     /// integrator).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx,fma")]
-    unsafe fn update_outputs_avx(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
-        self.update_outputs_body(inputs, groups, out)
-    }
-
     #[inline(always)]
-    fn update_outputs_body(&self, inputs: &Inputs, groups: OutputGroups, out: &mut Outputs) {
+    fn update_outputs_body(
+        &self,
+        isa: Isa,
+        inputs: &Inputs,
+        groups: OutputGroups,
+        out: &mut Outputs,
+    ) {
         if groups.intersects(OutputGroups::MOTION.union(OutputGroups::CONTACT)) {
             let (pos, vel) = self.bodies(inputs);
             if groups.intersects(OutputGroups::MOTION) {
@@ -683,9 +706,9 @@ impl Simulation {
                 out.sensor_ay = ay + self.noise.ay;
             }
             if groups.intersects(OutputGroups::CONTACT) {
-                let c = self
-                    .contact()
-                    .loads(self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
+                let c =
+                    self.contact()
+                        .loads(isa, self.now(), pos[0].0 - pos[1].0, pos[0].1 - pos[1].1);
                 (out.contact_fx, out.contact_fy) = (c.fx, c.fy);
                 (out.journal_fx, out.journal_fy) = (-c.fx, -c.fy);
                 out.max_ball_load = c.max_ball_load;
@@ -773,6 +796,30 @@ impl Simulation {
     pub fn slip_jitter(&self) -> &[f64] {
         self.slip.jitter()
     }
+
+    /// The instruction set this simulation computes with (AVX and FMA where the CPU has
+    /// them): the numbers are the same bits with either.
+    pub fn isa(&self) -> Isa {
+        self.isa
+    }
+}
+
+/// One `update_outputs`: a body for [`Isa::run`] to compile per instruction set.
+struct OutputsAt<'a> {
+    sim: &'a Simulation,
+    inputs: &'a Inputs,
+    groups: OutputGroups,
+    out: &'a mut Outputs,
+}
+
+impl ForIsa for OutputsAt<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self, isa: Isa) {
+        self.sim
+            .update_outputs_body(isa, self.inputs, self.groups, self.out)
+    }
 }
 
 #[cfg(test)]
@@ -782,14 +829,14 @@ mod tests {
 
     /// Outputs of `steps` communication steps of 1/51200 s, printed at full precision (Debug
     /// round-trips every f64, so equal text is equal bits), and the solver's counts.
-    fn run(kind: ModelKind, case: &str, steps: usize) -> (Vec<String>, SolverStats) {
+    fn run(kind: ModelKind, case: &str, steps: usize, isa: Isa) -> (Vec<String>, SolverStats) {
         let mut params = Params::default();
         cases::case(case).unwrap().apply(&mut params);
         let inputs = Inputs {
             journal_vx_m_s: 1e-4,
             ..Inputs::default()
         };
-        let mut sim = Simulation::new(kind, &params, &inputs, 0.0, None).unwrap();
+        let mut sim = Simulation::with_isa(kind, &params, &inputs, 0.0, 0.0, None, isa).unwrap();
         let mut out = Vec::with_capacity(steps);
         for _ in 0..steps {
             sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
@@ -918,24 +965,45 @@ mod tests {
     }
 
     #[test]
-    fn the_baseline_gives_the_bits_of_the_simd_paths() {
-        // The baseline (CPUs without AVX and FMA) must reproduce the SIMD paths exactly: the
+    #[cfg_attr(not(target_arch = "x86_64"), ignore = "AVX exists only on x86-64")]
+    fn the_avx_path_of_the_whole_model_gives_the_portable_bits() {
+        // The portable code (CPUs without AVX and FMA) must reproduce the AVX path exactly: the
         // whole model, integrator, contact sums, dynamics and outputs, through spall edges.
-        if !crate::cpu::has_avx_fma() {
-            return;
-        }
+        let avx = crate::simd::avx_to_compare();
         for (kind, case) in [
             (ModelKind::RollingBearing, "OR3"),
             (ModelKind::RollingBearing, "BALL"),
             (ModelKind::BearingElement, "IR3"),
         ] {
-            let simd = run(kind, case, 2000);
-            let baseline = crate::cpu::with_baseline(|| run(kind, case, 2000));
-            assert_eq!(simd.1, baseline.1, "{case}: solver counts");
-            for (k, (a, b)) in simd.0.iter().zip(&baseline.0).enumerate() {
+            let fast = run(kind, case, 2000, avx);
+            let portable = run(kind, case, 2000, Isa::Portable);
+            assert_eq!(fast.1, portable.1, "{case}: solver counts");
+            for (k, (a, b)) in fast.0.iter().zip(&portable.0).enumerate() {
                 assert_eq!(a, b, "{case}, step {k}");
             }
         }
+    }
+
+    #[test]
+    fn a_simulation_computes_with_what_the_cpu_has_and_a_restored_one_asks_again() {
+        let inputs = Inputs::default();
+        let sim = |isa| {
+            Simulation::with_isa(
+                ModelKind::RollingBearing,
+                &Params::default(),
+                &inputs,
+                0.0,
+                0.0,
+                None,
+                isa,
+            )
+            .unwrap()
+        };
+        assert_eq!(sim(Isa::detect()).isa(), Isa::detect());
+        // as an FMU state saves it (postcard)
+        let saved = postcard::to_allocvec(&sim(Isa::Portable)).unwrap();
+        let restored: Simulation = postcard::from_bytes(&saved).unwrap();
+        assert_eq!(restored.isa(), Isa::detect());
     }
 
     #[test]

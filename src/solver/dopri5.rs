@@ -9,6 +9,7 @@
 
 use super::control::{ERR_PREV_FLOOR, MAX_SHRINK, accepted_factor, accepts, rejected_factor};
 use super::{System, array_serde};
+use crate::simd::{ForIsa, Isa};
 use serde::{Deserialize, Serialize};
 
 // Butcher tableau (Dormand & Prince 1980; Hairer, Nørsett & Wanner, Table 5.2).
@@ -133,69 +134,6 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
-/// `y + h Σ_m a_m k_m` (or `h Σ_m a_m k_m` without `y`) by fused multiply-adds: a stage's
-/// state, the error estimate, the dense output's last coefficient. A stage's state is on the
-/// critical path of the step (each stage's right-hand side waits for it), and only its newest
-/// term arrives late: so `y + h Σ_{m<M-1} a_m k_m` is formed first, from the stages known
-/// for a while, and `(h a_{M-1}) k_{M-1}` is fused onto it last.
-///
-/// With `AVX` (only inside the stepping loop compiled for AVX and FMA, entered only on a CPU
-/// with both) four components per 256-bit operation; without it `f64::mul_add`, the same
-/// correctly rounded operation, so the bits are the same on every machine. (Left to itself,
-/// the compiler narrows these loops to the two lanes of the right-hand side's (x, y) pairs,
-/// and it never fuses a multiply and an add by itself.)
-#[inline(always)]
-fn combination<const N: usize, const M: usize, const AVX: bool>(
-    y: Option<&[f64; N]>,
-    h: f64,
-    a: [f64; M],
-    k: [&[f64; N]; M],
-    out: &mut [f64; N],
-) {
-    // With a state the newest term goes last; without one all M go into the sum.
-    let summed = if y.is_some() { M - 1 } else { M };
-    let h_newest = h * a[M - 1];
-    // Only the AVX branch advances it; other targets have no such branch.
-    #[allow(unused_mut)]
-    let mut done = 0;
-    #[cfg(target_arch = "x86_64")]
-    if AVX {
-        use std::arch::x86_64::*;
-        // SAFETY: AVX and FMA are detected before the AVX stepping loop is entered; every
-        // load and store is of four f64 at i..i + 4 ≤ N, inside the arrays.
-        unsafe {
-            let hv = _mm256_set1_pd(h);
-            while done + 4 <= N {
-                let i = done;
-                let load = |m: usize| _mm256_loadu_pd(k[m].as_ptr().add(i));
-                let mut s = _mm256_mul_pd(_mm256_set1_pd(a[0]), load(0));
-                for m in 1..summed {
-                    s = _mm256_fmadd_pd(_mm256_set1_pd(a[m]), load(m), s);
-                }
-                let v = match y {
-                    Some(y) => {
-                        let base = _mm256_fmadd_pd(hv, s, _mm256_loadu_pd(y.as_ptr().add(i)));
-                        _mm256_fmadd_pd(_mm256_set1_pd(h_newest), load(M - 1), base)
-                    }
-                    None => _mm256_mul_pd(hv, s),
-                };
-                _mm256_storeu_pd(out.as_mut_ptr().add(i), v);
-                done += 4;
-            }
-        }
-    }
-    for i in done..N {
-        let mut s = a[0] * k[0][i];
-        for m in 1..summed {
-            s = a[m].mul_add(k[m][i], s);
-        }
-        out[i] = match y {
-            Some(y) => h_newest.mul_add(k[M - 1][i], h.mul_add(s, y[i])),
-            None => h * s,
-        };
-    }
-}
-
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Dopri5<const N: usize> {
     t: f64,
@@ -221,6 +159,24 @@ pub struct Dopri5<const N: usize> {
     /// every step, so neither copied between calls nor part of a snapshot.
     #[serde(skip, default = "Scratch::zeroed")]
     scratch: Scratch<N>,
+}
+
+/// One `advance`: the stepping loop as a body for [`Isa::run`] to compile per instruction set.
+struct Stepping<'a, S, const N: usize> {
+    solver: &'a mut Dopri5<N>,
+    sys: &'a S,
+    t_target: f64,
+    t_stop: f64,
+}
+
+impl<S: System<N>, const N: usize> ForIsa for Stepping<'_, S, N> {
+    type Output = Result<(), StepFailure>;
+
+    #[inline(always)]
+    fn run(self, isa: Isa) -> Self::Output {
+        self.solver
+            .advance_steps(isa, self.sys, self.t_target, self.t_stop)
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -382,54 +338,43 @@ impl<const N: usize> Dopri5<N> {
 
     /// Takes accepted steps until the time reaches at least `t_target`, never stepping past
     /// `t_stop` (≥ t_target): stops exactly on `t_stop` when it gets there. With
-    /// `t_stop == t_target` the integrator ends exactly on the target.
+    /// `t_stop == t_target` the integrator ends exactly on the target. The stepping loop and
+    /// the right-hand side inlined into it are compiled for `isa`: with AVX, the stage
+    /// combinations, the error norm and the dense output run on four states per instruction
+    /// instead of two, with the same bits (element-wise IEEE operations only, fused
+    /// multiply-adds exactly where the portable build calls `mul_add`, sums in source order).
     pub fn advance<S: System<N>>(
         &mut self,
+        isa: Isa,
         sys: &S,
         t_target: f64,
         t_stop: f64,
     ) -> Result<(), StepFailure> {
-        #[cfg(target_arch = "x86_64")]
-        if crate::cpu::has_avx_fma() {
-            // SAFETY: the CPU has AVX and FMA (checked just above).
-            return unsafe { self.advance_avx(sys, t_target, t_stop) };
-        }
-        self.advance_steps::<S, false>(sys, t_target, t_stop)
+        isa.run(Stepping {
+            solver: self,
+            sys,
+            t_target,
+            t_stop,
+        })
     }
 
-    /// The stepping loop compiled for AVX and FMA: the stage combinations, the error norm and
-    /// the dense output run on four states per instruction instead of two. Only element-wise
-    /// IEEE operations change width (fused multiply-adds exactly where the baseline build
-    /// calls `mul_add`, sums in source order), so the numbers are the same bits as the
-    /// baseline build's.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx,fma")]
-    unsafe fn advance_avx<S: System<N>>(
-        &mut self,
-        sys: &S,
-        t_target: f64,
-        t_stop: f64,
-    ) -> Result<(), StepFailure> {
-        self.advance_steps::<S, true>(sys, t_target, t_stop)
-    }
-
-    /// `AVX`: compiled into a function with AVX and FMA enabled (the stage combinations then
-    /// use 256-bit fused operations).
+    /// The stepping loop, compiled for `isa` by [`Isa::run`] (see [`Stepping`]).
     #[inline(always)]
-    fn advance_steps<S: System<N>, const AVX: bool>(
+    fn advance_steps<S: System<N>>(
         &mut self,
+        isa: Isa,
         sys: &S,
         t_target: f64,
         t_stop: f64,
     ) -> Result<(), StepFailure> {
         debug_assert!(t_stop >= t_target);
         if !self.derivative_valid {
-            sys.rhs(self.t, &self.y, &mut self.k1);
+            sys.rhs(isa, self.t, &self.y, &mut self.k1);
             self.stats.rhs_evaluations += 1;
             self.derivative_valid = true;
         }
         if self.h <= 0.0 {
-            self.h = self.initial_step(sys, t_stop - self.t);
+            self.h = self.initial_step(isa, sys, t_stop - self.t);
         }
         let mut rejections_in_a_row = 0u32;
         // The work limit is at least 10^5 steps: it is computed only when that many are reached.
@@ -467,7 +412,7 @@ impl<const N: usize> Dopri5<N> {
             if h.is_nan() || (!clipped && h <= f64::EPSILON * 8.0 * scale) {
                 return Err(StepFailure::StepSizeUnderflow { t: self.t, h });
             }
-            let err_sq = self.try_step::<S, AVX>(sys, h);
+            let err_sq = self.try_step(isa, sys, h);
             if !err_sq.is_finite() {
                 // A non-finite stage: shrink hard; a finite state can still be reached.
                 if !self.scratch.y_new.iter().all(|v| v.is_finite()) && h < 1e-3 * self.max_step {
@@ -477,7 +422,7 @@ impl<const N: usize> Dopri5<N> {
                 self.stats.rejected_steps += 1;
                 rejections_in_a_row += 1;
             } else if accepts(err_sq) {
-                self.accept::<AVX>(h, clipped && h == remaining, t_stop);
+                self.accept(isa, h, clipped && h == remaining, t_stop);
                 let h_new = h / accepted_factor(err_sq, self.err_prev);
                 self.err_prev = err_sq.sqrt().max(ERR_PREV_FLOOR);
                 // A step shortened to meet a stop says nothing against the longer proposal.
@@ -496,7 +441,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     #[inline(always)]
-    fn accept<const AVX: bool>(&mut self, h: f64, exact_stop: bool, t_stop: f64) {
+    fn accept(&mut self, isa: Isa, h: f64, exact_stop: bool, t_stop: f64) {
         let (y0, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
         let k7 = &k[5];
@@ -510,7 +455,7 @@ impl<const N: usize> Dopri5<N> {
         }
         let weights = [D1, D3, D4, D5, D6, D7];
         let stages = [k1, &k[1], &k[2], &k[3], &k[4], k7];
-        combination::<N, 6, AVX>(None, h, weights, stages, &mut self.dense[4]);
+        isa.combination(None, h, weights, stages, &mut self.dense[4]);
         self.t_prev = self.t;
         self.t = if exact_stop { t_stop } else { self.t + h };
         self.y = *y_new;
@@ -521,7 +466,7 @@ impl<const N: usize> Dopri5<N> {
     /// Tries a step of size h from the current state; leaves the stages and the candidate in
     /// the scratch space and returns the mean square of the scaled error estimate.
     #[inline(always)]
-    fn try_step<S: System<N>, const AVX: bool>(&mut self, sys: &S, h: f64) -> f64 {
+    fn try_step<S: System<N>>(&mut self, isa: Isa, sys: &S, h: f64) -> f64 {
         let (t, y, k1) = (self.t, &self.y, &self.k1);
         let Scratch { k, y_new } = &mut self.scratch;
         let times = [t + C2 * h, t + C3 * h, t + C4 * h, t + C5 * h, t + h, t + h];
@@ -532,34 +477,34 @@ impl<const N: usize> Dopri5<N> {
         for i in 0..N {
             yt[i] = h21.mul_add(k1[i], y[i]);
         }
-        sys.rhs_stage(0, times[0], &yt, &mut k[0]);
-        combination::<N, 2, AVX>(Some(y), h, [A31, A32], [k1, &k[0]], &mut yt);
-        sys.rhs_stage(1, times[1], &yt, &mut k[1]);
-        combination::<N, 3, AVX>(Some(y), h, [A41, A42, A43], [k1, &k[0], &k[1]], &mut yt);
-        sys.rhs_stage(2, times[2], &yt, &mut k[2]);
+        sys.rhs_stage(isa, 0, times[0], &yt, &mut k[0]);
+        isa.combination(Some(y), h, [A31, A32], [k1, &k[0]], &mut yt);
+        sys.rhs_stage(isa, 1, times[1], &yt, &mut k[1]);
+        isa.combination(Some(y), h, [A41, A42, A43], [k1, &k[0], &k[1]], &mut yt);
+        sys.rhs_stage(isa, 2, times[2], &yt, &mut k[2]);
         let a5 = [A51, A52, A53, A54];
-        combination::<N, 4, AVX>(Some(y), h, a5, [k1, &k[0], &k[1], &k[2]], &mut yt);
-        sys.rhs_stage(3, times[3], &yt, &mut k[3]);
+        isa.combination(Some(y), h, a5, [k1, &k[0], &k[1], &k[2]], &mut yt);
+        sys.rhs_stage(isa, 3, times[3], &yt, &mut k[3]);
         let a6 = [A61, A62, A63, A64, A65];
-        combination::<N, 5, AVX>(Some(y), h, a6, [k1, &k[0], &k[1], &k[2], &k[3]], &mut yt);
-        sys.rhs_stage(4, times[4], &yt, &mut k[4]);
+        isa.combination(Some(y), h, a6, [k1, &k[0], &k[1], &k[2], &k[3]], &mut yt);
+        sys.rhs_stage(isa, 4, times[4], &yt, &mut k[4]);
         let a7 = [A71, A73, A74, A75, A76];
-        combination::<N, 5, AVX>(Some(y), h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
-        sys.rhs_stage(5, times[5], y_new, &mut k[5]);
+        isa.combination(Some(y), h, a7, [k1, &k[1], &k[2], &k[3], &k[4]], y_new);
+        sys.rhs_stage(isa, 5, times[5], y_new, &mut k[5]);
         self.stats.rhs_evaluations += 6;
-        self.error_mean_square::<AVX>(h)
+        self.error_mean_square(isa, h)
     }
 
     /// The square of Hairer's scaled RMS norm of the error estimate h Σ eᵢ kᵢ of the step in
     /// the scratch space, each component scaled by atol + rtol·max(|y|, |y_new|) (the root is
     /// taken by the controller only when it needs it: see `control`).
     #[inline(always)]
-    fn error_mean_square<const AVX: bool>(&self, h: f64) -> f64 {
+    fn error_mean_square(&self, isa: Isa, h: f64) -> f64 {
         let (y, k1) = (&self.y, &self.k1);
         let Scratch { k, y_new } = &self.scratch;
         let mut err = [0.0; N];
         let weights = [E1, E3, E4, E5, E6, E7];
-        combination::<N, 6, AVX>(
+        isa.combination(
             None,
             h,
             weights,
@@ -588,7 +533,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
-    fn initial_step<S: System<N>>(&mut self, sys: &S, span: f64) -> f64 {
+    fn initial_step<S: System<N>>(&mut self, isa: Isa, sys: &S, span: f64) -> f64 {
         let scale = |i: usize, y: &[f64; N]| self.abs_tol[i] + self.rel_tol * y[i].abs();
         let norm = |v: &[f64; N], y: &[f64; N]| {
             ((0..N).map(|i| (v[i] / scale(i, y)).powi(2)).sum::<f64>() / N as f64).sqrt()
@@ -606,7 +551,7 @@ impl<const N: usize> Dopri5<N> {
             y1[i] = self.y[i] + h0 * self.k1[i];
         }
         let mut f1 = [0.0; N];
-        sys.rhs(self.t + h0, &y1, &mut f1);
+        sys.rhs(isa, self.t + h0, &y1, &mut f1);
         self.stats.rhs_evaluations += 1;
         let mut diff = [0.0; N];
         for i in 0..N {
@@ -629,7 +574,7 @@ mod tests {
     /// Undamped oscillator ẍ = −ω² x: exact solution cos(ωt).
     struct Oscillator(f64);
     impl System<2> for Oscillator {
-        fn rhs(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        fn rhs(&self, _isa: Isa, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
             dy[0] = y[1];
             dy[1] = -self.0 * self.0 * y[0];
         }
@@ -647,7 +592,7 @@ mod tests {
         s.max_step = 0.1;
         s.h = 1e-7; // start near the stable step (the initial-step guess is far below it)
         let t0 = std::time::Instant::now();
-        match s.advance(&Oscillator(1e7), 0.1, 0.1) {
+        match s.advance(Isa::detect(), &Oscillator(1e7), 0.1, 0.1) {
             Err(StepFailure::TooMuchWork { steps, .. }) => {
                 assert_eq!(steps, work_limit(0.1, 0.1) + 1)
             }
@@ -662,7 +607,7 @@ mod tests {
         let mut errs = vec![];
         for rtol in [1e-4, 1e-7, 1e-10] {
             let mut s = solver(rtol);
-            s.advance(&Oscillator(w), 3.0, 3.0).unwrap();
+            s.advance(Isa::detect(), &Oscillator(w), 3.0, 3.0).unwrap();
             assert_eq!(s.time(), 3.0);
             errs.push((s.state()[0] - (w * 3.0).cos()).abs());
         }
@@ -678,12 +623,17 @@ mod tests {
         // Advancing to intermediate targets with a free stop must not change the step sequence.
         let sys = Oscillator(5.0);
         let mut once = solver(1e-8);
-        once.advance(&sys, 2.0, 2.0).unwrap();
+        once.advance(Isa::detect(), &sys, 2.0, 2.0).unwrap();
         let mut many = solver(1e-8);
         for k in 1..=40 {
             let t = k as f64 * 0.05;
-            many.advance(&sys, t, if k == 40 { 2.0 } else { f64::INFINITY })
-                .unwrap();
+            many.advance(
+                Isa::detect(),
+                &sys,
+                t,
+                if k == 40 { 2.0 } else { f64::INFINITY },
+            )
+            .unwrap();
         }
         assert_eq!(once.stats().accepted_steps, many.stats().accepted_steps);
         assert!((once.state()[0] - many.state()[0]).abs() < 1e-15);
@@ -693,7 +643,8 @@ mod tests {
     fn dense_output_is_accurate_inside_a_step() {
         let w = 3.0;
         let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-9, [1e-12; 2], 0.5);
-        s.advance(&Oscillator(w), 1.0, f64::INFINITY).unwrap();
+        s.advance(Isa::detect(), &Oscillator(w), 1.0, f64::INFINITY)
+            .unwrap();
         let (a, b) = (s.t_prev, s.time());
         let tm = 0.5 * (a + b);
         assert!((s.interpolate(tm)[0] - (w * tm).cos()).abs() < 1e-8);
@@ -702,14 +653,15 @@ mod tests {
     #[test]
     fn step_cap_bounds_every_step() {
         let mut s = Dopri5::new(0.0, [1.0, 0.0], 1e-3, [1e-3; 2], 0.01);
-        s.advance(&Oscillator(1.0), 1.0, 1.0).unwrap();
+        s.advance(Isa::detect(), &Oscillator(1.0), 1.0, 1.0)
+            .unwrap();
         assert!(s.stats().accepted_steps >= 100);
     }
 
     /// Twelve coupled oscillators, nonlinear enough that every stage matters.
     struct Chain;
     impl System<12> for Chain {
-        fn rhs(&self, t: f64, y: &[f64; 12], dy: &mut [f64; 12]) {
+        fn rhs(&self, _isa: Isa, t: f64, y: &[f64; 12], dy: &mut [f64; 12]) {
             for i in 0..6 {
                 let left = if i > 0 { y[i - 1] } else { t.sin() };
                 dy[i] = y[i + 6];
@@ -719,33 +671,31 @@ mod tests {
     }
 
     #[test]
-    fn the_avx_build_of_the_loop_gives_the_same_bits() {
-        #[cfg(target_arch = "x86_64")]
-        if crate::cpu::has_avx_fma() {
-            let y0 = [
-                0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.0, 0.1, 0.0, -0.3, 0.2, 0.0,
-            ];
-            let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
-            let mut b = a.clone();
-            a.advance_steps::<_, false>(&Chain, 20.0, 20.0).unwrap();
-            // SAFETY: AVX and FMA checked above.
-            unsafe { b.advance_avx(&Chain, 20.0, 20.0) }.unwrap();
-            assert_eq!(a.stats(), b.stats());
-            assert_eq!(a.state(), b.state());
-            assert_eq!(a.dense, b.dense);
-        }
+    #[cfg_attr(not(target_arch = "x86_64"), ignore = "AVX exists only on x86-64")]
+    fn the_avx_path_of_the_stepping_loop_gives_the_portable_bits() {
+        let avx = crate::simd::avx_to_compare();
+        let y0 = [
+            0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.0, 0.1, 0.0, -0.3, 0.2, 0.0,
+        ];
+        let mut a = Dopri5::new(0.0, y0, 1e-8, [1e-10; 12], 0.05);
+        let mut b = a.clone();
+        a.advance(Isa::Portable, &Chain, 20.0, 20.0).unwrap();
+        b.advance(avx, &Chain, 20.0, 20.0).unwrap();
+        assert_eq!(a.stats(), b.stats());
+        assert_eq!(a.state(), b.state());
+        assert_eq!(a.dense, b.dense);
     }
 
     #[test]
     fn a_restored_clone_repeats_the_run_bit_for_bit() {
         let sys = Oscillator(7.0);
         let mut a = solver(1e-6);
-        a.advance(&sys, 0.3, f64::INFINITY).unwrap();
+        a.advance(Isa::detect(), &sys, 0.3, f64::INFINITY).unwrap();
         let snapshot: Dopri5<2> =
             serde_json::from_str(&serde_json::to_string(&a).unwrap()).unwrap();
-        a.advance(&sys, 1.0, 1.0).unwrap();
+        a.advance(Isa::detect(), &sys, 1.0, 1.0).unwrap();
         let mut b = snapshot;
-        b.advance(&sys, 1.0, 1.0).unwrap();
+        b.advance(Isa::detect(), &sys, 1.0, 1.0).unwrap();
         assert_eq!(a.state(), b.state());
     }
 }

@@ -1,13 +1,19 @@
 //! Time integration, generic over a small [`System`] trait.
 
+use crate::simd::Isa;
+
 mod control;
 pub mod dopri5;
 
 pub use dopri5::{Dopri5, SolverStats, StepFailure};
 
 /// A first-order ODE system ẏ = f(t, y) of fixed size N.
+///
+/// `isa` is the instruction set the integrator's loop is compiled for (see [`Isa::run`]):
+/// passed at every call rather than kept by the system, so that in the loop compiled for AVX
+/// it is a constant and the kernels it picks are inlined without a test.
 pub trait System<const N: usize> {
-    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+    fn rhs(&self, isa: Isa, t: f64, y: &[f64; N], dy: &mut [f64; N]);
 
     /// Called by a Runge–Kutta step before it evaluates its stages at `stage_times`, so that
     /// what depends on time alone can be computed for all of them at once.
@@ -17,8 +23,8 @@ pub trait System<const N: usize> {
     /// f at the `stage`-th of the times given to the last [`System::begin_step`] (`t` is that
     /// time); the same as [`System::rhs`] at `t`.
     #[inline(always)]
-    fn rhs_stage(&self, _stage: usize, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
-        self.rhs(t, y, dy)
+    fn rhs_stage(&self, isa: Isa, _stage: usize, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self.rhs(isa, t, y, dy)
     }
 }
 
