@@ -5,6 +5,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
 # cross targets, zig, mingw-w64, wine, qemu: the FMUs carry Windows, aarch64 and macOS binaries
 bash scripts/setup-cross.sh
+# Debian's chromium: tests/case_study.rs renders the case-study page in it (about 30 s to install)
+bash scripts/setup-browser.sh
 export BEARING_PYTHON="$PWD/venv/bin/python"
 # the house style, checked first: formatting, lints on every target, documentation
 cargo fmt --all --check

@@ -1,6 +1,7 @@
 //! `bearing case-study` as a user meets it: one run of the eight cases (the default 1 s each),
 //! the chapter's readings checked in summary.json against theory, a second run byte-identical,
-//! and the HTML with every image present (and, where Debian's chromium is installed, rendered).
+//! and the HTML with every image present and rendered in Debian's chromium (headless; its
+//! absence fails the tests that need it: scripts/setup-browser.sh installs it).
 
 use serde_json::Value;
 use std::process::{Command, Output};
@@ -239,8 +240,8 @@ fn every_image_of_the_report_exists() {
         .skip(1)
         .map(|rest| &rest[..rest.find('"').unwrap()])
         .collect();
-    // 4 figures per case and 2 trend figures.
-    assert_eq!(srcs.len(), 8 * 4 + 2, "{srcs:?}");
+    // 4 figures per case, 2 trend figures and 3 side-by-side figures per race.
+    assert_eq!(srcs.len(), 8 * 4 + 2 + 2 * 3, "{srcs:?}");
     for src in &srcs {
         assert!(
             !src.contains('/') && !src.contains(':'),
@@ -265,25 +266,141 @@ fn every_image_of_the_report_exists() {
     }
 }
 
-#[test]
-fn headless_chromium_renders_the_report() {
-    let Some(chromium) = ["chromium", "chromium-browser"]
+/// Debian's chromium: scripts/test.sh installs it (scripts/setup-browser.sh); without it the
+/// page is untested, so its absence is a failure, not a skip.
+fn chromium() -> &'static str {
+    ["chromium", "chromium-browser"]
         .into_iter()
-        .find(|c| Command::new(c).arg("--version").output().is_ok())
-    else {
-        println!("skipped: Debian's chromium is not installed (apt-get install chromium)");
-        return;
-    };
+        .find(|c| {
+            Command::new(c)
+                .arg("--version")
+                .output()
+                .is_ok_and(|o| o.status.success())
+        })
+        .unwrap_or_else(|| {
+            panic!("Debian's chromium is not installed: run scripts/setup-browser.sh (apt-get install chromium)")
+        })
+}
+
+/// Width (px) of the browser window the page is checked in: a laptop's.
+const WINDOW_PX: u32 = 1280;
+
+/// What the page shows in chromium: every image's state and displayed scale, and the console.
+struct Rendered {
+    /// The wrapper's report: {"images": n, "broken": [src], "scale": [[src, shown/natural]]}.
+    report: Value,
+    /// Console lines chromium logged for the page (messages, uncaught errors).
+    console: Vec<String>,
+}
+
+/// Loads index.html headless inside a same-folder wrapper page that reads the loaded images
+/// (file:// pages may read each other with --allow-file-access-from-files); once per test run.
+fn rendered() -> &'static Rendered {
+    static R: OnceLock<Rendered> = OnceLock::new();
+    R.get_or_init(|| {
+        let dir = out_dir();
+        let wrapper = dir.join("browser-check.html");
+        std::fs::write(
+            &wrapper,
+            format!(
+                r#"<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>check</title></head><body style="margin:0">
+<iframe id="page" src="index.html" style="width:{WINDOW_PX}px;height:900px;border:0"></iframe>
+<script>
+document.getElementById("page").addEventListener("load", () => {{
+  const imgs = [...document.getElementById("page").contentDocument.images];
+  const pre = document.createElement("pre");
+  pre.id = "result";
+  pre.textContent = JSON.stringify({{
+    images: imgs.length,
+    broken: imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute("src")),
+    scale: imgs.map(i => [i.getAttribute("src"), i.getBoundingClientRect().width / i.naturalWidth]),
+  }});
+  document.body.appendChild(pre);
+}});
+</script></body></html>
+"#
+            ),
+        )
+        .unwrap();
+        let o = Command::new(chromium())
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--allow-file-access-from-files",
+                "--enable-logging=stderr",
+                "--v=0",
+                "--dump-dom",
+                &format!("file://{}", wrapper.display()),
+            ])
+            .output()
+            .unwrap();
+        let dom = String::from_utf8_lossy(&o.stdout);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        let json = dom
+            .split("<pre id=\"result\">")
+            .nth(1)
+            .and_then(|r| r.split("</pre>").next())
+            .unwrap_or_else(|| panic!("the page did not load in chromium: {stderr}"));
+        Rendered {
+            report: serde_json::from_str(&json.replace("&quot;", "\"")).unwrap(),
+            console: stderr
+                .lines()
+                .filter(|l| l.contains(":CONSOLE"))
+                .map(String::from)
+                .collect(),
+        }
+    })
+}
+
+#[test]
+fn in_chromium_every_image_of_the_page_loads() {
+    let r = &rendered().report;
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    println!("chromium: {} images, broken {}", r["images"], r["broken"]);
+    assert_eq!(
+        r["images"].as_u64().unwrap() as usize,
+        html.matches("<img ").count()
+    );
+    assert_eq!(
+        r["broken"],
+        serde_json::json!([]),
+        "images that did not load"
+    );
+}
+
+#[test]
+fn in_chromium_the_page_logs_nothing_to_the_console() {
+    let console = &rendered().console;
+    assert!(console.is_empty(), "console: {console:#?}");
+}
+
+#[test]
+fn at_a_laptop_window_width_every_figure_is_shown_at_least_0_6_of_its_size() {
+    // Figures draw ticks at 20 px (src/analysis/plot.rs TICK_PX): ≥ 12 px on the page.
+    let r = &rendered().report;
+    for pair in r["scale"].as_array().unwrap() {
+        let (src, scale) = (pair[0].as_str().unwrap(), f(&pair[1]));
+        assert!(
+            scale >= 0.6,
+            "{src} shown at {scale:.3} of its size in a {WINDOW_PX} px window"
+        );
+    }
+}
+
+#[test]
+fn a_headless_screenshot_of_the_page_shows_its_figures() {
     let dir = out_dir();
     let shot = study().dir.path().join("screenshot.png");
     let url = format!("file://{}", dir.join("index.html").display());
-    let o = Command::new(chromium)
+    let o = Command::new(chromium())
         .args([
             "--headless",
             "--no-sandbox",
             "--disable-gpu",
             "--hide-scrollbars",
-            "--window-size=1280,4000",
+            &format!("--window-size={WINDOW_PX},4000"),
             &format!("--screenshot={}", shot.display()),
             &url,
         ])
@@ -298,6 +415,24 @@ fn headless_chromium_renders_the_report() {
     assert_eq!(&png[1..4], b"PNG");
     // A page with its figures loaded is far larger than a blank or broken one.
     assert!(png.len() > 100_000, "screenshot of {} bytes", png.len());
+}
+
+#[test]
+fn every_figure_links_to_its_own_file() {
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let imgs = html.matches("<img ").count();
+    let linked = html
+        .split("<a href=\"")
+        .skip(1)
+        .filter(|rest| {
+            let target = &rest[..rest.find('"').unwrap()];
+            rest[target.len()..]
+                .split("</a>")
+                .next()
+                .is_some_and(|inner| inner.contains(&format!("<img src=\"{target}\"")))
+        })
+        .count();
+    assert_eq!(linked, imgs, "images not inside a link to themselves");
 }
 
 #[test]

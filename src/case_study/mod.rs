@@ -16,8 +16,11 @@ pub mod report;
 use crate::analysis::Spectrum;
 use crate::analysis::diagnose::{DiagnoseOptions, diagnose};
 use crate::analysis::indicators::indicators;
-use crate::analysis::plot::{Marker, plot_scalogram, plot_signal, plot_spectrum, save_plot};
-use crate::analysis::wavelet::{CwtOptions, Wavelet, cwt};
+use crate::analysis::plot::{
+    Marker, ScalogramStyle, SpectrumStyle, plot_scalogram_styled, plot_signal_from,
+    plot_spectrum_styled, save_plot,
+};
+use crate::analysis::wavelet::{Cwt, CwtOptions, Wavelet, cwt};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
 use crate::model::driver::{RunSpec, SpeedProfile};
@@ -37,6 +40,14 @@ pub const TURNS_SHOWN: f64 = 4.0;
 pub const SCALOGRAM_LO_HZ: f64 = 4000.0;
 /// Highest frequency shown in the FFT and envelope figures (Hz).
 pub const SPECTRUM_F_MAX_HZ: f64 = 600.0;
+/// Amplitude range of the FFT figures (dB below their highest point): the shaft line, BPFO and
+/// its harmonics show beside the housing modes far above them.
+pub const FFT_DB_RANGE: f64 = 100.0;
+/// Colour range of the scalograms (dB below the largest |coefficient|).
+pub const SCALOGRAM_DB_RANGE: f64 = 60.0;
+/// A line counts as found when it stands this many times over its local floor (the support
+/// strength `bearing diagnose` uses): below it a reading is reported as not found.
+pub const DETECTION_STRENGTH: f64 = 5.0;
 
 /// How to run the study.
 #[derive(Debug, Clone)]
@@ -256,6 +267,18 @@ pub struct CaseResult {
     /// `bearing diagnose`'s verdict on the same window (`None` when the window is shorter than
     /// the 8 cage periods it needs).
     pub verdict: Option<&'static str>,
+    /// The FFT (up to [`SPECTRUM_F_MAX_HZ`]), envelope spectrum and scalogram of the figures,
+    /// kept for the report's side-by-side figures; not part of summary.json.
+    #[serde(skip)]
+    pub plots: Option<Box<CasePlots>>,
+}
+
+/// What a case's figures show, for the report's side-by-side figures.
+#[derive(Debug, Clone)]
+pub struct CasePlots {
+    pub fft: Spectrum,
+    pub envelope: Spectrum,
+    pub scalogram: Cwt,
 }
 
 /// A case with sensor noise added: what a measurement would show.
@@ -326,12 +349,13 @@ pub fn analyse_noisy(
     })
 }
 
-/// The lines marked in the FFT and envelope figures: BPFO, BPFI and 2·BSF with two harmonics,
-/// and BSF.
-pub fn markers(f: &Frequencies) -> Vec<Marker> {
+/// The lines marked in the FFT and envelope figures up to `f_max_hz`: every harmonic of BPFO,
+/// BPFI and 2·BSF in range (each with its ±[`measure::LINE_SEARCH`] band), BSF, FTF and the
+/// shaft rotation frequency f_r.
+pub fn markers(f: &Frequencies, shaft_hz: f64, f_max_hz: f64) -> Vec<Marker> {
     let mut m = Vec::new();
     for (name, base) in [("BPFO", f.bpfo), ("BPFI", f.bpfi), ("2×BSF", f.two_bsf)] {
-        for k in 1..=3 {
+        for k in (1..).take_while(|k| *k as f64 * base <= f_max_hz) {
             m.push(Marker {
                 label: format!("{name} {k}x"),
                 frequency_hz: k as f64 * base,
@@ -339,12 +363,39 @@ pub fn markers(f: &Frequencies) -> Vec<Marker> {
             });
         }
     }
-    m.push(Marker {
-        label: "BSF".into(),
-        frequency_hz: f.bsf,
-        half_width_hz: measure::LINE_SEARCH * f.bsf,
-    });
+    for (label, hz) in [
+        ("BSF 1x", f.bsf),
+        ("FTF 1x", f.ftf),
+        ("f_r (shaft) 1x", shaft_hz),
+    ] {
+        m.push(Marker {
+            label: label.into(),
+            frequency_hz: hz,
+            half_width_hz: measure::LINE_SEARCH * hz,
+        });
+    }
     m
+}
+
+/// The sidebands that mark the fault's modulation up to `f_max_hz`: ±f_r around every BPFI
+/// harmonic (inner race: the spall turns with the shaft through the load zone) and ±FTF around
+/// every 2·BSF harmonic (ball: the cage carries it through the load zone); none for the others.
+pub fn sidebands(f: &Frequencies, shaft_hz: f64, location: i32, f_max_hz: f64) -> Vec<Marker> {
+    let (label, base, offset) = match location {
+        2 => ("BPFI ±f_r", f.bpfi, shaft_hz),
+        3 => ("2×BSF ±FTF", f.two_bsf, f.ftf),
+        _ => return Vec::new(),
+    };
+    (1..)
+        .take_while(|k| *k as f64 * base - offset <= f_max_hz)
+        .flat_map(|k| [k as f64 * base - offset, k as f64 * base + offset])
+        .filter(|hz| *hz <= f_max_hz)
+        .map(|hz| Marker {
+            label: label.into(),
+            frequency_hz: hz,
+            half_width_hz: 0.0,
+        })
+        .collect()
 }
 
 /// The simulated signals of one case.
@@ -430,14 +481,14 @@ pub fn analyse(
     match case.fault_location {
         2 => {
             extra.push((
-                "BPFI-fs".into(),
+                "BPFI-f_r".into(),
                 envelope_line.detected_hz - setting.shaft_hz,
             ));
             extra.push((
-                "BPFI+fs".into(),
+                "BPFI+f_r".into(),
                 envelope_line.detected_hz + setting.shaft_hz,
             ));
-            extra.push(("fs".into(), setting.shaft_hz));
+            extra.push(("f_r".into(), setting.shaft_hz));
         }
         3 => {
             extra.push(("2×BSF-FTF".into(), envelope_line.detected_hz - f.ftf));
@@ -483,7 +534,7 @@ pub fn analyse(
         }
     };
     let verdict = verdict(setting, case, x)?;
-    draw_case(setting, case, x, &fft, &env, dir)?;
+    let plots = draw_case(setting, case, x, &fft, &env, dir)?;
     Ok(CaseResult {
         name: case.name,
         location: location_name(case.fault_location),
@@ -498,9 +549,22 @@ pub fn analyse(
         burst_interval,
         entry_exit,
         verdict,
+        plots: Some(Box::new(plots)),
     })
 }
 
+/// The first `bins` + 1 bins of a spectrum.
+fn truncated(s: &Spectrum, f_max_hz: f64) -> Spectrum {
+    let k = s.bin_of(f_max_hz);
+    Spectrum {
+        frequency_hz: s.frequency_hz[..=k].to_vec(),
+        amplitude: s.amplitude[..=k].to_vec(),
+    }
+}
+
+/// The case's four figures: the time signal and the scalogram over [`TURNS_SHOWN`] shaft turns
+/// from [`SETTLE_S`] (time axes in real time), the FFT in dB and the envelope spectrum, both
+/// with every line of [`markers`] and the case's [`sidebands`].
 fn draw_case(
     setting: &Setting,
     case: &Case,
@@ -508,27 +572,26 @@ fn draw_case(
     fft: &Spectrum,
     env: &Spectrum,
     dir: &Path,
-) -> Result<(), String> {
+) -> Result<CasePlots, String> {
     let fs = setting.sample_rate_hz;
     let shown = ((TURNS_SHOWN / setting.shaft_hz) * fs).round() as usize;
     let window = &x[..shown.min(x.len())];
-    let t1 = SETTLE_S + window.len() as f64 / fs;
     let names = figure_names(case.name);
-    let marks = markers(&setting.frequencies_hz);
+    let f = &setting.frequencies_hz;
+    let marks = markers(f, setting.shaft_hz, SPECTRUM_F_MAX_HZ);
+    let side = sidebands(f, setting.shaft_hz, case.fault_location, SPECTRUM_F_MAX_HZ);
     save_plot(&dir.join(&names[0]), |o| {
-        plot_signal(
+        plot_signal_from(
             o,
             window,
             fs,
-            &format!(
-                "{}: sensor.ay, t = {SETTLE_S:.3}–{t1:.3} s ({TURNS_SHOWN} shaft turns; axis from {SETTLE_S} s)",
-                case.name
-            ),
+            SETTLE_S,
+            &format!("{}: sensor.ay, {TURNS_SHOWN} shaft turns", case.name),
             "acceleration (m/s²)",
         )
     })?;
     save_plot(&dir.join(&names[1]), |o| {
-        plot_spectrum(
+        plot_spectrum_styled(
             o,
             fft,
             &format!(
@@ -536,22 +599,32 @@ fn draw_case(
                 case.name,
                 x.len() as f64 / fs
             ),
-            "amplitude (m/s²)",
+            "amplitude (dB re 1 m/s²)",
             &marks,
             SPECTRUM_F_MAX_HZ,
+            &SpectrumStyle {
+                sidebands: side.clone(),
+                db_range: Some(FFT_DB_RANGE),
+            },
         )
     })?;
     save_plot(&dir.join(&names[2]), |o| {
-        plot_spectrum(
+        plot_spectrum_styled(
             o,
             env,
             &format!(
-                "{}: envelope spectrum, band {:.0}–{:.0} Hz",
-                case.name, setting.band_hz[0], setting.band_hz[1]
+                "{}: envelope spectrum, band {:.1}–{:.1} kHz",
+                case.name,
+                setting.band_hz[0] / 1e3,
+                setting.band_hz[1] / 1e3
             ),
             "envelope amplitude (m/s²)",
             &marks,
             SPECTRUM_F_MAX_HZ,
+            &SpectrumStyle {
+                sidebands: side.clone(),
+                db_range: None,
+            },
         )
     })?;
     // From 4 kHz up: below, the housing modes near 2 kHz would outshine the resonance band
@@ -559,19 +632,22 @@ fn draw_case(
     let scales = measure::sym12_scales(fs, SCALOGRAM_LO_HZ, 0.47 * fs, 40)?;
     let c = cwt(window, fs, Wavelet::Sym12, &scales, &CwtOptions::default())?;
     save_plot(&dir.join(&names[3]), |o| {
-        plot_scalogram(
+        plot_scalogram_styled(
             o,
             &c,
             fs,
-            &format!(
-                "{}: sym12 scalogram of sensor.ay (time from {SETTLE_S} s; T read in {:.1}–{:.1} kHz)",
-                case.name,
-                setting.band_hz[0] / 1e3,
-                setting.band_hz[1] / 1e3
-            ),
+            &format!("{}: sym12 scalogram of sensor.ay", case.name),
+            &ScalogramStyle {
+                t0_s: SETTLE_S,
+                db_range: SCALOGRAM_DB_RANGE,
+            },
         )
     })?;
-    Ok(())
+    Ok(CasePlots {
+        fft: truncated(fft, SPECTRUM_F_MAX_HZ),
+        envelope: truncated(env, SPECTRUM_F_MAX_HZ),
+        scalogram: c,
+    })
 }
 
 /// What the workers produce.

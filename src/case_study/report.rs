@@ -3,9 +3,12 @@
 
 use super::chapter::{self, CwtReading, Table33, Table34Row};
 use super::measure::LineReading;
-use super::{CaseResult, NoisyResult, Setting, figure_names};
+use super::{CaseResult, DETECTION_STRENGTH, NoisyResult, Setting, figure_names};
 use crate::analysis::io::write_atomic;
-use crate::analysis::plot::{Series, plot_xy, save_plot};
+use crate::analysis::plot::{
+    ScalogramStyle, Series, SpectrumStyle, plot_scalogram_panels, plot_spectrum_panels, plot_xy,
+    save_plot,
+};
 use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
 use crate::model::cases::preset;
 use crate::model::{Inputs, ModelKind, Simulation};
@@ -25,7 +28,11 @@ pub struct Table33Row {
     pub detected_hz: Vec<f64>,
     /// Line over its local floor in each case (≥ 5: distinct).
     pub strength: Vec<f64>,
-    pub max_relative_error: f64,
+    /// Whether the line was found in each case: strength ≥ [`DETECTION_STRENGTH`]; below, the
+    /// detected frequency is only the largest point of the search window.
+    pub found: Vec<bool>,
+    /// Over the lines found (`None`: none found).
+    pub max_relative_error: Option<f64>,
 }
 
 /// Severity against spall width for one race.
@@ -155,12 +162,19 @@ fn table_3_3(s: &Setting, cases: &[CaseResult]) -> Vec<Table33Row> {
             cases: det.iter().map(|d| d.0).collect(),
             detected_hz: det.iter().map(|d| d.1.detected_hz).collect(),
             strength: det.iter().map(|d| d.1.strength).collect(),
+            found: det.iter().map(|d| found(&d.1)).collect(),
             max_relative_error: det
                 .iter()
+                .filter(|d| found(&d.1))
                 .map(|d| d.1.relative_error.abs())
-                .fold(0.0, f64::max),
+                .reduce(f64::max),
         })
         .collect()
+}
+
+/// A line reading counts as found at [`DETECTION_STRENGTH`] over its local floor.
+fn found(l: &LineReading) -> bool {
+    l.strength >= DETECTION_STRENGTH
 }
 
 fn trend_series(cases: &[CaseResult], names: [&'static str; 3]) -> TrendSeries {
@@ -464,6 +478,126 @@ pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// The side-by-side figures of one race: its three sizes on the same axes, as the chapter's
+/// Figures 3.11/3.12 (outer race: FFT, CWT) and 3.14/3.15 (inner race), with the envelope
+/// spectra beside.
+pub struct SideBySide {
+    pub cases: [&'static str; 3],
+    pub race: &'static str,
+    pub chapter_figures: &'static str,
+    /// FFT, envelope spectrum, scalogram.
+    pub files: [&'static str; 3],
+}
+
+pub const SIDE_BY_SIDE: [SideBySide; 2] = [
+    SideBySide {
+        cases: ["OR1", "OR2", "OR3"],
+        race: "outer race",
+        chapter_figures: "Figures 3.11 (FFT) and 3.12 (CWT)",
+        files: [
+            "outer_race_fft.png",
+            "outer_race_envelope.png",
+            "outer_race_scalogram.png",
+        ],
+    },
+    SideBySide {
+        cases: ["IR1", "IR2", "IR3"],
+        race: "inner race",
+        chapter_figures: "Figures 3.14 (FFT) and 3.15 (CWT)",
+        files: [
+            "inner_race_fft.png",
+            "inner_race_envelope.png",
+            "inner_race_scalogram.png",
+        ],
+    },
+];
+
+/// Which spectrum of a case's figure data a side-by-side figure shows.
+type PickSpectrum = dyn Fn(&super::CasePlots) -> &crate::analysis::Spectrum;
+
+fn draw_side_by_side(s: &Summary, dir: &Path) -> Result<(), String> {
+    let st = &s.setting;
+    let f = &st.frequencies_hz;
+    for sbs in &SIDE_BY_SIDE {
+        let cases: Vec<&CaseResult> = sbs.cases.iter().map(|n| find(&s.cases, n)).collect();
+        let plots = cases
+            .iter()
+            .map(|c| {
+                c.plots
+                    .as_deref()
+                    .ok_or_else(|| format!("case {}: no figure data", c.name))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        let titles: Vec<String> = cases
+            .iter()
+            .zip("abc".chars())
+            .map(|(c, k)| format!("({k}) {}", case_heading(c)))
+            .collect();
+        let location = cases[0].location;
+        let loc = match location {
+            "inner_race" => 2,
+            _ => 1,
+        };
+        let marks = super::markers(f, st.shaft_hz, super::SPECTRUM_F_MAX_HZ);
+        let side = super::sidebands(f, st.shaft_hz, loc, super::SPECTRUM_F_MAX_HZ);
+        let panels = |pick: &PickSpectrum, what: &str| {
+            plots
+                .iter()
+                .zip(&titles)
+                .map(|(p, t)| (pick(p), format!("{t}: {what}")))
+                .collect::<Vec<_>>()
+        };
+        let spectra: [(_, &PickSpectrum, _, _, _); 2] = [
+            (
+                sbs.files[0],
+                &|p| &p.fft,
+                "FFT",
+                "amplitude (dB re 1 m/s²)",
+                Some(super::FFT_DB_RANGE),
+            ),
+            (
+                sbs.files[1],
+                &|p| &p.envelope,
+                "envelope spectrum",
+                "envelope amplitude (m/s²)",
+                None,
+            ),
+        ];
+        for (file, pick, what, y_desc, db_range) in spectra {
+            save_plot(&dir.join(file), |o| {
+                plot_spectrum_panels(
+                    o,
+                    &panels(pick, what),
+                    y_desc,
+                    &marks,
+                    super::SPECTRUM_F_MAX_HZ,
+                    &SpectrumStyle {
+                        sidebands: side.clone(),
+                        db_range,
+                    },
+                )
+            })?;
+        }
+        let cwts: Vec<_> = plots
+            .iter()
+            .zip(&titles)
+            .map(|(p, t)| (&p.scalogram, format!("{t}: sym12 scalogram")))
+            .collect();
+        save_plot(&dir.join(sbs.files[2]), |o| {
+            plot_scalogram_panels(
+                o,
+                &cwts,
+                st.sample_rate_hz,
+                &ScalogramStyle {
+                    t0_s: st.settle_s,
+                    db_range: super::SCALOGRAM_DB_RANGE,
+                },
+            )
+        })?;
+    }
+    Ok(())
+}
+
 /// A block of the report; rendered to Markdown and to HTML alike.
 pub enum Block {
     Heading(u8, String),
@@ -472,6 +606,33 @@ pub enum Block {
     Table(Vec<String>, Vec<Vec<String>>),
     /// Image file names side by side, with one caption.
     Figures(Vec<String>, String),
+    /// A list of links to every level-2 and level-3 heading of the document.
+    Contents,
+}
+
+/// The anchor a heading gets: GitHub's rule (lower case; letters, digits, '-' and '_' kept,
+/// spaces to '-', the rest dropped), so that report.md's links work where it is rendered and
+/// index.html's ids are the same.
+pub fn slug(heading: &str) -> String {
+    heading
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The level-2 and level-3 headings of a document, in order.
+fn contents(doc: &[Block]) -> Vec<(u8, &str)> {
+    doc.iter()
+        .filter_map(|b| match b {
+            Block::Heading(l @ 2..=3, t) => Some((*l, t.as_str())),
+            _ => None,
+        })
+        .collect()
 }
 
 /// Four significant digits: fixed notation for moderate magnitudes, else scientific.
@@ -506,6 +667,7 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
             "Eight cases of the chapter's Table 3.2 simulated with the default parameters (docs/model.md §5) at {} Hz shaft speed, {} N load; each analysed as the chapter does — time signal, FFT, envelope spectrum and sym12 scalogram — plus the entry–exit interval of the spall passage. The chapter's own numbers are quoted with their source: {}.",
             st.shaft_hz, st.load_y_n, chapter::SOURCE
         )),
+        Contents,
         Heading(2, "Run".into()),
         List(vec![
             format!("code: bearing-fmu {version}"),
@@ -540,15 +702,23 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                         r.cases
                             .iter()
                             .zip(r.detected_hz.iter().zip(&r.strength))
-                            .map(|(c, (v, k))| format!("{v:.3} ({c}, {k:.1}×)"))
+                            .zip(&r.found)
+                            .map(|((c, (v, k)), found)| {
+                                if *found {
+                                    format!("{v:.3} ({c}, {k:.1}×)")
+                                } else {
+                                    format!("not found ({c}: strongest point {v:.3} Hz is {k:.1}× the floor, below {DETECTION_STRENGTH}×)")
+                                }
+                            })
                             .collect::<Vec<_>>()
                             .join(", "),
-                        format!("{:.3} %", r.max_relative_error * 100.0),
+                        r.max_relative_error
+                            .map_or("— (not found)".into(), |e| format!("{:.3} %", e * 100.0)),
                     ]
                 })
                 .collect(),
         ),
-        Para("Detected lines are read in the envelope spectrum (FTF and BSF in the ball case: the cage carries the ball in and out of the load zone, and a difference between its inner- and outer-race strikes would show at BSF), each the largest peak within ±1 % of theory, refined by a parabola on a 4× zero-padded grid. Strength is the line over the median of the spectrum within ±15 % (the ±1 % window left out); below 5× a reading is no distinct line.".into()),
+        Para("Detected lines are read in the envelope spectrum (FTF and BSF in the ball case: the cage carries the ball in and out of the load zone, and a difference between its inner- and outer-race strikes would show at BSF), each the largest peak within ±1 % of theory, refined by a parabola on a 4× zero-padded grid. Strength is the line over the median of the spectrum within ±15 % (the ±1 % window left out); below 5× a reading is no distinct line and is shown as not found, and the error column covers found lines only.".into()),
         Heading(2, "Table 3.4 analogue: detected line, amplitude and severity".into()),
         Table(
             [
@@ -698,19 +868,25 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
                 .map(|x| vec![x.topic.into(), x.chapter.clone(), x.used.clone(), x.consequence.clone()])
                 .collect(),
         ),
-        Heading(2, "Cases".into()),
+        Heading(2, "Fault size side by side".into()),
+        Para("The three sizes of each race on the same axes — one amplitude range for the three spectra, one colour scale for the three scalograms — as the chapter's figures show them (its panels (a)–(c) set the simulated beside the experimental response; here only the simulated).".into()),
     ]);
-    for c in &s.cases {
+    for sbs in &SIDE_BY_SIDE {
         d.push(Heading(
             3,
+            format!("{}: {}", sbs.race, sbs.cases.join(", ")),
+        ));
+        d.push(Figures(
+            sbs.files.map(String::from).to_vec(),
             format!(
-                "{} ({}, W {} mm, D {} mm)",
-                c.name,
-                c.location,
-                c.width_m * 1e3,
-                c.depth_m * 1e3
+                "{}–{} ({}, the chapter's {}): FFT in dB, envelope spectrum and sym12 scalogram over {} shaft turns from {} s; compare the fault line's level and the burst spacing across the sizes (numbers in the severity trend above).",
+                sbs.cases[0], sbs.cases[2], sbs.race, sbs.chapter_figures, super::TURNS_SHOWN, st.settle_s
             ),
         ));
+    }
+    d.push(Heading(2, "Cases".into()));
+    for c in &s.cases {
+        d.push(Heading(3, case_heading(c)));
         d.push(Para(format!(
             "{} envelope line {:.3} Hz (theory {:.3}, {}), {} m/s²; T = {} ms{}; RMS {} m/s², kurtosis {:.2}, crest factor {:.2}{}; verdict {}. Chapter figures: {}.",
             c.fault_line_label,
@@ -729,10 +905,38 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
         )));
         d.push(Figures(
             figure_names(c.name).to_vec(),
-            format!("{}: time signal, FFT with fault lines marked (±1 % bands), envelope spectrum, sym12 scalogram", c.name),
+            format!(
+                "{}: time signal over {} shaft turns from {} s; FFT in dB and envelope spectrum with every harmonic of BPFO, BPFI and 2×BSF up to {} Hz, BSF, FTF and the shaft frequency f_r marked (±1 % search bands shaded){}; sym12 scalogram over the same turns (T is read in {:.1}–{:.1} kHz). Click a figure for full size.",
+                c.name,
+                super::TURNS_SHOWN,
+                st.settle_s,
+                super::SPECTRUM_F_MAX_HZ,
+                match c.location {
+                    "inner_race" => ", sidebands ±f_r around the BPFI harmonics dashed",
+                    "ball" => ", sidebands ±FTF around the 2×BSF harmonics dashed",
+                    _ => "",
+                },
+                st.band_hz[0] / 1e3,
+                st.band_hz[1] / 1e3
+            ),
         ));
     }
     d
+}
+
+/// "OR1 (outer race, W 1 mm, D 0.75 mm)"; "healthy (no spall)".
+pub fn case_heading(c: &CaseResult) -> String {
+    if c.location == "none" {
+        format!("{} (no spall)", c.name)
+    } else {
+        format!(
+            "{} ({}, W {} mm, D {} mm)",
+            c.name,
+            c.location.replace('_', " "),
+            c.width_m * 1e3,
+            c.depth_m * 1e3
+        )
+    }
 }
 
 fn chapter_figures(case: &str) -> &'static str {
@@ -776,13 +980,25 @@ pub fn markdown(doc: &[Block]) -> String {
             }
             Block::Figures(files, caption) => {
                 for f in files {
-                    out.push_str(&format!("![{caption}]({f}) "));
+                    out.push_str(&format!("[![{caption}]({f})]({f}) "));
                 }
                 out.push_str(&format!("\n\n*{caption}*\n\n"));
+            }
+            Block::Contents => {
+                for (l, t) in contents(doc) {
+                    let indent = "  ".repeat(l as usize - 2);
+                    out.push_str(&format!("{indent}- [{}](#{})\n", md_link_text(t), slug(t)));
+                }
+                out.push('\n');
             }
         }
     }
     out
+}
+
+/// A heading as the text of a Markdown link: no inline code, no brackets.
+fn md_link_text(t: &str) -> String {
+    t.replace(['`', '[', ']'], "")
 }
 
 fn esc(s: &str) -> String {
@@ -792,22 +1008,59 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Inline `code` spans of the Markdown text as <code>.
+/// Inline `code` spans and [text](target) links of the Markdown text as HTML.
 fn inline(s: &str) -> String {
     let mut out = String::new();
     for (i, part) in esc(s).split('`').enumerate() {
         if i % 2 == 1 {
             out.push_str(&format!("<code>{part}</code>"));
         } else {
-            out.push_str(part);
+            out.push_str(&links(part));
         }
     }
     out
 }
 
-const CSS: &str = "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}\
+/// Markdown links `[text](target)` (target without spaces or parentheses) as <a>; the rest as is.
+fn links(s: &str) -> String {
+    let mut out = String::new();
+    let mut rest = s;
+    while let Some(open) = rest.find('[') {
+        let after = &rest[open + 1..];
+        let parsed = after.find("](").and_then(|close| {
+            let target = &after[close + 2..];
+            let end = target.find(')')?;
+            let t = &target[..end];
+            (!t.is_empty() && !t.contains([' ', '(']))
+                .then(|| (&after[..close], t, open + 1 + close + 2 + end + 1))
+        });
+        match parsed {
+            Some((text, target, len)) => {
+                out.push_str(&rest[..open]);
+                out.push_str(&format!("<a href=\"{target}\">{text}</a>"));
+                rest = &rest[len..];
+            }
+            None => {
+                out.push_str(&rest[..=open]);
+                rest = &rest[open + 1..];
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Figures two abreast where each gets at least [`MIN_FIGURE_PX`] (a 1000 px figure at ≥ 0.6
+/// scale: 20 px ticks stay ≥ 12 px), else one per row at up to its own size; each links to
+/// its file at full size.
+const CSS: &str = "body{font-family:sans-serif;max-width:1400px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}th,td{border:1px solid #bbb;padding:4px 8px;text-align:left;vertical-align:top}\
-th{background:#eee}figure{margin:1em 0}figure img{width:49%;min-width:380px}figcaption{font-style:italic}code{background:#f4f4f4}";
+th{background:#eee}figure{margin:1em 0}.figures{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(100%,600px),1fr));gap:8px;align-items:start}\
+.figures a{display:block}.figures img{display:block;width:100%;max-width:1000px;height:auto;border:1px solid #ddd}\
+figcaption{font-style:italic;margin-top:0.3em}code{background:#f4f4f4}nav ul{columns:2}";
+
+/// The narrowest a figure is shown on the page (px, CSS).
+pub const MIN_FIGURE_PX: u32 = 600;
 
 pub fn html(doc: &[Block]) -> String {
     let title = doc
@@ -823,7 +1076,11 @@ pub fn html(doc: &[Block]) -> String {
     );
     for b in doc {
         match b {
-            Block::Heading(l, t) => out.push_str(&format!("<h{l}>{}</h{l}>\n", inline(t))),
+            Block::Heading(l, t) => out.push_str(&format!(
+                "<h{l} id=\"{}\">{}</h{l}>\n",
+                esc(&slug(t)),
+                inline(t)
+            )),
             Block::Para(t) => out.push_str(&format!("<p>{}</p>\n", inline(t))),
             Block::List(items) => {
                 out.push_str("<ul>\n");
@@ -847,15 +1104,32 @@ pub fn html(doc: &[Block]) -> String {
                 }
                 out.push_str("</table>\n");
             }
+            Block::Contents => {
+                out.push_str("<nav>\n<ul>\n");
+                for (l, t) in contents(doc) {
+                    let style = if l == 3 {
+                        " style=\"margin-left:1.5em\""
+                    } else {
+                        ""
+                    };
+                    out.push_str(&format!(
+                        "<li{style}><a href=\"#{}\">{}</a></li>\n",
+                        esc(&slug(t)),
+                        inline(t)
+                    ));
+                }
+                out.push_str("</ul>\n</nav>\n");
+            }
             Block::Figures(files, caption) => {
-                out.push_str("<figure>\n");
+                out.push_str("<figure>\n<div class=\"figures\">\n");
                 for f in files {
                     out.push_str(&format!(
-                        "<img src=\"{}\" alt=\"{}\">\n",
+                        "<a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\" width=\"1000\"></a>\n",
                         esc(f),
                         esc(caption)
                     ));
                 }
+                out.push_str("</div>\n");
                 out.push_str(&format!(
                     "<figcaption>{}</figcaption>\n</figure>\n",
                     inline(caption)
@@ -870,6 +1144,7 @@ pub fn html(doc: &[Block]) -> String {
 /// Writes summary.json, report.md, index.html and the trend figures into `dir`.
 pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
     draw_trend(s, dir)?;
+    draw_side_by_side(s, dir)?;
     let json = serde_json::to_string_pretty(s).map_err(|e| e.to_string())? + "\n";
     let doc = document(s, version);
     for (name, text) in [
