@@ -215,7 +215,7 @@ where
         .caption(title, ("sans-serif", TITLE_PX))
         .margin(12)
         .x_label_area_size(55)
-        .y_label_area_size(95)
+        .y_label_area_size(120)
         .build_cartesian_2d(t0..t_end, lo..hi)?;
     let range = hi.abs().max(lo.abs());
     let t_range = t_end - t0;
@@ -414,7 +414,7 @@ where
         .margin(12)
         .margin_top(4)
         .x_label_area_size(55)
-        .y_label_area_size(95)
+        .y_label_area_size(120)
         .build_cartesian_2d(0.0..s.frequency_hz[kmax], y0..y1)?;
     let yr = y0.abs().max(y1.abs());
     chart
@@ -900,7 +900,7 @@ where
         .caption(title, ("sans-serif", TITLE_PX))
         .margin(12)
         .x_label_area_size(55)
-        .y_label_area_size(95)
+        .y_label_area_size(120)
         .build_cartesian_2d(x0..x1, y0..y1)?;
     let xr = x1.abs().max(x0.abs());
     let yr = y1.abs().max(y0.abs());

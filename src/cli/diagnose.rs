@@ -36,6 +36,12 @@ pub struct DiagnoseArgs {
     pub plot: Option<PathBuf>,
 }
 
+/// A line's label as plots show it: the shaft rotation frequency is "f_r" there ("1x-f_r"), as
+/// `--fs` is the sampling rate.
+fn plot_label(label: &str) -> String {
+    label.replace("fs", "f_r")
+}
+
 fn markers(d: &Diagnosis) -> Vec<Marker> {
     let mut m = Vec::new();
     for (name, e) in [
@@ -45,7 +51,7 @@ fn markers(d: &Diagnosis) -> Vec<Marker> {
     ] {
         for l in e.harmonics.iter().chain(&e.sidebands) {
             m.push(Marker {
-                label: format!("{name} {}", l.label),
+                label: format!("{name} {}", plot_label(&l.label)),
                 frequency_hz: l.expected_hz,
                 half_width_hz: 0.5 * (l.search_hz[1] - l.search_hz[0]),
             });
@@ -71,7 +77,7 @@ fn found_peaks(d: &Diagnosis) -> Vec<FoundPeak> {
             p.push(FoundPeak {
                 frequency_hz: l.detected_hz,
                 amplitude: l.amplitude,
-                label: format!("{name} {} x{:.0}", l.label, l.strength),
+                label: format!("{name} {} x{:.0}", plot_label(&l.label), l.strength),
             });
         }
     }

@@ -138,7 +138,11 @@ pub fn parse_numbers(s: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
-/// Fault-frequency markers (fundamental and two harmonics, ±2 % bands) for spectrum plots.
+/// Fault-frequency markers (fundamental and two harmonics, ±2 % bands) for spectrum plots, with
+/// FTF and the shaft rotation frequency "f_r (shaft)" (not "fs": `--fs` is the sampling rate).
+/// How plots name the shaft rotation frequency.
+pub const SHAFT_LABEL: &str = "f_r (shaft)";
+
 pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis::plot::Marker> {
     let f = g.defect_frequencies(shaft_hz);
     let mut m = Vec::new();
@@ -147,9 +151,13 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
         ("BPFI", f.bpfi),
         ("2xBSF", 2.0 * f.bsf),
         ("FTF", f.ftf),
-        ("fs", shaft_hz),
+        (SHAFT_LABEL, shaft_hz),
     ] {
-        let count = if name == "FTF" || name == "fs" { 1 } else { 3 };
+        let count = if name == "FTF" || name == SHAFT_LABEL {
+            1
+        } else {
+            3
+        };
         for k in 1..=count {
             m.push(crate::analysis::plot::Marker {
                 label: format!("{name} {k}x"),
@@ -163,4 +171,27 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
         }
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spectrum_plots_label_the_shaft_line_f_r_not_fs_the_sampling_rate() {
+        let g = crate::model::cases::preset("default").unwrap();
+        let sim = crate::model::Simulation::new(
+            crate::model::ModelKind::RollingBearing,
+            &g,
+            &crate::model::Inputs::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
+        let m = fault_markers(sim.geometry(), 25.0);
+        let shaft: Vec<_> = m.iter().filter(|m| m.frequency_hz == 25.0).collect();
+        assert_eq!(shaft.len(), 1);
+        assert_eq!(shaft[0].label, format!("{SHAFT_LABEL} 1x"));
+        assert!(m.iter().all(|m| !m.label.starts_with("fs")));
+    }
 }
