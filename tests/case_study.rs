@@ -436,6 +436,74 @@ fn every_figure_links_to_its_own_file() {
 }
 
 #[test]
+fn the_healthy_case_heading_names_no_spall_size() {
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let heading = html
+        .lines()
+        .find(|l| l.starts_with("<h3") && l.contains(">healthy"))
+        .expect("a heading for the healthy case");
+    assert!(heading.contains("no spall"), "{heading}");
+    assert!(!heading.contains("mm"), "{heading}");
+}
+
+#[test]
+fn table_3_3_reports_a_line_below_the_detection_strength_as_not_found() {
+    let s = &study().summary;
+    let bsf = s["table_3_3"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["line"] == "BSF")
+        .unwrap();
+    // The ball case's BSF line is no distinct line (0.8× its floor): not found, no error.
+    assert!(f(&bsf["strength"][0]) < 5.0, "{bsf}");
+    assert_eq!(bsf["found"][0], false, "{bsf}");
+    assert!(bsf["max_relative_error"].is_null(), "{bsf}");
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let row = html
+        .lines()
+        .find(|l| l.starts_with("<tr><td>BSF</td>"))
+        .unwrap();
+    assert!(row.contains("not found (BALL"), "{row}");
+}
+
+#[test]
+fn without_quiet_the_command_says_what_it_wrote_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("short");
+    let o = bearing(&[
+        "case-study",
+        "--out",
+        out.to_str().unwrap(),
+        "--duration",
+        "0.3",
+        "--noise",
+        "0",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let said = String::from_utf8_lossy(&o.stdout);
+    println!("{said}");
+    for file in ["index.html", "report.md", "summary.json"] {
+        assert!(
+            said.contains(&out.join(file).display().to_string()),
+            "{file} not named: {said}"
+        );
+        assert!(out.join(file).exists());
+    }
+    let pngs = std::fs::read_dir(&out)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "png")
+        })
+        .count();
+    assert!(said.contains(&format!("{pngs} figures")), "{said}");
+}
+
+#[test]
 fn a_too_short_duration_is_one_line_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x");

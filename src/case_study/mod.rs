@@ -731,3 +731,62 @@ pub fn run_cases(
     }
     Ok((clean, noisy))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frequencies() -> Frequencies {
+        Frequencies {
+            ftf: 9.916,
+            bpfo: 118.99,
+            bpfi: 181.01,
+            bsf: 57.88,
+            two_bsf: 115.76,
+        }
+    }
+
+    fn count(m: &[Marker], family: &str) -> usize {
+        m.iter()
+            .filter(|m| m.label.split_whitespace().next() == Some(family))
+            .count()
+    }
+
+    #[test]
+    fn markers_hold_every_harmonic_below_the_top_frequency_and_the_shaft_line() {
+        let m = markers(&frequencies(), 25.0, 600.0);
+        assert_eq!(count(&m, "BPFO"), 5, "595 Hz is the fifth");
+        assert_eq!(count(&m, "BPFI"), 3, "543 Hz is the third");
+        assert_eq!(count(&m, "2×BSF"), 5);
+        let shaft: Vec<_> = m.iter().filter(|m| m.label.starts_with("f_r")).collect();
+        assert_eq!(shaft.len(), 1);
+        assert_eq!(shaft[0].frequency_hz, 25.0);
+    }
+
+    #[test]
+    fn inner_race_sidebands_are_f_r_either_side_of_each_bpfi_harmonic_in_range() {
+        let s = sidebands(&frequencies(), 25.0, 2, 600.0);
+        let hz: Vec<f64> = s.iter().map(|m| m.frequency_hz).collect();
+        let expected: Vec<f64> = [1.0, 2.0, 3.0]
+            .iter()
+            .flat_map(|k| [k * 181.01 - 25.0, k * 181.01 + 25.0])
+            .filter(|f| *f <= 600.0)
+            .collect();
+        assert_eq!(hz, expected);
+        assert!(s.iter().all(|m| m.label == "BPFI ±f_r"));
+    }
+
+    #[test]
+    fn ball_sidebands_are_ftf_either_side_of_each_two_bsf_harmonic() {
+        let s = sidebands(&frequencies(), 25.0, 3, 600.0);
+        assert_eq!(s.len(), 10, "5 harmonics below 600 Hz, 2 sidebands each");
+        assert!((s[0].frequency_hz - (115.76 - 9.916)).abs() < 1e-9);
+        assert!(s.iter().all(|m| m.label == "2×BSF ±FTF"));
+    }
+
+    #[test]
+    fn healthy_and_outer_race_have_no_sidebands() {
+        assert!(sidebands(&frequencies(), 25.0, 0, 600.0).is_empty());
+        assert!(sidebands(&frequencies(), 25.0, 1, 600.0).is_empty());
+    }
+}

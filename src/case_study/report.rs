@@ -1141,6 +1141,18 @@ pub fn html(doc: &[Block]) -> String {
     out
 }
 
+/// The figure files the report shows (beside index.html), in page order.
+pub fn figure_files(s: &Summary) -> Vec<String> {
+    document(s, "")
+        .into_iter()
+        .filter_map(|b| match b {
+            Block::Figures(files, _) => Some(files),
+            _ => None,
+        })
+        .flatten()
+        .collect()
+}
+
 /// Writes summary.json, report.md, index.html and the trend figures into `dir`.
 pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
     draw_trend(s, dir)?;

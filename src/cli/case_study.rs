@@ -23,7 +23,7 @@ pub struct Args {
     /// Sensor noise (RMS, m/s²) of a second, noisy run of every case (0: no noisy variant)
     #[arg(long, default_value_t = 1.0)]
     pub noise: f64,
-    /// Show no progress bar
+    /// Show no progress bar and print nothing when done (errors still go to stderr)
     #[arg(long)]
     pub quiet: bool,
 }
@@ -70,6 +70,7 @@ pub fn run(args: Args) -> CliResult {
 }
 
 fn study(args: &Args, opts: &StudyOptions, setting: Setting) -> CliResult {
+    let started = std::time::Instant::now();
     let samples = (opts.duration_s * opts.sample_rate_hz).round() as u64;
     // Analysis and figures of one case cost about as much as a third of its simulation.
     let analysis_weight = samples / 3;
@@ -83,5 +84,36 @@ fn study(args: &Args, opts: &StudyOptions, setting: Setting) -> CliResult {
     let summary = report::summary(setting, clean, noisy).map_err(CliError)?;
     report::write_all(&summary, &args.out, &version()).map_err(CliError)?;
     bar.finish_and_clear();
+    if !args.quiet {
+        println!("{}", done_message(args, &summary, runs, started.elapsed()));
+    }
     Ok(())
+}
+
+/// What the run wrote where, for the terminal.
+fn done_message(
+    args: &Args,
+    summary: &report::Summary,
+    runs: u64,
+    took: std::time::Duration,
+) -> String {
+    let dir = args.out.display();
+    let noisy = if summary.noisy_variant.is_empty() {
+        String::new()
+    } else {
+        format!(
+            ", each again with {} m/s² sensor noise",
+            summary.setting.noise_variant_rms_m_s2
+        )
+    };
+    format!(
+        "case study: {runs} runs ({} cases{noisy}) in {:.1} s, written to {dir}:\n  \
+         {dir}/index.html    the report: open it in a browser\n  \
+         {dir}/report.md     the same document in Markdown\n  \
+         {dir}/summary.json  every number of the report\n  \
+         {} figures (PNG) beside them",
+        summary.cases.len(),
+        took.as_secs_f64(),
+        report::figure_files(summary).len()
+    )
 }
