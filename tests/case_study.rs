@@ -3,6 +3,7 @@
 //! and the HTML with every image present and rendered in Debian's chromium (headless; its
 //! absence fails the tests that need it: scripts/setup-browser.sh installs it).
 
+use bearing_fmu::case_study::report::slug;
 use serde_json::Value;
 use std::process::{Command, Output};
 use std::sync::OnceLock;
@@ -467,20 +468,29 @@ fn table_3_3_reports_a_line_below_the_detection_strength_as_not_found() {
     assert!(row.contains("not found (BALL"), "{row}");
 }
 
-#[test]
-fn without_quiet_the_command_says_what_it_wrote_where() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("short");
-    let o = bearing(&[
+/// The shortest study (0.3 s a case, no noisy variant) into `out`, which must succeed.
+fn short_study(out: &std::path::Path, more: &[&str]) -> Output {
+    let out = out.to_str().unwrap();
+    let mut args = vec![
         "case-study",
         "--out",
-        out.to_str().unwrap(),
+        out,
         "--duration",
         "0.3",
         "--noise",
         "0",
-    ]);
+    ];
+    args.extend(more);
+    let o = bearing(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
+#[test]
+fn without_quiet_the_command_says_what_it_wrote_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("short");
+    let o = short_study(&out, &[]);
     let said = String::from_utf8_lossy(&o.stdout);
     println!("{said}");
     for file in ["index.html", "report.md", "summary.json"] {
@@ -501,6 +511,38 @@ fn without_quiet_the_command_says_what_it_wrote_where() {
         })
         .count();
     assert!(said.contains(&format!("{pngs} figures")), "{said}");
+}
+
+#[test]
+fn inside_the_checkout_the_page_links_the_repository_docs_relatively() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir_in(root.join("target")).unwrap();
+    let out = dir.path().join("study");
+    short_study(&out, &["--quiet"]);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let targets: Vec<&str> = html
+        .split("<a href=\"")
+        .skip(1)
+        .map(|rest| &rest[..rest.find('"').unwrap()])
+        .filter(|t| t.contains("docs/"))
+        .collect();
+    assert!(
+        targets.iter().any(|t| t.contains("docs/model.md#5-")),
+        "no link to docs/model.md §5: {targets:?}"
+    );
+    for t in &targets {
+        let (file, anchor) = t.split_once('#').unwrap_or((t, ""));
+        assert!(file.starts_with("../"), "not relative: {t}");
+        let doc = std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{t}: {e}"));
+        if !anchor.is_empty() {
+            assert!(
+                doc.lines()
+                    .any(|l| l.starts_with("## ") && slug(&l[3..]) == anchor),
+                "{t}: no such heading"
+            );
+        }
+    }
+    assert!(!html.contains(root.to_str().unwrap()), "an absolute path");
 }
 
 #[test]

@@ -4,8 +4,10 @@
 
 use serde::Serialize;
 
-/// Where every quoted number comes from.
-pub const SOURCE: &str = "the source chapter (Chapter 3 of the thesis; see docs/model.md)";
+/// Where every quoted number comes from: the chapter by its title (it is not part of the
+/// repository; docs/model.md says how the model follows it).
+pub const SOURCE: &str =
+    "“Dynamic Modelling of Rolling Element Bearing”, Chapter 3 of the thesis the model comes from";
 
 /// Table 3.3 "Calculated defect frequencies of bearing components at 1500 RPM" (Hz).
 #[derive(Debug, Clone, Copy, Serialize)]

@@ -610,6 +610,104 @@ pub enum Block {
     Contents,
 }
 
+impl Block {
+    /// Applies `f` to every text of the block (headings and figure files excepted).
+    fn map_text(&mut self, f: &dyn Fn(&str) -> String) {
+        match self {
+            Block::Para(t) => *t = f(t),
+            Block::List(items) => items.iter_mut().for_each(|t| *t = f(t)),
+            Block::Table(head, rows) => head
+                .iter_mut()
+                .chain(rows.iter_mut().flatten())
+                .for_each(|t| *t = f(t)),
+            Block::Figures(_, caption) => *caption = f(caption),
+            Block::Heading(..) | Block::Contents => {}
+        }
+    }
+}
+
+/// Links from the page to the repository's documents, relative to the output folder.
+#[derive(Debug, Clone)]
+pub struct DocLinks {
+    /// From the output folder up to the repository root ("../../").
+    prefix: String,
+    /// docs/model.md's numbered sections: ("5", anchor of "## 5. Default parameters …").
+    sections: Vec<(String, String)>,
+}
+
+/// The documents the page names, as it names them.
+const DOCS: [&str; 2] = ["docs/model.md", "docs/case-study.md"];
+
+impl DocLinks {
+    /// The links for a page written into `out`, when `out` lies inside the checkout the binary
+    /// was built from (whose docs/ it then links); `None` elsewhere: the page names the
+    /// documents without a link rather than point outside the folder's tree.
+    pub fn find(out: &Path) -> Option<DocLinks> {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).canonicalize().ok()?;
+        let model = std::fs::read_to_string(root.join(DOCS[0])).ok()?;
+        let depth = out
+            .canonicalize()
+            .ok()?
+            .strip_prefix(&root)
+            .ok()?
+            .components()
+            .count();
+        Some(DocLinks::new("../".repeat(depth), &model))
+    }
+
+    /// The links for `prefix` (the way up to the repository root) and docs/model.md's text.
+    pub fn new(prefix: String, model_md: &str) -> DocLinks {
+        let sections = model_md
+            .lines()
+            .filter_map(|l| {
+                let title = l.strip_prefix("## ")?;
+                let (n, _) = title.split_once(". ")?;
+                n.chars()
+                    .all(|c| c.is_ascii_digit())
+                    .then(|| (n.to_string(), slug(title)))
+            })
+            .collect();
+        DocLinks { prefix, sections }
+    }
+
+    /// `text` with every "docs/model.md §N" and document name as a Markdown link: to the
+    /// section's heading where docs/model.md has it, else to the document.
+    pub fn link(&self, text: &str) -> String {
+        let mut out = String::new();
+        let mut rest = text;
+        while let Some((at, doc)) = DOCS
+            .iter()
+            .filter_map(|d| rest.find(d).map(|i| (i, *d)))
+            .min()
+        {
+            out.push_str(&rest[..at]);
+            let after = &rest[at + doc.len()..];
+            let section = after.strip_prefix(" §").map(|a| {
+                let n: String = a.chars().take_while(|c| c.is_ascii_digit()).collect();
+                n
+            });
+            let anchor = section.as_deref().and_then(|n| {
+                self.sections
+                    .iter()
+                    .find(|(k, _)| k == n)
+                    .map(|(_, a)| (n, a))
+            });
+            match anchor {
+                Some((n, a)) if doc == DOCS[0] => {
+                    out.push_str(&format!("[{doc} §{n}]({}{doc}#{a})", self.prefix));
+                    rest = &after[" §".len() + n.len()..];
+                }
+                _ => {
+                    out.push_str(&format!("[{doc}]({}{doc})", self.prefix));
+                    rest = after;
+                }
+            }
+        }
+        out.push_str(rest);
+        out
+    }
+}
+
 /// The anchor a heading gets: GitHub's rule (lower case; letters, digits, '-' and '_' kept,
 /// spaces to '-', the rest dropped), so that report.md's links work where it is rendered and
 /// index.html's ids are the same.
@@ -658,7 +756,17 @@ fn pct(v: f64) -> String {
 }
 
 /// What the report says, in order.
-pub fn document(s: &Summary, version: &str) -> Vec<Block> {
+pub fn document(s: &Summary, version: &str, links: Option<&DocLinks>) -> Vec<Block> {
+    let mut d = document_text(s, version);
+    if let Some(l) = links {
+        for b in &mut d {
+            b.map_text(&|t| l.link(t));
+        }
+    }
+    d
+}
+
+fn document_text(s: &Summary, version: &str) -> Vec<Block> {
     use Block::*;
     let st = &s.setting;
     let mut d = vec![
@@ -872,10 +980,9 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
         Para("The three sizes of each race on the same axes — one amplitude range for the three spectra, one colour scale for the three scalograms — as the chapter's figures show them (its panels (a)–(c) set the simulated beside the experimental response; here only the simulated).".into()),
     ]);
     for sbs in &SIDE_BY_SIDE {
-        d.push(Heading(
-            3,
-            format!("{}: {}", sbs.race, sbs.cases.join(", ")),
-        ));
+        let mut race = sbs.race.to_string();
+        race[..1].make_ascii_uppercase();
+        d.push(Heading(3, format!("{race}: {}", sbs.cases.join(", "))));
         d.push(Figures(
             sbs.files.map(String::from).to_vec(),
             format!(
@@ -921,6 +1028,12 @@ pub fn document(s: &Summary, version: &str) -> Vec<Block> {
             ),
         ));
     }
+    d.push(Heading(2, "References".into()));
+    d.push(List(vec![
+        format!("{}: the source of the Tables 3.1–3.4, equations 3.1–3.27 and Figures 3.7–3.18 quoted on this page. It is not part of the repository; docs/model.md §9 lists where the model departs from it.", chapter::SOURCE),
+        "docs/model.md: the model as implemented (bodies, kinematics, contact, faults, default parameters, reference numbers), in the bearing-fmu repository.".into(),
+        "docs/case-study.md: how this page is made and what each table holds.".into(),
+    ]));
     d
 }
 
@@ -1143,7 +1256,7 @@ pub fn html(doc: &[Block]) -> String {
 
 /// The figure files the report shows (beside index.html), in page order.
 pub fn figure_files(s: &Summary) -> Vec<String> {
-    document(s, "")
+    document(s, "", None)
         .into_iter()
         .filter_map(|b| match b {
             Block::Figures(files, _) => Some(files),
@@ -1158,7 +1271,7 @@ pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
     draw_trend(s, dir)?;
     draw_side_by_side(s, dir)?;
     let json = serde_json::to_string_pretty(s).map_err(|e| e.to_string())? + "\n";
-    let doc = document(s, version);
+    let doc = document(s, version, DocLinks::find(dir).as_ref());
     for (name, text) in [
         ("summary.json", json),
         ("report.md", markdown(&doc)),
@@ -1167,4 +1280,64 @@ pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
         write_atomic(&dir.join(name), |w| w.write_all(text.as_bytes())).map_err(|e| e.0)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MODEL: &str = "# The model\n## 5. Default parameters (the chapter's Table 3.1, made consistent)\n## 10. Later\n";
+
+    #[test]
+    fn a_model_section_reference_links_to_its_heading() {
+        let l = DocLinks::new("../../".into(), MODEL);
+        assert_eq!(
+            l.link("defaults (docs/model.md §5) here"),
+            "defaults ([docs/model.md §5](../../docs/model.md#5-default-parameters-the-chapters-table-31-made-consistent)) here"
+        );
+        assert_eq!(
+            l.link("docs/model.md §10."),
+            "[docs/model.md §10](../../docs/model.md#10-later)."
+        );
+    }
+
+    #[test]
+    fn a_document_or_unknown_section_links_to_the_document() {
+        let l = DocLinks::new("../".into(), MODEL);
+        assert_eq!(
+            l.link("see docs/case-study.md and docs/model.md §7"),
+            "see [docs/case-study.md](../docs/case-study.md) and [docs/model.md](../docs/model.md) §7"
+        );
+        assert_eq!(l.link("no document"), "no document");
+    }
+
+    #[test]
+    fn every_numbered_section_of_docs_model_md_gets_an_anchor() {
+        let text =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/model.md"))
+                .unwrap();
+        let l = DocLinks::new(String::new(), &text);
+        let numbers: Vec<&str> = l.sections.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(numbers, ["1", "2", "3", "4", "5", "6", "7", "8", "9"]);
+    }
+
+    #[test]
+    fn html_renders_markdown_links_and_leaves_other_brackets() {
+        assert_eq!(
+            inline("see [docs](../d.md#x) and [a] (b)"),
+            "see <a href=\"../d.md#x\">docs</a> and [a] (b)"
+        );
+    }
+
+    #[test]
+    fn slugs_follow_the_github_rule() {
+        assert_eq!(
+            slug("Table 3.3 analogue: characteristic frequencies"),
+            "table-33-analogue-characteristic-frequencies"
+        );
+        assert_eq!(
+            slug("OR1 (outer race, W 0.5 mm, D 0.3 mm)"),
+            "or1-outer-race-w-05-mm-d-03-mm"
+        );
+    }
 }
