@@ -3,6 +3,7 @@
 //! and the HTML with every image present and rendered in Debian's chromium (headless; its
 //! absence fails the tests that need it: scripts/setup-browser.sh installs it).
 
+use bearing_fmu::case_study::measure::LINE_SEARCH;
 use bearing_fmu::case_study::report::slug;
 use serde_json::Value;
 use std::process::{Command, Output};
@@ -195,10 +196,10 @@ fn with_sensor_noise_the_healthy_bearing_is_healthy_and_race_faults_are_found() 
         let line = &n["envelope_line"];
         let st = &s["setting"];
         let fs = f(&st["sample_rate_hz"]);
-        // The search window: ±1 %, at least ±2 resolution bins of the analysed record.
+        // The search window: ±LINE_SEARCH, at least ±2 resolution bins of the analysed record.
         let samples = (f(&st["duration_s"]) * fs).round() + 1.0 - (f(&st["settle_s"]) * fs).round();
         let expected = f(&line["expected_hz"]);
-        let half_width = (0.01 * expected).max(2.0 * fs / samples);
+        let half_width = (LINE_SEARCH * expected).max(2.0 * fs / samples);
         assert!(
             (f(&line["detected_hz"]) - expected).abs() <= half_width * (1.0 + 1e-9),
             "{name}: a line outside its search window: {line}"

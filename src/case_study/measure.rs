@@ -9,7 +9,14 @@ use realfft::RealFftPlanner;
 use serde::Serialize;
 
 /// Relative half-width of the window in which a fault line is looked for (slip jitter and the
-/// bin grid; BPFO and 2·BSF of the chapter's bearing are 2.8 % apart, so it stays below 1.4 %).
+/// bin grid; BPFO and 2·BSF of the chapter's bearing are 2.8 % apart, so it stays below 1.4 %),
+/// never narrower than ±2 resolution bins (see [`line()`]).
+///
+/// MERGE NOTE: the case study's only fault-band tolerance; every text, figure and test of the
+/// study takes it from here. The CLI uses ±2 %; once the shared `analysis::FAULT_BAND_REL_TOL`
+/// lands, this becomes `pub const LINE_SEARCH: f64 = crate::analysis::FAULT_BAND_REL_TOL;`
+/// (at ±2 % every detected frequency and amplitude of the noise-free cases stays the same;
+/// strengths over the local floor change, e.g. OR1's BPFO 92 → 103).
 pub const LINE_SEARCH: f64 = 0.01;
 
 /// A spectral line found near an expected frequency.

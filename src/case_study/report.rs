@@ -826,7 +826,7 @@ fn document_text(s: &Summary, version: &str) -> Vec<Block> {
                 })
                 .collect(),
         ),
-        Para("Detected lines are read in the envelope spectrum (FTF and BSF in the ball case: the cage carries the ball in and out of the load zone, and a difference between its inner- and outer-race strikes would show at BSF), each the largest peak within ±1 % of theory, refined by a parabola on a 4× zero-padded grid. Strength is the line over the median of the spectrum within ±15 % (the ±1 % window left out); below 5× a reading is no distinct line and is shown as not found, and the error column covers found lines only.".into()),
+        Para(format!("Detected lines are read in the envelope spectrum (FTF and BSF in the ball case: the cage carries the ball in and out of the load zone, and a difference between its inner- and outer-race strikes would show at BSF), each the largest peak within ±{tol} % of theory (at least ±2 resolution bins), refined by a parabola on a 4× zero-padded grid. Strength is the line over the median of the spectrum within ±15 % (the search window left out); below {DETECTION_STRENGTH}× a reading is no distinct line and is shown as not found, and the error column covers found lines only.", tol = super::measure::LINE_SEARCH * 100.0)),
         Heading(2, "Table 3.4 analogue: detected line, amplitude and severity".into()),
         Table(
             [
@@ -1013,11 +1013,12 @@ fn document_text(s: &Summary, version: &str) -> Vec<Block> {
         d.push(Figures(
             figure_names(c.name).to_vec(),
             format!(
-                "{}: time signal over {} shaft turns from {} s; FFT in dB and envelope spectrum with every harmonic of BPFO, BPFI and 2×BSF up to {} Hz, BSF, FTF and the shaft frequency f_r marked (±1 % search bands shaded){}; sym12 scalogram over the same turns (T is read in {:.1}–{:.1} kHz). Click a figure for full size.",
+                "{}: time signal over {} shaft turns from {} s; FFT in dB and envelope spectrum with every harmonic of BPFO, BPFI and 2×BSF up to {} Hz, BSF, FTF and the shaft frequency f_r marked (±{} % search bands shaded){}; sym12 scalogram over the same turns (T is read in {:.1}–{:.1} kHz). Click a figure for full size.",
                 c.name,
                 super::TURNS_SHOWN,
                 st.settle_s,
                 super::SPECTRUM_F_MAX_HZ,
+                super::measure::LINE_SEARCH * 100.0,
                 match c.location {
                     "inner_race" => ", sidebands ±f_r around the BPFI harmonics dashed",
                     "ball" => ", sidebands ±FTF around the 2×BSF harmonics dashed",
