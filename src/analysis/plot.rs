@@ -380,17 +380,34 @@ where
     Ok(())
 }
 
-/// The colour of the family named by the label's first word (families coloured in order of
-/// appearance) and whether the family is new.
+/// The colour of the family named by the label's first word, and whether the family is new.
+/// The bearing's lines keep one colour in every plot (BPFO red, BPFI green, 2×BSF purple, BSF
+/// orange, FTF brown, f_r blue); other families take the rest of the palette in order.
 fn family_colour(label: &str, names: &mut Vec<String>) -> (RGBColor, bool) {
+    const FIXED: [(&str, usize); 7] = [
+        ("BPFO", 0),
+        ("BPFI", 1),
+        ("2×BSF", 2),
+        ("2xBSF", 2),
+        ("BSF", 3),
+        ("FTF", 4),
+        ("f_r", 5),
+    ];
     let family = label.split_whitespace().next().unwrap_or("");
-    match names.iter().position(|n| n == family) {
-        Some(i) => (PALETTE[i % PALETTE.len()], false),
-        None => {
-            names.push(family.to_string());
-            (PALETTE[(names.len() - 1) % PALETTE.len()], true)
-        }
+    let new = !names.iter().any(|n| n == family);
+    if new {
+        names.push(family.to_string());
     }
+    let others = names
+        .iter()
+        .filter(|n| !FIXED.iter().any(|(f, _)| f == n))
+        .position(|n| n == family);
+    let i = match (FIXED.iter().find(|(f, _)| *f == family), others) {
+        (Some((_, i)), _) => *i,
+        (None, Some(k)) => 6 + k,
+        (None, None) => 6,
+    };
+    (PALETTE[i % PALETTE.len()], new)
 }
 
 fn draw_spectrum_figure<DB: DrawingBackend>(
@@ -1322,6 +1339,22 @@ mod tests {
             );
         }
         std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn bearing_lines_keep_their_colour_whatever_the_order_of_the_markers() {
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        let first = family_colour("f_r (shaft) 1x", &mut a);
+        family_colour("BPFO 1x", &mut b);
+        family_colour("other 1x", &mut b);
+        let later = family_colour("f_r (shaft) 1x", &mut b);
+        assert_eq!(first.0, later.0);
+        assert!(first.1 && later.1, "new in both lists");
+        assert_eq!(
+            family_colour("2×BSF 1x", &mut a).0,
+            family_colour("2xBSF 1x", &mut b).0
+        );
+        assert!(!family_colour("f_r ±1", &mut a).1, "known by then");
     }
 
     #[test]
