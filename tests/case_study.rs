@@ -325,7 +325,9 @@ document.getElementById("page").addEventListener("load", () => {{
             ),
         )
         .unwrap();
+        let profile = tempfile::tempdir().unwrap();
         let o = Command::new(chromium())
+            .arg(format!("--user-data-dir={}", profile.path().display()))
             .args([
                 "--headless",
                 "--no-sandbox",
@@ -396,7 +398,10 @@ fn a_headless_screenshot_of_the_page_shows_its_figures() {
     let dir = out_dir();
     let shot = study().dir.path().join("screenshot.png");
     let url = format!("file://{}", dir.join("index.html").display());
+    // Its own profile: the two chromium tests run at once.
+    let profile = tempfile::tempdir().unwrap();
     let o = Command::new(chromium())
+        .arg(format!("--user-data-dir={}", profile.path().display()))
         .args([
             "--headless",
             "--no-sandbox",
