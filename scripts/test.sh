@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
+# Debian's chromium: tests/suite/case_study.rs renders the case-study page in it (about 30 s to install)
+bash scripts/setup-browser.sh
 export BEARING_PYTHON="$PWD/venv/bin/python"
 # the house style, checked first: formatting, lints on every target, documentation
 cargo fmt --all --check

@@ -161,9 +161,12 @@ pub fn parse_numbers(s: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
+/// How plots name the shaft rotation frequency.
+pub const SHAFT_LABEL: &str = "f_r (shaft)";
+
 /// Fault-frequency markers for spectrum plots: BPFO, BPFI and 2×BSF with two harmonics, each in
-/// its ±[`FAULT_BAND_REL_TOL`](crate::analysis::FAULT_BAND_REL_TOL) band, FTF, and the shaft line
-/// (labelled `shaft`, not `fs`, which is the sampling rate).
+/// its ±[`FAULT_BAND_REL_TOL`](crate::analysis::FAULT_BAND_REL_TOL) band, FTF, and the shaft
+/// rotation frequency [`SHAFT_LABEL`] (not "fs": `--fs` is the sampling rate).
 pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis::plot::Marker> {
     let f = g.defect_frequencies(shaft_hz);
     let mut m = Vec::new();
@@ -172,9 +175,9 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
         ("BPFI", f.bpfi),
         ("2xBSF", 2.0 * f.bsf),
         ("FTF", f.ftf),
-        ("shaft", shaft_hz),
+        (SHAFT_LABEL, shaft_hz),
     ] {
-        let count = if name == "FTF" || name == "shaft" {
+        let count = if name == "FTF" || name == SHAFT_LABEL {
             1
         } else {
             3
@@ -192,4 +195,27 @@ pub fn fault_markers(g: &BearingGeometry, shaft_hz: f64) -> Vec<crate::analysis:
         }
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spectrum_plots_label_the_shaft_line_f_r_not_fs_the_sampling_rate() {
+        let g = crate::model::cases::preset("default").unwrap();
+        let sim = crate::model::Simulation::new(
+            crate::model::ModelKind::RollingBearing,
+            &g,
+            &crate::model::Inputs::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
+        let m = fault_markers(sim.geometry(), 25.0);
+        let shaft: Vec<_> = m.iter().filter(|m| m.frequency_hz == 25.0).collect();
+        assert_eq!(shaft.len(), 1);
+        assert_eq!(shaft[0].label, format!("{SHAFT_LABEL} 1x"));
+        assert!(m.iter().all(|m| !m.label.starts_with("fs")));
+    }
 }

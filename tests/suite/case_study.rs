@@ -1,7 +1,10 @@
 //! `bearing case-study` as a user meets it: one run of the eight cases (the default 1 s each),
 //! the chapter's readings checked in summary.json against theory, a second run byte-identical,
-//! and the HTML with every image present (and, where Debian's chromium is installed, rendered).
+//! and the HTML with every image present and rendered in Debian's chromium (headless; its
+//! absence fails the tests that need it: scripts/setup-browser.sh installs it).
 
+use bearing_fmu::case_study::measure::LINE_SEARCH;
+use bearing_fmu::case_study::report::slug;
 use serde_json::Value;
 use std::process::{Command, Output};
 use std::sync::OnceLock;
@@ -193,10 +196,10 @@ fn with_sensor_noise_the_healthy_bearing_is_healthy_and_race_faults_are_found() 
         let line = &n["envelope_line"];
         let st = &s["setting"];
         let fs = f(&st["sample_rate_hz"]);
-        // The search window: ±1 %, at least ±2 resolution bins of the analysed record.
+        // The search window: ±LINE_SEARCH, at least ±2 resolution bins of the analysed record.
         let samples = (f(&st["duration_s"]) * fs).round() + 1.0 - (f(&st["settle_s"]) * fs).round();
         let expected = f(&line["expected_hz"]);
-        let half_width = (0.01 * expected).max(2.0 * fs / samples);
+        let half_width = (LINE_SEARCH * expected).max(2.0 * fs / samples);
         assert!(
             (f(&line["detected_hz"]) - expected).abs() <= half_width * (1.0 + 1e-9),
             "{name}: a line outside its search window: {line}"
@@ -239,8 +242,8 @@ fn every_image_of_the_report_exists() {
         .skip(1)
         .map(|rest| &rest[..rest.find('"').unwrap()])
         .collect();
-    // 4 figures per case and 2 trend figures.
-    assert_eq!(srcs.len(), 8 * 4 + 2, "{srcs:?}");
+    // 4 figures per case, 2 trend figures and 3 side-by-side figures per race.
+    assert_eq!(srcs.len(), 8 * 4 + 2 + 2 * 3, "{srcs:?}");
     for src in &srcs {
         assert!(
             !src.contains('/') && !src.contains(':'),
@@ -265,25 +268,146 @@ fn every_image_of_the_report_exists() {
     }
 }
 
-#[test]
-fn headless_chromium_renders_the_report() {
-    let Some(chromium) = ["chromium", "chromium-browser"]
+/// Debian's chromium: scripts/test.sh installs it (scripts/setup-browser.sh); without it the
+/// page is untested, so its absence is a failure, not a skip.
+fn chromium() -> &'static str {
+    ["chromium", "chromium-browser"]
         .into_iter()
-        .find(|c| Command::new(c).arg("--version").output().is_ok())
-    else {
-        println!("skipped: Debian's chromium is not installed (apt-get install chromium)");
-        return;
-    };
+        .find(|c| {
+            Command::new(c)
+                .arg("--version")
+                .output()
+                .is_ok_and(|o| o.status.success())
+        })
+        .unwrap_or_else(|| {
+            panic!("Debian's chromium is not installed: run scripts/setup-browser.sh (apt-get install chromium)")
+        })
+}
+
+/// Width (px) of the browser window the page is checked in: a laptop's.
+const WINDOW_PX: u32 = 1280;
+
+/// What the page shows in chromium: every image's state and displayed scale, and the console.
+struct Rendered {
+    /// The wrapper's report: {"images": n, "broken": [src], "scale": [[src, shown/natural]]}.
+    report: Value,
+    /// Console lines chromium logged for the page (messages, uncaught errors).
+    console: Vec<String>,
+}
+
+/// Loads index.html headless inside a same-folder wrapper page that reads the loaded images
+/// (file:// pages may read each other with --allow-file-access-from-files); once per test run.
+fn rendered() -> &'static Rendered {
+    static R: OnceLock<Rendered> = OnceLock::new();
+    R.get_or_init(|| {
+        let dir = out_dir();
+        let wrapper = dir.join("browser-check.html");
+        std::fs::write(
+            &wrapper,
+            format!(
+                r#"<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>check</title></head><body style="margin:0">
+<iframe id="page" src="index.html" style="width:{WINDOW_PX}px;height:900px;border:0"></iframe>
+<script>
+document.getElementById("page").addEventListener("load", () => {{
+  const imgs = [...document.getElementById("page").contentDocument.images];
+  const pre = document.createElement("pre");
+  pre.id = "result";
+  pre.textContent = JSON.stringify({{
+    images: imgs.length,
+    broken: imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute("src")),
+    scale: imgs.map(i => [i.getAttribute("src"), i.getBoundingClientRect().width / i.naturalWidth]),
+  }});
+  document.body.appendChild(pre);
+}});
+</script></body></html>
+"#
+            ),
+        )
+        .unwrap();
+        let profile = tempfile::tempdir().unwrap();
+        let o = Command::new(chromium())
+            .arg(format!("--user-data-dir={}", profile.path().display()))
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--allow-file-access-from-files",
+                "--enable-logging=stderr",
+                "--v=0",
+                "--dump-dom",
+                &format!("file://{}", wrapper.display()),
+            ])
+            .output()
+            .unwrap();
+        let dom = String::from_utf8_lossy(&o.stdout);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        let json = dom
+            .split("<pre id=\"result\">")
+            .nth(1)
+            .and_then(|r| r.split("</pre>").next())
+            .unwrap_or_else(|| panic!("the page did not load in chromium: {stderr}"));
+        Rendered {
+            report: serde_json::from_str(&json.replace("&quot;", "\"")).unwrap(),
+            console: stderr
+                .lines()
+                .filter(|l| l.contains(":CONSOLE"))
+                .map(String::from)
+                .collect(),
+        }
+    })
+}
+
+#[test]
+fn in_chromium_every_image_of_the_page_loads() {
+    let r = &rendered().report;
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    println!("chromium: {} images, broken {}", r["images"], r["broken"]);
+    assert_eq!(
+        r["images"].as_u64().unwrap() as usize,
+        html.matches("<img ").count()
+    );
+    assert_eq!(
+        r["broken"],
+        serde_json::json!([]),
+        "images that did not load"
+    );
+}
+
+#[test]
+fn in_chromium_the_page_logs_nothing_to_the_console() {
+    let console = &rendered().console;
+    assert!(console.is_empty(), "console: {console:#?}");
+}
+
+#[test]
+fn at_a_laptop_window_width_every_figure_is_shown_at_least_0_6_of_its_size() {
+    // Figures draw ticks at 20 px (src/analysis/plot.rs TICK_PX): ≥ 12 px on the page.
+    let r = &rendered().report;
+    for pair in r["scale"].as_array().unwrap() {
+        let (src, scale) = (pair[0].as_str().unwrap(), f(&pair[1]));
+        assert!(
+            scale >= 0.6,
+            "{src} shown at {scale:.3} of its size in a {WINDOW_PX} px window"
+        );
+    }
+}
+
+#[test]
+fn a_headless_screenshot_of_the_page_shows_its_figures() {
     let dir = out_dir();
     let shot = study().dir.path().join("screenshot.png");
     let url = format!("file://{}", dir.join("index.html").display());
-    let o = Command::new(chromium)
+    // Its own profile: the two chromium tests run at once.
+    let profile = tempfile::tempdir().unwrap();
+    let o = Command::new(chromium())
+        .arg(format!("--user-data-dir={}", profile.path().display()))
         .args([
             "--headless",
             "--no-sandbox",
             "--disable-gpu",
             "--hide-scrollbars",
-            "--window-size=1280,4000",
+            &format!("--window-size={WINDOW_PX},4000"),
             &format!("--screenshot={}", shot.display()),
             &url,
         ])
@@ -298,6 +422,133 @@ fn headless_chromium_renders_the_report() {
     assert_eq!(&png[1..4], b"PNG");
     // A page with its figures loaded is far larger than a blank or broken one.
     assert!(png.len() > 100_000, "screenshot of {} bytes", png.len());
+}
+
+#[test]
+fn every_figure_links_to_its_own_file() {
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let imgs = html.matches("<img ").count();
+    let linked = html
+        .split("<a href=\"")
+        .skip(1)
+        .filter(|rest| {
+            let target = &rest[..rest.find('"').unwrap()];
+            rest[target.len()..]
+                .split("</a>")
+                .next()
+                .is_some_and(|inner| inner.contains(&format!("<img src=\"{target}\"")))
+        })
+        .count();
+    assert_eq!(linked, imgs, "images not inside a link to themselves");
+}
+
+#[test]
+fn the_healthy_case_heading_names_no_spall_size() {
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let heading = html
+        .lines()
+        .find(|l| l.starts_with("<h3") && l.contains(">healthy"))
+        .expect("a heading for the healthy case");
+    assert!(heading.contains("no spall"), "{heading}");
+    assert!(!heading.contains("mm"), "{heading}");
+}
+
+#[test]
+fn table_3_3_reports_a_line_below_the_detection_strength_as_not_found() {
+    let s = &study().summary;
+    let bsf = s["table_3_3"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["line"] == "BSF")
+        .unwrap();
+    // The ball case's BSF line is no distinct line (0.8× its floor): not found, no error.
+    assert!(f(&bsf["strength"][0]) < 5.0, "{bsf}");
+    assert_eq!(bsf["found"][0], false, "{bsf}");
+    assert!(bsf["max_relative_error"].is_null(), "{bsf}");
+    let html = std::fs::read_to_string(out_dir().join("index.html")).unwrap();
+    let row = html
+        .lines()
+        .find(|l| l.starts_with("<tr><td>BSF</td>"))
+        .unwrap();
+    assert!(row.contains("not found (BALL"), "{row}");
+}
+
+/// The shortest study (0.3 s a case, no noisy variant) into `out`, which must succeed.
+fn short_study(out: &std::path::Path, more: &[&str]) -> Output {
+    let out = out.to_str().unwrap();
+    let mut args = vec![
+        "case-study",
+        "--out",
+        out,
+        "--duration",
+        "0.3",
+        "--noise",
+        "0",
+    ];
+    args.extend(more);
+    let o = bearing(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
+#[test]
+fn without_quiet_the_command_says_what_it_wrote_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("short");
+    let o = short_study(&out, &[]);
+    let said = String::from_utf8_lossy(&o.stdout);
+    println!("{said}");
+    for file in ["index.html", "report.md", "summary.json"] {
+        assert!(
+            said.contains(&out.join(file).display().to_string()),
+            "{file} not named: {said}"
+        );
+        assert!(out.join(file).exists());
+    }
+    let pngs = std::fs::read_dir(&out)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "png")
+        })
+        .count();
+    assert!(said.contains(&format!("{pngs} figures")), "{said}");
+}
+
+#[test]
+fn inside_the_checkout_the_page_links_the_repository_docs_relatively() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir_in(root.join("target")).unwrap();
+    let out = dir.path().join("study");
+    short_study(&out, &["--quiet"]);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let targets: Vec<&str> = html
+        .split("<a href=\"")
+        .skip(1)
+        .map(|rest| &rest[..rest.find('"').unwrap()])
+        .filter(|t| t.contains("docs/"))
+        .collect();
+    assert!(
+        targets.iter().any(|t| t.contains("docs/model.md#5-")),
+        "no link to docs/model.md §5: {targets:?}"
+    );
+    for t in &targets {
+        let (file, anchor) = t.split_once('#').unwrap_or((t, ""));
+        assert!(file.starts_with("../"), "not relative: {t}");
+        let doc = std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{t}: {e}"));
+        if !anchor.is_empty() {
+            assert!(
+                doc.lines()
+                    .any(|l| l.starts_with("## ") && slug(&l[3..]) == anchor),
+                "{t}: no such heading"
+            );
+        }
+    }
+    assert!(!html.contains(root.to_str().unwrap()), "an absolute path");
 }
 
 #[test]
