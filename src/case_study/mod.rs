@@ -163,7 +163,7 @@ impl Setting {
         let params = preset("default").expect("the default preset exists");
         let inputs = Inputs::default();
         let sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None)
-            .map_err(|e| e.0)?;
+            .map_err(String::from)?;
         let geometry = *sim.geometry();
         let shaft_hz = inputs.shaft_speed_rad_s / TAU;
         let (_, damped) = sim.linear_modes(&inputs);

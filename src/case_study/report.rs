@@ -225,7 +225,7 @@ fn differences(
         0.0,
         None,
     )
-    .map_err(|e| e.0)?;
+    .map_err(String::from)?;
     let chapter_resonance = sim
         .linear_modes(&Inputs::default())
         .1

@@ -230,7 +230,7 @@ pub fn run(args: Args) -> CliResult {
         0.0,
         None,
     )
-    .map_err(|e| CliError(e.0))?;
+    .map_err(|e| CliError(e.to_string()))?;
     let columns = output_columns(args.outputs.as_deref())?;
     let n_balls = spec.values.params.n_balls.max(0) as usize;
     let mut file = Output::create(&args.out).map_err(CliError)?;

@@ -1,7 +1,7 @@
 //! From the flat parameter set to the physics: validation with messages that name the variable
 //! and its valid range, and the derived quantities (K from geometry, spall windows).
 
-use super::error::ModelError;
+use super::error::{ModelError, OutOfRange};
 use super::params::{Inputs, Params};
 use super::validity::Limits;
 use super::variables::{self, Access, Causality, ModelKind, Values, Variable};
@@ -51,13 +51,10 @@ impl ValueText for i32 {
 }
 
 fn check(ok: bool, name: &str, value: impl ValueText, valid: &str) -> Result<(), ModelError> {
-    let value = value.text();
     if ok {
         Ok(())
     } else {
-        Err(ModelError(format!(
-            "{name} = {value} is invalid: valid range {valid}"
-        )))
+        Err(OutOfRange::new(name, value.text(), valid).into())
     }
 }
 
@@ -71,16 +68,13 @@ fn body(b: &super::params::Body) -> BodyProps {
 
 /// The message of a value outside its table range.
 fn out_of_range(var: &Variable, value: &str) -> ModelError {
-    let kind = if var.enum_type.is_some() {
-        "values"
-    } else {
-        "range"
-    };
-    ModelError(format!(
-        "{} = {value} is invalid: valid {kind} {}",
-        var.name,
-        var.valid_text()
-    ))
+    ModelError::OutOfRange(OutOfRange {
+        variable: var.name.to_string(),
+        value: value.to_string(),
+        valid: var.valid_text(),
+        enumeration: var.enum_type.is_some(),
+        reason: None,
+    })
 }
 
 /// Every parameter of `kind` within the range of its table row, whether or not the
@@ -148,7 +142,7 @@ impl Config {
             p.pitch_diameter_m,
             &format!("> bearing.ball_diameter ({})", p.ball_diameter_m),
         )?;
-        geometry.validate().map_err(ModelError)?;
+        geometry.validate().map_err(ModelError::Setup)?;
         // A clearance as large as the ball lets it fall out between the races.
         check(
             p.radial_clearance_m < p.ball_diameter_m,
@@ -306,7 +300,7 @@ mod tests {
 
     fn rejected(kind: ModelKind, name: &str, set: impl FnOnce(&mut Params)) -> bool {
         match config_with(kind, set) {
-            Err(e) => e.0.starts_with(&format!("{name} = ")),
+            Err(e) => e.variable() == Some(name),
             Ok(_) => false,
         }
     }
@@ -374,15 +368,18 @@ mod tests {
                         set(&mut values, x);
                         Config::new(kind, &values.params, &values.inputs, None)
                     };
-                    let err = at(past).expect_err(var.name);
-                    assert!(err.0.starts_with(var.name), "{}: {err}", var.name);
-                    assert!(err.0.contains(&var.valid_text()), "{}: {err}", var.name);
+                    let ModelError::OutOfRange(err) = at(past).expect_err(var.name) else {
+                        panic!("{}: not an out-of-range error", var.name)
+                    };
+                    assert_eq!(err.variable, var.name);
+                    assert_eq!(err.valid, var.valid_text(), "{}: {err}", var.name);
                     let at_limit = at(limit);
                     if inclusive {
                         // other conditions (e.g. a clearance below the ball) may still fail, but
                         // not this bound
-                        if let Err(e) = at_limit {
-                            assert!(!e.0.contains(&var.range.bounds_text()), "{}: {e}", var.name);
+                        if let Err(ModelError::OutOfRange(e)) = at_limit {
+                            let this_bound = e.variable == var.name && e.valid == var.valid_text();
+                            assert!(!this_bound, "{}: {e}", var.name);
                         }
                     } else {
                         assert!(at_limit.is_err(), "{} = {limit} accepted", var.name);

@@ -197,7 +197,7 @@ impl RunSpec {
             0.0,
             None,
         )
-        .map_err(|e| E::from(e.0))?;
+        .map_err(|e| E::from(e.to_string()))?;
         sample(0, 0.0, &sim, &inputs)?;
         for k in 0..self.samples() {
             inputs = self.inputs_at(k, &self.values);

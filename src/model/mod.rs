@@ -10,7 +10,7 @@ pub mod simulation;
 pub mod validity;
 pub mod variables;
 
-pub use error::ModelError;
+pub use error::{ModelError, OutOfRange};
 pub use params::{Inputs, OutputGroups, Outputs, Params};
 pub use simulation::{Simulation, StepError};
 pub use variables::{ModelKind, Values};

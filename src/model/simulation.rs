@@ -166,13 +166,13 @@ impl Simulation {
         isa: Isa,
     ) -> Result<Simulation, ModelError> {
         if !start_time.is_finite() {
-            return Err(ModelError(format!(
+            return Err(ModelError::Setup(format!(
                 "start time {start_time} is invalid: must be finite"
             )));
         }
         let local_start = start_time - epoch;
         if !(epoch.is_finite() && (0.0..=MAX_RUN_S).contains(&local_start)) {
-            return Err(ModelError(format!(
+            return Err(ModelError::Setup(format!(
                 "epoch {epoch} is invalid for start time {start_time}: must be at most {MAX_RUN_S:e} s before it"
             )));
         }
@@ -233,7 +233,7 @@ impl Simulation {
                     &sim.structure.outer,
                     (inputs.load_x_n, inputs.load_y_n),
                 )
-                .map_err(ModelError)?;
+                .map_err(ModelError::Setup)?;
                 let mut y = [0.0; RIG_STATES];
                 y[..6].copy_from_slice(&[
                     eq.inner.0, eq.inner.1, eq.outer.0, eq.outer.1, eq.outer.0, eq.outer.1,
@@ -249,7 +249,7 @@ impl Simulation {
                     &sim.structure.outer,
                     (inputs.journal_x_m, inputs.journal_y_m),
                 )
-                .map_err(ModelError)?;
+                .map_err(ModelError::Setup)?;
                 let mut y = [0.0; ELEMENT_STATES];
                 y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
                 let mut atol = [atol_v; ELEMENT_STATES];
@@ -554,7 +554,7 @@ impl Simulation {
             let housing = self.housing();
             self.limits
                 .check_inputs(self.kind, inputs, housing, self.structure.law.clearance_m)
-                .map_err(|e| StepError::Rejected(e.0))?;
+                .map_err(|e| StepError::Rejected(e.to_string()))?;
         }
         if !(step_size > 0.0 && step_size < f64::INFINITY) {
             return Err(StepError::Rejected(format!(
@@ -614,7 +614,7 @@ impl Simulation {
             result.map_err(StepError::Failed)?;
         }
         self.check_deflection()
-            .map_err(|e| StepError::Failed(e.0))?;
+            .map_err(|e| StepError::Failed(e.to_string()))?;
         self.time = t_end;
         self.noise.draw();
         Ok(())

@@ -11,7 +11,7 @@
 //!   force of a ball is larger than the static load on it for any load the chapter considers.
 
 use super::ModelKind;
-use super::error::ModelError;
+use super::error::{ModelError, OutOfRange};
 use super::params::Inputs;
 use crate::bearing::contact::ContactLaw;
 use crate::bearing::geometry::BearingGeometry;
@@ -60,28 +60,34 @@ impl Limits {
         check_finite(kind, inputs)?;
         let speed = inputs.shaft_speed_rad_s;
         if speed.abs() > self.max_shaft_speed_rad_s {
-            return Err(ModelError(format!(
-                "shaft.speed = {speed:?} rad/s is invalid: valid range |shaft.speed| <= {:.5e} rad/s \
-                 (speed factor n*d_m <= {MAX_SPEED_FACTOR_MM_PER_MIN:e} mm/min; beyond it the ball \
-                 centrifugal and gyroscopic forces this model neglects dominate)",
-                self.max_shaft_speed_rad_s
-            )));
+            return Err(OutOfRange::new(
+                "shaft.speed",
+                format!("{speed:?} rad/s"),
+                format!("|shaft.speed| <= {:.5e} rad/s", self.max_shaft_speed_rad_s),
+            )
+            .because(format!(
+                "speed factor n*d_m <= {MAX_SPEED_FACTOR_MM_PER_MIN:e} mm/min; beyond it the ball \
+                 centrifugal and gyroscopic forces this model neglects dominate"
+            ))
+            .into());
         }
         match kind {
             ModelKind::RollingBearing => {
                 // Squares, not hypot: this runs at every fmi2DoStep.
                 let (fx, fy) = (inputs.load_x_n, inputs.load_y_n);
                 if fx * fx + fy * fy > self.max_radial_load_n * self.max_radial_load_n {
-                    return Err(ModelError(format!(
-                        "load (load.x, load.y) = ({:?}, {:?}) N is invalid: valid range |load| <= {:.5e} N \
-                         (the peak ball load would exceed {:.5e} N, where the contact deflection \
-                         reaches {} of bearing.ball_diameter and Hertz theory no longer applies)",
-                        inputs.load_x_n,
-                        inputs.load_y_n,
-                        self.max_radial_load_n,
+                    return Err(OutOfRange::new(
+                        "load (load.x, load.y)",
+                        format!("({:?}, {:?}) N", inputs.load_x_n, inputs.load_y_n),
+                        format!("|load| <= {:.5e} N", self.max_radial_load_n),
+                    )
+                    .because(format!(
+                        "the peak ball load would exceed {:.5e} N, where the contact deflection \
+                         reaches {} of bearing.ball_diameter and Hertz theory no longer applies",
                         self.max_ball_load_n,
                         percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
-                    )));
+                    ))
+                    .into());
                 }
             }
             ModelKind::BearingElement => {
@@ -90,19 +96,13 @@ impl Limits {
                     inputs.journal_y_m - housing.1,
                 );
                 if beyond(rel, clearance_m + self.max_deflection_m) {
-                    let deflection = rel.0.hypot(rel.1) - clearance_m;
-                    return Err(ModelError(format!(
-                        "journal (journal.x, journal.y) = ({:?}, {:?}) m is invalid: it is {:.5e} m from \
-                         the housing at ({:e}, {:e}) m, a contact deflection of {deflection:.5e} m \
-                         beyond the valid {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory)",
-                        inputs.journal_x_m,
-                        inputs.journal_y_m,
-                        rel.0.hypot(rel.1),
-                        housing.0,
-                        housing.1,
-                        self.max_deflection_m,
-                        percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
-                    )));
+                    return Err(ModelError::JournalBeyondReach {
+                        journal_m: (inputs.journal_x_m, inputs.journal_y_m),
+                        housing_m: housing,
+                        deflection_m: rel.0.hypot(rel.1) - clearance_m,
+                        limit_m: self.max_deflection_m,
+                        limit_per_ball_diameter: MAX_DEFLECTION_PER_BALL_DIAMETER,
+                    });
                 }
             }
         }
@@ -123,14 +123,12 @@ impl Limits {
         if !beyond(rel, clearance_m + self.max_deflection_m) {
             return Ok(());
         }
-        let deflection = rel.0.hypot(rel.1) - clearance_m;
-        Err(ModelError(format!(
-            "the contact deflection reached {deflection:.5e} m at t = {t} s, beyond the valid \
-             {:.5e} m ({} of bearing.ball_diameter, the limit of Hertz theory): the load or the \
-             motion imposed on the bearing is too large",
-            self.max_deflection_m,
-            percent(MAX_DEFLECTION_PER_BALL_DIAMETER),
-        )))
+        Err(ModelError::DeflectionLimit {
+            time_s: t,
+            deflection_m: rel.0.hypot(rel.1) - clearance_m,
+            limit_m: self.max_deflection_m,
+            limit_per_ball_diameter: MAX_DEFLECTION_PER_BALL_DIAMETER,
+        })
     }
 }
 
@@ -176,9 +174,7 @@ pub fn check_finite(kind: ModelKind, inputs: &Inputs) -> Result<(), ModelError> 
         .find(|(_, v, is_used)| *is_used && !v.is_finite())
     {
         None => Ok(()),
-        Some((name, v, _)) => Err(ModelError(format!(
-            "{name} = {v} is invalid: valid range finite"
-        ))),
+        Some((name, v, _)) => Err(OutOfRange::new(*name, v.to_string(), "finite").into()),
     }
 }
 
@@ -223,6 +219,75 @@ mod tests {
         assert!(
             l.check_deflection(0.0, (0.0, 2.31e-6), (0.0, 0.0), 0.0)
                 .is_ok()
+        );
+    }
+
+    #[test]
+    fn an_overspeed_names_shaft_speed_its_limit_and_why() {
+        let l = default_limits();
+        let inputs = Inputs {
+            shaft_speed_rad_s: 4000.0,
+            ..Inputs::default()
+        };
+        let err = l
+            .check_inputs(ModelKind::RollingBearing, &inputs, (0.0, 0.0), 0.0)
+            .unwrap_err();
+        let ModelError::OutOfRange(e) = &err else {
+            panic!("{err:?}")
+        };
+        assert_eq!(e.variable, "shaft.speed");
+        assert_eq!(e.value, "4000.0 rad/s");
+        assert!(
+            e.valid.starts_with("|shaft.speed| <= 3.0406"),
+            "{}",
+            e.valid
+        );
+        assert!(e.reason.as_deref().unwrap().contains("speed factor"));
+    }
+
+    #[test]
+    fn a_journal_past_the_deflection_limit_reports_its_deflection_and_the_limit() {
+        let l = default_limits();
+        let inputs = Inputs {
+            journal_y_m: -1e-3,
+            ..Inputs::default()
+        };
+        let err = l
+            .check_inputs(ModelKind::BearingElement, &inputs, (0.0, 0.0), 0.0)
+            .unwrap_err();
+        let ModelError::JournalBeyondReach {
+            deflection_m,
+            limit_m,
+            ..
+        } = err
+        else {
+            panic!("{err:?}")
+        };
+        assert_eq!(deflection_m, 1e-3);
+        assert!((limit_m - 71.2e-6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn only_the_inputs_a_model_uses_must_be_finite() {
+        let nan_load = Inputs {
+            load_y_n: f64::NAN,
+            ..Inputs::default()
+        };
+        let err = check_finite(ModelKind::RollingBearing, &nan_load).unwrap_err();
+        assert_eq!(err.variable(), Some("load.y"));
+        // BearingElement has no load input: whatever it holds is ignored.
+        assert!(check_finite(ModelKind::BearingElement, &nan_load).is_ok());
+    }
+
+    #[test]
+    fn a_step_past_the_deflection_limit_says_when() {
+        let l = default_limits();
+        let err = l
+            .check_deflection(0.25, (0.0, -1e-4), (0.0, 0.0), 0.0)
+            .unwrap_err();
+        assert!(
+            matches!(err, ModelError::DeflectionLimit { time_s, .. } if time_s == 0.25),
+            "{err:?}"
         );
     }
 }

@@ -70,8 +70,8 @@ fn inputs(kind: ModelKind) -> Inputs {
 /// an FMI host uses.
 fn sensor_ay(run: Run, (start, epoch): (f64, f64)) -> Result<Vec<f64>, String> {
     let u = inputs(run.kind);
-    let mut sim =
-        Simulation::with_epoch(run.kind, &params(run), &u, start, epoch, None).map_err(|e| e.0)?;
+    let mut sim = Simulation::with_epoch(run.kind, &params(run), &u, start, epoch, None)
+        .map_err(String::from)?;
     (1..=SAMPLES)
         .map(|k| {
             let t_next = start + k as f64 / FS;
