@@ -29,3 +29,5 @@ pub mod fmu;
 pub mod model;
 pub mod simd;
 pub mod solver;
+#[cfg(feature = "cli")]
+pub mod sweep;

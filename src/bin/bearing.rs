@@ -30,6 +30,8 @@ enum Command {
     Diagnose(diagnose::DiagnoseArgs),
     /// Every model variable and output: unit, default, valid range (the variable table).
     Variables(cli::variables::VariablesArgs),
+    /// A dataset from a plan file: many runs on all cores, resumable, with a run table.
+    Sweep(cli::sweep::Args),
     /// The chapter's case study: eight cases simulated, analysed and reported (HTML, Markdown, JSON).
     CaseStudy(cli::case_study::Args),
 }
@@ -37,6 +39,7 @@ enum Command {
 fn run(command: Command) -> CliResult {
     match command {
         Command::Simulate(a) => cli::simulate::run(a),
+        Command::Sweep(a) => cli::sweep::run(a),
         Command::Spectrum(a) => spectrum::run(a),
         Command::Envelope(a) => envelope::run(a),
         Command::Kurtogram(a) => kurtogram::run(a),

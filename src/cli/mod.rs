@@ -10,6 +10,7 @@ pub mod kurtogram;
 pub mod signal_input;
 pub mod simulate;
 pub mod spectrum;
+pub mod sweep;
 pub mod units;
 pub mod variables;
 

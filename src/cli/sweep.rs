@@ -1,0 +1,176 @@
+//! `bearing sweep PLAN --out DIR`: runs a plan's simulations into a dataset folder (see
+//! [`crate::sweep`]).
+
+use super::{CliError, CliResult};
+use crate::sweep::{self, Dataset, Execution, Plan};
+use clap::Args as ClapArgs;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::time::Instant;
+
+#[derive(ClapArgs, Debug)]
+#[command(
+    about = "Run a plan of simulations into a dataset folder (signals as .npy, a run table, a dataset card)",
+    long_about = "Run a plan of simulations into a dataset folder: signals/run-NNNNNN.npy (samples x channels), runs/run-NNNNNN.json (each run's row), runs.csv, dataset.json and README.md (the dataset card). A run's bytes depend only on the plan and its run id. Interrupted, the same command completes only the missing runs. docs/interface.md describes the plan file."
+)]
+pub struct Args {
+    /// The plan (TOML): duration, sample_rate, outputs, dtype, seed, repeats, draws, preset,
+    /// bearing, case, speed_profile, [set] and [vary]
+    pub plan: PathBuf,
+    /// The dataset folder (created; a folder holding another plan is refused)
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: every core)
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Only these runs: ids and half-open ranges, e.g. 0..100,250 (for shards on a cluster)
+    #[arg(long, value_name = "IDS")]
+    pub runs: Option<String>,
+    /// Do not write runs.csv, dataset.json and README.md (a shard of a larger job)
+    #[arg(long = "no-table", conflicts_with = "table_only")]
+    pub no_table: bool,
+    /// Run nothing: write runs.csv, dataset.json and README.md from the complete runs
+    #[arg(long = "table-only")]
+    pub table_only: bool,
+    /// Check the plan and say what it would make; write nothing
+    #[arg(long = "dry-run")]
+    pub dry_run: bool,
+    /// With --dry-run: print the summary as JSON
+    #[arg(long, requires = "dry_run")]
+    pub json: bool,
+    /// No progress bar and no closing line
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Largest plan file read.
+const MAX_PLAN_BYTES: u64 = 16 << 20;
+
+pub fn run(args: Args) -> CliResult {
+    let shown = args.plan.display().to_string();
+    let bytes = crate::analysis::limits::read_at_most(
+        &args.plan,
+        MAX_PLAN_BYTES,
+        "a plan is a short TOML file",
+    )?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| CliError(format!("{shown}: not a text (TOML) file")))?;
+    let plan = Plan::parse(&text).map_err(|e| CliError(format!("{shown}: {e}")))?;
+    // every run is checked before any starts, so a bad value deep in a grid costs nothing
+    let classes = sweep::check_runs(&plan).map_err(|e| CliError(format!("{shown}: {e}")))?;
+    let total = plan.run_count();
+    if args.dry_run {
+        let signal_bytes = total * plan.samples() * plan.outputs.len() as u64 * plan.dtype.bytes();
+        if args.json {
+            let v = serde_json::json!({
+                "runs": total,
+                "points": plan.points,
+                "draws": plan.draws,
+                "repeats": plan.repeats,
+                "samples": plan.samples(),
+                "sample_rate_hz": plan.sample_rate_hz,
+                "channels": plan.outputs.iter().map(|v| v.name).collect::<Vec<_>>(),
+                "dtype": plan.dtype.name(),
+                "signal_bytes": signal_bytes,
+                "simulated_seconds": total as f64 * plan.duration_s,
+                "classes": classes,
+            });
+            return super::print(&format!("{v}\n"));
+        }
+        let classes_text: Vec<String> = classes.iter().map(|(k, n)| format!("{k} {n}")).collect();
+        return super::print(&format!(
+            "{shown}: {total} runs ({} points x {} draws x {} repeats) of {} s at {} Hz, {} channel(s) as {}: {:.1} MB of signals, {} simulated seconds; classes: {}\n",
+            plan.points,
+            plan.draws,
+            plan.repeats,
+            plan.duration_s,
+            plan.sample_rate_hz,
+            plan.outputs.len(),
+            plan.dtype.name(),
+            signal_bytes as f64 / 1e6,
+            total as f64 * plan.duration_s,
+            classes_text.join(", ")
+        ));
+    }
+    let data = Dataset::open(&args.out, &plan).map_err(CliError)?;
+    if args.table_only {
+        data.write_table(&plan).map_err(CliError)?;
+        if !args.quiet {
+            eprintln!(
+                "sweep: wrote {}/runs.csv, dataset.json and README.md ({total} runs)",
+                args.out.display()
+            );
+        }
+        return Ok(());
+    }
+    let ids: Vec<u64> = match &args.runs {
+        Some(spec) => sweep::parse_run_ids(spec, total).map_err(CliError)?,
+        None => (0..total).collect(),
+    };
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    if jobs == 0 {
+        return Err(CliError("--jobs 0: give at least 1".into()));
+    }
+    let pending = ids.iter().filter(|&&id| !data.is_complete(id)).count() as u64;
+    let bar = progress_bar(pending, args.quiet);
+    let started = Instant::now();
+    let last_shown = Mutex::new(0.0_f64);
+    let progress = |done: u64, simulated_s: f64| {
+        bar.set_position(done);
+        let wall = started.elapsed().as_secs_f64();
+        let mut last = last_shown.lock().unwrap_or_else(|e| e.into_inner());
+        if wall - *last > 0.2 {
+            *last = wall;
+            bar.set_message(format!("{:.0} simulated s/s", simulated_s / wall.max(1e-9)));
+        }
+    };
+    let summary = sweep::execute(
+        &plan,
+        &data,
+        &ids,
+        &Execution {
+            jobs,
+            progress: &progress,
+        },
+    )
+    .map_err(CliError)?;
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    let complete = (0..total).all(|id| data.is_complete(id));
+    if complete && !args.no_table {
+        data.write_table(&plan).map_err(CliError)?;
+    }
+    if !args.quiet {
+        let rate = summary.ran as f64 * plan.duration_s / wall.max(1e-9);
+        let table = if complete && !args.no_table {
+            format!("; wrote {}/runs.csv", args.out.display())
+        } else if complete {
+            String::new()
+        } else {
+            let left = (0..total).filter(|&id| !data.is_complete(id)).count();
+            format!("; {left} of {total} runs still to do")
+        };
+        eprintln!(
+            "sweep: ran {} runs ({} failed, {} already complete) in {wall:.1} s on {jobs} jobs: {rate:.0} simulated s/s{table}",
+            summary.ran, summary.failed, summary.skipped
+        );
+    }
+    Ok(())
+}
+
+fn progress_bar(total: u64, hidden: bool) -> indicatif::ProgressBar {
+    if hidden || total == 0 {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(total);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {pos}/{len} runs, {msg}, ETA {eta}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    bar
+}

@@ -1,0 +1,802 @@
+//! The sweep plan (a TOML file) and the runs it stands for.
+//!
+//! A plan names fixed settings (`[set]`) and the parameters to vary (`[vary]`): lists and
+//! ranges make a grid (the product, first-listed slowest), distributions are drawn `draws`
+//! times per grid point, and every draw is run `repeats` times with its own slip and noise
+//! seeds. Run ids count through that nest, so a run is fixed by the plan and its id alone.
+
+use super::seeds;
+use crate::cli::{bearings, units};
+use crate::model::Inputs;
+use crate::model::cases::{self, CASES, PRESETS};
+use crate::model::config::Config;
+use crate::model::driver::{RunSpec, SpeedProfile};
+use crate::model::variables::{self, Access, Causality, ModelKind, Values};
+use rand::RngExt;
+use rand_distr::{Distribution, Normal};
+use serde::Deserialize;
+
+/// Most runs one plan may have: a table of 10^7 rows is already far beyond a useful dataset
+/// on one machine, and the run list is held in memory.
+pub const MAX_RUNS: u64 = 10_000_000;
+
+/// The plan file as written (field names are the file's keys).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlanFile {
+    duration: f64,
+    #[serde(default = "default_sample_rate")]
+    sample_rate: f64,
+    #[serde(default = "default_outputs")]
+    outputs: Vec<String>,
+    #[serde(default = "default_dtype")]
+    dtype: String,
+    #[serde(default)]
+    seed: u64,
+    #[serde(default = "one")]
+    repeats: u64,
+    #[serde(default = "one")]
+    draws: u64,
+    #[serde(default = "default_preset")]
+    preset: String,
+    bearing: Option<String>,
+    case: Option<String>,
+    speed_profile: Option<String>,
+    #[serde(default)]
+    set: toml::Table,
+    #[serde(default)]
+    vary: toml::Table,
+}
+
+fn default_sample_rate() -> f64 {
+    51200.0
+}
+fn default_outputs() -> Vec<String> {
+    vec!["sensor.ay".into()]
+}
+fn default_dtype() -> String {
+    "float64".into()
+}
+fn default_preset() -> String {
+    "default".into()
+}
+fn one() -> u64 {
+    1
+}
+
+/// The element type of the signal arrays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dtype {
+    Float32,
+    Float64,
+}
+
+impl Dtype {
+    /// NumPy's type string (little-endian, as the `.npy` header states it).
+    pub fn numpy(self) -> &'static str {
+        match self {
+            Dtype::Float32 => "<f4",
+            Dtype::Float64 => "<f8",
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Dtype::Float32 => "float32",
+            Dtype::Float64 => "float64",
+        }
+    }
+    pub fn bytes(self) -> u64 {
+        match self {
+            Dtype::Float32 => 4,
+            Dtype::Float64 => 8,
+        }
+    }
+}
+
+/// How one varied parameter takes its values.
+#[derive(Debug, Clone)]
+pub enum Axis {
+    /// A grid axis: these values (as text in the variable's unit, or a case name).
+    Grid(Vec<String>),
+    /// Drawn per (grid point, draw) from a distribution; the unit suffix (e.g. "Hz") is
+    /// appended to the drawn number.
+    Random { dist: Dist, unit: String },
+}
+
+#[derive(Debug, Clone)]
+pub enum Dist {
+    Uniform(f64, f64),
+    LogUniform(f64, f64),
+    Normal(f64, f64),
+    Choice(Vec<String>),
+}
+
+/// One `[vary]` entry.
+#[derive(Debug, Clone)]
+pub struct Varied {
+    /// The variable's table name, or `case`.
+    pub name: String,
+    pub axis: Axis,
+}
+
+/// The key of `[vary]` that picks one of the chapter's cases (Table 3.2) instead of a variable.
+pub const CASE: &str = "case";
+
+/// A parsed, validated plan.
+#[derive(Clone)]
+pub struct Plan {
+    /// The plan file's bytes, copied into the dataset.
+    pub text: String,
+    pub duration_s: f64,
+    pub sample_rate_hz: f64,
+    pub outputs: Vec<&'static variables::Variable>,
+    pub dtype: Dtype,
+    pub seed: u64,
+    pub repeats: u64,
+    pub draws: u64,
+    pub preset: String,
+    pub bearing: Option<String>,
+    pub case: Option<String>,
+    pub speed_profile: SpeedProfile,
+    /// `[set]`, in file order: (table name, value text).
+    pub set: Vec<(String, String)>,
+    pub vary: Vec<Varied>,
+    /// Grid points (the product of the grid axes' lengths).
+    pub points: u64,
+}
+
+/// Where a run sits in the plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunIndex {
+    pub run_id: u64,
+    pub point: u64,
+    pub draw: u64,
+    pub repeat: u64,
+}
+
+/// One run, ready to simulate.
+#[derive(Clone)]
+pub struct Run {
+    pub index: RunIndex,
+    pub spec: RunSpec,
+    /// The case name, when the plan sets or varies one.
+    pub case: Option<String>,
+    /// Each varied parameter's value, as assigned (plan order).
+    pub varied: Vec<(String, String)>,
+}
+
+/// A plan error: the field and why, one line.
+fn field_error(field: &str, why: impl std::fmt::Display) -> String {
+    format!("{field}: {why}")
+}
+
+/// A TOML value as the text `--set` takes (numbers at round-trip precision).
+fn value_text(field: &str, v: &toml::Value) -> Result<String, String> {
+    match v {
+        toml::Value::Integer(i) => Ok(i.to_string()),
+        toml::Value::Float(x) => Ok(number_text(*x)),
+        toml::Value::String(s) => Ok(s.clone()),
+        other => Err(field_error(
+            field,
+            format!(
+                "{} is not a value: give a number or a string (e.g. \"25Hz\")",
+                other.type_str()
+            ),
+        )),
+    }
+}
+
+/// The shortest text that parses back to `x` (Rust's `{}` for f64 round-trips).
+pub fn number_text(x: f64) -> String {
+    format!("{x}")
+}
+
+fn number(field: &str, v: &toml::Value) -> Result<f64, String> {
+    match v {
+        toml::Value::Integer(i) => Ok(*i as f64),
+        toml::Value::Float(x) if x.is_finite() => Ok(*x),
+        _ => Err(field_error(field, "must be a finite number")),
+    }
+}
+
+fn pair(field: &str, v: &toml::Value) -> Result<(f64, f64), String> {
+    match v.as_array().map(|a| a.as_slice()) {
+        Some([a, b]) => Ok((number(field, a)?, number(field, b)?)),
+        _ => Err(field_error(field, "must be a list of two numbers")),
+    }
+}
+
+/// Keys of a `[vary]` table that make it an axis (anything else is a dotted name's next part).
+const AXIS_KEYS: [&str; 10] = [
+    "values",
+    "start",
+    "stop",
+    "num",
+    "step",
+    "unit",
+    "uniform",
+    "loguniform",
+    "normal",
+    "choice",
+];
+
+/// `[vary]` and `[set]` accept `"shaft.speed" = ...` and `shaft.speed = ...` (a nested table):
+/// flattens the latter to dotted names, keeping file order.
+fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+    for (k, v) in table {
+        let name = if prefix.is_empty() {
+            k.clone()
+        } else {
+            format!("{prefix}.{k}")
+        };
+        match v {
+            toml::Value::Table(t) if !t.keys().any(|k| AXIS_KEYS.contains(&k.as_str())) => {
+                flatten(&name, t, out)
+            }
+            _ => out.push((name, v.clone())),
+        }
+    }
+}
+
+fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, String> {
+    let list = |field: &str, a: &[toml::Value]| -> Result<Vec<String>, String> {
+        if a.is_empty() {
+            return Err(field_error(field, "an empty list gives no runs"));
+        }
+        a.iter().map(|x| value_text(field, x)).collect()
+    };
+    let table = match v {
+        toml::Value::Array(a) => return Ok(Axis::Grid(list(field, a)?)),
+        toml::Value::Table(t) => t,
+        _ => {
+            return Ok(Axis::Grid(vec![value_text(field, v)?]));
+        }
+    };
+    if let Some(k) = table.keys().find(|k| !AXIS_KEYS.contains(&k.as_str())) {
+        return Err(field_error(
+            field,
+            format!(
+                "unknown key '{k}' (an axis is a list, {{ values = [...] }}, {{ start, stop, num }}, {{ start, stop, step }}, or {{ uniform | loguniform | normal = [a, b] }}, {{ choice = [...] }}, each with an optional unit)"
+            ),
+        ));
+    }
+    let unit = match table.get("unit") {
+        None => String::new(),
+        Some(toml::Value::String(u)) => u.clone(),
+        Some(_) => return Err(field_error(&format!("{field}.unit"), "must be a string")),
+    };
+    let with_unit = |x: f64| format!("{}{unit}", number_text(x));
+    let kinds: Vec<&str> = [
+        "values",
+        "start",
+        "uniform",
+        "loguniform",
+        "normal",
+        "choice",
+    ]
+    .into_iter()
+    .filter(|k| table.contains_key(*k))
+    .collect();
+    let kind = match kinds[..] {
+        [k] => k,
+        [] => {
+            return Err(field_error(
+                field,
+                "give values, start/stop/num, start/stop/step or a distribution",
+            ));
+        }
+        _ => {
+            return Err(field_error(
+                field,
+                format!("give one of {} only", kinds.join(", ")),
+            ));
+        }
+    };
+    let sub = |k: &str| format!("{field}.{k}");
+    // a list's values, each with the unit appended
+    let unit_list = |key: &str| -> Result<Vec<String>, String> {
+        let toml::Value::Array(a) = &table[key] else {
+            return Err(field_error(&sub(key), "must be a list"));
+        };
+        Ok(list(&sub(key), a)?
+            .into_iter()
+            .map(|x| format!("{x}{unit}"))
+            .collect())
+    };
+    Ok(match kind {
+        "values" => Axis::Grid(unit_list("values")?),
+        "start" => {
+            let start = number(&sub("start"), &table["start"])?;
+            let stop = number(
+                &sub("stop"),
+                table
+                    .get("stop")
+                    .ok_or_else(|| field_error(field, "start needs stop"))?,
+            )?;
+            match (table.get("num"), table.get("step")) {
+                (Some(n), None) => {
+                    let n = match n {
+                        toml::Value::Integer(n) if *n >= 1 => *n as u64,
+                        toml::Value::Integer(_) => {
+                            return Err(field_error(&sub("num"), "must be >= 1: 0 gives no runs"));
+                        }
+                        _ => return Err(field_error(&sub("num"), "must be a whole number")),
+                    };
+                    if n > MAX_RUNS {
+                        return Err(field_error(&sub("num"), format!("more than {MAX_RUNS}")));
+                    }
+                    // linspace with both ends, each value computed from its index (no
+                    // running sum, so the last value is `stop` exactly)
+                    Axis::Grid(
+                        (0..n)
+                            .map(|k| {
+                                if n == 1 {
+                                    start
+                                } else if k == n - 1 {
+                                    stop
+                                } else {
+                                    start + (stop - start) * (k as f64 / (n - 1) as f64)
+                                }
+                            })
+                            .map(with_unit)
+                            .collect(),
+                    )
+                }
+                (None, Some(step)) => {
+                    let step = number(&sub("step"), step)?;
+                    if step <= 0.0 {
+                        return Err(field_error(&sub("step"), "must be > 0"));
+                    }
+                    if stop < start {
+                        return Err(field_error(field, "stop < start gives no runs"));
+                    }
+                    // start + k·step up to stop, allowing for the decimal step's round-off
+                    let n = ((stop - start) / step * (1.0 + 1e-12) + 1e-9).floor() + 1.0;
+                    if n > MAX_RUNS as f64 {
+                        return Err(field_error(field, format!("more than {MAX_RUNS} values")));
+                    }
+                    Axis::Grid(
+                        (0..n as u64)
+                            .map(|k| start + k as f64 * step)
+                            .map(with_unit)
+                            .collect(),
+                    )
+                }
+                _ => return Err(field_error(field, "start/stop needs one of num or step")),
+            }
+        }
+        "uniform" | "loguniform" | "normal" => {
+            let (a, b) = pair(&sub(kind), &table[kind])?;
+            let dist = match kind {
+                "uniform" if a < b => Dist::Uniform(a, b),
+                "loguniform" if a > 0.0 && a < b => Dist::LogUniform(a, b),
+                "normal" if b > 0.0 => Dist::Normal(a, b),
+                "normal" => return Err(field_error(&sub(kind), "[mean, sd] needs sd > 0")),
+                "loguniform" => {
+                    return Err(field_error(&sub(kind), "[low, high] needs 0 < low < high"));
+                }
+                _ => return Err(field_error(&sub(kind), "[low, high] needs low < high")),
+            };
+            Axis::Random { dist, unit }
+        }
+        "choice" => Axis::Random {
+            dist: Dist::Choice(unit_list("choice")?),
+            unit: String::new(),
+        },
+        _ => unreachable!("kinds are filtered above"),
+    })
+}
+
+/// A settable RollingBearing parameter or input, by table name.
+fn settable_variable(field: &str, name: &str) -> Result<&'static variables::Variable, String> {
+    let var = variables::by_name(ModelKind::RollingBearing, name).ok_or_else(|| {
+        field_error(
+            field,
+            format!(
+                "'{name}' is not a variable of the bearing rig (`bearing variables` lists them)"
+            ),
+        )
+    })?;
+    if !matches!(var.causality, Causality::Parameter | Causality::Input) {
+        return Err(field_error(
+            field,
+            format!(
+                "'{name}' is {}, not a parameter or an input",
+                match var.causality {
+                    Causality::Output => "an output",
+                    _ => "a calculated parameter",
+                }
+            ),
+        ));
+    }
+    Ok(var)
+}
+
+/// A line and column for a TOML error's byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, col)
+}
+
+impl Plan {
+    /// Parses and checks a plan: every field's form here, then every run's values against the
+    /// variable table and the model's cross-checks ([`Plan::runs`]), before anything runs.
+    pub fn parse(text: &str) -> Result<Plan, String> {
+        let file: PlanFile = toml::from_str(text).map_err(|e| {
+            let msg = e.message().trim().replace('\n', " ");
+            match e.span() {
+                Some(span) => {
+                    let (l, c) = line_col(text, span.start);
+                    format!("line {l}, column {c}: {msg}")
+                }
+                None => msg,
+            }
+        })?;
+        if !(file.duration.is_finite() && file.duration > 0.0) {
+            return Err(field_error("duration", "must be > 0 (seconds)"));
+        }
+        if !(file.sample_rate.is_finite() && file.sample_rate > 0.0) {
+            return Err(field_error("sample_rate", "must be > 0 (Hz)"));
+        }
+        let n = file.duration * file.sample_rate;
+        if (n - n.round()).abs() > 1e-9 * n.round() || n.round() < 1.0 {
+            return Err(field_error(
+                "duration",
+                format!(
+                    "{} s at {} Hz is {n} samples, not a whole number",
+                    file.duration, file.sample_rate
+                ),
+            ));
+        }
+        if n > 1e10 {
+            return Err(field_error("duration", "more than 1e10 samples a run"));
+        }
+        if file.outputs.is_empty() {
+            return Err(field_error("outputs", "an empty list writes no signal"));
+        }
+        let all_outputs: Vec<_> = variables::model_variables(ModelKind::RollingBearing)
+            .filter(|v| v.causality == Causality::Output)
+            .collect();
+        let mut outputs = Vec::new();
+        for name in &file.outputs {
+            let v = all_outputs
+                .iter()
+                .copied()
+                .find(|v| v.name == name)
+                .ok_or_else(|| {
+                    field_error(
+                        "outputs",
+                        format!(
+                            "'{name}' is not an output (outputs: {})",
+                            all_outputs
+                                .iter()
+                                .map(|v| v.name)
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    )
+                })?;
+            if outputs
+                .iter()
+                .any(|o: &&variables::Variable| o.name == v.name)
+            {
+                return Err(field_error("outputs", format!("'{name}' is listed twice")));
+            }
+            outputs.push(v);
+        }
+        let dtype = match file.dtype.as_str() {
+            "float32" => Dtype::Float32,
+            "float64" => Dtype::Float64,
+            other => {
+                return Err(field_error(
+                    "dtype",
+                    format!("'{other}' is not float32 or float64"),
+                ));
+            }
+        };
+        if file.repeats == 0 {
+            return Err(field_error("repeats", "must be >= 1: 0 gives no runs"));
+        }
+        if file.draws == 0 {
+            return Err(field_error("draws", "must be >= 1: 0 gives no runs"));
+        }
+        if cases::preset(&file.preset).is_none() {
+            return Err(field_error(
+                "preset",
+                format!(
+                    "'{}' is unknown (valid: {})",
+                    file.preset,
+                    PRESETS.join(", ")
+                ),
+            ));
+        }
+        if let Some(c) = &file.case
+            && cases::case(c).is_none()
+        {
+            return Err(unknown_case("case", c));
+        }
+        let speed_profile = match &file.speed_profile {
+            None => SpeedProfile::Constant,
+            Some(s) => SpeedProfile::parse(s)
+                .map_err(|e| field_error("speed_profile", e.replace("--speed-profile ", "")))?,
+        };
+        let mut set = Vec::new();
+        let mut flat = Vec::new();
+        flatten("", &file.set, &mut flat);
+        for (name, v) in flat {
+            let field = format!("set.\"{name}\"");
+            settable_variable(&field, &name)?;
+            set.push((name, value_text(&field, &v)?));
+        }
+        let mut vary = Vec::new();
+        let mut flat = Vec::new();
+        flatten("", &file.vary, &mut flat);
+        for (name, v) in flat {
+            let field = format!("vary.\"{name}\"");
+            let axis = parse_axis(&field, &v)?;
+            if name == CASE {
+                let names: Vec<&String> = match &axis {
+                    Axis::Grid(v) => v.iter().collect(),
+                    Axis::Random {
+                        dist: Dist::Choice(v),
+                        ..
+                    } => v.iter().collect(),
+                    Axis::Random { .. } => {
+                        return Err(field_error(&field, "a case is a list or a choice of names"));
+                    }
+                };
+                if let Some(c) = names.into_iter().find(|c| cases::case(c).is_none()) {
+                    return Err(unknown_case(&field, c));
+                }
+                if file.case.is_some() {
+                    return Err(field_error(
+                        &field,
+                        "the plan also fixes case = ...: give one",
+                    ));
+                }
+            } else {
+                let var = settable_variable(&field, &name)?;
+                let integer = matches!(var.access, Access::Integer { .. });
+                if integer
+                    && matches!(&axis, Axis::Random { dist, .. } if !matches!(dist, Dist::Choice(_)))
+                {
+                    return Err(field_error(
+                        &field,
+                        format!("'{name}' is a whole number: vary it by a list or a choice"),
+                    ));
+                }
+                if set.iter().any(|(n, _)| *n == name) {
+                    return Err(field_error(
+                        &field,
+                        format!("'{name}' is also in [set]: give one"),
+                    ));
+                }
+            }
+            if vary.iter().any(|v: &Varied| v.name == name) {
+                return Err(field_error(&field, "is given twice"));
+            }
+            vary.push(Varied { name, axis });
+        }
+        let random = vary.iter().any(|v| matches!(v.axis, Axis::Random { .. }));
+        if file.draws > 1 && !random {
+            return Err(field_error(
+                "draws",
+                "draws > 1 needs a distribution in [vary] (without one, every draw is the same point)",
+            ));
+        }
+        let mut points: u64 = 1;
+        for v in &vary {
+            if let Axis::Grid(values) = &v.axis {
+                points = points.saturating_mul(values.len() as u64);
+            }
+        }
+        let total = points
+            .saturating_mul(file.draws)
+            .saturating_mul(file.repeats);
+        if total > MAX_RUNS {
+            return Err(format!(
+                "the plan has {total} runs ({points} points x {} draws x {} repeats), more than {MAX_RUNS}",
+                file.draws, file.repeats
+            ));
+        }
+        let plan = Plan {
+            text: text.to_string(),
+            duration_s: file.duration,
+            sample_rate_hz: file.sample_rate,
+            outputs,
+            dtype,
+            seed: file.seed,
+            repeats: file.repeats,
+            draws: file.draws,
+            preset: file.preset,
+            bearing: file.bearing,
+            case: file.case,
+            speed_profile,
+            set,
+            vary,
+            points,
+        };
+        // the bearing file or preset, read once here so that a bad one is a plan error
+        if let Some(b) = &plan.bearing {
+            bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
+        }
+        Ok(plan)
+    }
+
+    /// Number of runs: points × draws × repeats.
+    pub fn run_count(&self) -> u64 {
+        self.points * self.draws * self.repeats
+    }
+
+    /// Samples a run writes: duration × sample rate (x[k] at t = k / sample_rate).
+    pub fn samples(&self) -> u64 {
+        (self.duration_s * self.sample_rate_hz).round() as u64
+    }
+
+    pub fn index(&self, run_id: u64) -> RunIndex {
+        let repeat = run_id % self.repeats;
+        let draw = (run_id / self.repeats) % self.draws;
+        let point = run_id / (self.repeats * self.draws);
+        RunIndex {
+            run_id,
+            point,
+            draw,
+            repeat,
+        }
+    }
+
+    /// Each varied parameter's value text for this run, plan order.
+    fn varied_values(&self, index: RunIndex) -> Vec<(String, String)> {
+        // the grid index, first-listed axis slowest
+        let mut rest = index.point;
+        let mut grid_digit = vec![0usize; self.vary.len()];
+        for (i, v) in self.vary.iter().enumerate().rev() {
+            if let Axis::Grid(values) = &v.axis {
+                let n = values.len() as u64;
+                grid_digit[i] = (rest % n) as usize;
+                rest /= n;
+            }
+        }
+        let draw_id = index.point * self.draws + index.draw;
+        self.vary
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let text = match &v.axis {
+                    Axis::Grid(values) => values[grid_digit[i]].clone(),
+                    Axis::Random { dist, unit } => {
+                        let mut rng = seeds::draw_rng(self.seed, draw_id, i as u64);
+                        match dist {
+                            Dist::Uniform(a, b) => {
+                                format!("{}{unit}", number_text(rng.random_range(*a..*b)))
+                            }
+                            Dist::LogUniform(a, b) => format!(
+                                "{}{unit}",
+                                number_text(rng.random_range(a.ln()..b.ln()).exp())
+                            ),
+                            Dist::Normal(m, s) => {
+                                let d = Normal::new(*m, *s).expect("sd > 0 is checked");
+                                format!("{}{unit}", number_text(d.sample(&mut rng)))
+                            }
+                            Dist::Choice(values) => {
+                                values[rng.random_range(0..values.len())].clone()
+                            }
+                        }
+                    }
+                };
+                (v.name.clone(), text)
+            })
+            .collect()
+    }
+
+    /// The run `run_id`: preset, then `bearing`, then the case, then `[set]`, then the varied
+    /// values in plan order, then the run's seeds (unless the plan sets or varies them). The
+    /// values are checked against the table and the model's cross-checks (`Config::new`).
+    pub fn run(&self, run_id: u64) -> Result<Run, String> {
+        let index = self.index(run_id);
+        let varied = self.varied_values(index);
+        let params = cases::preset(&self.preset).expect("the preset is checked in parse");
+        let mut values = Values {
+            params,
+            inputs: Inputs::default(),
+            outputs: Default::default(),
+        };
+        let kind = ModelKind::RollingBearing;
+        if let Some(b) = &self.bearing {
+            let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
+            for (name, value) in bearings::assignments(&geometry) {
+                variables::assign(kind, &mut values, name, &value)
+                    .map_err(|e| field_error("bearing", e))?;
+            }
+        }
+        let case = varied
+            .iter()
+            .find(|(n, _)| n == CASE)
+            .map(|(_, c)| c.clone())
+            .or_else(|| self.case.clone());
+        if let Some(c) = &case {
+            cases::case(c)
+                .expect("case names are checked in parse")
+                .apply(&mut values.params);
+        }
+        let assign = |values: &mut Values, field: String, name: &str, text: &str| {
+            let unit = variables::by_name(kind, name).and_then(|v| v.unit);
+            let text =
+                units::to_table_unit(name, unit, text).map_err(|e| field_error(&field, e))?;
+            variables::assign(kind, values, name, &text).map_err(|e| {
+                let at = if field.starts_with("vary") {
+                    format!(" (run {run_id})")
+                } else {
+                    String::new()
+                };
+                field_error(&field, format!("{e}{at}"))
+            })
+        };
+        for (name, text) in &self.set {
+            assign(&mut values, format!("set.\"{name}\""), name, text)?;
+        }
+        for (name, text) in varied.iter().filter(|(n, _)| n != CASE) {
+            assign(&mut values, format!("vary.\"{name}\""), name, text)?;
+        }
+        let given = |name: &str| {
+            self.set.iter().any(|(n, _)| n == name) || self.vary.iter().any(|v| v.name == name)
+        };
+        if !given(seeds::SLIP) {
+            values.params.slip_seed = seeds::run_seed(self.seed, run_id, seeds::SLIP);
+        }
+        if !given(seeds::NOISE) {
+            values.params.noise_seed = seeds::run_seed(self.seed, run_id, seeds::NOISE);
+        }
+        let spec = RunSpec {
+            values,
+            duration_s: self.duration_s,
+            sample_rate_hz: self.sample_rate_hz,
+            input_table: None,
+            speed_profile: self.speed_profile,
+        };
+        Config::new(
+            kind,
+            &spec.values.params,
+            &spec.inputs_at(0, &spec.values),
+            None,
+        )
+        .map_err(|e| {
+            let what = if self.vary.is_empty() {
+                "the plan's values".to_string()
+            } else {
+                format!(
+                    "run {run_id} ({})",
+                    varied
+                        .iter()
+                        .map(|(n, v)| format!("{n} = {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            };
+            format!("{what}: {e}")
+        })?;
+        Ok(Run {
+            index,
+            spec,
+            case,
+            varied,
+        })
+    }
+
+    /// Every run, checked (the first bad one is the error).
+    pub fn runs(&self) -> Result<Vec<Run>, String> {
+        (0..self.run_count()).map(|id| self.run(id)).collect()
+    }
+}
+
+fn unknown_case(field: &str, name: &str) -> String {
+    field_error(
+        field,
+        format!(
+            "'{name}' is not a case (cases: {})",
+            CASES.iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
+        ),
+    )
+}
