@@ -11,6 +11,7 @@ use crate::model::Inputs;
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::config::Config;
 use crate::model::driver::{RunSpec, SpeedProfile};
+use crate::model::error::ModelError;
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
 use rand::RngExt;
 use rand_distr::{Distribution, Normal};
@@ -763,8 +764,29 @@ impl Plan {
             None,
         )
         .map_err(|e| {
+            // name the plan's field that set the variable, when one did
+            let field = match &e {
+                ModelError::OutOfRange(r) => {
+                    // a vector quantity is named `load (load.x, load.y)`
+                    let v = r.variable.as_str();
+                    let names = |n: &str| {
+                        v == n || v.contains(&format!("({n},")) || v.contains(&format!(" {n})"))
+                    };
+                    if let Some(x) = self.vary.iter().find(|x| names(&x.name)) {
+                        Some(format!("vary.\"{}\"", x.name))
+                    } else {
+                        self.set
+                            .iter()
+                            .find(|(n, _)| names(n))
+                            .map(|(n, _)| format!("set.\"{n}\""))
+                    }
+                }
+                _ => None,
+            };
             let what = if self.vary.is_empty() {
-                "the plan's values".to_string()
+                field
+                    .clone()
+                    .unwrap_or_else(|| "the plan's values".to_string())
             } else {
                 format!(
                     "run {run_id} ({})",
@@ -775,7 +797,10 @@ impl Plan {
                         .join(", ")
                 )
             };
-            format!("{what}: {e}")
+            match (&field, self.vary.is_empty()) {
+                (Some(f), false) => format!("{f}: {what}: {e}"),
+                _ => format!("{what}: {e}"),
+            }
         })?;
         Ok(Run {
             index,
@@ -799,4 +824,176 @@ fn unknown_case(field: &str, name: &str) -> String {
             CASES.iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
         ),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plan(text: &str) -> Plan {
+        Plan::parse(text).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    fn varied(p: &Plan, id: u64) -> Vec<String> {
+        p.varied_values(p.index(id))
+            .into_iter()
+            .map(|(_, v)| v)
+            .collect()
+    }
+
+    #[test]
+    fn the_first_listed_axis_varies_slowest_and_repeats_innermost() {
+        let p = plan(
+            "duration = 0.01\nrepeats = 2\n[vary]\ncase = [\"OR1\", \"IR1\"]\n\"load.y\" = [10, 20, 30]\n",
+        );
+        assert_eq!(p.run_count(), 12);
+        assert_eq!(varied(&p, 0), ["OR1", "10"]);
+        assert_eq!(varied(&p, 1), ["OR1", "10"]);
+        assert_eq!(varied(&p, 2), ["OR1", "20"]);
+        assert_eq!(varied(&p, 6), ["IR1", "10"]);
+        assert_eq!(
+            p.index(7),
+            RunIndex {
+                run_id: 7,
+                point: 3,
+                draw: 0,
+                repeat: 1
+            }
+        );
+    }
+
+    #[test]
+    fn dotted_and_quoted_names_are_the_same_variable() {
+        let a = plan("duration = 0.01\n[vary]\n\"load.y\" = [10, 20]\n");
+        let b = plan("duration = 0.01\n[vary]\nload.y = [10, 20]\n");
+        assert_eq!(a.vary[0].name, b.vary[0].name);
+        assert_eq!(varied(&a, 1), varied(&b, 1));
+    }
+
+    #[test]
+    fn a_num_range_includes_both_ends_exactly() {
+        let p =
+            plan("duration = 0.01\n[vary]\n\"load.y\" = { start = 0.1, stop = 0.7, num = 4 }\n");
+        let Axis::Grid(v) = &p.vary[0].axis else {
+            panic!("a grid")
+        };
+        assert_eq!(v.first().unwrap(), "0.1");
+        assert_eq!(v.last().unwrap(), "0.7");
+        assert_eq!(v.len(), 4);
+    }
+
+    #[test]
+    fn a_step_range_reaches_a_stop_that_decimal_steps_land_on() {
+        // 0.1 + 3 × 0.2 is 0.7000000000000001 in binary: the stop is still reached
+        let p =
+            plan("duration = 0.01\n[vary]\n\"load.y\" = { start = 0.1, stop = 0.7, step = 0.2 }\n");
+        let Axis::Grid(v) = &p.vary[0].axis else {
+            panic!("a grid")
+        };
+        assert_eq!(v.len(), 4, "{v:?}");
+    }
+
+    #[test]
+    fn a_unit_is_appended_to_every_value() {
+        let p = plan(
+            "duration = 0.01\n[vary]\n\"shaft.speed\" = { values = [20, 30], unit = \"Hz\" }\n",
+        );
+        let run = p.run(1).unwrap();
+        let w = run.spec.values.inputs.shaft_speed_rad_s;
+        assert_eq!(w, 30.0 * std::f64::consts::TAU);
+    }
+
+    #[test]
+    fn random_draws_stay_in_their_bounds_and_repeats_share_them() {
+        let p = plan(
+            "duration = 0.01\ndraws = 50\nrepeats = 2\nseed = 3\n[vary]\n\"sensor.noise_rms\" = { uniform = [0.5, 1.5] }\n\"load.y\" = { loguniform = [10, 1000] }\n",
+        );
+        for id in (0..p.run_count()).step_by(2) {
+            let a = p.run(id).unwrap().spec.values;
+            let b = p.run(id + 1).unwrap().spec.values;
+            let noise = a.params.noise_rms_m_per_s2;
+            assert!((0.5..1.5).contains(&noise), "{noise}");
+            assert!((10.0..1000.0).contains(&a.inputs.load_y_n));
+            // the repeat differs by its seeds only
+            assert_eq!(noise, b.params.noise_rms_m_per_s2);
+            assert_ne!(a.params.slip_seed, b.params.slip_seed);
+        }
+        // 50 uniform draws are not all equal
+        let first = p.run(0).unwrap().spec.values.params.noise_rms_m_per_s2;
+        assert!(
+            (1..50).any(|d| p.run(2 * d).unwrap().spec.values.params.noise_rms_m_per_s2 != first)
+        );
+    }
+
+    #[test]
+    fn seeds_given_by_the_plan_are_kept() {
+        let p = plan("duration = 0.01\nrepeats = 2\n[set]\n\"slip.seed\" = 11\n");
+        assert_eq!(p.run(0).unwrap().spec.values.params.slip_seed, 11);
+        assert_eq!(p.run(1).unwrap().spec.values.params.slip_seed, 11);
+        assert_ne!(
+            p.run(0).unwrap().spec.values.params.noise_seed,
+            p.run(1).unwrap().spec.values.params.noise_seed
+        );
+    }
+
+    #[test]
+    fn a_case_then_set_values_override_its_spall() {
+        let p = plan("duration = 0.01\ncase = \"OR2\"\n[set]\n\"fault.depth\" = 0.0002\n");
+        let params = p.run(0).unwrap().spec.values.params;
+        assert_eq!(params.fault_location, 1);
+        assert_eq!(params.fault_depth_m, 0.0002);
+    }
+
+    fn error(text: &str) -> String {
+        match Plan::parse(text).and_then(|p| p.runs().map(|_| ())) {
+            Ok(()) => panic!("accepted: {text}"),
+            Err(e) => e,
+        }
+    }
+
+    #[test]
+    fn plan_errors_name_the_field() {
+        for (text, field) in [
+            ("duraton = 1\n", "duraton"),
+            ("duration = 0\n", "duration"),
+            ("duration = 0.00001\n", "duration"),
+            ("duration = 0.01\noutputs = [\"sensor.az\"]\n", "outputs"),
+            ("duration = 0.01\ndtype = \"int8\"\n", "dtype"),
+            ("duration = 0.01\nrepeats = 0\n", "repeats"),
+            ("duration = 0.01\ndraws = 3\n", "draws"),
+            (
+                "duration = 0.01\n[vary]\n\"shaft.sped\" = [1]\n",
+                "vary.\"shaft.sped\"",
+            ),
+            (
+                "duration = 0.01\n[vary]\n\"load.y\" = []\n",
+                "vary.\"load.y\"",
+            ),
+            (
+                "duration = 0.01\n[vary]\n\"load.y\" = { start = 1, stop = 2, num = 0 }\n",
+                "vary.\"load.y\".num",
+            ),
+            (
+                "duration = 0.01\n[vary]\n\"fault.ball\" = { uniform = [1, 3] }\n",
+                "vary.\"fault.ball\"",
+            ),
+            (
+                "duration = 0.01\n[vary]\ncase = [\"OR9\"]\n",
+                "vary.\"case\"",
+            ),
+            (
+                "duration = 0.01\n[vary]\n\"sensor.ay\" = [1]\n",
+                "vary.\"sensor.ay\"",
+            ),
+            (
+                "duration = 0.01\n[set]\n\"bearing.ball_diameter\" = -1\n",
+                "set.\"bearing.ball_diameter\"",
+            ),
+            ("duration = 0.01\n[vary]\n\"load.y\" = [50, 1e9]\n", "run 1"),
+        ] {
+            let e = error(text);
+            assert!(e.contains(field), "{text:?}: {e}");
+            assert!(!e.contains('\n'), "one line: {e}");
+        }
+    }
 }

@@ -58,10 +58,11 @@ mod tests {
     }
 
     #[test]
-    fn seeds_are_fixed_by_their_arguments_alone() {
-        // the dataset promise: these numbers may only change with a stated format change
-        assert_eq!(run_seed(0, 0, SLIP), run_seed(0, 0, SLIP));
-        assert_eq!(key(1, "draw", 2, 3), key(1, "draw", 2, 3));
+    fn the_derivation_is_pinned() {
+        // Datasets promise the same bits for the same plan and tool version: a change of these
+        // numbers changes every dataset's seeds, and must be a stated format change.
+        assert_eq!(run_seed(7, 0, SLIP), 2085285202);
+        assert_eq!(run_seed(7, 0, NOISE), 1299032895);
         assert_ne!(key(1, "draw", 2, 3), key(1, "draw", 3, 2));
     }
 }

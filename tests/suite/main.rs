@@ -35,3 +35,4 @@ mod platforms;
 mod readme_cli;
 mod simulate_cli;
 mod static_equilibrium;
+mod sweep_cli;
