@@ -24,21 +24,44 @@ pub struct ReadOptions {
     pub min_samples: usize,
 }
 
-/// Reads a signal from a CSV or WAV file (WAV recognised by its RIFF/WAVE header).
+/// Reads a signal from a CSV, WAV or `.npy` file (WAV and `.npy` recognised by their magic).
 pub fn read_signal(path: &Path, opts: &ReadOptions) -> AnalysisResult<Signal> {
     let name = path.display().to_string();
     let bytes = super::limits::read_file_bounded(path)?;
+    if bytes.starts_with(super::npy::MAGIC) {
+        let info = super::npy::dataset_info(path);
+        return read_npy_checked(&name, &bytes, opts, info.as_ref());
+    }
     read_signal_bytes(&name, bytes, opts)
 }
 
-/// [`read_signal`] on the contents of a file already in memory; `name` is used in messages.
-pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> AnalysisResult<Signal> {
+fn read_npy_checked(
+    name: &str,
+    bytes: &[u8],
+    opts: &ReadOptions,
+    info: Option<&super::npy::DatasetInfo>,
+) -> AnalysisResult<Signal> {
+    check_fs(opts)?;
+    let signal = super::npy::read_npy(name, bytes, opts.column.as_deref(), opts.fs, info)?;
+    check_signal(name, signal, opts)
+}
+
+fn check_fs(opts: &ReadOptions) -> AnalysisResult<()> {
     if let Some(fs) = opts.fs
         && !(fs.is_finite() && fs > 0.0)
     {
         return Err(AnalysisError(format!(
             "--fs {fs}: the sampling rate must be a positive number"
         )));
+    }
+    Ok(())
+}
+
+/// [`read_signal`] on the contents of a file already in memory; `name` is used in messages.
+pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> AnalysisResult<Signal> {
+    check_fs(opts)?;
+    if bytes.starts_with(super::npy::MAGIC) {
+        return read_npy_checked(name, &bytes, opts, None);
     }
     let signal = if bytes.len() >= 12 && &bytes[0..4] == b"RIFF" && &bytes[8..12] == b"WAVE" {
         match canonical_wav(&bytes) {
@@ -53,6 +76,11 @@ pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Anal
             .map_err(|_| AnalysisError(format!("{name}: not a text (CSV) file nor a WAV file")))?;
         read_csv_text(name, &text, opts)?
     };
+    check_signal(name, signal, opts)
+}
+
+/// The checks every signal read passes: sample values in range, enough samples.
+fn check_signal(name: &str, signal: Signal, opts: &ReadOptions) -> AnalysisResult<Signal> {
     super::limits::check_sample_range(name, &signal.samples)?;
     let min = opts.min_samples.max(2);
     if signal.samples.len() < min {

@@ -20,6 +20,7 @@ pub mod indicators;
 pub mod io;
 pub mod kurtogram;
 pub mod limits;
+pub mod npy;
 pub mod plot;
 pub mod recordings;
 pub mod spectrum;

@@ -18,10 +18,12 @@ impl From<AnalysisError> for CliError {
 pub struct SignalArgs {
     /// Signal file: CSV with a header (fmpy's result CSV works as is; a time column is named
     /// time, t, seconds, Time (s), time_s ...), headerless one-column CSV (needs --fs),
-    /// or WAV (8/16/24/32-bit integer or 32-bit float PCM; streaming headers are read to the end).
+    /// WAV (8/16/24/32-bit integer or 32-bit float PCM; streaming headers are read to the end),
+    /// or NumPy .npy (float32/float64, (samples,) or (samples, channels); needs --fs unless it is
+    /// a `bearing sweep` dataset's signal).
     pub file: PathBuf,
     /// Column to analyse (CSV with header; default: the first column that is not `time`), or
-    /// the 1-based channel of a WAV file.
+    /// the 1-based channel of a WAV or .npy file (or a sweep dataset's channel name).
     #[arg(long)]
     pub column: Option<String>,
     /// Sampling rate in Hz (required without a time column; overrides it otherwise).
