@@ -1,0 +1,208 @@
+"""Where the dataset lives: a directory every worker mounts, or any fsspec URL.
+
+The layout is the CLI's (plan.toml, signals/run-NNNNNN.npy, runs/run-NNNNNN.json, the table
+files); a run is complete when its row exists. A LocalDir is written by the CLI itself. A Remote
+target is written only through `upload_*` here, each file put under a hidden name and then moved
+into place, signal before row, so a reader (or a resumed sweep) never sees a row whose signal is
+missing or a half-uploaded row. Hidden names (".…") are never part of the dataset."""
+
+from __future__ import annotations
+
+import os
+import re
+import uuid
+from pathlib import Path
+from typing import Iterable, Optional, Set
+
+from .engine import SweepError
+
+TABLE_FILES = ("runs.csv", "dataset.json", "README.md")
+_ROW = re.compile(r"^run-(\d+)\.json$")
+
+
+def run_name(i: int) -> str:
+    """The file stem of run `i`, as the CLI names it."""
+    return f"run-{i:06d}"
+
+
+def _complete(names: Iterable[str]) -> Set[int]:
+    out = set()
+    for name in names:
+        m = _ROW.match(name)
+        if m:
+            out.add(int(m.group(1)))
+    return out
+
+
+def _refuse_other_plan(where: str) -> SweepError:
+    return SweepError(f"{where} holds a different plan: its plan.toml is not a byte copy of this "
+                      "plan (use another --out, or the plan that made it)")
+
+
+class LocalDir:
+    """DIR on a file system that the client and every worker see at the same path.
+
+    Tasks run the CLI straight into it; the path is made absolute here because workers do not
+    share the client's working directory."""
+
+    staged = False
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = os.path.abspath(os.fspath(path))
+
+    def __str__(self) -> str:
+        return self.path
+
+    def complete(self) -> Set[int]:
+        try:
+            return _complete(os.listdir(os.path.join(self.path, "runs")))
+        except FileNotFoundError:
+            return set()
+
+    def has_table(self) -> bool:
+        return all(os.path.isfile(os.path.join(self.path, f)) for f in TABLE_FILES)
+
+    def claim(self, plan: bytes) -> None:
+        """Puts the plan's byte copy in place before any task starts (refuses another plan).
+
+        The CLI would write it too, but then every first shard would race to create it."""
+        p = os.path.join(self.path, "plan.toml")
+        try:
+            with open(p, "rb") as f:
+                if f.read() != plan:
+                    raise _refuse_other_plan(self.path)
+                return
+        except FileNotFoundError:
+            pass
+        os.makedirs(self.path, exist_ok=True)
+        tmp = os.path.join(self.path, f".plan.toml.{uuid.uuid4().hex}")
+        with open(tmp, "wb") as f:
+            f.write(plan)
+        os.replace(tmp, p)
+
+
+class Remote:
+    """Any fsspec URL (s3://, gs://, abfs://, or file:// when staging is forced).
+
+    Only the URL and storage options travel to the workers; each process opens its own file
+    system object, and listings bypass fsspec's directory cache, which would otherwise hide rows
+    that other workers uploaded since."""
+
+    staged = True
+
+    def __init__(self, url: str, storage_options: Optional[dict] = None):
+        self.url = url
+        self.storage_options = dict(storage_options or {})
+        self._fs = None
+        self._root = None
+
+    def __str__(self) -> str:
+        return self.url
+
+    def __getstate__(self):
+        return {"url": self.url, "storage_options": self.storage_options}
+
+    def __setstate__(self, state):
+        self.__init__(state["url"], state["storage_options"])
+
+    def _open(self):
+        if self._fs is None:
+            import fsspec
+
+            self._fs, root = fsspec.core.url_to_fs(self.url, **self.storage_options)
+            self._root = root.rstrip("/")
+        return self._fs, self._root
+
+    def _path(self, *parts: str) -> str:
+        return "/".join([self._open()[1], *parts])
+
+    def _exists(self, path: str) -> bool:
+        fs, _ = self._open()
+        fs.invalidate_cache()
+        return fs.exists(path)
+
+    def _row_names(self) -> list:
+        fs, _ = self._open()
+        fs.invalidate_cache()
+        try:
+            names = fs.ls(self._path("runs"), detail=False)
+        except FileNotFoundError:
+            return []
+        names = (n.rstrip("/").rsplit("/", 1)[-1] for n in names)
+        return sorted(n for n in names if _ROW.match(n))
+
+    def complete(self) -> Set[int]:
+        return _complete(self._row_names())
+
+    def has_table(self) -> bool:
+        return all(self._exists(self._path(f)) for f in TABLE_FILES)
+
+    def claim(self, plan: bytes) -> None:
+        """Puts the plan's byte copy at the target, or checks the one there (the CLI cannot:
+        it only ever sees the local staging directories)."""
+        fs, _ = self._open()
+        p = self._path("plan.toml")
+        if self._exists(p):
+            if fs.cat_file(p) != plan:
+                raise _refuse_other_plan(self.url)
+            return
+        fs.makedirs(self._open()[1], exist_ok=True)
+        tmp = self._path(f".plan.toml.{uuid.uuid4().hex}")
+        fs.pipe_file(tmp, plan)
+        fs.mv(tmp, p)
+
+    def _put(self, local: Path, *parts: str) -> None:
+        """Uploads under a hidden sibling name, then moves it into place: the final name only
+        ever holds a whole file (a rename on a file system; a server-side copy on an object
+        store, where a killed upload leaves only the hidden object behind)."""
+        fs, _ = self._open()
+        final = self._path(*parts)
+        tmp = self._path(*parts[:-1], f".{parts[-1]}.{uuid.uuid4().hex}")
+        fs.put_file(os.fspath(local), tmp)
+        fs.mv(tmp, final)
+
+    def upload_runs(self, local: Path, ids: Iterable[int]) -> list:
+        """Uploads the runs among `ids` that are complete in the local DIR: signal, then row."""
+        fs, _ = self._open()
+        fs.makedirs(self._path("signals"), exist_ok=True)
+        fs.makedirs(self._path("runs"), exist_ok=True)
+        done = []
+        for i in ids:
+            row = local / "runs" / f"{run_name(i)}.json"
+            if not row.is_file():
+                continue
+            self._put(local / "signals" / f"{run_name(i)}.npy", "signals", f"{run_name(i)}.npy")
+            self._put(row, "runs", row.name)
+            done.append(i)
+        return done
+
+    def fetch_rows(self, local: Path) -> None:
+        """plan.toml and every row into the local DIR, for `--table-only` there."""
+        fs, _ = self._open()
+        (local / "runs").mkdir(parents=True, exist_ok=True)
+        fs.get_file(self._path("plan.toml"), os.fspath(local / "plan.toml"))
+        names = self._row_names()
+        if names:
+            fs.get([self._path("runs", n) for n in names],
+                   [os.fspath(local / "runs" / n) for n in names])
+
+    def upload_table(self, local: Path) -> None:
+        for name in TABLE_FILES:
+            self._put(local / name, name)
+
+
+def open_target(out: str | os.PathLike, *, stage: Optional[bool] = None,
+                storage_options: Optional[dict] = None):
+    """The target for `out`: a path or file:// URL is a LocalDir (the CLI writes it directly)
+    unless `stage` is true; any other URL is staged (there is no CLI that writes to s3)."""
+    out = os.fspath(out)
+    protocol = out.split("://", 1)[0] if "://" in out else None
+    if protocol in (None, "file"):
+        path = out[len("file://"):] if protocol else out
+        if stage:
+            return Remote("file://" + os.path.abspath(path), storage_options)
+        return LocalDir(path)
+    if stage is False:
+        raise SweepError(f"{out}: the CLI writes only to a local path; a {protocol}:// target "
+                         "is always staged")
+    return Remote(out, storage_options)
