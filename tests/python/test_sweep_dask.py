@@ -1,0 +1,225 @@
+"""python/bearing-sweep-dask: a `bearing sweep` plan on a real dask.distributed cluster (two worker
+processes) gives the very bytes of a local `bearing sweep` of the same plan, also when a worker is
+killed mid-shard, when the dataset is staged through an fsspec URL, and when it is resumed.
+
+$BEARING_EXE, when set, is the CLI under test (no build); else the session's fresh build."""
+
+import os
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+distributed = pytest.importorskip("distributed")
+from bearing_sweep_dask import SweepError, run_plan  # noqa: E402
+from bearing_sweep_dask.shards import default_shard_size, spec, split  # noqa: E402
+
+PLAN = """\
+duration = 0.05
+sample_rate = 51200
+outputs = ["sensor.ay"]
+dtype = "float32"
+seed = 7
+repeats = 2
+[set]
+"load.y" = 100
+[vary]
+case = ["healthy", "OR1", "IR1", "BALL"]
+"shaft.speed" = ["20Hz", "30Hz"]
+"sensor.noise_rms" = { uniform = [0.0, 2.0] }
+"""
+N_RUNS = 16
+
+# Long runs in small shards, so that a kill lands while a worker's engine is running: 24 runs of
+# 2 s of signal, 3 runs a shard (8 shards on 2 workers).
+SLOW_PLAN = PLAN.replace("duration = 0.05", "duration = 2.0").replace("repeats = 2", "repeats = 3")
+SLOW_RUNS = 24
+
+
+@pytest.fixture(scope="session")
+def bearing_exe(request):
+    env = os.environ.get("BEARING_EXE")
+    return env if env else str(request.getfixturevalue("built")["bearing"])
+
+
+@pytest.fixture(scope="module")
+def client():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as cluster, \
+            distributed.Client(cluster) as c:
+        yield c
+
+
+def write_plan(folder, text=PLAN):
+    folder.mkdir(parents=True, exist_ok=True)
+    p = folder / "plan.toml"
+    p.write_text(text)
+    return p
+
+
+def local_sweep(bearing_exe, plan, out, *args):
+    r = subprocess.run([bearing_exe, "sweep", str(plan), "--out", str(out), "--quiet", *args],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory, bearing_exe):
+    """The plan swept by the CLI alone, on this machine."""
+    d = tmp_path_factory.mktemp("reference")
+    return local_sweep(bearing_exe, write_plan(d), d / "dataset")
+
+
+def tree(root):
+    """Every dataset file under root (hidden temporaries left out): {relative path: bytes}."""
+    root = Path(root)
+    out = {}
+    for p in sorted(root.rglob("*")):
+        rel = p.relative_to(root)
+        if p.is_file() and not any(part.startswith(".") for part in rel.parts):
+            out[rel.as_posix()] = p.read_bytes()
+    return out
+
+
+def assert_same_dataset(got, want, n_runs):
+    g, w = tree(got), tree(want)
+    assert sorted(g) == sorted(w), sorted(set(g) ^ set(w))
+    different = [k for k in w if g[k] != w[k]]
+    assert not different, different
+    assert len([k for k in w if k.startswith("signals/")]) == n_runs
+    assert {"plan.toml", "runs.csv", "dataset.json", "README.md"} <= set(w)
+
+
+def test_spec_writes_ids_as_single_ids_and_half_open_ranges():
+    assert spec([0, 1, 2, 5, 7, 8]) == "0..3,5,7..9"
+    assert spec([4]) == "4"
+    assert spec([9, 3, 4]) == "3..5,9"
+
+
+def test_default_shards_are_about_four_per_thread_and_never_empty():
+    assert default_shard_size(24, 2) == 3
+    assert len(split(list(range(24)), default_shard_size(24, 2))) == 8
+    assert default_shard_size(3, 8) == 1
+    assert split(list(range(7)), 3) == [[0, 1, 2], [3, 4, 5], [6]]
+
+
+def test_cluster_dataset_is_byte_identical_to_a_local_sweep(tmp_path, bearing_exe, client,
+                                                            reference):
+    out = tmp_path / "dataset"
+    s = run_plan(write_plan(tmp_path), out, client=client, bearing=bearing_exe, progress=False)
+    assert (s.runs, s.executed, s.skipped, s.failed, s.table) == (N_RUNS, N_RUNS, 0, (), True)
+    assert s.shards == 8  # about 4 per worker thread: 16 runs / (4 x 2 threads) = 2 runs a shard
+    assert_same_dataset(out, reference, N_RUNS)
+
+
+def test_staged_fsspec_url_gives_the_same_bytes(tmp_path, bearing_exe, client, reference):
+    out = tmp_path / "staged"
+    s = run_plan(write_plan(tmp_path), "file://" + str(out), stage=True, client=client,
+                 bearing=bearing_exe, progress=False)
+    assert (s.executed, s.failed, s.table) == (N_RUNS, (), True)
+    assert_same_dataset(out, reference, N_RUNS)
+
+
+def test_rerun_on_a_complete_dataset_runs_nothing_and_changes_nothing(tmp_path, bearing_exe,
+                                                                      client):
+    plan, out = write_plan(tmp_path), tmp_path / "dataset"
+    run_plan(plan, out, client=client, bearing=bearing_exe, progress=False)
+    before = tree(out)
+    mtimes = {p.name: p.stat().st_mtime_ns for p in (out / "signals").iterdir()}
+    s = run_plan(plan, out, client=client, bearing=bearing_exe, progress=False)
+    assert (s.executed, s.skipped, s.shards, s.failed, s.table) == (0, N_RUNS, 0, (), False)
+    assert tree(out) == before
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "signals").iterdir()} == mtimes
+
+
+def test_rerun_after_a_partial_local_sweep_runs_only_the_missing_runs(tmp_path, bearing_exe,
+                                                                      client, reference):
+    plan, out = write_plan(tmp_path), tmp_path / "dataset"
+    local_sweep(bearing_exe, plan, out, "--runs", "0..5,9", "--no-table")
+    s = run_plan(plan, out, client=client, bearing=bearing_exe, progress=False)
+    assert (s.executed, s.skipped, s.failed, s.table) == (N_RUNS - 6, 6, (), True)
+    assert_same_dataset(out, reference, N_RUNS)
+
+
+def test_bad_plan_raises_the_cli_line_before_any_cluster_is_contacted(tmp_path, bearing_exe):
+    plan = write_plan(tmp_path, PLAN.replace('dtype = "float32"', 'dtype = "float16"'))
+    out = tmp_path / "dataset"
+    r = subprocess.run([bearing_exe, "sweep", str(plan), "--out", str(out), "--dry-run",
+                        "--json"], capture_output=True, text=True)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    t0 = time.monotonic()
+    with pytest.raises(SweepError) as e:
+        # nothing listens on port 9: a connection attempt would fail differently, and slowly
+        run_plan(plan, out, scheduler="tcp://127.0.0.1:9", bearing=bearing_exe, progress=False)
+    assert str(e.value) == r.stderr.strip()
+    assert e.value.returncode == 2
+    assert time.monotonic() - t0 < 5
+    assert not out.exists()
+
+
+def test_staged_target_holding_another_plan_is_refused(tmp_path, bearing_exe, client):
+    out = tmp_path / "staged"
+    out.mkdir()
+    (out / "plan.toml").write_text(PLAN.replace("seed = 7", "seed = 8"))
+    with pytest.raises(SweepError, match="holds a different plan"):
+        run_plan(write_plan(tmp_path), "file://" + str(out), stage=True, client=client,
+                 bearing=bearing_exe, progress=False)
+    assert sorted(p.name for p in out.iterdir()) == ["plan.toml"]
+
+
+def _engines_of_this_worker():
+    """Runs on a worker (client.run): its pid and the pids of the `bearing` processes it runs."""
+    import psutil
+
+    me = psutil.Process()
+    return me.pid, [c.pid for c in me.children(recursive=True) if c.name() == "bearing"]
+
+
+def _gone(pid):
+    import psutil
+
+    try:
+        return psutil.Process(pid).status() == psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return True
+
+
+def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_path, bearing_exe):
+    ref_dir = tmp_path / "ref"
+    reference = local_sweep(bearing_exe, write_plan(ref_dir, SLOW_PLAN), ref_dir / "dataset")
+    plan, out = write_plan(tmp_path, SLOW_PLAN), tmp_path / "dataset"
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as cluster, \
+            distributed.Client(cluster) as client:
+        result = {}
+        sweep = threading.Thread(target=lambda: result.update(summary=run_plan(
+            plan, out, client=client, shard_size=3, bearing=bearing_exe, progress=False)))
+        sweep.start()
+        victim = None
+        deadline = time.monotonic() + 60
+        while victim is None and sweep.is_alive() and time.monotonic() < deadline:
+            rows = len(list((out / "runs").glob("run-*.json"))) if (out / "runs").exists() else 0
+            if 3 <= rows < SLOW_RUNS - 6:
+                for pid, engines in client.run(_engines_of_this_worker).values():
+                    if engines:
+                        os.kill(pid, signal.SIGKILL)
+                        victim = (pid, engines, rows)
+                        break
+            time.sleep(0.02)
+        sweep.join(90)
+        assert not sweep.is_alive()
+    assert victim is not None, "the sweep ended before a worker could be killed mid-shard"
+    pid, engines, rows = victim
+    assert rows < SLOW_RUNS
+    # the killed worker's engines died with it (PR_SET_PDEATHSIG), not left running as orphans
+    deadline = time.monotonic() + 5
+    while not all(_gone(e) for e in engines) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert all(_gone(e) for e in engines), engines
+    s = result["summary"]
+    assert (s.runs, s.failed, s.table) == (SLOW_RUNS, (), True), s
+    assert_same_dataset(out, reference, SLOW_RUNS)
