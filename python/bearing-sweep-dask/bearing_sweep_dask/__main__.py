@@ -1,7 +1,8 @@
 """python -m bearing_sweep_dask PLAN --out URL [--scheduler ADDR | --local-workers N] ...
 
 Prints the summary line on stdout; errors and incomplete runs are one line on stderr with exit
-code 2, as the `bearing` CLI does."""
+code 2, as the `bearing` CLI does. Runs the engine recorded as failed are part of a complete
+dataset (as with `bearing sweep`, exit code 0): the summary counts them."""
 
 from __future__ import annotations
 
@@ -58,9 +59,9 @@ def main(argv=None) -> int:
         print(f"bearing-sweep-dask: {e}", file=sys.stderr)
         return 2
     print(s)
-    if s.failed:
+    if s.incomplete:
         first = s.errors[0] if s.errors else "no shard reported an error"
-        print(f"bearing-sweep-dask: {len(s.failed)} runs incomplete ({first}); run the same "
+        print(f"bearing-sweep-dask: {len(s.incomplete)} runs incomplete ({first}); run the same "
               "command again to resume", file=sys.stderr)
         return 2
     return 0

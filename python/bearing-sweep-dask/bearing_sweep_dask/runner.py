@@ -26,10 +26,15 @@ from .tasks import Shard, run_shard
 
 @dataclass(frozen=True)
 class Summary:
+    """What run_plan did. A run is complete when its row exists; a complete run can still be
+    `failed` (the engine's model stopped with an error: its row says so and it has no signal),
+    which re-running does not change. `incomplete` runs have no row: re-running retries them."""
+
     runs: int  # runs in the plan
     executed: int  # runs made complete by this call
     skipped: int  # runs already complete before it
-    failed: Tuple[int, ...]  # runs still incomplete at the end
+    failed: Tuple[int, ...]  # complete runs whose row says failed, in the whole dataset
+    incomplete: Tuple[int, ...]  # runs without a row at the end (their shard failed for good)
     shards: int  # tasks submitted
     table: bool  # runs.csv, dataset.json and README.md written by this call
     wall: float  # seconds
@@ -37,9 +42,12 @@ class Summary:
 
     def __str__(self) -> str:
         s = (f"{self.runs} runs: {self.executed} executed, {self.skipped} already complete, "
-             f"{len(self.failed)} failed, in {self.shards} shards, {self.wall:.1f} s")
+             f"{len(self.failed)} failed, {len(self.incomplete)} incomplete, in {self.shards} "
+             f"shards, {self.wall:.1f} s")
         if self.failed:
-            s += f"; incomplete: {spec(self.failed)}"
+            s += f"; failed: {spec(self.failed)}"
+        if self.incomplete:
+            s += f"; incomplete: {spec(self.incomplete)}"
         return s + ("; table written" if self.table else "")
 
 
@@ -87,7 +95,7 @@ def run_plan(plan, out, *, client=None, scheduler: Optional[str] = None,
     the workers (default: $BEARING_EXE, then PATH, resolved on each machine). progress: a line on
     stderr as shards finish (default: when stderr is a terminal). retries: dask retries of a
     task that raised. Raises SweepError with the CLI's one line for a bad plan, before any
-    cluster is contacted; runs that could not be completed are in Summary.failed."""
+    cluster is contacted; runs that could not be completed are in Summary.incomplete."""
     t0 = time.monotonic()
     plan = Path(plan)
     try:
@@ -99,7 +107,7 @@ def run_plan(plan, out, *, client=None, scheduler: Optional[str] = None,
     engine = Engine(resolve(bearing))
     target = open_target(out, stage=stage, storage_options=storage_options)
     with tempfile.TemporaryDirectory(prefix="bearing-sweep-dask-") as tmp:
-        # staged: the CLI checks the plan against an empty local DIR; claim() checks the target
+        # the dry run checks every run of the plan and writes nothing; claim() checks the target
         n = engine.count_runs(plan, Path(tmp) / "dataset" if target.staged else Path(target.path))
     version = engine.version()
     target.claim(plan_bytes)
@@ -117,13 +125,14 @@ def run_plan(plan, out, *, client=None, scheduler: Optional[str] = None,
             errors = _execute(c, shards, retries, n, skipped,
                               sys.stderr.isatty() if progress is None else progress)
     after = target.complete()
-    failed = tuple(i for i in range(n) if i not in after)
+    incomplete = tuple(i for i in range(n) if i not in after)
     table = False
-    if not failed and not target.has_table():
+    if not incomplete and not target.has_table():
         _write_table(engine, plan, target)
         table = True
     return Summary(runs=n, executed=len(after - before), skipped=skipped,
-                   failed=failed, shards=n_shards, table=table, wall=time.monotonic() - t0,
+                   failed=tuple(sorted(target.failed())), incomplete=incomplete,
+                   shards=n_shards, table=table, wall=time.monotonic() - t0,
                    errors=tuple(errors))
 
 

@@ -4,10 +4,16 @@ The layout is the CLI's (plan.toml, signals/run-NNNNNN.npy, runs/run-NNNNNN.json
 files); a run is complete when its row exists. A LocalDir is written by the CLI itself. A Remote
 target is written only through `upload_*` here, each file put under a hidden name and then moved
 into place, signal before row, so a reader (or a resumed sweep) never sees a row whose signal is
-missing or a half-uploaded row. Hidden names (".…") are never part of the dataset."""
+missing or a half-uploaded row. Hidden names (".…") are never part of the dataset.
+
+A run the engine could not finish (its model stopped with an error) is complete too: its row
+says `status = "failed: why"` and it has no signal."""
 
 from __future__ import annotations
 
+import csv
+import io
+import json
 import os
 import re
 import uuid
@@ -35,8 +41,23 @@ def _complete(names: Iterable[str]) -> Set[int]:
 
 
 def _refuse_other_plan(where: str) -> SweepError:
-    return SweepError(f"{where} holds a different plan: its plan.toml is not a byte copy of this "
-                      "plan (use another --out, or the plan that made it)")
+    """The CLI's own words for it (its Dataset::open), with the target's name."""
+    return SweepError(f"{where}: the folder holds another plan (its plan.toml differs from this "
+                      "one); give a new --out, or delete the folder to start over")
+
+
+def _hidden(name: str) -> str:
+    """A hidden temporary sibling name, in the CLI's pattern `.NAME.partial-…`."""
+    return f".{name}.partial-{uuid.uuid4().hex}"
+
+
+def _failed_in_table(text: str) -> Set[int]:
+    return {int(r["run_id"]) for r in csv.DictReader(io.StringIO(text))
+            if r["status"] != "ok"}
+
+
+def _failed_in_row(text: str) -> bool:
+    return json.loads(text).get("status") != "ok"
 
 
 class LocalDir:
@@ -63,22 +84,30 @@ class LocalDir:
         return all(os.path.isfile(os.path.join(self.path, f)) for f in TABLE_FILES)
 
     def claim(self, plan: bytes) -> None:
-        """Puts the plan's byte copy in place before any task starts (refuses another plan).
-
-        The CLI would write it too, but then every first shard would race to create it."""
-        p = os.path.join(self.path, "plan.toml")
+        """Refuses a DIR holding another plan, before any task starts (`--dry-run` does not
+        look at DIR), so a wrong --out fails once instead of in every task. The CLI itself
+        writes plan.toml on its first run into DIR."""
         try:
-            with open(p, "rb") as f:
+            with open(os.path.join(self.path, "plan.toml"), "rb") as f:
                 if f.read() != plan:
                     raise _refuse_other_plan(self.path)
-                return
         except FileNotFoundError:
             pass
-        os.makedirs(self.path, exist_ok=True)
-        tmp = os.path.join(self.path, f".plan.toml.{uuid.uuid4().hex}")
-        with open(tmp, "wb") as f:
-            f.write(plan)
-        os.replace(tmp, p)
+
+    def failed(self) -> Set[int]:
+        """Runs whose row says the engine failed: from runs.csv when written, else the rows."""
+        try:
+            with open(os.path.join(self.path, "runs.csv"), encoding="utf-8", newline="") as f:
+                return _failed_in_table(f.read())
+        except FileNotFoundError:
+            pass
+        out = set()
+        for i in self.complete():
+            p = os.path.join(self.path, "runs", f"{run_name(i)}.json")
+            with open(p, encoding="utf-8") as f:
+                if _failed_in_row(f.read()):
+                    out.add(i)
+        return out
 
 
 class Remote:
@@ -147,7 +176,7 @@ class Remote:
                 raise _refuse_other_plan(self.url)
             return
         fs.makedirs(self._open()[1], exist_ok=True)
-        tmp = self._path(f".plan.toml.{uuid.uuid4().hex}")
+        tmp = self._path(_hidden("plan.toml"))
         fs.pipe_file(tmp, plan)
         fs.mv(tmp, p)
 
@@ -157,12 +186,13 @@ class Remote:
         store, where a killed upload leaves only the hidden object behind)."""
         fs, _ = self._open()
         final = self._path(*parts)
-        tmp = self._path(*parts[:-1], f".{parts[-1]}.{uuid.uuid4().hex}")
+        tmp = self._path(*parts[:-1], _hidden(parts[-1]))
         fs.put_file(os.fspath(local), tmp)
         fs.mv(tmp, final)
 
     def upload_runs(self, local: Path, ids: Iterable[int]) -> list:
-        """Uploads the runs among `ids` that are complete in the local DIR: signal, then row."""
+        """Uploads the runs among `ids` that are complete in the local DIR: signal, then row
+        (a failed run has only its row)."""
         fs, _ = self._open()
         fs.makedirs(self._path("signals"), exist_ok=True)
         fs.makedirs(self._path("runs"), exist_ok=True)
@@ -171,7 +201,9 @@ class Remote:
             row = local / "runs" / f"{run_name(i)}.json"
             if not row.is_file():
                 continue
-            self._put(local / "signals" / f"{run_name(i)}.npy", "signals", f"{run_name(i)}.npy")
+            signal = local / "signals" / f"{run_name(i)}.npy"
+            if signal.is_file():
+                self._put(signal, "signals", signal.name)
             self._put(row, "runs", row.name)
             done.append(i)
         return done
@@ -185,6 +217,20 @@ class Remote:
         if names:
             fs.get([self._path("runs", n) for n in names],
                    [os.fspath(local / "runs" / n) for n in names])
+
+    def failed(self) -> Set[int]:
+        """Runs whose row says the engine failed: from runs.csv when written, else the rows."""
+        fs, _ = self._open()
+        try:
+            return _failed_in_table(fs.cat_file(self._path("runs.csv")).decode("utf-8"))
+        except FileNotFoundError:
+            pass
+        names = self._row_names()
+        if not names:
+            return set()
+        texts = fs.cat([self._path("runs", n) for n in names])
+        return {int(_ROW.match(p.rsplit("/", 1)[-1]).group(1)) for p, t in texts.items()
+                if _failed_in_row(t.decode("utf-8"))}
 
     def upload_table(self, local: Path) -> None:
         for name in TABLE_FILES:
