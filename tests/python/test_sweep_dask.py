@@ -4,11 +4,13 @@ killed mid-shard, when the dataset is staged through an fsspec URL, and when it 
 
 $BEARING_EXE, when set, is the CLI under test (no build); else the session's fresh build."""
 
+import csv
 import os
 import signal
 import subprocess
-import threading
+import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -33,9 +35,10 @@ case = ["healthy", "OR1", "IR1", "BALL"]
 """
 N_RUNS = 16
 
-# Long runs in small shards, so that a kill lands while a worker's engine is running: 24 runs of
-# 2 s of signal, 3 runs a shard (8 shards on 2 workers).
-SLOW_PLAN = PLAN.replace("duration = 0.05", "duration = 2.0").replace("repeats = 2", "repeats = 3")
+# Runs of 4 s of signal (about 0.1 s of CPU each) in shards of 4: a shard lasts long enough that
+# a worker killed just after its engine started is killed mid-shard, and that an engine left
+# running as an orphan would still be seen running well after the kill.
+SLOW_PLAN = PLAN.replace("duration = 0.05", "duration = 4.0").replace("repeats = 2", "repeats = 3")
 SLOW_RUNS = 24
 
 
@@ -111,7 +114,7 @@ def test_cluster_dataset_is_byte_identical_to_a_local_sweep(tmp_path, bearing_ex
                                                             reference):
     out = tmp_path / "dataset"
     s = run_plan(write_plan(tmp_path), out, client=client, bearing=bearing_exe, progress=False)
-    assert (s.runs, s.executed, s.skipped, s.failed, s.table) == (N_RUNS, N_RUNS, 0, (), True)
+    assert (s.runs, s.executed, s.skipped, s.incomplete, s.failed, s.table) == (N_RUNS, N_RUNS, 0, (), (), True)
     assert s.shards == 8  # about 4 per worker thread: 16 runs / (4 x 2 threads) = 2 runs a shard
     assert_same_dataset(out, reference, N_RUNS)
 
@@ -120,8 +123,26 @@ def test_staged_fsspec_url_gives_the_same_bytes(tmp_path, bearing_exe, client, r
     out = tmp_path / "staged"
     s = run_plan(write_plan(tmp_path), "file://" + str(out), stage=True, client=client,
                  bearing=bearing_exe, progress=False)
-    assert (s.executed, s.failed, s.table) == (N_RUNS, (), True)
+    assert (s.executed, s.incomplete, s.table) == (N_RUNS, (), True)
     assert_same_dataset(out, reference, N_RUNS)
+
+
+def test_runs_the_engine_failed_are_reported_and_staged_as_rows_without_signal(
+        tmp_path, bearing_exe, client):
+    # an unbalance of 0.1 kg·m at 50 Hz drives the contact past the Hertz limit: that run is
+    # complete but failed (a row, no signal), as the CLI records it
+    text = PLAN.replace('"shaft.speed" = ["20Hz", "30Hz"]',
+                        '"shaft.speed" = ["50Hz"]\n"unbalance.mass_eccentricity" = [0.0, 0.1]')
+    ref_dir = tmp_path / "ref"
+    reference = local_sweep(bearing_exe, write_plan(ref_dir, text), ref_dir / "dataset")
+    out = tmp_path / "staged"
+    s = run_plan(write_plan(tmp_path, text), "file://" + str(out), stage=True, client=client,
+                 bearing=bearing_exe, progress=False)
+    with open(reference / "runs.csv", newline="") as f:
+        want = tuple(int(r["run_id"]) for r in csv.DictReader(f) if r["status"] != "ok")
+    assert len(want) == N_RUNS // 2  # every run with the unbalance
+    assert s.incomplete == () and s.failed == want, s
+    assert_same_dataset(out, reference, N_RUNS // 2)
 
 
 def test_rerun_on_a_complete_dataset_runs_nothing_and_changes_nothing(tmp_path, bearing_exe,
@@ -131,7 +152,7 @@ def test_rerun_on_a_complete_dataset_runs_nothing_and_changes_nothing(tmp_path, 
     before = tree(out)
     mtimes = {p.name: p.stat().st_mtime_ns for p in (out / "signals").iterdir()}
     s = run_plan(plan, out, client=client, bearing=bearing_exe, progress=False)
-    assert (s.executed, s.skipped, s.shards, s.failed, s.table) == (0, N_RUNS, 0, (), False)
+    assert (s.executed, s.skipped, s.shards, s.incomplete, s.table) == (0, N_RUNS, 0, (), False)
     assert tree(out) == before
     assert {p.name: p.stat().st_mtime_ns for p in (out / "signals").iterdir()} == mtimes
 
@@ -141,7 +162,7 @@ def test_rerun_after_a_partial_local_sweep_runs_only_the_missing_runs(tmp_path, 
     plan, out = write_plan(tmp_path), tmp_path / "dataset"
     local_sweep(bearing_exe, plan, out, "--runs", "0..5,9", "--no-table")
     s = run_plan(plan, out, client=client, bearing=bearing_exe, progress=False)
-    assert (s.executed, s.skipped, s.failed, s.table) == (N_RUNS - 6, 6, (), True)
+    assert (s.executed, s.skipped, s.incomplete, s.table) == (N_RUNS - 6, 6, (), True)
     assert_same_dataset(out, reference, N_RUNS)
 
 
@@ -161,31 +182,64 @@ def test_bad_plan_raises_the_cli_line_before_any_cluster_is_contacted(tmp_path, 
     assert not out.exists()
 
 
+def test_command_line_on_a_scheduler_address_writes_the_same_dataset(tmp_path, bearing_exe,
+                                                                    client, reference):
+    out = tmp_path / "dataset"
+    r = subprocess.run([sys.executable, "-m", "bearing_sweep_dask", str(write_plan(tmp_path)),
+                        "--out", str(out), "--scheduler", client.scheduler.address,
+                        "--bearing", bearing_exe, "--shard-size", "5", "--quiet"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"{N_RUNS} runs: {N_RUNS} executed, 0 already complete, 0 failed, "
+                               "0 incomplete, in 4 shards"), r.stdout
+    assert_same_dataset(out, reference, N_RUNS)
+
+
+def test_command_line_bad_plan_is_one_line_and_exit_2(tmp_path, bearing_exe):
+    plan = write_plan(tmp_path, PLAN.replace("repeats = 2", "repeats = 0"))
+    r = subprocess.run([sys.executable, "-m", "bearing_sweep_dask", str(plan), "--out",
+                        str(tmp_path / "dataset"), "--scheduler", "tcp://127.0.0.1:9",
+                        "--bearing", bearing_exe], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("bearing-sweep-dask: ") and "repeats" in lines[0]
+    assert not (tmp_path / "dataset").exists()
+
+
 def test_staged_target_holding_another_plan_is_refused(tmp_path, bearing_exe, client):
     out = tmp_path / "staged"
     out.mkdir()
     (out / "plan.toml").write_text(PLAN.replace("seed = 7", "seed = 8"))
-    with pytest.raises(SweepError, match="holds a different plan"):
+    with pytest.raises(SweepError, match="holds another plan"):
         run_plan(write_plan(tmp_path), "file://" + str(out), stage=True, client=client,
                  bearing=bearing_exe, progress=False)
     assert sorted(p.name for p in out.iterdir()) == ["plan.toml"]
 
 
 def _engines_of_this_worker():
-    """Runs on a worker (client.run): its pid and the pids of the `bearing` processes it runs."""
+    """Runs on a worker (client.run): its pid and the pids of the `bearing sweep` it runs."""
     import psutil
 
     me = psutil.Process()
-    return me.pid, [c.pid for c in me.children(recursive=True) if c.name() == "bearing"]
+    return me.pid, [c.pid for c in me.children(recursive=True)
+                    if c.name() == "bearing" and "sweep" in c.cmdline()]
 
 
-def _gone(pid):
+def _all_gone_within(pids, seconds):
     import psutil
 
-    try:
-        return psutil.Process(pid).status() == psutil.STATUS_ZOMBIE
-    except psutil.NoSuchProcess:
-        return True
+    def gone(pid):
+        try:
+            return psutil.Process(pid).status() == psutil.STATUS_ZOMBIE
+        except psutil.NoSuchProcess:
+            return True
+
+    deadline = time.monotonic() + seconds
+    while not all(gone(p) for p in pids):
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.01)
+    return True
 
 
 def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_path, bearing_exe):
@@ -194,32 +248,28 @@ def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_pa
     plan, out = write_plan(tmp_path, SLOW_PLAN), tmp_path / "dataset"
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=":0") as cluster, \
-            distributed.Client(cluster) as client:
-        result = {}
-        sweep = threading.Thread(target=lambda: result.update(summary=run_plan(
-            plan, out, client=client, shard_size=3, bearing=bearing_exe, progress=False)))
-        sweep.start()
-        victim = None
+            distributed.Client(cluster) as client, ThreadPoolExecutor(1) as pool:
+        sweep = pool.submit(run_plan, plan, out, client=client, shard_size=4,
+                            bearing=bearing_exe, progress=False)
+        victim = None  # (the engines the killed worker was running, were they gone at once)
+        seen = None
         deadline = time.monotonic() + 60
-        while victim is None and sweep.is_alive() and time.monotonic() < deadline:
+        while victim is None and not sweep.done() and time.monotonic() < deadline:
             rows = len(list((out / "runs").glob("run-*.json"))) if (out / "runs").exists() else 0
-            if 3 <= rows < SLOW_RUNS - 6:
-                for pid, engines in client.run(_engines_of_this_worker).values():
-                    if engines:
-                        os.kill(pid, signal.SIGKILL)
-                        victim = (pid, engines, rows)
-                        break
-            time.sleep(0.02)
-        sweep.join(90)
-        assert not sweep.is_alive()
+            engines = client.run(_engines_of_this_worker).values()
+            # kill a worker whose engine has just started, once a first shard is done
+            for pid, pids in engines:
+                fresh = [e for e in pids if seen is not None and e not in seen]
+                if fresh and 4 <= rows < SLOW_RUNS - 8:
+                    os.kill(pid, signal.SIGKILL)
+                    victim = (fresh, _all_gone_within(fresh, 0.1))
+                    break
+            seen = {e for _, pids in engines for e in pids} | (seen or set())
+            time.sleep(0.01)
+        s = sweep.result(timeout=90)
     assert victim is not None, "the sweep ended before a worker could be killed mid-shard"
-    pid, engines, rows = victim
-    assert rows < SLOW_RUNS
-    # the killed worker's engines died with it (PR_SET_PDEATHSIG), not left running as orphans
-    deadline = time.monotonic() + 5
-    while not all(_gone(e) for e in engines) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert all(_gone(e) for e in engines), engines
-    s = result["summary"]
-    assert (s.runs, s.failed, s.table) == (SLOW_RUNS, (), True), s
+    # the killed worker's engine died with it (PR_SET_PDEATHSIG) instead of finishing its shard
+    # as an orphan beside the shard's retry
+    assert victim[1], victim[0]
+    assert (s.runs, s.incomplete, s.table) == (SLOW_RUNS, (), True), s
     assert_same_dataset(out, reference, SLOW_RUNS)
