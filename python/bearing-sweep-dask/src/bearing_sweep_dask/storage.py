@@ -190,13 +190,12 @@ class Remote:
         fs.put_file(os.fspath(local), tmp)
         fs.mv(tmp, final)
 
-    def upload_runs(self, local: Path, ids: Iterable[int]) -> list:
+    def upload_runs(self, local: Path, ids: Iterable[int]) -> None:
         """Uploads the runs among `ids` that are complete in the local DIR: signal, then row
         (a failed run has only its row)."""
         fs, _ = self._open()
         fs.makedirs(self._path("signals"), exist_ok=True)
         fs.makedirs(self._path("runs"), exist_ok=True)
-        done = []
         for i in ids:
             row = local / "runs" / f"{run_name(i)}.json"
             if not row.is_file():
@@ -205,8 +204,6 @@ class Remote:
             if signal.is_file():
                 self._put(signal, "signals", signal.name)
             self._put(row, "runs", row.name)
-            done.append(i)
-        return done
 
     def fetch_rows(self, local: Path) -> None:
         """plan.toml and every row into the local DIR, for `--table-only` there."""
