@@ -18,6 +18,8 @@ import pytest
 distributed = pytest.importorskip("distributed")
 from bearing_sweep_dask import SweepError, run_plan  # noqa: E402
 from bearing_sweep_dask.shards import default_shard_size, spec, split  # noqa: E402
+from bearing_sweep_dask.storage import LocalDir  # noqa: E402
+from bearing_sweep_dask.tasks import Shard, run_shard  # noqa: E402
 
 PLAN = """\
 duration = 0.05
@@ -214,6 +216,15 @@ def test_staged_target_holding_another_plan_is_refused(tmp_path, bearing_exe, cl
         run_plan(write_plan(tmp_path), "file://" + str(out), stage=True, client=client,
                  bearing=bearing_exe, progress=False)
     assert sorted(p.name for p in out.iterdir()) == ["plan.toml"]
+
+
+def test_shard_refuses_a_worker_whose_engine_is_another_version(tmp_path, bearing_exe):
+    # run in this process (no cluster): a worker's `bearing --version` must be the client's
+    shard = Shard((0, 1), write_plan(tmp_path).read_bytes(), LocalDir(tmp_path / "dataset"),
+                  bearing_exe, "bearing 0.0.0-other")
+    with pytest.raises(SweepError, match="every run of a dataset must come from one engine"):
+        run_shard(shard)
+    assert not (tmp_path / "dataset").exists()
 
 
 def _engines_of_this_worker():
