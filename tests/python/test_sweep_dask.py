@@ -1,6 +1,7 @@
 """python/bearing-sweep-dask: a `bearing sweep` plan on a real dask.distributed cluster (two worker
 processes) gives the very bytes of a local `bearing sweep` of the same plan, also when a worker is
-killed mid-shard, when the dataset is staged through an fsspec URL, and when it is resumed.
+killed mid-shard, when the dataset is staged through an fsspec URL, and when it is resumed; a bad
+plan is the CLI's one line before any cluster is contacted.
 
 $BEARING_EXE, when set, is the CLI under test (no build); else the session's fresh build."""
 
@@ -13,13 +14,15 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import distributed
 import pytest
 
-distributed = pytest.importorskip("distributed")
-from bearing_sweep_dask import SweepError, run_plan  # noqa: E402
-from bearing_sweep_dask.shards import default_shard_size, spec, split  # noqa: E402
-from bearing_sweep_dask.storage import LocalDir  # noqa: E402
-from bearing_sweep_dask.tasks import Shard, run_shard  # noqa: E402
+# installed (editable) by scripts/setup-venv.sh from tests/python/requirements.txt: a missing
+# install fails here rather than skipping
+from bearing_sweep_dask import SweepError, run_plan
+from bearing_sweep_dask.shards import default_shard_size, spec, split
+from bearing_sweep_dask.storage import LocalDir
+from bearing_sweep_dask.tasks import Shard, run_shard
 
 PLAN = """\
 duration = 0.05
@@ -271,7 +274,7 @@ def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_pa
             # kill a worker whose engine has just started, once a first shard is done
             for pid, pids in engines:
                 fresh = [e for e in pids if seen is not None and e not in seen]
-                if fresh and 4 <= rows < SLOW_RUNS - 8:
+                if fresh and 4 <= rows < SLOW_RUNS - 4:
                     os.kill(pid, signal.SIGKILL)
                     victim = (fresh, _all_gone_within(fresh, 0.1))
                     break
