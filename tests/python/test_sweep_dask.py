@@ -230,13 +230,20 @@ def test_shard_refuses_a_worker_whose_engine_is_another_version(tmp_path, bearin
     assert not (tmp_path / "dataset").exists()
 
 
-def _engines_of_this_worker():
-    """Runs on a worker (client.run): its pid and the pids of the `bearing sweep` it runs."""
+def _engines_of_this_worker(exe):
+    """Runs on a worker (client.run): its pid and the pids of the `exe sweep` it runs."""
     import psutil
 
     me = psutil.Process()
-    return me.pid, [c.pid for c in me.children(recursive=True)
-                    if c.name() == "bearing" and "sweep" in c.cmdline()]
+    out = []
+    for c in me.children(recursive=True):
+        try:
+            cmd = c.cmdline()
+        except psutil.Error:  # ended meanwhile
+            continue
+        if cmd[:2] == [exe, "sweep"]:
+            out.append(c.pid)
+    return me.pid, out
 
 
 def _all_gone_within(pids, seconds):
@@ -270,7 +277,7 @@ def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_pa
         deadline = time.monotonic() + 60
         while victim is None and not sweep.done() and time.monotonic() < deadline:
             rows = len(list((out / "runs").glob("run-*.json"))) if (out / "runs").exists() else 0
-            engines = client.run(_engines_of_this_worker).values()
+            engines = client.run(_engines_of_this_worker, bearing_exe).values()
             # kill a worker whose engine has just started, once a first shard is done
             for pid, pids in engines:
                 fresh = [e for e in pids if seen is not None and e not in seen]
