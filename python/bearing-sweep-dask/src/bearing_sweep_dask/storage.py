@@ -138,7 +138,12 @@ class Remote:
         if self._fs is None:
             import fsspec
 
-            self._fs, root = fsspec.core.url_to_fs(self.url, **self.storage_options)
+            try:
+                self._fs, root = fsspec.core.url_to_fs(self.url, **self.storage_options)
+            except ImportError as e:  # the back end (s3fs, gcsfs, ...) is a separate package
+                raise SweepError(f"{self.url}: {e} (on the client and every worker)") from None
+            except ValueError as e:  # an unknown protocol
+                raise SweepError(f"{self.url}: {e}") from None
             self._root = root.rstrip("/")
         return self._fs, self._root
 
