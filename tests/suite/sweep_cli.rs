@@ -365,3 +365,21 @@ fn a_folder_of_another_plan_is_refused_and_an_incomplete_table_names_the_missing
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("holds another plan"));
 }
+
+#[test]
+fn the_example_plan_is_the_chapter_s_eight_cases_over_speeds_loads_and_noise() {
+    let plan = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/sweep/chapter-cases.toml"
+    );
+    let r = bearing(&["sweep", plan, "--out", "unused", "--dry-run", "--json"]);
+    ok(&r);
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    // 8 cases × 3 speeds × 2 loads × 4 noise levels × 2 repeats
+    assert_eq!(v["runs"], 384);
+    assert_eq!(
+        v["classes"],
+        serde_json::json!({"healthy": 48, "outer_race": 144, "inner_race": 144, "ball": 48})
+    );
+    assert!(!Path::new("unused").exists(), "a dry run writes nothing");
+}
