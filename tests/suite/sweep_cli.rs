@@ -383,3 +383,21 @@ fn the_example_plan_is_the_chapter_s_eight_cases_over_speeds_loads_and_noise() {
     );
     assert!(!Path::new("unused").exists(), "a dry run writes nothing");
 }
+
+#[test]
+fn the_plan_reference_in_docs_sweep_md_is_a_valid_plan() {
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/sweep.md")).unwrap();
+    let block = doc
+        .split("```toml\n")
+        .nth(1)
+        .and_then(|b| b.split("```").next())
+        .expect("a toml block");
+    let dir = tempfile::tempdir().unwrap();
+    let plan = write_plan(dir.path(), block);
+    let r = bearing(&["sweep", s(&plan), "--out", "unused", "--dry-run", "--json"]);
+    ok(&r);
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    // 4 cases × 3 speeds × 3 loads × 4 widths grid points, 1 draw, 2 repeats
+    assert_eq!(v["runs"], 4 * 3 * 3 * 4 * 2);
+}
