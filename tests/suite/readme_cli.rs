@@ -56,6 +56,8 @@ fn run_readme_block(heading: &str, out: &Path) {
     let o = Command::new("sh")
         .args(["-e", "-x", "-c", &script])
         .current_dir(repo())
+        // scripts/diagnose_dataset.py's CLI
+        .env("BEARING_EXE", env!("CARGO_BIN_EXE_bearing"))
         .output()
         .unwrap();
     assert!(
@@ -83,6 +85,18 @@ fn the_readme_simulate_and_analyse_commands_run_as_written() {
     ] {
         assert!(d.path().join(f).exists(), "{f}");
     }
+}
+
+#[test]
+fn the_readme_dataset_commands_make_the_example_dataset_and_its_confusion_matrix() {
+    let d = tempfile::tempdir().unwrap();
+    run_readme_block("Make datasets", d.path());
+    let table = std::fs::read_to_string(d.path().join("chapter-cases/runs.csv")).unwrap();
+    assert_eq!(table.lines().count(), 1 + 384);
+    assert!(
+        table.lines().skip(1).all(|l| l.contains(",ok,")),
+        "every run completes"
+    );
 }
 
 #[test]
