@@ -92,6 +92,34 @@ pub fn run(args: Args) -> CliResult {
             classes_text.join(", ")
         ));
     }
+    // the runs to do, the workers and the space they need, checked before the folder is made
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    if jobs == 0 {
+        return Err(CliError("--jobs 0: give at least 1".into()));
+    }
+    let ids: Vec<u64> = match (&args.runs, args.table_only) {
+        (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError)?,
+        _ => (0..total).collect(),
+    };
+    let probe = Dataset {
+        dir: args.out.clone(),
+    };
+    let pending = ids.iter().filter(|&&id| !probe.is_complete(id)).count() as u64;
+    // a 50 GB dataset should not find out at run 9000 that the disk holds 40
+    let needed = pending.saturating_mul(sweep::dataset::bytes_per_run(&plan));
+    if !args.table_only
+        && let Some(free) = sweep::dataset::free_bytes(existing_ancestor(&args.out))
+        && needed > free
+    {
+        return Err(CliError(format!(
+            "{}: {pending} runs need {:.2} GB and the disk has {:.2} GB free; free some space or give another --out",
+            args.out.display(),
+            needed as f64 / 1e9,
+            free as f64 / 1e9
+        )));
+    }
     let data = Dataset::open(&args.out, &plan).map_err(CliError)?;
     if args.table_only {
         data.write_table(&plan).map_err(CliError)?;
@@ -103,17 +131,6 @@ pub fn run(args: Args) -> CliResult {
         }
         return Ok(());
     }
-    let ids: Vec<u64> = match &args.runs {
-        Some(spec) => sweep::parse_run_ids(spec, total).map_err(CliError)?,
-        None => (0..total).collect(),
-    };
-    let jobs = args
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    if jobs == 0 {
-        return Err(CliError("--jobs 0: give at least 1".into()));
-    }
-    let pending = ids.iter().filter(|&&id| !data.is_complete(id)).count() as u64;
     let bar = progress_bar(pending, args.quiet);
     let started = Instant::now();
     let last_shown = Mutex::new(0.0_f64);
@@ -158,6 +175,18 @@ pub fn run(args: Args) -> CliResult {
         );
     }
     Ok(())
+}
+
+/// The path itself or its nearest ancestor that exists (where the folder will be made).
+fn existing_ancestor(path: &std::path::Path) -> &std::path::Path {
+    let mut p = path;
+    while !p.exists() {
+        match p.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => p = parent,
+            _ => return std::path::Path::new("."),
+        }
+    }
+    p
 }
 
 fn progress_bar(total: u64, hidden: bool) -> indicatif::ProgressBar {

@@ -237,6 +237,30 @@ impl Dataset {
     }
 }
 
+/// Bytes free for an unprivileged user on the file system of `dir`, where the platform says.
+#[cfg(unix)]
+pub fn free_bytes(dir: &Path) -> Option<u64> {
+    use std::os::unix::ffi::OsStrExt;
+    let c = std::ffi::CString::new(dir.as_os_str().as_bytes()).ok()?;
+    // SAFETY: statvfs fills the zeroed struct we own from a NUL-terminated path.
+    let mut st: libc::statvfs = unsafe { std::mem::zeroed() };
+    // SAFETY: as above; `c` lives for the call.
+    if unsafe { libc::statvfs(c.as_ptr(), &mut st) } != 0 {
+        return None;
+    }
+    Some((st.f_bavail as u64).saturating_mul(st.f_frsize as u64))
+}
+
+#[cfg(not(unix))]
+pub fn free_bytes(_: &Path) -> Option<u64> {
+    None
+}
+
+/// Bytes a run's files take: the signal's data and header, and its row (about 1 KB).
+pub fn bytes_per_run(plan: &Plan) -> u64 {
+    plan.samples() * plan.outputs.len() as u64 * plan.dtype.bytes() + 128 + 1024
+}
+
 /// The table's columns for this plan: the leading ones, `case` when the plan names cases, the
 /// other varied parameters in plan order, the trailing ones.
 pub fn columns(plan: &Plan) -> Vec<String> {
