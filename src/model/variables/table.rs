@@ -1,236 +1,15 @@
-//! THE variable table: every variable's name, value reference, type, causality, variability, unit,
-//! description and accessor, written once. The FMI model description, the get/set dispatch, the
-//! CLI's `--set`, the documentation page and the tests are all derived from it.
+//! The rows of the variable table: every variable's name, value reference, causality,
+//! variability, unit, description, valid range and where its value lives in [`Values`].
 
-use super::params::{Inputs, OutputGroups, Outputs, Params};
-pub use super::range::{Bound, Range};
-use super::simulation::Simulation;
+use super::Range;
+use super::enums::{FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE};
+use super::types::{Access, Causality, Feedthrough, ModelKind, Models, Variability, Variable};
+use crate::model::params::OutputGroups;
 use std::f64::consts::FRAC_PI_2;
 
 /// The smallest `solver.max_step` accepted (s): below a nanosecond (a 1 GHz rate, far beyond
 /// any mode the model has) a step cap only makes a run take forever.
 pub const MIN_MAX_STEP_S: f64 = 1e-9;
-
-/// Which of the two models a variable belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-pub enum ModelKind {
-    RollingBearing,
-    BearingElement,
-}
-
-impl ModelKind {
-    pub const ALL: [ModelKind; 2] = [ModelKind::RollingBearing, ModelKind::BearingElement];
-
-    pub fn identifier(self) -> &'static str {
-        match self {
-            ModelKind::RollingBearing => "RollingBearing",
-            ModelKind::BearingElement => "BearingElement",
-        }
-    }
-
-    pub fn description(self) -> &'static str {
-        match self {
-            ModelKind::RollingBearing => {
-                "Non-linear 6-DOF rolling-element bearing rig: shaft and inner race, housing and outer race, 15 kHz resonator; Hertzian ball contacts, slip, localized spalls. Load and speed in, vibration out."
-            }
-            ModelKind::BearingElement => {
-                "The same bearing as a force element for a host rotor model: journal motion in, bearing force out; housing and resonator simulated inside."
-            }
-        }
-    }
-
-    /// The GUID fmi2Instantiate checks (fixed: it identifies the model's interface, not a build).
-    pub fn guid(self) -> &'static str {
-        match self {
-            ModelKind::RollingBearing => "{8c4e0f4a-3b9e-4c61-9d52-6a1f2b7e0c01}",
-            ModelKind::BearingElement => "{8c4e0f4a-3b9e-4c61-9d52-6a1f2b7e0c02}",
-        }
-    }
-
-    pub fn from_guid(guid: &str) -> Option<ModelKind> {
-        ModelKind::ALL.into_iter().find(|k| k.guid() == guid)
-    }
-
-    /// The model a host's GUID (FMI 2) or instantiation token (FMI 3, the same string) names,
-    /// or the message that lists what this library serves; `what` names the argument.
-    pub fn from_token(token: &str, what: &str) -> Result<ModelKind, String> {
-        ModelKind::from_guid(token).ok_or_else(|| {
-            let known: Vec<String> = ModelKind::ALL
-                .iter()
-                .map(|k| format!("{} {}", k.identifier(), k.guid()))
-                .collect();
-            format!(
-                "unknown {what} {token} (this library serves {})",
-                known.join(", ")
-            )
-        })
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// An FMI enumeration type: its name and (value, item name, description) triples.
-#[derive(Debug)]
-pub struct EnumType {
-    pub name: &'static str,
-    pub items: &'static [(i32, &'static str, &'static str)],
-}
-
-pub static OUTER_RACEWAY: EnumType = EnumType {
-    name: "OuterRaceway",
-    items: &[
-        (1, "spherical", "self-aligning spherical outer raceway"),
-        (2, "groove", "deep-groove outer raceway"),
-    ],
-};
-pub static FAULT_LOCATION: EnumType = EnumType {
-    name: "FaultLocation",
-    items: &[
-        (0, "none", "healthy bearing"),
-        (1, "outer_race", "spall on the outer race"),
-        (2, "inner_race", "spall on the inner race"),
-        (3, "ball", "spall on one ball"),
-    ],
-};
-pub static SPALL_PROFILE: EnumType = EnumType {
-    name: "SpallProfile",
-    items: &[
-        (
-            1,
-            "rectangular",
-            "full effective depth across the spall, sharp edges (the chapter)",
-        ),
-        (2, "ball_path", "depth follows the ball over the edges"),
-    ],
-};
-pub static ENUM_TYPES: [&EnumType; 3] = [&OUTER_RACEWAY, &FAULT_LOCATION, &SPALL_PROFILE];
-
-/// All values a model instance holds by name: parameters, inputs, and the outputs last computed.
-#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Values {
-    pub params: Params,
-    pub inputs: Inputs,
-    pub outputs: Outputs,
-}
-
-/// How a variable's value is read and (for parameters and inputs) written.
-#[derive(Clone, Copy)]
-pub enum Access {
-    Real {
-        get: fn(&Values) -> f64,
-        set: Option<fn(&mut Values, f64)>,
-    },
-    Integer {
-        get: fn(&Values) -> i32,
-        set: Option<fn(&mut Values, i32)>,
-    },
-}
-
-/// Which inputs an output depends on directly (at the same instant).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Feedthrough {
-    None,
-    /// Characteristic frequencies follow the shaft speed at once.
-    ShaftSpeed,
-    /// In BearingElement the contact force follows the journal position at once.
-    JournalPosition,
-}
-
-/// Models a variable belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Models {
-    Both,
-    Only(ModelKind),
-}
-
-impl Models {
-    pub fn contains(self, kind: ModelKind) -> bool {
-        match self {
-            Models::Both => true,
-            Models::Only(k) => k == kind,
-        }
-    }
-}
-
-#[derive(Clone, Copy)]
-pub struct Variable {
-    pub name: &'static str,
-    pub value_reference: u32,
-    pub causality: Causality,
-    pub variability: Variability,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub enum_type: Option<&'static EnumType>,
-    pub description: &'static str,
-    /// The valid range: checked by the configuration, quoted by error messages and the
-    /// documentation, and `min`/`max` in modelDescription.xml (parameters and inputs).
-    pub range: Range,
-    pub models: Models,
-    pub feedthrough: Feedthrough,
-    /// The output groups a read of this variable needs computed (none for parameters and
-    /// inputs).
-    pub needs: OutputGroups,
-    pub access: Access,
-}
-
-impl Variable {
-    /// The valid range in words: enumeration items by value and name, "any" for an integer
-    /// without bounds, else the range ("" for outputs, which take no value).
-    pub fn valid_text(&self) -> String {
-        if !settable(self) {
-            return String::new();
-        }
-        if let Some(e) = self.enum_type {
-            return e
-                .items
-                .iter()
-                .map(|(v, name, _)| format!("{v} {name}"))
-                .collect::<Vec<_>>()
-                .join(", ");
-        }
-        if self.is_integer_typed() && self.range == Range::FINITE {
-            return "any".to_string();
-        }
-        self.range.to_string()
-    }
-
-    pub fn is_real(&self) -> bool {
-        matches!(self.access, Access::Real { .. })
-    }
-
-    pub fn is_integer_typed(&self) -> bool {
-        matches!(self.access, Access::Integer { .. })
-    }
-
-    /// The start value as text (from the defaults; outputs and calculated parameters have none).
-    pub fn start_value(&self) -> Option<String> {
-        if matches!(
-            self.causality,
-            Causality::Output | Causality::CalculatedParameter
-        ) {
-            return None;
-        }
-        let v = Values::default();
-        Some(match self.access {
-            Access::Real { get, .. } => format!("{:?}", get(&v)),
-            Access::Integer { get, .. } => get(&v).to_string(),
-        })
-    }
-}
 
 macro_rules! real_param {
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, $range:expr, $models:expr, $($field:tt)+) => {
@@ -300,11 +79,11 @@ macro_rules! real_output {
     };
 }
 
-const RIG: Models = Models::Only(ModelKind::RollingBearing);
-const ELEMENT: Models = Models::Only(ModelKind::BearingElement);
-const BOTH: Models = Models::Both;
-const M: Option<&str> = Some("m");
-const RAD: Option<&str> = Some("rad");
+pub(super) const RIG: Models = Models::Only(ModelKind::RollingBearing);
+pub(super) const ELEMENT: Models = Models::Only(ModelKind::BearingElement);
+pub(super) const BOTH: Models = Models::Both;
+pub(super) const M: Option<&str> = Some("m");
+pub(super) const RAD: Option<&str> = Some("rad");
 const PA: Option<&str> = Some("Pa");
 const KG: Option<&str> = Some("kg");
 const N_PER_M: Option<&str> = Some("N/m");
@@ -903,251 +682,11 @@ pub static VARIABLES: &[Variable] = &[
     ),
 ];
 
-/// A per-ball output: one value per ball, ball 1 first. FMI 3 exposes each as a 1-D array
-/// variable whose dimension is [`BALL_COUNT`]; the CLI's `simulate --per-ball` writes it as the
-/// columns `ball1.<column>` ... `ballN.<column>`. FMI 2 has no arrays and does not list them.
-#[derive(Clone, Copy)]
-pub struct BallArray {
-    pub name: &'static str,
-    /// The CLI's column suffix: `ball<j>.<column>`.
-    pub column: &'static str,
-    pub value_reference: u32,
-    pub unit: Option<&'static str>,
-    pub description: &'static str,
-    pub models: Models,
-    pub feedthrough: Feedthrough,
-    /// The values at the communication time, from the simulation state and the inputs.
-    pub values: fn(&Simulation, &Inputs) -> Vec<f64>,
-}
-
-/// The parameter that counts the balls: the dimension of every [`BallArray`] (an FMI 3
-/// structural parameter).
-pub const BALL_COUNT: &str = "bearing.n_balls";
-
-/// The per-ball outputs (value references in the outputs' range, after the scalar ones).
-pub static BALL_ARRAYS: &[BallArray] = &[
-    BallArray {
-        name: "ball.load",
-        column: "load",
-        value_reference: 219,
-        unit: Some("N"),
-        description: "contact load Q_j of each ball",
-        models: BOTH,
-        feedthrough: JOURNAL,
-        values: |sim, inputs| sim.ball_loads(inputs),
-    },
-    BallArray {
-        name: "ball.deflection",
-        column: "deflection",
-        value_reference: 220,
-        unit: M,
-        description: "contact deflection delta_j of each ball (negative: the gap of an unloaded ball)",
-        models: BOTH,
-        feedthrough: JOURNAL,
-        values: |sim, inputs| sim.ball_deflections(inputs),
-    },
-    BallArray {
-        name: "ball.angle",
-        column: "angle",
-        value_reference: 221,
-        unit: RAD,
-        description: "angular position of each ball (cage angle plus its place in the cage), wrapped to [0, 2 pi)",
-        models: BOTH,
-        feedthrough: NO_FEED,
-        values: |sim, _| sim.ball_angles(),
-    },
-];
-
-/// The per-ball outputs of one model, in table order.
-pub fn ball_arrays(kind: ModelKind) -> impl Iterator<Item = &'static BallArray> {
-    BALL_ARRAYS.iter().filter(move |a| a.models.contains(kind))
-}
-
-/// The input names an array output depends on directly in the given model.
-pub fn array_dependencies(kind: ModelKind, array: &BallArray) -> &'static [&'static str] {
-    feedthrough_inputs(kind, array.feedthrough)
-}
-
-/// The variables of one model, in table order.
-pub fn model_variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
-    VARIABLES.iter().filter(move |v| v.models.contains(kind))
-}
-
-pub fn by_name(kind: ModelKind, name: &str) -> Option<&'static Variable> {
-    model_variables(kind).find(|v| v.name == name)
-}
-
-/// Value references are below this (checked by a test): the index is a fixed array.
-const VR_SLOTS: usize = 512;
-
-/// Lookup by value reference: a direct index (hosts call this for every value of every
-/// fmi2Get/Set, so it must not scan the table). The index lives inline in the static, not on
-/// the heap: a host that dlcloses the library must not find memory that only a vanished static
-/// pointed to.
-pub fn by_value_reference(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
-    static INDEX: std::sync::LazyLock<[[Option<u16>; VR_SLOTS]; 2]> =
-        std::sync::LazyLock::new(|| {
-            ModelKind::ALL.map(|k| {
-                let mut index = [None; VR_SLOTS];
-                for (i, v) in VARIABLES.iter().enumerate() {
-                    if v.models.contains(k)
-                        && let Some(slot) = index.get_mut(v.value_reference as usize)
-                    {
-                        *slot = Some(i as u16);
-                    }
-                }
-                index
-            })
-        });
-    let slot = INDEX[kind as usize].get(vr as usize).copied().flatten()?;
-    Some(&VARIABLES[slot as usize])
-}
-
-/// The input names an output depends on directly in the given model.
-pub fn direct_dependencies(kind: ModelKind, var: &Variable) -> &'static [&'static str] {
-    feedthrough_inputs(kind, var.feedthrough)
-}
-
-fn feedthrough_inputs(kind: ModelKind, feedthrough: Feedthrough) -> &'static [&'static str] {
-    match (feedthrough, kind) {
-        (Feedthrough::ShaftSpeed, _) => &["shaft.speed"],
-        (Feedthrough::JournalPosition, ModelKind::BearingElement) => &["journal.x", "journal.y"],
-        _ => &[],
-    }
-}
-
-/// Sets a parameter or input by name from text: a number, or an enumeration item's name
-/// (e.g. `fault.location=outer_race`). The error names the variable and what it accepts.
-pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> Result<(), String> {
-    let var = by_name(kind, name).ok_or_else(|| {
-        let known: Vec<&str> = model_variables(kind)
-            .filter(|v| settable(v))
-            .map(|v| v.name)
-            .collect();
-        format!(
-            "unknown variable '{name}' for {} (settable: {})",
-            kind.identifier(),
-            known.join(", ")
-        )
-    })?;
-    if !settable(var) {
-        return Err(format!(
-            "'{name}' is an output of {} and cannot be set",
-            kind.identifier()
-        ));
-    }
-    let text = text.trim();
-    match var.access {
-        Access::Real { set: Some(set), .. } => {
-            let x: f64 = text.parse().map_err(|_| {
-                format!(
-                    "{name} = '{text}' is not a number (valid range {})",
-                    var.valid_text()
-                )
-            })?;
-            set(values, x);
-        }
-        Access::Integer { set: Some(set), .. } => {
-            let by_item = var.enum_type.and_then(|e| {
-                e.items
-                    .iter()
-                    .find(|(_, item, _)| *item == text)
-                    .map(|(v, _, _)| *v)
-            });
-            let x = match by_item {
-                Some(v) => v,
-                None => text.parse::<i32>().map_err(|_| {
-                    let items = var.enum_type.map(|e| {
-                        e.items
-                            .iter()
-                            .map(|(v, n, _)| format!("{v}={n}"))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    });
-                    format!(
-                        "{name} = '{text}' is not an integer ({})",
-                        items.unwrap_or_else(|| var.valid_text())
-                    )
-                })?,
-            };
-            set(values, x);
-        }
-        _ => unreachable!("settable variables have setters"),
-    }
-    Ok(())
-}
-
-/// Parameters and inputs can be set; outputs and calculated parameters cannot.
-pub fn settable(v: &Variable) -> bool {
-    matches!(v.causality, Causality::Parameter | Causality::Input)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashSet;
-
-    #[test]
-    fn value_references_and_names_are_unique_in_each_model() {
-        for kind in ModelKind::ALL {
-            let mut vrs = HashSet::new();
-            let mut names = HashSet::new();
-            for v in model_variables(kind) {
-                assert!(
-                    vrs.insert(v.value_reference),
-                    "duplicate vr {} in {kind:?}",
-                    v.value_reference
-                );
-                assert!(
-                    names.insert(v.name),
-                    "duplicate name {} in {kind:?}",
-                    v.name
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn ball_arrays_share_no_name_or_value_reference_with_the_scalars() {
-        for kind in ModelKind::ALL {
-            for a in ball_arrays(kind) {
-                assert!(
-                    by_value_reference(kind, a.value_reference).is_none(),
-                    "{}",
-                    a.name
-                );
-                assert!(by_name(kind, a.name).is_none(), "{}", a.name);
-            }
-        }
-        assert!(
-            by_name(ModelKind::RollingBearing, BALL_COUNT).is_some_and(Variable::is_integer_typed)
-        );
-    }
-
-    #[test]
-    fn every_value_reference_fits_the_index() {
-        assert!(
-            VARIABLES
-                .iter()
-                .all(|v| (v.value_reference as usize) < VR_SLOTS)
-        );
-    }
-
-    #[test]
-    fn value_reference_index_agrees_with_the_table() {
-        for kind in ModelKind::ALL {
-            for vr in 0..VR_SLOTS as u32 + 10 {
-                let scan = model_variables(kind)
-                    .find(|v| v.value_reference == vr)
-                    .map(|v| v.name);
-                assert_eq!(
-                    by_value_reference(kind, vr).map(|v| v.name),
-                    scan,
-                    "{kind:?} vr {vr}"
-                );
-            }
-        }
-    }
+    use crate::model::params::{Outputs, Params};
+    use crate::model::variables::{Values, model_variables};
 
     #[test]
     fn setters_write_what_getters_read() {
@@ -1175,7 +714,6 @@ mod tests {
             }
         }
     }
-
     #[test]
     fn only_outputs_and_calculated_parameters_need_output_groups() {
         for v in VARIABLES {
@@ -1186,7 +724,6 @@ mod tests {
             assert_eq!(!v.needs.is_empty(), computed, "{}", v.name);
         }
     }
-
     #[test]
     fn each_output_is_computed_by_the_group_it_needs() {
         use crate::model::{Inputs, Simulation, cases};
