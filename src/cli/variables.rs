@@ -1,5 +1,5 @@
 //! `bearing variables`: every model variable and output, from the variable table
-//! (`src/model/variables.rs`, the source that also generates the model descriptions).
+//! (`src/model/variables/table.rs`, the source that also generates the model descriptions).
 
 use crate::cli::{CliError, CliResult, print};
 use crate::model::variables::{Causality, Models, VARIABLES, Variable};

@@ -3,12 +3,13 @@
 
 use super::error::{ModelError, OutOfRange};
 use super::params::{Inputs, Params};
+use super::range::Relation;
 use super::validity::Limits;
 use super::variables::{self, Access, Causality, ModelKind, Values, Variable};
 use crate::bearing::contact::ContactLaw;
 use crate::bearing::dynamics::{BodyProps, Structure};
-use crate::bearing::fault::{FaultLocation, Spall, SpallProfile, SpallSpec};
-use crate::bearing::geometry::{BearingGeometry, OuterRaceway};
+use crate::bearing::fault::{FaultLocation, Spall, SpallSpec};
+use crate::bearing::geometry::BearingGeometry;
 use crate::bearing::hertz::{EllipticMethod, Material, Raceways, bearing_hertz_constants};
 use std::f64::consts::FRAC_PI_2;
 
@@ -110,6 +111,49 @@ pub fn check_table_ranges(kind: ModelKind, p: &Params) -> Result<(), ModelError>
     Ok(())
 }
 
+/// Every condition a parameter's table row states on other parameters ([`Relation`]), checked
+/// from the row: the error names the variable, its value, the condition with the value of its
+/// other side, and why the condition is there. The conditions on one other parameter come
+/// first, then those on several (a ball larger than the pitch circle is reported as that, not
+/// as balls that do not fit on it).
+pub fn check_relations(kind: ModelKind, p: &Params) -> Result<(), ModelError> {
+    let values = Values {
+        params: p.clone(),
+        ..Values::default()
+    };
+    let value = |name: &str| {
+        variables::by_name(kind, name).map_or(f64::NAN, |v| match v.access {
+            Access::Real { get, .. } => get(&values),
+            Access::Integer { get, .. } => f64::from(get(&values)),
+        })
+    };
+    let mut related: Vec<(&Variable, &Relation)> = variables::model_variables(kind)
+        .filter(|v| v.causality == Causality::Parameter)
+        .filter_map(|v| v.range.relation().map(|r| (v, r)))
+        .collect();
+    related.sort_by_key(|(_, r)| r.others().len());
+    for (var, relation) in related {
+        let (x, text) = match var.access {
+            Access::Real { get, .. } => (get(&values), get(&values).text()),
+            Access::Integer { get, .. } => (f64::from(get(&values)), get(&values).text()),
+        };
+        if let Err(valid) = relation.check(var.name, x, value) {
+            let mut e = OutOfRange::new(var.name, text, valid);
+            e.reason = relation.because.map(str::to_string);
+            return Err(e.into());
+        }
+    }
+    Ok(())
+}
+
+/// The physics value of an enumeration parameter: there is one, since [`check_table_ranges`]
+/// lets only the items through.
+fn enum_value<T>(means: Option<T>) -> Result<T, ModelError> {
+    means.ok_or_else(|| {
+        ModelError::Setup("an enumeration value outside its items passed validation".to_string())
+    })
+}
+
 /// The relative tolerance the integrator works to: the tighter of `solver.rel_tol` and the
 /// host's fmi2SetupExperiment tolerance. A host's default (OMSimulator always passes 1e-4)
 /// may tighten the physics but never loosen it; a user who wants a looser tolerance sets
@@ -136,45 +180,8 @@ impl Config {
             contact_angle_rad: p.contact_angle_rad,
         };
         check_table_ranges(kind, p)?;
-        check(
-            p.pitch_diameter_m > p.ball_diameter_m,
-            "bearing.pitch_diameter",
-            p.pitch_diameter_m,
-            &format!("> bearing.ball_diameter ({})", p.ball_diameter_m),
-        )?;
-        geometry.validate().map_err(ModelError::Setup)?;
-        // A clearance as large as the ball lets it fall out between the races.
-        check(
-            p.radial_clearance_m < p.ball_diameter_m,
-            "bearing.radial_clearance",
-            p.radial_clearance_m,
-            &format!("[0, bearing.ball_diameter = {})", p.ball_diameter_m),
-        )?;
-        let outer = if p.outer_raceway == 1 {
-            OuterRaceway::Spherical
-        } else {
-            OuterRaceway::Groove
-        };
-        check(
-            p.contact_exponent == 1.5 || p.contact_stiffness > 0.0,
-            "contact.exponent",
-            p.contact_exponent,
-            "1.5 unless contact.stiffness > 0 is given (K from geometry is defined for n = 1.5 only)",
-        )?;
-        // The spall's size and the ball that carries it are checked whatever the fault: a
-        // value out of range is an error, not something that waits for the fault to be chosen.
-        check(
-            p.fault_width_m < p.ball_diameter_m,
-            "fault.width",
-            p.fault_width_m,
-            &format!("(0, bearing.ball_diameter = {})", p.ball_diameter_m),
-        )?;
-        check(
-            p.fault_ball <= p.n_balls,
-            "fault.ball",
-            p.fault_ball,
-            &format!("1..{}", p.n_balls),
-        )?;
+        check_relations(kind, p)?;
+        let outer = enum_value(variables::outer_raceway(p.outer_raceway))?;
         let stiffness = if p.contact_stiffness > 0.0 {
             p.contact_stiffness
         } else {
@@ -202,20 +209,12 @@ impl Config {
         let outer_body = body(&p.outer);
         let resonator = body(&p.resonator);
         // The enumerations are within their items (check_table_ranges).
-        let location = match p.fault_location {
-            1 => FaultLocation::OuterRace,
-            2 => FaultLocation::InnerRace,
-            3 => FaultLocation::Ball((p.fault_ball - 1) as usize),
-            _ => FaultLocation::None,
-        };
+        let location = enum_value(variables::fault_location(p.fault_location))?;
+        let location = location((p.fault_ball - 1).max(0) as usize);
+        let profile = enum_value(variables::spall_profile(p.fault_profile))?;
         let spall = (location != FaultLocation::None)
             .then_some(())
             .and_then(|()| {
-                let profile = if p.fault_profile == 2 {
-                    SpallProfile::BallPath
-                } else {
-                    SpallProfile::Rectangular
-                };
                 let spec = SpallSpec {
                     location,
                     width_m: p.fault_width_m,
@@ -225,14 +224,6 @@ impl Config {
                 };
                 Spall::new(&geometry, &spec)
             });
-        // A jitter of a ball spacing would let neighbouring balls pass each other.
-        let ball_spacing = std::f64::consts::TAU / geometry.n_balls as f64;
-        check(
-            p.slip_amplitude_rad < ball_spacing,
-            "slip.amplitude",
-            p.slip_amplitude_rad,
-            &format!("[0, 2*pi/bearing.n_balls = {ball_spacing})"),
-        )?;
         if let Some(tol) = tolerance {
             check(
                 tol > 0.0 && tol < 1.0,
@@ -383,6 +374,122 @@ mod tests {
                         }
                     } else {
                         assert!(at_limit.is_err(), "{} = {limit} accepted", var.name);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Each condition of a row on other parameters rejects a value that breaks it, naming the
+    /// variable, the condition with the value of its other side, and why.
+    #[test]
+    fn each_relation_of_the_table_is_enforced_from_its_row() {
+        type Case = (&'static str, fn(&mut Params), &'static str);
+        let cases: [Case; 8] = [
+            (
+                "bearing.n_balls",
+                |p| p.n_balls = 16,
+                "bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter = 0.10819645098963247",
+            ),
+            (
+                "bearing.pitch_diameter",
+                |p| p.pitch_diameter_m = 7.12e-3,
+                "> bearing.ball_diameter = 0.00712",
+            ),
+            // a ball wider than the pitch circle is named as that, before the balls' fit
+            (
+                "bearing.pitch_diameter",
+                |p| p.ball_diameter_m = 0.04,
+                "> bearing.ball_diameter = 0.04",
+            ),
+            (
+                "bearing.radial_clearance",
+                |p| p.radial_clearance_m = 7.12e-3,
+                "< bearing.ball_diameter = 0.00712",
+            ),
+            (
+                "contact.exponent",
+                |p| p.contact_exponent = 1.2,
+                "!= 1.5 requires contact.stiffness > 0",
+            ),
+            (
+                "fault.width",
+                |p| p.fault_width_m = 8e-3,
+                "< bearing.ball_diameter = 0.00712",
+            ),
+            (
+                "fault.ball",
+                |p| p.fault_ball = 13,
+                "<= bearing.n_balls = 12",
+            ),
+            (
+                "slip.amplitude",
+                |p| p.slip_amplitude_rad = 1.0,
+                "< 2*pi/bearing.n_balls = 0.5235987755982988",
+            ),
+        ];
+        for kind in ModelKind::ALL {
+            for (name, set, valid) in cases {
+                let Err(ModelError::OutOfRange(e)) = config_with(kind, set) else {
+                    panic!("{name}: not rejected as out of range")
+                };
+                assert_eq!((e.variable.as_str(), e.valid.as_str()), (name, valid));
+                let row = variables::by_name(kind, name).unwrap();
+                let because = row.range.relation().unwrap().because;
+                assert_eq!(e.reason.as_deref(), because, "{name}");
+            }
+        }
+        let ok = |set: fn(&mut Params)| config_with(ModelKind::RollingBearing, set).is_ok();
+        assert!(ok(|p| p.n_balls = 15) && ok(|p| p.fault_ball = 12));
+        assert!(ok(|p| {
+            p.contact_exponent = 1.2;
+            p.contact_stiffness = 1e9;
+        }));
+    }
+
+    #[test]
+    fn every_relation_names_variables_of_its_model() {
+        for kind in ModelKind::ALL {
+            for v in variables::model_variables(kind) {
+                for other in v.range.relation().map(|r| r.others()).unwrap_or_default() {
+                    assert!(
+                        variables::by_name(kind, other).is_some(),
+                        "{}: {other}",
+                        v.name
+                    );
+                }
+            }
+        }
+    }
+
+    /// The bearing layer checks a geometry on its own (the CLI's bearing files, the analysis):
+    /// it accepts exactly the geometries the table accepts.
+    #[test]
+    fn the_geometrys_own_check_agrees_with_the_table() {
+        for n_balls in [2, 3, 12, 15, 16, 40] {
+            for ball_diameter_m in [-1e-3, 0.0, 7.12e-3, 8e-3, 0.034, 0.04] {
+                for pitch_diameter_m in [7.12e-3, 0.03, 34.44e-3, 0.039] {
+                    for contact_angle_rad in [-0.1, 0.0, 0.3, FRAC_PI_2] {
+                        let g = BearingGeometry {
+                            n_balls: n_balls as usize,
+                            pitch_diameter_m,
+                            ball_diameter_m,
+                            contact_angle_rad,
+                        };
+                        let mut p = Params {
+                            n_balls,
+                            ball_diameter_m,
+                            pitch_diameter_m,
+                            contact_angle_rad,
+                            ..Params::default()
+                        };
+                        // the other parameters that depend on the ball diameter stay valid
+                        p.fault_width_m = p.fault_width_m.min(ball_diameter_m / 2.0);
+                        p.fault_width_m = p.fault_width_m.max(1e-6);
+                        p.slip_amplitude_rad = 0.0;
+                        let table = check_table_ranges(ModelKind::RollingBearing, &p)
+                            .and_then(|()| check_relations(ModelKind::RollingBearing, &p));
+                        assert_eq!(g.validate().is_ok(), table.is_ok(), "{g:?}: {table:?}");
                     }
                 }
             }

@@ -4,9 +4,9 @@
 //!
 //! A range that depends on other parameters (clearance below the ball diameter, the ball count
 //! that fits the pitch circle) is the widest bound that is always true plus the dependent
-//! condition in words (`also`); the configuration checks that condition with its own message.
-
-use std::fmt;
+//! condition as data ([`Relation`]): the configuration checks it, and the table's text, the
+//! documentation and the error message all write it from that one place. A limit that is no
+//! single variable's (the Hertz and speed limits of `validity`) is named in words ([`Also::Limit`]).
 
 /// One end of a range.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,8 +31,252 @@ impl Bound {
 pub struct Range {
     pub lo: Bound,
     pub hi: Bound,
-    /// A further condition on other parameters, in words ("" if none).
-    pub also: &'static str,
+    /// A further condition on other variables.
+    pub also: Also,
+}
+
+/// What a range asks beyond its bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Also {
+    Nothing,
+    /// A condition on other parameters, checked by the configuration from this data.
+    Relation(Relation),
+    /// A limit that is not one variable's (the Hertz deflection, the speed factor), in words;
+    /// checked where the limit is computed.
+    Limit(&'static str),
+}
+
+/// How two sides compare.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cmp {
+    Less,
+    AtMost,
+    Greater,
+}
+
+impl Cmp {
+    pub fn holds(self, left: f64, right: f64) -> bool {
+        match self {
+            Cmp::Less => left < right,
+            Cmp::AtMost => left <= right,
+            Cmp::Greater => left > right,
+        }
+    }
+
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Cmp::Less => "<",
+            Cmp::AtMost => "<=",
+            Cmp::Greater => ">",
+        }
+    }
+}
+
+/// A constant factor of a relation, with the way the text writes it ("" for 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Factor {
+    pub value: f64,
+    pub text: &'static str,
+}
+
+impl Factor {
+    pub const ONE: Factor = Factor {
+        value: 1.0,
+        text: "",
+    };
+    pub const PI: Factor = Factor {
+        value: std::f64::consts::PI,
+        text: "pi",
+    };
+    pub const TWO_PI: Factor = Factor {
+        value: std::f64::consts::TAU,
+        text: "2*pi",
+    };
+}
+
+/// The shape of a condition on other parameters; `x` is the row's variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
+    /// `x [* times] cmp factor * other`, or `x [* times] cmp factor / other` when `per`.
+    Compare {
+        times: Option<&'static str>,
+        cmp: Cmp,
+        factor: Factor,
+        other: &'static str,
+        per: bool,
+    },
+    /// `x` may differ from `value` only when `other > above`.
+    Unless {
+        value: f64,
+        other: &'static str,
+        above: f64,
+    },
+}
+
+/// A condition on other parameters, and why it is there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Relation {
+    pub rule: Rule,
+    /// Why, for the error message.
+    pub because: Option<&'static str>,
+}
+
+impl Relation {
+    const fn compare(cmp: Cmp, factor: Factor, other: &'static str, per: bool) -> Relation {
+        Relation {
+            rule: Rule::Compare {
+                times: None,
+                cmp,
+                factor,
+                other,
+                per,
+            },
+            because: None,
+        }
+    }
+
+    /// x < other.
+    pub const fn less_than(other: &'static str) -> Relation {
+        Relation::compare(Cmp::Less, Factor::ONE, other, false)
+    }
+
+    /// x <= other.
+    pub const fn at_most(other: &'static str) -> Relation {
+        Relation::compare(Cmp::AtMost, Factor::ONE, other, false)
+    }
+
+    /// x > other.
+    pub const fn greater_than(other: &'static str) -> Relation {
+        Relation::compare(Cmp::Greater, Factor::ONE, other, false)
+    }
+
+    /// x < factor / other.
+    pub const fn less_than_per(factor: Factor, other: &'static str) -> Relation {
+        Relation::compare(Cmp::Less, factor, other, true)
+    }
+
+    /// x * times < factor * other.
+    pub const fn product_less_than(
+        times: &'static str,
+        factor: Factor,
+        other: &'static str,
+    ) -> Relation {
+        Relation {
+            rule: Rule::Compare {
+                times: Some(times),
+                cmp: Cmp::Less,
+                factor,
+                other,
+                per: false,
+            },
+            because: None,
+        }
+    }
+
+    /// x != value only when other > above.
+    pub const fn unless(value: f64, other: &'static str, above: f64) -> Relation {
+        Relation {
+            rule: Rule::Unless {
+                value,
+                other,
+                above,
+            },
+            because: None,
+        }
+    }
+
+    /// The same relation, with the reason for it.
+    pub const fn because(self, why: &'static str) -> Relation {
+        Relation {
+            because: Some(why),
+            ..self
+        }
+    }
+
+    /// The other variables it reads, in the order its text names them.
+    pub fn others(&self) -> Vec<&'static str> {
+        match self.rule {
+            Rule::Compare { times, other, .. } => times.into_iter().chain([other]).collect(),
+            Rule::Unless { other, .. } => vec![other],
+        }
+    }
+
+    /// The relation in words, for the variable `name`: `< bearing.ball_diameter`,
+    /// `bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter`.
+    pub fn text(&self, name: &str) -> String {
+        match self.rule {
+            Rule::Compare {
+                times,
+                cmp,
+                factor,
+                other,
+                per,
+            } => {
+                let left = times.map_or(String::new(), |t| format!("{name} * {t} "));
+                format!(
+                    "{left}{} {}",
+                    cmp.symbol(),
+                    Relation::right_text(factor, other, per)
+                )
+            }
+            Rule::Unless {
+                value,
+                other,
+                above,
+            } => format!("!= {} requires {other} > {}", short(value), short(above)),
+        }
+    }
+
+    fn right_text(factor: Factor, other: &str, per: bool) -> String {
+        match (per, factor.text) {
+            (true, f) => format!("{f}/{other}"),
+            (false, "") => other.to_string(),
+            (false, f) => format!("{f} * {other}"),
+        }
+    }
+
+    /// Whether the relation holds for `x`, `value` giving the other variables' values; if not,
+    /// what would be valid, with the values of the other side (`< bearing.ball_diameter =
+    /// 0.00712`).
+    pub fn check(&self, name: &str, x: f64, value: impl Fn(&str) -> f64) -> Result<(), String> {
+        match self.rule {
+            Rule::Compare {
+                times,
+                cmp,
+                factor,
+                other,
+                per,
+            } => {
+                let left = times.map_or(x, |t| x * value(t));
+                let right = if per {
+                    factor.value / value(other)
+                } else {
+                    factor.value * value(other)
+                };
+                if cmp.holds(left, right) {
+                    Ok(())
+                } else {
+                    Err(format!("{} = {}", self.text(name), short(right)))
+                }
+            }
+            Rule::Unless {
+                value: allowed,
+                other,
+                above,
+            } => {
+                if x == allowed || value(other) > above {
+                    Ok(())
+                } else {
+                    Err(self.text(name))
+                }
+            }
+        }
+    }
+}
+
+/// A number as the range texts write it: short, no trailing ".0".
+fn short(x: f64) -> String {
+    format!("{x:?}").trim_end_matches(".0").to_string()
 }
 
 impl Range {
@@ -40,7 +284,7 @@ impl Range {
     pub const FINITE: Range = Range {
         lo: Bound::Unbounded,
         hi: Bound::Unbounded,
-        also: "",
+        also: Also::Nothing,
     };
     /// x > 0.
     pub const POSITIVE: Range = Range::above(0.0);
@@ -52,7 +296,7 @@ impl Range {
         Range {
             lo: Bound::Exclusive(lo),
             hi: Bound::Unbounded,
-            also: "",
+            also: Also::Nothing,
         }
     }
 
@@ -61,7 +305,7 @@ impl Range {
         Range {
             lo: Bound::Inclusive(lo),
             hi: Bound::Unbounded,
-            also: "",
+            also: Also::Nothing,
         }
     }
 
@@ -70,7 +314,7 @@ impl Range {
         Range {
             lo: Bound::Exclusive(lo),
             hi: Bound::Exclusive(hi),
-            also: "",
+            also: Also::Nothing,
         }
     }
 
@@ -79,7 +323,7 @@ impl Range {
         Range {
             lo: Bound::Inclusive(lo),
             hi: Bound::Exclusive(hi),
-            also: "",
+            also: Also::Nothing,
         }
     }
 
@@ -88,13 +332,32 @@ impl Range {
         Range {
             lo: Bound::Inclusive(lo),
             hi: Bound::Inclusive(hi),
-            also: "",
+            also: Also::Nothing,
         }
     }
 
     /// The same range with a condition on other parameters.
-    pub const fn and(self, also: &'static str) -> Range {
-        Range { also, ..self }
+    pub const fn and(self, relation: Relation) -> Range {
+        Range {
+            also: Also::Relation(relation),
+            ..self
+        }
+    }
+
+    /// The same range with a limit that is not one variable's, in words.
+    pub const fn and_limit(self, text: &'static str) -> Range {
+        Range {
+            also: Also::Limit(text),
+            ..self
+        }
+    }
+
+    /// The condition on other parameters, if there is one.
+    pub fn relation(&self) -> Option<&Relation> {
+        match &self.also {
+            Also::Relation(r) => Some(r),
+            _ => None,
+        }
     }
 
     /// Is `x` finite and within the bounds? (`also` is checked where the other parameters are
@@ -115,7 +378,7 @@ impl Range {
 
     /// The bounds alone, as messages and the documentation write them ("> 0", "(0.5, 1)").
     pub fn bounds_text(&self) -> String {
-        let num = |x: f64| format!("{x:?}").trim_end_matches(".0").to_string();
+        let num = short;
         match (self.lo, self.hi) {
             (Bound::Unbounded, Bound::Unbounded) => "finite".to_string(),
             (Bound::Exclusive(l), Bound::Unbounded) => format!("> {}", num(l)),
@@ -139,14 +402,16 @@ impl Range {
     }
 }
 
-/// The whole range in words: the bounds, then the dependent condition.
-impl fmt::Display for Range {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.bounds_text())?;
-        if !self.also.is_empty() {
-            write!(f, "; {}", self.also)?;
+impl Range {
+    /// The whole range of the variable `name` in words: the bounds, then the dependent
+    /// condition (`>= 0; < bearing.ball_diameter`).
+    pub fn text(&self, name: &str) -> String {
+        let bounds = self.bounds_text();
+        match &self.also {
+            Also::Nothing => bounds,
+            Also::Relation(r) => format!("{bounds}; {}", r.text(name)),
+            Also::Limit(text) => format!("{bounds}; {text}"),
         }
-        Ok(())
     }
 }
 
@@ -171,15 +436,51 @@ mod tests {
 
     #[test]
     fn text_is_the_usual_notation() {
-        assert_eq!(Range::POSITIVE.to_string(), "> 0");
-        assert_eq!(Range::open(0.5, 1.0).to_string(), "(0.5, 1)");
-        assert_eq!(Range::closed(1.0, 2.0).to_string(), "[1, 2]");
-        assert_eq!(Range::at_least(1e-9).to_string(), ">= 1e-9");
+        assert_eq!(Range::POSITIVE.text("x"), "> 0");
+        assert_eq!(Range::open(0.5, 1.0).text("x"), "(0.5, 1)");
+        assert_eq!(Range::closed(1.0, 2.0).text("x"), "[1, 2]");
+        assert_eq!(Range::at_least(1e-9).text("x"), ">= 1e-9");
         assert_eq!(
             Range::NON_NEGATIVE
-                .and("< bearing.ball_diameter")
-                .to_string(),
+                .and(Relation::less_than("bearing.ball_diameter"))
+                .text("x"),
             ">= 0; < bearing.ball_diameter"
+        );
+        assert_eq!(
+            Range::at_least(3.0)
+                .and(Relation::product_less_than("d", Factor::PI, "p"))
+                .text("n"),
+            ">= 3; n * d < pi * p"
+        );
+        assert_eq!(
+            Relation::less_than_per(Factor::TWO_PI, "n").text("x"),
+            "< 2*pi/n"
+        );
+        assert_eq!(
+            Relation::unless(1.5, "k", 0.0).text("x"),
+            "!= 1.5 requires k > 0"
+        );
+    }
+
+    #[test]
+    fn a_relation_that_fails_says_what_its_other_side_is() {
+        let values = |name: &str| if name == "n" { 12.0 } else { 0.5 };
+        let per = Relation::less_than_per(Factor::TWO_PI, "n");
+        assert_eq!(per.check("x", 0.1, values), Ok(()));
+        assert_eq!(
+            per.check("x", 1.0, values),
+            Err(format!("< 2*pi/n = {:?}", std::f64::consts::TAU / 12.0))
+        );
+        assert_eq!(
+            Relation::at_most("n").check("x", 13.0, values),
+            Err("<= n = 12".to_string())
+        );
+        let unless = Relation::unless(1.5, "k", 0.0);
+        assert_eq!(unless.check("x", 1.5, values), Ok(()));
+        assert_eq!(unless.check("x", 1.2, values), Ok(()));
+        assert_eq!(
+            unless.check("x", 1.2, |_| 0.0),
+            Err("!= 1.5 requires k > 0".to_string())
         );
     }
 

@@ -26,6 +26,17 @@ pub const MAX_SPEED_FACTOR_MM_PER_MIN: f64 = 1.0e6;
 /// limit into a radial-load limit.
 const STRIBECK_FACTOR: f64 = 5.0;
 
+/// The speed limit in the words of the `shaft.speed` row of the variable table (the figures are
+/// checked against the constants above by a test).
+pub const SPEED_LIMIT: &str =
+    "|shaft.speed| <= the n*d_m limit of 1e6 mm/min (3.04e3 rad/s for the chapter bearing)";
+/// The load limit in the words of the `load.x` and `load.y` rows.
+pub const LOAD_LIMIT: &str = "|(load.x, load.y)| <= the load at which the peak contact deflection \
+     reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)";
+/// The journal's limit in the words of the `journal.x` and `journal.y` rows.
+pub const JOURNAL_LIMIT: &str =
+    "the journal may not press into the housing by more than 1 % of bearing.ball_diameter";
+
 /// The validity limits of one bearing.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Limits {
@@ -205,6 +216,25 @@ mod tests {
         assert!((l.max_radial_load_n - 7431.0).abs() < 15.0);
         // 1e6 / 34.44 mm = 29 036 rpm
         assert!((l.max_shaft_speed_rad_s - 3040.6).abs() < 0.5);
+    }
+
+    /// The table's words for the limits quote these constants and the chapter bearing's figures.
+    #[test]
+    fn the_limit_texts_give_the_limits_figures() {
+        let l = default_limits();
+        let speed_factor = format!("{MAX_SPEED_FACTOR_MM_PER_MIN:e} mm/min");
+        let speed = format!("{:.2e} rad/s", l.max_shaft_speed_rad_s);
+        assert!(SPEED_LIMIT.contains(&speed_factor) && SPEED_LIMIT.contains(&speed));
+        let deflection = format!(
+            "{} of bearing.ball_diameter",
+            percent(MAX_DEFLECTION_PER_BALL_DIAMETER)
+        );
+        let load = format!("({:.1e} N for the chapter bearing)", l.max_radial_load_n);
+        assert!(
+            LOAD_LIMIT.contains(&deflection) && LOAD_LIMIT.contains(&load),
+            "{load}"
+        );
+        assert!(JOURNAL_LIMIT.contains(&deflection));
     }
 
     #[test]

@@ -21,7 +21,10 @@ pub mod types;
 pub use super::range::{Bound, Range};
 pub use assign::assign;
 pub use ball_arrays::{BALL_ARRAYS, BALL_COUNT, BallArray, array_dependencies, ball_arrays};
-pub use enums::{ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE};
+pub use enums::{
+    ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE, fault_location, outer_raceway,
+    spall_profile,
+};
 pub use lookup::{by_name, by_value_reference, direct_dependencies, model_variables};
 pub use table::{MIN_MAX_STEP_S, VARIABLES};
 pub use types::{

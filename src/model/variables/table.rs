@@ -5,6 +5,8 @@ use super::Range;
 use super::enums::{FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE};
 use super::types::{Access, Causality, Feedthrough, ModelKind, Models, Variability, Variable};
 use crate::model::params::OutputGroups;
+use crate::model::range::{Factor, Relation};
+use crate::model::validity;
 use std::f64::consts::FRAC_PI_2;
 
 /// The smallest `solver.max_step` accepted (s): below a nanosecond (a 1 GHz rate, far beyond
@@ -98,7 +100,14 @@ pub static VARIABLES: &[Variable] = &[
         1,
         None,
         "number of balls N_b",
-        Range::at_least(3.0).and("bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter"),
+        Range::at_least(3.0).and(
+            Relation::product_less_than(
+                "bearing.ball_diameter",
+                Factor::PI,
+                "bearing.pitch_diameter"
+            )
+            .because("the balls must fit side by side on the pitch circle")
+        ),
         n_balls
     ),
     real_param!(
@@ -106,7 +115,7 @@ pub static VARIABLES: &[Variable] = &[
         2,
         M,
         "pitch diameter D_p",
-        Range::POSITIVE.and("> bearing.ball_diameter"),
+        Range::POSITIVE.and(Relation::greater_than("bearing.ball_diameter")),
         BOTH,
         pitch_diameter_m
     ),
@@ -133,7 +142,10 @@ pub static VARIABLES: &[Variable] = &[
         5,
         M,
         "radial clearance per ball g (half the diametral clearance)",
-        Range::NON_NEGATIVE.and("< bearing.ball_diameter"),
+        Range::NON_NEGATIVE.and(
+            Relation::less_than("bearing.ball_diameter")
+                .because("a clearance as large as the ball lets it fall out between the races")
+        ),
         BOTH,
         radial_clearance_m
     ),
@@ -195,7 +207,10 @@ pub static VARIABLES: &[Variable] = &[
         12,
         NONE,
         "load-deflection exponent n (1.5 for balls)",
-        Range::above(1.0).and("!= 1.5 requires contact.stiffness > 0"),
+        Range::above(1.0).and(
+            Relation::unless(1.5, "contact.stiffness", 0.0)
+                .because("K from geometry is defined for n = 1.5 only")
+        ),
         BOTH,
         contact_exponent
     ),
@@ -266,7 +281,7 @@ pub static VARIABLES: &[Variable] = &[
         20,
         M,
         "circumferential spall width W",
-        Range::POSITIVE.and("< bearing.ball_diameter"),
+        Range::POSITIVE.and(Relation::less_than("bearing.ball_diameter")),
         BOTH,
         fault_width_m
     ),
@@ -293,7 +308,7 @@ pub static VARIABLES: &[Variable] = &[
         23,
         None,
         "the ball that carries a ball spall (1-based)",
-        Range::at_least(1.0).and("<= bearing.n_balls"),
+        Range::at_least(1.0).and(Relation::at_most("bearing.n_balls")),
         fault_ball
     ),
     int_param!(
@@ -309,7 +324,10 @@ pub static VARIABLES: &[Variable] = &[
         25,
         RAD,
         "slip jitter amplitude phi_slip (redrawn on the unloaded side)",
-        Range::NON_NEGATIVE.and("< 2*pi/bearing.n_balls"),
+        Range::NON_NEGATIVE.and(
+            Relation::less_than_per(Factor::TWO_PI, "bearing.n_balls")
+                .because("a jitter of a ball spacing would let neighbouring balls pass each other")
+        ),
         BOTH,
         slip_amplitude_rad
     ),
@@ -424,7 +442,7 @@ pub static VARIABLES: &[Variable] = &[
         100,
         "rad/s",
         "shaft angular speed omega_s",
-        Range::FINITE.and("|shaft.speed| <= the n*d_m limit of 1e6 mm/min (3.04e3 rad/s for the chapter bearing)"),
+        Range::FINITE.and_limit(validity::SPEED_LIMIT),
         BOTH,
         shaft_speed_rad_s
     ),
@@ -433,7 +451,7 @@ pub static VARIABLES: &[Variable] = &[
         101,
         "N",
         "external load on the inner race, x",
-        Range::FINITE.and("|(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)"),
+        Range::FINITE.and_limit(validity::LOAD_LIMIT),
         RIG,
         load_x_n
     ),
@@ -442,7 +460,7 @@ pub static VARIABLES: &[Variable] = &[
         102,
         "N",
         "external load on the inner race, y",
-        Range::FINITE.and("|(load.x, load.y)| <= the load at which the peak contact deflection reaches 1 % of bearing.ball_diameter (7.4e3 N for the chapter bearing)"),
+        Range::FINITE.and_limit(validity::LOAD_LIMIT),
         RIG,
         load_y_n
     ),
@@ -451,7 +469,7 @@ pub static VARIABLES: &[Variable] = &[
         103,
         "m",
         "journal (inner race) position x at the communication point",
-        Range::FINITE.and("the journal may not press into the housing by more than 1 % of bearing.ball_diameter"),
+        Range::FINITE.and_limit(validity::JOURNAL_LIMIT),
         ELEMENT,
         journal_x_m
     ),
@@ -460,7 +478,7 @@ pub static VARIABLES: &[Variable] = &[
         104,
         "m",
         "journal (inner race) position y at the communication point",
-        Range::FINITE.and("the journal may not press into the housing by more than 1 % of bearing.ball_diameter"),
+        Range::FINITE.and_limit(validity::JOURNAL_LIMIT),
         ELEMENT,
         journal_y_m
     ),

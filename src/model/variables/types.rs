@@ -169,7 +169,7 @@ impl Variable {
         if self.is_integer_typed() && self.range == Range::FINITE {
             return "any".to_string();
         }
-        self.range.to_string()
+        self.range.text(self.name)
     }
 
     pub fn is_real(&self) -> bool {
