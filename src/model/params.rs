@@ -169,7 +169,10 @@ impl OutputGroups {
     }
 }
 
-/// Everything the models report (SI units; frequencies in Hz).
+/// Everything the models report (SI units; frequencies in Hz). Each field is read by one row of
+/// the variable table and written by [`Simulation::update_outputs`](super::Simulation::update_outputs)
+/// for the group the row names: a new output is a field, its row and its computation (the tests
+/// find the fields through serde, with no list of them to keep).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
     pub inner_x: f64,

@@ -742,6 +742,52 @@ mod tests {
             assert_eq!(!v.needs.is_empty(), computed, "{}", v.name);
         }
     }
+    /// The names of the fields of [`Outputs`], from its serde form: no list of them is kept by
+    /// hand, so a new output needs only its row and its computation.
+    fn output_fields() -> Vec<String> {
+        let value = serde_json::to_value(Outputs::default()).unwrap();
+        value.as_object().unwrap().keys().cloned().collect()
+    }
+
+    /// [`Outputs`] with the named fields set to garbage (-1.2345e300, an integer to -1) and the
+    /// others 0.
+    fn with_garbage(fields: &[String]) -> Outputs {
+        let mut value = serde_json::to_value(Outputs::default()).unwrap();
+        for f in fields {
+            let x = &mut value[f.as_str()];
+            *x = if x.is_f64() {
+                serde_json::json!(-1.2345e300)
+            } else {
+                serde_json::json!(-1)
+            };
+        }
+        serde_json::from_value(value).unwrap()
+    }
+
+    /// Each field of [`Outputs`] is read by exactly one row of the table (a field without a row,
+    /// or two rows reading one field, shows).
+    #[test]
+    fn every_output_field_is_one_row() {
+        let clean = Values::default();
+        let fields = output_fields();
+        assert!(fields.len() > 10, "{fields:?}");
+        for f in &fields {
+            let dirty = Values {
+                outputs: with_garbage(std::slice::from_ref(f)),
+                ..Values::default()
+            };
+            let readers: Vec<&str> = VARIABLES
+                .iter()
+                .filter(|v| match v.access {
+                    Access::Real { get, .. } => get(&dirty).to_bits() != get(&clean).to_bits(),
+                    Access::Integer { get, .. } => get(&dirty) != get(&clean),
+                })
+                .map(|v| v.name)
+                .collect();
+            assert_eq!(readers.len(), 1, "Outputs::{f} is read by {readers:?}");
+        }
+    }
+
     #[test]
     fn each_output_is_computed_by_the_group_it_needs() {
         use crate::model::{Inputs, Simulation, cases};
@@ -763,35 +809,7 @@ mod tests {
             for v in model_variables(kind).filter(|v| !v.needs.is_empty()) {
                 // Every field starts as garbage: a group that does not write this output shows.
                 let mut only = all.clone();
-                only.outputs = Outputs {
-                    loaded_balls: -1,
-                    ..Outputs::default()
-                };
-                let garbage = f64::NAN;
-                let o = &mut only.outputs;
-                for x in [
-                    &mut o.inner_x,
-                    &mut o.inner_y,
-                    &mut o.outer_x,
-                    &mut o.outer_y,
-                    &mut o.resonator_x,
-                    &mut o.resonator_y,
-                    &mut o.sensor_ax,
-                    &mut o.sensor_ay,
-                    &mut o.contact_fx,
-                    &mut o.contact_fy,
-                    &mut o.max_ball_load,
-                    &mut o.cage_angle,
-                    &mut o.ftf_hz,
-                    &mut o.bpfo_hz,
-                    &mut o.bpfi_hz,
-                    &mut o.bsf_hz,
-                    &mut o.journal_fx,
-                    &mut o.journal_fy,
-                    &mut o.contact_stiffness_used,
-                ] {
-                    *x = garbage;
-                }
+                only.outputs = with_garbage(&output_fields());
                 sim.update_outputs(&inputs, v.needs, &mut only.outputs);
                 match v.access {
                     Access::Real { get, .. } => {
