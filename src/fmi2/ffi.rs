@@ -17,59 +17,23 @@ use super::instance::{Fail, Instance, Outcome};
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::types::*;
-use crate::fmu::ffi::{c_str, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::ffi::{c_str, guard, impl_guarded, out_ref, slice_in, slice_out};
 use crate::fmu::registry::FMI2 as LIVE;
 use crate::fmu::states::write_serialized;
 use crate::model::ModelKind;
 use std::ffi::{CStr, c_char};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::panic::catch_unwind;
 use std::ptr;
 
-fn is_live(c: fmi2Component) -> bool {
-    !c.is_null() && LIVE.contains(c as usize)
-}
+impl_guarded!(fmi2Status {
+    fmi2OK,
+    fmi2Error,
+    fmi2Fatal
+});
 
-/// Runs `body` on the instance behind `c` if `f` is allowed in its state.
+/// Runs `body` on the instance behind `c` if `f` is allowed in its state ([`guard`]).
 fn call(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi2Status {
-    if !is_live(c) {
-        return fmi2Status::fmi2Error;
-    }
-    let inst = c.cast::<Instance>();
-    let outer = catch_unwind(AssertUnwindSafe(|| {
-        let result = catch_unwind(AssertUnwindSafe(|| {
-            // SAFETY: `c` is a live instance created by fmi2Instantiate; the host calls one
-            // function of an instance at a time.
-            let inst = unsafe { &mut *inst };
-            inst.check_state(f)?;
-            body(inst)
-        }));
-        // SAFETY: as above; the body has returned.
-        let inst = unsafe { &mut *inst };
-        match result {
-            Ok(Ok(())) => fmi2Status::fmi2OK,
-            Ok(Err(Fail::Reject(msg))) => {
-                inst.logger
-                    .log(fmi2Status::fmi2Error, &format!("{}: {msg}", f.name()));
-                fmi2Status::fmi2Error
-            }
-            Ok(Err(Fail::Error(msg))) => {
-                inst.state = ModelState::Error;
-                inst.logger
-                    .log(fmi2Status::fmi2Error, &format!("{}: {msg}", f.name()));
-                fmi2Status::fmi2Error
-            }
-            Err(payload) => {
-                inst.state = ModelState::Fatal;
-                let text = panic_text(payload.as_ref());
-                inst.logger.log(
-                    fmi2Status::fmi2Fatal,
-                    &format!("{}: internal error: {text}", f.name()),
-                );
-                fmi2Status::fmi2Fatal
-            }
-        }
-    }));
-    outer.unwrap_or(fmi2Status::fmi2Fatal)
+    guard(&LIVE, c, f, body)
 }
 
 // ----- inquiry ---------------------------------------------------------------------------------

@@ -22,59 +22,23 @@ use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::types::*;
 use super::variables::Fmi3Type;
-use crate::fmu::ffi::{c_str, name_lossy, out_ref, panic_text, slice_in, slice_out};
+use crate::fmu::ffi::{c_str, guard, impl_guarded, name_lossy, out_ref, slice_in, slice_out};
 use crate::fmu::registry::FMI3 as LIVE;
 use crate::fmu::states::write_serialized;
 use crate::model::ModelKind;
 use std::ffi::c_char;
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::panic::catch_unwind;
 use std::ptr;
 
-fn is_live(c: fmi3Instance) -> bool {
-    !c.is_null() && LIVE.contains(c as usize)
-}
+impl_guarded!(fmi3Status {
+    fmi3OK,
+    fmi3Error,
+    fmi3Fatal
+});
 
-/// Runs `body` on the instance behind `c` if `f` is allowed in its state.
+/// Runs `body` on the instance behind `c` if `f` is allowed in its state ([`guard`]).
 fn call(c: fmi3Instance, f: Function, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi3Status {
-    if !is_live(c) {
-        return fmi3Status::fmi3Error;
-    }
-    let inst = c.cast::<Instance>();
-    let outer = catch_unwind(AssertUnwindSafe(|| {
-        let result = catch_unwind(AssertUnwindSafe(|| {
-            // SAFETY: `c` is a live instance created by fmi3InstantiateCoSimulation; the host
-            // calls one function of an instance at a time.
-            let inst = unsafe { &mut *inst };
-            inst.check_state(f)?;
-            body(inst)
-        }));
-        // SAFETY: as above; the body has returned.
-        let inst = unsafe { &mut *inst };
-        match result {
-            Ok(Ok(())) => fmi3Status::fmi3OK,
-            Ok(Err(Fail::Reject(msg))) => {
-                inst.logger
-                    .log(fmi3Status::fmi3Error, &format!("{}: {msg}", f.name()));
-                fmi3Status::fmi3Error
-            }
-            Ok(Err(Fail::Error(msg))) => {
-                inst.state = ModelState::Error;
-                inst.logger
-                    .log(fmi3Status::fmi3Error, &format!("{}: {msg}", f.name()));
-                fmi3Status::fmi3Error
-            }
-            Err(payload) => {
-                inst.state = ModelState::Fatal;
-                let text = panic_text(payload.as_ref());
-                inst.logger.log(
-                    fmi3Status::fmi3Fatal,
-                    &format!("{}: internal error: {text}", f.name()),
-                );
-                fmi3Status::fmi3Fatal
-            }
-        }
-    }));
-    outer.unwrap_or(fmi3Status::fmi3Fatal)
+    guard(&LIVE, c, f, body)
 }
 
 /// A function this FMU does not provide: fmi3Error with the reason (after the state check).

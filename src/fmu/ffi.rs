@@ -1,8 +1,114 @@
-//! Turning what a host passes into Rust values, for the exports of both standards: NULL,
-//! misaligned and oversized arrays are refused with a message, never dereferenced.
+//! The C boundary's common parts, for the exports of both standards: the guard that runs every
+//! call on a live instance and never lets a panic cross into the host ([`guard`]), and turning
+//! what a host passes into Rust values (NULL, misaligned and oversized arrays are refused with a
+//! message, never dereferenced).
 
-use super::core::Fail;
-use std::ffi::{CStr, c_char};
+use super::core::{Fail, Outcome};
+use super::registry::Registry;
+use std::ffi::{CStr, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// What [`guard`] needs of an instance of one standard: its status type, its functions, its
+/// state machine and its logger.
+pub trait Guarded {
+    type Status: Copy;
+    type Function: Copy;
+    const OK: Self::Status;
+    const ERROR: Self::Status;
+    const FATAL: Self::Status;
+
+    /// The function's C name, for the log.
+    fn name(f: Self::Function) -> &'static str;
+    /// Whether `f` may be called in the instance's state (the reason if not).
+    fn check_state(&self, f: Self::Function) -> Outcome;
+    /// A model failure: the instance enters the Error state.
+    fn enter_error(&mut self);
+    /// A panic: the instance enters the Fatal state.
+    fn enter_fatal(&mut self);
+    fn log(&self, status: Self::Status, message: &str);
+}
+
+/// `impl Guarded for Instance` in a standard's `ffi` module, where `Instance` (with its `state`
+/// and `logger`), `Function` and `ModelState` are that standard's, as are the status type and
+/// its three values.
+macro_rules! impl_guarded {
+    ($status:ident { $ok:ident, $error:ident, $fatal:ident }) => {
+        impl $crate::fmu::ffi::Guarded for Instance {
+            type Status = $status;
+            type Function = Function;
+            const OK: $status = $status::$ok;
+            const ERROR: $status = $status::$error;
+            const FATAL: $status = $status::$fatal;
+
+            fn name(f: Function) -> &'static str {
+                f.name()
+            }
+
+            fn check_state(&self, f: Function) -> $crate::fmu::core::Outcome {
+                Instance::check_state(self, f)
+            }
+
+            fn enter_error(&mut self) {
+                self.state = ModelState::Error;
+            }
+
+            fn enter_fatal(&mut self) {
+                self.state = ModelState::Fatal;
+            }
+
+            fn log(&self, status: $status, message: &str) {
+                self.logger.log(status, message);
+            }
+        }
+    };
+}
+pub(crate) use impl_guarded;
+
+/// Runs `body` on the instance behind `c` if `c` is one of `live` and `f` is allowed in its
+/// state. A rejected call returns the error status with no effect, a model failure the error
+/// status and the Error state, a panic the fatal status and the Fatal state; each is logged with
+/// the function's name. A pointer not in `live` is not dereferenced.
+pub fn guard<I: Guarded>(
+    live: &Registry,
+    c: *mut c_void,
+    f: I::Function,
+    body: impl FnOnce(&mut I) -> Outcome,
+) -> I::Status {
+    if c.is_null() || !live.contains(c as usize) {
+        return I::ERROR;
+    }
+    let inst = c.cast::<I>();
+    let outer = catch_unwind(AssertUnwindSafe(|| {
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: `c` is a live instance of `I`, registered in `live` by its standard's
+            // instantiate function; the host calls one function of an instance at a time.
+            let inst = unsafe { &mut *inst };
+            inst.check_state(f)?;
+            body(inst)
+        }));
+        // SAFETY: as above; the body has returned.
+        let inst = unsafe { &mut *inst };
+        match result {
+            Ok(Ok(())) => I::OK,
+            Ok(Err(Fail::Reject(msg))) => {
+                inst.log(I::ERROR, &format!("{}: {msg}", I::name(f)));
+                I::ERROR
+            }
+            Ok(Err(Fail::Error(msg))) => {
+                inst.enter_error();
+                inst.log(I::ERROR, &format!("{}: {msg}", I::name(f)));
+                I::ERROR
+            }
+            Err(payload) => {
+                inst.enter_fatal();
+                let text = panic_text(payload.as_ref());
+                inst.log(I::FATAL, &format!("{}: internal error: {text}", I::name(f)));
+                I::FATAL
+            }
+        }
+    }));
+    outer.unwrap_or(I::FATAL)
+}
 
 pub fn null(what: &str) -> Fail {
     Fail::Reject(format!("{what} is NULL"))

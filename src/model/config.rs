@@ -384,54 +384,36 @@ mod tests {
     /// variable, the condition with the value of its other side, and why.
     #[test]
     fn each_relation_of_the_table_is_enforced_from_its_row() {
-        type Case = (&'static str, fn(&mut Params), &'static str);
-        let cases: [Case; 8] = [
+        // `name=value [the variable the error names, if another]: the condition it gives`; a ball
+        // wider than the pitch circle is named as that, before the balls' fit.
+        const CASES: &str = "\
+            bearing.n_balls=16: bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter = 0.10819645098963247
+            bearing.pitch_diameter=7.12e-3: > bearing.ball_diameter = 0.00712
+            bearing.ball_diameter=0.04 bearing.pitch_diameter: > bearing.ball_diameter = 0.04
+            bearing.radial_clearance=7.12e-3: < bearing.ball_diameter = 0.00712
+            contact.exponent=1.2: != 1.5 requires contact.stiffness > 0
+            fault.width=8e-3: < bearing.ball_diameter = 0.00712
+            fault.ball=13: <= bearing.n_balls = 12
+            slip.amplitude=1: < 2*pi/bearing.n_balls = 0.5235987755982988";
+        let cases = CASES.lines().map(|line| {
+            let (case, valid) = line.trim().split_once(": ").unwrap();
+            let (set, named) = case.split_once(' ').unwrap_or((case, ""));
+            let (name, value) = set.split_once('=').unwrap();
             (
-                "bearing.n_balls",
-                |p| p.n_balls = 16,
-                "bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter = 0.10819645098963247",
-            ),
-            (
-                "bearing.pitch_diameter",
-                |p| p.pitch_diameter_m = 7.12e-3,
-                "> bearing.ball_diameter = 0.00712",
-            ),
-            // a ball wider than the pitch circle is named as that, before the balls' fit
-            (
-                "bearing.pitch_diameter",
-                |p| p.ball_diameter_m = 0.04,
-                "> bearing.ball_diameter = 0.04",
-            ),
-            (
-                "bearing.radial_clearance",
-                |p| p.radial_clearance_m = 7.12e-3,
-                "< bearing.ball_diameter = 0.00712",
-            ),
-            (
-                "contact.exponent",
-                |p| p.contact_exponent = 1.2,
-                "!= 1.5 requires contact.stiffness > 0",
-            ),
-            (
-                "fault.width",
-                |p| p.fault_width_m = 8e-3,
-                "< bearing.ball_diameter = 0.00712",
-            ),
-            (
-                "fault.ball",
-                |p| p.fault_ball = 13,
-                "<= bearing.n_balls = 12",
-            ),
-            (
-                "slip.amplitude",
-                |p| p.slip_amplitude_rad = 1.0,
-                "< 2*pi/bearing.n_balls = 0.5235987755982988",
-            ),
-        ];
+                name,
+                value,
+                if named.is_empty() { name } else { named },
+                valid,
+            )
+        });
         for kind in ModelKind::ALL {
-            for (name, set, valid) in cases {
-                let Err(ModelError::OutOfRange(e)) = config_with(kind, set) else {
-                    panic!("{name}: not rejected as out of range")
+            for (set, value, name, valid) in cases.clone() {
+                let mut values = Values::default();
+                variables::assign(kind, &mut values, set, value).unwrap();
+                let Err(ModelError::OutOfRange(e)) =
+                    Config::new(kind, &values.params, &values.inputs, None)
+                else {
+                    panic!("{set}={value}: not rejected as out of range")
                 };
                 assert_eq!((e.variable.as_str(), e.valid.as_str()), (name, valid));
                 let row = variables::by_name(kind, name).unwrap();

@@ -94,17 +94,46 @@ impl Factor {
     };
 }
 
-/// The shape of a condition on other parameters; `x` is the row's variable.
+/// `x [* times] cmp factor * other`, or `x [* times] cmp factor / other` when `per`; `x` is the
+/// row's variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compare {
+    pub times: Option<&'static str>,
+    pub cmp: Cmp,
+    pub factor: Factor,
+    pub other: &'static str,
+    pub per: bool,
+}
+
+impl Compare {
+    fn text(&self, name: &str) -> String {
+        let left = self
+            .times
+            .map_or(String::new(), |t| format!("{name} * {t} "));
+        let right = match (self.per, self.factor.text) {
+            (true, f) => format!("{f}/{}", self.other),
+            (false, "") => self.other.to_string(),
+            (false, f) => format!("{f} * {}", self.other),
+        };
+        format!("{left}{} {right}", self.cmp.symbol())
+    }
+
+    /// The two sides' values.
+    fn sides(&self, x: f64, value: impl Fn(&str) -> f64) -> (f64, f64) {
+        let left = self.times.map_or(x, |t| x * value(t));
+        let right = if self.per {
+            self.factor.value / value(self.other)
+        } else {
+            self.factor.value * value(self.other)
+        };
+        (left, right)
+    }
+}
+
+/// The shape of a condition on other parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rule {
-    /// `x [* times] cmp factor * other`, or `x [* times] cmp factor / other` when `per`.
-    Compare {
-        times: Option<&'static str>,
-        cmp: Cmp,
-        factor: Factor,
-        other: &'static str,
-        per: bool,
-    },
+    Compare(Compare),
     /// `x` may differ from `value` only when `other > above`.
     Unless {
         value: f64,
@@ -122,37 +151,44 @@ pub struct Relation {
 }
 
 impl Relation {
-    const fn compare(cmp: Cmp, factor: Factor, other: &'static str, per: bool) -> Relation {
+    const fn compare(
+        times: Option<&'static str>,
+        cmp: Cmp,
+        factor: Factor,
+        other: &'static str,
+        per: bool,
+    ) -> Relation {
+        let compare = Compare {
+            times,
+            cmp,
+            factor,
+            other,
+            per,
+        };
         Relation {
-            rule: Rule::Compare {
-                times: None,
-                cmp,
-                factor,
-                other,
-                per,
-            },
+            rule: Rule::Compare(compare),
             because: None,
         }
     }
 
     /// x < other.
     pub const fn less_than(other: &'static str) -> Relation {
-        Relation::compare(Cmp::Less, Factor::ONE, other, false)
+        Relation::compare(None, Cmp::Less, Factor::ONE, other, false)
     }
 
     /// x <= other.
     pub const fn at_most(other: &'static str) -> Relation {
-        Relation::compare(Cmp::AtMost, Factor::ONE, other, false)
+        Relation::compare(None, Cmp::AtMost, Factor::ONE, other, false)
     }
 
     /// x > other.
     pub const fn greater_than(other: &'static str) -> Relation {
-        Relation::compare(Cmp::Greater, Factor::ONE, other, false)
+        Relation::compare(None, Cmp::Greater, Factor::ONE, other, false)
     }
 
     /// x < factor / other.
     pub const fn less_than_per(factor: Factor, other: &'static str) -> Relation {
-        Relation::compare(Cmp::Less, factor, other, true)
+        Relation::compare(None, Cmp::Less, factor, other, true)
     }
 
     /// x * times < factor * other.
@@ -161,16 +197,7 @@ impl Relation {
         factor: Factor,
         other: &'static str,
     ) -> Relation {
-        Relation {
-            rule: Rule::Compare {
-                times: Some(times),
-                cmp: Cmp::Less,
-                factor,
-                other,
-                per: false,
-            },
-            because: None,
-        }
+        Relation::compare(Some(times), Cmp::Less, factor, other, false)
     }
 
     /// x != value only when other > above.
@@ -196,7 +223,7 @@ impl Relation {
     /// The other variables it reads, in the order its text names them.
     pub fn others(&self) -> Vec<&'static str> {
         match self.rule {
-            Rule::Compare { times, other, .. } => times.into_iter().chain([other]).collect(),
+            Rule::Compare(c) => c.times.into_iter().chain([c.other]).collect(),
             Rule::Unless { other, .. } => vec![other],
         }
     }
@@ -205,55 +232,25 @@ impl Relation {
     /// `bearing.n_balls * bearing.ball_diameter < pi * bearing.pitch_diameter`.
     pub fn text(&self, name: &str) -> String {
         match self.rule {
-            Rule::Compare {
-                times,
-                cmp,
-                factor,
-                other,
-                per,
-            } => {
-                let left = times.map_or(String::new(), |t| format!("{name} * {t} "));
-                format!(
-                    "{left}{} {}",
-                    cmp.symbol(),
-                    Relation::right_text(factor, other, per)
-                )
-            }
+            Rule::Compare(c) => c.text(name),
             Rule::Unless {
                 value,
                 other,
                 above,
-            } => format!("!= {} requires {other} > {}", short(value), short(above)),
-        }
-    }
-
-    fn right_text(factor: Factor, other: &str, per: bool) -> String {
-        match (per, factor.text) {
-            (true, f) => format!("{f}/{other}"),
-            (false, "") => other.to_string(),
-            (false, f) => format!("{f} * {other}"),
+            } => {
+                format!("!= {} requires {other} > {}", short(value), short(above))
+            }
         }
     }
 
     /// Whether the relation holds for `x`, `value` giving the other variables' values; if not,
-    /// what would be valid, with the values of the other side (`< bearing.ball_diameter =
+    /// what would be valid, with the value of the other side (`< bearing.ball_diameter =
     /// 0.00712`).
     pub fn check(&self, name: &str, x: f64, value: impl Fn(&str) -> f64) -> Result<(), String> {
         match self.rule {
-            Rule::Compare {
-                times,
-                cmp,
-                factor,
-                other,
-                per,
-            } => {
-                let left = times.map_or(x, |t| x * value(t));
-                let right = if per {
-                    factor.value / value(other)
-                } else {
-                    factor.value * value(other)
-                };
-                if cmp.holds(left, right) {
+            Rule::Compare(c) => {
+                let (left, right) = c.sides(x, value);
+                if c.cmp.holds(left, right) {
                     Ok(())
                 } else {
                     Err(format!("{} = {}", self.text(name), short(right)))
