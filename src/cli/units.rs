@@ -30,7 +30,7 @@ fn split_unit(text: &str) -> Option<(f64, &str)> {
 }
 
 /// Converts `text` (a number, optionally with a unit suffix) into the variable's table unit
-/// `unit`, returning the number as text for [`crate::model::variables::assign`], which checks
+/// `unit`, returning the number as text for [`crate::model::variables::assign()`], which checks
 /// it. Text that is not a number with a suffix is returned unchanged. A suffix the variable does
 /// not take is an error naming what it takes.
 pub fn to_table_unit(name: &str, unit: Option<&str>, text: &str) -> Result<String, String> {

@@ -7,9 +7,9 @@
 //!   models ([`ModelKind`]) and the values an instance holds ([`Values`]);
 //! - [`table`]: the rows ([`VARIABLES`]);
 //! - [`enums`]: the enumeration types of the integer parameters;
-//! - [`ball_arrays`]: the per-ball outputs;
+//! - [`ball_arrays`](mod@ball_arrays): the per-ball outputs;
 //! - [`lookup`]: finding a variable by name or value reference, and its direct dependencies;
-//! - [`assign`]: setting one from text.
+//! - [`assign`](mod@assign): setting one from text.
 
 pub mod assign;
 pub mod ball_arrays;

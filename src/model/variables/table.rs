@@ -1,5 +1,5 @@
 //! The rows of the variable table: every variable's name, value reference, causality,
-//! variability, unit, description, valid range and where its value lives in [`Values`].
+//! variability, unit, description, valid range and where its value lives in [`Values`](super::Values).
 
 use super::Range;
 use super::enums::{FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE};
