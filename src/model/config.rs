@@ -80,7 +80,7 @@ fn out_of_range(var: &Variable, value: &str) -> ModelError {
 
 /// Every parameter of `kind` within the range of its table row, whether or not the
 /// configuration uses it (a spall's size is checked with no fault selected too). The
-/// conditions on other parameters follow in [`Config::new`].
+/// conditions on other parameters follow in [`check_relations`].
 pub fn check_table_ranges(kind: ModelKind, p: &Params) -> Result<(), ModelError> {
     let values = Values {
         params: p.clone(),
