@@ -44,8 +44,9 @@ pub struct OutOfRange {
     pub variable: String,
     /// The value as given, with its unit where the range has one.
     pub value: String,
-    /// What would be valid: a range (`[0, 1)`; for a condition on other parameters, the condition with the value of its other side, `< bearing.ball_diameter = 0.00712`) or the items
-    /// of an enumeration.
+    /// What would be valid: a range (`[0, 1)`; for a condition on other parameters, the
+    /// condition with the value of its other side, `< bearing.ball_diameter = 0.00712`) or the
+    /// items of an enumeration.
     pub valid: String,
     /// Whether `valid` lists enumeration items rather than a range.
     pub enumeration: bool,
