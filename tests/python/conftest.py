@@ -24,7 +24,7 @@ def built():
     """Builds the FMUs, `bearing` and the core driver; returns their paths.
 
     Every build here selects the whole workspace, as scripts/test.sh and fmu_build do: a
-    different selection would rebuild the library each time (see Cargo.toml's resolver note)."""
+    different selection of packages may resolve other features and rebuild the library."""
     cargo("build", "-q", "--workspace", "--bins", "--examples")
     subprocess.run([str(BIN_DIR / "fmu_build"), "--profile", "release" if PROFILE == "release" else "dev"],
                    cwd=ROOT, check=True)
