@@ -100,7 +100,7 @@ pub fn run(args: Args) -> CliResult {
         return Err(CliError("--jobs 0: give at least 1".into()));
     }
     let ids: Vec<u64> = match (&args.runs, args.table_only) {
-        (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError)?,
+        (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError::from)?,
         _ => (0..total).collect(),
     };
     let probe = Dataset {
@@ -120,9 +120,9 @@ pub fn run(args: Args) -> CliResult {
             free as f64 / 1e9
         )));
     }
-    let data = Dataset::open(&args.out, &plan).map_err(CliError)?;
+    let data = Dataset::open(&args.out, &plan).map_err(CliError::from)?;
     if args.table_only {
-        data.write_table(&plan).map_err(CliError)?;
+        data.write_table(&plan).map_err(CliError::from)?;
         if !args.quiet {
             eprintln!(
                 "sweep: wrote {}/runs.csv, dataset.json and README.md ({total} runs)",
@@ -152,12 +152,12 @@ pub fn run(args: Args) -> CliResult {
             progress: &progress,
         },
     )
-    .map_err(CliError)?;
+    .map_err(CliError::from)?;
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let complete = (0..total).all(|id| data.is_complete(id));
     if complete && !args.no_table {
-        data.write_table(&plan).map_err(CliError)?;
+        data.write_table(&plan).map_err(CliError::from)?;
     }
     if !args.quiet {
         let rate = summary.ran as f64 * plan.duration_s / wall.max(1e-9);

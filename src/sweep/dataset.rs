@@ -13,6 +13,7 @@
 //! renamed only after the signal is synced and renamed. The three table files are written once
 //! every run is complete, from the rows alone, so they depend only on the plan.
 
+use super::error::SweepError;
 use super::plan::{CASE, Plan, Run};
 use crate::atomic_file::{Output, commit_all};
 use crate::model::variables::{self, Access, FAULT_LOCATION, ModelKind};
@@ -52,8 +53,8 @@ pub struct Dataset {
     pub dir: PathBuf,
 }
 
-fn io(path: &Path, e: std::io::Error) -> String {
-    format!("{}: {e}", path.display())
+fn io(path: &Path, e: std::io::Error) -> SweepError {
+    SweepError::Dataset(format!("{}: {e}", path.display()))
 }
 
 /// The file name of run `id` (six digits and more as needed, so names sort by id up to 10^6).
@@ -86,7 +87,7 @@ pub fn label(fault_location: i32) -> &'static str {
 impl Dataset {
     /// Opens (creating) DIR for `plan`: writes `plan.toml`, or checks that the one there is
     /// this plan byte for byte.
-    pub fn open(dir: &Path, plan: &Plan) -> Result<Dataset, String> {
+    pub fn open(dir: &Path, plan: &Plan) -> Result<Dataset, SweepError> {
         for d in [dir.to_path_buf(), dir.join("signals"), dir.join("runs")] {
             fs::create_dir_all(&d).map_err(|e| io(&d, e))?;
         }
@@ -94,17 +95,17 @@ impl Dataset {
         match fs::read(&plan_path) {
             Ok(bytes) if bytes == plan.text.as_bytes() => {}
             Ok(_) => {
-                return Err(format!(
+                return Err(SweepError::Dataset(format!(
                     "{}: the folder holds another plan (its plan.toml differs from this one); give a new --out, or delete the folder to start over",
                     dir.display()
-                ));
+                )));
             }
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let mut out = Output::create(&plan_path)?;
+                let mut out = Output::create(&plan_path).map_err(SweepError::Dataset)?;
                 out.writer()
                     .write_all(plan.text.as_bytes())
                     .map_err(|e| io(&plan_path, e))?;
-                out.commit()?;
+                out.commit().map_err(SweepError::Dataset)?;
             }
             Err(e) => return Err(io(&plan_path, e)),
         }
@@ -131,8 +132,8 @@ impl Dataset {
     /// Moves the signal into place and makes it durable before the row can name it: the
     /// signal is synced by commit, and the folder's entry is synced here, so that after a
     /// power cut a row never outlives its signal.
-    pub fn commit_signal(&self, out: Output) -> Result<(), String> {
-        out.commit()?;
+    pub fn commit_signal(&self, out: Output) -> Result<(), SweepError> {
+        out.commit().map_err(SweepError::Dataset)?;
         let dir = self.dir.join("signals");
         fs::File::open(&dir)
             .and_then(|d| d.sync_all())
@@ -140,42 +141,44 @@ impl Dataset {
     }
 
     /// Writes run `id`'s row, marking it complete.
-    pub fn write_row(&self, id: u64, row: &Row) -> Result<(), String> {
+    pub fn write_row(&self, id: u64, row: &Row) -> Result<(), SweepError> {
         let path = self.row_path(id);
-        let mut out = Output::create(&path)?;
+        let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
         let text = serde_json::to_string_pretty(row).expect("a map of strings serializes");
         out.writer()
             .write_all(text.as_bytes())
             .and_then(|_| out.writer().write_all(b"\n"))
             .map_err(|e| io(&path, e))?;
-        out.commit()
+        out.commit().map_err(SweepError::Dataset)
     }
 
-    fn read_row(&self, id: u64) -> Result<Row, String> {
+    fn read_row(&self, id: u64) -> Result<Row, SweepError> {
         let path = self.row_path(id);
         let text = fs::read_to_string(&path).map_err(|e| io(&path, e))?;
-        serde_json::from_str(&text).map_err(|e| format!("{}: not a run row: {e}", path.display()))
+        serde_json::from_str(&text)
+            .map_err(|e| SweepError::Dataset(format!("{}: not a run row: {e}", path.display())))
     }
 
     /// Writes runs.csv, dataset.json and README.md from the rows, when every run is complete;
     /// a file whose bytes would not change is left alone. Removes temporaries left by killed
     /// processes (hidden `.run-*` files), which no reader ever takes for data.
-    pub fn write_table(&self, plan: &Plan) -> Result<(), String> {
+    pub fn write_table(&self, plan: &Plan) -> Result<(), SweepError> {
         let total = plan.run_count();
         let missing: Vec<u64> = (0..total).filter(|&id| !self.is_complete(id)).collect();
         if !missing.is_empty() {
-            return Err(format!(
+            return Err(SweepError::Dataset(format!(
                 "{}: {} of {total} runs are not complete ({}); run the same sweep again to finish them",
                 self.dir.display(),
                 missing.len(),
                 ids_text(&missing)
-            ));
+            )));
         }
         let columns = columns(plan);
         let mut csv = csv::WriterBuilder::new()
             .terminator(csv::Terminator::Any(b'\n'))
             .from_writer(Vec::new());
-        csv.write_record(&columns).map_err(|e| e.to_string())?;
+        csv.write_record(&columns)
+            .map_err(|e| SweepError::Dataset(format!("runs.csv: {e}")))?;
         let mut counts: BTreeMap<String, (u64, u64)> = BTreeMap::new();
         let mut cases: BTreeMap<String, u64> = BTreeMap::new();
         let mut ranges: BTreeMap<String, (f64, f64)> = BTreeMap::new();
@@ -197,9 +200,11 @@ impl Dataset {
                 }
             }
             csv.write_record(columns.iter().map(|c| get(c)))
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| SweepError::Dataset(format!("runs.csv: {e}")))?;
         }
-        let table = csv.into_inner().map_err(|e| e.to_string())?;
+        let table = csv
+            .into_inner()
+            .map_err(|e| SweepError::Dataset(format!("runs.csv: {e}")))?;
         let card = super::card::dataset_card(plan, &counts, &cases, &ranges);
         let meta = super::card::dataset_json(plan, &counts);
         let mut outputs = Vec::new();
@@ -212,11 +217,11 @@ impl Dataset {
             if fs::read(&path).is_ok_and(|old| old == bytes) {
                 continue;
             }
-            let mut out = Output::create(&path)?;
+            let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
             out.writer().write_all(&bytes).map_err(|e| io(&path, e))?;
             outputs.push(out);
         }
-        commit_all(outputs)?;
+        commit_all(outputs).map_err(SweepError::Dataset)?;
         self.remove_stale_temporaries();
         Ok(())
     }

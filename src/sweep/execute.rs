@@ -3,6 +3,7 @@
 //! is the same whichever worker, thread or process ran it.
 
 use super::dataset::{self, Dataset};
+use super::error::SweepError;
 use super::plan::{Dtype, Plan, Run};
 use crate::atomic_file::Output;
 use crate::model::variables::Access;
@@ -77,19 +78,20 @@ fn simulate_run(
     data: &Dataset,
     run: &Run,
     samples_done: &AtomicU64,
-) -> Result<Option<String>, String> {
+) -> Result<Option<String>, SweepError> {
     let id = run.index.run_id;
     let path = data.signal_path(id);
-    let mut out = Output::create(&path)?;
+    let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
     let n = plan.samples();
     let groups = plan
         .outputs
         .iter()
         .fold(OutputGroups::NONE, |g, v| g.union(v.needs));
     let mut values = run.spec.values.clone();
-    let io = |e: std::io::Error| format!("{}: write failed: {e}", path.display());
+    let io =
+        |e: std::io::Error| SweepError::Dataset(format!("{}: write failed: {e}", path.display()));
     enum Stop {
-        Io(String),
+        Io(SweepError),
         Model(String),
     }
     impl From<String> for Stop {
@@ -155,7 +157,7 @@ pub fn execute(
     data: &Dataset,
     ids: &[u64],
     opts: &Execution,
-) -> Result<Summary, String> {
+) -> Result<Summary, SweepError> {
     let pending: Vec<u64> = ids
         .iter()
         .copied()
@@ -165,7 +167,9 @@ pub fn execute(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs.max(1))
         .build()
-        .map_err(|e| format!("cannot start {} worker threads: {e}", opts.jobs))?;
+        .map_err(|e| {
+            SweepError::Dataset(format!("cannot start {} worker threads: {e}", opts.jobs))
+        })?;
     let samples_done = AtomicU64::new(0);
     let runs_done = AtomicU64::new(0);
     let failed = AtomicU64::new(0);
@@ -182,7 +186,7 @@ pub fn execute(
                 done,
                 samples_done.load(Ordering::Relaxed) as f64 / plan.sample_rate_hz,
             );
-            Ok::<(), String>(())
+            Ok::<(), SweepError>(())
         })
     })?;
     Ok(Summary {

@@ -8,11 +8,13 @@
 
 pub mod card;
 pub mod dataset;
+pub mod error;
 pub mod execute;
 pub mod plan;
 pub mod seeds;
 
 pub use dataset::Dataset;
+pub use error::SweepError;
 pub use execute::{Execution, Summary, execute};
 pub use plan::Plan;
 
@@ -20,8 +22,9 @@ use std::collections::BTreeMap;
 
 /// Parses `--runs`: comma-separated ids and half-open ranges `A..B`, each below `total`;
 /// returned sorted, without repeats.
-pub fn parse_run_ids(text: &str, total: u64) -> Result<Vec<u64>, String> {
-    let bad = |part: &str, why: &str| format!("--runs '{text}': '{part}' {why}");
+pub fn parse_run_ids(text: &str, total: u64) -> Result<Vec<u64>, SweepError> {
+    let bad =
+        |part: &str, why: &str| SweepError::RunIds(format!("--runs '{text}': '{part}' {why}"));
     let mut ids = Vec::new();
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let (a, b) = match part.split_once("..") {
@@ -47,7 +50,7 @@ pub fn parse_run_ids(text: &str, total: u64) -> Result<Vec<u64>, String> {
         ids.extend(a..b);
     }
     if ids.is_empty() {
-        return Err(format!("--runs '{text}' names no run"));
+        return Err(SweepError::RunIds(format!("--runs '{text}' names no run")));
     }
     ids.sort_unstable();
     ids.dedup();
@@ -55,7 +58,7 @@ pub fn parse_run_ids(text: &str, total: u64) -> Result<Vec<u64>, String> {
 }
 
 /// Checks every run of the plan (the first bad one is the error) and counts runs per label.
-pub fn check_runs(plan: &Plan) -> Result<BTreeMap<&'static str, u64>, String> {
+pub fn check_runs(plan: &Plan) -> Result<BTreeMap<&'static str, u64>, SweepError> {
     let mut classes = BTreeMap::new();
     for id in 0..plan.run_count() {
         let run = plan.run(id)?;

@@ -5,6 +5,7 @@
 //! times per grid point, and every draw is run `repeats` times with its own slip and noise
 //! seeds. Run ids count through that nest, so a run is fixed by the plan and its id alone.
 
+use super::error::SweepError;
 use super::seeds;
 use crate::cli::{bearings, units};
 use crate::model::Inputs;
@@ -166,13 +167,13 @@ pub struct Run {
     pub varied: Vec<(String, String)>,
 }
 
-/// A plan error: the field and why, one line.
-fn field_error(field: &str, why: impl std::fmt::Display) -> String {
-    format!("{field}: {why}")
+/// A plan error: the field and why.
+fn field_error(field: &str, why: impl std::fmt::Display) -> SweepError {
+    SweepError::plan(field, why)
 }
 
 /// A TOML value as the text `--set` takes (numbers at round-trip precision).
-fn value_text(field: &str, v: &toml::Value) -> Result<String, String> {
+fn value_text(field: &str, v: &toml::Value) -> Result<String, SweepError> {
     match v {
         toml::Value::Integer(i) => Ok(i.to_string()),
         toml::Value::Float(x) => Ok(number_text(*x)),
@@ -192,7 +193,7 @@ pub fn number_text(x: f64) -> String {
     format!("{x}")
 }
 
-fn number(field: &str, v: &toml::Value) -> Result<f64, String> {
+fn number(field: &str, v: &toml::Value) -> Result<f64, SweepError> {
     match v {
         toml::Value::Integer(i) => Ok(*i as f64),
         toml::Value::Float(x) if x.is_finite() => Ok(*x),
@@ -200,7 +201,7 @@ fn number(field: &str, v: &toml::Value) -> Result<f64, String> {
     }
 }
 
-fn pair(field: &str, v: &toml::Value) -> Result<(f64, f64), String> {
+fn pair(field: &str, v: &toml::Value) -> Result<(f64, f64), SweepError> {
     match v.as_array().map(|a| a.as_slice()) {
         Some([a, b]) => Ok((number(field, a)?, number(field, b)?)),
         _ => Err(field_error(field, "must be a list of two numbers")),
@@ -239,8 +240,8 @@ fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value
     }
 }
 
-fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, String> {
-    let list = |field: &str, a: &[toml::Value]| -> Result<Vec<String>, String> {
+fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, SweepError> {
+    let list = |field: &str, a: &[toml::Value]| -> Result<Vec<String>, SweepError> {
         if a.is_empty() {
             return Err(field_error(field, "an empty list gives no runs"));
         }
@@ -295,7 +296,7 @@ fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, String> {
     };
     let sub = |k: &str| format!("{field}.{k}");
     // a list's values, each with the unit appended
-    let unit_list = |key: &str| -> Result<Vec<String>, String> {
+    let unit_list = |key: &str| -> Result<Vec<String>, SweepError> {
         let toml::Value::Array(a) = &table[key] else {
             return Err(field_error(&sub(key), "must be a list"));
         };
@@ -389,7 +390,7 @@ fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, String> {
 }
 
 /// A settable RollingBearing parameter or input, by table name.
-fn settable_variable(field: &str, name: &str) -> Result<&'static variables::Variable, String> {
+fn settable_variable(field: &str, name: &str) -> Result<&'static variables::Variable, SweepError> {
     let var = variables::by_name(ModelKind::RollingBearing, name).ok_or_else(|| {
         field_error(
             field,
@@ -424,16 +425,14 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 impl Plan {
     /// Parses and checks a plan: every field's form here, then every run's values against the
     /// variable table and the model's cross-checks ([`Plan::runs`]), before anything runs.
-    pub fn parse(text: &str) -> Result<Plan, String> {
+    pub fn parse(text: &str) -> Result<Plan, SweepError> {
         let file: PlanFile = toml::from_str(text).map_err(|e| {
             let msg = e.message().trim().replace('\n', " ");
-            match e.span() {
-                Some(span) => {
-                    let (l, c) = line_col(text, span.start);
-                    format!("line {l}, column {c}: {msg}")
-                }
-                None => msg,
-            }
+            let at = e.span().map_or("the plan".to_string(), |span| {
+                let (l, c) = line_col(text, span.start);
+                format!("line {l}, column {c}")
+            });
+            SweepError::plan(&at, msg)
         })?;
         if !(file.duration.is_finite() && file.duration > 0.0) {
             return Err(field_error("duration", "must be > 0 (seconds)"));
@@ -597,9 +596,12 @@ impl Plan {
             .saturating_mul(file.draws)
             .saturating_mul(file.repeats);
         if total > MAX_RUNS {
-            return Err(format!(
-                "the plan has {total} runs ({points} points x {} draws x {} repeats), more than {MAX_RUNS}",
-                file.draws, file.repeats
+            return Err(field_error(
+                "[vary]",
+                format!(
+                    "the plan has {total} runs ({points} points x {} draws x {} repeats), more than {MAX_RUNS}",
+                    file.draws, file.repeats
+                ),
             ));
         }
         let plan = Plan {
@@ -695,7 +697,7 @@ impl Plan {
     /// The run `run_id`: preset, then `bearing`, then the case, then `[set]`, then the varied
     /// values in plan order, then the run's seeds (unless the plan sets or varies them). The
     /// values are checked against the table and the model's cross-checks (`Config::new`).
-    pub fn run(&self, run_id: u64) -> Result<Run, String> {
+    pub fn run(&self, run_id: u64) -> Result<Run, SweepError> {
         let index = self.index(run_id);
         let varied = self.varied_values(index);
         let params = cases::preset(&self.preset).expect("the preset is checked in parse");
@@ -763,9 +765,9 @@ impl Plan {
             &spec.inputs_at(0, &spec.values),
             None,
         )
-        .map_err(|e| {
+        .map_err(|error| {
             // name the plan's field that set the variable, when one did
-            let field = match &e {
+            let field = match &error {
                 ModelError::OutOfRange(r) => {
                     // a vector quantity is named `load (load.x, load.y)`
                     let v = r.variable.as_str();
@@ -783,23 +785,15 @@ impl Plan {
                 }
                 _ => None,
             };
-            let what = if self.vary.is_empty() {
-                field
-                    .clone()
-                    .unwrap_or_else(|| "the plan's values".to_string())
-            } else {
-                format!(
-                    "run {run_id} ({})",
-                    varied
-                        .iter()
-                        .map(|(n, v)| format!("{n} = {v}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            };
-            match (&field, self.vary.is_empty()) {
-                (Some(f), false) => format!("{f}: {what}: {e}"),
-                _ => format!("{what}: {e}"),
+            SweepError::Run {
+                run_id,
+                field,
+                values: varied
+                    .iter()
+                    .map(|(n, v)| format!("{n} = {v}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                error: Box::new(error),
             }
         })?;
         Ok(Run {
@@ -811,12 +805,12 @@ impl Plan {
     }
 
     /// Every run, checked (the first bad one is the error).
-    pub fn runs(&self) -> Result<Vec<Run>, String> {
+    pub fn runs(&self) -> Result<Vec<Run>, SweepError> {
         (0..self.run_count()).map(|id| self.run(id)).collect()
     }
 }
 
-fn unknown_case(field: &str, name: &str) -> String {
+fn unknown_case(field: &str, name: &str) -> SweepError {
     field_error(
         field,
         format!(
@@ -944,17 +938,26 @@ mod tests {
         assert_eq!(params.fault_depth_m, 0.0002);
     }
 
-    fn error(text: &str) -> String {
+    fn error(text: &str) -> SweepError {
         match Plan::parse(text).and_then(|p| p.runs().map(|_| ())) {
             Ok(()) => panic!("accepted: {text}"),
             Err(e) => e,
         }
     }
 
+    /// The plan field an error names.
+    fn field_of(e: &SweepError) -> Option<&str> {
+        match e {
+            SweepError::Plan { field, .. } => Some(field),
+            SweepError::Run { field, .. } => field.as_deref(),
+            _ => None,
+        }
+    }
+
     #[test]
     fn plan_errors_name_the_field() {
         for (text, field) in [
-            ("duraton = 1\n", "duraton"),
+            ("duraton = 1\n", "line 1, column 1"),
             ("duration = 0\n", "duration"),
             ("duration = 0.00001\n", "duration"),
             ("duration = 0.01\noutputs = [\"sensor.az\"]\n", "outputs"),
@@ -989,11 +992,31 @@ mod tests {
                 "duration = 0.01\n[set]\n\"bearing.ball_diameter\" = -1\n",
                 "set.\"bearing.ball_diameter\"",
             ),
-            ("duration = 0.01\n[vary]\n\"load.y\" = [50, 1e9]\n", "run 1"),
         ] {
             let e = error(text);
-            assert!(e.contains(field), "{text:?}: {e}");
-            assert!(!e.contains('\n'), "one line: {e}");
+            assert_eq!(field_of(&e), Some(field), "{text:?}: {e}");
+            assert!(!e.to_string().contains('\n'), "one line: {e}");
         }
+    }
+
+    #[test]
+    fn a_run_the_model_refuses_is_named_with_its_values_and_the_model_s_error() {
+        let e = error("duration = 0.01\n[vary]\n\"load.y\" = [50, 1e9]\n");
+        let SweepError::Run {
+            run_id,
+            field,
+            values,
+            error,
+        } = e
+        else {
+            panic!("{e}")
+        };
+        let crate::model::error::ModelError::OutOfRange(r) = *error else {
+            panic!("{error}")
+        };
+        assert_eq!(run_id, 1);
+        assert_eq!(field.as_deref(), Some("vary.\"load.y\""));
+        assert_eq!(values, "load.y = 1000000000");
+        assert!(r.variable.contains("load.y"), "{}", r.variable);
     }
 }

@@ -1,0 +1,64 @@
+//! What can go wrong in a sweep, with the parts a caller acts on as fields: the plan field and
+//! why, the run and the model's error, the dataset folder. One `Display` words them for the CLI.
+
+use crate::model::error::ModelError;
+use std::fmt;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SweepError {
+    /// A field of the plan file is wrong: which (`duration`, `vary."load.y"`, `set."fault.width"`,
+    /// or `line L, column C` for TOML syntax) and why.
+    Plan { field: String, why: String },
+    /// The model refuses a run's values (checked for every run before any starts).
+    Run {
+        run_id: u64,
+        /// The plan field that set the variable the model refused, when one did.
+        field: Option<String>,
+        /// The run's varied values, `name = value, ...` (empty when nothing varies).
+        values: String,
+        /// Boxed: a model error is large beside the other variants.
+        error: Box<ModelError>,
+    },
+    /// A `--runs` list that is malformed, empty or beyond the plan.
+    RunIds(String),
+    /// The dataset folder: another plan in it, runs missing for the table, or a file error.
+    Dataset(String),
+}
+
+impl SweepError {
+    /// A plan error on `field`.
+    pub fn plan(field: &str, why: impl fmt::Display) -> SweepError {
+        SweepError::Plan {
+            field: field.to_string(),
+            why: why.to_string(),
+        }
+    }
+}
+
+impl fmt::Display for SweepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SweepError::Plan { field, why } => write!(f, "{field}: {why}"),
+            SweepError::Run {
+                run_id,
+                field,
+                values,
+                error,
+            } => match (field, values.is_empty()) {
+                (Some(field), true) => write!(f, "{field}: {error}"),
+                (None, true) => write!(f, "the plan's values: {error}"),
+                (Some(field), false) => write!(f, "{field}: run {run_id} ({values}): {error}"),
+                (None, false) => write!(f, "run {run_id} ({values}): {error}"),
+            },
+            SweepError::RunIds(e) | SweepError::Dataset(e) => f.write_str(e),
+        }
+    }
+}
+
+impl std::error::Error for SweepError {}
+
+impl From<SweepError> for crate::cli::CliError {
+    fn from(e: SweepError) -> Self {
+        crate::cli::CliError(e.to_string())
+    }
+}
