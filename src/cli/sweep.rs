@@ -132,15 +132,27 @@ pub fn run(args: Args) -> CliResult {
         return Ok(());
     }
     let bar = progress_bar(pending, args.quiet);
+    // Without a terminal (a batch job's log), a line every tenth of the runs or every minute.
+    let log_lines =
+        !args.quiet && pending >= 20 && !std::io::IsTerminal::is_terminal(&std::io::stderr());
     let started = Instant::now();
-    let last_shown = Mutex::new(0.0_f64);
+    let last_shown = Mutex::new((0.0_f64, 0.0_f64));
     let progress = |done: u64, simulated_s: f64| {
         bar.set_position(done);
         let wall = started.elapsed().as_secs_f64();
+        let rate = simulated_s / wall.max(1e-9);
         let mut last = last_shown.lock().unwrap_or_else(|e| e.into_inner());
-        if wall - *last > 0.2 {
-            *last = wall;
-            bar.set_message(format!("{:.0} simulated s/s", simulated_s / wall.max(1e-9)));
+        if wall - last.0 > 0.2 {
+            last.0 = wall;
+            bar.set_message(format!("{rate:.0} simulated s/s"));
+        }
+        let tenth = pending.div_ceil(10);
+        if log_lines && (done % tenth == 0 || wall - last.1 > 60.0) && done < pending {
+            last.1 = wall;
+            let eta = wall / done as f64 * (pending - done) as f64;
+            eprintln!(
+                "sweep: {done}/{pending} runs, {rate:.0} simulated s/s, {wall:.0} s, ETA {eta:.0} s"
+            );
         }
     };
     let summary = sweep::execute(
