@@ -34,6 +34,12 @@ impl From<String> for CliError {
     }
 }
 
+impl From<crate::model::variables::AssignError> for CliError {
+    fn from(e: crate::model::variables::AssignError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
 impl From<&str> for CliError {
     fn from(s: &str) -> Self {
         CliError(s.to_string())

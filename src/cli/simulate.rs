@@ -84,8 +84,7 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     case.apply(&mut values.params);
     if let Some(b) = &args.bearing {
         for (name, value) in bearings::assignments(&bearings::resolve(b)?) {
-            variables::assign(ModelKind::RollingBearing, &mut values, name, &value)
-                .map_err(CliError)?;
+            variables::assign(ModelKind::RollingBearing, &mut values, name, &value)?;
         }
     }
     for item in &args.set {
@@ -96,8 +95,7 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
         let unit = variables::by_name(ModelKind::RollingBearing, name).and_then(|v| v.unit);
         let value =
             units::to_table_unit(name, unit, value).map_err(|e| CliError(format!("--set {e}")))?;
-        variables::assign(ModelKind::RollingBearing, &mut values, name, &value)
-            .map_err(CliError)?;
+        variables::assign(ModelKind::RollingBearing, &mut values, name, &value)?;
     }
     let input_table = match &args.input {
         None => None,

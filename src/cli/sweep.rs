@@ -147,7 +147,7 @@ pub fn run(args: Args) -> CliResult {
             bar.set_message(format!("{rate:.0} simulated s/s"));
         }
         let tenth = pending.div_ceil(10);
-        if log_lines && (done % tenth == 0 || wall - last.1 > 60.0) && done < pending {
+        if log_lines && (done.is_multiple_of(tenth) || wall - last.1 > 60.0) && done < pending {
             last.1 = wall;
             let eta = wall / done as f64 * (pending - done) as f64;
             eprintln!(

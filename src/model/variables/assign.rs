@@ -2,35 +2,97 @@
 
 use super::lookup::{by_name, model_variables};
 use super::types::{Access, ModelKind, Values, settable};
+use std::fmt;
+
+/// Why a text cannot be assigned to a variable by name; the fields are what a caller (or a
+/// test) acts on, `Display` the one wording.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AssignError {
+    /// No variable of that name in the model.
+    Unknown {
+        name: String,
+        model: &'static str,
+        /// The names that can be set.
+        settable: Vec<&'static str>,
+    },
+    /// An output (or calculated parameter): read, never set.
+    NotSettable { name: String, model: &'static str },
+    /// The text is not a number (or not an integer or item name, for an integer variable).
+    NotANumber {
+        variable: &'static str,
+        text: String,
+        integer: bool,
+        /// The valid range, or the enumeration's items as `value=name` pairs.
+        expected: String,
+    },
+}
+
+impl fmt::Display for AssignError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AssignError::Unknown {
+                name,
+                model,
+                settable,
+            } => write!(
+                f,
+                "unknown variable '{name}' for {model} (settable: {})",
+                settable.join(", ")
+            ),
+            AssignError::NotSettable { name, model } => {
+                write!(f, "'{name}' is an output of {model} and cannot be set")
+            }
+            AssignError::NotANumber {
+                variable,
+                text,
+                integer: false,
+                expected,
+            } => write!(
+                f,
+                "{variable} = '{text}' is not a number (valid range {expected})"
+            ),
+            AssignError::NotANumber {
+                variable,
+                text,
+                integer: true,
+                expected,
+            } => write!(f, "{variable} = '{text}' is not an integer ({expected})"),
+        }
+    }
+}
+
+impl std::error::Error for AssignError {}
 
 /// Sets a parameter or input by name from text: a number, or an enumeration item's name
 /// (e.g. `fault.location=outer_race`). The error names the variable and what it accepts.
-pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> Result<(), String> {
-    let var = by_name(kind, name).ok_or_else(|| {
-        let known: Vec<&str> = model_variables(kind)
+pub fn assign(
+    kind: ModelKind,
+    values: &mut Values,
+    name: &str,
+    text: &str,
+) -> Result<(), AssignError> {
+    let var = by_name(kind, name).ok_or_else(|| AssignError::Unknown {
+        name: name.to_string(),
+        model: kind.identifier(),
+        settable: model_variables(kind)
             .filter(|v| settable(v))
             .map(|v| v.name)
-            .collect();
-        format!(
-            "unknown variable '{name}' for {} (settable: {})",
-            kind.identifier(),
-            known.join(", ")
-        )
+            .collect(),
     })?;
     if !settable(var) {
-        return Err(format!(
-            "'{name}' is an output of {} and cannot be set",
-            kind.identifier()
-        ));
+        return Err(AssignError::NotSettable {
+            name: name.to_string(),
+            model: kind.identifier(),
+        });
     }
     let text = text.trim();
     match var.access {
         Access::Real { set: Some(set), .. } => {
-            let x: f64 = text.parse().map_err(|_| {
-                format!(
-                    "{name} = '{text}' is not a number (valid range {})",
-                    var.valid_text()
-                )
+            let x: f64 = text.parse().map_err(|_| AssignError::NotANumber {
+                variable: var.name,
+                text: text.to_string(),
+                integer: false,
+                expected: var.valid_text(),
             })?;
             set(values, x);
         }
@@ -51,10 +113,12 @@ pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> R
                             .collect::<Vec<_>>()
                             .join(", ")
                     });
-                    format!(
-                        "{name} = '{text}' is not an integer ({})",
-                        items.unwrap_or_else(|| var.valid_text())
-                    )
+                    AssignError::NotANumber {
+                        variable: var.name,
+                        text: text.to_string(),
+                        integer: true,
+                        expected: items.unwrap_or_else(|| var.valid_text()),
+                    }
                 })?,
             };
             set(values, x);
@@ -62,4 +126,75 @@ pub fn assign(kind: ModelKind, values: &mut Values, name: &str, text: &str) -> R
         _ => unreachable!("settable variables have setters"),
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assign_rig(name: &str, text: &str) -> Result<Values, AssignError> {
+        let mut v = Values::default();
+        assign(ModelKind::RollingBearing, &mut v, name, text).map(|()| v)
+    }
+
+    #[test]
+    fn an_unknown_name_lists_what_can_be_set() {
+        let Err(AssignError::Unknown { name, settable, .. }) = assign_rig("load.z", "1") else {
+            panic!("load.z accepted")
+        };
+        assert_eq!(name, "load.z");
+        assert!(settable.contains(&"load.y") && !settable.contains(&"sensor.ay"));
+    }
+
+    #[test]
+    fn an_output_is_not_settable() {
+        assert_eq!(
+            assign_rig("sensor.ay", "1"),
+            Err(AssignError::NotSettable {
+                name: "sensor.ay".into(),
+                model: "RollingBearing"
+            })
+        );
+    }
+
+    #[test]
+    fn a_word_for_a_real_is_not_a_number_and_names_the_range() {
+        let Err(AssignError::NotANumber {
+            variable,
+            integer,
+            expected,
+            ..
+        }) = assign_rig("outer.mass", "heavy")
+        else {
+            panic!("accepted")
+        };
+        assert_eq!((variable, integer), ("outer.mass", false));
+        assert_eq!(expected, "> 0");
+    }
+
+    #[test]
+    fn an_enumeration_takes_its_item_name_or_number_and_lists_its_items_otherwise() {
+        assert_eq!(
+            assign_rig("fault.location", "inner_race")
+                .unwrap()
+                .params
+                .fault_location,
+            2
+        );
+        assert_eq!(
+            assign_rig("fault.location", "3")
+                .unwrap()
+                .params
+                .fault_location,
+            3
+        );
+        let Err(AssignError::NotANumber {
+            expected, integer, ..
+        }) = assign_rig("fault.location", "cage")
+        else {
+            panic!("accepted")
+        };
+        assert!(integer);
+        assert_eq!(expected, "0=none, 1=outer_race, 2=inner_race, 3=ball");
+    }
 }

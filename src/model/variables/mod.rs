@@ -19,7 +19,7 @@ pub mod table;
 pub mod types;
 
 pub use super::range::{Bound, Range};
-pub use assign::assign;
+pub use assign::{AssignError, assign};
 pub use ball_arrays::{BALL_ARRAYS, BALL_COUNT, BallArray, array_dependencies, ball_arrays};
 pub use enums::{
     ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE, fault_location, outer_raceway,
