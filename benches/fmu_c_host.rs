@@ -6,7 +6,7 @@
 //! Target: C host ≤ 1.3 × `bearing simulate`.
 //!
 //! Run: `cargo bench --bench fmu_c_host` (add `-- --runs N`; default 5).
-//! Needs gcc and the venv's fmpy (scripts/setup-venv.sh) for the official FMI 2 headers.
+//! Needs gcc; the official FMI 2 headers are the vendored ones in include/.
 
 use bearing_fmu::model::ModelKind;
 use std::path::{Path, PathBuf};
@@ -17,22 +17,9 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The official FMI 2 headers, vendored in include/ (include/README.md).
 fn fmi2_headers() -> PathBuf {
-    let py = std::env::var_os("BEARING_PYTHON")
-        .map_or_else(|| root().join("venv/bin/python"), PathBuf::from);
-    let out = Command::new(&py)
-        .args([
-            "-c",
-            "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))",
-        ])
-        .output()
-        .expect("the venv's python (scripts/setup-venv.sh)");
-    assert!(
-        out.status.success(),
-        "fmpy is not importable by {}",
-        py.display()
-    );
-    PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
+    root().join("include")
 }
 
 /// CPU time (user + system) of all waited-for children so far, in seconds.
