@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 pub struct ContactLaw {
     /// K (N/m^n).
     pub stiffness: f64,
+    /// Load–deflection exponent n: 3/2 for point (ball) contact; the hot path specializes it.
     pub exponent: f64,
     /// Radial clearance per ball g (m).
     pub clearance_m: f64,
@@ -48,6 +49,7 @@ const NEVER_TOUCHES: f64 = 1.0;
 /// cosine and sine, and what the spall does to it in the current integration segment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BallSet {
+    /// φ_j − θ_c (rad) of each ball, ball 1 first: the even spacing plus the slip jitter.
     pub offset: Vec<f64>,
     quads: Vec<BallQuad>,
     /// Balls inside the spall window during the current segment, and what they face.
@@ -55,6 +57,7 @@ pub struct BallSet {
 }
 
 impl BallSet {
+    /// `n_balls` evenly spaced balls (no jitter), none in a spall.
     pub fn new(n_balls: usize) -> BallSet {
         let pad = BallQuad {
             cos: [0.0; 4],
@@ -73,14 +76,17 @@ impl BallSet {
         b
     }
 
+    /// The number of balls.
     pub fn len(&self) -> usize {
         self.offset.len()
     }
 
+    /// Whether the set has no balls (never, for a validated model: N ≥ 3).
     pub fn is_empty(&self) -> bool {
         self.offset.is_empty()
     }
 
+    /// Sets ball `j`'s (0-based) offset from the cage angle (rad) and its stored cosine and sine.
     pub fn set_offset(&mut self, j: usize, offset: f64) {
         self.offset[j] = offset;
         let (s, c) = offset.sin_cos();
@@ -191,18 +197,26 @@ fn law_sum_quads<const STATS: bool>(
 /// What the outputs report of the contact: the force and the ball-load statistics.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BallLoads {
+    /// Total force of the balls on the outer race, x (N): `contact.fx`.
     pub fx: f64,
+    /// Total force of the balls on the outer race, y (N): `contact.fy`.
     pub fy: f64,
+    /// The largest ball load Q_j (N): `contact.max_ball_load`.
     pub max_ball_load: f64,
+    /// The number of balls with δ_j > 0: `contact.loaded_balls`.
     pub loaded_balls: u32,
 }
 
 /// Total force of the balls on the outer race, and what else callers may want.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactForce {
+    /// Total force of the balls on the outer race, x (N).
     pub fx: f64,
+    /// Total force of the balls on the outer race, y (N).
     pub fy: f64,
+    /// The largest ball load Q_j (N).
     pub max_ball_load: f64,
+    /// The number of balls with δ_j > 0.
     pub loaded_balls: u32,
     /// ∂(fx, fy)/∂(x_i − x_o, y_i − y_o): [[∂fx/∂x, ∂fx/∂y], [∂fy/∂x, ∂fy/∂y]].
     pub stiffness: [[f64; 2]; 2],
@@ -222,14 +236,20 @@ enum ForceSum {
 
 /// The ball set with the law: computes forces for a relative displacement (dx, dy) = inner − outer.
 pub struct ContactModel<'a> {
+    /// The load–deflection law of every ball.
     pub law: &'a ContactLaw,
+    /// The balls' offsets and the spall window of the current segment.
     pub balls: &'a BallSet,
+    /// The spall, if the bearing has one.
     pub spall: Option<&'a Spall>,
+    /// The cage and ball-spin angles in time.
     pub kin: &'a Kinematics,
     sum: ForceSum,
 }
 
 impl<'a> ContactModel<'a> {
+    /// Borrows the parts and decides once how the force is summed (Hertz n = 3/2, another
+    /// exponent, or the ball-path profile with a ball in the spall window).
     // Built at every communication step: inlined, so the model is built in place, not copied.
     #[inline(always)]
     pub fn new(

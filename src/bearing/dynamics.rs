@@ -13,8 +13,12 @@ use std::cell::Cell;
 /// Mass, stiffness and damping of one body.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BodyProps {
+    /// m (kg).
     pub mass: f64,
+    /// k (N/m): of the shaft support (inner), the housing's mount (outer), or the resonator's
+    /// spring to the housing.
     pub stiffness: f64,
+    /// c (N·s/m), acting like the stiffness.
     pub damping: f64,
 }
 
@@ -29,10 +33,16 @@ impl BodyProps {
 /// The constant physical description shared by both models.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Structure {
+    /// Shaft and inner race on the shaft support (driven by the journal in BearingElement, so
+    /// unused there).
     pub inner: BodyProps,
+    /// Housing and outer race on their mount.
     pub outer: BodyProps,
+    /// The sensor's resonator, mounted on the housing.
     pub resonator: BodyProps,
+    /// Every ball's load–deflection law.
     pub law: ContactLaw,
+    /// The localized fault, if any.
     pub spall: Option<Spall>,
     /// m_u e of the rotating unbalance on the shaft (kg·m).
     pub unbalance_kg_m: f64,
@@ -41,17 +51,24 @@ pub struct Structure {
 /// What drives the right-hand side over a span of constant inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Drive {
+    /// External load on the inner race, x (N; RollingBearing's `load.x`).
     pub load_x: f64,
+    /// External load on the inner race, y (N; RollingBearing's `load.y`).
     pub load_y: f64,
     /// Journal position at `journal_t` and its velocity (BearingElement).
     pub journal_t: f64,
+    /// Journal x (m) at `journal_t`.
     pub journal_x: f64,
+    /// Journal y (m) at `journal_t`.
     pub journal_y: f64,
+    /// Journal velocity x (m/s), held from `journal_t`.
     pub journal_vx: f64,
+    /// Journal velocity y (m/s), held from `journal_t`.
     pub journal_vy: f64,
 }
 
 impl Drive {
+    /// The journal position (m) at time `t` on the model's clock: linear from `journal_t`.
     #[inline]
     pub fn journal_at(&self, t: f64) -> (f64, f64) {
         let dt = t - self.journal_t;
@@ -64,9 +81,13 @@ impl Drive {
 
 /// Everything a right-hand side reads: borrowed, so the integrator can be borrowed mutably.
 pub struct Rhs<'a> {
+    /// Bodies, contact law and spall.
     pub structure: &'a Structure,
+    /// The angles in time.
     pub kin: &'a Kinematics,
+    /// The balls' offsets and spall window.
     pub balls: &'a BallSet,
+    /// Loads or journal motion in force.
     pub drive: &'a Drive,
     /// 1/m of inner race, housing and resonator.
     inv_mass: [f64; 3],
@@ -77,6 +98,7 @@ pub struct Rhs<'a> {
 }
 
 impl<'a> Rhs<'a> {
+    /// Borrows the parts and builds the contact model (see [`ContactModel::new`]).
     // Built at every communication step: inlined, so the model is built in place, not copied.
     #[inline(always)]
     pub fn new(
@@ -108,6 +130,7 @@ impl<'a> Rhs<'a> {
         self.cage_at_stages.set(super::trig::sin_cos_many(angles));
     }
 
+    /// The contact model the right-hand side sums the ball forces with.
     #[inline(always)]
     pub fn contact(&self) -> &ContactModel<'a> {
         &self.contact

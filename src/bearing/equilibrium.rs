@@ -8,7 +8,9 @@ use nalgebra::{DMatrix, Matrix2, Vector2};
 /// sits on the housing at rest: x_r = x_o).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigEquilibrium {
+    /// (x, y) of the inner race (m).
     pub inner: (f64, f64),
+    /// (x, y) of the housing and outer race (m), and of the resonator.
     pub outer: (f64, f64),
 }
 

@@ -7,15 +7,20 @@ use super::kinematics::{Kinematics, next_crossing};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+/// Which surface carries the spall (the `fault.location` parameter, typed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FaultLocation {
+    /// A healthy bearing.
     None,
+    /// On the outer race, fixed in the housing.
     OuterRace,
+    /// On the inner race, turning with the shaft.
     InnerRace,
     /// 0-based index of the ball that carries the spall.
     Ball(usize),
 }
 
+/// How the depth a ball feels varies across the spall (the `fault.profile` parameter, typed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum SpallProfile {
     /// Full effective depth across the window, sharp edges (the chapter).
@@ -27,6 +32,7 @@ pub enum SpallProfile {
 /// Size and place of a spall as the user gives it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SpallSpec {
+    /// The surface that carries it.
     pub location: FaultLocation,
     /// Circumferential width W (m).
     pub width_m: f64,
@@ -34,31 +40,42 @@ pub struct SpallSpec {
     pub depth_m: f64,
     /// Outer: centre angle; inner: centre angle at t = 0 (rad).
     pub angle_rad: f64,
+    /// The depth profile across the window.
     pub profile: SpallProfile,
 }
 
 /// Which race a spall on a ball currently faces, or the race that carries a race spall.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Facing {
+    /// The inner race.
     Inner,
+    /// The outer race.
     Outer,
 }
 
 /// The spall prepared for the contact model: angular windows and effective depths.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Spall {
+    /// The surface that carries it.
     pub location: FaultLocation,
+    /// The depth profile across the window.
     pub profile: SpallProfile,
     /// Half-width of the window in the carrier's angle (race angle, or ball spin angle).
     pub half_angle: f64,
     /// Radius of the surface that carries the spall (r_o, r_i or R_b): arc length = radius × angle.
     pub carrier_radius_m: f64,
-    /// Effective depths against the inner and the outer race.
+    /// Effective depth (m) against the inner race: D, or less where the ball cannot reach the
+    /// bottom (the sagittas of ball and race over the half-width).
     pub depth_inner_m: f64,
+    /// Effective depth (m) against the outer race, limited alike.
     pub depth_outer_m: f64,
-    /// Relative curvatures for the `BallPath` profile: h(u) = u²/2 · curvature.
+    /// Relative curvature (1/m) against the inner race for the `BallPath` profile:
+    /// h(u) = u²/2 · curvature, (1/R_b + 1/r_i)/2.
     pub path_curvature_inner: f64,
+    /// Relative curvature (1/m) against the outer race, (1/R_b − 1/r_o)/2.
     pub path_curvature_outer: f64,
+    /// The window's centre (rad, reduced): for an outer-race spall its angle in the housing,
+    /// for an inner-race spall its angle on the shaft (where it is at t = 0).
     pub centre_rad: f64,
 }
 
@@ -102,8 +119,9 @@ impl Spall {
         })
     }
 
-    /// The carrier angle of ball `ball` (jittered offset `offset`) measured from the window's
-    /// centre, and its rate of change. For a ball spall that is the spin angle (facing inner at 0).
+    /// The carrier angle (rad, not wrapped) at `t` of the ball with jittered offset `offset`,
+    /// measured from the window's centre (its rate is [`Spall::relative_rate`]). For a ball
+    /// spall that is the spin angle (facing inner at 0).
     #[inline]
     pub fn relative_angle(&self, kin: &Kinematics, offset: f64, t: f64) -> f64 {
         match self.location {
@@ -114,6 +132,8 @@ impl Spall {
         }
     }
 
+    /// d/dt of [`Spall::relative_angle`] (rad/s): the cage speed over an outer-race spall, the
+    /// cage speed less the shaft speed over an inner-race spall, the spin speed on a ball.
     pub fn relative_rate(&self, kin: &Kinematics) -> f64 {
         match self.location {
             FaultLocation::OuterRace => kin.cage_speed,

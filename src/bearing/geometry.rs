@@ -15,9 +15,13 @@ pub enum OuterRaceway {
 /// The macro-geometry of a single-row ball bearing. Lengths in metres, angles in radians.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BearingGeometry {
+    /// N, the number of balls.
     pub n_balls: usize,
+    /// D_p, the pitch diameter: the circle the ball centres run on (m).
     pub pitch_diameter_m: f64,
+    /// D_b, the ball diameter (m).
     pub ball_diameter_m: f64,
+    /// α, the contact angle (rad; 0 for a radial bearing).
     pub contact_angle_rad: f64,
 }
 
@@ -48,6 +52,7 @@ impl BearingGeometry {
         self.ball_diameter_m * self.contact_angle_rad.cos() / self.pitch_diameter_m
     }
 
+    /// R_b = D_b/2 (m).
     pub fn ball_radius_m(&self) -> f64 {
         0.5 * self.ball_diameter_m
     }

@@ -8,7 +8,9 @@ use std::f64::consts::PI;
 /// `rolling` along the rolling direction, `transverse` across it. Concave race curvatures are negative.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactCurvature {
+    /// Σ of ball and race curvature along the rolling direction (1/m).
     pub rolling: f64,
+    /// Σ of ball and race curvature across the rolling direction (1/m).
     pub transverse: f64,
 }
 
@@ -36,12 +38,16 @@ pub enum EllipticMethod {
 /// The raceway shape parameters that, with the geometry, fix both contacts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Raceways {
+    /// f_i: the inner groove radius over D_b (> 0.5).
     pub inner_groove_curvature: f64,
+    /// The outer raceway's shape.
     pub outer: OuterRaceway,
+    /// f_o: the outer groove radius over D_b (> 0.5; used by [`OuterRaceway::Groove`] only).
     pub outer_groove_curvature: f64,
 }
 
 impl Raceways {
+    /// The chapter's 1204: an inner groove of 0.52·D_b and a spherical outer raceway.
     pub const CHAPTER_1204: Raceways = Raceways {
         inner_groove_curvature: 0.52,
         outer: OuterRaceway::Spherical,
@@ -52,11 +58,14 @@ impl Raceways {
 /// Steel-like isotropic material of both ball and races.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
+    /// E (Pa).
     pub youngs_modulus_pa: f64,
+    /// ν.
     pub poisson_ratio: f64,
 }
 
 impl Material {
+    /// E = 208 GPa, ν = 0.3 (docs/model.md §5).
     pub const BEARING_STEEL: Material = Material {
         youngs_modulus_pa: 2.08e11,
         poisson_ratio: 0.3,
@@ -68,6 +77,8 @@ impl Material {
     }
 }
 
+/// The curvatures of the ball–inner-race contact: the ball (2/D_b each way) with the convex
+/// race along the rolling direction and the concave groove f_i·D_b across it.
 pub fn inner_contact_curvature(g: &BearingGeometry, r: &Raceways) -> ContactCurvature {
     let db = g.ball_diameter_m;
     let gamma = g.gamma();
@@ -77,6 +88,8 @@ pub fn inner_contact_curvature(g: &BearingGeometry, r: &Raceways) -> ContactCurv
     }
 }
 
+/// The curvatures of the ball–outer-race contact: the ball with the concave race, a sphere
+/// (circular contact) or a groove f_o·D_b across the rolling direction.
 pub fn outer_contact_curvature(g: &BearingGeometry, r: &Raceways) -> ContactCurvature {
     let db = g.ball_diameter_m;
     match r.outer {
@@ -187,11 +200,16 @@ pub fn series_constant(k_inner: f64, k_outer: f64, exponent: f64) -> f64 {
 /// The inner, outer and effective load–deflection constants of the bearing (N/m^1.5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HertzConstants {
+    /// K_i of the ball–inner-race contact.
     pub inner: f64,
+    /// K_o of the ball–outer-race contact.
     pub outer: f64,
+    /// K of the two in series ([`series_constant`]): what the contact law uses.
     pub effective: f64,
 }
 
+/// K_i, K_o and the series K from the geometry, the raceways and the material (what
+/// `bearing.contact_stiffness = 0` computes).
 pub fn bearing_hertz_constants(
     g: &BearingGeometry,
     r: &Raceways,

@@ -11,7 +11,9 @@ use std::f64::consts::TAU;
 /// An unbounded angle: `turns` whole revolutions plus `frac` in [0, 2π).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Angle {
+    /// Whole revolutions.
     pub turns: i64,
+    /// The rest (rad), in [0, 2π).
     pub frac: f64,
 }
 
@@ -37,12 +39,19 @@ impl Angle {
 /// Angles at a reference time and the constant speeds since then.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Kinematics {
+    /// The reference time (s, on the model's clock) the angles below hold at.
     pub t_ref: f64,
+    /// Shaft (inner race) angle at `t_ref`.
     pub shaft: Angle,
+    /// Cage angle θ_c at `t_ref`: ball 1's jitter-free angle.
     pub cage: Angle,
+    /// Ball spin angle (relative to the cage) at `t_ref`.
     pub spin: Angle,
+    /// ω_s (rad/s), the `shaft.speed` in force since `t_ref`.
     pub shaft_speed: f64,
+    /// ω_c = ω_s (1 − γ)/2 (rad/s).
     pub cage_speed: f64,
+    /// Ball spin speed relative to the cage (rad/s), ω_s · D_p/(2 D_b) · (1 − γ²).
     pub spin_speed: f64,
     cage_ratio: f64,
     spin_ratio: f64,
@@ -71,11 +80,13 @@ impl Kinematics {
         self.cage.frac + self.cage_speed * (t - self.t_ref)
     }
 
+    /// Shaft angle fraction at t (not wrapped), as [`Kinematics::cage_at`].
     #[inline]
     pub fn shaft_at(&self, t: f64) -> f64 {
         self.shaft.frac + self.shaft_speed * (t - self.t_ref)
     }
 
+    /// Ball spin angle fraction at t (not wrapped), as [`Kinematics::cage_at`].
     #[inline]
     pub fn spin_at(&self, t: f64) -> f64 {
         self.spin.frac + self.spin_speed * (t - self.t_ref)

@@ -15,6 +15,9 @@ use std::f64::consts::{PI, TAU};
 /// no second redraw right after one).
 const ON_LINE_RAD: f64 = 1e-9;
 
+/// Every ball's slip offset ε_j, uniform in ±`slip.amplitude`/2 from a ChaCha8 stream seeded by
+/// `slip.seed`, with each ball's next redraw time. Part of the saved state: a restored run draws
+/// the same numbers.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SlipJitter {
     amplitude_rad: f64,
@@ -28,6 +31,8 @@ pub struct SlipJitter {
 }
 
 impl SlipJitter {
+    /// No jitter yet (every ε_j = 0, no redraw scheduled): `amplitude_rad` peak to peak,
+    /// redraws on the line opposite `load_zone_centre` (rad).
     pub fn new(amplitude_rad: f64, seed: i32, load_zone_centre: f64, n_balls: usize) -> SlipJitter {
         SlipJitter {
             amplitude_rad,
@@ -38,6 +43,7 @@ impl SlipJitter {
         }
     }
 
+    /// Whether there is slip at all (amplitude > 0); without it nothing is ever scheduled.
     pub fn enabled(&self) -> bool {
         self.amplitude_rad > 0.0
     }
@@ -91,6 +97,7 @@ impl SlipJitter {
         );
     }
 
+    /// ε_j of every ball (rad), ball 1 first.
     pub fn jitter(&self) -> &[f64] {
         &self.jitter
     }

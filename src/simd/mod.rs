@@ -11,7 +11,11 @@
 //! operation everywhere) and max are correctly rounded in both. The portable build pays for it
 //! on a CPU without FMA, where each `mul_add` is a libm call.
 
-#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+#![deny(
+    missing_docs,
+    unsafe_op_in_unsafe_fn,
+    clippy::undocumented_unsafe_blocks
+)]
 
 #[cfg(target_arch = "x86_64")]
 mod avx;
@@ -75,6 +79,7 @@ pub enum Isa {
 /// included. Implementations must be `#[inline(always)]`: out of line, the body would be
 /// compiled for the baseline alone (the same bits, several times slower).
 pub trait ForIsa {
+    /// What the body returns.
     type Output;
     /// The body, with the instruction set it is compiled for.
     fn run(self, isa: Isa) -> Self::Output;

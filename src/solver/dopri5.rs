@@ -55,8 +55,12 @@ const D7: f64 = 69997945.0 / 29380423.0;
 /// Counters for benchmarks and diagnostics.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct SolverStats {
+    /// Calls of the right-hand side: six per step attempt (FSAL), and one more whenever the
+    /// first-stage derivative is evaluated afresh (at the start and after a breakpoint).
     pub rhs_evaluations: u64,
+    /// Steps whose error estimate met the tolerances.
     pub accepted_steps: u64,
+    /// Steps retried with a smaller step size.
     pub rejected_steps: u64,
 }
 
@@ -64,13 +68,29 @@ pub struct SolverStats {
 #[derive(Debug, Clone, PartialEq)]
 pub enum StepFailure {
     /// The step size fell below what the time's precision can represent.
-    StepSizeUnderflow { t: f64, h: f64 },
+    StepSizeUnderflow {
+        /// Where the integrator stood (s, on the model's clock).
+        t: f64,
+        /// The step size it would have needed (s).
+        h: f64,
+    },
     /// The right-hand side or the solution stopped being finite.
-    NonFinite { t: f64 },
+    NonFinite {
+        /// Where the integrator stood (s, on the model's clock).
+        t: f64,
+    },
     /// Too many rejected steps in a row (the problem changed beyond what the tolerances allow).
-    TooManyRejections { t: f64 },
+    TooManyRejections {
+        /// Where the integrator stood (s, on the model's clock).
+        t: f64,
+    },
     /// Far more steps than the step cap asks for (see [`work_limit`]): the step size collapsed.
-    TooMuchWork { t: f64, steps: u64 },
+    TooMuchWork {
+        /// How far the integrator got (s, on the model's clock).
+        t: f64,
+        /// The steps it took to get there.
+        steps: u64,
+    },
 }
 
 /// The most steps one `advance` over `span` seconds may take: a thousand times what the step cap
@@ -134,6 +154,9 @@ impl std::fmt::Display for StepFailure {
     }
 }
 
+/// The Dormand–Prince 5(4) integrator of an `N`-state system, with FSAL, PI step-size control,
+/// a step cap, dense output over the last step, rewinding within it and breakpoints that the
+/// caller steps onto exactly. Serializable: its whole state is part of an FMU state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Dopri5<const N: usize> {
     t: f64,
@@ -226,6 +249,8 @@ mod dense_serde {
 }
 
 impl<const N: usize> Dopri5<N> {
+    /// Starts at `y0` at `t0`, with relative tolerance `rel_tol`, per-component absolute
+    /// tolerances `abs_tol` (in the states' units) and no step longer than `max_step` (s).
     pub fn new(t0: f64, y0: [f64; N], rel_tol: f64, abs_tol: [f64; N], max_step: f64) -> Self {
         Dopri5 {
             t: t0,
@@ -244,6 +269,7 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
+    /// Where the integrator stands (s): the end of the last accepted step.
     pub fn time(&self) -> f64 {
         self.t
     }
@@ -293,10 +319,12 @@ impl<const N: usize> Dopri5<N> {
         self.t_prev
     }
 
+    /// y at [`Dopri5::time`].
     pub fn state(&self) -> &[f64; N] {
         &self.y
     }
 
+    /// The counts since the start.
     pub fn stats(&self) -> SolverStats {
         self.stats
     }

@@ -1,5 +1,8 @@
 //! Time integration, generic over a small [`System`] trait.
 
+// Every public item is documented; keep it so (issue 15).
+#![deny(missing_docs)]
+
 use crate::simd::Isa;
 
 mod control;
@@ -13,6 +16,7 @@ pub use dopri5::{Dopri5, SolverStats, StepFailure};
 /// passed at every call rather than kept by the system, so that in the loop compiled for AVX
 /// it is a constant and the kernels it picks are inlined without a test.
 pub trait System<const N: usize> {
+    /// Writes f(t, y) into `dy`, computed with the instruction set `isa`.
     fn rhs(&self, isa: Isa, t: f64, y: &[f64; N], dy: &mut [f64; N]);
 
     /// Called by a Runge–Kutta step before it evaluates its stages at `stage_times`, so that
@@ -36,10 +40,12 @@ pub const STAGES: usize = 6;
 pub mod array_serde {
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+    /// Writes the array as a sequence of its `N` numbers.
     pub fn serialize<S: Serializer, const N: usize>(a: &[f64; N], s: S) -> Result<S::Ok, S::Error> {
         a.as_slice().serialize(s)
     }
 
+    /// Reads a sequence of exactly `N` numbers (another length is an error, not a panic).
     pub fn deserialize<'de, D: Deserializer<'de>, const N: usize>(
         d: D,
     ) -> Result<[f64; N], D::Error> {
