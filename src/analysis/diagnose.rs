@@ -116,11 +116,13 @@ const SPEED_LINE_STRENGTH: f64 = 6.0;
 pub struct Line {
     /// "1x", "2x", … for harmonics; "1x-fs", "1x+ftf", "bsf" … for sidebands and BSF.
     pub label: String,
+    /// Where the kinematics put the line at the shaft speed used (Hz).
     pub expected_hz: f64,
     /// Search window actually used.
     pub search_hz: [f64; 2],
     /// Interpolated frequency of the largest bin in the window.
     pub detected_hz: f64,
+    /// The envelope spectrum's amplitude there (the signal's unit).
     pub amplitude: f64,
     /// amplitude / local noise floor.
     pub strength: f64,
@@ -135,12 +137,16 @@ pub struct Line {
 /// The evidence for one fault in one band.
 #[derive(Debug, Clone, Serialize)]
 pub struct FaultEvidence {
+    /// The fault's fundamental as the kinematics give it (Hz): BPFO, BPFI or 2·BSF.
     pub expected_hz: f64,
     /// The fundamental's detected frequency (present even when not significant).
     pub detected_hz: f64,
     /// The fundamental's strength.
     pub strength: f64,
+    /// The fundamental and its harmonics, "1x" first.
     pub harmonics: Vec<Line>,
+    /// The modulation sidebands the fault's pattern predicts (shaft for the inner race, cage
+    /// for the ball) and, for the ball, BSF.
     pub sidebands: Vec<Line>,
     /// Significant lines, fundamental included.
     pub lines_significant: usize,
@@ -150,13 +156,18 @@ pub struct FaultEvidence {
     /// clear pattern.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub near_shaft_harmonic: Option<u32>,
+    /// The family was found: a significant fundamental with its pattern.
     pub detected: bool,
 }
 
+/// The evidence for each of the three faults, in one band.
 #[derive(Debug, Clone, Serialize)]
 pub struct Faults {
+    /// At BPFO.
     pub outer_race: FaultEvidence,
+    /// At BPFI, with shaft sidebands.
     pub inner_race: FaultEvidence,
+    /// At 2·BSF, with cage sidebands.
     pub ball: FaultEvidence,
 }
 
@@ -169,21 +180,30 @@ impl Faults {
 /// Evidence without pre-whitening, in its own bands (the best one reported).
 #[derive(Debug, Clone, Serialize)]
 pub struct CrossCheck {
+    /// The band that read best (Hz).
     pub band_hz: [f64; 2],
+    /// The evidence in it.
     pub faults: Faults,
 }
 
+/// What the diagnosis concludes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
+    /// No fault family found, in any band.
     Healthy,
+    /// The BPFO family.
     OuterRace,
+    /// The BPFI family with shaft sidebands.
     InnerRace,
+    /// The 2·BSF family with cage sidebands.
     Ball,
+    /// Lines were found but no pattern is clear enough to name a fault.
     Inconclusive,
 }
 
 impl Verdict {
+    /// The snake_case name in summary.json and on the CLI (`outer_race`, …).
     pub fn as_str(self) -> &'static str {
         match self {
             Verdict::Healthy => "healthy",
@@ -200,10 +220,15 @@ const FAULTS: [Verdict; 3] = [Verdict::OuterRace, Verdict::InnerRace, Verdict::B
 /// Indicators reported with a diagnosis.
 #[derive(Debug, Clone, Serialize)]
 pub struct DiagnosisIndicators {
+    /// RMS of the signal (its unit).
     pub rms: f64,
+    /// max |x| (its unit).
     pub peak: f64,
+    /// peak / RMS.
     pub crest_factor: f64,
+    /// The fourth standardized moment (3 for Gaussian noise; impacts raise it).
     pub kurtosis: f64,
+    /// The third standardized moment.
     pub skewness: f64,
     /// Kurtosis of the complex envelope in the chosen band (kurtogram value).
     pub spectral_kurtosis: f64,
@@ -216,20 +241,26 @@ pub struct DiagnosisIndicators {
 /// One shaft line used for the speed.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct ShaftLine {
+    /// The harmonic (1 for the shaft frequency itself).
     pub order: u32,
+    /// Its detected frequency (Hz).
     pub frequency_hz: f64,
+    /// Its amplitude over the local noise floor.
     pub strength: f64,
 }
 
 /// The shaft speed the diagnosis used and how it was found.
 #[derive(Debug, Clone, Serialize)]
 pub struct SpeedEstimate {
+    /// The speed the caller gave (Hz).
     pub nominal_hz: f64,
+    /// The speed used (Hz): measured from the shaft lines, or the nominal.
     pub shaft_hz: f64,
     /// One standard uncertainty.
     pub uncertainty_hz: f64,
     /// "raw_spectrum_harmonics" or "nominal".
     pub method: &'static str,
+    /// The shaft lines the measurement rests on.
     pub lines: Vec<ShaftLine>,
     /// The speed the verdict's fault line implies (its frequency over its kinematic multiple;
     /// slip makes it read a little low), when a fault was called.
@@ -240,6 +271,7 @@ pub struct SpeedEstimate {
 /// A demodulation band that was compared.
 #[derive(Debug, Clone, Serialize)]
 pub struct CandidateBand {
+    /// The band (Hz).
     pub band_hz: [f64; 2],
     /// Kurtogram value (`None` for the whole eligible range and user bands).
     pub spectral_kurtosis: Option<f64>,
@@ -249,36 +281,53 @@ pub struct CandidateBand {
     pub why: String,
     /// The strongest family found in it ("none" when none).
     pub best_family: String,
+    /// That family's strength (sum over its significant lines).
     pub best_family_strength: f64,
+    /// The verdict's evidence comes from this band.
     pub chosen: bool,
 }
 
 /// Every fault family with its strongest reading over the bands and what became of it.
 #[derive(Debug, Clone, Serialize)]
 pub struct FamilyFinding {
+    /// `outer_race`, `inner_race` or `ball`.
     pub fault: &'static str,
+    /// The band where it read strongest (Hz).
     pub band_hz: [f64; 2],
+    /// Its fundamental's strength there.
     pub fundamental_strength: f64,
+    /// Sum of the strengths of its significant lines there.
     pub family_strength: f64,
+    /// How many of its lines were significant there.
     pub lines_significant: usize,
     /// "kept" (the verdict rests on it), "set_aside", "not_found".
     pub status: &'static str,
+    /// One sentence on why.
     pub why: String,
 }
 
 /// The result of [`diagnose`].
 #[derive(Debug, Clone, Serialize)]
 pub struct Diagnosis {
+    /// The conclusion.
     pub verdict: Verdict,
     /// The evidence in the chosen band.
     pub faults: Faults,
+    /// The chosen demodulation band (Hz).
     pub band_hz: [f64; 2],
+    /// Every band compared, the chosen one marked.
     pub bands: Vec<CandidateBand>,
+    /// Each fault family's strongest reading and what became of it.
     pub families: Vec<FamilyFinding>,
+    /// The shaft speed used and how it was found.
     pub speed: SpeedEstimate,
+    /// Statistics of the signal.
     pub indicators: DiagnosisIndicators,
+    /// The shaft speed used (Hz; = `speed.shaft_hz`).
     pub shaft_hz: f64,
+    /// The characteristic frequencies at that speed.
     pub frequencies_hz: FrequenciesHz,
+    /// `envelope` or `squared` (the squared envelope was analysed).
     pub envelope: &'static str,
     /// One sentence per reason behind the verdict.
     pub reasons: Vec<String>,
@@ -288,16 +337,23 @@ pub struct Diagnosis {
     /// The envelope spectrum of the chosen band, for plots.
     #[serde(skip)]
     pub envelope_spectrum: Spectrum,
+    /// The kurtogram the band was chosen from, for plots.
     #[serde(skip)]
     pub kurtogram: Option<Kurtogram>,
 }
 
+/// The bearing's characteristic frequencies at the shaft speed used (Hz).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct FrequenciesHz {
+    /// Cage (fundamental train) frequency.
     pub ftf: f64,
+    /// Ball pass frequency, outer race.
     pub bpfo: f64,
+    /// Ball pass frequency, inner race.
     pub bpfi: f64,
+    /// Ball spin frequency.
     pub bsf: f64,
+    /// 2·BSF, the ball fault's fundamental (a ball spall strikes both races once per spin).
     pub two_bsf: f64,
 }
 

@@ -33,6 +33,7 @@ pub enum BandFilter {
 pub struct EnvelopeOptions {
     /// Demodulation band in Hz; `None`: chosen by the fast kurtogram.
     pub band: Option<(f64, f64)>,
+    /// How the band is cut out of the signal.
     pub filter: BandFilter,
     /// Squared envelope instead of the envelope.
     pub squared: bool,
@@ -60,7 +61,9 @@ impl Default for EnvelopeOptions {
 /// The envelope spectrum and the band it was demodulated in.
 #[derive(Debug, Clone)]
 pub struct EnvelopeSpectrum {
+    /// The amplitude spectrum of the envelope (mean removed), in the signal's unit.
     pub spectrum: Spectrum,
+    /// The demodulation band (Hz): the one given, or the kurtogram's choice.
     pub band_hz: (f64, f64),
     /// The envelope itself (|z| or |z|², before mean removal), sampled at `envelope_fs`.
     pub envelope: Vec<f64>,

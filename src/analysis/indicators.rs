@@ -7,16 +7,19 @@ use serde::Serialize;
 /// the mean).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Indicators {
+    /// ⟨x⟩.
     pub mean: f64,
     /// √⟨x²⟩ (raw signal; accelerometer signals have zero mean, so this is the AC level).
     pub rms: f64,
     /// max |x|.
     pub peak: f64,
+    /// max x − min x.
     pub peak_to_peak: f64,
     /// peak / RMS of the raw signal (x including its mean).
     pub crest_factor: f64,
     /// Pearson kurtosis ⟨(x − x̄)⁴⟩ / σ⁴ (3 for Gaussian noise).
     pub kurtosis: f64,
+    /// ⟨(x − x̄)³⟩ / σ³.
     pub skewness: f64,
 }
 

@@ -35,8 +35,11 @@ impl Default for KurtogramOptions {
 pub struct KurtogramBand {
     /// Antoni's level: 0, 1, 1.6, 2, 2.6, …
     pub level: f64,
+    /// The band's lower edge (Hz).
     pub lo_hz: f64,
+    /// The band's upper edge (Hz).
     pub hi_hz: f64,
+    /// K of the band's complex envelope: 0 for Gaussian noise, positive for impulses.
     pub kurtosis: f64,
 }
 
@@ -45,10 +48,12 @@ pub struct KurtogramBand {
 pub struct Kurtogram {
     /// Levels in increasing order; each a list of bands from low to high frequency.
     pub levels: Vec<Vec<KurtogramBand>>,
+    /// The band of largest K: the demodulation band.
     pub best: KurtogramBand,
 }
 
 impl Kurtogram {
+    /// The best band's edges (Hz).
     pub fn best_band_hz(&self) -> (f64, f64) {
         (self.best.lo_hz, self.best.hi_hz)
     }

@@ -14,6 +14,9 @@
 //! Every FFT goes through `rustfft`/`realfft`; planners are created per call (plans are cached by
 //! the planner within a call). All frequencies are in Hz, times in seconds.
 
+// Every public item is documented; keep it so (issue 15).
+#![deny(missing_docs)]
+
 pub mod diagnose;
 pub mod envelope;
 pub mod indicators;
@@ -71,6 +74,7 @@ impl From<AnalysisError> for String {
     }
 }
 
+/// What every analysis step returns.
 pub type AnalysisResult<T> = Result<T, AnalysisError>;
 
 thread_local! {
@@ -114,24 +118,29 @@ pub fn rfft(x: &[f64]) -> Vec<rustfft::num_complex::Complex64> {
 /// A uniformly sampled real signal.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Signal {
+    /// The values, in the signal's own unit (m/s² for `sensor.ay`), oldest first.
     pub samples: Vec<f64>,
     /// Sampling rate in Hz.
     pub fs: f64,
 }
 
 impl Signal {
+    /// `samples` taken at `fs` Hz.
     pub fn new(samples: Vec<f64>, fs: f64) -> Self {
         Signal { samples, fs }
     }
 
+    /// The number of samples.
     pub fn len(&self) -> usize {
         self.samples.len()
     }
 
+    /// Whether there are no samples.
     pub fn is_empty(&self) -> bool {
         self.samples.is_empty()
     }
 
+    /// The length in time, samples / fs (s).
     pub fn duration_s(&self) -> f64 {
         self.samples.len() as f64 / self.fs
     }
@@ -140,7 +149,10 @@ impl Signal {
 /// A one-sided amplitude spectrum on a uniform frequency grid `frequency_hz[k] = k·df`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spectrum {
+    /// The bin frequencies (Hz), from 0.
     pub frequency_hz: Vec<f64>,
+    /// The amplitude at each bin, in the signal's unit (a sinusoid of amplitude A on a bin
+    /// shows as A; see [`spectrum`]).
     pub amplitude: Vec<f64>,
 }
 
@@ -224,8 +236,11 @@ impl Spectrum {
 /// A spectral peak: interpolated frequency and amplitude, and the bin it was found in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Peak {
+    /// The vertex of the parabola through the bin and its neighbours (Hz).
     pub frequency_hz: f64,
+    /// The amplitude at the vertex, in the spectrum's unit.
     pub amplitude: f64,
+    /// The bin the peak was found in.
     pub bin: usize,
 }
 

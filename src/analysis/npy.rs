@@ -11,7 +11,9 @@ pub const MAGIC: &[u8] = b"\x93NUMPY";
 
 /// The sampling rate and channel names a sweep dataset states for its signals.
 pub struct DatasetInfo {
+    /// `sample_rate_hz` of dataset.json (Hz).
     pub sample_rate_hz: f64,
+    /// The channel names, in column order (`sensor.ay`, …).
     pub channels: Vec<String>,
 }
 

@@ -23,8 +23,11 @@ const SIZE: (u32, u32) = (1000, 560);
 /// titles, tick labels, axis names and legends. The case-study page shows a 1000 px figure no
 /// narrower than 600 px, where a tick label is still as large as 12 px text.
 pub const TITLE_PX: u32 = 28;
+/// Tick labels.
 pub const TICK_PX: u32 = 24;
+/// Axis names.
 pub const AXIS_PX: u32 = 24;
+/// Legend entries.
 pub const LEGEND_PX: u32 = 22;
 /// Width of the legend column beside a spectrum (px): the legend never covers data.
 const LEGEND_W: u32 = 215;
@@ -43,7 +46,9 @@ fn ensure_font() {
 /// A vertical marker on a spectrum: a fault frequency, drawn with its search band.
 #[derive(Debug, Clone)]
 pub struct Marker {
+    /// The legend text (`BPFO`, `2·BSF`, …).
     pub label: String,
+    /// Where the line is drawn (Hz).
     pub frequency_hz: f64,
     /// Half-width of the shaded band around the marker (0: a line only).
     pub half_width_hz: f64,
@@ -262,8 +267,11 @@ pub fn plot_signal_from(
 /// A found peak on a spectrum plot: frequency, amplitude and a short label.
 #[derive(Debug, Clone)]
 pub struct FoundPeak {
+    /// Its frequency (Hz).
     pub frequency_hz: f64,
+    /// Its amplitude, in the spectrum's unit.
     pub amplitude: f64,
+    /// The text beside it.
     pub label: String,
 }
 
@@ -886,7 +894,9 @@ pub fn plot_scalogram_panels(
 /// One series of an x–y plot: points joined by a line (or markers only) with a legend label.
 #[derive(Debug, Clone)]
 pub struct Series {
+    /// The legend text.
     pub label: String,
+    /// (x, y) in the axes' units, in drawing order.
     pub points: Vec<(f64, f64)>,
     /// Join the points with a line (else markers only).
     pub line: bool,

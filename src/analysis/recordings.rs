@@ -19,9 +19,13 @@ pub fn default_dir() -> PathBuf {
 /// A recording with what its sidecar says about it.
 #[derive(Debug, Clone)]
 pub struct Recording {
+    /// The file's stem.
     pub name: String,
+    /// The acceleration (g, as recorded).
     pub samples: Vec<f64>,
+    /// Its sampling rate (Hz).
     pub fs: f64,
+    /// The bearing the sidecar names.
     pub geometry: BearingGeometry,
     /// The sidecar's shaft speed (nominal or the file's RPM value).
     pub shaft_hz: f64,
@@ -199,6 +203,7 @@ pub fn benchmark_table(dir: &Path) -> AnalysisResult<String> {
 /// Markers around the generated table in docs/analysis-usage.md.
 pub const TABLE_BEGIN: &str =
     "<!-- diagnose_table: begin (cargo run --release --example diagnose_table -- --write) -->";
+/// The marker after the generated table.
 pub const TABLE_END: &str = "<!-- diagnose_table: end -->";
 
 /// `doc` with the text between the markers replaced by `table`.

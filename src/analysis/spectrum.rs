@@ -13,15 +13,20 @@ use std::f64::consts::PI;
 /// Spectral windows (periodic, "DFT-even", as SciPy's `get_window` builds them for spectra).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Window {
+    /// Hann (raised cosine): the default.
     #[default]
     Hann,
+    /// Hamming (0.54 − 0.46 cos).
     Hamming,
+    /// No window (boxcar).
     Rectangular,
     /// Flat-top (SciPy's coefficients): best amplitude accuracy between bins.
     Flattop,
 }
 
 impl Window {
+    /// The window a `--window` name means (`hann`/`hanning`, `hamming`,
+    /// `rect`/`rectangular`/`boxcar`/`none`, `flattop`; any case).
     pub fn parse(s: &str) -> AnalysisResult<Window> {
         match s.to_ascii_lowercase().as_str() {
             "hann" | "hanning" => Ok(Window::Hann),
@@ -65,6 +70,7 @@ impl Window {
 /// Options of [`amplitude_spectrum`].
 #[derive(Debug, Clone, Default)]
 pub struct SpectrumOptions {
+    /// The window applied to each segment.
     pub window: Window,
     /// Zero-pad each (segment's) FFT to this length (≥ the segment length).
     pub nfft: Option<usize>,

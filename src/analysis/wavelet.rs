@@ -48,9 +48,13 @@ pub const SYM12_DEC_LO: [f64; 24] = [
 /// The four filters of an orthogonal wavelet from its decomposition low-pass.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FilterBank {
+    /// Decomposition low-pass (PyWavelets' `dec_lo`).
     pub dec_lo: Vec<f64>,
+    /// Decomposition high-pass.
     pub dec_hi: Vec<f64>,
+    /// Reconstruction low-pass: what the cascade algorithm iterates.
     pub rec_lo: Vec<f64>,
+    /// Reconstruction high-pass.
     pub rec_hi: Vec<f64>,
 }
 
@@ -77,6 +81,8 @@ impl FilterBank {
         }
     }
 
+    /// Daubechies' least-asymmetric wavelet with 12 vanishing moments (24 taps), as
+    /// PyWavelets has it.
     pub fn sym12() -> FilterBank {
         FilterBank::orthogonal(&SYM12_DEC_LO)
     }
@@ -85,11 +91,14 @@ impl FilterBank {
 /// Mother wavelets for [`cwt`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Wavelet {
+    /// `sym12`, the chapter's: its ψ from the cascade algorithm.
     Sym12,
+    /// `morl`, the real Morlet cos(5x)·exp(−x²/2).
     Morl,
 }
 
 impl Wavelet {
+    /// The wavelet a `--wavelet` name means (`sym12`, `morl`).
     pub fn parse(s: &str) -> AnalysisResult<Wavelet> {
         match s {
             "sym12" => Ok(Wavelet::Sym12),
@@ -100,6 +109,7 @@ impl Wavelet {
         }
     }
 
+    /// Its name, as [`Wavelet::parse`] takes it.
     pub fn name(self) -> &'static str {
         match self {
             Wavelet::Sym12 => "sym12",
@@ -195,10 +205,13 @@ pub fn wavelet_function(wavelet: Wavelet, precision: u32) -> (Vec<f64>, Vec<f64>
 /// Ψ = cumsum(ψ)·Δ on the wavelet's grid (PyWavelets' `integrate_wavelet`).
 #[derive(Debug, Clone)]
 pub struct IntegratedWavelet {
+    /// Ψ at each grid point.
     pub int_psi: Vec<f64>,
+    /// The grid (the wavelet's support, evenly spaced).
     pub x: Vec<f64>,
 }
 
+/// Ψ of `wavelet` at `precision` (see [`wavelet_function`]), as the CWT convolves it.
 pub fn integrate_wavelet(wavelet: Wavelet, precision: u32) -> IntegratedWavelet {
     let (psi, x) = wavelet_function(wavelet, precision);
     integrate(&psi, x)
@@ -258,13 +271,17 @@ impl Default for CwtOptions {
 /// CWT coefficients, one row per scale.
 #[derive(Debug, Clone)]
 pub struct Cwt {
+    /// The mother wavelet.
     pub wavelet: Wavelet,
+    /// The scales, in samples, one per row.
     pub scales: Vec<f64>,
+    /// Each scale's pseudo-frequency, centre frequency / scale · fs (Hz; PyWavelets'
+    /// `scale2frequency`).
     pub frequencies_hz: Vec<f64>,
+    /// One row per scale, one coefficient per sample of the signal.
     pub coefficients: Vec<Vec<f64>>,
 }
 
-/// The sampled, reversed integrated wavelet at `scale` (PyWavelets' `int_psi[j][::-1]`).
 /// Samples of the wavelet stretched to `scale` (saturating for absurd scales).
 fn kernel_length(w: &IntegratedWavelet, scale: f64) -> usize {
     let x = &w.x;
@@ -272,6 +289,7 @@ fn kernel_length(w: &IntegratedWavelet, scale: f64) -> usize {
     stop.ceil().max(0.0) as usize
 }
 
+/// The sampled, reversed integrated wavelet at `scale` (PyWavelets' `int_psi[j][::-1]`).
 fn scaled_kernel(w: &IntegratedWavelet, scale: f64) -> Vec<f64> {
     let x = &w.x;
     let step = x[1] - x[0];

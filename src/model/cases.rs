@@ -1,13 +1,19 @@
 //! The chapter's cases (Table 3.2) and parameter presets, by name.
 
+#![deny(missing_docs)]
+
 use super::params::Params;
 
 /// A named fault case: location (FaultLocation value), width W and depth D in metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Case {
+    /// The chapter's label (`healthy`, `OR1`…`OR3`, `IR1`…`IR3`, `BALL`): what `--case` takes.
     pub name: &'static str,
+    /// The `fault.location` value (0 none, 1 outer race, 2 inner race, 3 ball).
     pub fault_location: i32,
+    /// `fault.width` W (m).
     pub width_m: f64,
+    /// `fault.depth` D (m).
     pub depth_m: f64,
 }
 
@@ -63,11 +69,14 @@ pub const CASES: [Case; 8] = [
     },
 ];
 
+/// The case called `name` (case-insensitive), or `None`.
 pub fn case(name: &str) -> Option<&'static Case> {
     CASES.iter().find(|c| c.name.eq_ignore_ascii_case(name))
 }
 
 impl Case {
+    /// Sets the fault's location, width and depth in `p`; the other fault parameters (angle,
+    /// ball, profile) stay as they are.
     pub fn apply(&self, p: &mut Params) {
         p.fault_location = self.fault_location;
         p.fault_width_m = self.width_m;
@@ -75,6 +84,7 @@ impl Case {
     }
 }
 
+/// The names [`preset`] knows (what `--preset` takes).
 pub const PRESETS: [&str; 2] = ["default", "chapter"];
 
 /// Parameters of a preset: `default` (docs/model.md §5) or `chapter` (the chapter's literal resonator

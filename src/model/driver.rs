@@ -1,6 +1,8 @@
 //! Runs RollingBearing the way an FMI host does: inputs held over each communication step,
 //! one `do_step` per output sample. The CLI's `simulate` and the case study use it.
 
+#![deny(missing_docs)]
+
 use super::params::Inputs;
 use super::simulation::Simulation;
 use super::variables::{self, Access, ModelKind, Values};
@@ -9,16 +11,21 @@ use std::f64::consts::TAU;
 /// Shaft-speed shorthand of `--speed-profile`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SpeedProfile {
+    /// No profile: `shaft.speed` is whatever the parameters and the input table say.
     Constant,
     /// Linear from f0 to f1 (Hz) over `duration_s`, then held at f1.
     Ramp {
+        /// The shaft frequency at t = 0 (Hz).
         f0_hz: f64,
+        /// The shaft frequency from `duration_s` on (Hz).
         f1_hz: f64,
+        /// The ramp's length (s), > 0.
         duration_s: f64,
     },
 }
 
 impl SpeedProfile {
+    /// Parses `constant` or `ramp:F0_HZ:F1_HZ:T_S`; the error is the CLI's one-line message.
     pub fn parse(text: &str) -> Result<SpeedProfile, String> {
         if text == "constant" {
             return Ok(SpeedProfile::Constant);
@@ -146,14 +153,20 @@ impl InputTable {
 /// What to run: parameters and starting inputs, how long, how finely, and the input schedule.
 #[derive(Clone)]
 pub struct RunSpec {
+    /// Parameters and the inputs at t = 0 (before the table and the profile).
     pub values: Values,
+    /// How long to simulate (s, `--duration`).
     pub duration_s: f64,
+    /// Communication steps per second, one output sample each (Hz, `--sample-rate`).
     pub sample_rate_hz: f64,
+    /// `--input`: inputs held from each row's time.
     pub input_table: Option<InputTable>,
+    /// `--speed-profile`: overrides `shaft.speed` when it is a ramp.
     pub speed_profile: SpeedProfile,
 }
 
 impl RunSpec {
+    /// The number of steps (and samples after t = 0): duration × rate, rounded.
     pub fn samples(&self) -> u64 {
         (self.duration_s * self.sample_rate_hz).round() as u64
     }

@@ -5,6 +5,8 @@
 //! that callers and tests can act on them; [`Display`](fmt::Display) is the one place that words
 //! them, for the FMI logger and the CLI alike.
 
+#![deny(missing_docs)]
+
 use std::fmt;
 
 /// Why a configuration, its inputs or a step cannot be simulated.
@@ -15,10 +17,13 @@ pub enum ModelError {
     /// BearingElement's journal is too far into its housing: the contact deflection it would
     /// impose exceeds the Hertz limit.
     JournalBeyondReach {
+        /// The journal position (x, y) the host gave (m).
         journal_m: (f64, f64),
+        /// Where the housing is at the communication time (x, y, m).
         housing_m: (f64, f64),
         /// |journal − housing| − clearance.
         deflection_m: f64,
+        /// The largest deflection the model accepts (m).
         limit_m: f64,
         /// The limit as a fraction of the ball diameter.
         limit_per_ball_diameter: f64,
@@ -26,9 +31,14 @@ pub enum ModelError {
     /// A step took the contact deflection beyond the Hertz limit (the load or the imposed
     /// motion is too large).
     DeflectionLimit {
+        /// Where the integrator stood, on the host's clock (s; it may be ahead of the end of
+        /// the step).
         time_s: f64,
+        /// |inner race − outer race| − clearance there (m).
         deflection_m: f64,
+        /// The largest deflection the model accepts (m).
         limit_m: f64,
+        /// The limit as a fraction of the ball diameter.
         limit_per_ball_diameter: f64,
     },
     /// The run cannot be set up as asked (start time, epoch, geometry, no static equilibrium);

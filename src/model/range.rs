@@ -6,13 +6,18 @@
 //! that fits the pitch circle) is the widest bound that is always true plus the dependent
 //! condition in words (`also`); the configuration checks that condition with its own message.
 
+#![deny(missing_docs)]
+
 use std::fmt;
 
 /// One end of a range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {
+    /// No bound on this side (beyond finiteness, which every range requires).
     Unbounded,
+    /// The value itself is allowed (≥ or ≤).
     Inclusive(f64),
+    /// The value itself is not allowed (> or <).
     Exclusive(f64),
 }
 
@@ -27,9 +32,12 @@ impl Bound {
     }
 }
 
+/// The valid values of one variable: finite, between `lo` and `hi`, and the condition `also`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Range {
+    /// The lower end.
     pub lo: Bound,
+    /// The upper end.
     pub hi: Bound,
     /// A further condition on other parameters, in words ("" if none).
     pub also: &'static str,

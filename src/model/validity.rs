@@ -10,6 +10,8 @@
 //!   1e6 mm/min (the limiting speed of an oil-lubricated deep-groove ball bearing) the centrifugal
 //!   force of a ball is larger than the static load on it for any load the chapter considers.
 
+#![deny(missing_docs)]
+
 use super::ModelKind;
 use super::error::{ModelError, OutOfRange};
 use super::params::Inputs;
@@ -29,13 +31,19 @@ const STRIBECK_FACTOR: f64 = 5.0;
 /// The validity limits of one bearing.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Limits {
+    /// The largest contact deflection (m): 1 % of the ball diameter.
     pub max_deflection_m: f64,
+    /// The ball load at that deflection, K δ_maxⁿ (N).
     pub max_ball_load_n: f64,
+    /// The radial load whose peak ball load (Stribeck, Q_max ≈ 5 F / Z) reaches it (N): the
+    /// limit on |(load.x, load.y)|.
     pub max_radial_load_n: f64,
+    /// |shaft.speed| at the speed factor n·d_m of 1e6 mm/min (rad/s).
     pub max_shaft_speed_rad_s: f64,
 }
 
 impl Limits {
+    /// The limits of the bearing with this geometry and contact law.
     pub fn new(geometry: &BearingGeometry, law: &ContactLaw) -> Limits {
         let max_deflection_m = MAX_DEFLECTION_PER_BALL_DIAMETER * geometry.ball_diameter_m;
         let max_ball_load_n = law.stiffness * max_deflection_m.powf(law.exponent);
