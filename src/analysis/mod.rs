@@ -11,8 +11,8 @@
 //! - [`limits`]: the input and work sizes the analysis accepts.
 //! - [`plot`]: PNG/SVG figures with an embedded font (no system fonts needed).
 //!
-//! Every FFT goes through `rustfft`/`realfft`; planners are created per call (plans are cached by
-//! the planner within a call). All frequencies are in Hz, times in seconds.
+//! Every FFT goes through `rustfft`/`realfft`, with one planner per thread, so a plan (its
+//! twiddle tables) is made once per length and thread. All frequencies are in Hz, times in seconds.
 
 // Every public item is documented; keep it so (issue 15).
 #![deny(missing_docs)]
