@@ -2,6 +2,8 @@
 //! [`Core`] (get/set through the variable table, the experiment, fmi2DoStep), which FMI 3 shares.
 //! Everything here is safe Rust on Rust values; `ffi` turns C pointers into slices and calls in.
 
+#![deny(missing_docs)]
+
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::state::{self, Snapshot};
@@ -26,10 +28,17 @@ pub fn phase(state: ModelState) -> Phase {
     }
 }
 
+/// One FMI 2.0 instance, which fmi2Instantiate boxes and hands to the host as its
+/// `fmi2Component`.
 pub struct Instance {
+    /// The model the GUID named.
     pub kind: ModelKind,
+    /// fmi2Instantiate's instanceName.
     pub name: String,
+    /// Where the instance's messages go.
     pub logger: Logger,
+    /// The state machine's state; `ffi` checks it ([`Instance::check_state`]) and moves it
+    /// to Error or Fatal when a call fails so.
     pub state: ModelState,
     core: Core,
     /// The FMU states this instance created and has not freed.
@@ -37,6 +46,7 @@ pub struct Instance {
 }
 
 impl Instance {
+    /// A fresh instance in Instantiated, as fmi2Instantiate makes it.
     pub fn new(kind: ModelKind, name: &str, logger: Logger) -> Instance {
         Instance {
             kind,
@@ -65,6 +75,7 @@ impl Instance {
         }
     }
 
+    /// Logs `msg` as an informational message (category logEvents: shown with debug logging).
     pub fn log_info(&self, msg: &str) {
         self.logger.log(fmi2Status::fmi2OK, msg);
     }
@@ -75,6 +86,7 @@ impl Instance {
 
     // ----- lifecycle -------------------------------------------------------------------------
 
+    /// fmi2SetupExperiment ([`Core::setup_experiment`]).
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -84,11 +96,14 @@ impl Instance {
         self.core.setup_experiment(tolerance, start_time, stop_time)
     }
 
+    /// fmi2EnterInitializationMode: parameters may still be set, outputs be read.
     pub fn enter_initialization_mode(&mut self) -> Outcome {
         self.state = ModelState::InitializationMode;
         Ok(())
     }
 
+    /// fmi2ExitInitializationMode: builds the simulation in static equilibrium and enters
+    /// StepComplete; logs the contact stiffness and tolerance in use.
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         let info = self.core.exit_initialization_mode()?;
         self.state = ModelState::StepComplete;
@@ -98,11 +113,13 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi2Terminate: enters Terminated (the outputs stay readable).
     pub fn terminate(&mut self) -> Outcome {
         self.state = ModelState::Terminated;
         Ok(())
     }
 
+    /// fmi2Reset: back to the state after fmi2Instantiate (defaults, no experiment).
     pub fn reset(&mut self) -> Outcome {
         self.core.reset();
         self.state = ModelState::Instantiated;
@@ -112,11 +129,13 @@ impl Instance {
 
     // ----- values ----------------------------------------------------------------------------
 
+    /// fmi2GetReal ([`Core::get_real`]).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
         let phase = self.phase();
         self.core.get_real(phase, vrs, out)
     }
 
+    /// fmi2GetInteger ([`Core::get_integer`]).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
         let phase = self.phase();
         self.core.get_integer(phase, vrs, out)
@@ -127,11 +146,13 @@ impl Instance {
         self.core.no_variables_of_type(vrs, type_name)
     }
 
+    /// fmi2SetReal ([`Core::set_real`]).
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
         let phase = self.phase();
         self.core.set_real(phase, vrs, vals)
     }
 
+    /// fmi2SetInteger ([`Core::set_integer`]).
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Outcome {
         let phase = self.phase();
         self.core.set_integer(phase, vrs, vals)
@@ -139,6 +160,7 @@ impl Instance {
 
     // ----- stepping --------------------------------------------------------------------------
 
+    /// fmi2DoStep ([`Core::do_step`]).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
         self.core.do_step(current, h)
     }
@@ -177,6 +199,7 @@ impl Instance {
 
     // ----- FMU states ------------------------------------------------------------------------
 
+    /// fmi2GetFMUstate's content: the state machine's state and the core's parts.
     pub fn snapshot(&self) -> Snapshot {
         let (values, experiment, simulation) = self.core.parts();
         Snapshot {
@@ -187,16 +210,20 @@ impl Instance {
         }
     }
 
+    /// fmi2SetFMUstate: the instance as it was when `snapshot` was taken.
     pub fn restore(&mut self, snapshot: &Snapshot) {
         self.state = snapshot.machine;
         self.core
             .restore(&snapshot.values, snapshot.experiment, &snapshot.simulation);
     }
 
+    /// fmi2SerializeFMUstate's bytes (see [`state`] for the layout).
     pub fn serialize(&self, snapshot: &Snapshot) -> Result<Vec<u8>, Fail> {
         state::serialize(self.kind, snapshot).map_err(Fail::Reject)
     }
 
+    /// fmi2DeSerializeFMUstate: checks the bytes (header, checksum, this model, a consistent
+    /// simulation) and decodes them.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, Fail> {
         state::deserialize(self.kind, bytes).map_err(Fail::Reject)
     }

@@ -2,6 +2,8 @@
 //! printf-like function as the format string), bounded in length, categorised as declared in the
 //! model description's LogCategories.
 
+#![deny(missing_docs)]
+
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 
@@ -11,22 +13,28 @@ pub const MAX_MESSAGE_BYTES: usize = 1000;
 /// A log category: its name in the model description and what it covers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Category {
+    /// The name a host passes to fmi2SetDebugLogging and sees as the message's category.
     pub name: &'static str,
+    /// The `description` of its `<Category>` in modelDescription.xml.
     pub description: &'static str,
 }
 
+/// Informational messages (fmi2OK): only with debug logging on.
 pub const LOG_EVENTS: Category = Category {
     name: "logEvents",
     description: "informational messages: initialization results, resets",
 };
+/// Messages of calls that return fmi2Warning (or fmi2Discard).
 pub const LOG_STATUS_WARNING: Category = Category {
     name: "logStatusWarning",
     description: "messages of calls that return fmi2Warning",
 };
+/// Messages of calls that return fmi2Error.
 pub const LOG_STATUS_ERROR: Category = Category {
     name: "logStatusError",
     description: "messages of calls that return fmi2Error",
 };
+/// Messages of calls that return fmi2Fatal.
 pub const LOG_STATUS_FATAL: Category = Category {
     name: "logStatusFatal",
     description: "messages of calls that return fmi2Fatal",
@@ -91,6 +99,8 @@ pub struct Logger {
 }
 
 impl Logger {
+    /// The logger of one instance: the host's callback (`None`: messages are dropped) and
+    /// environment, the instance name as messages carry it, and fmi2Instantiate's loggingOn.
     pub fn new(
         callback: Option<fmi2CallbackLogger>,
         environment: fmi2ComponentEnvironment,
@@ -153,6 +163,8 @@ impl Logger {
         }
     }
 
+    /// Hands `message` (escaped and bounded by [`escape_message`]) to the host under the
+    /// category of `status`, if there is a callback and [`Logger::wants`] it.
     pub fn log(&self, status: fmi2Status, message: &str) {
         let Some(callback) = self.callback else {
             return;

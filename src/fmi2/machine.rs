@@ -2,25 +2,39 @@
 //! every fmi2 function the set of states in which it may be called — declared once, as the FMI
 //! Reference FMUs do, and checked at every entry point.
 
+#![deny(missing_docs)]
+
 use serde::{Deserialize, Serialize};
 
 /// A state of the Co-Simulation state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[repr(u32)]
 pub enum ModelState {
+    /// No instance: before fmi2Instantiate, after fmi2FreeInstance.
     StartAndEnd = 1 << 0,
+    /// After fmi2Instantiate (and fmi2SetupExperiment): every parameter may be set.
     Instantiated = 1 << 1,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
     InitializationMode = 1 << 2,
+    /// Between communication steps: inputs may be set, fmi2DoStep called.
     StepComplete = 1 << 3,
+    /// An asynchronous fmi2DoStep running (never entered: steps are synchronous).
     StepInProgress = 1 << 4,
+    /// A step returned fmi2Discard (never entered: a failed step enters Error).
     StepFailed = 1 << 5,
+    /// An asynchronous step cancelled (never entered).
     StepCanceled = 1 << 6,
+    /// After fmi2Terminate: outputs may be read, nothing set.
     Terminated = 1 << 7,
+    /// After a call returned fmi2Error with the instance unusable: fmi2Reset, fmi2SetFMUstate
+    /// or fmi2FreeInstance lead out.
     Error = 1 << 8,
+    /// After fmi2Fatal (a caught panic): only fmi2FreeInstance.
     Fatal = 1 << 9,
 }
 
 impl ModelState {
+    /// Every state, in bit order.
     pub const ALL: [ModelState; 10] = [
         ModelState::StartAndEnd,
         ModelState::Instantiated,
@@ -34,6 +48,7 @@ impl ModelState {
         ModelState::Fatal,
     ];
 
+    /// The state's bit in an `allowed_states` mask.
     pub fn bit(self) -> u32 {
         self as u32
     }
@@ -43,9 +58,10 @@ macro_rules! functions {
     ($( $variant:ident => $($state:ident)|+ ;)*) => {
         /// Every function of the FMI 2.0 common and Co-Simulation API.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Function { $($variant),* }
+        pub enum Function { $(#[doc = concat!("`fmi2", stringify!($variant), "`.")] $variant),* }
 
         impl Function {
+            /// Every function, in the table's order.
             pub const ALL: &'static [Function] = &[$(Function::$variant),*];
 
             /// The C name, e.g. "fmi2DoStep".
@@ -101,6 +117,7 @@ functions! {
 }
 
 impl Function {
+    /// Whether the function may be called in `state`; the exports refuse it otherwise.
     pub fn allowed_in(self, state: ModelState) -> bool {
         self.allowed_states() & state.bit() != 0
     }

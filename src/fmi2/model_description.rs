@@ -1,6 +1,8 @@
 //! modelDescription.xml, derived entirely from the variable table: serde structs shaped like the
 //! FMI 2.0 schema, written with quick-xml.
 
+#![deny(missing_docs)]
+
 use super::logger::CATEGORIES;
 use crate::model::params::{DEFAULT_MAX_STEP_S, DEFAULT_REL_TOL};
 use crate::model::variables::{
@@ -98,249 +100,349 @@ static UNITS: &[UnitSpec] = &[
     },
 ];
 
+/// The root element `<fmiModelDescription>`: everything a host reads before it loads the binary.
 #[derive(Debug, Serialize)]
 #[serde(rename = "fmiModelDescription")]
 pub struct FmiModelDescription {
+    /// `fmiVersion`: the standard the description follows.
     #[serde(rename = "@fmiVersion")]
     pub fmi_version: &'static str,
+    /// `modelName`: RollingBearing or BearingElement.
     #[serde(rename = "@modelName")]
     pub model_name: &'static str,
+    /// `guid`: what fmi2Instantiate checks ([`ModelKind::guid`]: it names the interface, not a build).
     #[serde(rename = "@guid")]
     pub guid: &'static str,
+    /// `description`: what the model is, in a sentence ([`ModelKind::description`]).
     #[serde(rename = "@description")]
     pub description: &'static str,
+    /// `version`: the crate's version.
     #[serde(rename = "@version")]
     pub version: &'static str,
+    /// `license`: the crate's license.
     #[serde(rename = "@license")]
     pub license: &'static str,
+    /// `generationTool`: `bearing-fmu` and its version.
     #[serde(rename = "@generationTool")]
     pub generation_tool: String,
+    /// `variableNamingConvention`: `structured` (dotted names such as `shaft.speed`).
     #[serde(rename = "@variableNamingConvention")]
     pub variable_naming_convention: &'static str,
+    /// `numberOfEventIndicators`: 0 (Co-Simulation only, no state events for a host).
     #[serde(rename = "@numberOfEventIndicators")]
     pub number_of_event_indicators: u32,
+    /// `<CoSimulation>`: what the Co-Simulation interface can do.
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
+    /// `<UnitDefinitions>`: every unit the variables use.
     #[serde(rename = "UnitDefinitions")]
     pub unit_definitions: UnitDefinitions,
+    /// `<TypeDefinitions>`: the enumeration types the variables use.
     #[serde(rename = "TypeDefinitions")]
     pub type_definitions: TypeDefinitions,
+    /// `<LogCategories>`: what fmi?SetDebugLogging can switch.
     #[serde(rename = "LogCategories")]
     pub log_categories: LogCategories,
+    /// `<DefaultExperiment>`: what a host runs when the user gives nothing.
     #[serde(rename = "DefaultExperiment")]
     pub default_experiment: DefaultExperiment,
+    /// `<ModelVariables>`: every variable of the model, in table order.
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
+    /// `<ModelStructure>`: outputs and initial unknowns with their dependencies.
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
 }
 
+/// `<CoSimulation>`: the capability flags.
 #[derive(Debug, Serialize)]
 pub struct CoSimulation {
+    /// `modelIdentifier`: the shared library's name in `binaries/<platform>/`.
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: &'static str,
+    /// `needsExecutionTool`: false, the FMU runs on its own.
     #[serde(rename = "@needsExecutionTool")]
     pub needs_execution_tool: bool,
+    /// `canHandleVariableCommunicationStepSize`: true, any step size at any step.
     #[serde(rename = "@canHandleVariableCommunicationStepSize")]
     pub can_handle_variable_communication_step_size: bool,
+    /// `canInterpolateInputs`: false, inputs are held over a step.
     #[serde(rename = "@canInterpolateInputs")]
     pub can_interpolate_inputs: bool,
+    /// `maxOutputDerivativeOrder`: 0, no output derivatives.
     #[serde(rename = "@maxOutputDerivativeOrder")]
     pub max_output_derivative_order: u32,
+    /// `canRunAsynchronuously` (the standard's spelling): false, fmi2DoStep is synchronous.
     #[serde(rename = "@canRunAsynchronuously")]
     pub can_run_asynchronuously: bool,
+    /// `canBeInstantiatedOnlyOncePerProcess`: false, instances are independent.
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
     pub can_be_instantiated_only_once_per_process: bool,
+    /// `canNotUseMemoryManagementFunctions`: true, the host's allocator is not used.
     #[serde(rename = "@canNotUseMemoryManagementFunctions")]
     pub can_not_use_memory_management_functions: bool,
+    /// `canGetAndSetFMUstate`: true, snapshots of the whole instance.
     #[serde(rename = "@canGetAndSetFMUstate")]
     pub can_get_and_set_fmu_state: bool,
+    /// `canSerializeFMUstate`: true, snapshots as checked bytes.
     #[serde(rename = "@canSerializeFMUstate")]
     pub can_serialize_fmu_state: bool,
+    /// `providesDirectionalDerivative`: BearingElement only (its journal stiffness).
     #[serde(rename = "@providesDirectionalDerivative")]
     pub provides_directional_derivative: bool,
 }
 
+/// `<UnitDefinitions>`.
 #[derive(Debug, Serialize)]
 pub struct UnitDefinitions {
+    /// The `<Unit>` elements.
     #[serde(rename = "Unit")]
     pub units: Vec<Unit>,
 }
 
+/// One `<Unit>`: a name, its SI exponents and display units.
 #[derive(Debug, Serialize)]
 pub struct Unit {
+    /// `name`: the unit as the variables name it (`m/s2`, `N/m^n`, …).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `<BaseUnit>`: the SI exponents (absent for `N/m^n`, whose exponent is not an integer).
     #[serde(rename = "BaseUnit", skip_serializing_if = "Option::is_none")]
     pub base_unit: Option<BaseUnit>,
+    /// `<DisplayUnit>` elements: what a host may show instead (mm, rpm, g, …).
     #[serde(rename = "DisplayUnit")]
     pub display_units: Vec<DisplayUnit>,
 }
 
+/// `<BaseUnit>`: a unit's exponents of the SI base units (and rad).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct BaseUnit {
+    /// Exponent of kg (absent when 0).
     #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
     pub kg: Option<i32>,
+    /// Exponent of m (absent when 0).
     #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
     pub m: Option<i32>,
+    /// Exponent of s (absent when 0).
     #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
     pub s: Option<i32>,
+    /// Exponent of rad (absent when 0).
     #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
     pub rad: Option<i32>,
 }
 
+/// `<DisplayUnit>`: another unit for showing the value.
 #[derive(Debug, Serialize)]
 pub struct DisplayUnit {
+    /// `name`: the display unit (`mm`, `rpm`, `g`, …).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `factor`: display value = factor · value.
     #[serde(rename = "@factor")]
     pub factor: f64,
 }
 
+/// `<TypeDefinitions>`.
 #[derive(Debug, Serialize)]
 pub struct TypeDefinitions {
+    /// The `<SimpleType>` elements, one per enumeration.
     #[serde(rename = "SimpleType")]
     pub simple_types: Vec<SimpleType>,
 }
 
+/// A `<SimpleType>` holding one enumeration.
 #[derive(Debug, Serialize)]
 pub struct SimpleType {
+    /// `name`: the type's name (`FaultLocation`, …), as `declaredType` references it.
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `<Enumeration>`: the items.
     #[serde(rename = "Enumeration")]
     pub enumeration: EnumerationType,
 }
 
+/// One enumeration type and its items.
 #[derive(Debug, Serialize)]
 pub struct EnumerationType {
+    /// The `<Item>` elements, in value order.
     #[serde(rename = "Item")]
     pub items: Vec<Item>,
 }
 
+/// One item of an enumeration.
 #[derive(Debug, Serialize)]
 pub struct Item {
+    /// `name`: the item's name, as the CLI also accepts it (`outer_race`).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `value`: the integer the variable holds.
     #[serde(rename = "@value")]
     pub value: i32,
+    /// `description`: what the item means.
     #[serde(rename = "@description")]
     pub description: &'static str,
 }
 
+/// `<LogCategories>`.
 #[derive(Debug, Serialize)]
 pub struct LogCategories {
+    /// The `<Category>` elements.
     #[serde(rename = "Category")]
     pub categories: Vec<Category>,
 }
 
+/// One log category.
 #[derive(Debug, Serialize)]
 pub struct Category {
+    /// `name`: what a host passes to fmi?SetDebugLogging.
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `description`: which messages it covers.
     #[serde(rename = "@description")]
     pub description: &'static str,
 }
 
+/// `<DefaultExperiment>`: one second from 0 at the default tolerance and step.
 #[derive(Debug, Serialize)]
 pub struct DefaultExperiment {
+    /// `startTime` (s): 0.
     #[serde(rename = "@startTime")]
     pub start_time: f64,
+    /// `stopTime` (s): 1.
     #[serde(rename = "@stopTime")]
     pub stop_time: f64,
+    /// `tolerance`: the default `solver.rel_tol`.
     #[serde(rename = "@tolerance")]
     pub tolerance: f64,
+    /// `stepSize` (s): one sample at 51.2 kHz, the default step cap.
     #[serde(rename = "@stepSize")]
     pub step_size: f64,
 }
 
+/// `<ModelVariables>`.
 #[derive(Debug, Serialize)]
 pub struct ModelVariables {
+    /// The `<ScalarVariable>` elements.
     #[serde(rename = "ScalarVariable")]
     pub variables: Vec<ScalarVariable>,
 }
 
+/// One `<ScalarVariable>` from its row of the variable table.
 #[derive(Debug, Serialize)]
 pub struct ScalarVariable {
+    /// `name`: the variable's dotted name (`shaft.speed`).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `valueReference`: the number a host gets and sets the variable by.
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
+    /// `description`: what the variable is, in one line.
     #[serde(rename = "@description")]
     pub description: &'static str,
+    /// `causality`: parameter, calculatedParameter, input or output (FMI 3: also structuralParameter).
     #[serde(rename = "@causality")]
     pub causality: &'static str,
+    /// `variability`: fixed, tunable, discrete or continuous.
     #[serde(rename = "@variability")]
     pub variability: &'static str,
+    /// `initial`: `exact` for parameters, `calculated` for calculated parameters, absent otherwise.
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     pub initial: Option<&'static str>,
+    /// The type element (`<Real>`, `<Integer>`, `<Enumeration>`) with its attributes.
     #[serde(rename = "$value")]
     pub ty: VariableType,
 }
 
+/// The type element of a `<ScalarVariable>`.
 #[derive(Debug, Serialize)]
 pub enum VariableType {
+    /// `<Real>`.
     Real(RealAttributes),
+    /// `<Integer>` (no enumeration type).
     Integer(IntegerAttributes),
+    /// `<Enumeration>` of a declared type.
     Enumeration(EnumerationAttributes),
 }
 
+/// `<Real>`: unit, range and start of a Real variable.
 #[derive(Debug, Serialize)]
 pub struct RealAttributes {
+    /// `unit`: a `<Unit>` name, if the variable has one.
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
     pub unit: Option<&'static str>,
+    /// `displayUnit`: the unit a host shows by default, if not `unit`.
     #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
     pub display_unit: Option<&'static str>,
+    /// `min`: the valid range's lower bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
     pub min: Option<String>,
+    /// `max`: the valid range's upper bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
     pub max: Option<String>,
+    /// `start`: the default, for parameters and inputs.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
 
+/// `<Integer>`: range and start of an Integer variable.
 #[derive(Debug, Serialize)]
 pub struct IntegerAttributes {
+    /// `min`: the valid range's lower bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
     pub min: Option<String>,
+    /// `max`: the valid range's upper bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
     pub max: Option<String>,
+    /// `start`: the default, for parameters and inputs.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
 
+/// `<Enumeration>`: type and start of an enumeration variable.
 #[derive(Debug, Serialize)]
 pub struct EnumerationAttributes {
+    /// `declaredType`: the enumeration type's name.
     #[serde(rename = "@declaredType")]
     pub declared_type: &'static str,
+    /// `start`: the default, for parameters and inputs.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
 
+/// `<ModelStructure>`.
 #[derive(Debug, Serialize)]
 pub struct ModelStructure {
+    /// `<Outputs>`: every output with the inputs it depends on directly.
     #[serde(rename = "Outputs")]
     pub outputs: Unknowns,
+    /// `<InitialUnknowns>`: the outputs and calculated parameters.
     #[serde(rename = "InitialUnknowns")]
     pub initial_unknowns: Unknowns,
 }
 
+/// A list of `<Unknown>` elements.
 #[derive(Debug, Serialize)]
 pub struct Unknowns {
+    /// The `<Unknown>` elements.
     #[serde(rename = "Unknown")]
     pub unknowns: Vec<Unknown>,
 }
 
+/// An `<Unknown>`: a variable and what it depends on.
 #[derive(Debug, Serialize)]
 pub struct Unknown {
     /// 1-based index into ModelVariables.
     #[serde(rename = "@index")]
     pub index: usize,
+    /// `dependencies`: the variables it depends on directly, space-separated (absent: all).
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     pub dependencies: Option<String>,
+    /// `dependenciesKind`: one kind per dependency (`dependent`).
     #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
     pub dependencies_kind: Option<String>,
 }
 
+/// The `causality` attribute of a table causality (FMI 2 names; FMI 3 adds structuralParameter).
 pub fn causality_attr(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -350,6 +452,7 @@ pub fn causality_attr(c: Causality) -> &'static str {
     }
 }
 
+/// The `variability` attribute of a table variability.
 pub fn variability_attr(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
@@ -359,6 +462,8 @@ pub fn variability_attr(v: Variability) -> &'static str {
     }
 }
 
+/// The `initial` attribute: `exact` for parameters, `calculated` for calculated parameters,
+/// none for inputs and outputs (whose defaults the standard implies).
 pub fn initial_attr(v: &Variable) -> Option<&'static str> {
     match v.causality {
         Causality::Parameter => Some("exact"),

@@ -18,23 +18,30 @@
 //! | 24..32 | FNV-1a 64 checksum of bytes 0..24 and of the payload |
 //! | 32..   | payload: postcard encoding of the package version and the [`Snapshot`] |
 
+#![deny(missing_docs)]
+
 use super::machine::{Function, ModelState};
 use crate::model::variables::{self, Access, Causality};
 use crate::model::{ModelKind, Simulation, Values};
 use serde::{Deserialize, Serialize};
 
+/// The first eight bytes of every serialized FMU state.
 pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// 2: the balls are stored in quads of four (was: pairs), so a version-1 payload would decode
 /// into the wrong fields; it is refused instead. 3: the simulation counts its time from an
 /// epoch (its start time), stored after the communication time.
 pub const FORMAT_VERSION: u16 = 3;
+/// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 
 /// What fmi2SetupExperiment set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Experiment {
+    /// The host's relative tolerance, if it defined one (it can only tighten `solver.rel_tol`).
     pub tolerance: Option<f64>,
+    /// startTime (s): where the simulation starts, in static equilibrium.
     pub start_time: f64,
+    /// stopTime (s), if defined: no step may end beyond it.
     pub stop_time: Option<f64>,
 }
 
@@ -51,9 +58,14 @@ impl Default for Experiment {
 /// One FMU state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Snapshot {
+    /// The state machine's state when the snapshot was taken (restored with it).
     pub machine: ModelState,
+    /// Every parameter, input and last output.
     pub values: Values,
+    /// The experiment set up.
     pub experiment: Experiment,
+    /// The simulation, if there was one: always from the end of initialization on; in
+    /// Initialization Mode the one built on demand for reading outputs, if any.
     pub simulation: Option<Simulation>,
 }
 

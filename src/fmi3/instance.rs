@@ -3,6 +3,8 @@
 //! for the structural parameter, Int64 for enumerations), the per-ball arrays, the independent
 //! variable `time`, Configuration Mode and adjoint derivatives.
 
+#![deny(missing_docs)]
+
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::types::fmi3Status;
@@ -18,10 +20,17 @@ pub static FMI3: Dialect = Dialect {
     exit_initialization: "fmi3ExitInitializationMode",
 };
 
+/// One FMI 3.0 Co-Simulation instance, which fmi3InstantiateCoSimulation boxes and hands to
+/// the host as its `fmi3Instance`.
 pub struct Instance {
+    /// The model the instantiation token named.
     pub kind: ModelKind,
+    /// The instanceName.
     pub name: String,
+    /// Where the instance's messages go.
     pub logger: Logger,
+    /// The state machine's state; `ffi` checks it ([`Instance::check_state`]) and moves it
+    /// to Error or Fatal when a call fails so.
     pub state: ModelState,
     core: Core,
     /// The FMU states this instance created and has not freed.
@@ -35,6 +44,7 @@ struct Resolved {
 }
 
 impl Instance {
+    /// A fresh instance in Instantiated, as fmi3InstantiateCoSimulation makes it.
     pub fn new(kind: ModelKind, name: &str, logger: Logger) -> Instance {
         Instance {
             kind,
@@ -59,22 +69,27 @@ impl Instance {
         }
     }
 
+    /// Logs `msg` as an informational message (category logEvents: shown with debug logging).
     pub fn log_info(&self, msg: &str) {
         self.logger.log(fmi3Status::fmi3OK, msg);
     }
 
     // ----- lifecycle -------------------------------------------------------------------------
 
+    /// fmi3EnterConfigurationMode: the structural parameter `bearing.n_balls` may be set.
     pub fn enter_configuration_mode(&mut self) -> Outcome {
         self.state = ModelState::ConfigurationMode;
         Ok(())
     }
 
+    /// fmi3ExitConfigurationMode: back to Instantiated.
     pub fn exit_configuration_mode(&mut self) -> Outcome {
         self.state = ModelState::Instantiated;
         Ok(())
     }
 
+    /// fmi3EnterInitializationMode with its experiment (FMI 3 has no fmi3SetupExperiment;
+    /// checked as [`Core::setup_experiment`] does).
     pub fn enter_initialization_mode(
         &mut self,
         tolerance: Option<f64>,
@@ -97,11 +112,13 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi3Terminate: enters Terminated (the outputs stay readable).
     pub fn terminate(&mut self) -> Outcome {
         self.state = ModelState::Terminated;
         Ok(())
     }
 
+    /// fmi3Reset: back to the state after instantiation (defaults, no experiment).
     pub fn reset(&mut self) -> Outcome {
         self.core.reset();
         self.state = ModelState::Instantiated;
@@ -147,6 +164,8 @@ impl Instance {
         Ok(resolved)
     }
 
+    /// fmi3GetFloat64: scalars, `time` and the per-ball arrays (one value per ball), in the
+    /// order of `vrs`; `out` must hold exactly their values.
     pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
         let resolved = self.resolve(vrs, Fmi3Type::Float64, out.len())?;
         let phase = self.state.phase();
@@ -234,6 +253,7 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi3SetFloat64 of scalars (`time` and the arrays are outputs): as [`Core::set_real`].
     pub fn set_float64(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
         let resolved = self.resolve(vrs, Fmi3Type::Float64, vals.len())?;
         self.check_configuration(&resolved)?;
@@ -274,6 +294,7 @@ impl Instance {
 
     // ----- stepping --------------------------------------------------------------------------
 
+    /// fmi3DoStep ([`Core::do_step`]).
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
         self.core.do_step(current, h)
     }
@@ -356,6 +377,8 @@ impl Instance {
 
     // ----- FMU states ------------------------------------------------------------------------
 
+    /// fmi3GetFMUState's content (the FMI 2 snapshot, the state stored as its FMI 2
+    /// counterpart); refused in a state that has none.
     pub fn snapshot(&self) -> Result<Snapshot, Fail> {
         let machine = self.state.to_stored().ok_or_else(|| {
             Fail::Reject(format!(
@@ -372,6 +395,7 @@ impl Instance {
         })
     }
 
+    /// fmi3SetFMUState: the instance as it was when `snapshot` was taken.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Outcome {
         let state = ModelState::from_stored(snapshot.machine).ok_or_else(|| {
             Fail::Reject(format!(
@@ -385,10 +409,13 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi3SerializeFMUState's bytes (the FMI 2 layout, [`state`]).
     pub fn serialize(&self, snapshot: &Snapshot) -> Result<Vec<u8>, Fail> {
         state::serialize(self.kind, snapshot).map_err(Fail::Reject)
     }
 
+    /// fmi3DeserializeFMUState: checks and decodes the bytes, refusing a state FMI 3 has no
+    /// counterpart of.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, Fail> {
         let snapshot = state::deserialize(self.kind, bytes).map_err(Fail::Reject)?;
         if ModelState::from_stored(snapshot.machine).is_none() {

@@ -3,6 +3,8 @@
 //! FMI 3 model description declares too; what differs is the callback: FMI 3 passes the message
 //! as plain text, not as a printf format, so '%' stays as it is.
 
+#![deny(missing_docs)]
+
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status};
 use crate::fmi2::logger::{self as filter, MAX_MESSAGE_BYTES, category_of};
 use crate::fmi2::types::fmi2Status;
@@ -44,6 +46,8 @@ pub struct Logger {
 }
 
 impl Logger {
+    /// The logger of one instance: the host's callback (`None`: messages are dropped), its
+    /// environment, and the instantiation's loggingOn.
     pub fn new(
         callback: fmi3LogMessageCallback,
         environment: fmi3InstanceEnvironment,
@@ -61,10 +65,13 @@ impl Logger {
         self.filter.set_debug_logging(on, categories)
     }
 
+    /// Whether a message of this status reaches the host (the FMI 2 logger's rule).
     pub fn wants(&self, status: fmi3Status) -> bool {
         self.filter.wants(as_fmi2(status))
     }
 
+    /// Hands `message` (bounded by [`plain_message`]) to the host under the category of
+    /// `status`, if there is a callback and [`Logger::wants`] it.
     pub fn log(&self, status: fmi3Status, message: &str) {
         let Some(callback) = self.callback else {
             return;

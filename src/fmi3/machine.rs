@@ -7,6 +7,8 @@
 //! Discarded are never entered (they are listed to keep the table the standard's); a failed
 //! step enters Error, as in FMI 2.
 
+#![deny(missing_docs)]
+
 use crate::fmi2::machine::ModelState as Fmi2State;
 use crate::fmu::core::Phase;
 
@@ -14,21 +16,36 @@ use crate::fmu::core::Phase;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u32)]
 pub enum ModelState {
+    /// No instance: before fmi3InstantiateCoSimulation, after fmi3FreeInstance.
     StartAndEnd = 1 << 0,
+    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode: structural
+    /// parameters may be set.
     ConfigurationMode = 1 << 1,
+    /// After instantiation: every parameter may be set.
     Instantiated = 1 << 2,
+    /// Between fmi3EnterInitializationMode and fmi3ExitInitializationMode.
     InitializationMode = 1 << 3,
+    /// Event Mode (never entered: `hasEventMode="false"`).
     EventMode = 1 << 4,
+    /// Between communication steps: inputs may be set, fmi3DoStep called.
     StepMode = 1 << 5,
+    /// Inside an intermediate-update callback (never entered).
     IntermediateUpdateMode = 1 << 6,
+    /// Reconfiguration of tunable structural parameters (never entered: there are none).
     ReconfigurationMode = 1 << 7,
+    /// A step that returned fmi3Discard (never entered: a failed step enters Error).
     StepDiscarded = 1 << 8,
+    /// After fmi3Terminate: outputs may be read, nothing set.
     Terminated = 1 << 9,
+    /// After a call returned fmi3Error with the instance unusable: fmi3Reset,
+    /// fmi3SetFMUState or fmi3FreeInstance lead out.
     Error = 1 << 10,
+    /// After fmi3Fatal (a caught panic): only fmi3FreeInstance.
     Fatal = 1 << 11,
 }
 
 impl ModelState {
+    /// Every state, in bit order.
     pub const ALL: [ModelState; 12] = [
         ModelState::StartAndEnd,
         ModelState::ConfigurationMode,
@@ -44,6 +61,7 @@ impl ModelState {
         ModelState::Fatal,
     ];
 
+    /// The state's bit in an `allowed_states` mask.
     pub fn bit(self) -> u32 {
         self as u32
     }
@@ -102,9 +120,10 @@ macro_rules! functions {
         /// Every function of the FMI 3.0 API (the Model Exchange and Scheduled Execution ones
         /// too: one library exports them all, and they refuse a Co-Simulation instance).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Function { $($variant),* }
+        pub enum Function { $(#[doc = concat!("`fmi3", stringify!($variant), "`.")] $variant),* }
 
         impl Function {
+            /// Every function, in the table's order.
             pub const ALL: &'static [Function] = &[$(Function::$variant),*];
 
             /// The C name, e.g. "fmi3DoStep".
@@ -203,6 +222,7 @@ functions! {
 }
 
 impl Function {
+    /// Whether the function may be called in `state`; the exports refuse it otherwise.
     pub fn allowed_in(self, state: ModelState) -> bool {
         self.allowed_states() & state.bit() != 0
     }

@@ -6,6 +6,8 @@
 //! Enumeration), bearing.n_balls as a structural parameter, the per-ball arrays dimensioned by
 //! it, and a ModelStructure addressed by value reference.
 
+#![deny(missing_docs)]
+
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
 use crate::fmi2::model_description::{
     DefaultExperiment, LogCategories, UnitDefinitions, bounds, causality_attr, default_experiment,
@@ -16,101 +18,144 @@ use crate::model::variables::{
 };
 use serde::Serialize;
 
+/// The root element `<fmiModelDescription>`: everything a host reads before it loads the binary.
 #[derive(Debug, Serialize)]
 #[serde(rename = "fmiModelDescription")]
 pub struct FmiModelDescription {
+    /// `fmiVersion`: the standard the description follows.
     #[serde(rename = "@fmiVersion")]
     pub fmi_version: &'static str,
+    /// `modelName`: RollingBearing or BearingElement.
     #[serde(rename = "@modelName")]
     pub model_name: &'static str,
+    /// `instantiationToken`: what fmi3InstantiateCoSimulation checks (the FMI 2 GUID).
     #[serde(rename = "@instantiationToken")]
     pub instantiation_token: &'static str,
+    /// `description`: what the model is, in a sentence ([`ModelKind::description`]).
     #[serde(rename = "@description")]
     pub description: &'static str,
+    /// `version`: the crate's version.
     #[serde(rename = "@version")]
     pub version: &'static str,
+    /// `license`: the crate's license.
     #[serde(rename = "@license")]
     pub license: &'static str,
+    /// `generationTool`: `bearing-fmu` and its version.
     #[serde(rename = "@generationTool")]
     pub generation_tool: String,
+    /// `variableNamingConvention`: `structured` (dotted names such as `shaft.speed`).
     #[serde(rename = "@variableNamingConvention")]
     pub variable_naming_convention: &'static str,
+    /// `<CoSimulation>`: what the Co-Simulation interface can do.
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
+    /// `<UnitDefinitions>`: every unit the variables use.
     #[serde(rename = "UnitDefinitions")]
     pub unit_definitions: UnitDefinitions,
+    /// `<TypeDefinitions>`: the enumeration types the variables use.
     #[serde(rename = "TypeDefinitions")]
     pub type_definitions: TypeDefinitions,
+    /// `<LogCategories>`: what fmi?SetDebugLogging can switch.
     #[serde(rename = "LogCategories")]
     pub log_categories: LogCategories,
+    /// `<DefaultExperiment>`: what a host runs when the user gives nothing.
     #[serde(rename = "DefaultExperiment")]
     pub default_experiment: DefaultExperiment,
+    /// `<ModelVariables>`: every variable of the model, in table order.
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
+    /// `<ModelStructure>`: outputs and initial unknowns with their dependencies.
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
 }
 
+/// `<CoSimulation>`: the capability flags.
 #[derive(Debug, Serialize)]
 pub struct CoSimulation {
+    /// `modelIdentifier`: the shared library's name in `binaries/<platform>/`.
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: &'static str,
+    /// `needsExecutionTool`: false, the FMU runs on its own.
     #[serde(rename = "@needsExecutionTool")]
     pub needs_execution_tool: bool,
+    /// `canBeInstantiatedOnlyOncePerProcess`: false, instances are independent.
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
     pub can_be_instantiated_only_once_per_process: bool,
+    /// `canGetAndSetFMUState`: true, snapshots of the whole instance.
     #[serde(rename = "@canGetAndSetFMUState")]
     pub can_get_and_set_fmu_state: bool,
+    /// `canSerializeFMUState`: true, snapshots as checked bytes.
     #[serde(rename = "@canSerializeFMUState")]
     pub can_serialize_fmu_state: bool,
+    /// `providesDirectionalDerivatives`: BearingElement only (its journal stiffness).
     #[serde(rename = "@providesDirectionalDerivatives")]
     pub provides_directional_derivatives: bool,
+    /// `providesAdjointDerivatives`: BearingElement only (the transposed journal stiffness).
     #[serde(rename = "@providesAdjointDerivatives")]
     pub provides_adjoint_derivatives: bool,
+    /// `providesPerElementDependencies`: false, an array depends as a whole.
     #[serde(rename = "@providesPerElementDependencies")]
     pub provides_per_element_dependencies: bool,
+    /// `canHandleVariableCommunicationStepSize`: true, any step size at any step.
     #[serde(rename = "@canHandleVariableCommunicationStepSize")]
     pub can_handle_variable_communication_step_size: bool,
+    /// `maxOutputDerivativeOrder`: 0, no output derivatives.
     #[serde(rename = "@maxOutputDerivativeOrder")]
     pub max_output_derivative_order: u32,
+    /// `providesIntermediateUpdate`: false, no callback during a step.
     #[serde(rename = "@providesIntermediateUpdate")]
     pub provides_intermediate_update: bool,
+    /// `mightReturnEarlyFromDoStep`: false, every step completes or fails.
     #[serde(rename = "@mightReturnEarlyFromDoStep")]
     pub might_return_early_from_do_step: bool,
+    /// `canReturnEarlyAfterIntermediateUpdate`: false.
     #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
     pub can_return_early_after_intermediate_update: bool,
+    /// `hasEventMode`: false, the FMU has no Event Mode.
     #[serde(rename = "@hasEventMode")]
     pub has_event_mode: bool,
+    /// `providesEvaluateDiscreteStates`: false.
     #[serde(rename = "@providesEvaluateDiscreteStates")]
     pub provides_evaluate_discrete_states: bool,
 }
 
+/// `<TypeDefinitions>`.
 #[derive(Debug, Serialize)]
 pub struct TypeDefinitions {
+    /// The `<EnumerationType>` elements, one per enumeration.
     #[serde(rename = "EnumerationType")]
     pub enumeration_types: Vec<EnumerationType>,
 }
 
+/// One enumeration type and its items.
 #[derive(Debug, Serialize)]
 pub struct EnumerationType {
+    /// `name`: the type's name (`FaultLocation`, …), as `declaredType` references it.
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// The `<Item>` elements, in value order.
     #[serde(rename = "Item")]
     pub items: Vec<Item>,
 }
 
+/// One item of an enumeration.
 #[derive(Debug, Serialize)]
 pub struct Item {
+    /// `name`: the item's name, as the CLI also accepts it (`outer_race`).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `value`: the integer the variable holds.
     #[serde(rename = "@value")]
     pub value: i32,
+    /// `description`: what the item means.
     #[serde(rename = "@description")]
     pub description: &'static str,
 }
 
+/// `<ModelVariables>`.
 #[derive(Debug, Serialize)]
 pub struct ModelVariables {
+    /// The variables, each element named by its type.
     #[serde(rename = "$value")]
     pub variables: Vec<ModelVariable>,
 }
@@ -118,13 +163,18 @@ pub struct ModelVariables {
 /// One variable: the element name is its type.
 #[derive(Debug, Serialize)]
 pub enum ModelVariable {
+    /// `<Float64>`: every Real of the table.
     Float64(Attributes),
+    /// `<Int32>`: the integer parameters and outputs.
     Int32(Attributes),
+    /// `<UInt64>`: the structural parameter `bearing.n_balls`.
     UInt64(Attributes),
+    /// `<Enumeration>`: the enumeration parameters.
     Enumeration(Attributes),
 }
 
 impl ModelVariable {
+    /// The attributes, whatever the element.
     pub fn attributes(&self) -> &Attributes {
         match self {
             ModelVariable::Float64(a)
@@ -135,36 +185,51 @@ impl ModelVariable {
     }
 }
 
+/// The attributes every FMI 3 variable element carries (those a type lacks stay absent).
 #[derive(Debug, Default, Serialize)]
 pub struct Attributes {
+    /// `name`: the variable's dotted name (`shaft.speed`).
     #[serde(rename = "@name")]
     pub name: &'static str,
+    /// `valueReference`: the number a host gets and sets the variable by.
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
+    /// `description`: what the variable is, in one line.
     #[serde(rename = "@description")]
     pub description: &'static str,
+    /// `causality`: parameter, calculatedParameter, input or output (FMI 3: also structuralParameter).
     #[serde(rename = "@causality")]
     pub causality: &'static str,
+    /// `variability`: fixed, tunable, discrete or continuous.
     #[serde(rename = "@variability")]
     pub variability: &'static str,
+    /// `initial`: `exact` for parameters, `calculated` for calculated parameters, absent otherwise.
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     pub initial: Option<&'static str>,
+    /// `declaredType`: the enumeration type's name.
     #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none")]
     pub declared_type: Option<&'static str>,
+    /// `unit`: a `<Unit>` name, if the variable has one.
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
     pub unit: Option<&'static str>,
+    /// `displayUnit`: the unit a host shows by default, if not `unit`.
     #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
     pub display_unit: Option<&'static str>,
+    /// `min`: the valid range's lower bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
     pub min: Option<String>,
+    /// `max`: the valid range's upper bound as FMI's inclusive bound (settable variables only).
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
     pub max: Option<String>,
+    /// `start`: the default, for parameters and inputs.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
+    /// `<Dimension>` elements: the array's sizes (per-ball arrays: one, `bearing.n_balls`).
     #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
     pub dimensions: Vec<Dimension>,
 }
 
+/// `<Dimension>`: one size of an array variable.
 #[derive(Debug, Serialize)]
 pub struct Dimension {
     /// The structural parameter that holds the size.
@@ -172,20 +237,27 @@ pub struct Dimension {
     pub value_reference: u32,
 }
 
+/// `<ModelStructure>`.
 #[derive(Debug, Serialize)]
 pub struct ModelStructure {
+    /// `<Output>` elements: every output with the inputs it depends on directly.
     #[serde(rename = "Output")]
     pub outputs: Vec<Unknown>,
+    /// `<InitialUnknown>` elements: the outputs and calculated parameters.
     #[serde(rename = "InitialUnknown")]
     pub initial_unknowns: Vec<Unknown>,
 }
 
+/// An `<Unknown>`: a variable and what it depends on.
 #[derive(Debug, Serialize)]
 pub struct Unknown {
+    /// `valueReference`: the number a host gets and sets the variable by.
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
+    /// `dependencies`: the variables it depends on directly, space-separated (absent: all).
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     pub dependencies: Option<String>,
+    /// `dependenciesKind`: one kind per dependency (`dependent`).
     #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
     pub dependencies_kind: Option<String>,
 }

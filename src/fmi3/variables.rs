@@ -2,18 +2,23 @@
 //! structural parameter that dimensions them, and the independent variable `time` that FMI 3
 //! requires (value reference 0, which the table leaves free).
 
+#![deny(missing_docs)]
+
 use crate::model::variables::{
     self, Access, BALL_COUNT, BallArray, Causality, ModelKind, Variable,
 };
 
 /// The value reference of `time`.
 pub const TIME_VALUE_REFERENCE: u32 = 0;
+/// The description of `time` in modelDescription.xml.
 pub const TIME_DESCRIPTION: &str = "simulation time";
 
 /// The FMI 3 type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Fmi3Type {
+    /// Every Real of the table.
     Float64,
+    /// The integer parameters and outputs that are neither enumerations nor structural.
     Int32,
     /// The structural parameter (FMI 3 dimensions arrays by UInt64 variables).
     UInt64,
@@ -38,6 +43,8 @@ pub fn is_structural(v: &Variable) -> bool {
     v.name == BALL_COUNT
 }
 
+/// The FMI 3 type of a row of the table: Real → Float64, an enumeration → Enumeration, the
+/// ball count → UInt64, any other integer → Int32.
 pub fn type_of(v: &Variable) -> Fmi3Type {
     match (v.access, v.enum_type) {
         (Access::Real { .. }, _) => Fmi3Type::Float64,
@@ -50,12 +57,16 @@ pub fn type_of(v: &Variable) -> Fmi3Type {
 /// What a value reference of an FMI 3 instance names.
 #[derive(Clone, Copy)]
 pub enum Target {
+    /// The independent variable `time` (value reference 0).
     Time,
+    /// A row of the variable table.
     Scalar(&'static Variable),
+    /// A per-ball array (Float64, one element per ball).
     Array(&'static BallArray),
 }
 
 impl Target {
+    /// The variable's name, for messages.
     pub fn name(&self) -> &'static str {
         match self {
             Target::Time => "time",
@@ -64,6 +75,7 @@ impl Target {
         }
     }
 
+    /// The type its getter and setter must have.
     pub fn fmi3_type(&self) -> Fmi3Type {
         match self {
             Target::Time | Target::Array(_) => Fmi3Type::Float64,
@@ -72,6 +84,7 @@ impl Target {
     }
 }
 
+/// What value reference `vr` names in `kind`, or `None`.
 pub fn target(kind: ModelKind, vr: u32) -> Option<Target> {
     if vr == TIME_VALUE_REFERENCE {
         return Some(Target::Time);

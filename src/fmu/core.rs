@@ -3,6 +3,8 @@
 //! state. Safe Rust on Rust values; each standard's `ffi` turns C pointers into slices, checks
 //! its state machine and calls in with its state as a [`Phase`].
 
+#![deny(missing_docs)]
+
 use crate::fmi2::state::Experiment;
 use crate::model::config::effective_rel_tol;
 use crate::model::variables::{self, Access, BallArray, Causality, Variability, Variable};
@@ -20,11 +22,13 @@ pub enum Fail {
     Error(String),
 }
 
+/// What a call that returns nothing but its status gives: `Ok` is fmi2OK/fmi3OK.
 pub type Outcome = Result<(), Fail>;
 
 /// A variable's getter in the table.
 type Getter<T> = fn(&Values) -> T;
 
+/// A [`Fail::Reject`] with `msg`, for `return reject(…)`.
 pub fn reject<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Reject(msg.into()))
 }
@@ -44,6 +48,8 @@ pub enum Phase {
 
 /// The names a standard gives the functions that messages mention.
 pub struct Dialect {
+    /// `fmi2ExitInitializationMode` or `fmi3ExitInitializationMode`: named when a fixed
+    /// parameter is set too late.
     pub exit_initialization: &'static str,
 }
 
@@ -57,7 +63,11 @@ pub fn time_tolerance(t: f64, h: f64) -> f64 {
     (1e-9 * t.abs().max(1.0)).min(1e-3 * h).max(16.0 * ulp)
 }
 
+/// One instance of RollingBearing or BearingElement, behind either standard: the values by
+/// name, the experiment, and the [`Simulation`] from the end of initialization on. The
+/// standard's `Instance` owns one and passes its state machine's state in as a [`Phase`].
 pub struct Core {
+    /// The model the host instantiated (by GUID or instantiation token).
     pub kind: ModelKind,
     dialect: &'static Dialect,
     values: Values,
@@ -71,6 +81,7 @@ pub struct Core {
 }
 
 impl Core {
+    /// A fresh instance: default values, no experiment yet, no simulation.
     pub fn new(kind: ModelKind, dialect: &'static Dialect) -> Core {
         Core {
             kind,
@@ -82,12 +93,17 @@ impl Core {
         }
     }
 
+    /// Parameters, inputs and the outputs last computed (which may be stale: reads go through
+    /// [`Core::get_real`] and [`Core::get_integer`]).
     pub fn values(&self) -> &Values {
         &self.values
     }
 
     // ----- lifecycle -------------------------------------------------------------------------
 
+    /// fmi2SetupExperiment, or the tolerance and times fmi3EnterInitializationMode gives:
+    /// checks them (tolerance in (0, 1), finite start, stop not before start) and drops any
+    /// simulation built on demand, which started at the old time.
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -174,6 +190,7 @@ impl Core {
         )))
     }
 
+    /// fmi2Reset/fmi3Reset: back to what [`Core::new`] made.
     pub fn reset(&mut self) {
         *self = Core::new(self.kind, self.dialect);
     }
@@ -201,6 +218,9 @@ impl Core {
         Ok(())
     }
 
+    /// The variable with value reference `vr` if `is_type` accepts it; otherwise the
+    /// rejection that names what `vr` is (or that there is none), `type_name` naming the type
+    /// the host asked for.
     pub fn variable(
         &self,
         vr: u32,
@@ -244,6 +264,8 @@ impl Core {
         Ok(())
     }
 
+    /// fmi2GetReal/fmi3GetFloat64 of scalars: every reference is checked before anything is
+    /// written, and only the output groups read are brought up to date.
     pub fn get_real(&mut self, phase: Phase, vrs: &[u32], out: &mut [f64]) -> Outcome {
         self.read(phase, vrs, out, "Real", |a| match a {
             Access::Real { get, .. } => Some(*get),
@@ -251,6 +273,7 @@ impl Core {
         })
     }
 
+    /// fmi2GetInteger/fmi3GetInt32 (and the enumerations), as [`Core::get_real`].
     pub fn get_integer(&mut self, phase: Phase, vrs: &[u32], out: &mut [i32]) -> Outcome {
         self.read(phase, vrs, out, "Integer", |a| match a {
             Access::Integer { get, .. } => Some(*get),
@@ -311,6 +334,9 @@ impl Core {
         self.fresh_outputs = OutputGroups::NONE;
     }
 
+    /// fmi2SetReal/fmi3SetFloat64: every reference and value is checked (known, Real,
+    /// settable now, finite) before any is set, so a rejected call changes nothing. Before the
+    /// end of initialization a set drops the simulation (the equilibrium depends on it).
     pub fn set_real(&mut self, phase: Phase, vrs: &[u32], vals: &[f64]) -> Outcome {
         let mut setters = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(vals) {
@@ -330,6 +356,8 @@ impl Core {
         Ok(())
     }
 
+    /// fmi2SetInteger/fmi3SetInt32: as [`Core::set_real`]; an enumeration value must be one
+    /// of its type's items.
     pub fn set_integer(&mut self, phase: Phase, vrs: &[u32], vals: &[i32]) -> Outcome {
         let mut setters = Vec::with_capacity(vrs.len());
         for (&vr, &x) in vrs.iter().zip(vals) {
@@ -358,6 +386,9 @@ impl Core {
 
     // ----- stepping --------------------------------------------------------------------------
 
+    /// fmi2DoStep/fmi3DoStep from `current` (which must be the instance's time within
+    /// [`time_tolerance`]) by `h`, not beyond the stop time. A rejected step (bad inputs or
+    /// step size) changes nothing; a failed one is [`Fail::Error`].
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome {
         if !(h > 0.0 && h.is_finite()) {
             return reject(format!(
@@ -463,6 +494,8 @@ impl Core {
         )
     }
 
+    /// Sets the instance to the parts of an FMU state ([`Core::parts`]); every output is then
+    /// recomputed when read.
     pub fn restore(&mut self, values: &Values, experiment: Experiment, sim: &Option<Simulation>) {
         self.values = values.clone();
         self.experiment = experiment;

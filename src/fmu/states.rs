@@ -2,6 +2,8 @@
 //! [`Snapshot`] known by its address, so that a pointer the instance did not create, or has
 //! freed, is refused instead of dereferenced; whatever is left is freed with the instance.
 
+#![deny(missing_docs)]
+
 use super::core::Fail;
 use super::ffi::null;
 use crate::fmi2::state::Snapshot;
@@ -9,6 +11,7 @@ use std::collections::HashSet;
 use std::ffi::c_void;
 use std::ptr;
 
+/// The addresses of the FMU states an instance has handed out and not freed.
 #[derive(Default)]
 pub struct OwnedStates {
     addresses: HashSet<usize>,
@@ -54,10 +57,12 @@ impl OwnedStates {
         Ok(())
     }
 
+    /// How many states the instance holds.
     pub fn len(&self) -> usize {
         self.addresses.len()
     }
 
+    /// Whether it holds none.
     pub fn is_empty(&self) -> bool {
         self.addresses.is_empty()
     }
