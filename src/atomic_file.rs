@@ -14,6 +14,7 @@
 //! and SIGHUP (a signal handler unlinks the temporaries still registered, then lets the signal
 //! end the process as it would have). Only SIGKILL or a power cut can leave one behind.
 
+#![deny(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 use std::fs::{self, File, OpenOptions};
@@ -207,6 +208,7 @@ impl Output {
         &self.shown
     }
 
+    /// Where to write the contents (buffered; nothing is final before [`Output::commit`]).
     pub fn writer(&mut self) -> &mut BufWriter<File> {
         self.writer.as_mut().expect("writer present until commit")
     }

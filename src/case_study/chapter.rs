@@ -12,13 +12,17 @@ pub const SOURCE: &str =
 /// Table 3.3 "Calculated defect frequencies of bearing components at 1500 RPM" (Hz).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Table33 {
+    /// The shaft frequency the table is for (1500 rpm).
     pub shaft_hz: f64,
+    /// BPFO as printed.
     pub bpfo_hz: f64,
+    /// BPFI as printed.
     pub bpfi_hz: f64,
     /// Printed as 57.438 Hz (eq. 3.27(c) gives 57.88 Hz for the chapter's own geometry).
     pub bsf_hz: f64,
 }
 
+/// Table 3.3 as printed.
 pub const TABLE_3_3: Table33 = Table33 {
     shaft_hz: 25.0,
     bpfo_hz: 118.9,
@@ -29,12 +33,17 @@ pub const TABLE_3_3: Table33 = Table33 {
 /// One row of Table 3.4 "Comparison of amplitude level and characteristic defect frequencies".
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Table34Row {
+    /// Our case the row belongs to (`OR1`, …).
     pub case: &'static str,
     /// The line's name as printed (BPFO, BPFI, BSF).
     pub line: &'static str,
+    /// The chapter's simulated line frequency.
     pub simulated_hz: f64,
+    /// Its amplitude in the chapter's simulated FFT.
     pub simulated_amplitude_m_s2: f64,
+    /// The line frequency in the chapter's measurement.
     pub experimental_hz: f64,
+    /// Its amplitude in the measurement's FFT.
     pub experimental_amplitude_m_s2: f64,
 }
 
@@ -54,6 +63,7 @@ const fn row(
     }
 }
 
+/// Table 3.4 as printed, one row per faulty case.
 pub const TABLE_3_4: [Table34Row; 7] = [
     row("OR1", "BPFO", (119.0, 0.679), (118.75, 0.1555)),
     row("OR2", "BPFO", (118.6, 0.7844), (118.75, 0.1638)),
@@ -64,6 +74,7 @@ pub const TABLE_3_4: [Table34Row; 7] = [
     row("BALL", "BSF", (58.59, 0.7074), (57.5, 0.727)),
 ];
 
+/// The Table 3.4 row of `case`, if it has one (the healthy bearing has none).
 pub fn table_3_4(case: &str) -> Option<&'static Table34Row> {
     TABLE_3_4.iter().find(|r| r.case == case)
 }
@@ -74,15 +85,21 @@ pub fn table_3_4(case: &str) -> Option<&'static Table34Row> {
 pub struct CwtReading {
     /// Which of our cases it belongs to (the race readings hold for sizes 1–3 alike: T1=T2=T3).
     pub cases: &'static [&'static str],
+    /// The chapter's figure the reading is printed with.
     pub figure: &'static str,
+    /// The simulated interval as printed (s).
     pub simulated_printed_s: f64,
+    /// The measured interval as printed (s).
     pub experimental_printed_s: f64,
     /// The simulated value as it must be meant (s), where the print is a slip, else the print.
     pub simulated_s: f64,
+    /// The measured value as it must be meant (s), likewise.
     pub experimental_s: f64,
+    /// The chapter's words, and why a printed value is read otherwise.
     pub note: &'static str,
 }
 
+/// The four readings: healthy, outer race, inner race, ball.
 pub const CWT_READINGS: [CwtReading; 4] = [
     CwtReading {
         cases: &["healthy"],
@@ -122,15 +139,20 @@ pub const CWT_READINGS: [CwtReading; 4] = [
     },
 ];
 
+/// The reading that holds for `case`.
 pub fn cwt_reading(case: &str) -> Option<&'static CwtReading> {
     CWT_READINGS.iter().find(|r| r.cases.contains(&case))
 }
 
 /// The chapter's Table 3.1 values that docs/model.md replaces (SI as printed).
 pub struct Table31 {
+    /// The contact stiffness as printed (unit as printed; docs/model.md computes K instead).
     pub contact_stiffness_printed: f64,
+    /// The housing's support stiffness as printed (N/m).
     pub outer_stiffness_n_per_m: f64,
+    /// The resonator stiffness as printed (N/m; the `chapter` preset).
     pub resonator_stiffness_n_per_m: f64,
+    /// The resonator damping as printed (N·s/m; the `chapter` preset).
     pub resonator_damping_ns_per_m: f64,
     /// "ω_s = 25 rad/s²" in §3.4.
     pub shaft_speed_printed: f64,
@@ -138,6 +160,7 @@ pub struct Table31 {
     pub slip_range_rad: (f64, f64),
 }
 
+/// Table 3.1's replaced values as printed.
 pub const TABLE_3_1: Table31 = Table31 {
     contact_stiffness_printed: 7.06e4,
     outer_stiffness_n_per_m: 3.13e5,

@@ -19,7 +19,9 @@ pub const LINE_SEARCH: f64 = crate::analysis::FAULT_BAND_REL_TOL;
 /// A spectral line found near an expected frequency.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct LineReading {
+    /// Where the kinematics (or the harmonic's multiple) put the line (Hz).
     pub expected_hz: f64,
+    /// The interpolated peak in the search window around it (Hz).
     pub detected_hz: f64,
     /// (detected − expected) / expected.
     pub relative_error: f64,
@@ -112,7 +114,9 @@ pub fn sym12_scales(fs: f64, lo_hz: f64, hi_hz: f64, count: usize) -> AnalysisRe
 /// A candidate period the burst interval is compared with.
 #[derive(Debug, Clone, Serialize)]
 pub struct PeriodCandidate {
+    /// What the period is (`1/BPFO`, …).
     pub label: String,
+    /// Its length (s).
     pub period_s: f64,
     /// (T − period) / period.
     pub relative_error: f64,
@@ -132,7 +136,9 @@ pub struct BurstInterval {
     pub correlation: f64,
     /// The highest autocorrelation peak in the range and its lag, for the record.
     pub highest_peak_lag_s: Option<f64>,
+    /// The autocorrelation at that lag (0 when there is no peak).
     pub highest_peak_correlation: f64,
+    /// The periods T is compared with: the case's characteristic periods.
     pub candidates: Vec<PeriodCandidate>,
     /// The candidate nearest to T, if within [`MATCH_TOLERANCE`].
     pub matches: Option<String>,
@@ -258,9 +264,11 @@ pub struct EntryExit {
     pub measured_s: f64,
     /// Standard deviation of the per-passage reading (s).
     pub spread_s: f64,
+    /// How many passages were measured.
     pub passages: usize,
     /// The kinematic value it is compared with (s).
     pub theory_s: f64,
+    /// (measured − theory) / theory.
     pub relative_error: f64,
 }
 

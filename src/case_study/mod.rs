@@ -9,6 +9,9 @@
 //!
 //! Every number in the outputs comes from the runs, except the quoted chapter values.
 
+// Every public item is documented; keep it so (issue 15).
+#![deny(missing_docs)]
+
 pub mod chapter;
 pub mod measure;
 pub mod report;
@@ -54,6 +57,7 @@ pub const DETECTION_STRENGTH: f64 = 5.0;
 pub struct StudyOptions {
     /// Simulated time per case (s), including the [`SETTLE_S`] left out.
     pub duration_s: f64,
+    /// Communication steps per second, one sample of sensor.ay each (Hz, ≥ 40 kHz).
     pub sample_rate_hz: f64,
     /// Cases simulated at once.
     pub threads: usize,
@@ -75,28 +79,44 @@ impl Default for StudyOptions {
 /// What every case shares: the bearing, its frequencies at the run's speed and the resonance band.
 #[derive(Debug, Clone, Serialize)]
 pub struct Setting {
+    /// Simulated time per case (s), the start-up included.
     pub duration_s: f64,
+    /// Sampling rate of sensor.ay (Hz).
     pub sample_rate_hz: f64,
+    /// The start-up left out of every reading (s, [`SETTLE_S`]).
     pub settle_s: f64,
+    /// The shaft frequency (Hz; the default 25 Hz).
     pub shaft_hz: f64,
+    /// The radial load `load.y` (N).
     pub load_y_n: f64,
+    /// The parameter preset (`default`).
     pub preset: &'static str,
+    /// `slip.amplitude` (rad).
     pub slip_amplitude_rad: f64,
+    /// `slip.seed`.
     pub slip_seed: i32,
+    /// `sensor.noise_rms` of the noise-free cases (m/s²; 0).
     pub sensor_noise_rms_m_s2: f64,
     /// Sensor noise of the noisy variant (0: not run).
     pub noise_variant_rms_m_s2: f64,
+    /// `solver.rel_tol`.
     pub rel_tol: f64,
+    /// `solver.max_step` (s).
     pub max_step_s: f64,
+    /// The Hertz constant K in use (N/m^1.5), computed from geometry and material.
     pub contact_stiffness_n_per_m1_5: f64,
+    /// The characteristic frequencies at `shaft_hz`.
     pub frequencies_hz: Frequencies,
     /// Linearised modes of the healthy rig at t = 0 (damped, Hz).
     pub modes_hz: Vec<f64>,
     /// The resonator mode (the highest damped mode) and the band followed around it.
     pub resonance_hz: f64,
+    /// The envelope band around it: [2/3, 4/3] of the resonance, below 0.475 of the rate (Hz).
     pub band_hz: [f64; 2],
+    /// The bearing's geometry.
     #[serde(skip)]
     pub geometry: BearingGeometry,
+    /// Every parameter of the runs (before each case's fault is applied).
     #[serde(skip)]
     pub params: Params,
 }
@@ -104,10 +124,15 @@ pub struct Setting {
 /// Characteristic frequencies at the run's shaft speed (eq. 3.27, docs/model.md §6).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Frequencies {
+    /// Cage (fundamental train) frequency (Hz).
     pub ftf: f64,
+    /// Ball pass frequency, outer race (Hz).
     pub bpfo: f64,
+    /// Ball pass frequency, inner race (Hz).
     pub bpfi: f64,
+    /// Ball spin frequency (Hz).
     pub bsf: f64,
+    /// 2·BSF, the ball fault's line (Hz).
     pub two_bsf: f64,
 }
 
@@ -127,6 +152,8 @@ impl From<DefectFrequencies> for Frequencies {
 pub const MAX_SECONDS_IN_MEMORY: f64 = 120.0;
 
 impl Setting {
+    /// Checks the options (duration, memory, noise, rate) and derives the setting from the
+    /// default preset: K, the frequencies, the healthy rig's modes and the resonance band.
     pub fn new(opts: &StudyOptions) -> Result<Setting, String> {
         if !(opts.duration_s.is_finite() && opts.duration_s >= SETTLE_S + 0.25) {
             return Err(format!(
@@ -229,7 +256,9 @@ pub fn location_name(location: i32) -> &'static str {
 /// A labelled spectral reading.
 #[derive(Debug, Clone, Serialize)]
 pub struct Labelled {
+    /// What the line is (`BPFO 2x`, `BPFI+f_r`, `f_r`, …).
     pub label: String,
+    /// The reading.
     #[serde(flatten)]
     pub line: LineReading,
 }
@@ -237,18 +266,26 @@ pub struct Labelled {
 /// Time-domain severity indicators of the analysed window.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Severity {
+    /// RMS of sensor.ay (m/s²).
     pub rms_m_s2: f64,
+    /// max |sensor.ay| (m/s²).
     pub peak_m_s2: f64,
+    /// peak / RMS.
     pub crest_factor: f64,
+    /// Pearson kurtosis (3 for Gaussian noise).
     pub kurtosis: f64,
 }
 
 /// Everything measured on one case.
 #[derive(Debug, Clone, Serialize)]
 pub struct CaseResult {
+    /// The case (`healthy`, `OR1`, …).
     pub name: &'static str,
+    /// The fault's place ([`location_name`]).
     pub location: &'static str,
+    /// Spall width W (m).
     pub width_m: f64,
+    /// Spall depth D (m).
     pub depth_m: f64,
     /// The line the case is judged by: BPFO (healthy and outer race), BPFI, or 2·BSF (ball).
     pub fault_line_label: &'static str,
@@ -260,7 +297,9 @@ pub struct CaseResult {
     pub envelope_lines: Vec<Labelled>,
     /// The BPFO line of the envelope spectrum whatever the case (m/s²): the healthy check.
     pub envelope_bpfo_m_s2: f64,
+    /// Time-domain indicators of the window.
     pub severity: Severity,
+    /// The interval T between bursts in the scalogram.
     pub burst_interval: BurstInterval,
     /// From the per-ball loads; `None` for the healthy bearing.
     pub entry_exit: Option<EntryExit>,
@@ -276,19 +315,28 @@ pub struct CaseResult {
 /// What a case's figures show, for the report's side-by-side figures.
 #[derive(Debug, Clone)]
 pub struct CasePlots {
+    /// The raw FFT of sensor.ay.
     pub fft: Spectrum,
+    /// The envelope spectrum of the resonance band.
     pub envelope: Spectrum,
+    /// The sym12 scalogram of the first turns.
     pub scalogram: Cwt,
 }
 
 /// A case with sensor noise added: what a measurement would show.
 #[derive(Debug, Clone, Serialize)]
 pub struct NoisyResult {
+    /// The case.
     pub name: &'static str,
+    /// The sensor noise added (RMS, m/s²).
     pub noise_rms_m_s2: f64,
+    /// The line the case is judged by.
     pub fault_line_label: &'static str,
+    /// That line in the envelope spectrum.
     pub envelope_line: LineReading,
+    /// Time-domain indicators with the noise.
     pub severity: Severity,
+    /// `bearing diagnose`'s verdict with the noise.
     pub verdict: Option<&'static str>,
 }
 
@@ -404,6 +452,7 @@ pub struct CaseSignals {
     pub ay: Vec<f64>,
     /// Per-ball loads after [`SETTLE_S`], `loads[k * n_balls + j]`.
     pub loads: Vec<f64>,
+    /// The number of balls (the stride of `loads`).
     pub n_balls: usize,
 }
 

@@ -19,12 +19,15 @@ use std::path::Path;
 /// One row of the Table 3.3 analogue.
 #[derive(Debug, Clone, Serialize)]
 pub struct Table33Row {
+    /// The line (`FTF`, `BPFO`, `BPFI`, …).
     pub line: &'static str,
+    /// Eq. 3.27 for the geometry at the run's speed (Hz).
     pub theory_hz: f64,
     /// The chapter's Table 3.3 value, where it gives one.
     pub chapter_hz: Option<f64>,
     /// The cases the line was read in, and the detected frequency in each.
     pub cases: Vec<&'static str>,
+    /// The detected frequency in each of `cases` (Hz).
     pub detected_hz: Vec<f64>,
     /// Line over its local floor in each case (≥ 5: distinct).
     pub strength: Vec<f64>,
@@ -38,58 +41,87 @@ pub struct Table33Row {
 /// Severity against spall width for one race.
 #[derive(Debug, Clone, Serialize)]
 pub struct TrendSeries {
+    /// The race's three sizes, smallest first (`OR1`–`OR3` or `IR1`–`IR3`).
     pub cases: Vec<&'static str>,
+    /// Their spall widths W (m).
     pub widths_m: Vec<f64>,
+    /// The fault line in the envelope spectrum (m/s²).
     pub envelope_amplitude_m_s2: Vec<f64>,
+    /// The fault line in the raw FFT (m/s²).
     pub fft_amplitude_m_s2: Vec<f64>,
+    /// RMS of sensor.ay (m/s²).
     pub rms_m_s2: Vec<f64>,
+    /// Kurtosis of sensor.ay.
     pub kurtosis: Vec<f64>,
+    /// The measured entry–exit interval (s; NaN where there is none).
     pub entry_exit_s: Vec<f64>,
     /// W / (r_o ω_c).
     pub passage_theory_s: Vec<f64>,
+    /// The burst interval T (s; NaN where none was found).
     pub burst_interval_s: Vec<f64>,
+    /// Whether the envelope line grows strictly with the size.
     pub envelope_amplitude_rises: bool,
+    /// Whether the FFT line grows strictly with the size.
     pub fft_amplitude_rises: bool,
+    /// Whether the RMS grows strictly with the size.
     pub rms_rises: bool,
+    /// Whether the entry–exit interval grows strictly with the size.
     pub entry_exit_rises: bool,
     /// Largest relative spread of T over the three sizes.
     pub burst_interval_spread: f64,
 }
 
+/// The severity trend of both races (the chapter's claims are about it).
 #[derive(Debug, Clone, Serialize)]
 pub struct Trend {
+    /// OR1–OR3.
     pub outer_race: TrendSeries,
+    /// IR1–IR3.
     pub inner_race: TrendSeries,
 }
 
 /// One place where the model departs from the chapter, as facts.
 #[derive(Debug, Clone, Serialize)]
 pub struct Difference {
+    /// What it concerns (a parameter, a formula, a reading).
     pub topic: &'static str,
+    /// What the chapter has.
     pub chapter: String,
+    /// What the model uses instead.
     pub used: String,
+    /// What that changes in the results.
     pub consequence: String,
 }
 
 /// The chapter's numbers, as quoted.
 #[derive(Debug, Clone, Serialize)]
 pub struct ChapterQuotes {
+    /// Where they come from ([`super::chapter::SOURCE`]).
     pub source: &'static str,
+    /// Table 3.3.
     pub table_3_3: Table33,
+    /// Table 3.4.
     pub table_3_4: Vec<Table34Row>,
+    /// The CWT intervals of Figures 3.9, 3.12, 3.15 and 3.18.
     pub cwt_intervals: Vec<CwtReading>,
 }
 
 /// Everything `summary.json` holds.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
+    /// What the runs share.
     pub setting: Setting,
+    /// The eight cases, in Table 3.2's order.
     pub cases: Vec<CaseResult>,
     /// The same cases with sensor noise (empty when the variant was not run).
     pub noisy_variant: Vec<NoisyResult>,
+    /// The Table 3.3 analogue: each characteristic line as detected.
     pub table_3_3: Vec<Table33Row>,
+    /// Severity against size.
     pub trend: Trend,
+    /// Where the model departs from the chapter.
     pub differences_from_chapter: Vec<Difference>,
+    /// The chapter's own numbers.
     pub chapter: ChapterQuotes,
 }
 
@@ -381,6 +413,8 @@ fn fmt_list(v: &[f64]) -> String {
 }
 
 /// Assembles the summary from the case results.
+/// The summary of the runs: the Table 3.3 analogue, the trends and the differences from the
+/// chapter computed from `cases`.
 pub fn summary(
     setting: Setting,
     cases: Vec<CaseResult>,
@@ -410,6 +444,7 @@ pub fn summary(
 /// The trend figures: line amplitude vs W, and entry–exit interval vs W/(r_o ω_c).
 pub const TREND_FIGURES: [&str; 2] = ["trend_amplitude.png", "trend_interval.png"];
 
+/// Draws [`TREND_FIGURES`] into `dir`.
 pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
     let mm = |v: &[f64]| v.iter().map(|w| w * 1e3).collect::<Vec<_>>();
     let pts = |x: &[f64], y: &[f64]| x.iter().copied().zip(y.iter().copied()).collect::<Vec<_>>();
@@ -482,13 +517,17 @@ pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
 /// Figures 3.11/3.12 (outer race: FFT, CWT) and 3.14/3.15 (inner race), with the envelope
 /// spectra beside.
 pub struct SideBySide {
+    /// The race's three sizes.
     pub cases: [&'static str; 3],
+    /// `outer race` or `inner race`.
     pub race: &'static str,
+    /// The chapter's figures they correspond to.
     pub chapter_figures: &'static str,
     /// FFT, envelope spectrum, scalogram.
     pub files: [&'static str; 3],
 }
 
+/// The outer race's and the inner race's.
 pub const SIDE_BY_SIDE: [SideBySide; 2] = [
     SideBySide {
         cases: ["OR1", "OR2", "OR3"],
@@ -600,9 +639,13 @@ fn draw_side_by_side(s: &Summary, dir: &Path) -> Result<(), String> {
 
 /// A block of the report; rendered to Markdown and to HTML alike.
 pub enum Block {
+    /// A heading of level 1–3 (`#`…`###`) and its text.
     Heading(u8, String),
+    /// A paragraph (Markdown inline syntax: `code` spans and links).
     Para(String),
+    /// A bulleted list.
     List(Vec<String>),
+    /// A table: its header cells, then its rows.
     Table(Vec<String>, Vec<Vec<String>>),
     /// Image file names side by side, with one caption.
     Figures(Vec<String>, String),
@@ -1038,7 +1081,7 @@ fn document_text(s: &Summary, version: &str) -> Vec<Block> {
     d
 }
 
-/// "OR1 (outer race, W 1 mm, D 0.75 mm)"; "healthy (no spall)".
+/// "OR3 (outer race, W 1 mm, D 0.75 mm)"; "healthy (no spall)".
 pub fn case_heading(c: &CaseResult) -> String {
     if c.location == "none" {
         format!("{} (no spall)", c.name)
@@ -1066,6 +1109,7 @@ fn md_cell(s: &str) -> String {
     s.replace('|', "\\|")
 }
 
+/// `doc` as report.md.
 pub fn markdown(doc: &[Block]) -> String {
     let mut out = String::new();
     for b in doc {
@@ -1176,6 +1220,7 @@ figcaption{font-style:italic;margin-top:0.3em}code{background:#f4f4f4}nav ul{col
 /// The narrowest a figure is shown on the page (px, CSS).
 pub const MIN_FIGURE_PX: u32 = 600;
 
+/// `doc` as index.html: one self-contained page (styles inline, figures beside it).
 pub fn html(doc: &[Block]) -> String {
     let title = doc
         .iter()

@@ -7,14 +7,19 @@
 //! with `bearing.n_balls`, `bearing.ball_diameter` and `bearing.pitch_diameter` required and
 //! `bearing.contact_angle` (rad) 0 unless given. Lengths in metres, angles in radians.
 
+#![deny(missing_docs)]
+
 use crate::bearing::geometry::BearingGeometry;
 use crate::cli::{CliError, CliResult};
 use std::path::Path;
 
 /// A named bearing geometry.
 pub struct BearingPreset {
+    /// What `--bearing` takes (`1204`, …).
     pub name: &'static str,
+    /// One line for `bearing bearings`.
     pub description: &'static str,
+    /// Its geometry (SI).
     pub geometry: BearingGeometry,
 }
 

@@ -1,11 +1,16 @@
 //! `bearing case-study`: the chapter's eight cases simulated, analysed and reported in one run.
 
+#![deny(missing_docs)]
+
 use super::simulate::progress_bar;
 use super::{CliError, CliResult};
 use crate::case_study::{self, Setting, StudyOptions, report};
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
 
+// One paragraph only: clap takes it for `about` (which the attribute overrides), and a second
+// paragraph would become the `--help` text.
+/// The arguments of `bearing case-study` (their help is the clap attributes below).
 #[derive(ClapArgs, Debug)]
 #[command(
     about = "Run the chapter's case study (healthy, OR1–OR3, IR1–IR3, BALL): DIR/index.html, report.md, figures, summary.json"
@@ -47,6 +52,7 @@ pub fn version() -> String {
     }
 }
 
+/// `bearing case-study`: runs the study and writes the report into `--out`.
 pub fn run(args: Args) -> CliResult {
     if args.threads == 0 {
         return Err(CliError("--threads 0 is invalid: must be ≥ 1".into()));

@@ -1,5 +1,7 @@
 //! `bearing cwt`: continuous wavelet transform (sym12 or morl) and its scalogram.
 
+#![deny(missing_docs)]
+
 use crate::analysis::io::fmt_f64;
 use crate::analysis::plot::plot_scalogram;
 use crate::analysis::wavelet::{
@@ -17,6 +19,7 @@ use std::path::PathBuf;
 /// `scale,frequency_hz,` then the coefficient at every sample.
 #[derive(Args, Debug)]
 pub struct CwtArgs {
+    /// The signal to transform (`--input`, `--column`, `--fs`, `--start`).
     #[command(flatten)]
     pub signal: SignalArgs,
     /// Mother wavelet: sym12 (cascade algorithm from the sym12 filters) or morl.
@@ -60,6 +63,7 @@ fn count(v: f64, what: &str) -> CliResult<usize> {
 /// Fewest samples a CWT is computed for.
 const MIN_SAMPLES: usize = 16;
 
+/// `bearing cwt`: the scalogram as CSV and/or a figure.
 pub fn run(args: CwtArgs) -> CliResult {
     let wavelet = Wavelet::parse(&args.wavelet)?;
     if !(4..=16).contains(&args.precision) {

@@ -1,5 +1,7 @@
 //! `bearing diagnose`: fault frequencies, envelope evidence and a verdict.
 
+#![deny(missing_docs)]
+
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
 use crate::analysis::plot::{FoundPeak, Marker, plot_diagnosis};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
@@ -12,8 +14,10 @@ use std::path::PathBuf;
 /// harmonics, sidebands) and severity indicators.
 #[derive(Args, Debug)]
 pub struct DiagnoseArgs {
+    /// The signal to diagnose.
     #[command(flatten)]
     pub signal: SignalArgs,
+    /// The bearing and the nominal shaft speed (required).
     #[command(flatten)]
     pub bearing: BearingArgs,
     /// Print the diagnosis as JSON.
@@ -108,6 +112,7 @@ fn describe(name: &str, e: &FaultEvidence) -> String {
     )
 }
 
+/// `bearing diagnose`: the verdict with its evidence, as text or JSON.
 pub fn run(args: DiagnoseArgs) -> CliResult {
     let (g, shaft) = args.bearing.require()?;
     let mut plot = open_plot(args.plot.as_deref())?;

@@ -1,5 +1,7 @@
 //! `bearing envelope`: envelope spectrum in a given or kurtogram-chosen band.
 
+#![deny(missing_docs)]
+
 use crate::analysis::envelope::{BandFilter, EnvelopeOptions, envelope_spectrum};
 use crate::analysis::kurtogram::KurtogramOptions;
 use crate::analysis::plot::plot_spectrum;
@@ -19,6 +21,7 @@ use std::path::PathBuf;
 /// --prewhiten` gives the spectrum diagnose reads.
 #[derive(Args, Debug)]
 pub struct EnvelopeArgs {
+    /// The signal to demodulate.
     #[command(flatten)]
     pub signal: SignalArgs,
     /// Demodulation band LO:HI in Hz (default: the fast kurtogram's best band).
@@ -45,6 +48,7 @@ pub struct EnvelopeArgs {
     /// Write and plot only up to this frequency (default: all bins; plot: 1 kHz).
     #[arg(long, value_name = "HZ")]
     pub fmax: Option<f64>,
+    /// The bearing, if its fault frequencies should be marked (optional).
     #[command(flatten)]
     pub bearing: BearingArgs,
     /// Output CSV `frequency_hz,amplitude` (default: standard output when it is a pipe or a
@@ -56,6 +60,7 @@ pub struct EnvelopeArgs {
     pub plot: Option<PathBuf>,
 }
 
+/// `bearing envelope`: the envelope spectrum as CSV (or a peak summary) and/or a figure.
 pub fn run(args: EnvelopeArgs) -> CliResult {
     let bearing = args.bearing.get()?;
     let filter = match args.filter.as_str() {

@@ -1,5 +1,7 @@
 //! `bearing kurtogram`: the fast kurtogram and the band it chooses.
 
+#![deny(missing_docs)]
+
 use crate::analysis::io::fmt_f64;
 use crate::analysis::kurtogram::{KurtogramOptions, kurtogram};
 use crate::analysis::plot::plot_kurtogram;
@@ -13,6 +15,7 @@ use std::path::PathBuf;
 /// best band; `--out` writes every band as `level,lo_hz,hi_hz,kurtosis`.
 #[derive(Args, Debug)]
 pub struct KurtogramArgs {
+    /// The signal to analyse.
     #[command(flatten)]
     pub signal: SignalArgs,
     /// Deepest binary level (bands of fs/2^(level+1)).
@@ -29,6 +32,7 @@ pub struct KurtogramArgs {
     pub plot: Option<PathBuf>,
 }
 
+/// `bearing kurtogram`: the best band, the map as CSV and/or a figure.
 pub fn run(args: KurtogramArgs) -> CliResult {
     let mut plot = open_plot(args.plot.as_deref())?;
     let mut out = open_out(args.out.as_deref())?;

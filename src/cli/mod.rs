@@ -40,6 +40,7 @@ impl From<&str> for CliError {
     }
 }
 
+/// What a subcommand's `run` returns: an error is one line on stderr and exit code 2.
 pub type CliResult<T = ()> = Result<T, CliError>;
 
 /// Opens an optional `--out` file (destination checked now, before the work; see

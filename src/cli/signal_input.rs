@@ -1,5 +1,7 @@
 //! Arguments shared by the analysis subcommands: the input signal, the bearing, output files.
 
+#![deny(missing_docs)]
+
 use crate::analysis::io::{ReadOptions, read_signal};
 use crate::analysis::{AnalysisError, Signal};
 use crate::bearing::geometry::BearingGeometry;
@@ -35,6 +37,8 @@ pub struct SignalArgs {
 }
 
 impl SignalArgs {
+    /// Reads the signal the arguments name (CSV, WAV or `.npy`; the column, the rate, the start
+    /// applied), refusing one with fewer than `min_samples` samples.
     pub fn read(&self, min_samples: usize) -> CliResult<Signal> {
         if !(self.start.is_finite() && self.start >= 0.0) {
             return Err(CliError(format!(
@@ -127,6 +131,8 @@ impl BearingArgs {
         }
     }
 
+    /// As `get`, with the bearing required: (geometry, shaft Hz) or the error naming the
+    /// arguments to give.
     pub fn require(&self) -> CliResult<(BearingGeometry, f64)> {
         self.get()?.ok_or_else(|| {
             CliError(

@@ -1,5 +1,7 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
+#![deny(missing_docs)]
+
 use super::{CliError, CliResult, bearings, units};
 use crate::analysis::limits::read_at_most;
 use crate::atomic_file::{Output, write_f64};
@@ -12,6 +14,9 @@ use std::f64::consts::TAU;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+// One paragraph only: clap takes it for `about` (which the attribute overrides), and a second
+// paragraph would become the `--help` text.
+/// The arguments of `bearing simulate` (their help is the clap attributes below).
 #[derive(ClapArgs, Debug)]
 #[command(about = "Simulate the bearing rig (RollingBearing) and write its outputs as CSV")]
 pub struct Args {
@@ -220,6 +225,7 @@ fn output_columns(selected: Option<&[String]>) -> CliResult<Vec<&'static variabl
         .collect()
 }
 
+/// `bearing simulate`: the run as CSV, its parameters checked before the file is created.
 pub fn run(args: Args) -> CliResult {
     let spec = run_spec(&args)?;
     // Validate parameters before creating the file, so a bad value leaves nothing behind.

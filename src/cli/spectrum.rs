@@ -1,5 +1,7 @@
 //! `bearing spectrum`: windowed amplitude spectrum, optionally Welch-averaged.
 
+#![deny(missing_docs)]
+
 use crate::analysis::io::write_spectrum_csv;
 use crate::analysis::plot::plot_spectrum;
 use crate::analysis::spectrum::{SpectrumOptions, Window, amplitude_spectrum};
@@ -12,6 +14,7 @@ use std::path::PathBuf;
 /// Amplitude spectrum (amplitude-correct: a sinusoid of amplitude A reads A), Hann window by default.
 #[derive(Args, Debug)]
 pub struct SpectrumArgs {
+    /// The signal to analyse.
     #[command(flatten)]
     pub signal: SignalArgs,
     /// Window: hann, hamming, rect, flattop.
@@ -29,6 +32,7 @@ pub struct SpectrumArgs {
     /// Subtract the mean of each segment first.
     #[arg(long)]
     pub detrend: bool,
+    /// The bearing, if its fault frequencies should be marked (optional).
     #[command(flatten)]
     pub bearing: BearingArgs,
     /// Output CSV `frequency_hz,amplitude` (default: standard output when it is a pipe or a
@@ -43,6 +47,7 @@ pub struct SpectrumArgs {
     pub fmax: Option<f64>,
 }
 
+/// `bearing spectrum`: the amplitude spectrum as CSV (or a peak summary) and/or a figure.
 pub fn run(args: SpectrumArgs) -> CliResult {
     let bearing = args.bearing.get()?;
     let window = Window::parse(&args.window)?;

@@ -1,6 +1,8 @@
 //! `bearing variables`: every model variable and output, from the variable table
 //! (`src/model/variables.rs`, the source that also generates the model descriptions).
 
+#![deny(missing_docs)]
+
 use crate::cli::{CliError, CliResult, print};
 use crate::model::variables::{Causality, Models, VARIABLES, Variable};
 use clap::Args;
@@ -58,6 +60,7 @@ const HEADER: [&str; 7] = [
     "description",
 ];
 
+/// `bearing variables`: the variable table (one model or both) as a text table or JSON.
 pub fn run(args: VariablesArgs) -> CliResult {
     let kind = match args.model.as_deref() {
         None => None,
