@@ -2,6 +2,8 @@
 //! and the event loop that steps exactly onto spall edges and slip redraws. Both the FMI layer
 //! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
 
+#![deny(missing_docs)]
+
 use super::config::Config;
 use super::error::ModelError;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
@@ -74,7 +76,59 @@ impl SensorNoise {
 /// (x, y) of inner race, housing and resonator.
 type BodyPairs = [(f64, f64); 3];
 
-/// A running RollingBearing or BearingElement.
+/// A running RollingBearing or BearingElement: made by [`Simulation::new`] from validated
+/// parameters and the initial inputs, advanced by [`Simulation::do_step`] one communication step
+/// at a time with the inputs held over the step, read at the communication time by
+/// [`Simulation::outputs`] or [`Simulation::update_outputs`]. A clone is a complete snapshot (the
+/// FMI layer serializes it as the FMU state).
+///
+/// # Example
+///
+/// BearingElement as a host rotor model drives it: the host sets the journal position, reads
+/// the force the bearing puts on the journal (direct feedthrough: no step needed), and, like a
+/// co-simulation master that may reject a step, saves the state before stepping and restores it
+/// to redo the step with the same result.
+///
+/// ```
+/// use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
+///
+/// let params = Params::default();
+/// let mut inputs = Inputs::default(); // journal centred in the housing, 25 Hz shaft
+/// let mut sim = Simulation::new(ModelKind::BearingElement, &params, &inputs, 0.0, None)?;
+///
+/// // No clearance by default: a centred journal touches the balls but does not load them.
+/// let centred = sim.outputs(&inputs);
+/// assert_eq!((centred.journal_fx, centred.journal_fy), (0.0, 0.0));
+///
+/// // The host moves the journal 2 µm along +y: the ball at angle φ is squeezed by
+/// // δ = 2 µm · sin φ and carries Q = K δ^1.5 (Hertz), and the bearing pushes the journal
+/// // back along −y with the sum of their y components (the x components cancel).
+/// inputs.journal_y_m = 2e-6;
+/// let pushed = sim.outputs(&inputs);
+/// let k = sim.contact_stiffness();
+/// let hertz: f64 = sim
+///     .ball_angles()
+///     .iter()
+///     .map(|&phi| (inputs.journal_y_m * phi.sin(), phi.sin()))
+///     .filter(|&(delta, _)| delta > 0.0)
+///     .map(|(delta, sin)| k * delta.powf(1.5) * sin)
+///     .sum();
+/// assert!(hertz > 10.0, "{hertz} N");
+/// assert!((pushed.journal_fy + hertz).abs() < 1e-9 * hertz);
+/// assert!(pushed.journal_fx.abs() < 1e-9 * hertz);
+/// // ∂journal.fy/∂journal.y is the negative of the bearing's tangent stiffness.
+/// assert!(sim.journal_stiffness(&inputs)[1][1] < 0.0);
+///
+/// // Save, step, restore, step again: the same bits.
+/// let saved = sim.clone();
+/// sim.do_step(&inputs, 1e-4)?;
+/// let first = sim.outputs(&inputs);
+/// sim = saved;
+/// sim.do_step(&inputs, 1e-4)?;
+/// assert_eq!(sim.outputs(&inputs), first);
+/// assert_eq!(sim.time(), 1e-4);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Simulation {
     kind: ModelKind,
@@ -401,14 +455,17 @@ impl Simulation {
         self.balls.len()
     }
 
+    /// Which model this is (RollingBearing or BearingElement).
     pub fn kind(&self) -> ModelKind {
         self.kind
     }
 
+    /// The communication time (s, the host's clock): the start time plus the steps taken.
     pub fn time(&self) -> f64 {
         self.time
     }
 
+    /// The bearing's geometry (from the `bearing.*` parameters).
     pub fn geometry(&self) -> &BearingGeometry {
         &self.geometry
     }
@@ -418,6 +475,7 @@ impl Simulation {
         self.structure.law.stiffness
     }
 
+    /// The integrator's counts since the start (right-hand sides, accepted and rejected steps).
     pub fn solver_stats(&self) -> SolverStats {
         match &self.integrator {
             Integrator::Rig(s) => s.stats(),
