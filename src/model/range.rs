@@ -8,11 +8,16 @@
 //! documentation and the error message all write it from that one place. A limit that is no
 //! single variable's (the Hertz and speed limits of `validity`) is named in words ([`Also::Limit`]).
 
+#![deny(missing_docs)]
+
 /// One end of a range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {
+    /// No bound on this side (beyond finiteness, which every range requires).
     Unbounded,
+    /// The value itself is allowed (≥ or ≤).
     Inclusive(f64),
+    /// The value itself is not allowed (> or <).
     Exclusive(f64),
 }
 
@@ -27,9 +32,12 @@ impl Bound {
     }
 }
 
+/// The valid values of one variable: finite, between `lo` and `hi`, and the condition `also`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Range {
+    /// The lower end.
     pub lo: Bound,
+    /// The upper end.
     pub hi: Bound,
     /// A further condition on other variables.
     pub also: Also,
@@ -38,6 +46,7 @@ pub struct Range {
 /// What a range asks beyond its bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Also {
+    /// The bounds are all.
     Nothing,
     /// A condition on other parameters, checked by the configuration from this data.
     Relation(Relation),
@@ -49,12 +58,16 @@ pub enum Also {
 /// How two sides compare.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Cmp {
+    /// `<`.
     Less,
+    /// `<=`.
     AtMost,
+    /// `>`.
     Greater,
 }
 
 impl Cmp {
+    /// Whether `left cmp right` (false when either is NaN).
     pub fn holds(self, left: f64, right: f64) -> bool {
         match self {
             Cmp::Less => left < right,
@@ -63,6 +76,7 @@ impl Cmp {
         }
     }
 
+    /// How the texts write it.
     pub fn symbol(self) -> &'static str {
         match self {
             Cmp::Less => "<",
@@ -75,19 +89,24 @@ impl Cmp {
 /// A constant factor of a relation, with the way the text writes it ("" for 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Factor {
+    /// What the other side is multiplied by (or divided into, for a `per` comparison).
     pub value: f64,
+    /// How the text writes it.
     pub text: &'static str,
 }
 
 impl Factor {
+    /// 1, written as nothing.
     pub const ONE: Factor = Factor {
         value: 1.0,
         text: "",
     };
+    /// π, written `pi`.
     pub const PI: Factor = Factor {
         value: std::f64::consts::PI,
         text: "pi",
     };
+    /// 2π, written `2*pi`.
     pub const TWO_PI: Factor = Factor {
         value: std::f64::consts::TAU,
         text: "2*pi",
@@ -98,10 +117,15 @@ impl Factor {
 /// row's variable.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Compare {
+    /// The variable `x` is multiplied by on the left, if any.
     pub times: Option<&'static str>,
+    /// How the sides compare.
     pub cmp: Cmp,
+    /// The constant on the right.
     pub factor: Factor,
+    /// The variable on the right.
     pub other: &'static str,
+    /// The right side is `factor / other` instead of `factor * other`.
     pub per: bool,
 }
 
@@ -133,11 +157,15 @@ impl Compare {
 /// The shape of a condition on other parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rule {
+    /// A comparison of `x` (or a product with it) with another variable.
     Compare(Compare),
     /// `x` may differ from `value` only when `other > above`.
     Unless {
+        /// The value `x` must keep otherwise.
         value: f64,
+        /// The variable that allows another value.
         other: &'static str,
+        /// What `other` must exceed.
         above: f64,
     },
 }
@@ -145,6 +173,7 @@ pub enum Rule {
 /// A condition on other parameters, and why it is there.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Relation {
+    /// The condition.
     pub rule: Rule,
     /// Why, for the error message.
     pub because: Option<&'static str>,
