@@ -1,6 +1,8 @@
 //! `bearing sweep PLAN --out DIR`: runs a plan's simulations into a dataset folder (see
 //! [`crate::sweep`]).
 
+#![deny(missing_docs)]
+
 use super::{CliError, CliResult};
 use crate::sweep::{self, Dataset, Execution, Plan};
 use clap::Args as ClapArgs;
@@ -8,6 +10,7 @@ use std::path::PathBuf;
 use std::sync::Mutex;
 use std::time::Instant;
 
+/// The options of `bearing sweep`.
 #[derive(ClapArgs, Debug)]
 #[command(
     about = "Run a plan of simulations into a dataset folder (signals as .npy, a run table, a dataset card)",
@@ -15,7 +18,7 @@ use std::time::Instant;
 )]
 pub struct Args {
     /// The plan (TOML): duration, sample_rate, outputs, dtype, seed, repeats, draws, preset,
-    /// bearing, case, speed_profile, [set] and [vary]
+    /// bearing, case, speed_profile, the set table and the vary table (docs/sweep.md)
     pub plan: PathBuf,
     /// The dataset folder (created; a folder holding another plan is refused)
     #[arg(long)]
@@ -46,6 +49,7 @@ pub struct Args {
 /// Largest plan file read.
 const MAX_PLAN_BYTES: u64 = 16 << 20;
 
+/// Runs `bearing sweep`: checks the plan and every run, then runs what is missing.
 pub fn run(args: Args) -> CliResult {
     let shown = args.plan.display().to_string();
     let bytes = crate::analysis::limits::read_at_most(

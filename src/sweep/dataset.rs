@@ -50,6 +50,7 @@ pub type Row = BTreeMap<String, String>;
 
 /// A dataset folder, opened for one plan.
 pub struct Dataset {
+    /// The folder.
     pub dir: PathBuf,
 }
 
@@ -114,12 +115,14 @@ impl Dataset {
         })
     }
 
+    /// `signals/run-NNNNNN.npy` of run `id`.
     pub fn signal_path(&self, id: u64) -> PathBuf {
         self.dir
             .join("signals")
             .join(format!("{}.npy", run_name(id)))
     }
 
+    /// `runs/run-NNNNNN.json` of run `id`.
     pub fn row_path(&self, id: u64) -> PathBuf {
         self.dir.join("runs").join(format!("{}.json", run_name(id)))
     }

@@ -4,19 +4,26 @@
 use crate::model::error::ModelError;
 use std::fmt;
 
+/// Why a sweep cannot be planned or run.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SweepError {
     /// A field of the plan file is wrong: which (`duration`, `vary."load.y"`, `set."fault.width"`,
     /// or `line L, column C` for TOML syntax) and why.
-    Plan { field: String, why: String },
+    Plan {
+        /// The field, as the plan names it.
+        field: String,
+        /// What is wrong with it.
+        why: String,
+    },
     /// The model refuses a run's values (checked for every run before any starts).
     Run {
+        /// The run.
         run_id: u64,
         /// The plan field that set the variable the model refused, when one did.
         field: Option<String>,
         /// The run's varied values, `name = value, ...` (empty when nothing varies).
         values: String,
-        /// Boxed: a model error is large beside the other variants.
+        /// The model's error (boxed: it is large beside the other variants).
         error: Box<ModelError>,
     },
     /// A `--runs` list that is malformed, empty or beyond the plan.

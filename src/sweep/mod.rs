@@ -2,9 +2,11 @@
 //!
 //! - [`plan`]: the plan (TOML) and the runs it stands for, numbered by the plan alone;
 //! - [`seeds`]: each run's slip and noise seeds and each random draw's generator;
-//! - [`execute`]: the runs on all cores, each streamed to its signal file;
+//! - [`mod@execute`]: the runs on all cores, each streamed to its signal file;
 //! - [`dataset`]: the folder layout, what makes a run complete, the run table;
 //! - [`card`]: the dataset card (README.md) and dataset.json.
+
+#![deny(missing_docs)]
 
 pub mod card;
 pub mod dataset;

@@ -69,7 +69,9 @@ fn one() -> u64 {
 /// The element type of the signal arrays.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dtype {
+    /// 4-byte IEEE floats: half the space, about 7 significant digits (ample for a sensor).
     Float32,
+    /// 8-byte IEEE floats: the simulation's own values, bit for bit.
     Float64,
 }
 
@@ -81,12 +83,14 @@ impl Dtype {
             Dtype::Float64 => "<f8",
         }
     }
+    /// The plan file's name for it.
     pub fn name(self) -> &'static str {
         match self {
             Dtype::Float32 => "float32",
             Dtype::Float64 => "float64",
         }
     }
+    /// Bytes per value.
     pub fn bytes(self) -> u64 {
         match self {
             Dtype::Float32 => 4,
@@ -102,14 +106,24 @@ pub enum Axis {
     Grid(Vec<String>),
     /// Drawn per (grid point, draw) from a distribution; the unit suffix (e.g. "Hz") is
     /// appended to the drawn number.
-    Random { dist: Dist, unit: String },
+    Random {
+        /// The distribution.
+        dist: Dist,
+        /// Appended to each drawn number (`Hz`), or empty.
+        unit: String,
+    },
 }
 
 #[derive(Debug, Clone)]
+/// A distribution a `[vary]` entry is drawn from.
 pub enum Dist {
+    /// Uniform on [low, high).
     Uniform(f64, f64),
+    /// exp of a uniform on [ln low, ln high): every decade equally likely.
     LogUniform(f64, f64),
+    /// Normal with (mean, standard deviation).
     Normal(f64, f64),
+    /// One of these values (as text), each equally likely.
     Choice(Vec<String>),
 }
 
@@ -118,6 +132,7 @@ pub enum Dist {
 pub struct Varied {
     /// The variable's table name, or `case`.
     pub name: String,
+    /// Its values: a grid axis or a distribution.
     pub axis: Axis,
 }
 
@@ -129,19 +144,31 @@ pub const CASE: &str = "case";
 pub struct Plan {
     /// The plan file's bytes, copied into the dataset.
     pub text: String,
+    /// Simulated time of each run.
     pub duration_s: f64,
+    /// Output sample rate = communication rate.
     pub sample_rate_hz: f64,
+    /// The signal channels, in column order.
     pub outputs: Vec<&'static variables::Variable>,
+    /// The signals' element type.
     pub dtype: Dtype,
+    /// The plan's seed: random draws and each run's seeds derive from it.
     pub seed: u64,
+    /// Runs per draw, each with its own seeds.
     pub repeats: u64,
+    /// Random draws per grid point.
     pub draws: u64,
+    /// The parameter preset (as `simulate --preset`).
     pub preset: String,
+    /// The bearing geometry preset or file (as `simulate --bearing`).
     pub bearing: Option<String>,
+    /// A case fixed for every run (Table 3.2).
     pub case: Option<String>,
+    /// The shaft speed over each run.
     pub speed_profile: SpeedProfile,
     /// `[set]`, in file order: (table name, value text).
     pub set: Vec<(String, String)>,
+    /// `[vary]`, in file order.
     pub vary: Vec<Varied>,
     /// Grid points (the product of the grid axes' lengths).
     pub points: u64,
@@ -150,16 +177,22 @@ pub struct Plan {
 /// Where a run sits in the plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RunIndex {
+    /// The run's number, 0..runs.
     pub run_id: u64,
+    /// Its grid point (the product of the grid axes, first listed slowest).
     pub point: u64,
+    /// Its random draw at that point.
     pub draw: u64,
+    /// Its repeat of that draw.
     pub repeat: u64,
 }
 
 /// One run, ready to simulate.
 #[derive(Clone)]
 pub struct Run {
+    /// Where it sits in the plan.
     pub index: RunIndex,
+    /// What to simulate: parameters, inputs, duration, rate, speed profile.
     pub spec: RunSpec,
     /// The case name, when the plan sets or varies one.
     pub case: Option<String>,
@@ -633,11 +666,12 @@ impl Plan {
         self.points * self.draws * self.repeats
     }
 
-    /// Samples a run writes: duration × sample rate (x[k] at t = k / sample_rate).
+    /// Samples a run writes: duration × sample rate (sample `k` at t = k / sample_rate).
     pub fn samples(&self) -> u64 {
         (self.duration_s * self.sample_rate_hz).round() as u64
     }
 
+    /// The place of run `run_id` in the plan (repeat fastest, then draw, then point).
     pub fn index(&self, run_id: u64) -> RunIndex {
         let repeat = run_id % self.repeats;
         let draw = (run_id / self.repeats) % self.draws;
