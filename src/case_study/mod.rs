@@ -165,12 +165,12 @@ impl Setting {
         // Each worker holds its case's signals and their analysis in memory: about 40 MB per
         // simulated second (measured: 236 MB peak for 3 s on 2 threads). A 1e5 s request
         // used to abort on a 40 GB allocation.
+        // (the study runs at most 16 cases at once, whatever --threads says)
         let workers = opts.threads.clamp(1, 16) as f64;
         if opts.duration_s * workers > MAX_SECONDS_IN_MEMORY {
             return Err(format!(
-                "--duration {} s on {} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
+                "--duration {} s on {workers} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
                 opts.duration_s,
-                opts.threads,
                 opts.duration_s * workers * 0.04,
                 MAX_SECONDS_IN_MEMORY * 0.04
             ));

@@ -67,8 +67,9 @@ pub struct TrendSeries {
     pub rms_rises: bool,
     /// Whether the entry–exit interval grows strictly with the size.
     pub entry_exit_rises: bool,
-    /// Largest relative spread of T over the three sizes.
-    pub burst_interval_spread: f64,
+    /// Largest relative spread of T over the three sizes; None when T was not found for one of
+    /// them (a spread of the others would read as agreement).
+    pub burst_interval_spread: Option<f64>,
 }
 
 /// The severity trend of both races (the chapter's claims are about it).
@@ -225,10 +226,11 @@ fn trend_series(cases: &[CaseResult], names: [&'static str; 3]) -> TrendSeries {
         fft_amplitude_rises: rising(&fft),
         rms_rises: rising(&rms),
         entry_exit_rises: rising(&ee),
-        burst_interval_spread: t
-            .iter()
-            .map(|v| ((v - t_mean) / t_mean).abs())
-            .fold(0.0, f64::max),
+        burst_interval_spread: t.iter().all(|v| v.is_finite()).then(|| {
+            t.iter()
+                .map(|v| ((v - t_mean) / t_mean).abs())
+                .fold(0.0, f64::max)
+        }),
         envelope_amplitude_m_s2: env,
         fft_amplitude_m_s2: fft,
         rms_m_s2: rms,
@@ -237,6 +239,12 @@ fn trend_series(cases: &[CaseResult], names: [&'static str; 3]) -> TrendSeries {
         passage_theory_s: get(&|c| c.entry_exit.map_or(f64::NAN, |e| e.theory_s)),
         burst_interval_s: t,
     }
+}
+
+fn spread_text(spread: Option<f64>) -> String {
+    spread.map_or("(not found for every size)".into(), |x| {
+        format!("{:.2} %", x * 100.0)
+    })
 }
 
 fn yes_no(b: bool) -> &'static str {
@@ -397,9 +405,9 @@ fn differences(
             topic: "severity trend (CWT interval)",
             chapter: format!("\"{}\" (§3.4.2), yet T1 = T2 = T3", chapter::INTERVAL_CLAIM),
             used: format!(
-                "burst interval T varies by at most {:.2} % (outer) and {:.2} % (inner) over the sizes; the entry–exit interval rises with W: outer {}, inner {}",
-                or.burst_interval_spread * 100.0,
-                ir.burst_interval_spread * 100.0,
+                "burst interval T varies by at most {} (outer) and {} (inner) over the sizes; the entry–exit interval rises with W: outer {}, inner {}",
+                spread_text(or.burst_interval_spread),
+                spread_text(ir.burst_interval_spread),
                 yes_no(or.entry_exit_rises),
                 yes_no(ir.entry_exit_rises)
             ),

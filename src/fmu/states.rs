@@ -18,8 +18,23 @@ pub struct OwnedStates {
 }
 
 impl OwnedStates {
-    /// The snapshot behind `state` if this instance created it and has not freed it.
-    pub fn get<'a>(&self, state: *mut c_void) -> Result<&'a mut Snapshot, Fail> {
+    /// The snapshot behind `state` if this instance created it and has not freed it; borrowed
+    /// from the instance, so it cannot outlive a free or be aliased by a store.
+    pub fn get(&self, state: *mut c_void) -> Result<&Snapshot, Fail> {
+        self.check(state)?;
+        // SAFETY: created by Box::into_raw in `store` and not freed (it is in the set); the
+        // reference lives no longer than `&self`, and freeing or storing needs `&mut self`.
+        Ok(unsafe { &*state.cast::<Snapshot>() })
+    }
+
+    /// [`OwnedStates::get`], to overwrite it.
+    fn get_mut(&mut self, state: *mut c_void) -> Result<&mut Snapshot, Fail> {
+        self.check(state)?;
+        // SAFETY: as in `get`; `&mut self` makes this the only reference for its lifetime.
+        Ok(unsafe { &mut *state.cast::<Snapshot>() })
+    }
+
+    fn check(&self, state: *mut c_void) -> Result<(), Fail> {
         if state.is_null() {
             return Err(null("FMU state"));
         }
@@ -28,8 +43,7 @@ impl OwnedStates {
                 "the FMU state was not created by this instance, or was freed".to_string(),
             ));
         }
-        // SAFETY: created by Box::into_raw in `store` and not freed (it is in the set).
-        Ok(unsafe { &mut *state.cast::<Snapshot>() })
+        Ok(())
     }
 
     /// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
@@ -39,7 +53,7 @@ impl OwnedStates {
             self.addresses.insert(p as usize);
             *target = p.cast();
         } else {
-            *self.get(*target)? = snapshot;
+            *self.get_mut(*target)? = snapshot;
         }
         Ok(())
     }
@@ -49,7 +63,7 @@ impl OwnedStates {
         if target.is_null() {
             return Ok(());
         }
-        self.get(*target)?;
+        self.check(*target)?;
         self.addresses.remove(&(*target as usize));
         // SAFETY: owned by this instance (checked above) and now removed from its set.
         drop(unsafe { Box::from_raw(target.cast::<Snapshot>()) });

@@ -855,7 +855,9 @@ impl Simulation {
     /// Per-ball angular positions (rad, wrapped to [0, 2π)) at the communication time: the cage
     /// angle plus each ball's offset in the cage (slip jitter included), ball 1 first.
     pub fn ball_angles(&self) -> Vec<f64> {
-        let cage = self.kin.cage_wrapped(self.time);
+        // the model clock, as the cage angle output uses: the host clock would shift every ball by
+        // the start time's cage turn
+        let cage = self.kin.cage_wrapped(self.now());
         self.balls
             .offset
             .iter()
@@ -1086,6 +1088,33 @@ mod tests {
         let saved = postcard::to_allocvec(&sim(Isa::Portable)).unwrap();
         let restored: Simulation = postcard::from_bytes(&saved).unwrap();
         assert_eq!(restored.isa(), Isa::detect());
+    }
+
+    #[test]
+    fn ball_angles_follow_the_cage_angle_output_whatever_the_start_time() {
+        // ball 1 sits at the cage angle plus its slip offset; a host starting at t = 1 s sees
+        // the same model (the clock counts from the start), so the same angles
+        let angles = |start: f64| {
+            let mut sim = Simulation::new(
+                ModelKind::RollingBearing,
+                &Params::default(),
+                &Inputs::default(),
+                start,
+                None,
+            )
+            .unwrap();
+            sim.do_step(&Inputs::default(), 1e-3).unwrap();
+            let cage = sim.outputs(&Inputs::default()).cage_angle;
+            (cage, sim.ball_angles())
+        };
+        let (cage0, balls0) = angles(0.0);
+        let (cage1, balls1) = angles(1.0);
+        // 1e-12 rad: the round-off of 1.001 s - 1 s; the host clock's error would be the
+        // cage's turn in 1 s (2π·FTF·1 s, tens of rad)
+        assert!((cage0 - cage1).abs() < 1e-12, "{cage0} vs {cage1}");
+        for (a, b) in balls0.iter().zip(&balls1) {
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
     }
 
     #[test]
