@@ -89,7 +89,8 @@ def main():
         verdicts = list(pool.map(lambda r: diagnose(exe, args.dataset, r, args.bearing), rows))
     errors = [(r["run_id"], v) for r, v in zip(rows, verdicts) if v.startswith("error")]
     verdicts = ["error" if v.startswith("error") else v for v in verdicts]
-    columns = LABELS + (["error"] if errors else [])
+    # every verdict seen, the fault labels first ("inconclusive": lines found, no clear pattern)
+    columns = LABELS + sorted(set(verdicts) - set(LABELS) - {"error"}) + (["error"] if errors else [])
     correct = sum(r["label"] == v for r, v in zip(rows, verdicts))
     out = [f"# Diagnosis of {args.dataset.name}: {len(rows)} runs\n",
            f"`bearing diagnose --bearing {args.bearing} --shaft-hz <the run's speed>` on each run's first channel.\n",
