@@ -11,10 +11,15 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// What [`guard`] needs of an instance of one standard: its status type, its functions, its
 /// state machine and its logger.
 pub trait Guarded {
+    /// The standard's status type (`fmi2Status`, `fmi3Status`).
     type Status: Copy;
+    /// The standard's enumeration of its exported functions.
     type Function: Copy;
+    /// The OK status.
     const OK: Self::Status;
+    /// The Error status.
     const ERROR: Self::Status;
+    /// The Fatal status.
     const FATAL: Self::Status;
 
     /// The function's C name, for the log.
@@ -25,6 +30,7 @@ pub trait Guarded {
     fn enter_error(&mut self);
     /// A panic: the instance enters the Fatal state.
     fn enter_fatal(&mut self);
+    /// Hands `message` under `status` to the instance's logger (which may filter it).
     fn log(&self, status: Self::Status, message: &str);
 }
 
@@ -110,6 +116,7 @@ pub fn guard<I: Guarded>(
     outer.unwrap_or(I::FATAL)
 }
 
+/// The rejection of a NULL argument: "`what` is NULL".
 pub fn null(what: &str) -> Fail {
     Fail::Reject(format!("{what} is NULL"))
 }

@@ -20,16 +20,28 @@ pub const MIN_REL_TOL: f64 = 100.0 * f64::EPSILON;
 /// Everything a simulation needs, checked.
 #[derive(Debug, Clone)]
 pub struct Config {
+    /// Ball count, pitch and ball diameters, contact angle.
     pub geometry: BearingGeometry,
+    /// The bodies, the contact law (K from geometry and material when `contact.stiffness` is
+    /// 0), the spall and the unbalance (0 for BearingElement).
     pub structure: Structure,
+    /// `slip.amplitude`, rad.
     pub slip_amplitude_rad: f64,
+    /// `slip.seed`.
     pub slip_seed: i32,
-    /// ψ_W: the load-zone centre (slip is redrawn opposite it).
+    /// ψ_W: the load-zone centre (slip is redrawn opposite it), rad: `load.angle` in
+    /// BearingElement, the direction of (`load.x`, `load.y`) at start (π/2 for no load) in
+    /// RollingBearing.
     pub load_zone_centre: f64,
+    /// `sensor.noise_rms`, m/s2.
     pub noise_rms: f64,
+    /// `sensor.noise_seed`.
     pub noise_seed: i32,
+    /// The relative tolerance the integrator works to ([`effective_rel_tol`]).
     pub rel_tol: f64,
+    /// `solver.max_step`, s.
     pub max_step_s: f64,
+    /// The validity limits on deflection, load and speed for this bearing.
     pub limits: Limits,
 }
 
@@ -167,6 +179,8 @@ pub fn effective_rel_tol(solver_rel_tol: f64, host_tolerance: Option<f64>) -> f6
 }
 
 impl Config {
+    /// Checks `p` (table ranges, then relations), the host `tolerance` (in (0, 1)) and the
+    /// start `inputs` against the validity limits, and derives the configuration of `kind`.
     pub fn new(
         kind: ModelKind,
         p: &Params,

@@ -7,48 +7,78 @@ use std::f64::consts::PI;
 /// Mass, stiffness and viscous damping of one body on its support.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Body {
+    /// Mass, kg (`inner.mass`, `outer.mass`, `resonator.mass`).
     pub mass_kg: f64,
+    /// Support stiffness, N/m (`inner.stiffness`, `outer.stiffness`, `resonator.stiffness`).
     pub stiffness_n_per_m: f64,
+    /// Viscous support damping, N.s/m (`inner.damping`, `outer.damping`, `resonator.damping`).
     pub damping_ns_per_m: f64,
 }
 
 /// Every parameter of both models (docs/model.md §5 defaults; docs/interface.md names).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
+    /// `bearing.n_balls`: number of balls N_b.
     pub n_balls: i32,
+    /// `bearing.pitch_diameter`: pitch diameter D_p, m.
     pub pitch_diameter_m: f64,
+    /// `bearing.ball_diameter`: ball diameter D_b, m.
     pub ball_diameter_m: f64,
+    /// `bearing.contact_angle`: contact angle alpha, rad.
     pub contact_angle_rad: f64,
+    /// `bearing.radial_clearance`: radial clearance per ball g (half the diametral clearance), m.
     pub radial_clearance_m: f64,
+    /// `bearing.inner_groove_curvature`: inner groove curvature ratio f_i = r_groove/D_b (dimensionless).
     pub inner_groove_curvature: f64,
-    /// `OuterRaceway`: 1 spherical, 2 groove.
+    /// `bearing.outer_raceway`: outer raceway shape, `OuterRaceway`: 1 spherical, 2 groove.
     pub outer_raceway: i32,
+    /// `bearing.outer_groove_curvature`: outer groove curvature ratio f_o, groove raceway only (dimensionless).
     pub outer_groove_curvature: f64,
+    /// `material.youngs_modulus`: Young's modulus of balls and races, Pa.
     pub youngs_modulus_pa: f64,
+    /// `material.poisson_ratio`: Poisson's ratio of balls and races.
     pub poisson_ratio: f64,
-    /// 0 = computed from geometry and material.
+    /// `contact.stiffness`: load-deflection constant K of Q = K delta^n, N/m^n; 0 = computed from
+    /// geometry and material.
     pub contact_stiffness: f64,
+    /// `contact.exponent`: load-deflection exponent n of Q = K delta^n (1.5 for balls).
     pub contact_exponent: f64,
+    /// `inner.*`: shaft and inner race (mass m_i, centring stiffness k_i, damping c_i); RollingBearing only.
     pub inner: Body,
+    /// `outer.*`: outer race and housing (mass m_o, housing support stiffness k_o, damping c_o).
     pub outer: Body,
+    /// `resonator.*`: the unit resonator carrying the sensor (m_r, k_r, c_r).
     pub resonator: Body,
+    /// `unbalance.mass_eccentricity`: rotating unbalance m_u e on the shaft, kg.m; RollingBearing only.
     pub unbalance_kg_m: f64,
-    /// `FaultLocation`: 0 none, 1 outer race, 2 inner race, 3 ball.
+    /// `fault.location`: where the spall is, `FaultLocation`: 0 none, 1 outer race, 2 inner race, 3 ball.
     pub fault_location: i32,
+    /// `fault.width`: circumferential spall width W, m.
     pub fault_width_m: f64,
+    /// `fault.depth`: spall depth D, m.
     pub fault_depth_m: f64,
+    /// `fault.angle`: angle of the outer spall centre / of the inner spall centre at t = 0, rad.
     pub fault_angle_rad: f64,
-    /// 1-based ball index.
+    /// `fault.ball`: the ball that carries a ball spall, 1-based.
     pub fault_ball: i32,
-    /// `SpallProfile`: 1 rectangular, 2 ball_path.
+    /// `fault.profile`: depth profile across the spall, `SpallProfile`: 1 rectangular, 2 ball_path.
     pub fault_profile: i32,
+    /// `slip.amplitude`: slip jitter amplitude phi_slip (redrawn on the unloaded side), rad.
     pub slip_amplitude_rad: f64,
+    /// `slip.seed`: seed of the slip generator (ChaCha8).
     pub slip_seed: i32,
+    /// `sensor.noise_rms`: RMS of the Gaussian noise added to `sensor.ax` and `sensor.ay` at each
+    /// communication point, m/s2.
     pub noise_rms_m_per_s2: f64,
+    /// `sensor.noise_seed`: seed of the sensor-noise generator.
     pub noise_seed: i32,
+    /// `solver.rel_tol`: integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is
+    /// used instead).
     pub rel_tol: f64,
+    /// `solver.max_step`: largest integrator step, s.
     pub max_step_s: f64,
-    /// BearingElement: nominal load direction (the load-zone centre).
+    /// `load.angle`: nominal load direction psi_W (the load-zone centre; slip redrawn opposite it),
+    /// rad; BearingElement only.
     pub load_angle_rad: f64,
 }
 
@@ -110,12 +140,19 @@ impl Default for Params {
 /// Continuous inputs of both models (each model uses its own subset).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
+    /// `shaft.speed`: shaft angular speed omega_s, rad/s.
     pub shaft_speed_rad_s: f64,
+    /// `load.x`: external load on the inner race, x, N (RollingBearing).
     pub load_x_n: f64,
+    /// `load.y`: external load on the inner race, y, N (RollingBearing).
     pub load_y_n: f64,
+    /// `journal.x`: journal (inner race) position x at the communication point, m (BearingElement).
     pub journal_x_m: f64,
+    /// `journal.y`: journal (inner race) position y at the communication point, m (BearingElement).
     pub journal_y_m: f64,
+    /// `journal.vx`: journal velocity x, held over the communication step, m/s (BearingElement).
     pub journal_vx_m_s: f64,
+    /// `journal.vy`: journal velocity y, held over the communication step, m/s (BearingElement).
     pub journal_vy_m_s: f64,
 }
 
@@ -139,6 +176,7 @@ impl Default for Inputs {
 pub struct OutputGroups(u8);
 
 impl OutputGroups {
+    /// No group.
     pub const NONE: OutputGroups = OutputGroups(0);
     /// Body positions and the sensor accelerations: the interpolated state.
     pub const MOTION: OutputGroups = OutputGroups(1);
@@ -149,8 +187,10 @@ impl OutputGroups {
     pub const CAGE: OutputGroups = OutputGroups(4);
     /// Characteristic frequencies and the contact stiffness in use: inputs and parameters only.
     pub const SETTINGS: OutputGroups = OutputGroups(8);
+    /// Every group.
     pub const ALL: OutputGroups = OutputGroups(15);
 
+    /// The groups in `self` or in `other`.
     pub const fn union(self, other: OutputGroups) -> OutputGroups {
         OutputGroups(self.0 | other.0)
     }
@@ -160,10 +200,12 @@ impl OutputGroups {
         OutputGroups(self.0 & !other.0)
     }
 
+    /// Whether `self` and `other` share a group.
     pub const fn intersects(self, other: OutputGroups) -> bool {
         self.0 & other.0 != 0
     }
 
+    /// Whether no group is in `self`.
     pub const fn is_empty(self) -> bool {
         self.0 == 0
     }
@@ -175,24 +217,44 @@ impl OutputGroups {
 /// find the fields through serde, with no list of them to keep).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
+    /// `inner.x`: inner race displacement x, m.
     pub inner_x: f64,
+    /// `inner.y`: inner race displacement y, m.
     pub inner_y: f64,
+    /// `outer.x`: outer race (housing) displacement x, m.
     pub outer_x: f64,
+    /// `outer.y`: outer race (housing) displacement y, m.
     pub outer_y: f64,
+    /// `resonator.x`: resonator displacement x, m.
     pub resonator_x: f64,
+    /// `resonator.y`: resonator displacement y, m.
     pub resonator_y: f64,
+    /// `sensor.ax`: resonator acceleration x (sensor), m/s2.
     pub sensor_ax: f64,
+    /// `sensor.ay`: resonator acceleration y (sensor, the chapter's accelerometer), m/s2.
     pub sensor_ay: f64,
+    /// `contact.fx`: total force of the balls on the outer race, x, N.
     pub contact_fx: f64,
+    /// `contact.fy`: total force of the balls on the outer race, y, N.
     pub contact_fy: f64,
+    /// `contact.max_ball_load`: largest ball load, N.
     pub max_ball_load: f64,
+    /// `contact.loaded_balls`: number of balls in contact.
     pub loaded_balls: i32,
+    /// `cage.angle`: cage angle, wrapped to [0, 2π), rad.
     pub cage_angle: f64,
+    /// `freq.ftf`: fundamental train frequency at the current speed, Hz.
     pub ftf_hz: f64,
+    /// `freq.bpfo`: ball pass frequency, outer race, at the current speed, Hz.
     pub bpfo_hz: f64,
+    /// `freq.bpfi`: ball pass frequency, inner race, at the current speed, Hz.
     pub bpfi_hz: f64,
+    /// `freq.bsf`: ball spin frequency at the current speed, Hz.
     pub bsf_hz: f64,
+    /// `journal.fx`: force of the bearing on the journal, x (= -`contact.fx`), N.
     pub journal_fx: f64,
+    /// `journal.fy`: force of the bearing on the journal, y (= -`contact.fy`), N.
     pub journal_fy: f64,
+    /// `contact.stiffness_used`: the load-deflection constant K actually used, N/m^n.
     pub contact_stiffness_used: f64,
 }

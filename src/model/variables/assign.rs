@@ -10,17 +10,27 @@ use std::fmt;
 pub enum AssignError {
     /// No variable of that name in the model.
     Unknown {
+        /// The name asked for.
         name: String,
+        /// The model's identifier.
         model: &'static str,
         /// The names that can be set.
         settable: Vec<&'static str>,
     },
     /// An output (or calculated parameter): read, never set.
-    NotSettable { name: String, model: &'static str },
+    NotSettable {
+        /// The variable's name.
+        name: String,
+        /// The model's identifier.
+        model: &'static str,
+    },
     /// The text is not a number (or not an integer or item name, for an integer variable).
     NotANumber {
+        /// The variable's name.
         variable: &'static str,
+        /// The text given.
         text: String,
+        /// Whether the variable takes an integer (or an enumeration item).
         integer: bool,
         /// The valid range, or the enumeration's items as `value=name` pairs.
         expected: String,

@@ -12,13 +12,19 @@ use Feedthrough::{JournalPosition as JOURNAL, None as NO_FEED};
 /// columns `ball1.<column>` ... `ballN.<column>`. FMI 2 has no arrays and does not list them.
 #[derive(Clone, Copy)]
 pub struct BallArray {
+    /// The FMI 3 array variable name, e.g. `ball.load`.
     pub name: &'static str,
     /// The CLI's column suffix: `ball<j>.<column>`.
     pub column: &'static str,
+    /// The FMI 3 value reference.
     pub value_reference: u32,
+    /// The SI unit of each element.
     pub unit: Option<&'static str>,
+    /// The description written into modelDescription.xml.
     pub description: &'static str,
+    /// The models that have this output.
     pub models: Models,
+    /// The inputs the values depend on at the same instant.
     pub feedthrough: Feedthrough,
     /// The values at the communication time, from the simulation state and the inputs.
     pub values: fn(&Simulation, &Inputs) -> Vec<f64>,

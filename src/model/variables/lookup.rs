@@ -9,6 +9,7 @@ pub fn model_variables(kind: ModelKind) -> impl Iterator<Item = &'static Variabl
     VARIABLES.iter().filter(move |v| v.models.contains(kind))
 }
 
+/// The variable of that FMI name in the model, if it has one.
 pub fn by_name(kind: ModelKind, name: &str) -> Option<&'static Variable> {
     model_variables(kind).find(|v| v.name == name)
 }
