@@ -46,6 +46,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
  */
 void fmi2FreeInstance(fmi2Component c);
 
+/*
+ Records the tolerance (in (0, 1) if defined), a finite start time and a stop time not before it; a bad value is fmi2Error.
+ */
 fmi2Status fmi2SetupExperiment(fmi2Component c,
                                fmi2Boolean toleranceDefined,
                                fmi2Real tolerance,
@@ -53,6 +56,9 @@ fmi2Status fmi2SetupExperiment(fmi2Component c,
                                fmi2Boolean stopTimeDefined,
                                fmi2Real stopTime);
 
+/*
+ Enters Initialization Mode (parameters may still be set, outputs read); fmi2OK.
+ */
 fmi2Status fmi2EnterInitializationMode(fmi2Component c);
 
 /*
@@ -61,42 +67,75 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c);
  */
 fmi2Status fmi2ExitInitializationMode(fmi2Component c);
 
+/*
+ Enters the Terminated state; the outputs stay readable; fmi2OK.
+ */
 fmi2Status fmi2Terminate(fmi2Component c);
 
+/*
+ Back to the state after fmi2Instantiate: default values, no experiment; fmi2OK.
+ */
 fmi2Status fmi2Reset(fmi2Component c);
 
-fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t nvr, fmi2Real *value);
+/*
+ Reads Real variables by value reference; every reference is checked first (an unknown or non-Real one is fmi2Error and nothing is written).
+ */
+fmi2Status fmi2GetReal(fmi2Component c,
+                       const fmi2ValueReference *vr,
+                       size_t nvr,
+                       fmi2Real *value);
 
+/*
+ Reads Integer and enumeration variables by value reference, checked as fmi2GetReal.
+ */
 fmi2Status fmi2GetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
                           fmi2Integer *value);
 
+/*
+ Neither model has Boolean variables: fmi2OK for no references, fmi2Error for any.
+ */
 fmi2Status fmi2GetBoolean(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
                           fmi2Boolean *value);
 
+/*
+ Neither model has String variables: fmi2OK for no references, fmi2Error for any.
+ */
 fmi2Status fmi2GetString(fmi2Component c,
                          const fmi2ValueReference *vr,
                          size_t nvr,
                          fmi2String *value);
 
+/*
+ Sets Real parameters and inputs; every reference and value is checked (known, Real, settable now, finite) before any is set, so an fmi2Error changes nothing.
+ */
 fmi2Status fmi2SetReal(fmi2Component c,
                        const fmi2ValueReference *vr,
                        size_t nvr,
                        const fmi2Real *value);
 
+/*
+ Sets Integer and enumeration parameters as fmi2SetReal; an enumeration value must be one of its items (else fmi2Error).
+ */
 fmi2Status fmi2SetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
                           const fmi2Integer *value);
 
+/*
+ Neither model has Boolean variables: fmi2OK for no references, fmi2Error for any.
+ */
 fmi2Status fmi2SetBoolean(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
                           const fmi2Boolean *value);
 
+/*
+ Neither model has String variables: fmi2OK for no references, fmi2Error for any.
+ */
 fmi2Status fmi2SetString(fmi2Component c,
                          const fmi2ValueReference *vr,
                          size_t nvr,
@@ -107,13 +146,20 @@ fmi2Status fmi2SetString(fmi2Component c,
  */
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
+/*
+ Restores the instance to a state this instance got with fmi2GetFMUstate or fmi2DeSerializeFMUstate; another pointer is fmi2Error.
+ */
+fmi2Status fmi2SetFMUstate(fmi2Component c,
+                           fmi2FMUstate FMUstate);
 
 /*
  Frees `*FMUstate` and sets it to NULL (a NULL state is fine).
  */
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
 
+/*
+ Writes to `*size` the byte count fmi2SerializeFMUstate needs for one of this instance's states.
+ */
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size);
 
 /*
@@ -178,13 +224,21 @@ fmi2Status fmi2DoStep(fmi2Component c,
  */
 fmi2Status fmi2CancelStep(fmi2Component c);
 
-fmi2Status fmi2GetStatus(fmi2Component c, fmi2StatusKind s, fmi2Status *value);
+/*
+ Always fmi2Error: fmi2DoStepStatus asks about a pending step and fmi2DoStep never returns fmi2Pending; no other status kind is defined for it.
+ */
+fmi2Status fmi2GetStatus(fmi2Component c,
+                         fmi2StatusKind s,
+                         fmi2Status *value);
 
 /*
  fmi2LastSuccessfulTime: the time of the last completed communication point.
  */
 fmi2Status fmi2GetRealStatus(fmi2Component c, fmi2StatusKind s, fmi2Real *value);
 
+/*
+ FMI 2.0 defines no integer status: fmi2Error.
+ */
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *value);
 
 /*
@@ -192,7 +246,12 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *
  */
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind s, fmi2Boolean *value);
 
-fmi2Status fmi2GetStringStatus(fmi2Component c, fmi2StatusKind s, fmi2String *value);
+/*
+ Always fmi2Error: fmi2PendingStatus describes a pending step and fmi2DoStep never returns fmi2Pending; no other status kind is defined for it.
+ */
+fmi2Status fmi2GetStringStatus(fmi2Component c,
+                               fmi2StatusKind s,
+                               fmi2String *value);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -96,8 +96,14 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance);
  */
 fmi3Status fmi3EnterEventMode(fmi3Instance instance);
 
+/*
+ Enters the Terminated state; the outputs stay readable; fmi3OK.
+ */
 fmi3Status fmi3Terminate(fmi3Instance instance);
 
+/*
+ Back to the state after fmi3InstantiateCoSimulation: default values, no experiment; fmi3OK.
+ */
 fmi3Status fmi3Reset(fmi3Instance instance);
 
 /*
@@ -137,18 +143,27 @@ fmi3Status fmi3GetUInt64(fmi3Instance instance,
                          fmi3UInt64 *values,
                          size_t nValues);
 
+/*
+ Sets Float64 parameters and inputs; every reference and value is checked (known, Float64, settable now, finite, nValues matching) before any is set, so an fmi3Error changes nothing; `time` and the per-ball arrays cannot be set.
+ */
 fmi3Status fmi3SetFloat64(fmi3Instance instance,
                           const fmi3ValueReference *valueReferences,
                           size_t nValueReferences,
                           const fmi3Float64 *values,
                           size_t nValues);
 
+/*
+ Sets the Int32 parameters, checked as fmi3SetFloat64.
+ */
 fmi3Status fmi3SetInt32(fmi3Instance instance,
                         const fmi3ValueReference *valueReferences,
                         size_t nValueReferences,
                         const fmi3Int32 *values,
                         size_t nValues);
 
+/*
+ Sets the enumeration parameters (FMI 3 writes them as Int64), checked as fmi3SetFloat64; a value must be one of its type's items.
+ */
 fmi3Status fmi3SetInt64(fmi3Instance instance,
                         const fmi3ValueReference *valueReferences,
                         size_t nValueReferences,
@@ -368,13 +383,20 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
  */
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState);
 
-fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState);
+/*
+ Restores the instance to a state this instance got with fmi3GetFMUState or fmi3DeserializeFMUState; another pointer is fmi3Error.
+ */
+fmi3Status fmi3SetFMUState(fmi3Instance instance,
+                           fmi3FMUState FMUState);
 
 /*
  Frees `*FMUState` and sets it to NULL (a NULL state is fine).
  */
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState);
 
+/*
+ Writes to `*size` the byte count fmi3SerializeFMUState needs for one of this instance's states.
+ */
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size);
 
 /*
@@ -428,14 +450,23 @@ fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,
  */
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance);
 
+/*
+ Leaves Configuration Mode, back to Instantiated; fmi3OK.
+ */
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
                                   const fmi3ValueReference *valueReferences,
                                   size_t nValueReferences,
                                   fmi3Float64 *intervals,
                                   fmi3IntervalQualifier *qualifiers);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
                                    const fmi3ValueReference *valueReferences,
                                    size_t nValueReferences,
@@ -443,41 +474,65 @@ fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
                                    fmi3UInt64 *resolutions,
                                    fmi3IntervalQualifier *qualifiers);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3GetShiftDecimal(fmi3Instance instance,
                                const fmi3ValueReference *valueReferences,
                                size_t nValueReferences,
                                fmi3Float64 *shifts);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
                                 const fmi3ValueReference *valueReferences,
                                 size_t nValueReferences,
                                 fmi3UInt64 *counters,
                                 fmi3UInt64 *resolutions);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
                                   const fmi3ValueReference *valueReferences,
                                   size_t nValueReferences,
                                   const fmi3Float64 *intervals);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
                                    const fmi3ValueReference *valueReferences,
                                    size_t nValueReferences,
                                    const fmi3UInt64 *counters,
                                    const fmi3UInt64 *resolutions);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3SetShiftDecimal(fmi3Instance instance,
                                const fmi3ValueReference *valueReferences,
                                size_t nValueReferences,
                                const fmi3Float64 *shifts);
 
+/*
+ This FMU has no clocks: fmi3Error.
+ */
 fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
                                 const fmi3ValueReference *valueReferences,
                                 size_t nValueReferences,
                                 const fmi3UInt64 *counters,
                                 const fmi3UInt64 *resolutions);
 
+/*
+ Not supported (hasEventMode="false"): fmi3Error.
+ */
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance);
 
+/*
+ Not supported (hasEventMode="false"): fmi3Error.
+ */
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
                                     fmi3Boolean *discreteStatesNeedUpdate,
                                     fmi3Boolean *terminateSimulation,
@@ -486,37 +541,67 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
                                     fmi3Boolean *nextEventTimeDefined,
                                     fmi3Float64 *nextEventTime);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance,
                                        fmi3Boolean noSetFMUStatePriorToCurrentPoint,
                                        fmi3Boolean *enterEventMode,
                                        fmi3Boolean *terminateSimulation);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance,
                                    const fmi3Float64 *continuousStates,
                                    size_t nContinuousStates);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance,
                                              fmi3Float64 *derivatives,
                                              size_t nContinuousStates);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetEventIndicators(fmi3Instance instance,
                                   fmi3Float64 *eventIndicators,
                                   size_t nEventIndicators);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance,
                                    fmi3Float64 *continuousStates,
                                    size_t nContinuousStates);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance,
                                              fmi3Float64 *nominals,
                                              size_t nContinuousStates);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *nEventIndicators);
 
+/*
+ Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *nContinuousStates);
 
 /*
@@ -550,6 +635,9 @@ fmi3Status fmi3DoStep(fmi3Instance instance,
                       fmi3Boolean *earlyReturn,
                       fmi3Float64 *lastSuccessfulTime);
 
+/*
+ Scheduled Execution only; this FMU implements Co-Simulation only: fmi3Error.
+ */
 fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
                                       fmi3ValueReference clockReference,
                                       fmi3Float64 activationTime);

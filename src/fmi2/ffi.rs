@@ -157,6 +157,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 
 // ----- initialization, termination, reset -----------------------------------------------------
 
+/// Records the tolerance (in (0, 1) if defined), a finite start time and a stop time not before it; a bad value is fmi2Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
@@ -173,6 +174,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// Enters Initialization Mode (parameters may still be set, outputs read); fmi2OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     call(
@@ -193,11 +195,13 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
     )
 }
 
+/// Enters the Terminated state; the outputs stay readable; fmi2OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     call(c, Function::Terminate, Instance::terminate)
 }
 
+/// Back to the state after fmi2Instantiate: default values, no experiment; fmi2OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     call(c, Function::Reset, Instance::reset)
@@ -205,6 +209,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 // ----- getting and setting values -------------------------------------------------------------
 
+/// Reads Real variables by value reference; every reference is checked first (an unknown or non-Real one is fmi2Error and nothing is written).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(
     c: fmi2Component,
@@ -219,6 +224,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     })
 }
 
+/// Reads Integer and enumeration variables by value reference, checked as fmi2GetReal.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
@@ -233,6 +239,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     })
 }
 
+/// Neither model has Boolean variables: fmi2OK for no references, fmi2Error for any.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(
     c: fmi2Component,
@@ -247,6 +254,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     })
 }
 
+/// Neither model has String variables: fmi2OK for no references, fmi2Error for any.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
@@ -261,6 +269,7 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
+/// Sets Real parameters and inputs; every reference and value is checked (known, Real, settable now, finite) before any is set, so an fmi2Error changes nothing.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(
     c: fmi2Component,
@@ -275,6 +284,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     })
 }
 
+/// Sets Integer and enumeration parameters as fmi2SetReal; an enumeration value must be one of its items (else fmi2Error).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,
@@ -289,6 +299,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     })
 }
 
+/// Neither model has Boolean variables: fmi2OK for no references, fmi2Error for any.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: fmi2Component,
@@ -303,6 +314,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     })
 }
 
+/// Neither model has String variables: fmi2OK for no references, fmi2Error for any.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
@@ -332,6 +344,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     })
 }
 
+/// Restores the instance to a state this instance got with fmi2GetFMUstate or fmi2DeSerializeFMUstate; another pointer is fmi2Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call(c, Function::SetFMUstate, |inst| {
@@ -353,6 +366,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
+/// Writes to `*size` the byte count fmi2SerializeFMUstate needs for one of this instance's states.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
@@ -506,6 +520,7 @@ fn unknown_kind(f: Function, s: fmi2StatusKind, accepted: &str) -> Outcome {
     )))
 }
 
+/// Always fmi2Error: fmi2DoStepStatus asks about a pending step and fmi2DoStep never returns fmi2Pending; no other status kind is defined for it.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
@@ -543,6 +558,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
+/// FMI 2.0 defines no integer status: fmi2Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: fmi2Component,
@@ -576,6 +592,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
+/// Always fmi2Error: fmi2PendingStatus describes a pending step and fmi2DoStep never returns fmi2Pending; no other status kind is defined for it.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: fmi2Component,

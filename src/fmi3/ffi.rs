@@ -269,11 +269,13 @@ pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Statu
     unsupported(instance, Function::EnterEventMode, NO_EVENT_MODE)
 }
 
+/// Enters the Terminated state; the outputs stay readable; fmi3OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
     call(instance, Function::Terminate, Instance::terminate)
 }
 
+/// Back to the state after fmi3InstantiateCoSimulation: default values, no experiment; fmi3OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     call(instance, Function::Reset, Instance::reset)
@@ -346,6 +348,7 @@ pub unsafe extern "C" fn fmi3GetUInt64(
     })
 }
 
+/// Sets Float64 parameters and inputs; every reference and value is checked (known, Float64, settable now, finite, nValues matching) before any is set, so an fmi3Error changes nothing; `time` and the per-ball arrays cannot be set.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFloat64(
     instance: fmi3Instance,
@@ -361,6 +364,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     })
 }
 
+/// Sets the Int32 parameters, checked as fmi3SetFloat64.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetInt32(
     instance: fmi3Instance,
@@ -376,6 +380,7 @@ pub unsafe extern "C" fn fmi3SetInt32(
     })
 }
 
+/// Sets the enumeration parameters (FMI 3 writes them as Int64), checked as fmi3SetFloat64; a value must be one of its type's items.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetInt64(
     instance: fmi3Instance,
@@ -908,6 +913,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     })
 }
 
+/// Restores the instance to a state this instance got with fmi3GetFMUState or fmi3DeserializeFMUState; another pointer is fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFMUState(
     instance: fmi3Instance,
@@ -931,6 +937,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     })
 }
 
+/// Writes to `*size` the byte count fmi3SerializeFMUState needs for one of this instance's states.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     instance: fmi3Instance,
@@ -1046,6 +1053,7 @@ pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> f
     )
 }
 
+/// Leaves Configuration Mode, back to Instantiated; fmi3OK.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
     call(
@@ -1057,6 +1065,7 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
 
 // ----- clocks and discrete states: not supported ----------------------------------------------
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     instance: fmi3Instance,
@@ -1069,6 +1078,7 @@ pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     unsupported(instance, Function::GetIntervalDecimal, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetIntervalFraction(
     instance: fmi3Instance,
@@ -1088,6 +1098,7 @@ pub unsafe extern "C" fn fmi3GetIntervalFraction(
     unsupported(instance, Function::GetIntervalFraction, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetShiftDecimal(
     instance: fmi3Instance,
@@ -1099,6 +1110,7 @@ pub unsafe extern "C" fn fmi3GetShiftDecimal(
     unsupported(instance, Function::GetShiftDecimal, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetShiftFraction(
     instance: fmi3Instance,
@@ -1111,6 +1123,7 @@ pub unsafe extern "C" fn fmi3GetShiftFraction(
     unsupported(instance, Function::GetShiftFraction, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetIntervalDecimal(
     instance: fmi3Instance,
@@ -1122,6 +1135,7 @@ pub unsafe extern "C" fn fmi3SetIntervalDecimal(
     unsupported(instance, Function::SetIntervalDecimal, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetIntervalFraction(
     instance: fmi3Instance,
@@ -1134,6 +1148,7 @@ pub unsafe extern "C" fn fmi3SetIntervalFraction(
     unsupported(instance, Function::SetIntervalFraction, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetShiftDecimal(
     instance: fmi3Instance,
@@ -1145,6 +1160,7 @@ pub unsafe extern "C" fn fmi3SetShiftDecimal(
     unsupported(instance, Function::SetShiftDecimal, NO_CLOCKS)
 }
 
+/// This FMU has no clocks: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetShiftFraction(
     instance: fmi3Instance,
@@ -1157,11 +1173,13 @@ pub unsafe extern "C" fn fmi3SetShiftFraction(
     unsupported(instance, Function::SetShiftFraction, NO_CLOCKS)
 }
 
+/// Not supported (hasEventMode="false"): fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
     unsupported(instance, Function::EvaluateDiscreteStates, NO_EVENT_MODE)
 }
 
+/// Not supported (hasEventMode="false"): fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     instance: fmi3Instance,
@@ -1185,6 +1203,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 
 // ----- Model Exchange: not supported ----------------------------------------------------------
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
     unsupported(
@@ -1194,6 +1213,7 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> 
     )
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     instance: fmi3Instance,
@@ -1213,12 +1233,14 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     )
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
     let _ = time;
     unsupported(instance, Function::SetTime, CO_SIMULATION_ONLY)
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetContinuousStates(
     instance: fmi3Instance,
@@ -1229,6 +1251,7 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     unsupported(instance, Function::SetContinuousStates, CO_SIMULATION_ONLY)
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     instance: fmi3Instance,
@@ -1243,6 +1266,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     )
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetEventIndicators(
     instance: fmi3Instance,
@@ -1253,6 +1277,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     unsupported(instance, Function::GetEventIndicators, CO_SIMULATION_ONLY)
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetContinuousStates(
     instance: fmi3Instance,
@@ -1263,6 +1288,7 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     unsupported(instance, Function::GetContinuousStates, CO_SIMULATION_ONLY)
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     instance: fmi3Instance,
@@ -1277,6 +1303,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     )
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
     instance: fmi3Instance,
@@ -1290,6 +1317,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
     )
 }
 
+/// Model Exchange only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     instance: fmi3Instance,
@@ -1362,6 +1390,7 @@ pub unsafe extern "C" fn fmi3DoStep(
 
 // ----- Scheduled Execution: not supported -----------------------------------------------------
 
+/// Scheduled Execution only; this FMU implements Co-Simulation only: fmi3Error.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ActivateModelPartition(
     instance: fmi3Instance,

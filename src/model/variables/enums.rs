@@ -54,6 +54,7 @@ enumeration! {
     2 "ball_path" "depth follows the ball over the edges" => SpallProfile::BallPath,
 }
 
+/// Every enumeration type of the table, in the order the model descriptions declare them.
 pub static ENUM_TYPES: [&EnumType; 3] = [&OUTER_RACEWAY, &FAULT_LOCATION, &SPALL_PROFILE];
 
 #[cfg(test)]
