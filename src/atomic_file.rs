@@ -14,7 +14,6 @@
 //! and SIGHUP (a signal handler unlinks the temporaries still registered, then lets the signal
 //! end the process as it would have). Only SIGKILL or a power cut can leave one behind.
 
-#![deny(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 use std::fs::{self, File, OpenOptions};

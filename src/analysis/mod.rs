@@ -15,7 +15,6 @@
 //! twiddle tables) is made once per length and thread. All frequencies are in Hz, times in seconds.
 
 // Every public item is documented; keep it so (issue 15).
-#![deny(missing_docs)]
 
 pub mod diagnose;
 pub mod envelope;

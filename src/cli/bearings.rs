@@ -7,8 +7,6 @@
 //! with `bearing.n_balls`, `bearing.ball_diameter` and `bearing.pitch_diameter` required and
 //! `bearing.contact_angle` (rad) 0 unless given. Lengths in metres, angles in radians.
 
-#![deny(missing_docs)]
-
 use crate::bearing::geometry::BearingGeometry;
 use crate::cli::{CliError, CliResult};
 use std::path::Path;

@@ -1,7 +1,5 @@
 //! `bearing case-study`: the chapter's eight cases simulated, analysed and reported in one run.
 
-#![deny(missing_docs)]
-
 use super::simulate::progress_bar;
 use super::{CliError, CliResult};
 use crate::case_study::{self, Setting, StudyOptions, report};

@@ -1,7 +1,5 @@
 //! `bearing cwt`: continuous wavelet transform (sym12 or morl) and its scalogram.
 
-#![deny(missing_docs)]
-
 use crate::analysis::io::fmt_f64;
 use crate::analysis::plot::plot_scalogram;
 use crate::analysis::wavelet::{

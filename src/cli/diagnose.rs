@@ -1,7 +1,5 @@
 //! `bearing diagnose`: fault frequencies, envelope evidence and a verdict.
 
-#![deny(missing_docs)]
-
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
 use crate::analysis::plot::{FoundPeak, Marker, plot_diagnosis};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};

@@ -1,7 +1,5 @@
 //! `bearing envelope`: envelope spectrum in a given or kurtogram-chosen band.
 
-#![deny(missing_docs)]
-
 use crate::analysis::envelope::{BandFilter, EnvelopeOptions, envelope_spectrum};
 use crate::analysis::kurtogram::KurtogramOptions;
 use crate::analysis::plot::plot_spectrum;

@@ -1,7 +1,5 @@
 //! `bearing kurtogram`: the fast kurtogram and the band it chooses.
 
-#![deny(missing_docs)]
-
 use crate::analysis::io::fmt_f64;
 use crate::analysis::kurtogram::{KurtogramOptions, kurtogram};
 use crate::analysis::plot::plot_kurtogram;

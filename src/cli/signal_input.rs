@@ -1,7 +1,5 @@
 //! Arguments shared by the analysis subcommands: the input signal, the bearing, output files.
 
-#![deny(missing_docs)]
-
 use crate::analysis::io::{ReadOptions, read_signal};
 use crate::analysis::{AnalysisError, Signal};
 use crate::bearing::geometry::BearingGeometry;

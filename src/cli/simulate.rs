@@ -1,7 +1,5 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
-#![deny(missing_docs)]
-
 use super::{CliError, CliResult, bearings, units};
 use crate::analysis::limits::read_at_most;
 use crate::atomic_file::{Output, write_f64};

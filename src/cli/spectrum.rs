@@ -1,7 +1,5 @@
 //! `bearing spectrum`: windowed amplitude spectrum, optionally Welch-averaged.
 
-#![deny(missing_docs)]
-
 use crate::analysis::io::write_spectrum_csv;
 use crate::analysis::plot::plot_spectrum;
 use crate::analysis::spectrum::{SpectrumOptions, Window, amplitude_spectrum};

@@ -1,8 +1,6 @@
 //! `bearing sweep PLAN --out DIR`: runs a plan's simulations into a dataset folder (see
 //! [`crate::sweep`]).
 
-#![deny(missing_docs)]
-
 use super::{CliError, CliResult};
 use crate::sweep::{self, Dataset, Execution, Plan};
 use clap::Args as ClapArgs;

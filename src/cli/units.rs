@@ -5,8 +5,6 @@
 //! `rad/s` (case-insensitive, a space allowed before it); any other variable takes its own table
 //! unit as a suffix (`load.y=200N`) and nothing else.
 
-#![deny(missing_docs)]
-
 use std::f64::consts::TAU;
 
 /// The unit suffixes a rad/s variable accepts, with the factor to rad/s.

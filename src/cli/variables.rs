@@ -1,8 +1,6 @@
 //! `bearing variables`: every model variable and output, from the variable table
 //! (`src/model/variables/table.rs`, the source that also generates the model descriptions).
 
-#![deny(missing_docs)]
-
 use crate::cli::{CliError, CliResult, print};
 use crate::model::variables::{Causality, Models, VARIABLES, Variable};
 use clap::Args;

@@ -1,8 +1,6 @@
 //! The FMU's documentation/index.html: every variable of the model with its causality, type,
 //! unit, default and valid range, from the variable table.
 
-#![deny(missing_docs)]
-
 use super::model_description::{causality_attr, variability_attr};
 use crate::model::variables::{self, Access, ModelKind, Variable};
 

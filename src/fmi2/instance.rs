@@ -2,8 +2,6 @@
 //! [`Core`] (get/set through the variable table, the experiment, fmi2DoStep), which FMI 3 shares.
 //! Everything here is safe Rust on Rust values; `ffi` turns C pointers into slices and calls in.
 
-#![deny(missing_docs)]
-
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::state::{self, Snapshot};

@@ -2,8 +2,6 @@
 //! printf-like function as the format string), bounded in length, categorised as declared in the
 //! model description's LogCategories.
 
-#![deny(missing_docs)]
-
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 

@@ -2,8 +2,6 @@
 //! every fmi2 function the set of states in which it may be called — declared once, as the FMI
 //! Reference FMUs do, and checked at every entry point.
 
-#![deny(missing_docs)]
-
 use serde::{Deserialize, Serialize};
 
 /// A state of the Co-Simulation state machine.

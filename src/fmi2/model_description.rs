@@ -1,8 +1,6 @@
 //! modelDescription.xml, derived entirely from the variable table: serde structs shaped like the
 //! FMI 2.0 schema, written with quick-xml.
 
-#![deny(missing_docs)]
-
 use super::logger::CATEGORIES;
 use crate::model::params::{DEFAULT_MAX_STEP_S, DEFAULT_REL_TOL};
 use crate::model::variables::{

@@ -6,7 +6,6 @@
 //! here: a host may pass any `int`, and a Rust enum holding an undeclared value would be undefined
 //! behaviour.
 
-#![deny(missing_docs)]
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};

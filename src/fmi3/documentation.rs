@@ -1,8 +1,6 @@
 //! The FMI 3 FMU's documentation/index.html: the FMI 2 page's table (src/fmi2/documentation.rs)
 //! with FMI 3's types and causalities, `time` and the per-ball arrays.
 
-#![deny(missing_docs)]
-
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, is_structural, type_of};
 use crate::fmi2::documentation::{Row, enumeration_text, page, row};
 use crate::fmi2::model_description::causality_attr;

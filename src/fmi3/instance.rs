@@ -3,8 +3,6 @@
 //! for the structural parameter, Int64 for enumerations), the per-ball arrays, the independent
 //! variable `time`, Configuration Mode and adjoint derivatives.
 
-#![deny(missing_docs)]
-
 use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::types::fmi3Status;

@@ -3,8 +3,6 @@
 //! FMI 3 model description declares too; what differs is the callback: FMI 3 passes the message
 //! as plain text, not as a printf format, so '%' stays as it is.
 
-#![deny(missing_docs)]
-
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status};
 use crate::fmi2::logger::{self as filter, MAX_MESSAGE_BYTES, category_of};
 use crate::fmi2::types::fmi2Status;

@@ -7,8 +7,6 @@
 //! Discarded are never entered (they are listed to keep the table the standard's); a failed
 //! step enters Error, as in FMI 2.
 
-#![deny(missing_docs)]
-
 use crate::fmi2::machine::ModelState as Fmi2State;
 use crate::fmu::core::Phase;
 

@@ -6,8 +6,6 @@
 //! Enumeration), bearing.n_balls as a structural parameter, the per-ball arrays dimensioned by
 //! it, and a ModelStructure addressed by value reference.
 
-#![deny(missing_docs)]
-
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
 use crate::fmi2::model_description::{
     DefaultExperiment, LogCategories, UnitDefinitions, bounds, causality_attr, default_experiment,

@@ -5,7 +5,6 @@
 //! Enumerations the host passes *in* (`fmi3DependencyKind` and `fmi3IntervalQualifier` are
 //! only written by this FMU, `fmi3Status` only returned) need no transparent wrapper here.
 
-#![deny(missing_docs)]
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 use std::ffi::{c_char, c_void};

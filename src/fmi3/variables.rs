@@ -2,8 +2,6 @@
 //! structural parameter that dimensions them, and the independent variable `time` that FMI 3
 //! requires (value reference 0, which the table leaves free).
 
-#![deny(missing_docs)]
-
 use crate::model::variables::{
     self, Access, BALL_COUNT, BallArray, Causality, ModelKind, Variable,
 };

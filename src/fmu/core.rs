@@ -3,8 +3,6 @@
 //! state. Safe Rust on Rust values; each standard's `ffi` turns C pointers into slices, checks
 //! its state machine and calls in with its state as a [`Phase`].
 
-#![deny(missing_docs)]
-
 use crate::fmi2::state::Experiment;
 use crate::model::config::effective_rel_tol;
 use crate::model::variables::{self, Access, BallArray, Causality, Variability, Variable};

@@ -14,8 +14,6 @@
 //!   fork and release them on both sides, so the child's copy is always unlocked and consistent (glibc unregisters the
 //!   handlers when the library is unloaded).
 
-#![deny(missing_docs)]
-
 use std::cell::UnsafeCell;
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};

@@ -2,8 +2,6 @@
 //! [`Snapshot`] known by its address, so that a pointer the instance did not create, or has
 //! freed, is refused instead of dereferenced; whatever is left is freed with the instance.
 
-#![deny(missing_docs)]
-
 use super::core::Fail;
 use super::ffi::null;
 use crate::fmi2::state::Snapshot;

@@ -1,7 +1,5 @@
 //! The chapter's cases (Table 3.2) and parameter presets, by name.
 
-#![deny(missing_docs)]
-
 use super::params::Params;
 
 /// A named fault case: location (FaultLocation value), width W and depth D in metres.

@@ -1,8 +1,6 @@
 //! Runs RollingBearing the way an FMI host does: inputs held over each communication step,
 //! one `do_step` per output sample. The CLI's `simulate` and the case study use it.
 
-#![deny(missing_docs)]
-
 use super::params::Inputs;
 use super::simulation::Simulation;
 use super::variables::{self, Access, ModelKind, Values};

@@ -5,8 +5,6 @@
 //! that callers and tests can act on them; [`Display`](fmt::Display) is the one place that words
 //! them, for the FMI logger and the CLI alike.
 
-#![deny(missing_docs)]
-
 use std::fmt;
 
 /// Why a configuration, its inputs or a step cannot be simulated.

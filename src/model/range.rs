@@ -8,8 +8,6 @@
 //! documentation and the error message all write it from that one place. A limit that is no
 //! single variable's (the Hertz and speed limits of `validity`) is named in words ([`Also::Limit`]).
 
-#![deny(missing_docs)]
-
 /// One end of a range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {

@@ -2,8 +2,6 @@
 //! and the event loop that steps exactly onto spall edges and slip redraws. Both the FMI layer
 //! and the CLI drive this type, so a standalone run and an FMI host give identical numbers.
 
-#![deny(missing_docs)]
-
 use super::config::Config;
 use super::error::ModelError;
 use super::params::{Inputs, OutputGroups, Outputs, Params};

@@ -10,8 +10,6 @@
 //!   1e6 mm/min (the limiting speed of an oil-lubricated deep-groove ball bearing) the centrifugal
 //!   force of a ball is larger than the static load on it for any load the chapter considers.
 
-#![deny(missing_docs)]
-
 use super::ModelKind;
 use super::error::{ModelError, OutOfRange};
 use super::params::Inputs;

@@ -1,7 +1,6 @@
 //! Time integration, generic over a small [`System`] trait.
 
 // Every public item is documented; keep it so (issue 15).
-#![deny(missing_docs)]
 
 use crate::simd::Isa;
 

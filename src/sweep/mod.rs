@@ -6,8 +6,6 @@
 //! - [`dataset`]: the folder layout, what makes a run complete, the run table;
 //! - [`card`]: the dataset card (README.md) and dataset.json.
 
-#![deny(missing_docs)]
-
 pub mod card;
 pub mod dataset;
 pub mod error;
