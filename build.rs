@@ -9,6 +9,15 @@ use std::env;
 use std::path::PathBuf;
 
 fn main() {
+    // On Linux the library registers pthread_atfork handlers (src/fmu/registry.rs). Linked by
+    // zig against glibc 2.17 (the packaged FMUs), they are registered without the library's DSO
+    // handle, so dlclose does not remove them, and the host's next fork() calls into unmapped
+    // memory: fmpy unloads an FMU after each simulation, and a later subprocess with a
+    // preexec_fn crashed the host (tests/python/test_fmu_unload.py). -z nodelete keeps the
+    // library mapped after dlclose, so the handlers stay valid; a reload reuses the mapping.
+    if env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
+    }
     let crate_dir = PathBuf::from(env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
     let out_dir = PathBuf::from(env::var("OUT_DIR").expect("OUT_DIR"));
     for (layer, config, header) in [

@@ -11,8 +11,9 @@
 //! - fork(): a child inherits the lock in whatever state another thread left it; if that thread
 //!   was inside the set operation, the child would wait forever for a thread it does not have.
 //!   On Linux, `pthread_atfork` handlers take the locks (FMI 2's, then FMI 3's) before the
-//!   fork and release them on both sides, so the child's copy is always unlocked and consistent (glibc unregisters the
-//!   handlers when the library is unloaded).
+//!   fork and release them on both sides, so the child's copy is always unlocked and consistent.
+//!   The library is linked with `-z nodelete` (build.rs): glibc does not always unregister the
+//!   handlers when a host unloads it, and they must not point into unmapped memory.
 
 use std::cell::UnsafeCell;
 use std::collections::HashSet;
@@ -168,7 +169,8 @@ fn install_fork_handlers() {
     }
     ONCE.call_once(|| {
         // SAFETY: plain functions of this library that take and release the registry locks;
-        // glibc runs them around every fork() and unregisters them when the library is unloaded.
+        // glibc runs them around every fork(); the library stays mapped after dlclose (build.rs:
+        // -z nodelete), so they stay valid after a host unloads it.
         // A failure (ENOMEM) leaves fork as it was before: nothing worse than without handlers.
         unsafe {
             libc::pthread_atfork(Some(prepare), Some(release), Some(release));
