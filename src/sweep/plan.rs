@@ -170,6 +170,9 @@ pub struct Plan {
     pub set: Vec<(String, String)>,
     /// `[vary]`, in file order.
     pub vary: Vec<Varied>,
+    /// The geometry `bearing` names, as assignments: the preset or file is read once, here,
+    /// not once per run.
+    bearing_assignments: Vec<(&'static str, String)>,
     /// Grid points (the product of the grid axes' lengths).
     pub points: u64,
 }
@@ -637,6 +640,14 @@ impl Plan {
                 ),
             ));
         }
+        // the bearing file or preset, read once here so that a bad one is a plan error
+        let bearing_assignments = match &file.bearing {
+            Some(b) => {
+                let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
+                bearings::assignments(&geometry).into_iter().collect()
+            }
+            None => Vec::new(),
+        };
         let plan = Plan {
             text: text.to_string(),
             duration_s: file.duration,
@@ -653,11 +664,8 @@ impl Plan {
             set,
             vary,
             points,
+            bearing_assignments,
         };
-        // the bearing file or preset, read once here so that a bad one is a plan error
-        if let Some(b) = &plan.bearing {
-            bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
-        }
         Ok(plan)
     }
 
@@ -741,12 +749,9 @@ impl Plan {
             outputs: Default::default(),
         };
         let kind = ModelKind::RollingBearing;
-        if let Some(b) = &self.bearing {
-            let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
-            for (name, value) in bearings::assignments(&geometry) {
-                variables::assign(kind, &mut values, name, &value)
-                    .map_err(|e| field_error("bearing", e))?;
-            }
+        for (name, value) in &self.bearing_assignments {
+            variables::assign(kind, &mut values, name, value)
+                .map_err(|e| field_error("bearing", e))?;
         }
         let case = varied
             .iter()
