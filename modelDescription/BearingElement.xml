@@ -240,6 +240,12 @@
     <ScalarVariable name="journal.fy" valueReference="218" description="force of the bearing on the journal, y (= -contact.fy)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="journal.fx_mean" valueReference="222" description="journal.fx averaged over the last communication step: its impulse / step size (journal.fx at the start before the first step)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="journal.fy_mean" valueReference="223" description="journal.fy averaged over the last communication step: its impulse / step size (journal.fy at the start before the first step)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -260,6 +266,8 @@
       <Unknown index="52" dependencies="33" dependenciesKind="dependent"/>
       <Unknown index="53" dependencies="34 35" dependenciesKind="dependent dependent"/>
       <Unknown index="54" dependencies="34 35" dependenciesKind="dependent dependent"/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32"/>
@@ -280,6 +288,8 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -127,6 +127,8 @@
     <Float64 name="freq.bsf" valueReference="216" description="ball spin frequency at the current speed" causality="output" variability="continuous" unit="Hz"/>
     <Float64 name="journal.fx" valueReference="217" description="force of the bearing on the journal, x (= -contact.fx)" causality="output" variability="continuous" unit="N"/>
     <Float64 name="journal.fy" valueReference="218" description="force of the bearing on the journal, y (= -contact.fy)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="journal.fx_mean" valueReference="222" description="journal.fx averaged over the last communication step: its impulse / step size (journal.fx at the start before the first step)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="journal.fy_mean" valueReference="223" description="journal.fy averaged over the last communication step: its impulse / step size (journal.fy at the start before the first step)" causality="output" variability="continuous" unit="N"/>
     <Float64 name="ball.load" valueReference="219" description="contact load Q_j of each ball" causality="output" variability="continuous" unit="N">
       <Dimension valueReference="1"/>
     </Float64>
@@ -155,6 +157,8 @@
     <Output valueReference="216" dependencies="100" dependenciesKind="dependent"/>
     <Output valueReference="217" dependencies="103 104" dependenciesKind="dependent dependent"/>
     <Output valueReference="218" dependencies="103 104" dependenciesKind="dependent dependent"/>
+    <Output valueReference="222" dependencies="" dependenciesKind=""/>
+    <Output valueReference="223" dependencies="" dependenciesKind=""/>
     <Output valueReference="219" dependencies="103 104" dependenciesKind="dependent dependent"/>
     <Output valueReference="220" dependencies="103 104" dependenciesKind="dependent dependent"/>
     <Output valueReference="221" dependencies="" dependenciesKind=""/>
@@ -176,6 +180,8 @@
     <InitialUnknown valueReference="216"/>
     <InitialUnknown valueReference="217"/>
     <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="222"/>
+    <InitialUnknown valueReference="223"/>
     <InitialUnknown valueReference="219"/>
     <InitialUnknown valueReference="220"/>
     <InitialUnknown valueReference="221"/>

@@ -170,6 +170,13 @@ impl<'a> Rhs<'a> {
 pub const RIG_STATES: usize = 12;
 /// Element state layout: [x_o, y_o, x_r, y_r, then the four velocities].
 pub const ELEMENT_STATES: usize = 8;
+/// The element's quadratures, integrated after its states: the impulse of the bearing on the
+/// journal, ∫ journal.fx dt and ∫ journal.fy dt (N s). A host's implicit integrator needs the
+/// mean force over its step, and a ball entering a spall makes the force jump inside a step:
+/// only the model, which steps onto the spall's edges, can integrate across the jump.
+pub const ELEMENT_QUADRATURES: usize = 2;
+/// The element integrator's components: the states, then the quadratures.
+pub const ELEMENT_INTEGRATED: usize = ELEMENT_STATES + ELEMENT_QUADRATURES;
 
 /// The 6-DOF rig.
 pub struct RigRhs<'a>(pub Rhs<'a>);
@@ -199,7 +206,8 @@ impl System<RIG_STATES> for RigRhs<'_> {
 }
 
 impl RigRhs<'_> {
-    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`.
+    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`; the
+    /// quadratures' derivative is the force on the journal, the contact force's reaction.
     #[inline(always)]
     fn rhs_with_cage(
         &self,
@@ -229,11 +237,17 @@ impl RigRhs<'_> {
 /// The force element: the inner race moves with the journal.
 pub struct ElementRhs<'a>(pub Rhs<'a>);
 
-impl System<ELEMENT_STATES> for ElementRhs<'_> {
+impl System<ELEMENT_INTEGRATED> for ElementRhs<'_> {
     // inlined into the stepping loop, as the rig's: out of line it would be compiled without
     // FMA, and each fused multiply-add would become a libm call
     #[inline(always)]
-    fn rhs(&self, isa: Isa, t: f64, y: &[f64; ELEMENT_STATES], dy: &mut [f64; ELEMENT_STATES]) {
+    fn rhs(
+        &self,
+        isa: Isa,
+        t: f64,
+        y: &[f64; ELEMENT_INTEGRATED],
+        dy: &mut [f64; ELEMENT_INTEGRATED],
+    ) {
         self.rhs_with_cage(isa, t, self.0.contact().cage_sin_cos(t), y, dy);
     }
 
@@ -248,23 +262,24 @@ impl System<ELEMENT_STATES> for ElementRhs<'_> {
         isa: Isa,
         stage: usize,
         t: f64,
-        y: &[f64; ELEMENT_STATES],
-        dy: &mut [f64; ELEMENT_STATES],
+        y: &[f64; ELEMENT_INTEGRATED],
+        dy: &mut [f64; ELEMENT_INTEGRATED],
     ) {
         self.rhs_with_cage(isa, t, self.0.cage_at_stages.get()[stage], y, dy);
     }
 }
 
 impl ElementRhs<'_> {
-    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`.
+    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`; the
+    /// quadratures' derivative is the force on the journal, the contact force's reaction.
     #[inline(always)]
     fn rhs_with_cage(
         &self,
         isa: Isa,
         t: f64,
         cage: (f64, f64),
-        y: &[f64; ELEMENT_STATES],
-        dy: &mut [f64; ELEMENT_STATES],
+        y: &[f64; ELEMENT_INTEGRATED],
+        dy: &mut [f64; ELEMENT_INTEGRATED],
     ) {
         let s = &self.0;
         let (jx, jy) = s.drive.journal_at(t);
@@ -275,6 +290,7 @@ impl ElementRhs<'_> {
         let [acc_o, acc_r] =
             s.housing([Xy::at(y, 0), Xy::at(y, 2)], [vel_o, vel_r], Xy([f.0, f.1]));
         isa.put_pairs(dy, [vel_o.0, vel_r.0, acc_o.0, acc_r.0]);
+        (dy[ELEMENT_STATES], dy[ELEMENT_STATES + 1]) = (-f.0, -f.1);
     }
 }
 

@@ -27,8 +27,10 @@ use serde::{Deserialize, Serialize};
 pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// 2: the balls are stored in quads of four (was: pairs), so a version-1 payload would decode
 /// into the wrong fields; it is refused instead. 3: the simulation counts its time from an
-/// epoch (its start time), stored after the communication time.
-pub const FORMAT_VERSION: u16 = 3;
+/// epoch (its start time), stored after the communication time. 4: BearingElement's integrator
+/// carries the journal's impulse (ten components, was eight) and the simulation the last step's
+/// mean journal force.
+pub const FORMAT_VERSION: u16 = 4;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 

@@ -187,8 +187,10 @@ impl OutputGroups {
     pub const CAGE: OutputGroups = OutputGroups(4);
     /// Characteristic frequencies and the contact stiffness in use: inputs and parameters only.
     pub const SETTINGS: OutputGroups = OutputGroups(8);
+    /// What the last communication step stored: the journal force averaged over it.
+    pub const STEP: OutputGroups = OutputGroups(16);
     /// Every group.
-    pub const ALL: OutputGroups = OutputGroups(15);
+    pub const ALL: OutputGroups = OutputGroups(31);
 
     /// The groups in `self` or in `other`.
     pub const fn union(self, other: OutputGroups) -> OutputGroups {
@@ -255,6 +257,10 @@ pub struct Outputs {
     pub journal_fx: f64,
     /// `journal.fy`: force of the bearing on the journal, y (= -`contact.fy`), N.
     pub journal_fy: f64,
+    /// `journal.fx_mean`: `journal.fx` averaged over the last communication step, N.
+    pub journal_fx_mean: f64,
+    /// `journal.fy_mean`: `journal.fy` averaged over the last communication step, N.
+    pub journal_fy_mean: f64,
     /// `contact.stiffness_used`: the load-deflection constant K actually used, N/m^n.
     pub contact_stiffness_used: f64,
 }

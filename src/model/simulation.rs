@@ -9,7 +9,8 @@ use super::validity::Limits;
 use super::variables::ModelKind;
 use crate::bearing::contact::{BallSet, ContactModel};
 use crate::bearing::dynamics::{
-    Drive, ELEMENT_STATES, ElementRhs, RIG_STATES, Rhs, RigRhs, Structure, resonator_acceleration,
+    Drive, ELEMENT_INTEGRATED, ELEMENT_QUADRATURES, ElementRhs, RIG_STATES, Rhs, RigRhs, Structure,
+    resonator_acceleration,
 };
 use crate::bearing::equilibrium::{element_equilibrium, rig_equilibrium};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
@@ -47,7 +48,8 @@ impl std::error::Error for StepError {}
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum Integrator {
     Rig(Dopri5<RIG_STATES>),
-    Element(Dopri5<ELEMENT_STATES>),
+    /// The housing's states, then the journal's impulse (quadratures).
+    Element(Dopri5<ELEMENT_INTEGRATED, ELEMENT_QUADRATURES>),
 }
 
 /// Gaussian measurement noise on the sensor outputs, drawn once per communication point.
@@ -151,6 +153,9 @@ pub struct Simulation {
     noise: SensorNoise,
     defect_per_hz: DefectFrequencies,
     limits: Limits,
+    /// BearingElement: the force on the journal averaged over the last communication step,
+    /// ∫ journal.f dt / h (N); before the first step, the force at the start.
+    step_mean_force: (f64, f64),
     /// The instruction set, chosen once when the simulation is made. Not saved: a restored
     /// state (which a host may have forged) detects the CPU afresh.
     #[serde(skip, default = "Isa::detect")]
@@ -175,6 +180,15 @@ pub const MAX_RUN_S: f64 = 1e7;
 /// Absolute tolerances per component (docs/model.md §7): 1e-6 m and 1e-2 m/s times rtol.
 fn abs_tolerances(rtol: f64) -> (f64, f64) {
     (1e-6 * rtol, 1e-2 * rtol)
+}
+
+/// The element integrator's absolute tolerances: positions, velocities, and for the impulse
+/// quadratures (outside the error control) the velocities' value, which is never used.
+fn element_abs_tolerances(rtol: f64) -> [f64; ELEMENT_INTEGRATED] {
+    let (atol_x, atol_v) = abs_tolerances(rtol);
+    let mut atol = [atol_v; ELEMENT_INTEGRATED];
+    atol[..4].fill(atol_x);
+    atol
 }
 
 impl Simulation {
@@ -233,11 +247,11 @@ impl Simulation {
         let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
         let (atol_x, atol_v) = abs_tolerances(rtol);
-        let placeholder = Integrator::Element(Dopri5::new(
+        let placeholder = Integrator::Element(Dopri5::with_quadratures(
             local_start,
-            [0.0; ELEMENT_STATES],
+            [0.0; ELEMENT_INTEGRATED],
             rtol,
-            [atol_x; ELEMENT_STATES],
+            element_abs_tolerances(rtol),
             cfg.max_step_s,
         ));
         let mut sim = Simulation {
@@ -267,6 +281,7 @@ impl Simulation {
             },
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
             limits: cfg.limits,
+            step_mean_force: (0.0, 0.0),
             isa,
         };
         sim.apply_inputs(local_start, inputs);
@@ -302,13 +317,24 @@ impl Simulation {
                     (inputs.journal_x_m, inputs.journal_y_m),
                 )
                 .map_err(ModelError::Setup)?;
-                let mut y = [0.0; ELEMENT_STATES];
+                // The impulse counts from the start (zero).
+                let mut y = [0.0; ELEMENT_INTEGRATED];
                 y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
-                let mut atol = [atol_v; ELEMENT_STATES];
-                atol[..4].fill(atol_x);
-                Integrator::Element(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
+                let atol = element_abs_tolerances(rtol);
+                Integrator::Element(Dopri5::with_quadratures(
+                    local_start,
+                    y,
+                    rtol,
+                    atol,
+                    cfg.max_step_s,
+                ))
             }
         };
+        if kind == ModelKind::BearingElement {
+            // The mean over a step of length zero: the force at the start.
+            let start = sim.outputs(inputs);
+            sim.step_mean_force = (start.journal_fx, start.journal_fy);
+        }
         sim.check_deflection()?;
         sim.noise.draw();
         Ok(sim)
@@ -356,8 +382,7 @@ impl Simulation {
                 s.time()
             }
             Integrator::Element(s) if self.kind == ModelKind::BearingElement => {
-                let mut atol = [atol_v; ELEMENT_STATES];
-                atol[..4].fill(atol_x);
+                let atol = element_abs_tolerances(cfg.rel_tol);
                 s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
                 s.time()
             }
@@ -644,6 +669,11 @@ impl Simulation {
             }
             self.apply_inputs(t0, inputs);
         }
+        // The journal's impulse counts from t0 (the integrator stands at or past it).
+        if let Integrator::Element(s) = &mut self.integrator {
+            let at_t0 = s.quadratures_at(t0);
+            s.shift_quadratures(&at_t0);
+        }
         // An absurd but finite input (a shaft speed of 5e303 rad/s, found by fuzzing) puts the
         // events (spall edges, slip redraws) closer than time can resolve: without a limit one
         // communication step never ends. A million events per simulated second, plus 1e5, is
@@ -671,6 +701,10 @@ impl Simulation {
         }
         self.check_deflection()
             .map_err(|e| StepError::Failed(e.to_string()))?;
+        if let Integrator::Element(s) = &self.integrator {
+            let impulse = s.quadratures_at(t1);
+            self.step_mean_force = (impulse[0] / (t1 - t0), impulse[1] / (t1 - t0));
+        }
         self.time = t_end;
         self.noise.draw();
         Ok(())
@@ -778,6 +812,9 @@ impl Simulation {
         }
         if groups.intersects(OutputGroups::CAGE) {
             out.cage_angle = self.kin.cage_wrapped(self.now());
+        }
+        if groups.intersects(OutputGroups::STEP) {
+            (out.journal_fx_mean, out.journal_fy_mean) = self.step_mean_force;
         }
         if groups.intersects(OutputGroups::SETTINGS) {
             let shaft_hz = inputs.shaft_speed_rad_s / TAU;

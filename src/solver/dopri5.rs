@@ -157,8 +157,14 @@ impl std::fmt::Display for StepFailure {
 /// The Dormand–Prince 5(4) integrator of an `N`-state system, with FSAL, PI step-size control,
 /// a step cap, dense output over the last step, rewinding within it and breakpoints that the
 /// caller steps onto exactly. Serializable: its whole state is part of an FMU state.
+///
+/// The last `Q` of the `N` components are quadratures (as CVODES calls them): integrals
+/// ∫ g(t, y) dt of functions of the others, such as the impulse of a force. They are integrated
+/// with the same stages and dense output, but outside the error control and the starting-step
+/// heuristic, so that the other components take exactly the steps, and have exactly the bits,
+/// they would have without them. Their derivative must not depend on them.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Dopri5<const N: usize> {
+pub struct Dopri5<const N: usize, const Q: usize = 0> {
     t: f64,
     #[serde(with = "array_serde")]
     y: [f64; N],
@@ -185,14 +191,14 @@ pub struct Dopri5<const N: usize> {
 }
 
 /// One `advance`: the stepping loop as a body for [`Isa::run`] to compile per instruction set.
-struct Stepping<'a, S, const N: usize> {
-    solver: &'a mut Dopri5<N>,
+struct Stepping<'a, S, const N: usize, const Q: usize> {
+    solver: &'a mut Dopri5<N, Q>,
     sys: &'a S,
     t_target: f64,
     t_stop: f64,
 }
 
-impl<S: System<N>, const N: usize> ForIsa for Stepping<'_, S, N> {
+impl<S: System<N>, const N: usize, const Q: usize> ForIsa for Stepping<'_, S, N, Q> {
     type Output = Result<(), StepFailure>;
 
     #[inline(always)]
@@ -252,6 +258,31 @@ impl<const N: usize> Dopri5<N> {
     /// Starts at `y0` at `t0`, with relative tolerance `rel_tol`, per-component absolute
     /// tolerances `abs_tol` (in the states' units) and no step longer than `max_step` (s).
     pub fn new(t0: f64, y0: [f64; N], rel_tol: f64, abs_tol: [f64; N], max_step: f64) -> Self {
+        Self::with_quadratures(t0, y0, rel_tol, abs_tol, max_step)
+    }
+}
+
+impl<const N: usize, const Q: usize> Dopri5<N, Q> {
+    /// The components under error control: all but the `Q` quadratures.
+    const CONTROLLED: usize = {
+        assert!(
+            Q < N,
+            "a system needs at least one component that is not a quadrature"
+        );
+        N - Q
+    };
+
+    /// As [`Dopri5::new`], with the last `Q` components quadratures (their absolute tolerances
+    /// are kept but not used).
+    pub fn with_quadratures(
+        t0: f64,
+        y0: [f64; N],
+        rel_tol: f64,
+        abs_tol: [f64; N],
+        max_step: f64,
+    ) -> Self {
+        // Evaluated here, so that a `Q` of `N` or more fails to compile.
+        let _ = Self::CONTROLLED;
         Dopri5 {
             t: t0,
             y: y0,
@@ -362,6 +393,26 @@ impl<const N: usize> Dopri5<N> {
             out[i] = d[0][i] + s * (d[1][i] + s1 * (d[2][i] + s * (d[3][i] + s1 * d[4][i])));
         }
         out
+    }
+
+    /// The quadratures (the last `Q` components) at `t` in [t_prev, t], by the dense output.
+    #[inline(always)]
+    pub fn quadratures_at(&self, t: f64) -> [f64; Q] {
+        let y = self.interpolate(t);
+        let mut q = [0.0; Q];
+        q.copy_from_slice(&y[Self::CONTROLLED..]);
+        q
+    }
+
+    /// Subtracts `offset` from the quadratures everywhere (the state and the last step's dense
+    /// output): an integral's origin is the caller's to choose, and moving it to the start of
+    /// each interval keeps a run of hours from accumulating a total whose last digits are the
+    /// interval's whole integral. Nothing else changes: no derivative depends on a quadrature.
+    pub fn shift_quadratures(&mut self, offset: &[f64; Q]) {
+        for (i, o) in offset.iter().enumerate() {
+            self.y[Self::CONTROLLED + i] -= o;
+            self.dense[0][Self::CONTROLLED + i] -= o;
+        }
     }
 
     /// Takes accepted steps until the time reaches at least `t_target`, never stepping past
@@ -539,8 +590,9 @@ impl<const N: usize> Dopri5<N> {
             [k1, &k[1], &k[2], &k[3], &k[4], &k[5]],
             &mut err,
         );
+        // The quadratures are not controlled: only the first CONTROLLED ratios are filled.
         let mut ratio = [0.0; N];
-        for i in 0..N {
+        for i in 0..Self::CONTROLLED {
             let e = err[i];
             // A plain comparison rather than f64::max (whose NaN rule costs a blend per
             // component); a NaN here makes the error NaN anyway through e.
@@ -550,21 +602,23 @@ impl<const N: usize> Dopri5<N> {
         }
         // Two interleaved partial sums: the squares add in vector lanes instead of one chain.
         let mut sum = [0.0; 2];
-        for pair in ratio.chunks_exact(2) {
+        let m = Self::CONTROLLED;
+        for pair in ratio[..m].chunks_exact(2) {
             sum[0] += pair[0] * pair[0];
             sum[1] += pair[1] * pair[1];
         }
-        if N % 2 == 1 {
-            sum[0] += ratio[N - 1] * ratio[N - 1];
+        if m % 2 == 1 {
+            sum[0] += ratio[m - 1] * ratio[m - 1];
         }
-        (sum[0] + sum[1]) / N as f64
+        (sum[0] + sum[1]) / m as f64
     }
 
     /// Hairer's starting-step heuristic, bounded by the cap and the span.
     fn initial_step<S: System<N>>(&mut self, isa: Isa, sys: &S, span: f64) -> f64 {
         let scale = |i: usize, y: &[f64; N]| self.abs_tol[i] + self.rel_tol * y[i].abs();
+        let m = Self::CONTROLLED;
         let norm = |v: &[f64; N], y: &[f64; N]| {
-            ((0..N).map(|i| (v[i] / scale(i, y)).powi(2)).sum::<f64>() / N as f64).sqrt()
+            ((0..m).map(|i| (v[i] / scale(i, y)).powi(2)).sum::<f64>() / m as f64).sqrt()
         };
         let d0 = norm(&self.y, &self.y);
         let d1 = norm(&self.k1, &self.y);
@@ -725,5 +779,81 @@ mod tests {
         let mut b = snapshot;
         b.advance(Isa::detect(), &sys, 1.0, 1.0).unwrap();
         assert_eq!(a.state(), b.state());
+    }
+
+    /// The oscillator with its displacement's integral ∫ x dt as a quadrature (third component).
+    struct OscillatorWithIntegral(f64);
+    impl System<3> for OscillatorWithIntegral {
+        fn rhs(&self, isa: Isa, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+            let (mut d, state) = ([0.0; 2], [y[0], y[1]]);
+            Oscillator(self.0).rhs(isa, t, &state, &mut d);
+            dy[..2].copy_from_slice(&d);
+            dy[2] = y[0];
+        }
+    }
+
+    #[test]
+    fn a_quadrature_leaves_the_steps_and_bits_of_the_other_components_alone() {
+        // Its tolerance is absurdly tight: were it controlled, the step sequence would change.
+        let w = 7.0;
+        let mut plain = Dopri5::new(0.0, [1.0, 0.0], 1e-7, [1e-10; 2], 0.5);
+        let mut with_q = Dopri5::<3, 1>::with_quadratures(
+            0.0,
+            [1.0, 0.0, 0.0],
+            1e-7,
+            [1e-10, 1e-10, 1e-30],
+            0.5,
+        );
+        plain
+            .advance(Isa::detect(), &Oscillator(w), 2.0, 2.0)
+            .unwrap();
+        with_q
+            .advance(Isa::detect(), &OscillatorWithIntegral(w), 2.0, 2.0)
+            .unwrap();
+        assert_eq!(plain.stats(), with_q.stats());
+        assert_eq!(plain.state()[..], with_q.state()[..2]);
+    }
+
+    #[test]
+    fn a_quadrature_integrates_to_the_exact_integral_inside_and_at_the_end_of_steps() {
+        // ∫₀ᵗ cos(ωs) ds = sin(ωt)/ω. Dense output is 4th order: 1e-9 of the amplitude 1/ω at
+        // rtol 1e-9 inside a step; the 5th-order solution at the end of the run.
+        let w = 3.0;
+        let mut s = Dopri5::<3, 1>::with_quadratures(0.0, [1.0, 0.0, 0.0], 1e-9, [1e-12; 3], 0.5);
+        s.advance(
+            Isa::detect(),
+            &OscillatorWithIntegral(w),
+            1.0,
+            f64::INFINITY,
+        )
+        .unwrap();
+        let tm = 0.5 * (s.last_step_start() + s.time());
+        assert!((s.quadratures_at(tm)[0] - (w * tm).sin() / w).abs() < 1e-9 / w);
+        s.advance(Isa::detect(), &OscillatorWithIntegral(w), 2.0, 2.0)
+            .unwrap();
+        assert!((s.state()[2] - (w * 2.0).sin() / w).abs() < 1e-9 / w);
+    }
+
+    #[test]
+    fn shifting_a_quadrature_moves_its_origin_and_nothing_else() {
+        let w = 3.0;
+        let mut s = Dopri5::<3, 1>::with_quadratures(0.0, [1.0, 0.0, 0.0], 1e-9, [1e-12; 3], 0.5);
+        s.advance(
+            Isa::detect(),
+            &OscillatorWithIntegral(w),
+            0.7,
+            f64::INFINITY,
+        )
+        .unwrap();
+        let (ta, tb) = (0.7, s.time());
+        let before = (
+            s.quadratures_at(ta)[0],
+            s.quadratures_at(tb)[0],
+            s.interpolate(ta),
+        );
+        s.shift_quadratures(&[before.0]);
+        assert!(s.quadratures_at(ta)[0].abs() < 1e-16);
+        assert!((s.quadratures_at(tb)[0] - (before.1 - before.0)).abs() < 1e-16);
+        assert_eq!(s.interpolate(ta)[..2], before.2[..2]);
     }
 }

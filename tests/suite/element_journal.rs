@@ -65,3 +65,71 @@ fn journal_force_opposes_the_contact_force_and_starts_in_housing_equilibrium() {
     assert!((k_o * o.outer_y - o.contact_fy).abs() < 1e-9 * o.contact_fy.abs());
     assert!(o.sensor_ay.abs() < 1e-9);
 }
+
+/// A loaded journal over an outer-race spall at the bottom (the load zone), slip off.
+fn over_a_spall() -> (Simulation, Inputs) {
+    let p = Params {
+        slip_amplitude_rad: 0.0,
+        fault_location: 1,
+        fault_width_m: 1e-3,
+        fault_depth_m: 0.75e-3,
+        fault_angle_rad: 1.5 * std::f64::consts::PI,
+        ..Params::default()
+    };
+    let loaded = Inputs {
+        journal_y_m: -10e-6,
+        ..Inputs::default()
+    };
+    let sim = Simulation::new(ModelKind::BearingElement, &p, &loaded, 0.0, None).unwrap();
+    (sim, loaded)
+}
+
+#[test]
+fn the_mean_force_before_the_first_step_is_the_force_at_the_start() {
+    let (sim, loaded) = over_a_spall();
+    let o = sim.outputs(&loaded);
+    assert_eq!(
+        (o.journal_fx_mean, o.journal_fy_mean),
+        (o.journal_fx, o.journal_fy)
+    );
+}
+
+#[test]
+fn the_mean_force_of_a_step_is_the_integral_of_the_force_across_the_spall_edges() {
+    // 20 ms at 25 Hz: balls pass the spall every 13 ms (BPFO ≈ 76 Hz), so the step holds at
+    // least one edge, where the ball's load (≈ 170 N here) drops or returns at once.
+    let (mut one_step, loaded) = over_a_spall();
+    let h = 0.02;
+    one_step.do_step(&loaded, h).unwrap();
+    let mean = one_step.outputs(&loaded).journal_fy_mean;
+
+    // The reference: the same run in 4096 steps, the force at each communication point
+    // integrated by the trapezoidal rule. Each edge costs it at most ΔF·(h/4096)/2 ≈ 4e-4 N s
+    // against the step's impulse of ≈ 8 N s (5e-5), and the two runs' integrators differ by
+    // their tolerance (1e-6): 2e-4 of the mean is a margin of several times both.
+    let (mut fine, _) = over_a_spall();
+    let n = 4096;
+    let dt = h / n as f64;
+    let mut previous = fine.outputs(&loaded).journal_fy;
+    let (mut impulse, mut lowest, mut highest) = (0.0, previous, previous);
+    for _ in 0..n {
+        fine.do_step(&loaded, dt).unwrap();
+        let f = fine.outputs(&loaded).journal_fy;
+        impulse += 0.5 * (previous + f) * dt;
+        (lowest, highest) = (lowest.min(f), highest.max(f));
+        previous = f;
+    }
+    let reference = impulse / h;
+    assert!(
+        (mean - reference).abs() < 2e-4 * reference.abs(),
+        "mean {mean} N vs the integrated force {reference} N"
+    );
+    // What the test tells apart: the force at either end of the step is not its mean.
+    let at_start = over_a_spall().0.outputs(&loaded).journal_fy;
+    assert!(
+        highest - lowest > 50.0,
+        "the step holds a spall edge: {lowest} .. {highest} N, mean {mean}"
+    );
+    assert!((at_start - reference).abs() > 10.0 * 2e-4 * reference.abs());
+    assert!((previous - reference).abs() > 10.0 * 2e-4 * reference.abs());
+}

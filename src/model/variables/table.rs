@@ -698,6 +698,26 @@ pub static VARIABLES: &[Variable] = &[
         OutputGroups::CONTACT,
         journal_fy
     ),
+    real_output!(
+        "journal.fx_mean",
+        222,
+        Some("N"),
+        "journal.fx averaged over the last communication step: its impulse / step size (journal.fx at the start before the first step)",
+        ELEMENT,
+        NO_FEED,
+        OutputGroups::STEP,
+        journal_fx_mean
+    ),
+    real_output!(
+        "journal.fy_mean",
+        223,
+        Some("N"),
+        "journal.fy averaged over the last communication step: its impulse / step size (journal.fy at the start before the first step)",
+        ELEMENT,
+        NO_FEED,
+        OutputGroups::STEP,
+        journal_fy_mean
+    ),
 ];
 
 #[cfg(test)]
