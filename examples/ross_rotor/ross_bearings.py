@@ -15,13 +15,18 @@ The coupling (stiffness-corrected, as ``corrected`` in examples/rotor_coupling/c
 * Coordinates: ROSS's y is the displacement from the static equilibrium q0 (q = q0 + y), solved
   beforehand with the FMUs' forces. Then y = v = 0 is the true initial state and a = 0 the true
   initial acceleration: Newmark's start from rest *is* the start from equilibrium.
-* Implicit part: each bearing station gets a linear ROSS ``BearingElement`` with the FMU's tangent
-  stiffness at q0, K_L = -d(journal.fx, fy)/d(journal.x, y) (fmi2GetDirectionalDerivative, housing
-  held), so ROSS's implicit step carries the stiff part of the bearing.
-* Explicit part: the hook returns only the remainder r = f_FMU - f0 + K_L (x - x0) (x the journal),
-  what the linear element does not already apply, predicted to t_s by extrapolating its last values
-  (``predictor`` = 1: linear, 2: quadratic). r is small and slow: the spall, the ball passage,
-  the housing's motion and the change of stiffness away from q0.
+* Implicit part (scheme "tangent", the default): ``ross.utils.newmark`` with a per-step
+  ``func`` that adds the FMU's tangent stiffness K_b = -d(journal.fx, fy)/d(journal.x, y) at the
+  last communication point (fmi2GetDirectionalDerivative, housing held) to ROSS's K at the
+  journal's DOFs, so ROSS's implicit step carries the stiff part of the bearing. (Scheme
+  "add_to_RHS": ROSS's own ``run_time_response`` hook, with linear ``BearingElement``s holding the
+  tangent stiffness at q0.)
+* Explicit part: the load carries what the stiffness does not explain, the force rate g of the
+  housing's motion, the ball passage and the spall, extrapolated over the step (``predictor``).
+* Momentum: the FMU's mean force over each step (journal.fx_mean, fy_mean: the impulse it
+  integrated across the spall's edges) against the momentum ROSS's trapezoid gave the journals
+  for that step; the difference is added to the next step's load (``FmuBearings.defect``), which
+  makes the coupling second order.
 * The FMUs run one step behind ROSS: at the call for step s the hook first moves each journal along
   the chord from x_{s-2} to x_{s-1} (journal.vx = chord velocity; the bearing has no contact
   damping, so the velocity only shapes the path), steps the FMU over [t_{s-2}, t_{s-1}], and reads
@@ -150,7 +155,8 @@ class FmuBearings:
       f - f0 + K_L S y extrapolated to t_s. Simple, but explicit in the stiffness change.
     ``speed`` is the shaft speed per time step (an array like ROSS's t) or a constant."""
 
-    def __init__(self, element, stations, rotor, q0, K_L, h, speed, predictor=1, record=("sensor.ay",)):
+    def __init__(self, element, stations, rotor, q0, K_L, h, speed, predictor=1, record=("sensor.ay",),
+                 momentum=True, initial_load=None):
         self.rotor, self.stations, self.h, self.predictor = rotor, stations, h, predictor
         self.dofs = [st.dofs(rotor) for st in stations]
         self.x0 = [q0[d] for d in self.dofs]
@@ -170,6 +176,17 @@ class FmuBearings:
         self.forces, self.remainders = [np.concatenate(self.f0)], [np.zeros(2 * nb)]
         self.outputs = [{n: [v] for n, v in zip(self.record, br.get(self.record))} for br in self.bearings]
         self.matrices = None
+        # Momentum correction (see ``defect``): the bearing force ROSS's step used, as a law
+        # B = base - K x of the journal (absolute), per step; B~ at t_k evaluated with it.
+        self.momentum = momentum
+        self.step_law = None  # (base, K) per bearing of the step ROSS is solving
+        self.used = np.concatenate(self.f0)  # B~_k: the bearing force ROSS's state at t_k holds
+        self.correction = np.zeros(rotor.ndof)
+        # Newmark starts with a_0 = 0, which a load at t = 0 (an unbalance) contradicts: the
+        # first step then misses h/2 F[0] of momentum. Returned like a bearing's defect.
+        if momentum and initial_load is not None:
+            self.correction += 0.5 * np.asarray(initial_load, dtype=float)
+        self.defects = [np.zeros(2 * nb)]
 
     def speed_at(self, k):
         return float(self.speed[k]) if np.ndim(self.speed) else float(self.speed)
@@ -180,6 +197,7 @@ class FmuBearings:
         w = self.speed_at(self.k)
         nb = len(self.bearings)
         r, f_all, unexplained = np.empty(2 * nb), np.empty(2 * nb), np.empty(2 * nb)
+        mean, used = np.empty(2 * nb), np.empty(2 * nb)
         K_new = []
         for b, (br, d) in enumerate(zip(self.bearings, self.dofs)):
             x_new = self.x0[b] + y_next[d]
@@ -189,7 +207,11 @@ class FmuBearings:
             br.fmu.doStep(t, h)
             br.set_journal(x_new, v)  # the journal reached x_new; force read there (feedthrough)
             f = br.force()
+            mean[2 * b:2 * b + 2] = br.mean_force()
             sl = slice(2 * b, 2 * b + 2)
+            if self.step_law is not None:
+                base, K = self.step_law[b]
+                used[sl] = base - K @ x_new
             # the force change the journal's motion does not explain (df/dx = -K_now)
             unexplained[sl] = f - self.forces[-1][sl] + self.K_now[b] @ (x_new - self.x[b])
             f_all[sl] = f
@@ -204,6 +226,33 @@ class FmuBearings:
         self.history = [r] + self.history[:2]
         self.forces.append(f_all)
         self.remainders.append(r)
+        if self.step_law is not None:
+            self.defect(mean, used)
+        self.step_law = None
+
+    def defect(self, mean, used):
+        """The momentum ROSS's step missed, returned in the next step.
+
+        Newmark's average-acceleration rule gives the rotor the bearing's momentum
+        h/2 (B~_{k-1} + B~_k) over a step, B~ the force law of the step evaluated at the solved
+        journals. The FMU integrated the force across the step, spall edges included: its mean
+        (journal.fx_mean, fy_mean) times h is the impulse the journals really received. The
+        difference e is added to the load of the step ROSS solves next as e/h: through that
+        step's acceleration, which the step after reuses, the rotor receives e/h·h/2 twice, i.e.
+        exactly e, delivered 1.5 steps late. A momentum error of O(h ΔF) per spall edge, left
+        in, shifts the journal by O(h) for ever (first order); returned within O(h), it moves
+        it by O(h^2) (second order)."""
+        e = self.h * mean - 0.5 * self.h * (self.used + used)
+        self.used = used
+        self.defects.append(e)
+        for b, d in enumerate(self.dofs):
+            self.correction[d] += e[2 * b:2 * b + 2] / self.h
+
+    def take_correction(self):
+        """The pending momentum correction (N, every DOF), now handed to ROSS's step."""
+        c = self.correction if self.momentum else np.zeros(self.rotor.ndof)
+        self.correction = np.zeros(self.rotor.ndof)
+        return c
 
     def extrapolated(self):
         r0, r1, r2 = self.history
@@ -218,9 +267,13 @@ class FmuBearings:
         if step - 1 > self.k:
             self.advance(disp_resp)
         r = self.extrapolated()
-        rhs = np.zeros(self.rotor.ndof)
+        rhs = self.take_correction()
+        law = []
         for b, d in enumerate(self.dofs):
             rhs[d] += r[2 * b:2 * b + 2]
+            # ROSS's element -K_L y plus the hook: f0 - K_L (x - x0) + r
+            law.append((self.f0[b] + self.K_L[b] @ self.x0[b] + r[2 * b:2 * b + 2], self.K_L[b]))
+        self.step_law = law
         return rhs
 
     def use_tangent(self, M, C, G, K, Ksdt, F, speed, accel):
@@ -236,18 +289,22 @@ class FmuBearings:
         w = speed[step] if np.ndim(speed) else speed
         a = accel[step] if np.ndim(accel) else accel
         Ks = K + Ksdt * a if a else K.copy()
-        rhs = F[step].copy()
+        rhs = F[step] + self.take_correction()
         if self.predictor == 0 or self.k < 1:
             g = np.zeros_like(self.rate)
         elif self.predictor == 1 or self.k < 2:
             g = self.rate
         else:
             g = 2 * self.rate - self.rate_last
+        law = []
         for b, d in enumerate(self.dofs):
             sl = slice(2 * b, 2 * b + 2)
             Kb = self.K_now[b]
             Ks[np.ix_(d, d)] += Kb
             rhs[d] += self.forces[-1][sl] - self.f0[b] + Kb @ (self.x[b] - self.x0[b]) + g[sl] * self.h
+            # the force this step puts on the journal: f_k - Kb (x - x_k) + g h
+            law.append((self.forces[-1][sl] + Kb @ self.x[b] + g[sl] * self.h, Kb))
+        self.step_law = law
         return M, C + G * w, Ks, rhs
 
     def finish(self, yout):
@@ -255,6 +312,7 @@ class FmuBearings:
         while self.k < len(yout) - 1:
             self.advance(yout[self.k + 1])
         return {"force": np.array(self.forces), "remainder": np.array(self.remainders),
+                "momentum_defect": np.array(self.defects),
                 "outputs": [{n: np.array(v) for n, v in o.items()} for o in self.outputs]}
 
     def close(self):
@@ -285,7 +343,7 @@ def coupled_rotor(rotor, stations, K_L):
 
 
 def run_coupled(rotor, stations, element, t_end, h, speed, force=None, predictor=2, record=("sensor.ay",),
-                equilibrium=None, scheme="tangent", tol=1e-9):
+                equilibrium=None, scheme="tangent", tol=1e-9, momentum=True):
     """ROSS Newmark with BearingElement FMUs at the stations, from the static equilibrium.
     ``speed``: constant (rad/s) or a function of t (run-up: per step to ROSS's gyroscopic and
     Ksdt terms, and the FMUs' shaft.speed). ``force(t)``: (len(t), ndof) extra load, e.g. ROSS's
@@ -303,8 +361,8 @@ def run_coupled(rotor, stations, element, t_end, h, speed, force=None, predictor
     q0, f0, kc = equilibrium if equilibrium is not None else static_equilibrium(rotor, stations, element, w0)
     K_L = [-k for k in kc]
     model = coupled_rotor(rotor, stations, K_L if scheme == "add_to_RHS" else [0 * k for k in K_L])
-    hook = FmuBearings(element, stations, model, q0, K_L, h, w, predictor, record)
     F = np.zeros((n + 1, model.ndof)) if force is None else np.asarray(force(t), dtype=float)
+    hook = FmuBearings(element, stations, model, q0, K_L, h, w, predictor, record, momentum, F[0])
     cpu, wall = time.process_time(), time.perf_counter()
     try:
         if scheme == "add_to_RHS":

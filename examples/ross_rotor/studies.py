@@ -178,32 +178,33 @@ def critical_check(rotor, stations, element, duration=0.25, equilibrium=None):
 # ---- convergence -------------------------------------------------------------------------------
 
 def convergence(rotor, stations, element, duration=0.1, speed_hz=20.0, steps=(4, 2, 1), ref=0.25, unbalance=5e-4,
-                schemes=(("tangent", 2),)):
+                schemes=(("tangent", 2, True),)):
     """Relative RMS error of journal A's y (from equilibrium) and of bearing A's sensor.ay at
-    h = s/51200 against the run at ref/51200 (tangent scheme), on the common grid, the first
-    10 ms (the unbalance's start) left out. ``schemes``: (scheme, predictor) pairs; a run whose FMU
-    step fails (deflection limit: the coupling went unstable) is reported as such."""
+    h = s/51200 against the run at ref/51200 (tangent scheme with the momentum correction), on
+    the common grid, the first 10 ms (the unbalance's start) left out. ``schemes``: (scheme,
+    predictor, momentum) triples; a run whose FMU step fails (deflection limit: the coupling went
+    unstable) is reported as such."""
     omega = 2 * np.pi * speed_hz
     eq = rb.static_equilibrium(rotor, stations, element, omega)
 
     def load(t):
         return rotor.unbalance_force_over_time([DISKS[0]], [unbalance], [0.0], omega, t).T
 
-    def run(s, scheme, predictor):
+    def run(s, scheme, predictor, momentum):
         try:
             return rb.run_coupled(rotor, stations, element, duration, s / rb.FS, omega, force=load,
-                                  predictor=predictor, equilibrium=eq, scheme=scheme)
+                                  predictor=predictor, equilibrium=eq, scheme=scheme, momentum=momentum)
         except Exception as e:  # fmpy raises on the failed fmi2DoStep
             return str(e)
 
-    r = run(ref, "tangent", 2)
+    r = run(ref, "tangent", 2, True)
     dof = stations[0].dofs(rotor)[1]
     rows, runs = [], {"ref": r}
-    for scheme, predictor in schemes:
+    for scheme, predictor, momentum in schemes:
         for s in steps:
-            out = run(s, scheme, predictor)
-            runs[scheme, predictor, s] = out
-            row = {"scheme": scheme, "predictor": predictor, "h_times_51200": s}
+            out = run(s, scheme, predictor, momentum)
+            runs[scheme, predictor, momentum, s] = out
+            row = {"scheme": scheme, "predictor": predictor, "momentum": momentum, "h_times_51200": s}
             if isinstance(out, str):
                 rows.append({**row, "failed": out})
                 continue
@@ -262,7 +263,8 @@ def main(argv=None):
         print(json.dumps(c, indent=1))
     if args.study in ("convergence", "all"):
         rows, _ = convergence(rotor, example_stations(slip=0.0), element,
-                              schemes=(("tangent", 2), ("tangent", 1), ("add_to_RHS", 1), ("add_to_RHS", 2)),
+                              schemes=tuple((sc, p, m) for m in (True, False) for sc in ("tangent", "add_to_RHS")
+                                            for p in (2, 1)),
                               **({"duration": args.duration} if args.duration else {}))
         results["convergence"] = rows
         for row in rows:

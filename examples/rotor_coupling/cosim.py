@@ -203,6 +203,7 @@ class BearingInstance:
         self.vr_in = [vr["journal.x"], vr["journal.y"], vr["journal.vx"], vr["journal.vy"]]
         self.vr_pos = [vr["journal.x"], vr["journal.y"]]
         self.vr_f = [vr["journal.fx"], vr["journal.fy"]]
+        self.vr_f_mean = [vr["journal.fx_mean"], vr["journal.fy_mean"]]
         self.vr_speed = [vr["shaft.speed"]]
         self.vr = vr
 
@@ -211,6 +212,10 @@ class BearingInstance:
 
     def force(self):
         return np.array(self.fmu.getReal(self.vr_f))
+
+    def mean_force(self):
+        """journal.fx_mean, fy_mean: the force averaged over the last step (its impulse / h)."""
+        return np.array(self.fmu.getReal(self.vr_f_mean))
 
     def stiffness(self):
         """d(journal.fx, journal.fy)/d(journal.x, journal.y), 2x2, by fmi2GetDirectionalDerivative."""

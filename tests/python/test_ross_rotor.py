@@ -30,6 +30,16 @@ def setup(built):
 
 
 @pytest.fixture(scope="module")
+def convergence(setup):
+    """h = 2 and 1 x 1/51200 s against 0.25/51200 s over 30 ms at 20 Hz with unbalance, with and
+    without the momentum correction: (rows, runs) of studies.convergence."""
+    rotor, _, element = setup
+    conv_st = studies.example_stations(slip=0.0)  # slip off: the runs compare sample by sample
+    return studies.convergence(rotor, conv_st, element, duration=0.03, speed_hz=20.0, steps=(2, 1), ref=0.25,
+                               schemes=(("tangent", 2, True), ("tangent", 2, False)))
+
+
+@pytest.fixture(scope="module")
 def equilibrium(setup):
     rotor, stations, element = setup
     return rb.static_equilibrium(rotor, stations, element, SPEED)
@@ -65,28 +75,45 @@ def test_static_response_matches_ross_linear_bearings(setup):
             assert abs(fmu / lin - 1) < 0.02, (part, fmu, lin)
 
 
-def test_coupling_from_rest_is_stable_and_converged_at_51200(setup, equilibrium):
+def test_coupling_from_rest_is_stable_and_converged_at_51200(setup, convergence):
     """A constant-speed run with unbalance, h = 1/51200 s against h/4: bounded (an unstable
     coupling grows until the FMU stops at its deflection limit), and journal displacement and
     sensor.ay within a few per cent."""
-    rotor, stations, element = setup
-    conv_st = studies.example_stations(slip=0.0)  # slip off: the runs compare sample by sample
-    rows, runs = studies.convergence(rotor, conv_st, element, duration=0.03, speed_hz=20.0,
-                                     steps=(1,), ref=0.25)
-    run = runs["tangent", 2, 1]
+    rotor, stations, _ = setup
+    rows, runs = convergence
+    run = runs["tangent", 2, True, 1]
     assert not isinstance(run, str), run  # the FMU's step failed: the coupling went unstable
     y = run.q - run.q0
     assert np.all(np.isfinite(y))
-    dof = conv_st[0].dofs(rotor)[1]
+    dof = stations[0].dofs(rotor)[1]
     assert np.max(np.abs(y[:, dof])) < 5e-6, np.max(np.abs(y[:, dof]))
     # at rest in equilibrium: the first steps move the journal by far less than its static sag
     assert np.max(np.abs(y[:20, dof])) < 1e-3 * abs(run.q0[dof])
-    row = rows[0]
+    row = _row(rows, True, 1)
     print(row)
-    # measured 4.2 % and 4.8 % over these 30 ms (3.9 % and 4.9 % over 0.1 s, RESULTS.md; the
-    # spall's edges make it first order); an unstable coupling is off by far more
-    assert row["journal_y"] < 0.06, row
-    assert row["sensor_ay"] < 0.07, row
+    # measured 2.5 % and 3.9 % over these 30 ms (0.1 s: 2.1 % and 3.8 %, RESULTS.md); an
+    # unstable coupling is off by far more
+    assert row["journal_y"] < 0.035, row
+    assert row["sensor_ay"] < 0.06, row
+
+
+def test_the_momentum_correction_makes_the_coupling_second_order(convergence):
+    """The trapezoid of the endpoint forces misses (theta - 1/2) h dF of momentum at each spall
+    edge; left in, that is first order (halving h halves the error). With the FMU's mean force
+    (journal.fx_mean) the defect is returned one step later: halving h quarters the error of the
+    journal's displacement (against h/4, whose own error is 1/16 of h's: a ratio near 4 for
+    second order, near 2 for first)."""
+    rows, _ = convergence
+    print(rows)
+    with_m = _row(rows, True, 2)["journal_y"] / _row(rows, True, 1)["journal_y"]
+    without = _row(rows, False, 2)["journal_y"] / _row(rows, False, 1)["journal_y"]
+    # measured over these 30 ms: 4.2 with the correction, 2.9 without
+    assert with_m > 3.5, (with_m, without)
+    assert _row(rows, True, 1)["journal_y"] < 0.7 * _row(rows, False, 1)["journal_y"], rows
+
+
+def _row(rows, momentum, s):
+    return next(r for r in rows if r["momentum"] == momentum and r["h_times_51200"] == s)
 
 
 def test_first_critical_speed_matches_ross_linear_bearings(setup, equilibrium):
