@@ -2,7 +2,8 @@
 //! default tolerance, RHS evaluations per simulated second, and the cost of one right-hand side
 //! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run. The host
 //! records the sensor at every communication point (the outputs group `MOTION`: what an FMU
-//! host reading `sensor.ay` makes the FMU compute); `OR3-all` reads every output.
+//! host reading `sensor.ay` makes the FMU compute); `OR3-all` reads every output; `OR3-elem` is
+//! BearingElement driven by a rotor host (a whirling journal, new inputs at every step).
 //!
 //! Baseline in the same run: the independent SciPy implementation of the same model
 //! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
@@ -65,6 +66,38 @@ fn run_once(p: &Params, groups: OutputGroups) -> (f64, u64, u64, u64) {
         sim.do_step(&inputs, h).unwrap();
         sim.update_outputs(&inputs, groups, &mut out);
         acc += out.sensor_ay + out.contact_fy;
+    }
+    let cpu = cpu_seconds() - start;
+    std::hint::black_box(acc);
+    let s = sim.solver_stats();
+    (cpu, s.rhs_evaluations, s.accepted_steps, s.rejected_steps)
+}
+
+/// BearingElement under a rotor host: at each of the 51 200 steps the host sets the journal on
+/// its orbit (1.5 µm into the load zone, 0.2 µm of 25 Hz whirl, the velocity its derivative),
+/// steps, and reads the sensor, the journal force and the step's mean journal force.
+fn run_element_once(p: &Params) -> (f64, u64, u64, u64) {
+    let h = 1.0 / 51200.0;
+    let w = std::f64::consts::TAU * 25.0;
+    let orbit = |t: f64| Inputs {
+        journal_x_m: 0.2e-6 * (w * t).cos(),
+        journal_y_m: 1.5e-6 + 0.2e-6 * (w * t).sin(),
+        journal_vx_m_s: -0.2e-6 * w * (w * t).sin(),
+        journal_vy_m_s: 0.2e-6 * w * (w * t).cos(),
+        ..Inputs::default()
+    };
+    let groups = OutputGroups::MOTION
+        .union(OutputGroups::CONTACT)
+        .union(OutputGroups::STEP);
+    let start = cpu_seconds();
+    let mut sim = Simulation::new(ModelKind::BearingElement, p, &orbit(0.0), 0.0, None).unwrap();
+    let mut acc = 0.0;
+    let mut out = Outputs::default();
+    for k in 0..51200 {
+        let inputs = orbit(k as f64 * h);
+        sim.do_step(&inputs, h).unwrap();
+        sim.update_outputs(&inputs, groups, &mut out);
+        acc += out.sensor_ay + out.journal_fy + out.journal_fy_mean;
     }
     let cpu = cpu_seconds() - start;
     std::hint::black_box(acc);
@@ -142,6 +175,8 @@ fn main() {
         ("IR3", "IR3", OutputGroups::MOTION),
         ("BALL", "BALL", OutputGroups::MOTION),
         ("OR3-all", "OR3", OutputGroups::ALL),
+        // BearingElement on a whirling journal (`run_element_once`); the groups are its own
+        ("OR3-elem", "OR3", OutputGroups::NONE),
     ];
     for (label, case, groups) in runs {
         if !only.is_empty() && !only.iter().any(|o| o == label) {
@@ -153,7 +188,11 @@ fn main() {
         // Not with --quick: one repetition is for profilers (callgrind would count the loop).
         let clock_before = if quick { None } else { reference_clock_hz() };
         for _ in 0..reps {
-            let (cpu, e, a, r) = run_once(&p, groups);
+            let (cpu, e, a, r) = if label == "OR3-elem" {
+                run_element_once(&p)
+            } else {
+                run_once(&p, groups)
+            };
             best = best.min(cpu);
             stats = (e, a, r);
         }
