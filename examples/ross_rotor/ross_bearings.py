@@ -234,8 +234,8 @@ class FmuBearings:
         """The momentum ROSS's step missed, returned in the next step.
 
         Newmark's average-acceleration rule gives the rotor the bearing's momentum
-        h/2 (B~_{k-1} + B~_k) over a step, B~ the force law of the step evaluated at the solved
-        journals. The FMU integrated the force across the step, spall edges included: its mean
+        h/2 (B~_{k-1} + B~_k) over a step [t_{k-1}, t_k], B~_k step k's force law at the solved
+        journal x_k (the start enters through a_{k-1}, so B~_{k-1} is step k-1's law at x_{k-1}). The FMU integrated the force across the step, spall edges included: its mean
         (journal.fx_mean, fy_mean) times h is the impulse the journals really received. The
         difference e is added to the load of the step ROSS solves next as e/h: through that
         step's acceleration, which the step after reuses, the rotor receives e/h·h/2 twice, i.e.

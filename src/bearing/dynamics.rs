@@ -206,8 +206,7 @@ impl System<RIG_STATES> for RigRhs<'_> {
 }
 
 impl RigRhs<'_> {
-    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`; the
-    /// quadratures' derivative is the force on the journal, the contact force's reaction.
+    /// f(t, y) with the cage angle's (sin, cos) at t given, computed with `isa`.
     #[inline(always)]
     fn rhs_with_cage(
         &self,

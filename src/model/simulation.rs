@@ -431,7 +431,9 @@ impl Simulation {
             && self.next_edge >= t_int
             && self.next_rebase >= t_int
             && self.noise.ax.is_finite()
-            && self.noise.ay.is_finite();
+            && self.noise.ay.is_finite()
+            && self.step_mean_force.0.is_finite()
+            && self.step_mean_force.1.is_finite();
         if !ordered {
             return Err(format!(
                 "the simulation's times are out of order or not finite (communication time {}, \

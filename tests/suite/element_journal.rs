@@ -133,3 +133,65 @@ fn the_mean_force_of_a_step_is_the_integral_of_the_force_across_the_spall_edges(
     assert!((at_start - reference).abs() > 10.0 * 2e-4 * reference.abs());
     assert!((previous - reference).abs() > 10.0 * 2e-4 * reference.abs());
 }
+
+#[test]
+fn step_impulses_add_up_to_the_impulse_of_one_long_step_of_a_moving_journal() {
+    // The journal sweeps 2 µm up through the load zone over 10 ms. Split into 200 steps whose
+    // inputs carry it along the same line (each a new input: the integrator rewinds to the
+    // step's start and the impulse's origin moves there), the steps' impulses must add up to the
+    // long step's. The two runs take different integrator steps, so they agree only to the
+    // integrator's accuracy: 4e-11 measured, 1e-8 asked (a lost or doubled origin shift is off
+    // by a whole step's impulse, 1/200 of the total).
+    let (mut long, start) = over_a_spall();
+    let (mut split, _) = over_a_spall();
+    let (h, n, v) = (0.01, 200, 2e-4);
+    let moving = Inputs {
+        journal_vy_m_s: v,
+        ..start
+    };
+    long.do_step(&moving, h).unwrap();
+    let whole = long.outputs(&moving).journal_fy_mean * h;
+    let dt = h / n as f64;
+    let mut sum = 0.0;
+    for k in 0..n {
+        let at = Inputs {
+            journal_y_m: start.journal_y_m + v * k as f64 * dt,
+            ..moving
+        };
+        split.do_step(&at, dt).unwrap();
+        sum += split.outputs(&at).journal_fy_mean * dt;
+    }
+    assert!(
+        (sum - whole).abs() < 1e-8 * whole.abs(),
+        "200 steps: {sum} N s, one step: {whole} N s"
+    );
+}
+
+#[test]
+fn a_restored_state_repeats_the_mean_force_bit_for_bit() {
+    // Mid-run, with a moving journal (every step rewinds and moves the impulse's origin), the
+    // state is saved as bytes; the run from the restored bytes gives the same mean forces.
+    let (mut sim, start) = over_a_spall();
+    let h = 1.0 / 51200.0;
+    let at = |k: usize| Inputs {
+        journal_y_m: start.journal_y_m + 1e-8 * (k as f64 * 0.3).sin(),
+        journal_vy_m_s: 1e-4 * (k as f64 * 0.3).cos(),
+        ..start
+    };
+    for k in 0..300 {
+        sim.do_step(&at(k), h).unwrap();
+    }
+    let bytes = postcard::to_allocvec(&sim).unwrap();
+    let run = |sim: &mut Simulation| -> Vec<u64> {
+        (300..600)
+            .flat_map(|k| {
+                sim.do_step(&at(k), h).unwrap();
+                let o = sim.outputs(&at(k));
+                [o.journal_fx_mean.to_bits(), o.journal_fy_mean.to_bits()]
+            })
+            .collect()
+    };
+    let first = run(&mut sim);
+    let mut restored: Simulation = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(run(&mut restored), first);
+}
