@@ -16,10 +16,114 @@
 
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
+use std::fmt;
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Why an output file cannot be opened, written or moved into place: the path as the user gave
+/// it and what went wrong there. [`Display`](fmt::Display) words it as one line, `PATH: why`.
+#[derive(Debug)]
+pub struct OutputError {
+    /// The path as given to [`Output::create`] (empty for [`OutputProblem::EmptyPath`]).
+    pub path: PathBuf,
+    /// What is wrong with it.
+    pub problem: OutputProblem,
+}
+
+/// What is wrong with an output destination, or what failed while writing it.
+#[derive(Debug)]
+pub enum OutputProblem {
+    /// The path is the empty string.
+    EmptyPath,
+    /// A symbolic link on the way cannot be read.
+    ReadLink(std::io::Error),
+    /// More than 40 symbolic links in a row (the kernel's ELOOP limit).
+    LinkLoop,
+    /// The destination is a directory.
+    Directory,
+    /// The destination is a regular file that this process may not write.
+    NotWritable,
+    /// The destination is something that cannot take an output (`a block device`, `a socket`).
+    Special(&'static str),
+    /// The destination's folder does not exist.
+    NoFolder(PathBuf),
+    /// What should be the destination's folder is not one.
+    NotAFolder(PathBuf),
+    /// The path names no file (it ends in `..`).
+    NotAFilePath,
+    /// The temporary file cannot be created in the destination's folder.
+    CreateTemporary {
+        /// The folder.
+        dir: PathBuf,
+        /// The error creating the file there.
+        error: std::io::Error,
+    },
+    /// Opening the destination or moving the finished file into place failed.
+    Write(std::io::Error),
+    /// Writing out the contents failed (a full disk shows here).
+    WriteFailed(std::io::Error),
+}
+
+impl OutputError {
+    /// `problem` at `path`.
+    pub fn new(path: &Path, problem: OutputProblem) -> OutputError {
+        OutputError {
+            path: path.to_path_buf(),
+            problem,
+        }
+    }
+
+    /// The operating system's error behind it, when there is one.
+    pub fn io_error(&self) -> Option<&std::io::Error> {
+        match &self.problem {
+            OutputProblem::ReadLink(e)
+            | OutputProblem::CreateTemporary { error: e, .. }
+            | OutputProblem::Write(e)
+            | OutputProblem::WriteFailed(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for OutputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let OutputProblem::EmptyPath = self.problem {
+            return f.write_str("an output path is empty");
+        }
+        write!(f, "{}: ", self.path.display())?;
+        match &self.problem {
+            OutputProblem::EmptyPath => Ok(()),
+            OutputProblem::ReadLink(e) => write!(f, "cannot read the link: {e}"),
+            OutputProblem::LinkLoop => {
+                write!(f, "more than {MAX_LINKS} symbolic links in a row (a loop?)")
+            }
+            OutputProblem::Directory => f.write_str("is a directory, not a file"),
+            OutputProblem::NotWritable => f.write_str("the file is not writable"),
+            OutputProblem::Special(kind) => write!(
+                f,
+                "is {kind}; write to a regular file, a pipe or a character device"
+            ),
+            OutputProblem::NoFolder(dir) => {
+                write!(f, "the folder {} does not exist", dir.display())
+            }
+            OutputProblem::NotAFolder(dir) => write!(f, "{} is not a folder", dir.display()),
+            OutputProblem::NotAFilePath => f.write_str("not a file path"),
+            OutputProblem::CreateTemporary { dir, error } => {
+                write!(f, "cannot create a file in {}: {error}", dir.display())
+            }
+            OutputProblem::Write(e) => write!(f, "cannot write: {e}"),
+            OutputProblem::WriteFailed(e) => write!(f, "write failed: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for OutputError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.io_error().map(|e| e as _)
+    }
+}
 
 /// An output file being written (see the module documentation).
 pub struct Output {
@@ -49,13 +153,13 @@ const MAX_LINKS: usize = 40;
 
 /// The final destination of `path`, following symbolic links (a dangling link's target is the
 /// file to create).
-fn resolve_links(path: &Path) -> Result<PathBuf, String> {
+fn resolve_links(path: &Path) -> Result<PathBuf, OutputError> {
     let mut p = path.to_path_buf();
     for _ in 0..MAX_LINKS {
         match fs::symlink_metadata(&p) {
             Ok(m) if m.file_type().is_symlink() => {
                 let link = fs::read_link(&p)
-                    .map_err(|e| format!("{}: cannot read the link: {e}", path.display()))?;
+                    .map_err(|e| OutputError::new(path, OutputProblem::ReadLink(e)))?;
                 p = match p.parent() {
                     Some(dir) if link.is_relative() => dir.join(link),
                     _ => link,
@@ -64,10 +168,7 @@ fn resolve_links(path: &Path) -> Result<PathBuf, String> {
             _ => return Ok(p),
         }
     }
-    Err(format!(
-        "{}: more than {MAX_LINKS} symbolic links in a row (a loop?)",
-        path.display()
-    ))
+    Err(OutputError::new(path, OutputProblem::LinkLoop))
 }
 
 /// What a destination that exists and is not a regular file or a directory is.
@@ -109,30 +210,28 @@ fn writable(path: &Path) -> bool {
 impl Output {
     /// Checks the destination and opens the output (see the module documentation). Call it
     /// before the work whose result it receives, so that a bad destination costs nothing.
-    pub fn create(path: &Path) -> Result<Output, String> {
+    pub fn create(path: &Path) -> Result<Output, OutputError> {
         let shown = path.to_path_buf();
-        let name = shown.display();
+        let fail = |problem| Err(OutputError::new(path, problem));
         if path.as_os_str().is_empty() {
-            return Err("an output path is empty".into());
+            return fail(OutputProblem::EmptyPath);
         }
         let target = resolve_links(path)?;
         match fs::metadata(&target) {
-            Ok(m) if m.is_dir() => Err(format!("{name}: is a directory, not a file")),
+            Ok(m) if m.is_dir() => fail(OutputProblem::Directory),
             Ok(m) if m.is_file() => {
                 if !writable(&target) {
-                    return Err(format!("{name}: the file is not writable"));
+                    return fail(OutputProblem::NotWritable);
                 }
                 Self::replace(shown, target, Some(m.permissions()))
             }
             Ok(m) => match special_kind(&m) {
-                Some(kind) => Err(format!(
-                    "{name}: is {kind}; write to a regular file, a pipe or a character device"
-                )),
+                Some(kind) => fail(OutputProblem::Special(kind)),
                 None => {
                     let file = OpenOptions::new()
                         .write(true)
                         .open(&target)
-                        .map_err(|e| format!("{name}: cannot write: {e}"))?;
+                        .map_err(|e| OutputError::new(path, OutputProblem::Write(e)))?;
                     Ok(Output {
                         shown,
                         mode: Mode::Stream,
@@ -147,14 +246,11 @@ impl Output {
                 };
                 match fs::metadata(dir) {
                     Ok(m) if m.is_dir() => Self::replace(shown, target, None),
-                    Ok(_) => Err(format!("{name}: {} is not a folder", dir.display())),
-                    Err(_) => Err(format!(
-                        "{name}: the folder {} does not exist",
-                        dir.display()
-                    )),
+                    Ok(_) => fail(OutputProblem::NotAFolder(dir.to_path_buf())),
+                    Err(_) => fail(OutputProblem::NoFolder(dir.to_path_buf())),
                 }
             }
-            Err(e) => Err(format!("{name}: cannot write: {e}")),
+            Err(e) => fail(OutputProblem::Write(e)),
         }
     }
 
@@ -162,11 +258,11 @@ impl Output {
         shown: PathBuf,
         target: PathBuf,
         permissions: Option<fs::Permissions>,
-    ) -> Result<Output, String> {
+    ) -> Result<Output, OutputError> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
         let file_name = target
             .file_name()
-            .ok_or_else(|| format!("{}: not a file path", shown.display()))?
+            .ok_or_else(|| OutputError::new(&shown, OutputProblem::NotAFilePath))?
             .to_string_lossy()
             .into_owned();
         let (file, temp) = loop {
@@ -180,11 +276,10 @@ impl Output {
                 Ok(f) => break (f, temp),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
                 Err(e) => {
-                    let dir = temp.parent().unwrap_or(Path::new("."));
-                    return Err(format!(
-                        "{}: cannot create a file in {}: {e}",
-                        shown.display(),
-                        dir.display()
+                    let dir = temp.parent().unwrap_or(Path::new(".")).to_path_buf();
+                    return Err(OutputError::new(
+                        &shown,
+                        OutputProblem::CreateTemporary { dir, error: e },
                     ));
                 }
             }
@@ -214,9 +309,9 @@ impl Output {
 
     /// Writes out what is buffered and, for a regular file, syncs it: the step that can fail
     /// for lack of space. The output is not yet in place.
-    fn flush(&mut self) -> Result<(), String> {
+    fn flush(&mut self) -> Result<(), OutputError> {
         let w = self.writer.as_mut().expect("writer present until commit");
-        let failed = |e: std::io::Error| format!("{}: write failed: {e}", self.shown.display());
+        let failed = |e| OutputError::new(&self.shown, OutputProblem::WriteFailed(e));
         w.flush().map_err(failed)?;
         if let Mode::Replace { permissions, .. } = &self.mode {
             if let Some(p) = permissions {
@@ -228,7 +323,7 @@ impl Output {
     }
 
     /// Moves the flushed file into place.
-    fn finish(mut self) -> Result<(), String> {
+    fn finish(mut self) -> Result<(), OutputError> {
         drop(self.writer.take());
         if let Mode::Replace {
             target, temp, slot, ..
@@ -241,13 +336,13 @@ impl Output {
             if let Some(s) = slot {
                 cleanup::unregister(*s);
             }
-            r.map_err(|e| format!("{}: cannot write: {e}", self.shown.display()))?;
+            r.map_err(|e| OutputError::new(&self.shown, OutputProblem::Write(e)))?;
         }
         Ok(())
     }
 
     /// Flushes and moves the file into place (for a device or a pipe: flushes).
-    pub fn commit(mut self) -> Result<(), String> {
+    pub fn commit(mut self) -> Result<(), OutputError> {
         self.flush()?;
         self.finish()
     }
@@ -255,7 +350,7 @@ impl Output {
 
 /// Commits several outputs as one: all are flushed first (where a full disk shows), and only
 /// when every one succeeded are they moved into place, so a failure leaves none of them.
-pub fn commit_all(outputs: Vec<Output>) -> Result<(), String> {
+pub fn commit_all(outputs: Vec<Output>) -> Result<(), OutputError> {
     let mut outputs = outputs;
     for o in &mut outputs {
         o.flush()?;
@@ -375,5 +470,44 @@ pub fn write_f64(w: &mut impl Write, x: f64, buf: &mut ryu::Buffer) -> std::io::
         w.write_all(buf.format_finite(x).as_bytes())
     } else {
         write!(w, "{x}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_directory_is_refused_naming_the_path() {
+        let d = tempfile::tempdir().unwrap();
+        let e = Output::create(d.path())
+            .err()
+            .expect("a directory is refused");
+        assert_eq!(e.path, d.path());
+        assert!(matches!(e.problem, OutputProblem::Directory), "{e:?}");
+        assert_eq!(
+            e.to_string(),
+            format!("{}: is a directory, not a file", d.path().display())
+        );
+    }
+
+    #[test]
+    fn a_missing_folder_is_refused_naming_the_folder() {
+        let d = tempfile::tempdir().unwrap();
+        let missing = d.path().join("no/such");
+        let e = Output::create(&missing.join("x.csv"))
+            .err()
+            .expect("a missing folder is refused");
+        assert!(
+            matches!(&e.problem, OutputProblem::NoFolder(dir) if *dir == missing),
+            "{e:?}"
+        );
+        assert!(e.io_error().is_none());
+    }
+
+    #[test]
+    fn an_empty_path_is_refused_without_a_path_prefix() {
+        let e = Output::create(Path::new("")).err().expect("refused");
+        assert_eq!(e.to_string(), "an output path is empty");
     }
 }

@@ -55,6 +55,7 @@ pub fn check_signal(sig: &Signal, opts: &ReadOptions) {
 
 /// A rejection: one line of text.
 pub fn check_error(e: &AnalysisError) {
-    assert!(!e.0.is_empty(), "empty error message");
-    assert!(!e.0.contains('\n'), "multi-line error message: {:?}", e.0);
+    let text = e.to_string();
+    assert!(!text.is_empty(), "empty error message");
+    assert!(!text.contains('\n'), "multi-line error message: {text:?}");
 }

@@ -940,27 +940,34 @@ pub fn diagnose(
     shaft_hz: f64,
     opts: &DiagnoseOptions,
 ) -> AnalysisResult<Diagnosis> {
-    geometry.validate().map_err(AnalysisError)?;
+    geometry.validate().map_err(AnalysisError::Failed)?;
     if !(shaft_hz.is_finite() && shaft_hz > 0.0) {
-        return Err(AnalysisError(format!(
-            "shaft speed {shaft_hz} Hz must be positive"
-        )));
+        return Err(AnalysisError::invalid(
+            "shaft speed",
+            format!("{shaft_hz} Hz"),
+            "positive",
+        ));
     }
     let nominal_f = geometry.defect_frequencies(shaft_hz);
     let h = opts.harmonics.max(1) as f64;
     let fmax = nominal_f.bpfi.max(nominal_f.bpfo).max(2.0 * nominal_f.bsf);
     if (h + 1.0) * fmax * 1.05 >= fs / 2.0 {
-        return Err(AnalysisError(format!(
-            "fs = {fs} Hz is too low for {h} harmonics of {fmax:.1} Hz"
-        )));
+        return Err(AnalysisError::invalid(
+            "fs",
+            format!("{fs} Hz"),
+            format!(
+                "above {:.1} Hz for {h} harmonics of {fmax:.1} Hz",
+                2.0 * 1.05 * (h + 1.0) * fmax
+            ),
+        ));
     }
     // The envelope spectrum must resolve FTF sidebands: at least 8 bins per FTF.
     let duration = x.len() as f64 / fs;
     if duration * nominal_f.ftf < 8.0 {
-        return Err(AnalysisError(format!(
-            "{duration:.3} s of signal is too short: the diagnosis needs at least {:.3} s (8 cage periods)",
-            8.0 / nominal_f.ftf
-        )));
+        return Err(AnalysisError::TooShort {
+            duration_s: duration,
+            needed_s: 8.0 / nominal_f.ftf,
+        });
     }
     let mean = x.iter().sum::<f64>() / x.len() as f64;
     let mut x0: Vec<f64> = x.iter().map(|v| v - mean).collect();
@@ -1434,6 +1441,14 @@ mod tests {
     #[test]
     fn a_signal_shorter_than_eight_cage_turns_is_rejected() {
         let e = diagnose(&noise(10000, 1), FS, &G, 25.0, &DiagnoseOptions::default()).unwrap_err();
-        assert!(e.0.contains("too short"), "{e}");
+        let AnalysisError::TooShort {
+            duration_s,
+            needed_s,
+        } = e
+        else {
+            panic!("{e:?}")
+        };
+        assert_eq!(duration_s, 10000.0 / FS);
+        assert!(needed_s > duration_s, "{needed_s}");
     }
 }

@@ -181,10 +181,11 @@ pub fn envelope(
 fn check_band(band: (f64, f64), fs: f64) -> AnalysisResult<()> {
     let (lo, hi) = band;
     if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi && hi <= fs / 2.0) {
-        return Err(AnalysisError(format!(
-            "band {lo:?}:{hi:?} Hz must satisfy 0 <= LO < HI <= fs/2 = {}",
-            fs / 2.0
-        )));
+        return Err(AnalysisError::invalid(
+            "band",
+            format!("{lo:?}:{hi:?} Hz"),
+            format!("LO:HI with 0 <= LO < HI <= fs/2 = {}", fs / 2.0),
+        ));
     }
     Ok(())
 }
@@ -194,9 +195,11 @@ pub fn spectrum_of_envelope(e: &[f64], fs: f64, nfft: Option<usize>) -> Analysis
     let n = e.len();
     let nfft = nfft.unwrap_or(n);
     if nfft < n {
-        return Err(AnalysisError(format!(
-            "nfft {nfft} is shorter than the signal ({n})"
-        )));
+        return Err(AnalysisError::invalid(
+            "nfft",
+            nfft,
+            format!("at least the signal's {n} samples"),
+        ));
     }
     let mean = e.iter().sum::<f64>() / n as f64;
     let fwd = real_forward(nfft);
@@ -233,10 +236,7 @@ pub fn envelope_spectrum(
     opts: &EnvelopeOptions,
 ) -> AnalysisResult<EnvelopeSpectrum> {
     if x.len() < 16 {
-        return Err(AnalysisError(format!(
-            "{} samples are too few for an envelope spectrum",
-            x.len()
-        )));
+        return Err(AnalysisError::too_few("an envelope spectrum", x.len(), 16));
     }
     let white;
     let sig = if opts.prewhiten {
@@ -388,9 +388,11 @@ pub fn sosfiltfilt(sos: &[[f64; 6]], x: &[f64]) -> AnalysisResult<Vec<f64>> {
     let padlen = 3 * ntaps;
     let n = x.len();
     if n <= padlen {
-        return Err(AnalysisError(format!(
-            "{n} samples are too few for the band-pass filter (needs more than {padlen})"
-        )));
+        return Err(AnalysisError::too_few(
+            "the band-pass filter",
+            n,
+            padlen + 1,
+        ));
     }
     let mut ext = Vec::with_capacity(n + 2 * padlen);
     ext.extend((1..=padlen).rev().map(|i| 2.0 * x[0] - x[i]));
@@ -614,6 +616,16 @@ mod tests {
     #[test]
     fn band_outside_nyquist_is_rejected() {
         let e = envelope(&[0.0; 64], FS, (2000.0, 12000.0), BandFilter::Fft, false).unwrap_err();
-        assert!(e.0.contains("fs/2"), "{e}");
+        let AnalysisError::Invalid { name, value, valid } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(
+            (name.as_str(), value.as_str()),
+            ("band", "2000.0:12000.0 Hz")
+        );
+        assert_eq!(
+            valid,
+            format!("LO:HI with 0 <= LO < HI <= fs/2 = {}", FS / 2.0)
+        );
     }
 }

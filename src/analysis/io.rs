@@ -50,9 +50,11 @@ fn check_fs(opts: &ReadOptions) -> AnalysisResult<()> {
     if let Some(fs) = opts.fs
         && !(fs.is_finite() && fs > 0.0)
     {
-        return Err(AnalysisError(format!(
-            "--fs {fs}: the sampling rate must be a positive number"
-        )));
+        return Err(AnalysisError::invalid(
+            "--fs",
+            fs,
+            "a positive number (the sampling rate in Hz)",
+        ));
     }
     Ok(())
 }
@@ -73,7 +75,7 @@ pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Anal
         }
     } else {
         let text = String::from_utf8(bytes)
-            .map_err(|_| AnalysisError(format!("{name}: not a text (CSV) file nor a WAV file")))?;
+            .map_err(|_| AnalysisError::input(name, "not a text (CSV) file nor a WAV file"))?;
         read_csv_text(name, &text, opts)?
     };
     check_signal(name, signal, opts)
@@ -84,10 +86,13 @@ fn check_signal(name: &str, signal: Signal, opts: &ReadOptions) -> AnalysisResul
     super::limits::check_sample_range(name, &signal.samples)?;
     let min = opts.min_samples.max(2);
     if signal.samples.len() < min {
-        return Err(AnalysisError(format!(
-            "{name}: only {} samples, the analysis needs at least {min}",
-            signal.samples.len()
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!(
+                "only {} samples, the analysis needs at least {min}",
+                signal.samples.len()
+            ),
+        ));
     }
     Ok(signal)
 }
@@ -105,12 +110,16 @@ fn parse_cell(name: &str, line_no: usize, col_name: &str, cell: &str) -> Analysi
     let c = unquote(cell);
     match c.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(v) => Err(AnalysisError(format!(
-            "{name}:{line_no}: {col_name} is {v}: every value must be a finite number"
-        ))),
-        Err(_) => Err(AnalysisError(format!(
-            "{name}:{line_no}: {col_name} = {c:?} is not a number"
-        ))),
+        Ok(v) => Err(AnalysisError::input_line(
+            name,
+            line_no,
+            format!("{col_name} is {v}: every value must be a finite number"),
+        )),
+        Err(_) => Err(AnalysisError::input_line(
+            name,
+            line_no,
+            format!("{col_name} = {c:?} is not a number"),
+        )),
     }
 }
 
@@ -128,7 +137,7 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
         lines.pop();
     }
     if lines.is_empty() {
-        return Err(AnalysisError(format!("{name}: the file is empty")));
+        return Err(AnalysisError::input(name, "the file is empty"));
     }
     let (first_no, first) = lines[0];
     let first_fields: Vec<&str> = first.split(',').collect();
@@ -138,33 +147,42 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
 
     if headerless {
         if first_fields.len() != 1 {
-            return Err(AnalysisError(format!(
-                "{name}:{first_no}: a CSV without a header must have one column (found {}); add a header line to choose a column",
-                first_fields.len()
-            )));
+            return Err(AnalysisError::input_line(
+                name,
+                first_no,
+                format!(
+                    "a CSV without a header must have one column (found {}); add a header line to choose a column",
+                    first_fields.len()
+                ),
+            ));
         }
         if let Some(c) = &opts.column {
-            return Err(AnalysisError(format!(
-                "{name}: has no header, so there is no column {c:?}"
-            )));
+            return Err(AnalysisError::input(
+                name,
+                format!("has no header, so there is no column {c:?}"),
+            ));
         }
         let fs = opts.fs.ok_or_else(|| {
-            AnalysisError(format!(
-                "{name}: a CSV without a header has no time column: give --fs HZ"
-            ))
+            AnalysisError::input(
+                name,
+                "a CSV without a header has no time column: give --fs HZ",
+            )
         })?;
         let mut samples = Vec::with_capacity(lines.len());
         for &(no, l) in &lines {
             if l.contains(',') {
-                return Err(AnalysisError(format!(
-                    "{name}:{no}: ragged row: {} fields, expected 1",
-                    l.split(',').count()
-                )));
+                return Err(AnalysisError::input_line(
+                    name,
+                    no,
+                    format!("ragged row: {} fields, expected 1", l.split(',').count()),
+                ));
             }
             if l.trim().is_empty() {
-                return Err(AnalysisError(format!(
-                    "{name}:{no}: empty line inside the data"
-                )));
+                return Err(AnalysisError::input_line(
+                    name,
+                    no,
+                    "empty line inside the data",
+                ));
             }
             samples.push(parse_cell(name, no, "the value", l)?);
         }
@@ -178,17 +196,17 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
     let time_col = header.iter().position(|h| is_time_name(h));
     let col = match &opts.column {
         Some(c) => header.iter().position(|h| h == c).ok_or_else(|| {
-            AnalysisError(format!(
-                "{name}: no column {c:?} (columns: {})",
-                header.join(", ")
-            ))
+            AnalysisError::input(
+                name,
+                format!("no column {c:?} (columns: {})", header.join(", ")),
+            )
         })?,
         None => (0..header.len())
             .find(|&i| Some(i) != time_col)
-            .ok_or_else(|| AnalysisError(format!("{name}: no signal column besides time")))?,
+            .ok_or_else(|| AnalysisError::input(name, "no signal column besides time"))?,
     };
     if lines.len() < 2 {
-        return Err(AnalysisError(format!("{name}: a header but no data rows")));
+        return Err(AnalysisError::input(name, "a header but no data rows"));
     }
     let mut samples = Vec::with_capacity(lines.len() - 1);
     let mut times = Vec::with_capacity(if time_col.is_some() {
@@ -199,11 +217,15 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
     for &(no, l) in &lines[1..] {
         let fields: Vec<&str> = l.split(',').collect();
         if fields.len() != header.len() {
-            return Err(AnalysisError(format!(
-                "{name}:{no}: ragged row: {} fields, the header has {}",
-                fields.len(),
-                header.len()
-            )));
+            return Err(AnalysisError::input_line(
+                name,
+                no,
+                format!(
+                    "ragged row: {} fields, the header has {}",
+                    fields.len(),
+                    header.len()
+                ),
+            ));
         }
         samples.push(parse_cell(name, no, &header[col], fields[col])?);
         if let Some(t) = time_col {
@@ -217,9 +239,7 @@ pub fn read_csv_text(name: &str, text: &str, opts: &ReadOptions) -> AnalysisResu
         (Some(fs), _) => fs,
         (None, Some(_)) => fs_from_time(name, &times)?,
         (None, None) => {
-            return Err(AnalysisError(format!(
-                "{name}: no time column: give --fs HZ"
-            )));
+            return Err(AnalysisError::input(name, "no time column: give --fs HZ"));
         }
     };
     Ok(Signal::new(samples, fs))
@@ -257,9 +277,12 @@ fn refuse_evident_time(name: &str, column: &str, x: &[f64]) -> AnalysisResult<()
     if x.windows(2)
         .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-6 * dt)
     {
-        return Err(AnalysisError(format!(
-            "{name}: column {column:?} increases in uniform steps of {dt} like a time column: name it `time`, or choose the signal with --column"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!(
+                "column {column:?} increases in uniform steps of {dt} like a time column: name it `time`, or choose the signal with --column"
+            ),
+        ));
     }
     Ok(())
 }
@@ -324,39 +347,45 @@ fn looks_like_chunk(b: &[u8]) -> bool {
 /// Sampling rate from a time column: uniform steps within 1e-6 of the mean step.
 fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
     if times.len() < 2 {
-        return Err(AnalysisError(format!(
-            "{name}: one time value cannot give a sampling rate: give --fs HZ"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            "one time value cannot give a sampling rate: give --fs HZ",
+        ));
     }
     let (t0, tn) = (times[0].1, times[times.len() - 1].1);
     let dt = (tn - t0) / (times.len() - 1) as f64;
     if dt.is_nan() || dt <= 0.0 {
-        return Err(AnalysisError(format!(
-            "{name}: the time column does not increase"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            "the time column does not increase",
+        ));
     }
     // Finite times can still give no rate: their span can overflow to an infinite step (rate 0),
     // and a subnormal step has an infinite rate (both found by fuzzing).
     let fs = 1.0 / dt;
     if !(dt.is_finite() && fs.is_finite()) {
-        return Err(AnalysisError(format!(
-            "{name}: the time column's step {dt} s gives no usable sampling rate: give --fs HZ"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!("the time column's step {dt} s gives no usable sampling rate: give --fs HZ"),
+        ));
     }
     for w in times.windows(2) {
         let step = w[1].1 - w[0].1;
         if (step - dt).abs() > 1e-6 * dt {
-            return Err(AnalysisError(format!(
-                "{name}:{}: time step {step} differs from the mean step {dt}: the signal must be uniformly sampled",
-                w[1].0
-            )));
+            return Err(AnalysisError::input_line(
+                name,
+                w[1].0,
+                format!(
+                    "time step {step} differs from the mean step {dt}: the signal must be uniformly sampled"
+                ),
+            ));
         }
     }
     Ok(fs)
 }
 
 fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Signal> {
-    let bad = |e: hound::Error| AnalysisError(format!("{name}: not a readable WAV file: {e}"));
+    let bad = |e: hound::Error| AnalysisError::input(name, format!("not a readable WAV file: {e}"));
     let mut reader = hound::WavReader::new(std::io::Cursor::new(bytes)).map_err(bad)?;
     let spec = reader.spec();
     let channels = spec.channels as usize;
@@ -365,9 +394,10 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
         Some(c) => match c.parse::<usize>() {
             Ok(k) if (1..=channels).contains(&k) => k - 1,
             _ => {
-                return Err(AnalysisError(format!(
-                    "{name}: --column {c:?}: a WAV file takes a channel number 1..{channels}"
-                )));
+                return Err(AnalysisError::input(
+                    name,
+                    format!("--column {c:?}: a WAV file takes a channel number 1..{channels}"),
+                ));
             }
         },
     };
@@ -375,9 +405,10 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
         Some(fs) => fs,
         // hound accepts a header rate of 0 Hz; a signal needs a positive one (found by fuzzing)
         None if spec.sample_rate == 0 => {
-            return Err(AnalysisError(format!(
-                "{name}: the WAV header gives a sampling rate of 0 Hz: give --fs HZ"
-            )));
+            return Err(AnalysisError::input(
+                name,
+                "the WAV header gives a sampling rate of 0 Hz: give --fs HZ",
+            ));
         }
         None => f64::from(spec.sample_rate),
     };
@@ -390,19 +421,19 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
     match spec.sample_format {
         hound::SampleFormat::Float => {
             if spec.bits_per_sample != 32 {
-                return Err(AnalysisError(format!(
-                    "{name}: {}-bit float WAV is not supported",
-                    spec.bits_per_sample
-                )));
+                return Err(AnalysisError::input(
+                    name,
+                    format!("{}-bit float WAV is not supported", spec.bits_per_sample),
+                ));
             }
             for (i, s) in reader.samples::<f32>().enumerate() {
                 let v = s.map_err(bad)? as f64;
                 if i % channels == channel {
                     if !v.is_finite() {
-                        return Err(AnalysisError(format!(
-                            "{name}: sample {} is {v}",
-                            i / channels
-                        )));
+                        return Err(AnalysisError::input(
+                            name,
+                            format!("sample {} is {v}", i / channels),
+                        ));
                     }
                     samples.push(v);
                 }
@@ -411,9 +442,10 @@ fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Sign
         hound::SampleFormat::Int => {
             let bits = spec.bits_per_sample;
             if !(matches!(bits, 8 | 16 | 24 | 32)) {
-                return Err(AnalysisError(format!(
-                    "{name}: {bits}-bit integer WAV is not supported"
-                )));
+                return Err(AnalysisError::input(
+                    name,
+                    format!("{bits}-bit integer WAV is not supported"),
+                ));
             }
             let scale = 1.0 / 2f64.powi(bits as i32 - 1);
             for (i, s) in reader.samples::<i32>().enumerate() {
@@ -433,10 +465,10 @@ pub fn write_atomic(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> AnalysisResult<()> {
-    let mut file = crate::atomic_file::Output::create(path).map_err(AnalysisError)?;
-    write(file.writer())
-        .map_err(|e| AnalysisError(format!("{}: cannot write: {e}", path.display())))?;
-    file.commit().map_err(AnalysisError)
+    use crate::atomic_file::{Output, OutputError, OutputProblem};
+    let mut file = Output::create(path)?;
+    write(file.writer()).map_err(|e| OutputError::new(path, OutputProblem::Write(e)))?;
+    Ok(file.commit()?)
 }
 
 /// Shortest round-trip text of a float (ryu), `NaN`/`inf` spelled as Python reads them.
@@ -487,23 +519,31 @@ mod tests {
         assert_eq!(s.fs, 2.0);
     }
 
+    /// The file, the line and the reason of an input error; panics on any other error.
+    fn input(e: AnalysisError) -> (String, Option<usize>, String) {
+        match e {
+            AnalysisError::Input { file, line, why } => (file, line, why),
+            other => panic!("not an input error: {other:?}"),
+        }
+    }
+
     #[test]
     fn unknown_column_names_the_file_and_the_columns() {
         let o = ReadOptions {
             column: Some("c".into()),
             ..opts()
         };
-        let e = read_csv_text("r.csv", "time,a\n0,1\n1,2\n", &o).unwrap_err();
-        assert!(
-            e.0.contains("r.csv") && e.0.contains("\"c\"") && e.0.contains("time, a"),
-            "{e}"
-        );
+        let (file, line, why) =
+            input(read_csv_text("r.csv", "time,a\n0,1\n1,2\n", &o).unwrap_err());
+        assert_eq!((file.as_str(), line), ("r.csv", None));
+        assert_eq!(why, "no column \"c\" (columns: time, a)");
     }
 
     #[test]
     fn headerless_csv_needs_fs() {
-        let e = read_csv_text("x.csv", "1\n2\n", &opts()).unwrap_err();
-        assert!(e.0.contains("--fs"), "{e}");
+        let (file, _, why) = input(read_csv_text("x.csv", "1\n2\n", &opts()).unwrap_err());
+        assert_eq!(file, "x.csv");
+        assert!(why.ends_with("give --fs HZ"), "{why}");
         let s = read_csv_text(
             "x.csv",
             "1\n2\n\n",
@@ -523,22 +563,27 @@ mod tests {
             ..opts()
         };
         let cases = [
-            ("1\n2\nabc\n", ":3:", "not a number"),
-            ("1\nNaN\n", ":2:", "finite"),
-            ("1\n2,3\n", ":2:", "ragged"),
-            ("1\n\n3\n", ":2:", "empty line"),
+            ("1\n2\nabc\n", 3, "not a number"),
+            ("1\nNaN\n", 2, "finite"),
+            ("1\n2,3\n", 2, "ragged"),
+            ("1\n\n3\n", 2, "empty line"),
         ];
-        for (text, line, what) in cases {
-            let e = read_csv_text("bad.csv", text, &o).unwrap_err();
-            assert!(
-                e.0.starts_with("bad.csv") && e.0.contains(line) && e.0.contains(what),
-                "{text:?}: {e}"
-            );
+        for (text, at, what) in cases {
+            let (file, line, why) = input(read_csv_text("bad.csv", text, &o).unwrap_err());
+            assert_eq!((file.as_str(), line), ("bad.csv", Some(at)), "{text:?}");
+            assert!(why.contains(what), "{text:?}: {why}");
         }
         let e = read_csv_text("h.csv", "time,a\n0,1\n1,2,3\n", &opts()).unwrap_err();
-        assert!(e.0.contains("h.csv:3: ragged row"), "{e}");
-        let e = read_csv_text("h.csv", "time,a\n0,1\n1,inf\n", &opts()).unwrap_err();
-        assert!(e.0.contains("h.csv:3: a is inf"), "{e}");
+        assert_eq!(
+            e.to_string(),
+            "h.csv:3: ragged row: 3 fields, the header has 2"
+        );
+        let (_, line, why) =
+            input(read_csv_text("h.csv", "time,a\n0,1\n1,inf\n", &opts()).unwrap_err());
+        assert_eq!(
+            (line, why.as_str()),
+            (Some(3), "a is inf: every value must be a finite number")
+        );
     }
 
     #[test]
@@ -561,14 +606,22 @@ mod tests {
 
     #[test]
     fn empty_file_is_an_error() {
-        let e = read_csv_text("e.csv", "\n\n", &opts()).unwrap_err();
-        assert!(e.0.contains("e.csv: the file is empty"), "{e}");
+        let (file, line, why) = input(read_csv_text("e.csv", "\n\n", &opts()).unwrap_err());
+        assert_eq!(
+            (file.as_str(), line, why.as_str()),
+            ("e.csv", None, "the file is empty")
+        );
     }
 
     #[test]
     fn non_uniform_time_is_rejected_with_its_line() {
-        let e = read_csv_text("t.csv", "time,a\n0,1\n1,2\n3,3\n", &opts()).unwrap_err();
-        assert!(e.0.contains("t.csv:3:"), "{e}");
+        let (file, line, why) =
+            input(read_csv_text("t.csv", "time,a\n0,1\n1,2\n3,3\n", &opts()).unwrap_err());
+        assert_eq!((file.as_str(), line), ("t.csv", Some(3)));
+        assert!(
+            why.starts_with("time step 1 differs from the mean step 1.5"),
+            "{why}"
+        );
     }
 
     fn wav_roundtrip(
@@ -662,8 +715,9 @@ mod tests {
         let mut bytes = wav_bytes(8000, 8);
         let data = bytes.windows(4).position(|w| w == b"data").unwrap();
         bytes[data + 4..data + 8].copy_from_slice(&0xffff_fff0u32.to_le_bytes());
-        let e = read_signal_bytes("huge.wav", bytes, &opts()).unwrap_err();
-        assert!(e.0.contains("huge.wav: not a readable WAV file"), "{e}");
+        let (file, _, why) = input(read_signal_bytes("huge.wav", bytes, &opts()).unwrap_err());
+        assert_eq!(file, "huge.wav");
+        assert!(why.starts_with("not a readable WAV file"), "{why}");
     }
 
     #[test]
@@ -671,8 +725,10 @@ mod tests {
         // hound writes no 0 Hz file: zero the rate and byte rate (bytes 24..32) of a canonical one
         let mut zero = wav_bytes(8000, 8);
         zero[24..32].fill(0);
-        let e = read_signal_bytes("zero.wav", zero.clone(), &opts()).unwrap_err();
-        assert!(e.0.contains("zero.wav") && e.0.contains("--fs"), "{e}");
+        let (file, _, why) =
+            input(read_signal_bytes("zero.wav", zero.clone(), &opts()).unwrap_err());
+        assert_eq!(file, "zero.wav");
+        assert!(why.ends_with("give --fs HZ"), "{why}");
         let o = ReadOptions {
             fs: Some(1000.0),
             ..opts()
@@ -685,11 +741,9 @@ mod tests {
     fn time_columns_without_a_finite_positive_rate_are_rejected() {
         // a subnormal step (rate +inf) and a span that overflows (step inf, rate 0)
         for text in ["time,a\n0,1\n1e-320,2\n", "time,a\n-1e308,1\n1e308,2\n"] {
-            let e = read_csv_text("t.csv", text, &opts()).unwrap_err();
-            assert!(
-                e.0.contains("t.csv") && e.0.contains("--fs"),
-                "{text:?}: {e}"
-            );
+            let (file, _, why) = input(read_csv_text("t.csv", text, &opts()).unwrap_err());
+            assert_eq!(file, "t.csv");
+            assert!(why.ends_with("give --fs HZ"), "{text:?}: {why}");
         }
     }
 
@@ -708,10 +762,9 @@ mod tests {
             },
         )
         .unwrap_err();
-        assert!(
-            e.0.contains("only 3 samples") && e.0.contains("s.csv"),
-            "{e}"
-        );
+        let (file, _, why) = input(e);
+        assert_eq!(file, p.display().to_string());
+        assert_eq!(why, "only 3 samples, the analysis needs at least 8");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

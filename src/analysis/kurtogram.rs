@@ -77,9 +77,7 @@ pub fn kurtogram_trimmed(
 ) -> AnalysisResult<Kurtogram> {
     let n = x.len();
     if n < 64 {
-        return Err(AnalysisError(format!(
-            "{n} samples are too few for a kurtogram (needs 64)"
-        )));
+        return Err(AnalysisError::too_few("a kurtogram", n, 64));
     }
     let spec = rfft(x);
     let df = fs / n as f64;
@@ -130,7 +128,8 @@ pub fn kurtogram_trimmed(
         }
         levels.push(bands);
     }
-    let best = best.ok_or_else(|| AnalysisError("no kurtogram band fits the signal".into()))?;
+    let best =
+        best.ok_or_else(|| AnalysisError::Failed("no kurtogram band fits the signal".into()))?;
     Ok(Kurtogram { levels, best })
 }
 

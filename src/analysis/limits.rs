@@ -33,15 +33,21 @@ pub fn check_sample_range(name: &str, samples: &[f64]) -> AnalysisResult<()> {
         return Ok(());
     };
     if peak > MAX_SAMPLE_MAGNITUDE {
-        return Err(AnalysisError(format!(
-            "{name}: sample {i} is {:e}: the analysis takes |x| <= {MAX_SAMPLE_MAGNITUDE:e} (powers of the samples up to the 8th must stay finite): give the signal in a smaller unit",
-            samples[i]
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!(
+                "sample {i} is {:e}: the analysis takes |x| <= {MAX_SAMPLE_MAGNITUDE:e} (powers of the samples up to the 8th must stay finite): give the signal in a smaller unit",
+                samples[i]
+            ),
+        ));
     }
     if peak > 0.0 && peak < MIN_PEAK_MAGNITUDE {
-        return Err(AnalysisError(format!(
-            "{name}: the largest sample is {peak:e}: the analysis needs a peak of at least {MIN_PEAK_MAGNITUDE:e} (powers of the samples up to the 8th must not underflow): give the signal in a larger unit"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!(
+                "the largest sample is {peak:e}: the analysis needs a peak of at least {MIN_PEAK_MAGNITUDE:e} (powers of the samples up to the 8th must not underflow): give the signal in a larger unit"
+            ),
+        ));
     }
     Ok(())
 }
@@ -55,13 +61,16 @@ pub fn read_file_bounded(path: &Path) -> AnalysisResult<Vec<u8>> {
 
 /// Reads a whole file of at most `limit` bytes; a larger one is refused with `advice`.
 pub fn read_at_most(path: &Path, limit: u64, advice: &str) -> AnalysisResult<Vec<u8>> {
-    let name = path.display();
-    let file = std::fs::File::open(path)
-        .map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+    let read_error = |error| AnalysisError::Read {
+        path: path.to_path_buf(),
+        error,
+    };
+    let file = std::fs::File::open(path).map_err(read_error)?;
     let too_large = || {
-        AnalysisError(format!(
-            "{name}: larger than {limit} bytes, the most read: {advice}"
-        ))
+        AnalysisError::input(
+            &path.display().to_string(),
+            format!("larger than {limit} bytes, the most read: {advice}"),
+        )
     };
     if file.metadata().is_ok_and(|m| m.len() > limit) {
         return Err(too_large());
@@ -69,7 +78,7 @@ pub fn read_at_most(path: &Path, limit: u64, advice: &str) -> AnalysisResult<Vec
     let mut bytes = Vec::new();
     file.take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| AnalysisError(format!("{name}: cannot read: {e}")))?;
+        .map_err(read_error)?;
     if bytes.len() as u64 > limit {
         return Err(too_large());
     }
@@ -79,9 +88,12 @@ pub fn read_at_most(path: &Path, limit: u64, advice: &str) -> AnalysisResult<Vec
 /// An FFT length the analysis can afford.
 pub fn check_fft_len(what: &str, len: usize) -> AnalysisResult<()> {
     if len > MAX_FFT_LEN {
-        return Err(AnalysisError(format!(
-            "{what} needs an FFT of {len} points, more than the {MAX_FFT_LEN} the analysis allows"
-        )));
+        return Err(AnalysisError::TooLarge {
+            what: what.to_string(),
+            amount: format!("an FFT of {len} points"),
+            limit: MAX_FFT_LEN,
+            advice: None,
+        });
     }
     Ok(())
 }
@@ -90,11 +102,12 @@ pub fn check_fft_len(what: &str, len: usize) -> AnalysisResult<()> {
 pub fn check_cwt_size(scales: usize, samples: usize) -> AnalysisResult<()> {
     let coefficients = scales.saturating_mul(samples);
     if coefficients > MAX_CWT_COEFFICIENTS {
-        return Err(AnalysisError(format!(
-            "a CWT of {scales} scales over {samples} samples has {coefficients} coefficients, \
-             more than the {MAX_CWT_COEFFICIENTS} the analysis allows: use fewer scales or a \
-             shorter signal"
-        )));
+        return Err(AnalysisError::TooLarge {
+            what: format!("a CWT of {scales} scales over {samples} samples"),
+            amount: format!("{coefficients} coefficients"),
+            limit: MAX_CWT_COEFFICIENTS,
+            advice: Some("use fewer scales or a shorter signal"),
+        });
     }
     Ok(())
 }
@@ -107,7 +120,11 @@ mod tests {
     fn a_device_without_a_size_is_cut_off_at_the_limit() {
         // /dev/zero reports length 0 and never ends: the bounded read must stop and refuse it
         let e = read_at_most(Path::new("/dev/zero"), 1 << 20, "").unwrap_err();
-        assert!(e.0.contains("larger than 1048576 bytes"), "{e}");
+        let AnalysisError::Input { file, line, why } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!((file.as_str(), line), ("/dev/zero", None));
+        assert!(why.starts_with("larger than 1048576 bytes"), "{why}");
     }
 
     #[test]
@@ -115,24 +132,40 @@ mod tests {
         assert!(check_sample_range("s", &[0.0, -1e30, 1e-300]).is_ok());
         assert!(check_sample_range("s", &[0.0; 4]).is_ok());
         let e = check_sample_range("s.csv", &[1.0, -1e77, 2.0]).unwrap_err();
+        let AnalysisError::Input { file, why, .. } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(file, "s.csv");
         assert!(
-            e.0.contains("s.csv: sample 1 is -1e77") && e.0.contains("1e30"),
-            "{e}"
+            why.starts_with("sample 1 is -1e77: the analysis takes |x| <= 1e30"),
+            "{why}"
         );
         let e = check_sample_range("s.csv", &[1e-40, -3e-35]).unwrap_err();
-        assert!(e.0.contains("3e-35") && e.0.contains("1e-30"), "{e}");
+        assert!(
+            e.to_string().starts_with(
+                "s.csv: the largest sample is 3e-35: the analysis needs a peak of at least 1e-30"
+            ),
+            "{e}"
+        );
     }
 
     #[test]
     fn work_limits_name_the_sizes_involved() {
         assert!(check_fft_len("spectrum", MAX_FFT_LEN).is_ok());
         let e = check_fft_len("spectrum", MAX_FFT_LEN + 1).unwrap_err();
-        assert!(e.0.contains("134217729"), "{e}");
+        let AnalysisError::TooLarge { amount, limit, .. } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(
+            (amount.as_str(), *limit),
+            ("an FFT of 134217729 points", MAX_FFT_LEN)
+        );
         assert!(check_cwt_size(64, 51_200).is_ok());
         let e = check_cwt_size(100_000, 51_200).unwrap_err();
-        assert!(
-            e.0.contains("100000 scales") && e.0.contains("fewer scales"),
-            "{e}"
+        assert_eq!(
+            e.to_string(),
+            "a CWT of 100000 scales over 51200 samples needs 5120000000 coefficients, more than \
+             the 100000000 the analysis allows: use fewer scales or a shorter signal"
         );
     }
 }

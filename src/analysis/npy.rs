@@ -43,21 +43,26 @@ pub fn read_npy(
     fs: Option<f64>,
     info: Option<&DatasetInfo>,
 ) -> AnalysisResult<Signal> {
-    let bad = |e: std::io::Error| AnalysisError(format!("{name}: not a readable .npy file: {e}"));
+    let bad =
+        |e: std::io::Error| AnalysisError::input(name, format!("not a readable .npy file: {e}"));
     let npy = npyz::NpyFile::new(bytes).map_err(bad)?;
     let shape = npy.shape().to_vec();
     if npy.order() != npyz::Order::C {
-        return Err(AnalysisError(format!(
-            "{name}: a Fortran-order array; save it with numpy.ascontiguousarray"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            "a Fortran-order array; save it with numpy.ascontiguousarray",
+        ));
     }
     let (rows, channels) = match shape[..] {
         [n] => (n as usize, 1),
         [n, c] if c >= 1 => (n as usize, c as usize),
         _ => {
-            return Err(AnalysisError(format!(
-                "{name}: an array of shape {shape:?}; a signal is (samples,) or (samples, channels)"
-            )));
+            return Err(AnalysisError::input(
+                name,
+                format!(
+                    "an array of shape {shape:?}; a signal is (samples,) or (samples, channels)"
+                ),
+            ));
         }
     };
     let channel = match column {
@@ -70,25 +75,27 @@ pub fn read_npy(
                     let names = info
                         .map(|i| format!(" or a name: {}", i.channels.join(", ")))
                         .unwrap_or_default();
-                    return Err(AnalysisError(format!(
-                        "{name}: --column {c:?}: this .npy takes a channel number 1..{channels}{names}"
-                    )));
+                    return Err(AnalysisError::input(
+                        name,
+                        format!(
+                            "--column {c:?}: this .npy takes a channel number 1..{channels}{names}"
+                        ),
+                    ));
                 }
             },
         },
     };
     let fs = fs.or(info.map(|i| i.sample_rate_hz)).ok_or_else(|| {
-        AnalysisError(format!(
-            "{name}: a .npy file holds no sampling rate: give --fs HZ"
-        ))
+        AnalysisError::input(name, "a .npy file holds no sampling rate: give --fs HZ")
     })?;
     let dtype = npy.dtype().descr();
     // the header's shape is only a claim: a short file claiming gigabytes must not allocate them
     let item = if dtype == "'<f4'" { 4 } else { 8 };
     if (rows as u128) * (channels as u128) * item > bytes.len() as u128 {
-        return Err(AnalysisError(format!(
-            "{name}: the header's shape {shape:?} needs more data than the file holds"
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!("the header's shape {shape:?} needs more data than the file holds"),
+        ));
     }
     let values: Vec<f64> = match dtype.as_str() {
         "'<f8'" => npy.into_vec::<f64>().map_err(bad)?,
@@ -99,22 +106,23 @@ pub fn read_npy(
             .map(f64::from)
             .collect(),
         other => {
-            return Err(AnalysisError(format!(
-                "{name}: dtype {other} is not supported (float32 or float64, little-endian)"
-            )));
+            return Err(AnalysisError::input(
+                name,
+                format!("dtype {other} is not supported (float32 or float64, little-endian)"),
+            ));
         }
     };
     if values.len() != rows * channels {
-        return Err(AnalysisError(format!(
-            "{name}: {} values for a shape of {shape:?}",
-            values.len()
-        )));
+        return Err(AnalysisError::input(
+            name,
+            format!("{} values for a shape of {shape:?}", values.len()),
+        ));
     }
     let mut samples = Vec::with_capacity(rows);
     for (k, row) in values.chunks_exact(channels).enumerate() {
         let v = row[channel];
         if !v.is_finite() {
-            return Err(AnalysisError(format!("{name}: sample {k} is {v}")));
+            return Err(AnalysisError::input(name, format!("sample {k} is {v}")));
         }
         samples.push(v);
     }
@@ -157,14 +165,21 @@ mod tests {
     fn a_npy_without_fs_or_dataset_asks_for_fs() {
         let bytes = npy_f32(&[3], &[1.0, 2.0, 3.0], npyz::Order::C);
         let e = read_npy("x.npy", &bytes, None, None, None).unwrap_err();
-        assert!(e.0.contains("give --fs"), "{e}");
+        assert_eq!(
+            e.to_string(),
+            "x.npy: a .npy file holds no sampling rate: give --fs HZ"
+        );
     }
 
     #[test]
     fn a_fortran_order_array_is_refused_not_misread() {
         let bytes = npy_f32(&[2, 2], &[1.0, 2.0, 3.0, 4.0], npyz::Order::Fortran);
         let e = read_npy("x.npy", &bytes, None, Some(1.0), None).unwrap_err();
-        assert!(e.0.contains("Fortran"), "{e}");
+        let AnalysisError::Input { file, why, .. } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(file, "x.npy");
+        assert!(why.starts_with("a Fortran-order array"), "{why}");
     }
 
     #[test]
@@ -178,6 +193,9 @@ mod tests {
         let end = bytes.iter().rposition(|&b| b == b'\n').unwrap();
         bytes.drain(end - (claim.len() - 2)..end);
         let e = read_npy("x.npy", &bytes, None, Some(1.0), None).unwrap_err();
-        assert!(e.0.contains("more data than the file holds"), "{e}");
+        assert_eq!(
+            e.to_string(),
+            "x.npy: the header's shape [1000000000000] needs more data than the file holds"
+        );
     }
 }

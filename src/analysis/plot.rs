@@ -68,17 +68,17 @@ pub fn check_plot_path(path: &Path) -> AnalysisResult<()> {
     if ext_ok {
         Ok(())
     } else {
-        Err(AnalysisError(format!(
-            "{}: plots are written as .png or .svg",
-            path.display()
-        )))
+        Err(AnalysisError::Plot {
+            path: path.to_path_buf(),
+            why: "plots are written as .png or .svg".into(),
+        })
     }
 }
 
 /// Opens a plot output: checks the extension and the destination (see [`Output::create`]).
 pub fn open_plot(path: &Path) -> AnalysisResult<Output> {
     check_plot_path(path)?;
-    Output::create(path).map_err(AnalysisError)
+    Ok(Output::create(path)?)
 }
 
 /// Draws a figure, writes it to `path` and moves it into place (nothing left on failure).
@@ -88,18 +88,21 @@ pub fn save_plot(
 ) -> AnalysisResult<()> {
     let mut out = open_plot(path)?;
     draw(&mut out)?;
-    out.commit().map_err(AnalysisError)
+    Ok(out.commit()?)
 }
 
 fn nothing_to_plot(out: &Output) -> AnalysisError {
-    AnalysisError(format!("{}: nothing to plot", out.path().display()))
+    AnalysisError::Plot {
+        path: out.path().to_path_buf(),
+        why: "nothing to plot".into(),
+    }
 }
 
 fn failed(out: &Output, e: impl std::fmt::Display) -> AnalysisError {
-    AnalysisError(format!(
-        "{}: cannot write the plot: {e}",
-        out.path().display()
-    ))
+    AnalysisError::Plot {
+        path: out.path().to_path_buf(),
+        why: format!("cannot write the plot: {e}"),
+    }
 }
 
 /// PNG bytes of an RGB image of [`SIZE`].
@@ -1376,7 +1379,11 @@ mod tests {
             plot_signal(o, &sine(100, 100.0), 100.0, "x", "y")
         })
         .unwrap_err();
-        assert!(e.0.contains(".png or .svg"), "{e}");
+        let AnalysisError::Plot { path, why } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(path, d.join("s.jpg"));
+        assert_eq!(why, "plots are written as .png or .svg");
         assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
         std::fs::remove_dir_all(&d).unwrap();
     }

@@ -36,7 +36,10 @@ pub struct Recording {
 /// The names of all recordings in `dir` (sidecars `*.json`), sorted.
 pub fn names(dir: &Path) -> AnalysisResult<Vec<String>> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
-        .map_err(|e| AnalysisError(format!("{}: {e}", dir.display())))?
+        .map_err(|error| AnalysisError::Read {
+            path: dir.to_path_buf(),
+            error,
+        })?
         .filter_map(|e| e.ok())
         .filter_map(|e| {
             let p = e.path();
@@ -52,20 +55,27 @@ pub fn names(dir: &Path) -> AnalysisResult<Vec<String>> {
 /// Reads a recording and its sidecar (geometry in inches).
 pub fn load(dir: &Path, name: &str) -> AnalysisResult<Recording> {
     let sidecar = dir.join(format!("{name}.json"));
-    let text = std::fs::read_to_string(&sidecar)
-        .map_err(|e| AnalysisError(format!("{}: {e}", sidecar.display())))?;
-    let meta: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| AnalysisError(format!("{}: {e}", sidecar.display())))?;
+    let text = std::fs::read_to_string(&sidecar).map_err(|error| AnalysisError::Read {
+        path: sidecar.clone(),
+        error,
+    })?;
+    let file = sidecar.display().to_string();
+    let meta: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| AnalysisError::Input {
+            file: file.clone(),
+            line: Some(e.line()),
+            why: e.to_string(),
+        })?;
     let num = |v: &serde_json::Value, what: &str| -> AnalysisResult<f64> {
         v.as_f64()
-            .ok_or_else(|| AnalysisError(format!("{}: no number {what}", sidecar.display())))
+            .ok_or_else(|| AnalysisError::input(&file, format!("no number {what}")))
     };
     let b = &meta["bearing"];
     let inch = 0.0254;
     let n_balls = b["n_balls"]
         .as_u64()
         .or(b["n_rollers"].as_u64())
-        .ok_or_else(|| AnalysisError(format!("{}: no n_balls", sidecar.display())))?;
+        .ok_or_else(|| AnalysisError::input(&file, "no n_balls"))?;
     let d = if b["ball_diameter_in"].is_number() {
         &b["ball_diameter_in"]
     } else {
@@ -84,8 +94,7 @@ pub fn load(dir: &Path, name: &str) -> AnalysisResult<Recording> {
             fs: Some(fs),
             ..Default::default()
         },
-    )
-    .map_err(|e| AnalysisError(e.to_string()))?;
+    )?;
     Ok(Recording {
         name: name.to_string(),
         samples: signal.samples,
@@ -184,7 +193,8 @@ pub fn benchmark_table(dir: &Path) -> AnalysisResult<String> {
     );
     for name in names(dir)? {
         let r = load(dir, &name)?;
-        let d = diagnose_recording(&r).map_err(|e| AnalysisError(format!("{name}: {e}")))?;
+        let d = diagnose_recording(&r)
+            .map_err(|e| AnalysisError::Failed(format!("recording {name}: {e}")))?;
         let p = plain
             .iter()
             .find(|(n, _)| *n == name)
@@ -210,9 +220,9 @@ pub const TABLE_END: &str = "<!-- diagnose_table: end -->";
 pub fn splice_table(doc: &str, table: &str) -> AnalysisResult<String> {
     let a = doc
         .find(TABLE_BEGIN)
-        .ok_or_else(|| AnalysisError("no table begin marker".into()))?;
+        .ok_or_else(|| AnalysisError::Failed("no table begin marker".into()))?;
     let b = doc
         .find(TABLE_END)
-        .ok_or_else(|| AnalysisError("no table end marker".into()))?;
+        .ok_or_else(|| AnalysisError::Failed("no table end marker".into()))?;
     Ok(format!("{}{TABLE_BEGIN}\n{table}{}", &doc[..a], &doc[b..]))
 }

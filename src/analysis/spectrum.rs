@@ -33,9 +33,11 @@ impl Window {
             "hamming" => Ok(Window::Hamming),
             "rect" | "rectangular" | "boxcar" | "none" => Ok(Window::Rectangular),
             "flattop" => Ok(Window::Flattop),
-            _ => Err(AnalysisError(format!(
-                "unknown window {s:?} (hann, hamming, rect, flattop)"
-            ))),
+            _ => Err(AnalysisError::Unknown {
+                what: "window",
+                given: s.to_string(),
+                known: "hann, hamming, rect, flattop",
+            }),
         }
     }
 
@@ -86,23 +88,24 @@ pub struct SpectrumOptions {
 pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> AnalysisResult<Spectrum> {
     let seg = opts.segment.unwrap_or(x.len());
     if seg < 2 || seg > x.len() {
-        return Err(AnalysisError(format!(
-            "spectrum segment of {seg} samples does not fit a signal of {} samples",
-            x.len()
-        )));
+        return Err(AnalysisError::too_few(
+            format!("a spectrum segment of {seg} samples"),
+            x.len(),
+            seg,
+        ));
     }
     let nfft = opts.nfft.unwrap_or(seg);
     if nfft < seg {
-        return Err(AnalysisError(format!(
-            "nfft {nfft} is shorter than the segment ({seg})"
-        )));
+        return Err(AnalysisError::invalid(
+            "nfft",
+            nfft,
+            format!("at least the segment's {seg} samples"),
+        ));
     }
     super::limits::check_fft_len("the spectrum (--nfft)", nfft)?;
     let overlap = opts.overlap.unwrap_or(0.5);
     if !(0.0..1.0).contains(&overlap) {
-        return Err(AnalysisError(format!(
-            "overlap {overlap} must be in [0, 1)"
-        )));
+        return Err(AnalysisError::invalid("overlap", overlap, "in [0, 1)"));
     }
     let hop = if seg == x.len() {
         seg
@@ -130,7 +133,7 @@ pub fn amplitude_spectrum(x: &[f64], fs: f64, opts: &SpectrumOptions) -> Analysi
         }
         buf[seg..].iter_mut().for_each(|v| *v = 0.0);
         fft.process(&mut buf, &mut out)
-            .map_err(|e| AnalysisError(format!("FFT failed: {e}")))?;
+            .map_err(|e| AnalysisError::Failed(format!("FFT failed: {e}")))?;
         for (p, c) in power.iter_mut().zip(&out) {
             *p += c.norm_sqr();
         }

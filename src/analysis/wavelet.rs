@@ -103,9 +103,11 @@ impl Wavelet {
         match s {
             "sym12" => Ok(Wavelet::Sym12),
             "morl" => Ok(Wavelet::Morl),
-            _ => Err(AnalysisError(format!(
-                "unknown wavelet {s:?} (sym12, morl)"
-            ))),
+            _ => Err(AnalysisError::Unknown {
+                what: "wavelet",
+                given: s.to_string(),
+                known: "sym12, morl",
+            }),
         }
     }
 
@@ -332,15 +334,17 @@ pub fn cwt(
 ) -> AnalysisResult<Cwt> {
     let n = x.len();
     if n < 2 {
-        return Err(AnalysisError("a CWT needs at least 2 samples".into()));
+        return Err(AnalysisError::too_few("a CWT", n, 2));
     }
     if scales.is_empty() {
-        return Err(AnalysisError("no scales given".into()));
+        return Err(AnalysisError::invalid(
+            "scales",
+            "(none)",
+            "at least one scale",
+        ));
     }
     if let Some(s) = scales.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
-        return Err(AnalysisError(format!(
-            "scale {s} must be a positive number"
-        )));
+        return Err(AnalysisError::invalid("scale", s, "a positive number"));
     }
     super::limits::check_cwt_size(scales.len(), n)?;
     let (psi, grid) = wavelet_function(wavelet, opts.precision);
@@ -355,10 +359,14 @@ pub fn cwt(
     )?;
     let kernels: Vec<Vec<f64>> = scales.iter().map(|&s| scaled_kernel(&w, s)).collect();
     if let Some((s, _)) = scales.iter().zip(&kernels).find(|(_, k)| k.len() < 2) {
-        return Err(AnalysisError(format!(
-            "scale {s} is too small for {}",
-            wavelet.name()
-        )));
+        return Err(AnalysisError::invalid(
+            "scale",
+            s,
+            format!(
+                "larger for {}: its wavelet has fewer than 2 samples",
+                wavelet.name()
+            ),
+        ));
     }
     let kmax = kernels.iter().map(Vec::len).max().unwrap_or(0);
     // One transform length for all scales: the signal's FFT is computed once.
@@ -407,28 +415,38 @@ pub fn cwt(
     })
 }
 
+/// The most scales [`linear_scales`] and [`log_scales`] make.
+pub const MAX_SCALES: usize = 100_000;
+
 /// Linear scales A, A+STEP, … up to B inclusive (within rounding).
 pub fn linear_scales(a: f64, b: f64, step: f64) -> AnalysisResult<Vec<f64>> {
     if !(a > 0.0 && b >= a && step > 0.0 && a.is_finite() && b.is_finite()) {
-        return Err(AnalysisError(format!(
-            "scales {a}:{b}:{step}: need 0 < A <= B and STEP > 0"
-        )));
+        return Err(AnalysisError::invalid(
+            "scales",
+            format!("{a}:{b}:{step}"),
+            "A:B:STEP with 0 < A <= B and STEP > 0",
+        ));
     }
     let count = ((b - a) / step + 1e-9).floor() as usize + 1;
-    if count > 100_000 {
-        return Err(AnalysisError(format!(
-            "scales {a}:{b}:{step} give {count} scales: too many"
-        )));
+    if count > MAX_SCALES {
+        return Err(AnalysisError::TooLarge {
+            what: format!("scales {a}:{b}:{step}"),
+            amount: format!("{count} scales"),
+            limit: MAX_SCALES,
+            advice: Some("use a larger STEP"),
+        });
     }
     Ok((0..count).map(|i| a + i as f64 * step).collect())
 }
 
 /// N scales from A to B, geometrically spaced (both ends included).
 pub fn log_scales(a: f64, b: f64, count: usize) -> AnalysisResult<Vec<f64>> {
-    if !(a > 0.0 && b >= a && count >= 1 && b.is_finite()) || count > 100_000 {
-        return Err(AnalysisError(format!(
-            "log scales {a}:{b}:{count}: need 0 < A <= B and 1 <= N <= 100000"
-        )));
+    if !(a > 0.0 && b >= a && count >= 1 && b.is_finite()) || count > MAX_SCALES {
+        return Err(AnalysisError::invalid(
+            "log scales",
+            format!("{a}:{b}:{count}"),
+            format!("A:B:N with 0 < A <= B and 1 <= N <= {MAX_SCALES}"),
+        ));
     }
     if count == 1 {
         return Ok(vec![a]);
@@ -611,7 +629,25 @@ mod tests {
         assert_eq!(l.len(), 8);
         assert_eq!(l[7], 256.0);
         assert!((l[1] - 4.0).abs() < 1e-12);
-        assert!(linear_scales(3.0, 1.0, 1.0).is_err());
+    }
+
+    #[test]
+    fn scales_out_of_order_are_refused_naming_the_option_and_its_value() {
+        let e = linear_scales(3.0, 1.0, 1.0).unwrap_err();
+        let AnalysisError::Invalid { name, value, .. } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!((name.as_str(), value.as_str()), ("scales", "3:1:1"));
+    }
+
+    #[test]
+    fn more_scales_than_the_limit_are_refused_with_the_count() {
+        assert_eq!(linear_scales(1.0, 1e5, 1.0).unwrap().len(), MAX_SCALES);
+        let e = linear_scales(1.0, 1e5 + 1.0, 1.0).unwrap_err();
+        let AnalysisError::TooLarge { amount, limit, .. } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!((amount.as_str(), *limit), ("100001 scales", MAX_SCALES));
     }
 
     #[test]

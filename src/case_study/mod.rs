@@ -12,6 +12,7 @@
 // Every public item is documented; keep it so (issue 15).
 
 pub mod chapter;
+pub mod error;
 pub mod measure;
 pub mod report;
 
@@ -27,6 +28,7 @@ use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
 use crate::model::driver::{RunSpec, SpeedProfile};
 use crate::model::{Inputs, ModelKind, Params, Simulation, Values};
+pub use error::StudyError;
 use measure::{BurstInterval, EntryExit, LineReading};
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -153,13 +155,16 @@ pub const MAX_SECONDS_IN_MEMORY: f64 = 120.0;
 impl Setting {
     /// Checks the options (duration, memory, noise, rate) and derives the setting from the
     /// default preset: K, the frequencies, the healthy rig's modes and the resonance band.
-    pub fn new(opts: &StudyOptions) -> Result<Setting, String> {
+    pub fn new(opts: &StudyOptions) -> Result<Setting, StudyError> {
         if !(opts.duration_s.is_finite() && opts.duration_s >= SETTLE_S + 0.25) {
-            return Err(format!(
-                "--duration {} is invalid: the study needs at least {} s (the first {SETTLE_S} s are the start-up transient)",
-                opts.duration_s,
-                SETTLE_S + 0.25
-            ));
+            return Err(StudyError::Option {
+                option: "--duration",
+                value: opts.duration_s.to_string(),
+                why: format!(
+                    "is invalid: the study needs at least {} s (the first {SETTLE_S} s are the start-up transient)",
+                    SETTLE_S + 0.25
+                ),
+            });
         }
         // Each worker holds its case's signals and their analysis in memory: about 40 MB per
         // simulated second (measured: 236 MB peak for 3 s on 2 threads). A 1e5 s request
@@ -167,29 +172,33 @@ impl Setting {
         // (the study runs at most 16 cases at once, whatever --threads says)
         let workers = opts.threads.clamp(1, 16) as f64;
         if opts.duration_s * workers > MAX_SECONDS_IN_MEMORY {
-            return Err(format!(
-                "--duration {} s on {workers} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
-                opts.duration_s,
-                opts.duration_s * workers * 0.04,
-                MAX_SECONDS_IN_MEMORY * 0.04
-            ));
+            return Err(StudyError::Option {
+                option: "--duration",
+                value: format!("{} s", opts.duration_s),
+                why: format!(
+                    "on {workers} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
+                    opts.duration_s * workers * 0.04,
+                    MAX_SECONDS_IN_MEMORY * 0.04
+                ),
+            });
         }
         if !(opts.noise_variant_rms_m_s2.is_finite() && opts.noise_variant_rms_m_s2 >= 0.0) {
-            return Err(format!(
-                "--noise {} is invalid: must be ≥ 0 (m/s², 0 for no noisy variant)",
-                opts.noise_variant_rms_m_s2
-            ));
+            return Err(StudyError::Option {
+                option: "--noise",
+                value: opts.noise_variant_rms_m_s2.to_string(),
+                why: "is invalid: must be ≥ 0 (m/s², 0 for no noisy variant)".into(),
+            });
         }
         if !(opts.sample_rate_hz.is_finite() && opts.sample_rate_hz >= 40_000.0) {
-            return Err(format!(
-                "sample rate {} Hz is too low: the resonance near 15 kHz needs at least 40 kHz",
-                opts.sample_rate_hz
-            ));
+            return Err(StudyError::Option {
+                option: "sample rate",
+                value: format!("{} Hz", opts.sample_rate_hz),
+                why: "is too low: the resonance near 15 kHz needs at least 40 kHz".into(),
+            });
         }
         let params = preset("default").expect("the default preset exists");
         let inputs = Inputs::default();
-        let sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None)
-            .map_err(String::from)?;
+        let sim = Simulation::new(ModelKind::RollingBearing, &params, &inputs, 0.0, None)?;
         let geometry = *sim.geometry();
         let shaft_hz = inputs.shaft_speed_rad_s / TAU;
         let (_, damped) = sim.linear_modes(&inputs);
@@ -360,7 +369,7 @@ fn severity(x: &[f64]) -> Severity {
 
 /// `bearing diagnose` on the window, when it is long enough (8 cage periods for the FTF
 /// sidebands); `None` otherwise.
-fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static str>, String> {
+fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static str>, StudyError> {
     let fs = setting.sample_rate_hz;
     if (x.len() as f64 / fs) * setting.frequencies_hz.ftf < 8.0 {
         return Ok(None);
@@ -372,7 +381,7 @@ fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static 
         setting.shaft_hz,
         &DiagnoseOptions::default(),
     )
-    .map_err(|e| format!("case {}: {e}", case.name))?;
+    .map_err(|e| StudyError::in_case(case.name, e))?;
     Ok(Some(d.verdict.as_str()))
 }
 
@@ -381,7 +390,7 @@ pub fn analyse_noisy(
     setting: &Setting,
     case: &'static Case,
     sig: &CaseSignals,
-) -> Result<NoisyResult, String> {
+) -> Result<NoisyResult, StudyError> {
     let fs = setting.sample_rate_hz;
     let x = &sig.ay;
     let env = measure::envelope(x, fs, (setting.band_hz[0], setting.band_hz[1]))?;
@@ -461,7 +470,7 @@ pub fn simulate(
     case: &Case,
     noise_rms_m_s2: f64,
     tick: &(dyn Fn(u64) + Sync),
-) -> Result<CaseSignals, String> {
+) -> Result<CaseSignals, StudyError> {
     let mut params = setting.params.clone();
     case.apply(&mut params);
     params.noise_rms_m_per_s2 = noise_rms_m_s2;
@@ -491,7 +500,10 @@ pub fn simulate(
         }
         Ok::<(), String>(())
     })
-    .map_err(|e| format!("case {}: {e}", case.name))?;
+    .map_err(|error| StudyError::Model {
+        case: Some(case.name),
+        error,
+    })?;
     Ok(CaseSignals { ay, loads, n_balls })
 }
 
@@ -506,7 +518,7 @@ pub fn analyse(
     case: &'static Case,
     sig: &CaseSignals,
     dir: &Path,
-) -> Result<CaseResult, String> {
+) -> Result<CaseResult, StudyError> {
     let fs = setting.sample_rate_hz;
     let f = setting.frequencies_hz;
     let x = &sig.ay;
@@ -620,7 +632,7 @@ fn draw_case(
     fft: &Spectrum,
     env: &Spectrum,
     dir: &Path,
-) -> Result<CasePlots, String> {
+) -> Result<CasePlots, StudyError> {
     let fs = setting.sample_rate_hz;
     let shown = ((TURNS_SHOWN / setting.shaft_hz) * fs).round() as usize;
     let window = &x[..shown.min(x.len())];
@@ -727,10 +739,10 @@ pub fn run_cases(
     dir: &Path,
     tick: &(dyn Fn(u64) + Sync),
     analysis_weight: u64,
-) -> Result<(Vec<CaseResult>, Vec<NoisyResult>), String> {
+) -> Result<(Vec<CaseResult>, Vec<NoisyResult>), StudyError> {
     let tasks = tasks(setting);
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<Outcome, String>>>> =
+    let results: Mutex<Vec<Option<Result<Outcome, StudyError>>>> =
         Mutex::new((0..tasks.len()).map(|_| None).collect());
     std::thread::scope(|s| {
         for _ in 0..opts.threads.clamp(1, tasks.len()) {
@@ -765,16 +777,18 @@ pub fn run_cases(
             });
         }
     });
-    let all = results.into_inner().expect("no worker panicked");
-    if let Some(Some(Err(e))) = all.iter().find(|r| matches!(r, Some(Err(_)))) {
-        return Err(e.clone());
+    let mut all = results.into_inner().expect("no worker panicked");
+    if let Some(k) = all.iter().position(|r| matches!(r, Some(Err(_))))
+        && let Some(Err(e)) = all.swap_remove(k)
+    {
+        return Err(e);
     }
     let (mut clean, mut noisy) = (Vec::new(), Vec::new());
     for r in all {
         match r {
             Some(Ok(Outcome::Clean(c))) => clean.push(*c),
             Some(Ok(Outcome::Noisy(n))) => noisy.push(n),
-            _ => return Err("a case was not run".into()),
+            _ => return Err(StudyError::Internal("a case was not run".into())),
         }
     }
     Ok((clean, noisy))

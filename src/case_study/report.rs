@@ -3,7 +3,7 @@
 
 use super::chapter::{self, CwtReading, Table33, Table34Row};
 use super::measure::LineReading;
-use super::{CaseResult, DETECTION_STRENGTH, NoisyResult, Setting, figure_names};
+use super::{CaseResult, DETECTION_STRENGTH, NoisyResult, Setting, StudyError, figure_names};
 use crate::analysis::io::write_atomic;
 use crate::analysis::plot::{
     ScalogramStyle, Series, SpectrumStyle, plot_scalogram_panels, plot_spectrum_panels, plot_xy,
@@ -255,7 +255,7 @@ fn differences(
     s: &Setting,
     cases: &[CaseResult],
     trend: &Trend,
-) -> Result<Vec<Difference>, String> {
+) -> Result<Vec<Difference>, StudyError> {
     let c31 = &chapter::TABLE_3_1;
     let chapter_params = preset("chapter").expect("the chapter preset exists");
     let sim = Simulation::new(
@@ -264,8 +264,7 @@ fn differences(
         &Inputs::default(),
         0.0,
         None,
-    )
-    .map_err(String::from)?;
+    )?;
     let chapter_resonance = sim
         .linear_modes(&Inputs::default())
         .1
@@ -427,7 +426,7 @@ pub fn summary(
     setting: Setting,
     cases: Vec<CaseResult>,
     noisy_variant: Vec<NoisyResult>,
-) -> Result<Summary, String> {
+) -> Result<Summary, StudyError> {
     let trend = Trend {
         outer_race: trend_series(&cases, ["OR1", "OR2", "OR3"]),
         inner_race: trend_series(&cases, ["IR1", "IR2", "IR3"]),
@@ -453,7 +452,7 @@ pub fn summary(
 pub const TREND_FIGURES: [&str; 2] = ["trend_amplitude.png", "trend_interval.png"];
 
 /// Draws [`TREND_FIGURES`] into `dir`.
-pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), String> {
+pub fn draw_trend(s: &Summary, dir: &Path) -> Result<(), StudyError> {
     let mm = |v: &[f64]| v.iter().map(|w| w * 1e3).collect::<Vec<_>>();
     let pts = |x: &[f64], y: &[f64]| x.iter().copied().zip(y.iter().copied()).collect::<Vec<_>>();
     let (or, ir) = (&s.trend.outer_race, &s.trend.inner_race);
@@ -562,7 +561,7 @@ pub const SIDE_BY_SIDE: [SideBySide; 2] = [
 /// Which spectrum of a case's figure data a side-by-side figure shows.
 type PickSpectrum = dyn Fn(&super::CasePlots) -> &crate::analysis::Spectrum;
 
-fn draw_side_by_side(s: &Summary, dir: &Path) -> Result<(), String> {
+fn draw_side_by_side(s: &Summary, dir: &Path) -> Result<(), StudyError> {
     let st = &s.setting;
     let f = &st.frequencies_hz;
     for sbs in &SIDE_BY_SIDE {
@@ -572,9 +571,9 @@ fn draw_side_by_side(s: &Summary, dir: &Path) -> Result<(), String> {
             .map(|c| {
                 c.plots
                     .as_deref()
-                    .ok_or_else(|| format!("case {}: no figure data", c.name))
+                    .ok_or_else(|| StudyError::Internal(format!("case {}: no figure data", c.name)))
             })
-            .collect::<Result<Vec<_>, String>>()?;
+            .collect::<Result<Vec<_>, StudyError>>()?;
         let titles: Vec<String> = cases
             .iter()
             .zip("abc".chars())
@@ -1321,17 +1320,19 @@ pub fn figure_files(s: &Summary) -> Vec<String> {
 }
 
 /// Writes summary.json, report.md, index.html and the trend figures into `dir`.
-pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), String> {
+pub fn write_all(s: &Summary, dir: &Path, version: &str) -> Result<(), StudyError> {
     draw_trend(s, dir)?;
     draw_side_by_side(s, dir)?;
-    let json = serde_json::to_string_pretty(s).map_err(|e| e.to_string())? + "\n";
+    let json = serde_json::to_string_pretty(s)
+        .map_err(|e| StudyError::Internal(format!("summary.json: {e}")))?
+        + "\n";
     let doc = document(s, version, DocLinks::find(dir).as_ref());
     for (name, text) in [
         ("summary.json", json),
         ("report.md", markdown(&doc)),
         ("index.html", html(&doc)),
     ] {
-        write_atomic(&dir.join(name), |w| w.write_all(text.as_bytes())).map_err(|e| e.0)?;
+        write_atomic(&dir.join(name), |w| w.write_all(text.as_bytes()))?;
     }
     Ok(())
 }

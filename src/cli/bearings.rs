@@ -72,7 +72,7 @@ pub fn resolve(text: &str) -> CliResult<BearingGeometry> {
         None => {
             let path = Path::new(text);
             if !path.is_file() {
-                return Err(CliError(format!(
+                return Err(CliError::Usage(format!(
                     "--bearing '{text}' is neither a preset ({}) nor a file",
                     preset_names()
                 )));
@@ -81,7 +81,7 @@ pub fn resolve(text: &str) -> CliResult<BearingGeometry> {
         }
     };
     g.validate()
-        .map_err(|e| CliError(format!("--bearing {text}: {e}")))?;
+        .map_err(|e| CliError::Usage(format!("--bearing {text}: {e}")))?;
     Ok(g)
 }
 
@@ -108,7 +108,7 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     let name = path.display().to_string();
     let bytes = crate::analysis::limits::read_at_most(path, 1 << 20, "a geometry file is small")?;
     let text = String::from_utf8(bytes)
-        .map_err(|_| CliError(format!("--bearing {name}: not a text file")))?;
+        .map_err(|_| CliError::Usage(format!("--bearing {name}: not a text file")))?;
     let entries = if text.trim_start().starts_with('{') {
         json_entries(&text, &name)?
     } else {
@@ -120,7 +120,7 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
             .iter()
             .position(|v| *v == key)
             .ok_or_else(|| {
-                CliError(format!(
+                CliError::Usage(format!(
                     "--bearing {name}: '{key}' is not a geometry value (give {})",
                     GEOMETRY_VARIABLES.join(", ")
                 ))
@@ -129,7 +129,7 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     }
     let need = |i: usize| {
         values[i].ok_or_else(|| {
-            CliError(format!(
+            CliError::Usage(format!(
                 "--bearing {name}: {} is missing",
                 GEOMETRY_VARIABLES[i]
             ))
@@ -137,7 +137,7 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     };
     let n = need(0)?;
     if !(n.fract() == 0.0 && (3.0..=10_000.0).contains(&n)) {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--bearing {name}: bearing.n_balls = {n} must be a whole number from 3 to 10000"
         )));
     }
@@ -152,17 +152,17 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
 /// `{"bearing.n_balls": 9, ...}` or `{"bearing": {"n_balls": 9, ...}}`.
 fn json_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
     let v: serde_json::Value = serde_json::from_str(text)
-        .map_err(|e| CliError(format!("--bearing {name}: not valid JSON: {e}")))?;
+        .map_err(|e| CliError::Usage(format!("--bearing {name}: not valid JSON: {e}")))?;
     let mut out = Vec::new();
     let object = |v: &serde_json::Value| {
         v.as_object()
             .cloned()
-            .ok_or_else(|| CliError(format!("--bearing {name}: expected a JSON object")))
+            .ok_or_else(|| CliError::Usage(format!("--bearing {name}: expected a JSON object")))
     };
     for (key, value) in object(&v)? {
         let mut put = |key: String, value: &serde_json::Value| {
             let x = value.as_f64().ok_or_else(|| {
-                CliError(format!("--bearing {name}: {key} = {value} is not a number"))
+                CliError::Usage(format!("--bearing {name}: {key} = {value} is not a number"))
             })?;
             out.push((key, x));
             Ok::<(), CliError>(())
@@ -189,7 +189,7 @@ fn toml_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
             continue;
         }
         let bad = || {
-            CliError(format!(
+            CliError::Usage(format!(
                 "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{line}'",
                 i + 1
             ))
@@ -285,7 +285,9 @@ mod tests {
                 "do not fit",
             ),
         ] {
-            let e = resolve(&write(d.path(), "g.toml", text)).unwrap_err().0;
+            let e = resolve(&write(d.path(), "g.toml", text))
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(needle), "{text:?}: {e}");
             assert!(!e.contains('\n'), "{e}");
         }
@@ -293,7 +295,7 @@ mod tests {
 
     #[test]
     fn an_unknown_preset_lists_the_presets() {
-        let e = resolve("6207").unwrap_err().0;
+        let e = resolve("6207").unwrap_err().to_string();
         assert!(e.contains("1204, 6205, 6203"), "{e}");
     }
 }

@@ -53,7 +53,9 @@ pub fn version() -> String {
 /// `bearing case-study`: runs the study and writes the report into `--out`.
 pub fn run(args: Args) -> CliResult {
     if args.threads == 0 {
-        return Err(CliError("--threads 0 is invalid: must be ≥ 1".into()));
+        return Err(CliError::Usage(
+            "--threads 0 is invalid: must be ≥ 1".into(),
+        ));
     }
     let opts = StudyOptions {
         duration_s: args.duration,
@@ -61,10 +63,13 @@ pub fn run(args: Args) -> CliResult {
         noise_variant_rms_m_s2: args.noise,
         ..StudyOptions::default()
     };
-    let setting = Setting::new(&opts).map_err(CliError)?;
+    let setting = Setting::new(&opts)?;
     let created = !args.out.exists();
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;
+    std::fs::create_dir_all(&args.out).map_err(|error| CliError::Io {
+        path: args.out.clone(),
+        action: "cannot create",
+        error,
+    })?;
     let r = study(&args, &opts, setting);
     if r.is_err() && created {
         // A folder this run made and left empty is no output either (only ever removes it empty).
@@ -82,11 +87,10 @@ fn study(args: &Args, opts: &StudyOptions, setting: Setting) -> CliResult {
     let bar = progress_bar(runs * (samples + analysis_weight), args.quiet);
     bar.set_message(format!("simulating and analysing {runs} runs"));
     let (clean, noisy) =
-        case_study::run_cases(&setting, opts, &args.out, &|n| bar.inc(n), analysis_weight)
-            .map_err(CliError)?;
+        case_study::run_cases(&setting, opts, &args.out, &|n| bar.inc(n), analysis_weight)?;
     bar.set_message("writing the report");
-    let summary = report::summary(setting, clean, noisy).map_err(CliError)?;
-    report::write_all(&summary, &args.out, &version()).map_err(CliError)?;
+    let summary = report::summary(setting, clean, noisy)?;
+    report::write_all(&summary, &args.out, &version())?;
     bar.finish_and_clear();
     if !args.quiet {
         println!("{}", done_message(args, &summary, runs, started.elapsed()));

@@ -6,7 +6,7 @@ use crate::analysis::wavelet::{
     CwtOptions, Wavelet, central_frequency, cwt, integrate_wavelet, linear_scales, log_scales,
     wavelet_function,
 };
-use crate::atomic_file::Output;
+use crate::atomic_file::{Output, OutputError, OutputProblem};
 use crate::cli::signal_input::{SignalArgs, parse_numbers};
 use crate::cli::{CliError, CliResult, commit, open_out, open_plot};
 use clap::Args;
@@ -52,7 +52,7 @@ fn count(v: f64, what: &str) -> CliResult<usize> {
     if v >= 1.0 && v.fract() == 0.0 && v <= 100_000.0 {
         Ok(v as usize)
     } else {
-        Err(CliError(format!(
+        Err(CliError::Usage(format!(
             "{what}: N = {v} must be a whole number from 1 to 100000"
         )))
     }
@@ -65,13 +65,13 @@ const MIN_SAMPLES: usize = 16;
 pub fn run(args: CwtArgs) -> CliResult {
     let wavelet = Wavelet::parse(&args.wavelet)?;
     if !(4..=16).contains(&args.precision) {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--precision {}: must be 4..16",
             args.precision
         )));
     }
     if args.out.is_none() && args.plot.is_none() && args.wavefun.is_none() {
-        return Err(CliError(
+        return Err(CliError::Usage(
             "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
         ));
     }
@@ -102,26 +102,36 @@ pub fn run(args: CwtArgs) -> CliResult {
             [a, b] => linear_scales(a, b, 1.0)?,
             [a, b, step] => linear_scales(a, b, step)?,
             _ => {
-                return Err(CliError(format!(
+                return Err(CliError::Usage(format!(
                     "--scales {s:?}: expected A:B or A:B:STEP"
                 )));
             }
         },
         (_, Some(s), _) => match parse_numbers(s)?[..] {
             [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
-            _ => return Err(CliError(format!("--log-scales {s:?}: expected A:B:N"))),
+            _ => {
+                return Err(CliError::Usage(format!(
+                    "--log-scales {s:?}: expected A:B:N"
+                )));
+            }
         },
         (_, _, Some(s)) => match parse_numbers(s)?[..] {
             [lo, hi, n] => {
                 if !(lo > 0.0 && hi > lo) {
-                    return Err(CliError(format!("--frequencies {s:?}: need 0 < LO < HI")));
+                    return Err(CliError::Usage(format!(
+                        "--frequencies {s:?}: need 0 < LO < HI"
+                    )));
                 }
                 let n = count(n, "--frequencies")?;
                 // Scales follow from the sampling rate, known only once the file is read.
                 let sig = args.signal.read(MIN_SAMPLES)?;
                 return run_with(sig, wavelet, &args, files, (lo, hi, n));
             }
-            _ => return Err(CliError(format!("--frequencies {s:?}: expected LO:HI:N"))),
+            _ => {
+                return Err(CliError::Usage(format!(
+                    "--frequencies {s:?}: expected LO:HI:N"
+                )));
+            }
         },
         // --wavefun alone: the wavelet function was all that was asked for.
         _ if args.out.is_none() && args.plot.is_none() => {
@@ -181,7 +191,7 @@ fn write_to(
     write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
 ) -> CliResult {
     let r = write(o.writer());
-    r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))
+    Ok(r.map_err(|e| OutputError::new(o.path(), OutputProblem::WriteFailed(e)))?)
 }
 
 fn run_scales(
@@ -200,7 +210,7 @@ fn run_scales(
             precision: args.precision,
         },
     )
-    .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+    .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut files.plot {
         let title = format!(
             "Scalogram ({}) of {}",

@@ -123,13 +123,13 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
         ..Default::default()
     };
     if !(args.slip_tolerance > 0.0 && args.slip_tolerance < 0.2) {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--slip-tolerance {}: must be in (0, 0.2)",
             args.slip_tolerance
         )));
     }
     let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
-        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+        .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut plot {
         let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
         let title = format!(
@@ -141,7 +141,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
         let kurtogram = d
             .kurtogram
             .as_ref()
-            .ok_or_else(|| CliError("no kurtogram to plot".into()))?;
+            .ok_or_else(|| CliError::Usage("no kurtogram to plot".into()))?;
         plot_diagnosis(
             o,
             &d.envelope_spectrum,
@@ -156,7 +156,8 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     }
     commit([plot])?;
     if args.json {
-        let json = serde_json::to_string_pretty(&d).map_err(|e| CliError(format!("JSON: {e}")))?;
+        let json =
+            serde_json::to_string_pretty(&d).map_err(|e| CliError::Usage(format!("JSON: {e}")))?;
         return print(&(json + "\n"));
     }
     let mut text = format!("verdict: {}\n", d.verdict.as_str());

@@ -64,7 +64,11 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
     let filter = match args.filter.as_str() {
         "fft" => BandFilter::Fft,
         "butter4" => BandFilter::Butterworth4,
-        f => return Err(CliError(format!("--filter {f:?}: expected fft or butter4"))),
+        f => {
+            return Err(CliError::Usage(format!(
+                "--filter {f:?}: expected fft or butter4"
+            )));
+        }
     };
     let mut plot = open_plot(args.plot.as_deref())?;
     let out = open_out(args.out.as_deref())?;
@@ -81,7 +85,7 @@ pub fn run(args: EnvelopeArgs) -> CliResult {
         },
     };
     let e = envelope_spectrum(&sig.samples, sig.fs, &opts)
-        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+        .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     let mut s = e.spectrum;
     if let Some(fmax) = args.fmax {
         let k = s.bin_of(fmax) + 1;

@@ -3,6 +3,7 @@
 use crate::analysis::io::fmt_f64;
 use crate::analysis::kurtogram::{KurtogramOptions, kurtogram};
 use crate::analysis::plot::plot_kurtogram;
+use crate::atomic_file::{OutputError, OutputProblem};
 use crate::cli::signal_input::SignalArgs;
 use crate::cli::{CliError, CliResult, commit, open_out, open_plot, print};
 use clap::Args;
@@ -40,7 +41,7 @@ pub fn run(args: KurtogramArgs) -> CliResult {
         min_bandwidth_hz: args.min_bandwidth,
     };
     let k = kurtogram(&sig.samples, sig.fs, &opts)
-        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+        .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut plot {
         plot_kurtogram(o, &k, sig.fs, "Fast kurtogram")?;
     }
@@ -60,7 +61,7 @@ pub fn run(args: KurtogramArgs) -> CliResult {
             }
             Ok(())
         })();
-        r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))?;
+        r.map_err(|e| OutputError::new(o.path(), OutputProblem::WriteFailed(e)))?;
     }
     commit([plot, out])?;
     print(&format!(

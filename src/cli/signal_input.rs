@@ -1,17 +1,11 @@
 //! Arguments shared by the analysis subcommands: the input signal, the bearing, output files.
 
+use crate::analysis::Signal;
 use crate::analysis::io::{ReadOptions, read_signal};
-use crate::analysis::{AnalysisError, Signal};
 use crate::bearing::geometry::BearingGeometry;
 use crate::cli::{CliError, CliResult};
 use clap::Args;
 use std::path::PathBuf;
-
-impl From<AnalysisError> for CliError {
-    fn from(e: AnalysisError) -> Self {
-        CliError(e.0)
-    }
-}
 
 /// The signal to analyse.
 #[derive(Args, Debug, Clone)]
@@ -39,7 +33,7 @@ impl SignalArgs {
     /// applied), refusing one with fewer than `min_samples` samples.
     pub fn read(&self, min_samples: usize) -> CliResult<Signal> {
         if !(self.start.is_finite() && self.start >= 0.0) {
-            return Err(CliError(format!(
+            return Err(CliError::Usage(format!(
                 "--start {:?}: must be a time >= 0 in seconds",
                 self.start
             )));
@@ -59,7 +53,7 @@ impl SignalArgs {
         };
         if skip > 0 {
             if sig.samples.len() < skip.saturating_add(min_samples.max(2)) {
-                return Err(CliError(format!(
+                return Err(CliError::Usage(format!(
                     "{}: --start {:?} s leaves {} samples, the analysis needs at least {}",
                     self.file.display(),
                     self.start,
@@ -104,7 +98,7 @@ impl BearingArgs {
             if f.is_finite() && f > 0.0 {
                 Ok(f)
             } else {
-                Err(CliError(format!(
+                Err(CliError::Usage(format!(
                     "--shaft-hz {f}: must be a positive number of Hz"
                 )))
             }
@@ -112,7 +106,7 @@ impl BearingArgs {
         if let Some(b) = &self.bearing {
             let g = super::bearings::resolve(b)?;
             let f = self.shaft_hz.ok_or_else(|| {
-                CliError(format!(
+                CliError::Usage(format!(
                     "--bearing {b} needs the shaft speed: --shaft-hz HZ"
                 ))
             })?;
@@ -122,10 +116,10 @@ impl BearingArgs {
             (None, None, None, None) => Ok(None),
             (Some(n), Some(db), Some(dp), Some(fs)) => {
                 let g = BearingGeometry { n_balls: n, ball_diameter_m: db, pitch_diameter_m: dp, contact_angle_rad: self.contact_angle.unwrap_or(0.0) };
-                g.validate().map_err(|e| CliError(format!("bad bearing: {e}")))?;
+                g.validate().map_err(|e| CliError::Usage(format!("bad bearing: {e}")))?;
                 Ok(Some((g, check_speed(fs)?)))
             }
-            _ => Err(CliError("the bearing needs --bearing PRESET|FILE, or all of --balls, --ball-diameter and --pitch-diameter; and --shaft-hz".into())),
+            _ => Err(CliError::Usage("the bearing needs --bearing PRESET|FILE, or all of --balls, --ball-diameter and --pitch-diameter; and --shaft-hz".into())),
         }
     }
 
@@ -133,7 +127,7 @@ impl BearingArgs {
     /// arguments to give.
     pub fn require(&self) -> CliResult<(BearingGeometry, f64)> {
         self.get()?.ok_or_else(|| {
-            CliError(
+            CliError::Usage(
                 "give the bearing: --bearing PRESET|FILE (or --balls N --ball-diameter M --pitch-diameter M) and --shaft-hz HZ"
                     .into(),
             )

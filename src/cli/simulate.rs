@@ -2,7 +2,7 @@
 
 use super::{CliError, CliResult, bearings, units};
 use crate::analysis::limits::read_at_most;
-use crate::atomic_file::{Output, write_f64};
+use crate::atomic_file::{Output, OutputError, OutputProblem, write_f64};
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
@@ -66,7 +66,7 @@ pub struct Args {
 /// Builds the run from the arguments: preset, then case, then `--bearing`, then `--set` in order.
 pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     let params = cases::preset(&args.preset).ok_or_else(|| {
-        CliError(format!(
+        CliError::Usage(format!(
             "--preset '{}' is unknown (valid: {})",
             args.preset,
             PRESETS.join(", ")
@@ -78,7 +78,7 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
         outputs: Default::default(),
     };
     let case = cases::case(&args.case).ok_or_else(|| {
-        CliError(format!(
+        CliError::Usage(format!(
             "--case '{}' is unknown (valid: {})",
             args.case,
             CASES.iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
@@ -93,25 +93,29 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     for item in &args.set {
         let (name, value) = item
             .split_once('=')
-            .ok_or_else(|| CliError(format!("--set '{item}' is not NAME=VALUE")))?;
+            .ok_or_else(|| CliError::Usage(format!("--set '{item}' is not NAME=VALUE")))?;
         let name = name.trim();
         let unit = variables::by_name(ModelKind::RollingBearing, name).and_then(|v| v.unit);
-        let value =
-            units::to_table_unit(name, unit, value).map_err(|e| CliError(format!("--set {e}")))?;
+        let value = units::to_table_unit(name, unit, value)
+            .map_err(|e| CliError::Usage(format!("--set {e}")))?;
         variables::assign(ModelKind::RollingBearing, &mut values, name, &value)?;
     }
     let input_table = match &args.input {
         None => None,
         Some(path) => {
             let bytes = read_at_most(path, MAX_INPUT_TABLE_BYTES, "give a shorter input table")?;
-            let text = String::from_utf8(bytes)
-                .map_err(|_| CliError(format!("{}: not a text (CSV) file", path.display())))?;
+            let text = String::from_utf8(bytes).map_err(|_| {
+                CliError::Usage(format!("{}: not a text (CSV) file", path.display()))
+            })?;
             // Excel's "CSV UTF-8" starts with a byte-order mark
             let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-            Some(InputTable::parse_csv(text, &path.display().to_string()).map_err(CliError)?)
+            Some(
+                InputTable::parse_csv(text, &path.display().to_string())
+                    .map_err(CliError::Usage)?,
+            )
         }
     };
-    let speed_profile = SpeedProfile::parse(&args.speed_profile).map_err(CliError)?;
+    let speed_profile = SpeedProfile::parse(&args.speed_profile).map_err(CliError::Usage)?;
     if speed_profile != SpeedProfile::Constant {
         let set_speed = args
             .set
@@ -129,7 +133,7 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
             _ => None,
         };
         if let Some(other) = other {
-            return Err(CliError(format!(
+            return Err(CliError::Usage(format!(
                 "--speed-profile {} and {other} both set the shaft speed: give one of them",
                 args.speed_profile
             )));
@@ -159,18 +163,18 @@ pub const MAX_SAMPLES: f64 = 1e10;
 /// tolerates a duration written as n/rate in decimal) and at most [`MAX_SAMPLES`].
 fn check_samples(duration: f64, rate: f64) -> CliResult {
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--duration {duration} is invalid: must be > 0"
         )));
     }
     if !(rate.is_finite() && rate > 0.0) {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--sample-rate {rate} is invalid: must be > 0"
         )));
     }
     let n = duration * rate;
     if n > MAX_SAMPLES {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--duration {duration} s at --sample-rate {rate} Hz is {n:e} samples, more than the {MAX_SAMPLES:e} one run writes"
         )));
     }
@@ -186,7 +190,7 @@ fn check_samples(duration: f64, rate: f64) -> CliResult {
         } else {
             format!("at least {} s (1 sample)", 1.0 / rate)
         };
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "--duration {duration} s is {n} samples at {rate} Hz, not a whole number: use {nearest}"
         )));
     }
@@ -212,7 +216,7 @@ fn output_columns(selected: Option<&[String]>) -> CliResult<Vec<&'static variabl
                 } else {
                     ""
                 };
-                CliError(format!(
+                CliError::Usage(format!(
                     "--outputs: '{n}' is not an output{hint} (outputs: {})",
                     all.iter().map(|v| v.name).collect::<Vec<_>>().join(", ")
                 ))
@@ -231,11 +235,10 @@ pub fn run(args: Args) -> CliResult {
         &spec.inputs_at(0, &spec.values),
         0.0,
         None,
-    )
-    .map_err(|e| CliError(e.to_string()))?;
+    )?;
     let columns = output_columns(args.outputs.as_deref())?;
     let n_balls = spec.values.params.n_balls.max(0) as usize;
-    let mut file = Output::create(&args.out).map_err(CliError)?;
+    let mut file = Output::create(&args.out)?;
     let mut header = String::from("time");
     for c in &columns {
         header.push(',');
@@ -249,7 +252,7 @@ pub fn run(args: Args) -> CliResult {
         }
     }
     header.push('\n');
-    let io_err = |e: std::io::Error| CliError(format!("{}: write failed: {e}", args.out.display()));
+    let io_err = |e| CliError::from(OutputError::new(&args.out, OutputProblem::WriteFailed(e)));
     file.writer().write_all(header.as_bytes()).map_err(io_err)?;
     let total = spec.samples();
     let speed = speed_report(&spec, args.input.as_deref());
@@ -286,7 +289,7 @@ pub fn run(args: Args) -> CliResult {
         Ok::<(), CliError>(())
     })?;
     progress.finish_and_clear();
-    file.commit().map_err(CliError)?;
+    file.commit()?;
     if !args.quiet {
         eprintln!(
             "simulate: wrote {} ({} rows, t = 0 to {} s at {} Hz, {} columns); {speed}",

@@ -3,7 +3,7 @@
 use crate::analysis::io::write_spectrum_csv;
 use crate::analysis::plot::plot_spectrum;
 use crate::analysis::spectrum::{SpectrumOptions, Window, amplitude_spectrum};
-use crate::atomic_file::Output;
+use crate::atomic_file::{Output, OutputError, OutputProblem};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, fault_markers};
 use crate::cli::{CliError, CliResult, commit, open_out, open_plot, print, write_stdout};
 use clap::Args;
@@ -61,7 +61,7 @@ pub fn run(args: SpectrumArgs) -> CliResult {
         detrend_mean: args.detrend,
     };
     let s = amplitude_spectrum(&sig.samples, sig.fs, &opts)
-        .map_err(|e| CliError(format!("{}: {e}", args.signal.file.display())))?;
+        .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut plot {
         let markers = bearing
             .map(|(g, f)| fault_markers(&g, f))
@@ -94,7 +94,7 @@ pub fn write_output(
     match out {
         Some(mut o) => {
             let r = write_spectrum_csv(o.writer(), s);
-            r.map_err(|e| CliError(format!("{}: write failed: {e}", o.path().display())))?;
+            r.map_err(|e| OutputError::new(o.path(), OutputProblem::WriteFailed(e)))?;
             commit([Some(o), plot])?;
             print(report)
         }

@@ -56,10 +56,10 @@ pub fn run(args: Args) -> CliResult {
         "a plan is a short TOML file",
     )?;
     let text = String::from_utf8(bytes)
-        .map_err(|_| CliError(format!("{shown}: not a text (TOML) file")))?;
-    let plan = Plan::parse(&text).map_err(|e| CliError(format!("{shown}: {e}")))?;
+        .map_err(|_| CliError::in_file(&args.plan, "not a text (TOML) file"))?;
+    let plan = Plan::parse(&text).map_err(|e| CliError::in_file(&args.plan, e))?;
     // every run is checked before any starts, so a bad value deep in a grid costs nothing
-    let classes = sweep::check_runs(&plan).map_err(|e| CliError(format!("{shown}: {e}")))?;
+    let classes = sweep::check_runs(&plan).map_err(|e| CliError::in_file(&args.plan, e))?;
     let total = plan.run_count();
     if args.dry_run {
         let signal_bytes = total * plan.samples() * plan.outputs.len() as u64 * plan.dtype.bytes();
@@ -99,7 +99,7 @@ pub fn run(args: Args) -> CliResult {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if jobs == 0 {
-        return Err(CliError("--jobs 0: give at least 1".into()));
+        return Err(CliError::Usage("--jobs 0: give at least 1".into()));
     }
     let ids: Vec<u64> = match (&args.runs, args.table_only) {
         (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError::from)?,
@@ -115,7 +115,7 @@ pub fn run(args: Args) -> CliResult {
         && let Some(free) = sweep::dataset::free_bytes(existing_ancestor(&args.out))
         && needed > free
     {
-        return Err(CliError(format!(
+        return Err(CliError::Usage(format!(
             "{}: {pending} runs need {:.2} GB and the disk has {:.2} GB free; free some space or give another --out",
             args.out.display(),
             needed as f64 / 1e9,

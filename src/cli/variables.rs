@@ -67,7 +67,7 @@ pub fn run(args: VariablesArgs) -> CliResult {
                 .into_iter()
                 .find(|k| k.identifier().eq_ignore_ascii_case(m))
                 .ok_or_else(|| {
-                    CliError(format!(
+                    CliError::Usage(format!(
                         "--model {m:?}: expected RollingBearing or BearingElement"
                     ))
                 })?,
@@ -91,7 +91,8 @@ pub fn run(args: VariablesArgs) -> CliResult {
                 )
             })
             .collect();
-        let text = serde_json::to_string_pretty(&list).map_err(|e| CliError(e.to_string()))?;
+        let text =
+            serde_json::to_string_pretty(&list).map_err(|e| CliError::Usage(e.to_string()))?;
         return print(&(text + "\n"));
     }
     // columns padded to their widest cell, the description last and unpadded

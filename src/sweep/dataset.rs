@@ -102,11 +102,13 @@ impl Dataset {
                 )));
             }
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let mut out = Output::create(&plan_path).map_err(SweepError::Dataset)?;
+                let mut out =
+                    Output::create(&plan_path).map_err(|e| SweepError::Dataset(e.to_string()))?;
                 out.writer()
                     .write_all(plan.text.as_bytes())
                     .map_err(|e| io(&plan_path, e))?;
-                out.commit().map_err(SweepError::Dataset)?;
+                out.commit()
+                    .map_err(|e| SweepError::Dataset(e.to_string()))?;
             }
             Err(e) => return Err(io(&plan_path, e)),
         }
@@ -136,7 +138,8 @@ impl Dataset {
     /// signal is synced by commit, and the folder's entry is synced here, so that after a
     /// power cut a row never outlives its signal.
     pub fn commit_signal(&self, out: Output) -> Result<(), SweepError> {
-        out.commit().map_err(SweepError::Dataset)?;
+        out.commit()
+            .map_err(|e| SweepError::Dataset(e.to_string()))?;
         let dir = self.dir.join("signals");
         fs::File::open(&dir)
             .and_then(|d| d.sync_all())
@@ -146,13 +149,13 @@ impl Dataset {
     /// Writes run `id`'s row, marking it complete.
     pub fn write_row(&self, id: u64, row: &Row) -> Result<(), SweepError> {
         let path = self.row_path(id);
-        let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
+        let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
         let text = serde_json::to_string_pretty(row).expect("a map of strings serializes");
         out.writer()
             .write_all(text.as_bytes())
             .and_then(|_| out.writer().write_all(b"\n"))
             .map_err(|e| io(&path, e))?;
-        out.commit().map_err(SweepError::Dataset)
+        out.commit().map_err(|e| SweepError::Dataset(e.to_string()))
     }
 
     fn read_row(&self, id: u64) -> Result<Row, SweepError> {
@@ -220,11 +223,11 @@ impl Dataset {
             if fs::read(&path).is_ok_and(|old| old == bytes) {
                 continue;
             }
-            let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
+            let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
             out.writer().write_all(&bytes).map_err(|e| io(&path, e))?;
             outputs.push(out);
         }
-        commit_all(outputs).map_err(SweepError::Dataset)?;
+        commit_all(outputs).map_err(|e| SweepError::Dataset(e.to_string()))?;
         self.remove_stale_temporaries();
         Ok(())
     }

@@ -63,9 +63,3 @@ impl fmt::Display for SweepError {
 }
 
 impl std::error::Error for SweepError {}
-
-impl From<SweepError> for crate::cli::CliError {
-    fn from(e: SweepError) -> Self {
-        crate::cli::CliError(e.to_string())
-    }
-}

@@ -81,7 +81,7 @@ fn simulate_run(
 ) -> Result<Option<String>, SweepError> {
     let id = run.index.run_id;
     let path = data.signal_path(id);
-    let mut out = Output::create(&path).map_err(SweepError::Dataset)?;
+    let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
     let n = plan.samples();
     let groups = plan
         .outputs

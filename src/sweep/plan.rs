@@ -643,7 +643,7 @@ impl Plan {
         // the bearing file or preset, read once here so that a bad one is a plan error
         let bearing_assignments = match &file.bearing {
             Some(b) => {
-                let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e.0))?;
+                let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e))?;
                 bearings::assignments(&geometry).into_iter().collect()
             }
             None => Vec::new(),
