@@ -593,13 +593,14 @@ fn log_messages_escape_percent_and_name_the_function() {
         h.set_integer(&["fault.location"], &[42]),
         fmi2Status::fmi2Error
     );
-    let log = h.log.lock().unwrap();
-    let (name, status, category, msg) = log.last().unwrap();
-    assert_eq!(name, "100% rig", "the name is an argument, not the format");
-    assert_eq!(*status, fmi2Status::fmi2Error);
-    assert_eq!(category, "logStatusError");
-    assert!(msg.starts_with("fmi2SetInteger: "), "{msg}");
-    drop(log);
+    let m = h.cb.last().unwrap();
+    assert_eq!(
+        m.instance, "100% rig",
+        "the name is an argument, not the format"
+    );
+    assert_eq!(m.status, fmi2Status::fmi2Error);
+    assert_eq!(m.category, "logStatusError");
+    assert!(m.text.starts_with("fmi2SetInteger: "), "{}", m.text);
     // a '%' in a message reaches the host doubled (it is the format string)
     let cats = [c"50%s".as_ptr()];
     assert_eq!(

@@ -5,7 +5,7 @@
 //! (or any test-name substring); `-- --ignored` runs the long ones (`long_runs::`).
 //!
 //! Shared helpers: [`common`] (simulation set-ups and signal checks), [`fmu_host`] (the built
-//! cdylib, the venv's Python, the official headers, a libloading FMI 2 host).
+//! cdylib, the venv's Python, the official headers, and the FMI 2 host of crates/fmi-test-host).
 
 mod common;
 mod fmu_host;
