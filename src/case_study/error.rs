@@ -2,6 +2,7 @@
 //! value, or the case and the model's or the analysis' error. One `Display` words them.
 
 use crate::analysis::AnalysisError;
+use crate::model::driver::DriverError;
 use crate::model::error::ModelError;
 use std::fmt;
 
@@ -17,12 +18,14 @@ pub enum StudyError {
         /// Why it is refused, starting with the verb (`is invalid: must be ≥ 0`).
         why: String,
     },
-    /// The model refused the set-up or a case's run.
-    Model {
-        /// The case, when one case's run failed (`OR3`); `None` for the study's set-up.
-        case: Option<&'static str>,
-        /// The model's error, worded by it.
-        error: String,
+    /// The model refuses the study's set-up (the default or the chapter's preset).
+    Model(ModelError),
+    /// A case's run failed.
+    Run {
+        /// The case (`OR3`).
+        case: &'static str,
+        /// Why.
+        error: DriverError,
     },
     /// An analysis step or a figure failed on a case, or a report file cannot be written.
     Analysis {
@@ -49,11 +52,8 @@ impl fmt::Display for StudyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             StudyError::Option { option, value, why } => write!(f, "{option} {value} {why}"),
-            StudyError::Model {
-                case: Some(case),
-                error,
-            } => write!(f, "case {case}: {error}"),
-            StudyError::Model { case: None, error } => f.write_str(error),
+            StudyError::Model(e) => e.fmt(f),
+            StudyError::Run { case, error } => write!(f, "case {case}: {error}"),
             StudyError::Analysis {
                 case: Some(case),
                 error,
@@ -68,7 +68,9 @@ impl std::error::Error for StudyError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             StudyError::Analysis { error, .. } => Some(error),
-            _ => None,
+            StudyError::Model(e) => Some(e),
+            StudyError::Run { error, .. } => Some(error),
+            StudyError::Option { .. } | StudyError::Internal(_) => None,
         }
     }
 }
@@ -81,9 +83,6 @@ impl From<AnalysisError> for StudyError {
 
 impl From<ModelError> for StudyError {
     fn from(e: ModelError) -> Self {
-        StudyError::Model {
-            case: None,
-            error: e.to_string(),
-        }
+        StudyError::Model(e)
     }
 }

@@ -26,7 +26,7 @@ use crate::analysis::plot::{
 use crate::analysis::wavelet::{Cwt, CwtOptions, Wavelet, cwt};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
-use crate::model::driver::{RunSpec, SpeedProfile};
+use crate::model::driver::{DriverError, RunSpec, SpeedProfile};
 use crate::model::{Inputs, ModelKind, Params, Simulation, Values};
 pub use error::StudyError;
 use measure::{BurstInterval, EntryExit, LineReading};
@@ -498,10 +498,10 @@ pub fn simulate(
         if k % 4096 == 4095 {
             tick(4096);
         }
-        Ok::<(), String>(())
+        Ok::<(), DriverError>(())
     })
-    .map_err(|error| StudyError::Model {
-        case: Some(case.name),
+    .map_err(|error| StudyError::Run {
+        case: case.name,
         error,
     })?;
     Ok(CaseSignals { ay, loads, n_balls })

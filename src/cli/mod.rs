@@ -17,6 +17,7 @@ pub mod variables;
 use crate::analysis::AnalysisError;
 use crate::atomic_file::OutputError;
 use crate::case_study::StudyError;
+use crate::model::driver::DriverError;
 use crate::model::error::ModelError;
 use crate::model::variables::AssignError;
 use crate::sweep::SweepError;
@@ -31,6 +32,8 @@ pub enum CliError {
     Usage(String),
     /// The model refuses the parameters, the inputs or the run.
     Model(ModelError),
+    /// A run cannot be set up or carried on (`--speed-profile`, `--input`, a step).
+    Driver(DriverError),
     /// A `--set` (or a bearing file's value) the variable table refuses.
     Assign(AssignError),
     /// An analysis step failed.
@@ -76,6 +79,7 @@ impl fmt::Display for CliError {
         match self {
             CliError::Usage(text) => f.write_str(text),
             CliError::Model(e) => e.fmt(f),
+            CliError::Driver(e) => e.fmt(f),
             CliError::Assign(e) => e.fmt(f),
             CliError::Analysis(e) => e.fmt(f),
             CliError::Sweep(e) => e.fmt(f),
@@ -96,6 +100,7 @@ impl std::error::Error for CliError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             CliError::Model(e) => Some(e),
+            CliError::Driver(e) => Some(e),
             CliError::Analysis(e) => Some(e),
             CliError::Sweep(e) => Some(e),
             CliError::Study(e) => Some(e),
@@ -131,6 +136,7 @@ macro_rules! wraps {
 
 wraps! {
     Model(ModelError),
+    Driver(DriverError),
     Assign(AssignError),
     Analysis(AnalysisError),
     Sweep(SweepError),

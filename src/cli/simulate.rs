@@ -109,13 +109,10 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
             })?;
             // Excel's "CSV UTF-8" starts with a byte-order mark
             let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-            Some(
-                InputTable::parse_csv(text, &path.display().to_string())
-                    .map_err(CliError::Usage)?,
-            )
+            Some(InputTable::parse_csv(text, &path.display().to_string())?)
         }
     };
-    let speed_profile = SpeedProfile::parse(&args.speed_profile).map_err(CliError::Usage)?;
+    let speed_profile = SpeedProfile::parse(&args.speed_profile)?;
     if speed_profile != SpeedProfile::Constant {
         let set_speed = args
             .set

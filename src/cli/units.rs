@@ -6,6 +6,47 @@
 //! unit as a suffix (`load.y=200N`) and nothing else.
 
 use std::f64::consts::TAU;
+use std::fmt;
+
+/// A value whose unit the variable does not take, or whose number is not finite:
+/// `{name} = '{text}': {problem}`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitError {
+    /// The variable.
+    pub name: String,
+    /// The value as given (trimmed).
+    pub text: String,
+    /// What is wrong with it.
+    pub problem: UnitProblem,
+}
+
+/// What is wrong with a value's unit or number.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UnitProblem {
+    /// A suffix the variable does not take.
+    UnknownUnit {
+        /// The suffix as given (`kHz`).
+        suffix: String,
+        /// What the variable takes (`Hz, rpm or rad/s (a bare number is rad/s)`).
+        accepted: String,
+    },
+    /// The number before the unit is infinite or NaN.
+    NotFinite,
+}
+
+impl fmt::Display for UnitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = '{}': ", self.name, self.text)?;
+        match &self.problem {
+            UnitProblem::UnknownUnit { suffix, accepted } => {
+                write!(f, "unknown unit '{suffix}': give {accepted}")
+            }
+            UnitProblem::NotFinite => f.write_str("not a finite number"),
+        }
+    }
+}
+
+impl std::error::Error for UnitError {}
 
 /// The unit suffixes a rad/s variable accepts, with the factor to rad/s.
 const SPEED_UNITS: [(&str, f64); 3] = [("hz", TAU), ("rpm", TAU / 60.0), ("rad/s", 1.0)];
@@ -33,7 +74,7 @@ fn split_unit(text: &str) -> Option<(f64, &str)> {
 /// `unit`, returning the number as text for [`crate::model::variables::assign()`], which checks
 /// it. Text that is not a number with a suffix is returned unchanged. A suffix the variable does
 /// not take is an error naming what it takes.
-pub fn to_table_unit(name: &str, unit: Option<&str>, text: &str) -> Result<String, String> {
+pub fn to_table_unit(name: &str, unit: Option<&str>, text: &str) -> Result<String, UnitError> {
     let Some((x, suffix)) = split_unit(text) else {
         return Ok(text.trim().to_string());
     };
@@ -45,19 +86,24 @@ pub fn to_table_unit(name: &str, unit: Option<&str>, text: &str) -> Result<Strin
         Some(u) if suffix == u => Some(1.0),
         _ => None,
     };
+    let error = |problem| UnitError {
+        name: name.to_string(),
+        text: text.trim().to_string(),
+        problem,
+    };
     let factor = factor.ok_or_else(|| {
         let accepted = match unit {
             Some("rad/s") => "Hz, rpm or rad/s (a bare number is rad/s)".to_string(),
             Some(u) => format!("{u}, or a bare number in {u}"),
             None => "a bare number (no unit)".to_string(),
         };
-        format!(
-            "{name} = '{}': unknown unit '{suffix}': give {accepted}",
-            text.trim()
-        )
+        error(UnitProblem::UnknownUnit {
+            suffix: suffix.to_string(),
+            accepted,
+        })
     })?;
     if !x.is_finite() {
-        return Err(format!("{name} = '{}': not a finite number", text.trim()));
+        return Err(error(UnitProblem::NotFinite));
     }
     // `{:?}` is the shortest text that reads back to the same double
     Ok(format!("{:?}", x * factor))
@@ -92,7 +138,7 @@ fn short(x: f64) -> String {
 mod tests {
     use super::*;
 
-    fn speed(text: &str) -> Result<f64, String> {
+    fn speed(text: &str) -> Result<f64, UnitError> {
         to_table_unit("shaft.speed", Some("rad/s"), text).map(|s| s.parse().unwrap())
     }
 
@@ -120,12 +166,19 @@ mod tests {
     #[test]
     fn an_unknown_speed_unit_names_the_units_accepted() {
         let e = speed("25kHz").unwrap_err();
-        assert!(
-            e.contains("unknown unit 'kHz'") && e.contains("Hz, rpm or rad/s"),
-            "{e}"
+        assert_eq!((e.name.as_str(), e.text.as_str()), ("shaft.speed", "25kHz"));
+        assert_eq!(
+            e.problem,
+            UnitProblem::UnknownUnit {
+                suffix: "kHz".into(),
+                accepted: "Hz, rpm or rad/s (a bare number is rad/s)".into()
+            }
         );
         let e = speed("25 m/s").unwrap_err();
-        assert!(e.contains("'m/s'"), "{e}");
+        assert!(
+            matches!(&e.problem, UnitProblem::UnknownUnit { suffix, .. } if suffix == "m/s"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -137,12 +190,28 @@ mod tests {
     }
 
     #[test]
+    fn a_number_that_overflows_before_its_unit_is_not_finite() {
+        let e = speed("1e999Hz").unwrap_err();
+        assert_eq!(e.problem, UnitProblem::NotFinite);
+        assert_eq!(
+            e.to_string(),
+            "shaft.speed = '1e999Hz': not a finite number"
+        );
+    }
+
+    #[test]
     fn other_variables_take_only_their_own_unit() {
         assert_eq!(to_table_unit("load.y", Some("N"), "200N").unwrap(), "200.0");
         let e = to_table_unit("load.y", Some("N"), "200kN").unwrap_err();
-        assert!(e.contains("give N, or a bare number in N"), "{e}");
+        assert_eq!(
+            e.to_string(),
+            "load.y = '200kN': unknown unit 'kN': give N, or a bare number in N"
+        );
         let e = to_table_unit("bearing.n_balls", None, "9balls").unwrap_err();
-        assert!(e.contains("a bare number (no unit)"), "{e}");
+        assert!(
+            matches!(&e.problem, UnitProblem::UnknownUnit { accepted, .. } if accepted == "a bare number (no unit)"),
+            "{e}"
+        );
     }
 
     #[test]

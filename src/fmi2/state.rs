@@ -113,76 +113,168 @@ pub fn serialize(kind: ModelKind, snapshot: &Snapshot) -> Result<Vec<u8>, String
     Ok(out)
 }
 
+/// Why serialized bytes are not an FMU state this instance can take; one `Display` words it
+/// for the FMI logger.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateError {
+    /// Fewer bytes than the header.
+    TooShort {
+        /// The bytes given.
+        len: usize,
+    },
+    /// The first 8 bytes are not bearing-fmu's magic.
+    WrongMagic,
+    /// Another format version.
+    FormatVersion {
+        /// The version in the header.
+        found: u16,
+    },
+    /// A state of the other model.
+    OtherModel {
+        /// The model code in the header.
+        code: u16,
+        /// This instance's model.
+        kind: ModelKind,
+    },
+    /// Fewer payload bytes than the header says.
+    Truncated {
+        /// The payload length in the header.
+        claimed: u64,
+        /// The payload bytes given.
+        available: u64,
+    },
+    /// Non-zero bytes after the payload.
+    TrailingBytes,
+    /// The checksum does not match the bytes.
+    Checksum,
+    /// The payload does not decode (postcard's reason).
+    Decode(String),
+    /// Written by another version of bearing-fmu.
+    PackageVersion {
+        /// The version that wrote it.
+        found: String,
+    },
+    /// A machine state no FMU state can have (fmi2GetFMUstate is refused there).
+    MachineState(ModelState),
+    /// It holds a simulation of the other model.
+    SimulationOfOtherModel,
+    /// It decodes but breaks an invariant every state an instance takes satisfies: which.
+    Inconsistent(String),
+}
+
+impl std::fmt::Display for StateError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StateError::TooShort { len } => write!(
+                f,
+                "serialized FMU state too short: {len} bytes, the header alone has {HEADER_LEN}"
+            ),
+            StateError::WrongMagic => {
+                f.write_str("not a serialized bearing-fmu FMU state (wrong magic bytes)")
+            }
+            StateError::FormatVersion { found } => write!(
+                f,
+                "serialized FMU state has format version {found}, this FMU reads {FORMAT_VERSION}"
+            ),
+            StateError::OtherModel { code, kind } => write!(
+                f,
+                "serialized FMU state belongs to another model (code {code}), this instance is {}",
+                kind.identifier()
+            ),
+            StateError::Truncated { claimed, available } => write!(
+                f,
+                "serialized FMU state is truncated: header says {claimed} payload bytes, {available} given"
+            ),
+            StateError::TrailingBytes => {
+                f.write_str("serialized FMU state has unexpected bytes after its payload")
+            }
+            StateError::Checksum => {
+                f.write_str("serialized FMU state is corrupted (checksum mismatch)")
+            }
+            StateError::Decode(e) => write!(f, "serialized FMU state cannot be decoded: {e}"),
+            StateError::PackageVersion { found } => write!(
+                f,
+                "serialized FMU state was written by bearing-fmu {found}, this is {}",
+                env!("CARGO_PKG_VERSION")
+            ),
+            StateError::MachineState(m) => write!(
+                f,
+                "serialized FMU state holds the machine state {m:?}, which no FMU state can have"
+            ),
+            StateError::SimulationOfOtherModel => {
+                f.write_str("serialized FMU state holds a simulation of another model")
+            }
+            StateError::Inconsistent(why) => {
+                write!(f, "serialized FMU state is inconsistent: {why}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StateError {}
+
+/// [`decode`] with the error as its text (what the FMI layer logs).
+pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
+    decode(kind, bytes).map_err(|e| e.to_string())
+}
+
 /// Reads a serialized snapshot for an instance of `kind`; every inconsistency is an error that
 /// says what is wrong.
-pub fn deserialize(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, String> {
+pub fn decode(kind: ModelKind, bytes: &[u8]) -> Result<Snapshot, StateError> {
     if bytes.len() < HEADER_LEN {
-        return Err(format!(
-            "serialized FMU state too short: {} bytes, the header alone has {HEADER_LEN}",
-            bytes.len()
-        ));
+        return Err(StateError::TooShort { len: bytes.len() });
     }
     if bytes[..8] != MAGIC {
-        return Err("not a serialized bearing-fmu FMU state (wrong magic bytes)".to_string());
+        return Err(StateError::WrongMagic);
     }
     let field = |a: usize, b: usize| -> &[u8] { &bytes[a..b] };
     let version = u16::from_le_bytes([bytes[8], bytes[9]]);
     if version != FORMAT_VERSION {
-        return Err(format!(
-            "serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"
-        ));
+        return Err(StateError::FormatVersion { found: version });
     }
     let model = u16::from_le_bytes([bytes[10], bytes[11]]);
     if model != model_code(kind) {
-        return Err(format!(
-            "serialized FMU state belongs to another model (code {model}), this instance is {}",
-            kind.identifier()
-        ));
+        return Err(StateError::OtherModel { code: model, kind });
     }
     let mut len8 = [0u8; 8];
     len8.copy_from_slice(field(16, 24));
     let len = u64::from_le_bytes(len8);
     let available = (bytes.len() - HEADER_LEN) as u64;
     if len > available {
-        return Err(format!(
-            "serialized FMU state is truncated: header says {len} payload bytes, {available} given"
-        ));
+        return Err(StateError::Truncated {
+            claimed: len,
+            available,
+        });
     }
     // a host may hand a larger buffer than fmi2SerializedFMUstateSize: only zero padding is allowed
     let (body, padding) = bytes[HEADER_LEN..].split_at(len as usize);
     if padding.iter().any(|&b| b != 0) {
-        return Err("serialized FMU state has unexpected bytes after its payload".to_string());
+        return Err(StateError::TrailingBytes);
     }
     let mut sum8 = [0u8; 8];
     sum8.copy_from_slice(field(24, 32));
     if u64::from_le_bytes(sum8) != fnv1a64(&[field(0, 24), body]) {
-        return Err("serialized FMU state is corrupted (checksum mismatch)".to_string());
+        return Err(StateError::Checksum);
     }
-    let payload: Payload = postcard::from_bytes(body)
-        .map_err(|e| format!("serialized FMU state cannot be decoded: {e}"))?;
+    let payload: Payload =
+        postcard::from_bytes(body).map_err(|e| StateError::Decode(e.to_string()))?;
     if payload.package_version != env!("CARGO_PKG_VERSION") {
-        return Err(format!(
-            "serialized FMU state was written by bearing-fmu {}, this is {}",
-            payload.package_version,
-            env!("CARGO_PKG_VERSION")
-        ));
+        return Err(StateError::PackageVersion {
+            found: payload.package_version,
+        });
     }
     // fmi2GetFMUstate cannot be called in StartAndEnd, StepInProgress or Fatal, so no FMU state
     // holds them; a forged one would leave the instance where nearly every call is refused
     // (found by fuzzing).
     if !Function::GetFMUstate.allowed_in(payload.snapshot.machine) {
-        return Err(format!(
-            "serialized FMU state holds the machine state {:?}, which no FMU state can have",
-            payload.snapshot.machine
-        ));
+        return Err(StateError::MachineState(payload.snapshot.machine));
     }
     if let Some(sim) = &payload.snapshot.simulation
         && sim.kind() != kind
     {
-        return Err("serialized FMU state holds a simulation of another model".to_string());
+        return Err(StateError::SimulationOfOtherModel);
     }
-    check_invariants(kind, &payload.snapshot)
-        .map_err(|e| format!("serialized FMU state is inconsistent: {e}"))?;
+    check_invariants(kind, &payload.snapshot).map_err(StateError::Inconsistent)?;
     Ok(payload.snapshot)
 }
 
@@ -283,28 +375,42 @@ mod tests {
     fn every_truncation_and_every_flipped_byte_is_rejected() {
         let bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
         for n in 0..bytes.len() {
-            assert!(
-                deserialize(ModelKind::RollingBearing, &bytes[..n]).is_err(),
-                "truncated to {n}"
-            );
+            let e = decode(ModelKind::RollingBearing, &bytes[..n]).unwrap_err();
+            let expected = if n < HEADER_LEN {
+                StateError::TooShort { len: n }
+            } else {
+                StateError::Truncated {
+                    claimed: (bytes.len() - HEADER_LEN) as u64,
+                    available: (n - HEADER_LEN) as u64,
+                }
+            };
+            assert_eq!(e, expected, "truncated to {n}");
         }
         for i in 0..bytes.len() {
             let mut b = bytes.clone();
             b[i] ^= 0x5a;
-            assert!(
-                deserialize(ModelKind::RollingBearing, &b).is_err(),
-                "byte {i} flipped"
-            );
+            let e = decode(ModelKind::RollingBearing, &b).unwrap_err();
+            // the magic, the version, the model and the length are checked before the sum
+            let expected = match i {
+                0..8 => StateError::WrongMagic,
+                8..10 => StateError::FormatVersion {
+                    found: FORMAT_VERSION ^ if i == 8 { 0x5a } else { 0x5a00 },
+                },
+                10..12 | 16..24 => continue,
+                _ => StateError::Checksum,
+            };
+            assert_eq!(e, expected, "byte {i} flipped");
         }
         let mut padded = bytes.clone();
         padded.extend_from_slice(&[0, 0, 0]);
         assert!(
-            deserialize(ModelKind::RollingBearing, &padded).is_ok(),
+            decode(ModelKind::RollingBearing, &padded).is_ok(),
             "zero padding is allowed"
         );
         padded.push(1);
-        assert!(
-            deserialize(ModelKind::RollingBearing, &padded).is_err(),
+        assert_eq!(
+            decode(ModelKind::RollingBearing, &padded).unwrap_err(),
+            StateError::TrailingBytes,
             "non-zero padding"
         );
     }
@@ -321,15 +427,21 @@ mod tests {
                 ..snapshot()
             };
             let bytes = serialize(ModelKind::RollingBearing, &s).unwrap();
-            let e = deserialize(ModelKind::RollingBearing, &bytes).unwrap_err();
-            assert!(e.contains("no FMU state can have"), "{machine:?}: {e}");
+            let e = decode(ModelKind::RollingBearing, &bytes).unwrap_err();
+            assert_eq!(e, StateError::MachineState(machine));
         }
     }
 
     #[test]
     fn another_model_is_rejected() {
         let bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
-        let e = deserialize(ModelKind::BearingElement, &bytes).unwrap_err();
-        assert!(e.contains("another model"), "{e}");
+        let e = decode(ModelKind::BearingElement, &bytes).unwrap_err();
+        assert_eq!(
+            e,
+            StateError::OtherModel {
+                code: model_code(ModelKind::RollingBearing),
+                kind: ModelKind::BearingElement
+            }
+        );
     }
 }

@@ -6,6 +6,7 @@ use super::dataset::{self, Dataset};
 use super::error::SweepError;
 use super::plan::{Dtype, Plan, Run};
 use crate::atomic_file::Output;
+use crate::model::driver::DriverError;
 use crate::model::variables::Access;
 use crate::model::{Inputs, OutputGroups, Simulation};
 use rayon::prelude::*;
@@ -92,10 +93,10 @@ fn simulate_run(
         |e: std::io::Error| SweepError::Dataset(format!("{}: write failed: {e}", path.display()));
     enum Stop {
         Io(SweepError),
-        Model(String),
+        Model(DriverError),
     }
-    impl From<String> for Stop {
-        fn from(e: String) -> Self {
+    impl From<DriverError> for Stop {
+        fn from(e: DriverError) -> Self {
             Stop::Model(e)
         }
     }
@@ -139,7 +140,8 @@ fn simulate_run(
         }
         // dropping `out` removes the partial signal
         Err(Stop::Io(e)) => Err(e),
-        Err(Stop::Model(e)) => Ok(Some(e)),
+        // the failed run's message, kept in the dataset's table
+        Err(Stop::Model(e)) => Ok(Some(e.to_string())),
     }
 }
 

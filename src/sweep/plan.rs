@@ -11,7 +11,7 @@ use crate::cli::{bearings, units};
 use crate::model::Inputs;
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::config::Config;
-use crate::model::driver::{RunSpec, SpeedProfile};
+use crate::model::driver::{RunSpec, SPEED_PROFILE_FORMS, SpeedProfile};
 use crate::model::error::ModelError;
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
 use rand::RngExt;
@@ -555,8 +555,12 @@ impl Plan {
         }
         let speed_profile = match &file.speed_profile {
             None => SpeedProfile::Constant,
-            Some(s) => SpeedProfile::parse(s)
-                .map_err(|e| field_error("speed_profile", e.replace("--speed-profile ", "")))?,
+            Some(s) => SpeedProfile::parse(s).map_err(|_| {
+                field_error(
+                    "speed_profile",
+                    format!("'{s}' is invalid: {SPEED_PROFILE_FORMS}"),
+                )
+            })?,
         };
         let mut set = Vec::new();
         let mut flat = Vec::new();

@@ -106,7 +106,7 @@ fn rust_rms() -> f64 {
         if k > 2560 {
             sum += get(&out).powi(2);
         }
-        Ok::<(), String>(())
+        Ok::<(), bearing_fmu::model::driver::DriverError>(())
     })
     .unwrap();
     (sum / 23040.0).sqrt()
