@@ -96,7 +96,10 @@ impl Standard {
         }
     }
 
-    fn model_description(self, kind: ModelKind) -> Result<String, String> {
+    fn model_description(
+        self,
+        kind: ModelKind,
+    ) -> Result<String, fmi2::model_description::DescriptionError> {
         match self {
             Standard::Fmi2 => fmi2::model_description::to_xml(kind),
             Standard::Fmi3 => fmi3::model_description::to_xml(kind),

@@ -516,8 +516,62 @@ fn scalar_variable(v: &'static Variable) -> ScalarVariable {
     }
 }
 
+/// Why a model description (of either standard) cannot be made from the variable table: a
+/// table that contradicts itself, or the XML writer's failure.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DescriptionError {
+    /// A variable's unit has no entry in the unit table.
+    NoUnitDefinition {
+        /// The variable.
+        variable: &'static str,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// An output depends on a variable the model does not have.
+    UnknownDependency {
+        /// The output (its name, or `value reference N`).
+        of: String,
+        /// The name it depends on.
+        on: String,
+        /// The model.
+        kind: ModelKind,
+    },
+    /// A variable the description needs is missing from the model.
+    MissingVariable {
+        /// The model.
+        kind: ModelKind,
+        /// The variable.
+        name: &'static str,
+    },
+    /// The XML serializer failed (its reason).
+    Write(String),
+}
+
+impl std::fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DescriptionError::NoUnitDefinition { variable, unit } => {
+                write!(f, "unit {unit:?} of {variable} has no UnitDefinition")
+            }
+            DescriptionError::UnknownDependency { of, on, kind } => {
+                write!(f, "{of} depends on {on}, not in {kind:?}")
+            }
+            DescriptionError::MissingVariable { kind, name } => write!(f, "{kind:?} has no {name}"),
+            DescriptionError::Write(e) => write!(f, "cannot write the model description: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+impl From<DescriptionError> for String {
+    fn from(e: DescriptionError) -> Self {
+        e.to_string()
+    }
+}
+
 /// The definitions of the units `vars` use (FMI 3 writes them the same way).
-pub fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, String> {
+pub fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, DescriptionError> {
     let mut units = Vec::new();
     for spec in UNITS {
         if vars.iter().any(|v| v.unit == Some(spec.name)) {
@@ -532,14 +586,15 @@ pub fn unit_definitions(vars: &[&'static Variable]) -> Result<UnitDefinitions, S
             });
         }
     }
-    if let Some(v) = vars
-        .iter()
-        .find(|v| v.unit.is_some_and(|u| !UNITS.iter().any(|s| s.name == u)))
-    {
-        return Err(format!(
-            "unit {:?} of {} has no UnitDefinition",
-            v.unit, v.name
-        ));
+    for v in vars {
+        if let Some(unit) = v.unit
+            && !UNITS.iter().any(|s| s.name == unit)
+        {
+            return Err(DescriptionError::NoUnitDefinition {
+                variable: v.name,
+                unit,
+            });
+        }
     }
     Ok(UnitDefinitions { units })
 }
@@ -585,7 +640,7 @@ pub fn default_experiment() -> DefaultExperiment {
 }
 
 /// The model description of `kind`.
-pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String> {
+pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, DescriptionError> {
     let vars: Vec<&'static Variable> = variables::model_variables(kind).collect();
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
     let mut outputs = Vec::new();
@@ -595,8 +650,11 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
             let mut deps = Vec::new();
             for name in variables::direct_dependencies(kind, v) {
                 deps.push(
-                    index_of(name)
-                        .ok_or_else(|| format!("{} depends on {name}, not in {kind:?}", v.name))?,
+                    index_of(name).ok_or_else(|| DescriptionError::UnknownDependency {
+                        of: v.name.to_string(),
+                        on: name.to_string(),
+                        kind,
+                    })?,
                 );
             }
             deps.sort_unstable();
@@ -670,18 +728,18 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
 }
 
 /// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
-pub fn to_xml(kind: ModelKind) -> Result<String, String> {
+pub fn to_xml(kind: ModelKind) -> Result<String, DescriptionError> {
     xml_text(&model_description(kind)?)
 }
 
 /// A model description (of either standard) as text, with the XML declaration and a trailing
 /// newline.
-pub fn xml_text(md: &impl Serialize) -> Result<String, String> {
+pub fn xml_text(md: &impl Serialize) -> Result<String, DescriptionError> {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let mut ser = quick_xml::se::Serializer::new(&mut out);
     ser.indent(' ', 2);
     md.serialize(ser)
-        .map_err(|e| format!("cannot write the model description: {e}"))?;
+        .map_err(|e| DescriptionError::Write(e.to_string()))?;
     out.push('\n');
     Ok(out)
 }

@@ -8,8 +8,8 @@
 
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
 use crate::fmi2::model_description::{
-    DefaultExperiment, LogCategories, UnitDefinitions, bounds, causality_attr, default_experiment,
-    initial_attr, log_categories, unit_definitions, variability_attr, xml_text,
+    DefaultExperiment, DescriptionError, LogCategories, UnitDefinitions, bounds, causality_attr,
+    default_experiment, initial_attr, log_categories, unit_definitions, variability_attr, xml_text,
 };
 use crate::model::variables::{
     self, BallArray, Causality, ENUM_TYPES, EnumType, ModelKind, Variable, by_name,
@@ -330,13 +330,17 @@ fn enumeration_type(e: &'static EnumType) -> EnumerationType {
 }
 
 /// An Output element: the inputs it depends on directly, by value reference.
-fn output(kind: ModelKind, vr: u32, inputs: &[&str]) -> Result<Unknown, String> {
+fn output(kind: ModelKind, vr: u32, inputs: &[&str]) -> Result<Unknown, DescriptionError> {
     let mut deps = inputs
         .iter()
         .map(|n| {
-            by_name(kind, n)
-                .map(|v| v.value_reference)
-                .ok_or_else(|| format!("value reference {vr} depends on {n}, not in {kind:?}"))
+            by_name(kind, n).map(|v| v.value_reference).ok_or_else(|| {
+                DescriptionError::UnknownDependency {
+                    of: format!("value reference {vr}"),
+                    on: n.to_string(),
+                    kind,
+                }
+            })
         })
         .collect::<Result<Vec<_>, _>>()?;
     deps.sort_unstable();
@@ -358,11 +362,14 @@ fn initial_unknown(vr: u32) -> Unknown {
 }
 
 /// The FMI 3 model description of `kind`.
-pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String> {
+pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, DescriptionError> {
     let vars: Vec<&'static Variable> = variables::model_variables(kind).collect();
     let arrays: Vec<&'static BallArray> = variables::ball_arrays(kind).collect();
     let dimension = by_name(kind, variables::BALL_COUNT)
-        .ok_or_else(|| format!("{kind:?} has no {}", variables::BALL_COUNT))?
+        .ok_or(DescriptionError::MissingVariable {
+            kind,
+            name: variables::BALL_COUNT,
+        })?
         .value_reference;
     let mut model_variables = vec![ModelVariable::Float64(Attributes {
         name: "time",
@@ -449,7 +456,7 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, String>
 }
 
 /// modelDescription.xml of `kind` as text, with the XML declaration and a trailing newline.
-pub fn to_xml(kind: ModelKind) -> Result<String, String> {
+pub fn to_xml(kind: ModelKind) -> Result<String, DescriptionError> {
     xml_text(&model_description(kind)?)
 }
 
