@@ -940,7 +940,7 @@ pub fn diagnose(
     shaft_hz: f64,
     opts: &DiagnoseOptions,
 ) -> AnalysisResult<Diagnosis> {
-    geometry.validate().map_err(AnalysisError::Failed)?;
+    geometry.validate().map_err(AnalysisError::Geometry)?;
     if !(shaft_hz.is_finite() && shaft_hz > 0.0) {
         return Err(AnalysisError::invalid(
             "shaft speed",

@@ -124,8 +124,10 @@ pub enum AnalysisError {
     },
     /// An output file that cannot be opened, written or moved into place.
     Output(crate::atomic_file::OutputError),
-    /// A step that failed for a reason of its own (an impossible bearing geometry, no kurtogram
-    /// band that fits), worded by it.
+    /// A bearing geometry the fault frequencies cannot be computed for.
+    Geometry(crate::bearing::geometry::GeometryError),
+    /// A step that failed for a reason of its own (no kurtogram band that fits, an FFT error),
+    /// worded by it.
     Failed(String),
 }
 
@@ -226,6 +228,7 @@ impl fmt::Display for AnalysisError {
             }
             AnalysisError::Plot { path, why } => write!(f, "{}: {why}", path.display()),
             AnalysisError::Output(e) => e.fmt(f),
+            AnalysisError::Geometry(e) => e.fmt(f),
             AnalysisError::Failed(why) => f.write_str(why),
         }
     }
@@ -236,6 +239,7 @@ impl std::error::Error for AnalysisError {
         match self {
             AnalysisError::Read { error, .. } => Some(error),
             AnalysisError::Output(e) => Some(e),
+            AnalysisError::Geometry(e) => Some(e),
             _ => None,
         }
     }

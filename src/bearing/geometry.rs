@@ -90,38 +90,89 @@ impl BearingGeometry {
         }
     }
 
-    /// Checks the invariants every formula relies on; the message names the offending quantity.
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks the invariants every formula relies on; the error names the offending quantity.
+    pub fn validate(&self) -> Result<(), GeometryError> {
         let (db, dp) = (self.ball_diameter_m, self.pitch_diameter_m);
+        let invalid = |variable, value: &dyn std::fmt::Display, valid: String| {
+            Err(GeometryError::Invalid {
+                variable,
+                value: value.to_string(),
+                valid,
+            })
+        };
         if self.n_balls < 3 {
-            return Err(format!(
-                "bearing.n_balls = {} must be at least 3",
-                self.n_balls
-            ));
+            return invalid("bearing.n_balls", &self.n_balls, "at least 3".into());
         }
         if !(db.is_finite() && db > 0.0) {
-            return Err(format!(
-                "bearing.ball_diameter = {db} must be finite and > 0"
-            ));
+            return invalid("bearing.ball_diameter", &db, "finite and > 0".into());
         }
         if !(dp.is_finite() && dp > db) {
-            return Err(format!(
-                "bearing.pitch_diameter = {dp} must be finite and > bearing.ball_diameter ({db})"
-            ));
+            return invalid(
+                "bearing.pitch_diameter",
+                &dp,
+                format!("finite and > bearing.ball_diameter ({db})"),
+            );
         }
         let a = self.contact_angle_rad;
         if !(a.is_finite() && (0.0..PI / 2.0).contains(&a)) {
-            return Err(format!("bearing.contact_angle = {a} must be in [0, pi/2)"));
+            return invalid("bearing.contact_angle", &a, "in [0, pi/2)".into());
         }
         if self.n_balls as f64 * db >= PI * dp {
-            return Err(format!(
-                "bearing.n_balls = {} balls of {db} m do not fit on pitch diameter {dp} m (need n_balls*ball_diameter < pi*pitch_diameter)",
-                self.n_balls
-            ));
+            return Err(GeometryError::BallsDoNotFit {
+                n_balls: self.n_balls,
+                ball_diameter_m: db,
+                pitch_diameter_m: dp,
+            });
         }
         Ok(())
     }
 }
+
+/// A bearing geometry the formulas cannot use; one `Display` words it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GeometryError {
+    /// One quantity out of its range: `{variable} = {value} must be {valid}`.
+    Invalid {
+        /// The quantity's variable name (`bearing.n_balls`).
+        variable: &'static str,
+        /// Its value.
+        value: String,
+        /// What it must be (`at least 3`).
+        valid: String,
+    },
+    /// The balls do not fit on the pitch circle: n_balls·ball_diameter ≥ π·pitch_diameter.
+    BallsDoNotFit {
+        /// The number of balls.
+        n_balls: usize,
+        /// The ball diameter (m).
+        ball_diameter_m: f64,
+        /// The pitch diameter (m).
+        pitch_diameter_m: f64,
+    },
+}
+
+impl std::fmt::Display for GeometryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GeometryError::Invalid {
+                variable,
+                value,
+                valid,
+            } => write!(f, "{variable} = {value} must be {valid}"),
+            GeometryError::BallsDoNotFit {
+                n_balls,
+                ball_diameter_m,
+                pitch_diameter_m,
+            } => write!(
+                f,
+                "bearing.n_balls = {n_balls} balls of {ball_diameter_m} m do not fit on pitch \
+                 diameter {pitch_diameter_m} m (need n_balls*ball_diameter < pi*pitch_diameter)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for GeometryError {}
 
 /// Wraps an angle to [0, 2π).
 pub fn wrap_2pi(angle: f64) -> f64 {
@@ -193,6 +244,13 @@ mod tests {
             n_balls: 16,
             ..BearingGeometry::CHAPTER_1204
         };
-        assert!(g.validate().unwrap_err().contains("n_balls"));
+        assert_eq!(
+            g.validate().unwrap_err(),
+            GeometryError::BallsDoNotFit {
+                n_balls: 16,
+                ball_diameter_m: g.ball_diameter_m,
+                pitch_diameter_m: g.pitch_diameter_m
+            }
+        );
     }
 }

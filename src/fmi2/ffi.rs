@@ -67,7 +67,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             .collect::<Result<Vec<_>, _>>()?;
         inst.logger
             .set_debug_logging(loggingOn != fmi2False, &names)
-            .map_err(Fail::Reject)
+            .map_err(|e| Fail::Reject(e.to_string()))
     })
 }
 

@@ -120,17 +120,19 @@ impl Logger {
     /// disabled"), whether or not debug logging was on: `(false, ["logStatusError"])` silences
     /// the error messages. Without categories, `on` switches debug logging as a whole and
     /// re-enables every category.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<(), UnknownCategory> {
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
             match CATEGORIES.iter().position(|c| c.name == *name) {
                 Some(i) => indices.push(i),
                 None => {
-                    let known: Vec<&str> = CATEGORIES.iter().map(|c| c.name).collect();
-                    return Err(format!(
-                        "unknown log category \"{name}\" (known: {})",
-                        known.join(", ")
-                    ));
+                    return Err(UnknownCategory {
+                        name: name.to_string(),
+                    });
                 }
             }
         }
@@ -186,6 +188,28 @@ impl Logger {
     }
 }
 
+/// A log category fmi2SetDebugLogging (or fmi3SetDebugLogging) was given that this FMU does not
+/// have; `Display` lists the ones it has.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnknownCategory {
+    /// The name as given.
+    pub name: String,
+}
+
+impl std::fmt::Display for UnknownCategory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let known: Vec<&str> = CATEGORIES.iter().map(|c| c.name).collect();
+        write!(
+            f,
+            "unknown log category \"{}\" (known: {})",
+            self.name,
+            known.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownCategory {}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -213,7 +237,12 @@ mod tests {
     #[test]
     fn unknown_category_is_rejected_and_empty_list_means_all() {
         let mut l = Logger::new(None, std::ptr::null_mut(), "x", false);
-        assert!(l.set_debug_logging(true, &["nope"]).is_err());
+        assert_eq!(
+            l.set_debug_logging(true, &["nope"]),
+            Err(UnknownCategory {
+                name: "nope".into()
+            })
+        );
         assert!(!l.wants(fmi2Status::fmi2OK));
         assert!(l.wants(fmi2Status::fmi2Error));
         l.set_debug_logging(true, &[]).unwrap();

@@ -76,7 +76,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
             .collect::<Result<Vec<_>, _>>()?;
         inst.logger
             .set_debug_logging(loggingOn, &names)
-            .map_err(Fail::Reject)
+            .map_err(|e| Fail::Reject(e.to_string()))
     })
 }
 

@@ -59,7 +59,11 @@ impl Logger {
     }
 
     /// fmi3SetDebugLogging: `categories` empty means all of them; an unknown name is an error.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<(), crate::fmi2::logger::UnknownCategory> {
         self.filter.set_debug_logging(on, categories)
     }
 
