@@ -331,8 +331,10 @@ impl Simulation {
             }
         };
         if kind == ModelKind::BearingElement {
-            // The mean over a step of length zero: the force at the start.
-            let start = sim.outputs(inputs);
+            // The mean over a step of length zero: the force at the start (the contact group
+            // alone: the motion and settings outputs are not needed for it).
+            let mut start = Outputs::default();
+            sim.update_outputs(inputs, OutputGroups::CONTACT, &mut start);
             sim.step_mean_force = (start.journal_fx, start.journal_fy);
         }
         sim.check_deflection()?;
