@@ -1521,6 +1521,138 @@ mod tests {
     }
 
     #[test]
+    fn a_ball_count_below_three_is_refused_when_it_is_set() {
+        let c = instance(ModelKind::BearingElement);
+        let n = [vr("bearing.n_balls")];
+        assert_eq!(unsafe { fmi3EnterConfigurationMode(c) }, fmi3Status::fmi3OK);
+        for count in [0u64, 1, 2] {
+            let st = unsafe { fmi3SetUInt64(c, n.as_ptr(), 1, [count].as_ptr(), 1) };
+            assert_eq!(st, fmi3Status::fmi3Error, "n_balls = {count}");
+        }
+        let three = [3u64];
+        assert_eq!(
+            unsafe { fmi3SetUInt64(c, n.as_ptr(), 1, three.as_ptr(), 1) },
+            fmi3Status::fmi3OK
+        );
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    /// A serialized state of a 9-ball instance, taken after initialization.
+    fn nine_ball_state() -> Vec<u8> {
+        let c = instance(ModelKind::BearingElement);
+        let (n, nine) = ([vr("bearing.n_balls")], [9u64]);
+        assert_eq!(unsafe { fmi3EnterConfigurationMode(c) }, fmi3Status::fmi3OK);
+        assert_eq!(
+            unsafe { fmi3SetUInt64(c, n.as_ptr(), 1, nine.as_ptr(), 1) },
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(unsafe { fmi3ExitConfigurationMode(c) }, fmi3Status::fmi3OK);
+        initialize(c);
+        let mut state: fmi3FMUState = ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi3GetFMUState(c, &mut state) },
+            fmi3Status::fmi3OK
+        );
+        let mut size = 0;
+        assert_eq!(
+            unsafe { fmi3SerializedFMUStateSize(c, state, &mut size) },
+            fmi3Status::fmi3OK
+        );
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            unsafe { fmi3SerializeFMUState(c, state, bytes.as_mut_ptr(), size) },
+            fmi3Status::fmi3OK
+        );
+        unsafe { fmi3FreeFMUState(c, &mut state) };
+        unsafe { fmi3FreeInstance(c) };
+        bytes
+    }
+
+    #[test]
+    fn a_state_of_another_ball_count_is_refused_and_the_arrays_keep_their_length() {
+        let bytes = nine_ball_state();
+        let c = instance(ModelKind::BearingElement);
+        initialize(c);
+        let mut state: fmi3FMUState = ptr::null_mut();
+        let st = unsafe { fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len(), &mut state) };
+        if st == fmi3Status::fmi3OK {
+            assert_eq!(unsafe { fmi3SetFMUState(c, state) }, fmi3Status::fmi3Error);
+        }
+        let load = [vr("ball.load")];
+        let mut loads = [f64::NAN; 12];
+        assert_eq!(
+            unsafe { fmi3GetFloat64(c, load.as_ptr(), 1, loads.as_mut_ptr(), 12) },
+            fmi3Status::fmi3OK,
+            "the 12-ball instance still has 12 balls"
+        );
+        unsafe { fmi3FreeFMUState(c, &mut state) };
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
+    fn a_directional_derivative_that_overflows_is_an_error_not_infinity() {
+        let c = instance(ModelKind::BearingElement);
+        let (unknowns, knowns) = ([vr("journal.fy")], [vr("journal.y")]);
+        let minus = [-3e-6];
+        assert_eq!(
+            unsafe { fmi3SetFloat64(c, knowns.as_ptr(), 1, minus.as_ptr(), 1) },
+            fmi3Status::fmi3OK
+        );
+        initialize(c);
+        // In contact |dfy/dy| is a stiffness of order 1e8 N/m: 1e308 m times it overflows.
+        let seed = [1e308];
+        let mut out = [0.0];
+        for f in [fmi3GetDirectionalDerivative, fmi3GetAdjointDerivative] {
+            let st = unsafe {
+                f(
+                    c,
+                    unknowns.as_ptr(),
+                    1,
+                    knowns.as_ptr(),
+                    1,
+                    seed.as_ptr(),
+                    1,
+                    out.as_mut_ptr(),
+                    1,
+                )
+            };
+            assert_eq!(st, fmi3Status::fmi3Error, "sensitivity {out:?}");
+        }
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
+    fn the_live_fmu_states_of_an_instance_are_bounded_and_freeing_one_makes_room() {
+        use crate::fmu::states::MAX_STATES;
+        let c = instance(ModelKind::BearingElement);
+        initialize(c);
+        let mut states = vec![ptr::null_mut(); MAX_STATES];
+        for s in &mut states {
+            assert_eq!(unsafe { fmi3GetFMUState(c, s) }, fmi3Status::fmi3OK);
+        }
+        let mut one_more: fmi3FMUState = ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi3GetFMUState(c, &mut one_more) },
+            fmi3Status::fmi3Error
+        );
+        assert!(one_more.is_null());
+        // overwriting a state it holds is still fine, and a freed one makes room
+        assert_eq!(
+            unsafe { fmi3GetFMUState(c, &mut states[0]) },
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(
+            unsafe { fmi3FreeFMUState(c, &mut states[1]) },
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(
+            unsafe { fmi3GetFMUState(c, &mut one_more) },
+            fmi3Status::fmi3OK
+        );
+        unsafe { fmi3FreeInstance(c) };
+    }
+
+    #[test]
     fn the_adjoint_derivative_is_the_transposed_directional_derivative() {
         let c = instance(ModelKind::BearingElement);
         let y = [vr("journal.y")];

@@ -273,8 +273,8 @@ impl Instance {
         let mut narrow = Vec::with_capacity(vals.len());
         for (r, &x) in resolved.iter().zip(vals) {
             match convert(x) {
-                Some(v) => narrow.push(v),
-                None => {
+                Some(v) if in_bounds(r.target, v) => narrow.push(v),
+                _ => {
                     return reject(format!(
                         "{} = {x} is out of range: valid {}",
                         r.target.name(),
@@ -333,7 +333,7 @@ impl Instance {
         for (slot, row) in sensitivity.iter_mut().zip(&j) {
             *slot = row.iter().zip(seed).fold(0.0, |sum, (d, s)| sum + d * s);
         }
-        Ok(())
+        check_finite_sensitivity(sensitivity)
     }
 
     /// fmi3GetAdjointDerivative: sensitivity = seedᵀ·J.
@@ -352,7 +352,7 @@ impl Instance {
                 .zip(seed)
                 .fold(0.0, |sum, (row, s)| sum + row[k] * s);
         }
-        Ok(())
+        check_finite_sensitivity(sensitivity)
     }
 
     /// The inputs `vr` depends on directly: one (element of vr, input) pair per dependency,
@@ -401,6 +401,14 @@ impl Instance {
                 snapshot.machine
             ))
         })?;
+        let (held, here) = (ball_count_of(snapshot), self.core.ball_count());
+        if held != here {
+            return reject(format!(
+                "the FMU state holds bearing.n_balls = {held}, this instance has {here}: \
+                 a state sets only an instance of the same structure (set the structural \
+                 parameter in Configuration Mode first)"
+            ));
+        }
         self.state = state;
         self.core
             .restore(&snapshot.values, snapshot.experiment, &snapshot.simulation);
@@ -423,6 +431,42 @@ impl Instance {
             ));
         }
         Ok(snapshot)
+    }
+}
+
+/// Is `v` within the bounds of the structural parameter `target` (`bearing.n_balls` >= 3)?
+/// Checked when it is set, in Configuration Mode, so that the host hears of a bad count at
+/// the call that gave it. Only the bounds: the condition on the diameters (the balls fit the
+/// pitch circle) waits for fmi3ExitInitializationMode, since the diameters may be set after
+/// fmi3ExitConfigurationMode.
+fn in_bounds(target: Target, v: i32) -> bool {
+    match target {
+        Target::Scalar(var) if super::variables::is_structural(var) => {
+            var.range.contains(f64::from(v))
+        }
+        _ => true,
+    }
+}
+
+/// Every value of a sensitivity is finite: a product that overflows (a seed of 1e308 times a
+/// stiffness) is an error, as a non-finite output is, not an infinity handed to the host.
+fn check_finite_sensitivity(sensitivity: &[f64]) -> Outcome {
+    match sensitivity.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(Fail::Reject(format!(
+            "sensitivity[{k}] = {} is not finite: the seed is too large for the derivatives \
+             (scale it down)",
+            sensitivity[k]
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The structural parameter `bearing.n_balls` a snapshot holds (the simulation's count once
+/// there is one, as [`Core::ball_count`]).
+fn ball_count_of(snapshot: &Snapshot) -> usize {
+    match &snapshot.simulation {
+        Some(sim) => sim.n_balls(),
+        None => snapshot.values.params.n_balls.max(0) as usize,
     }
 }
 

@@ -9,6 +9,12 @@ use std::collections::HashSet;
 use std::ffi::c_void;
 use std::ptr;
 
+/// Most FMU states one instance holds at once. A state is a copy of the instance (about 4 KB
+/// for the default 12 balls: 10^5 states took 408 MB), so a host that gets states and never
+/// frees them would otherwise grow without end; 10^4 (some 40 MB) is far beyond what rollback
+/// or an optimizer's branch points need, and the refusal names the remedy.
+pub const MAX_STATES: usize = 10_000;
+
 /// The addresses of the FMU states an instance has handed out and not freed.
 #[derive(Default)]
 pub struct OwnedStates {
@@ -47,6 +53,13 @@ impl OwnedStates {
     /// Stores `snapshot` into `*target`: into the existing state it points to, or a new one.
     pub fn store(&mut self, target: &mut *mut c_void, snapshot: Snapshot) -> Result<(), Fail> {
         if target.is_null() {
+            if self.addresses.len() >= MAX_STATES {
+                return Err(Fail::Reject(format!(
+                    "the instance already holds {MAX_STATES} FMU states, the most it keeps at \
+                     once: free states with FreeFMUState, or pass an existing state to \
+                     overwrite it"
+                )));
+            }
             let p = Box::into_raw(Box::new(snapshot));
             self.addresses.insert(p as usize);
             *target = p.cast();
