@@ -369,19 +369,56 @@ fn fs_from_time(name: &str, times: &[(usize, f64)]) -> AnalysisResult<f64> {
             format!("the time column's step {dt} s gives no usable sampling rate: give --fs HZ"),
         ));
     }
+    check_uniform_grid(name, times, t0, dt)?;
+    Ok(fs)
+}
+
+/// How far a printed time may sit from the uniform grid: half a unit in the 6th significant
+/// digit of the time (tools write 6 to 9 digits: 1 s at 12 kHz with 9 digits is off the grid
+/// by up to 5e-10 s), or 1% of a step if that is more; never a quarter of a step or more, so
+/// that a missing sample (a whole step) is always told from rounding.
+fn grid_tolerance_s(t: f64, dt: f64) -> f64 {
+    (5e-6 * t.abs()).max(0.01 * dt).min(0.25 * dt)
+}
+
+/// The times are the grid t0 + k·dt to within their printed precision ([`grid_tolerance_s`]):
+/// each step within twice that of dt, each time within it of its grid point. A step of 1.5 dt
+/// or more is a gap (samples missing), any other miss is jitter; the message says which.
+fn check_uniform_grid(name: &str, times: &[(usize, f64)], t0: f64, dt: f64) -> AnalysisResult<()> {
     for w in times.windows(2) {
         let step = w[1].1 - w[0].1;
-        if (step - dt).abs() > 1e-6 * dt {
+        let tol = grid_tolerance_s(w[1].1, dt);
+        if (step - dt).abs() > 2.0 * tol {
+            let what = if step >= 1.5 * dt {
+                let missing = (step / dt - 1.0).round();
+                let noun = if missing == 1.0 { "sample" } else { "samples" };
+                format!("a gap: about {missing:.0} {noun} missing")
+            } else {
+                "jitter beyond the column's printed precision".to_string()
+            };
             return Err(AnalysisError::input_line(
                 name,
                 w[1].0,
                 format!(
-                    "time step {step} differs from the mean step {dt}: the signal must be uniformly sampled"
+                    "time step {step} differs from the mean step {dt} ({what}): the signal must be uniformly sampled"
                 ),
             ));
         }
     }
-    Ok(fs)
+    for (k, &(line, t)) in times.iter().enumerate() {
+        let off = t - (t0 + k as f64 * dt);
+        if off.abs() > grid_tolerance_s(t, dt) {
+            return Err(AnalysisError::input_line(
+                name,
+                line,
+                format!(
+                    "time {t} is {:.3} of a step off the uniform grid of step {dt} (jitter beyond the column's printed precision): the signal must be uniformly sampled",
+                    off.abs() / dt
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn read_wav(name: &str, bytes: &[u8], opts: &ReadOptions) -> AnalysisResult<Signal> {
@@ -611,6 +648,46 @@ mod tests {
             (file.as_str(), line, why.as_str()),
             ("e.csv", None, "the file is empty")
         );
+    }
+
+    /// 1 s at 12 kHz with the time printed to `digits` significant digits, as tools write it.
+    fn printed_times(digits: usize, edit: impl Fn(usize, f64) -> Option<f64>) -> String {
+        let mut text = String::from("time,a\n");
+        for k in 0..12_000 {
+            if let Some(t) = edit(k, k as f64 / 12_000.0) {
+                text.push_str(&format!("{t:.*e},{}\n", digits - 1, k % 7));
+            }
+        }
+        text
+    }
+
+    #[test]
+    fn a_time_column_printed_to_six_or_nine_digits_is_uniform() {
+        for digits in [6, 9] {
+            let s = read_csv_text("p.csv", &printed_times(digits, |_, t| Some(t)), &opts())
+                .unwrap_or_else(|e| panic!("{digits} digits: {e}"));
+            // the rate from the first and last times: within their rounding of 12 kHz
+            assert!((s.fs - 12_000.0).abs() < 12_000.0 * 1e-5, "{}", s.fs);
+        }
+    }
+
+    #[test]
+    fn a_missing_sample_is_refused_as_a_gap() {
+        let text = printed_times(9, |k, t| (k != 6000).then_some(t));
+        let (_, line, why) = input(read_csv_text("g.csv", &text, &opts()).unwrap_err());
+        assert_eq!(line, Some(6002), "the row after the gap");
+        assert!(why.contains("a gap: about 1 sample missing"), "{why}");
+    }
+
+    #[test]
+    fn jitter_beyond_the_printed_precision_is_refused_as_jitter() {
+        // a tenth of a step early at one sample: far beyond 9 digits' 5e-10 s
+        let text = printed_times(9, |k, t| {
+            Some(if k == 3000 { t - 0.1 / 12_000.0 } else { t })
+        });
+        let (_, line, why) = input(read_csv_text("j.csv", &text, &opts()).unwrap_err());
+        assert_eq!(line, Some(3002));
+        assert!(why.contains("jitter"), "{why}");
     }
 
     #[test]

@@ -15,12 +15,14 @@ pub struct DatasetInfo {
     pub sample_rate_hz: f64,
     /// The channel names, in column order (`sensor.ay`, …).
     pub channels: Vec<String>,
+    /// The dataset.json they come from (for messages).
+    pub path: std::path::PathBuf,
 }
 
 /// `signals/run-NNNNNN.npy` → the dataset's `dataset.json`, when it is one.
 pub fn dataset_info(signal: &Path) -> Option<DatasetInfo> {
     let json = signal.parent()?.parent()?.join("dataset.json");
-    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(json).ok()?).ok()?;
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).ok()?).ok()?;
     let sample_rate_hz = v.get("sample_rate_hz")?.as_f64()?;
     let channels = v
         .get("channels")?
@@ -31,6 +33,7 @@ pub fn dataset_info(signal: &Path) -> Option<DatasetInfo> {
     Some(DatasetInfo {
         sample_rate_hz,
         channels,
+        path: json,
     })
 }
 
@@ -85,32 +88,43 @@ pub fn read_npy(
             },
         },
     };
-    let fs = fs.or(info.map(|i| i.sample_rate_hz)).ok_or_else(|| {
-        AnalysisError::input(name, "a .npy file holds no sampling rate: give --fs HZ")
-    })?;
+    let fs = match (fs, info) {
+        (Some(fs), _) => fs,
+        (None, Some(i)) => dataset_rate(i)?,
+        (None, None) => {
+            return Err(AnalysisError::input(
+                name,
+                "a .npy file holds no sampling rate: give --fs HZ",
+            ));
+        }
+    };
+    // the dtype first: an int16 or bool array is named as such, not as too short for float64
     let dtype = npy.dtype().descr();
-    // the header's shape is only a claim: a short file claiming gigabytes must not allocate them
-    let item = if dtype == "'<f4'" { 4 } else { 8 };
-    if (rows as u128) * (channels as u128) * item > bytes.len() as u128 {
-        return Err(AnalysisError::input(
-            name,
-            format!("the header's shape {shape:?} needs more data than the file holds"),
-        ));
-    }
-    let values: Vec<f64> = match dtype.as_str() {
-        "'<f8'" => npy.into_vec::<f64>().map_err(bad)?,
-        "'<f4'" => npy
-            .into_vec::<f32>()
-            .map_err(bad)?
-            .into_iter()
-            .map(f64::from)
-            .collect(),
+    let item = match dtype.as_str() {
+        "'<f8'" => 8,
+        "'<f4'" => 4,
         other => {
             return Err(AnalysisError::input(
                 name,
                 format!("dtype {other} is not supported (float32 or float64, little-endian)"),
             ));
         }
+    };
+    // the header's shape is only a claim: a short file claiming gigabytes must not allocate them
+    if (rows as u128) * (channels as u128) * item > bytes.len() as u128 {
+        return Err(AnalysisError::input(
+            name,
+            format!("the header's shape {shape:?} needs more data than the file holds"),
+        ));
+    }
+    let values: Vec<f64> = if item == 8 {
+        npy.into_vec::<f64>().map_err(bad)?
+    } else {
+        npy.into_vec::<f32>()
+            .map_err(bad)?
+            .into_iter()
+            .map(f64::from)
+            .collect()
     };
     if values.len() != rows * channels {
         return Err(AnalysisError::input(
@@ -127,6 +141,21 @@ pub fn read_npy(
         samples.push(v);
     }
     Ok(Signal::new(samples, fs))
+}
+
+/// The dataset's sampling rate, checked as `--fs` is: a folder handed over may carry any
+/// dataset.json, and a rate of -20000 or 0 would give negative or zero frequencies.
+fn dataset_rate(info: &DatasetInfo) -> AnalysisResult<f64> {
+    let fs = info.sample_rate_hz;
+    if fs.is_finite() && fs > 0.0 {
+        return Ok(fs);
+    }
+    Err(AnalysisError::input(
+        &info.path.display().to_string(),
+        format!(
+            "sample_rate_hz = {fs} is not a positive number (the sampling rate in Hz); fix it or give --fs HZ"
+        ),
+    ))
 }
 
 #[cfg(test)]
@@ -156,6 +185,7 @@ mod tests {
         let info = DatasetInfo {
             sample_rate_hz: 51200.0,
             channels: vec!["sensor.ay".into(), "outer.x".into()],
+            path: "dataset.json".into(),
         };
         let s = read_npy("x.npy", &bytes, Some("outer.x"), None, Some(&info)).unwrap();
         assert_eq!((s.samples[0], s.fs), (10.0, 51200.0));
@@ -180,6 +210,55 @@ mod tests {
         };
         assert_eq!(file, "x.npy");
         assert!(why.starts_with("a Fortran-order array"), "{why}");
+    }
+
+    /// A 1-D .npy of `n` elements of the NumPy type `descr` (`<i2`, `|b1`, `<f2`), zeros.
+    fn npy_of(descr: &str, item: usize, n: usize) -> Vec<u8> {
+        let dict = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': ({n},), }}");
+        let mut header = dict.into_bytes();
+        while (10 + header.len() + 1) % 64 != 0 {
+            header.push(b' ');
+        }
+        header.push(b'\n');
+        let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
+        bytes.extend_from_slice(&(header.len() as u16).to_le_bytes());
+        bytes.extend(header);
+        bytes.resize(bytes.len() + n * item, 0);
+        bytes
+    }
+
+    #[test]
+    fn an_unsupported_dtype_is_named_before_the_size_is_checked() {
+        for (descr, item) in [("<i2", 2), ("|b1", 1), ("<f2", 2)] {
+            let e = read_npy("x.npy", &npy_of(descr, item, 100), None, Some(1.0), None)
+                .unwrap_err()
+                .to_string();
+            assert_eq!(
+                e,
+                format!(
+                    "x.npy: dtype '{descr}' is not supported (float32 or float64, little-endian)"
+                )
+            );
+        }
+    }
+
+    #[test]
+    fn a_dataset_rate_that_is_not_positive_is_refused_like_a_bad_fs() {
+        let bytes = npy_f32(&[4], &[1.0, 2.0, 3.0, 4.0], npyz::Order::C);
+        for rate in [-20000.0, 0.0] {
+            let info = DatasetInfo {
+                sample_rate_hz: rate,
+                channels: vec!["sensor.ay".into()],
+                path: "d/dataset.json".into(),
+            };
+            let e = read_npy("x.npy", &bytes, None, None, Some(&info))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.starts_with(&format!("d/dataset.json: sample_rate_hz = {rate} is not")),
+                "{e}"
+            );
+        }
     }
 
     #[test]

@@ -229,6 +229,19 @@ mod tests {
         assert!((r - 2.109_698_117_070_1).abs() < 1e-12, "{r}");
         assert!((r.sin() - 1e15f64.sin()).abs() < 1e-15);
         assert!(reduce_angle(1e300).abs() <= PI);
+        // beyond: x mod 2π wrapped to (-π, π] in 400-digit decimals (π by Machin's formula),
+        // the exact reduction to an ulp or two (1e17 was reported to simulate as healthy)
+        for (angle, exact) in [
+            (1e17, -2.6584887370946806),
+            (1e20, -0.7013521577153454),
+            (1e300, -2.1838724841522326),
+        ] {
+            let got = reduce_angle(angle);
+            assert!(
+                (got - exact).abs() <= 4.0 * f64::EPSILON,
+                "{angle:e}: {got}"
+            );
+        }
     }
 
     #[test]

@@ -109,10 +109,12 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     let bytes = crate::analysis::limits::read_at_most(path, 1 << 20, "a geometry file is small")?;
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::Usage(format!("--bearing {name}: not a text file")))?;
+    // editors on Windows start UTF-8 files with a byte-order mark: not part of the text
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let entries = if text.trim_start().starts_with('{') {
-        json_entries(&text, &name)?
+        json_entries(text, &name)?
     } else {
-        toml_entries(&text, &name)?
+        toml_entries(text, &name)?
     };
     let mut values: [Option<f64>; 4] = [None; 4];
     for (key, value) in entries {
@@ -121,10 +123,17 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
             .position(|v| *v == key)
             .ok_or_else(|| {
                 CliError::Usage(format!(
-                    "--bearing {name}: '{key}' is not a geometry value (give {})",
+                    "--bearing {name}: '{}' is not a geometry value (give {})",
+                    key.escape_debug(),
                     GEOMETRY_VARIABLES.join(", ")
                 ))
             })?;
+        if values[i].is_some() {
+            // as the plan parser does: a second value is a mistake, not an override
+            return Err(CliError::Usage(format!(
+                "--bearing {name}: {key} is given twice"
+            )));
+        }
         values[i] = Some(value);
     }
     let need = |i: usize| {
@@ -149,20 +158,49 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     })
 }
 
+/// A JSON object's members in file order, repeats kept (serde_json's map keeps the last).
+struct Members(Vec<(String, serde_json::Value)>);
+
+impl<'de> serde::Deserialize<'de> for Members {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Members, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Members;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut m: A,
+            ) -> Result<Members, A::Error> {
+                let mut out = Vec::new();
+                while let Some(pair) = m.next_entry()? {
+                    out.push(pair);
+                }
+                Ok(Members(out))
+            }
+        }
+        d.deserialize_map(Visit)
+    }
+}
+
 /// `{"bearing.n_balls": 9, ...}` or `{"bearing": {"n_balls": 9, ...}}`.
 fn json_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
-    let v: serde_json::Value = serde_json::from_str(text)
+    let v: Members = serde_json::from_str(text)
         .map_err(|e| CliError::Usage(format!("--bearing {name}: not valid JSON: {e}")))?;
     let mut out = Vec::new();
     let object = |v: &serde_json::Value| {
-        v.as_object()
-            .cloned()
-            .ok_or_else(|| CliError::Usage(format!("--bearing {name}: expected a JSON object")))
+        serde_json::from_value::<Members>(v.clone())
+            .map(|m| m.0)
+            .map_err(|_| CliError::Usage(format!("--bearing {name}: expected a JSON object")))
     };
-    for (key, value) in object(&v)? {
+    for (key, value) in v.0 {
         let mut put = |key: String, value: &serde_json::Value| {
             let x = value.as_f64().ok_or_else(|| {
-                CliError::Usage(format!("--bearing {name}: {key} = {value} is not a number"))
+                CliError::Usage(format!(
+                    "--bearing {name}: {} = {value} is not a number",
+                    key.escape_debug()
+                ))
             })?;
             out.push((key, x));
             Ok::<(), CliError>(())
@@ -190,8 +228,9 @@ fn toml_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
         }
         let bad = || {
             CliError::Usage(format!(
-                "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{line}'",
-                i + 1
+                "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{}'",
+                i + 1,
+                line.escape_debug()
             ))
         };
         if let Some(t) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
@@ -291,6 +330,60 @@ mod tests {
             assert!(e.contains(needle), "{text:?}: {e}");
             assert!(!e.contains('\n'), "{e}");
         }
+    }
+
+    #[test]
+    fn a_value_given_twice_in_a_geometry_file_is_refused() {
+        let d = tempfile::tempdir().unwrap();
+        for (file, text) in [
+            (
+                "twice.toml",
+                "bearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n\
+                 bearing.pitch_diameter = 39.04e-3\nbearing.n_balls = 12\n",
+            ),
+            (
+                "twice.json",
+                r#"{"bearing.n_balls": 9, "bearing.ball_diameter": 7.94e-3,
+                    "bearing.pitch_diameter": 39.04e-3, "bearing.n_balls": 12}"#,
+            ),
+            (
+                "both.json",
+                r#"{"bearing.n_balls": 9, "bearing": {"n_balls": 12, "ball_diameter": 7.94e-3,
+                    "pitch_diameter": 39.04e-3}}"#,
+            ),
+        ] {
+            let e = resolve(&write(d.path(), file, text))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("bearing.n_balls is given twice"), "{file}: {e}");
+        }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_a_geometry_file() {
+        let d = tempfile::tempdir().unwrap();
+        let body = "bearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n\
+                    bearing.pitch_diameter = 39.04e-3\n";
+        let plain = resolve(&write(d.path(), "plain.toml", body)).unwrap();
+        let bom = resolve(&write(d.path(), "bom.toml", &format!("\u{feff}{body}"))).unwrap();
+        assert_eq!(plain, bom);
+        let json = "\u{feff}{\"bearing.n_balls\": 9, \"bearing.ball_diameter\": 7.94e-3, \
+                    \"bearing.pitch_diameter\": 39.04e-3}";
+        assert_eq!(resolve(&write(d.path(), "bom.json", json)).unwrap(), plain);
+    }
+
+    #[test]
+    fn invisible_characters_in_a_geometry_file_are_shown_escaped() {
+        let d = tempfile::tempdir().unwrap();
+        let e = resolve(&write(
+            d.path(),
+            "g.toml",
+            "bearing.n_balls\u{200b}\u{1b}[2J = 9\n",
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("\\u{200b}\\u{1b}"), "{e}");
+        assert!(!e.contains('\u{1b}') && !e.contains('\u{200b}'), "{e:?}");
     }
 
     #[test]

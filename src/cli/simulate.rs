@@ -188,7 +188,8 @@ fn check_samples(duration: f64, rate: f64) -> CliResult {
             format!("at least {} s (1 sample)", 1.0 / rate)
         };
         return Err(CliError::Usage(format!(
-            "--duration {duration} s is {n} samples at {rate} Hz, not a whole number: use {nearest}"
+            "--duration {duration} s is {} samples at {rate} Hz, not a whole number: use {nearest}",
+            super::units::samples_text(n)
         )));
     }
     Ok(())
@@ -235,6 +236,12 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let columns = output_columns(args.outputs.as_deref())?;
     let n_balls = spec.values.params.n_balls.max(0) as usize;
+    let arrays = variables::ball_arrays(ModelKind::RollingBearing).count();
+    let per_row = 1 + columns.len() + if args.per_ball { arrays * n_balls } else { 0 };
+    check_free_space(
+        &args.out,
+        (spec.samples() + 1).saturating_mul(per_row as u64),
+    )?;
     let mut file = Output::create(&args.out)?;
     let mut header = String::from("time");
     for c in &columns {
@@ -298,6 +305,33 @@ pub fn run(args: Args) -> CliResult {
         );
     }
     Ok(())
+}
+
+/// The fewest bytes a CSV value takes with its separator: `0.0,` (most take 18 to 24).
+const MIN_BYTES_PER_VALUE: u64 = 4;
+
+/// Refuses a CSV of `values` values that cannot fit on the disk of `out`, before the run (a
+/// run of 1e10 samples with every output is some 3 TB): the size is counted at
+/// [`MIN_BYTES_PER_VALUE`], so only an output that certainly does not fit is refused. A device
+/// or a pipe (`/dev/null`, `-`) takes any size.
+fn check_free_space(out: &Path, values: u64) -> CliResult {
+    if std::fs::metadata(out).is_ok_and(|m| !m.is_file()) {
+        return Ok(());
+    }
+    let dir = match out.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let needed = values.saturating_mul(MIN_BYTES_PER_VALUE);
+    match crate::sweep::dataset::free_bytes(dir) {
+        Some(free) if needed > free => Err(CliError::Usage(format!(
+            "{}: the run writes {values} values, at least {} of CSV, and the disk has {} free; shorten --duration, choose fewer --outputs or give another --out",
+            out.display(),
+            units::bytes_text(needed),
+            units::bytes_text(free)
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// The shaft speed the run uses, in Hz, rpm and rad/s: constant, the ramp, or the input table's

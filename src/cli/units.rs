@@ -120,6 +120,33 @@ pub fn speed_text(rad_per_s: f64) -> String {
     )
 }
 
+/// A sample count as a message writes it: a whole count as an integer, any other to 6
+/// significant digits (1e-9 s at 51.2 kHz is `0.0000512` samples, not the product's
+/// `0.000051200000000000004`).
+pub fn samples_text(n: f64) -> String {
+    if n.fract() == 0.0 && n.abs() < 1e15 {
+        return format!("{n:.0}");
+    }
+    let rounded: f64 = format!("{n:.5e}").parse().unwrap_or(n);
+    format!("{rounded}")
+}
+
+/// A size in bytes in the unit that shows it, decimal as disks are sold: `512 B`, `1.5 kB`,
+/// `3.2 MB`, `12.0 GB` (never `0.00 GB` for a small size).
+pub fn bytes_text(n: u64) -> String {
+    const UNITS: [(&str, f64); 4] = [("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)];
+    let x = n as f64;
+    match UNITS.iter().find(|(_, size)| x >= *size) {
+        Some((unit, size)) => format!("{:.1} {unit}", x / size),
+        None => format!("{n} B"),
+    }
+}
+
+/// `1 job`, `4 jobs`: a count and its noun, singular for one.
+pub fn count_text(n: u64, singular: &str, plural: &str) -> String {
+    format!("{n} {}", if n == 1 { singular } else { plural })
+}
+
 /// At most 6 significant digits, without trailing zeros (`25`, `157.08`, `0.1`).
 fn short(x: f64) -> String {
     if x == 0.0 {
@@ -212,6 +239,28 @@ mod tests {
             matches!(&e.problem, UnitProblem::UnknownUnit { accepted, .. } if accepted == "a bare number (no unit)"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_sample_count_is_shown_whole_or_to_six_digits() {
+        assert_eq!(samples_text(1e-9 * 51200.0), "0.0000512");
+        assert_eq!(samples_text(512.0), "512");
+        assert_eq!(samples_text(10.5), "10.5");
+        assert_eq!(samples_text(1.0 / 3.0), "0.333333");
+    }
+
+    #[test]
+    fn a_size_is_shown_in_the_unit_that_shows_it() {
+        assert_eq!(bytes_text(1152), "1.2 kB");
+        assert_eq!(bytes_text(512), "512 B");
+        assert_eq!(bytes_text(3_200_000), "3.2 MB");
+        assert_eq!(bytes_text(50_000_000_000), "50.0 GB");
+    }
+
+    #[test]
+    fn one_of_a_count_is_singular() {
+        assert_eq!(count_text(1, "job", "jobs"), "1 job");
+        assert_eq!(count_text(2, "job", "jobs"), "2 jobs");
     }
 
     #[test]

@@ -418,3 +418,31 @@ fn a_run_that_leaves_the_model_limits_midway_fails_without_a_partial_file() {
         &["contact deflection", "t = "],
     );
 }
+
+#[test]
+fn a_csv_that_cannot_fit_on_the_disk_is_refused_before_the_run() {
+    // 1e10 samples (the cap) of every output and every ball: at least 4 bytes a value is
+    // some 2.7 TB, beyond any test machine's free space; refused at once, as the sweep does
+    let dir = temp_dir();
+    assert_rejected(
+        dir.path(),
+        &[
+            "--duration",
+            "100000",
+            "--sample-rate",
+            "100000",
+            "--per-ball",
+        ],
+        &["TB of CSV", "free", "--duration"],
+    );
+}
+
+#[test]
+fn a_fractional_sample_count_is_shown_to_six_digits() {
+    let dir = temp_dir();
+    assert_rejected(
+        dir.path(),
+        &["--duration", "1e-9", "--sample-rate", "51200"],
+        &["is 0.0000512 samples"],
+    );
+}
