@@ -1,7 +1,7 @@
 //! `bearing sweep PLAN --out DIR`: runs a plan's simulations into a dataset folder (see
 //! [`crate::sweep`]).
 
-use super::{CliError, CliResult};
+use super::{CliError, CliResult, units};
 use crate::sweep::{self, Dataset, Execution, Plan};
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
@@ -18,10 +18,14 @@ pub struct Args {
     /// The plan (TOML): duration, sample_rate, outputs, dtype, seed, repeats, draws, preset,
     /// bearing, case, speed_profile, the set table and the vary table (docs/sweep.md)
     pub plan: PathBuf,
+    /// Read the plan's `bearing` geometry from this file instead of the plan's own path (what
+    /// a cluster worker is given: the client's geometry, not the worker's copy)
+    #[arg(long, value_name = "FILE")]
+    pub geometry: Option<PathBuf>,
     /// The dataset folder (created; a folder holding another plan is refused)
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: every core)
+    /// Worker threads (default: every core; capped at the runs to do and 4 per core)
     #[arg(long)]
     pub jobs: Option<usize>,
     /// Only these runs: ids and half-open ranges, e.g. 0..100,250 (for shards on a cluster)
@@ -57,15 +61,27 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::in_file(&args.plan, "not a text (TOML) file"))?;
-    let plan = Plan::parse(&text).map_err(|e| CliError::in_file(&args.plan, e))?;
+    let plan_dir = args.plan.parent().unwrap_or(std::path::Path::new(""));
+    let plan = Plan::parse_at(&text, plan_dir, args.geometry.as_deref())
+        .map_err(|e| CliError::in_file(&args.plan, e))?;
     // every run is checked before any starts, so a bad value deep in a grid costs nothing
-    let classes = sweep::check_runs(&plan).map_err(|e| CliError::in_file(&args.plan, e))?;
+    let mut classes = sweep::check_runs(&plan).map_err(|e| CliError::in_file(&args.plan, e))?;
     let total = plan.run_count();
+    let ids: Vec<u64> = match (&args.runs, args.table_only) {
+        (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError::from)?,
+        _ => (0..total).collect(),
+    };
     if args.dry_run {
-        let signal_bytes = total * plan.samples() * plan.outputs.len() as u64 * plan.dtype.bytes();
+        let selected = ids.len() as u64;
+        if args.runs.is_some() {
+            classes = sweep::classes_of(&plan, ids.iter().copied())
+                .map_err(|e| CliError::in_file(&args.plan, e))?;
+        }
+        let signal_bytes =
+            selected * plan.samples() * plan.outputs.len() as u64 * plan.dtype.bytes();
         if args.json {
-            let v = serde_json::json!({
-                "runs": total,
+            let mut v = serde_json::json!({
+                "runs": selected,
                 "points": plan.points,
                 "draws": plan.draws,
                 "repeats": plan.repeats,
@@ -74,14 +90,25 @@ pub fn run(args: Args) -> CliResult {
                 "channels": plan.outputs.iter().map(|v| v.name).collect::<Vec<_>>(),
                 "dtype": plan.dtype.name(),
                 "signal_bytes": signal_bytes,
-                "simulated_seconds": total as f64 * plan.duration_s,
+                "simulated_seconds": selected as f64 * plan.duration_s,
                 "classes": classes,
             });
+            if let Some(g) = plan.geometry_text() {
+                v["geometry"] = g.into();
+            }
+            if args.runs.is_some() {
+                v["plan_runs"] = total.into();
+            }
             return super::print(&format!("{v}\n"));
         }
         let classes_text: Vec<String> = classes.iter().map(|(k, n)| format!("{k} {n}")).collect();
+        let runs_text = if args.runs.is_some() {
+            format!("{selected} of the plan's {total} runs (--runs)")
+        } else {
+            format!("{total} runs")
+        };
         return super::print(&format!(
-            "{shown}: {total} runs ({} points x {} draws x {} repeats) of {} s at {} Hz, {} channel(s) as {}: {:.1} MB of signals, {} simulated seconds; classes: {}\n",
+            "{shown}: {runs_text} ({} points x {} draws x {} repeats) of {} s at {} Hz, {} channel(s) as {}: {:.1} MB of signals, {} simulated seconds; classes: {}\n",
             plan.points,
             plan.draws,
             plan.repeats,
@@ -90,25 +117,29 @@ pub fn run(args: Args) -> CliResult {
             plan.outputs.len(),
             plan.dtype.name(),
             signal_bytes as f64 / 1e6,
-            total as f64 * plan.duration_s,
+            selected as f64 * plan.duration_s,
             classes_text.join(", ")
         ));
     }
     // the runs to do, the workers and the space they need, checked before the folder is made
-    let jobs = args
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    if jobs == 0 {
+    if args.jobs == Some(0) {
         return Err(CliError::Usage("--jobs 0: give at least 1".into()));
     }
-    let ids: Vec<u64> = match (&args.runs, args.table_only) {
-        (Some(spec), false) => sweep::parse_run_ids(spec, total).map_err(CliError::from)?,
-        _ => (0..total).collect(),
-    };
-    let probe = Dataset {
-        dir: args.out.clone(),
-    };
+    let probe = Dataset::probe(&args.out);
     let pending = ids.iter().filter(|&&id| !probe.is_complete(id)).count() as u64;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let jobs = worker_count(args.jobs, cores, pending);
+    if let Some(asked) = args.jobs
+        && asked > jobs
+        && !args.quiet
+        && !args.table_only
+    {
+        eprintln!(
+            "sweep: --jobs {asked} capped at {jobs}: {} to do, and at most {JOBS_PER_CORE} per core ({})",
+            units::count_text(pending, "run", "runs"),
+            units::count_text(cores as u64, "core", "cores")
+        );
+    }
     // a 50 GB dataset should not find out at run 9000 that the disk holds 40
     let needed = pending.saturating_mul(sweep::dataset::bytes_per_run(&plan));
     if !args.table_only
@@ -116,10 +147,11 @@ pub fn run(args: Args) -> CliResult {
         && needed > free
     {
         return Err(CliError::Usage(format!(
-            "{}: {pending} runs need {:.2} GB and the disk has {:.2} GB free; free some space or give another --out",
+            "{}: {} need {} and the disk has {} free; free some space or give another --out",
             args.out.display(),
-            needed as f64 / 1e9,
-            free as f64 / 1e9
+            units::count_text(pending, "run", "runs"),
+            units::bytes_text(needed),
+            units::bytes_text(free)
         )));
     }
     let data = Dataset::open(&args.out, &plan).map_err(CliError::from)?;
@@ -184,11 +216,25 @@ pub fn run(args: Args) -> CliResult {
             format!("; {left} of {total} runs still to do")
         };
         eprintln!(
-            "sweep: ran {} runs ({} failed, {} already complete) in {wall:.1} s on {jobs} jobs: {rate:.0} simulated s/s{table}",
-            summary.ran, summary.failed, summary.skipped
+            "sweep: ran {} ({} failed, {} already complete) in {wall:.1} s on {}: {rate:.0} simulated s/s{table}",
+            units::count_text(summary.ran, "run", "runs"),
+            summary.failed,
+            summary.skipped,
+            units::count_text(jobs as u64, "job", "jobs")
         );
     }
     Ok(())
+}
+
+/// Worker threads at most per core: the runs are CPU-bound, so more only helps while some
+/// wait on a slow disk; 10^5 threads held 14k threads and 520 MB and ran nothing.
+pub const JOBS_PER_CORE: usize = 4;
+
+/// The worker threads: as asked (default: one per core), but no more than the runs to do
+/// (an idle thread does nothing) nor [`JOBS_PER_CORE`] per core; at least 1.
+fn worker_count(asked: Option<usize>, cores: usize, pending: u64) -> usize {
+    let cap = (cores.max(1) * JOBS_PER_CORE).min(usize::try_from(pending).unwrap_or(usize::MAX));
+    asked.unwrap_or(cores).min(cap).max(1)
 }
 
 /// The path itself or its nearest ancestor that exists (where the folder will be made).
@@ -216,4 +262,26 @@ fn progress_bar(total: u64, hidden: bool) -> indicatif::ProgressBar {
         .progress_chars("=> "),
     );
     bar
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn workers_are_capped_at_the_runs_to_do_and_a_few_per_core() {
+        assert_eq!(worker_count(Some(1000), 2, 4), 4, "4 runs need 4 workers");
+        assert_eq!(worker_count(Some(100_000), 2, 1_000_000), 2 * JOBS_PER_CORE);
+        assert_eq!(worker_count(None, 8, 3), 3);
+        assert_eq!(
+            worker_count(Some(3), 8, 100),
+            3,
+            "fewer than the cap is kept"
+        );
+        assert_eq!(
+            worker_count(None, 2, 0),
+            1,
+            "nothing to do still has a pool of one"
+        );
+    }
 }

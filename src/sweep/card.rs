@@ -69,6 +69,21 @@ pub fn dataset_card(
             .collect::<Vec<_>>()
             .join(", ")
     );
+    if let (Some(name), Some(geometry)) = (&plan.bearing, plan.geometry_text()) {
+        let _ = writeln!(
+            w,
+            "Bearing geometry (the plan's `bearing = {name:?}`, as read when the dataset was made; recorded in `{}` and in every row):\n\n```toml\n{geometry}```\n",
+            super::dataset::GEOMETRY_FILE
+        );
+    }
+    if let (Some(profile), Some((lo, hi))) =
+        (&plan.speed_profile_text, plan.profile_speed_range_hz())
+    {
+        let _ = writeln!(
+            w,
+            "Shaft speed: the profile `{profile}` in every run, {lo} to {hi} Hz (the table's `shaft.speed` and `shaft_speed_hz` are empty: no run has one speed).\n"
+        );
+    }
     let _ = writeln!(w, "## Reproduce\n");
     let _ = writeln!(
         w,
@@ -173,6 +188,22 @@ pub fn dataset_json(plan: &Plan, counts: &Counts) -> String {
         "signals": "signals/run-{run_id:06}.npy",
         "table": "runs.csv",
     });
+    let mut value = value;
+    if let Some(g) = &plan.geometry {
+        value["bearing"] = serde_json::json!({
+            "source": plan.bearing,
+            "bearing.n_balls": g.n_balls,
+            "bearing.ball_diameter": g.ball_diameter_m,
+            "bearing.pitch_diameter": g.pitch_diameter_m,
+            "bearing.contact_angle": g.contact_angle_rad,
+        });
+    }
+    if let (Some(profile), Some((lo, hi))) =
+        (&plan.speed_profile_text, plan.profile_speed_range_hz())
+    {
+        value["speed_profile"] =
+            serde_json::json!({"profile": profile, "min_hz": lo, "max_hz": hi});
+    }
     let mut text = serde_json::to_string_pretty(&value).expect("a JSON value serializes");
     text.push('\n');
     text

@@ -52,6 +52,51 @@ pub type Row = BTreeMap<String, String>;
 pub struct Dataset {
     /// The folder.
     pub dir: PathBuf,
+    /// The shared lock every sweep writing the folder holds ([`lock`]), None for a probe.
+    lock: Option<fs::File>,
+}
+
+/// Largest row file read: a row is about 1 KB (a failure message is one line).
+const MAX_ROW_BYTES: u64 = 64 << 10;
+
+/// The geometry a plan's `bearing` gave, recorded beside plan.toml.
+pub const GEOMETRY_FILE: &str = "bearing.toml";
+
+/// The lock file of the folder (hidden: not part of the dataset).
+const LOCK_FILE: &str = ".sweep.lock";
+
+/// The folders and files a sweep names inside its own folder are its own: a symbolic link
+/// there (planted in a folder someone handed over) is refused, never written through.
+fn refuse_link(path: &Path) -> Result<(), SweepError> {
+    match fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => Err(SweepError::Dataset(format!(
+            "{} is a symbolic link: a sweep writes only its own files inside its folder, never \
+             through a link; remove it (or give another --out)",
+            path.display()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Opens `path` (a name the sweep makes in its own folder) for a whole-file write, refusing
+/// a link at that name ([`refuse_link`]; the temporary is created new and renamed over it).
+fn create_own(path: &Path) -> Result<Output, SweepError> {
+    refuse_link(path)?;
+    Output::create(path).map_err(|e| SweepError::Dataset(e.to_string()))
+}
+
+/// Refuses `dir` (signals/ or runs/) when it holds a symbolic link: one look at the folder
+/// before any work, so that a planted link is named at once instead of at its run.
+fn refuse_links_in(dir: &Path) -> Result<(), SweepError> {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return Ok(());
+    };
+    for e in entries.flatten() {
+        if e.file_type().is_ok_and(|t| t.is_symlink()) {
+            refuse_link(&e.path())?;
+        }
+    }
+    Ok(())
 }
 
 fn io(path: &Path, e: std::io::Error) -> SweepError {
@@ -86,34 +131,53 @@ pub fn label(fault_location: i32) -> &'static str {
 }
 
 impl Dataset {
-    /// Opens (creating) DIR for `plan`: writes `plan.toml`, or checks that the one there is
-    /// this plan byte for byte.
-    pub fn open(dir: &Path, plan: &Plan) -> Result<Dataset, SweepError> {
-        for d in [dir.to_path_buf(), dir.join("signals"), dir.join("runs")] {
-            fs::create_dir_all(&d).map_err(|e| io(&d, e))?;
+    /// DIR as it is, to look at (which runs are complete) without opening it.
+    pub fn probe(dir: &Path) -> Dataset {
+        Dataset {
+            dir: dir.to_path_buf(),
+            lock: None,
         }
-        let plan_path = dir.join("plan.toml");
-        match fs::read(&plan_path) {
-            Ok(bytes) if bytes == plan.text.as_bytes() => {}
-            Ok(_) => {
-                return Err(SweepError::Dataset(format!(
-                    "{}: the folder holds another plan (its plan.toml differs from this one); give a new --out, or delete the folder to start over",
-                    dir.display()
-                )));
+    }
+
+    /// Opens (creating) DIR for `plan`: writes `plan.toml` (and `bearing.toml`, the geometry
+    /// a `bearing` gave), or checks that the ones there are this plan's byte for byte. DIR may
+    /// be a link (the user's choice); the names inside it must not be ([`refuse_link`]).
+    pub fn open(dir: &Path, plan: &Plan) -> Result<Dataset, SweepError> {
+        fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+        for d in [dir.join("signals"), dir.join("runs")] {
+            refuse_link(&d)?;
+            match fs::create_dir(&d) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && d.is_dir() => {}
+                Err(e) => return Err(io(&d, e)),
             }
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let mut out =
-                    Output::create(&plan_path).map_err(|e| SweepError::Dataset(e.to_string()))?;
-                out.writer()
-                    .write_all(plan.text.as_bytes())
-                    .map_err(|e| io(&plan_path, e))?;
-                out.commit()
-                    .map_err(|e| SweepError::Dataset(e.to_string()))?;
-            }
-            Err(e) => return Err(io(&plan_path, e)),
+            refuse_links_in(&d)?;
+        }
+        let lock = lock::shared(&dir.join(LOCK_FILE))?;
+        let another_plan = |_: &[u8]| {
+            format!(
+                "{}: the folder holds another plan (its plan.toml differs from this one); give a new --out, or delete the folder to start over",
+                dir.display()
+            )
+        };
+        record(&dir.join("plan.toml"), plan.text.as_bytes(), another_plan)?;
+        if let Some(geometry) = plan.geometry_text() {
+            let path = dir.join(GEOMETRY_FILE);
+            let other_geometry = |old: &[u8]| {
+                format!(
+                    "{}: the runs there were made with another bearing geometry ({}: {}); the plan's bearing = {:?} now gives {}; restore that file, or give a new --out",
+                    dir.display(),
+                    path.display(),
+                    one_line(&String::from_utf8_lossy(old)),
+                    plan.bearing.as_deref().unwrap_or(""),
+                    one_line(&geometry)
+                )
+            };
+            record(&path, geometry.as_bytes(), other_geometry)?;
         }
         Ok(Dataset {
             dir: dir.to_path_buf(),
+            lock: Some(lock),
         })
     }
 
@@ -131,7 +195,12 @@ impl Dataset {
 
     /// A run is complete when its row is in place (the row is written after the signal).
     pub fn is_complete(&self, id: u64) -> bool {
-        self.row_path(id).is_file()
+        fs::symlink_metadata(self.row_path(id)).is_ok_and(|m| m.is_file())
+    }
+
+    /// Opens run `id`'s signal for writing (never through a link).
+    pub fn create_signal(&self, id: u64) -> Result<Output, SweepError> {
+        create_own(&self.signal_path(id))
     }
 
     /// Moves the signal into place and makes it durable before the row can name it: the
@@ -149,7 +218,7 @@ impl Dataset {
     /// Writes run `id`'s row, marking it complete.
     pub fn write_row(&self, id: u64, row: &Row) -> Result<(), SweepError> {
         let path = self.row_path(id);
-        let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
+        let mut out = create_own(&path)?;
         let text = serde_json::to_string_pretty(row).expect("a map of strings serializes");
         out.writer()
             .write_all(text.as_bytes())
@@ -158,11 +227,23 @@ impl Dataset {
         out.commit().map_err(|e| SweepError::Dataset(e.to_string()))
     }
 
-    fn read_row(&self, id: u64) -> Result<Row, SweepError> {
+    /// Run `id`'s row, checked against the plan before it goes into the table: the row of a
+    /// folder handed over (or of `--table-only` on rows copied in) is only trusted where it
+    /// says what this plan's run `id` is ([`check_row`]).
+    fn read_row(&self, plan: &Plan, id: u64) -> Result<Row, SweepError> {
         let path = self.row_path(id);
-        let text = fs::read_to_string(&path).map_err(|e| io(&path, e))?;
-        serde_json::from_str(&text)
-            .map_err(|e| SweepError::Dataset(format!("{}: not a run row: {e}", path.display())))
+        refuse_link(&path)?;
+        let bytes =
+            crate::analysis::limits::read_at_most(&path, MAX_ROW_BYTES, "a run row is about 1 KB")
+                .map_err(|e| SweepError::Dataset(e.to_string()))?;
+        let bad = |why: String| SweepError::Dataset(format!("{}: {why}", path.display()));
+        let found: Row =
+            serde_json::from_slice(&bytes).map_err(|e| bad(format!("not a run row: {e}")))?;
+        let run = plan.run(id)?;
+        // the signal's name is checked, not its file: a staged table (the Dask runner) is
+        // written from the rows alone
+        check_row(&found, &row(plan, &run, None)).map_err(bad)?;
+        Ok(found)
     }
 
     /// Writes runs.csv, dataset.json and README.md from the rows, when every run is complete;
@@ -189,7 +270,7 @@ impl Dataset {
         let mut cases: BTreeMap<String, u64> = BTreeMap::new();
         let mut ranges: BTreeMap<String, (f64, f64)> = BTreeMap::new();
         for id in 0..total {
-            let row = self.read_row(id)?;
+            let row = self.read_row(plan, id)?;
             let get = |c: &str| row.get(c).map(String::as_str).unwrap_or("");
             let ok = get("status") == "ok";
             let entry = counts.entry(get("label").to_string()).or_default();
@@ -223,15 +304,19 @@ impl Dataset {
             if fs::read(&path).is_ok_and(|old| old == bytes) {
                 continue;
             }
-            let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
+            let mut out = create_own(&path)?;
             out.writer().write_all(&bytes).map_err(|e| io(&path, e))?;
             outputs.push(out);
         }
         commit_all(outputs).map_err(|e| SweepError::Dataset(e.to_string()))?;
-        self.remove_stale_temporaries();
+        if let Some(lock) = &self.lock {
+            lock::when_alone(lock, || self.remove_stale_temporaries());
+        }
         Ok(())
     }
 
+    /// Removes hidden `.run-*.partial-*` files: called only while no other sweep holds the
+    /// folder ([`lock`]), so they are a killed process's, never a live one's.
     fn remove_stale_temporaries(&self) {
         for sub in ["signals", "runs"] {
             let Ok(entries) = fs::read_dir(self.dir.join(sub)) else {
@@ -246,6 +331,96 @@ impl Dataset {
             }
         }
     }
+}
+
+/// Writes `bytes` at `path` when nothing is there, or checks that what is there is the same;
+/// `differs` words the refusal from the bytes found.
+fn record(path: &Path, bytes: &[u8], differs: impl Fn(&[u8]) -> String) -> Result<(), SweepError> {
+    refuse_link(path)?;
+    match fs::read(path) {
+        Ok(old) if old == bytes => Ok(()),
+        Ok(old) => Err(SweepError::Dataset(differs(&old))),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            let mut out = create_own(path)?;
+            out.writer().write_all(bytes).map_err(|e| io(path, e))?;
+            out.commit().map_err(|e| SweepError::Dataset(e.to_string()))
+        }
+        Err(e) => Err(io(path, e)),
+    }
+}
+
+/// Lines joined with `; `, control characters escaped: a file's text inside a one-line message.
+fn one_line(text: &str) -> String {
+    text.lines()
+        .map(|l| l.trim().escape_debug().to_string())
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// The folder lock: every sweep writing DIR holds a shared lock on DIR/.sweep.lock for its
+/// life, so shards (even on several hosts of a cluster file system) write side by side; the
+/// temporaries of killed processes are removed only under the exclusive lock, when no other
+/// sweep is live, so a live sweep's temporaries are never deleted under it.
+#[cfg(unix)]
+mod lock {
+    use super::{SweepError, io};
+    use std::fs::{File, OpenOptions};
+    use std::os::fd::AsRawFd;
+    use std::os::unix::fs::OpenOptionsExt;
+    use std::path::Path;
+
+    fn flock(f: &File, op: libc::c_int) -> bool {
+        // SAFETY: flock on a descriptor this File owns for the call.
+        unsafe { libc::flock(f.as_raw_fd(), op) == 0 }
+    }
+
+    /// Opens (creating, never through a link) and takes the shared lock, waiting for a sweep
+    /// that holds the exclusive one (only while it removes temporaries).
+    pub fn shared(path: &Path) -> Result<File, SweepError> {
+        let f = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .custom_flags(libc::O_NOFOLLOW)
+            .open(path)
+            .map_err(|e| io(path, e))?;
+        if !flock(&f, libc::LOCK_SH) {
+            return Err(io(path, std::io::Error::last_os_error()));
+        }
+        Ok(f)
+    }
+
+    /// Runs `f` when this process is the only sweep holding the folder (its shared lock made
+    /// exclusive without waiting), then goes back to shared; skips it otherwise.
+    pub fn when_alone(lock: &File, f: impl FnOnce()) {
+        if flock(lock, libc::LOCK_EX | libc::LOCK_NB) {
+            f();
+        }
+        // back to shared (a failed conversion may have dropped the lock: take it again)
+        flock(lock, libc::LOCK_SH);
+    }
+}
+
+#[cfg(not(unix))]
+mod lock {
+    use super::SweepError;
+    use std::fs::File;
+    use std::path::Path;
+
+    pub fn shared(path: &Path) -> Result<File, SweepError> {
+        File::options()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(path)
+            .map_err(|e| super::io(path, e))
+    }
+
+    /// Without a lock, temporaries are left in place (never a live one deleted).
+    pub fn when_alone(_: &File, _: impl FnOnce()) {}
 }
 
 /// Bytes free for an unprivileged user on the file system of `dir`, where the platform says.
@@ -276,6 +451,7 @@ pub fn bytes_per_run(plan: &Plan) -> u64 {
 /// other varied parameters in plan order, the trailing ones.
 pub fn columns(plan: &Plan) -> Vec<String> {
     let mut cols: Vec<String> = LEADING.iter().map(|s| s.to_string()).collect();
+    cols.extend(recorded_columns(plan));
     if plan.case.is_some() || plan.vary.iter().any(|v| v.name == CASE) {
         cols.push(CASE.to_string());
     }
@@ -286,6 +462,43 @@ pub fn columns(plan: &Plan) -> Vec<String> {
     }
     cols.extend(TRAILING.iter().map(|s| s.to_string()));
     cols
+}
+
+/// The speed profile's columns (when the plan gives one): the profile and the shaft
+/// frequencies it passes through in the run.
+const PROFILE_COLUMNS: [&str; 3] = ["speed_profile", "shaft_speed_min_hz", "shaft_speed_max_hz"];
+
+/// Columns only some plans have, after the leading ones: the geometry a `bearing` gave (so a
+/// row says which bearing made it) and the speed profile's. None for other plans, whose
+/// tables stay as they were.
+fn recorded_columns(plan: &Plan) -> Vec<String> {
+    let mut cols = Vec::new();
+    if plan.geometry.is_some() {
+        cols.extend(
+            crate::cli::bearings::GEOMETRY_VARIABLES
+                .iter()
+                .map(|s| s.to_string()),
+        );
+    }
+    if plan.speed_profile_text.is_some() {
+        cols.extend(PROFILE_COLUMNS.iter().map(|s| s.to_string()));
+    }
+    cols
+}
+
+/// The cells of [`recorded_columns`] for `run`.
+fn recorded_cells(plan: &Plan, run: &Run, put: &mut impl FnMut(&str, String)) {
+    if plan.geometry.is_some() {
+        for name in crate::cli::bearings::GEOMETRY_VARIABLES {
+            put(name, value_of(run, name).unwrap_or_default());
+        }
+    }
+    if let (Some(text), Some((lo, hi))) = (&plan.speed_profile_text, plan.profile_speed_range_hz())
+    {
+        put(PROFILE_COLUMNS[0], text.clone());
+        put(PROFILE_COLUMNS[1], cell(lo));
+        put(PROFILE_COLUMNS[2], cell(hi));
+    }
 }
 
 /// A variable's value in the run, in its table unit, as a cell (integers as integers).
@@ -326,10 +539,21 @@ pub fn row(plan: &Plan, run: &Run, failure: Option<&str>) -> Row {
         let v = value_of(run, name).filter(|_| faulty);
         put(name, v.unwrap_or_default());
     }
+    // under a speed profile the run has no one speed: the profile's columns say what it did
+    let constant_speed = plan.speed_profile_text.is_none();
     let speed = run.spec.values.inputs.shaft_speed_rad_s;
-    put("shaft_speed_hz", hz_cell(speed));
+    put(
+        "shaft_speed_hz",
+        if constant_speed {
+            hz_cell(speed)
+        } else {
+            String::new()
+        },
+    );
+    let speed_cell = value_of(run, "shaft.speed").filter(|_| constant_speed);
+    put("shaft.speed", speed_cell.unwrap_or_default());
+    recorded_cells(plan, run, &mut put);
     for name in [
-        "shaft.speed",
         "load.x",
         "load.y",
         "sensor.noise_rms",
@@ -364,6 +588,64 @@ pub fn row(plan: &Plan, run: &Run, failure: Option<&str>) -> Row {
     put("sample_rate", cell(plan.sample_rate_hz));
     put("tool_version", TOOL_VERSION.into());
     row
+}
+
+/// A row read back against the row this plan makes for its run (`expected`, as if ok): the
+/// same columns, the same cells except `status` and `signal`; `status` is `ok` (then `signal`
+/// is the run's own file name) or one line `failed: …` (then no signal). The reason, else.
+pub fn check_row(row: &Row, expected: &Row) -> Result<(), String> {
+    let shown = |v: &str| {
+        let v: String = v.chars().take(80).collect();
+        v.escape_debug().to_string()
+    };
+    if let Some(k) = row.keys().find(|k| !expected.contains_key(*k)) {
+        return Err(format!(
+            "'{}' is not a column of this plan's runs",
+            shown(k)
+        ));
+    }
+    let get = |k: &str| {
+        row.get(k)
+            .map(String::as_str)
+            .ok_or_else(|| format!("the column {k} is missing"))
+    };
+    let status = get("status")?;
+    let ok = status == "ok";
+    if !ok && !(status.starts_with("failed: ") && !status.contains(char::is_control)) {
+        return Err(format!(
+            "status = '{}' is neither ok nor one line 'failed: ...'",
+            shown(status)
+        ));
+    }
+    let signal = get("signal")?;
+    let own = expected.get("signal").map_or("", String::as_str);
+    if ok && signal != own {
+        return Err(format!(
+            "signal = '{}': an ok run's signal is its own {own}",
+            shown(signal)
+        ));
+    }
+    if !ok && !signal.is_empty() {
+        return Err(format!(
+            "signal = '{}': a failed run has no signal",
+            shown(signal)
+        ));
+    }
+    for (k, want) in expected {
+        if k == "status" || k == "signal" {
+            continue;
+        }
+        let got = get(k)?;
+        if got != want {
+            return Err(format!(
+                "{k} = '{}', but this plan's run {} has {k} = '{}' (a row of another run, plan, geometry or tool version)",
+                shown(got),
+                expected.get("run_id").map_or("", String::as_str),
+                shown(want)
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Run ids as ranges: `0..3, 7, 9..12` (half-open, as `--runs` takes them), the first 20.

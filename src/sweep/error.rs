@@ -42,24 +42,55 @@ impl SweepError {
     }
 }
 
+/// `text` with its control characters (a newline, an escape sequence that would drive the
+/// terminal) written as escapes, the rest as it is: a plan's values inside a one-line message.
+pub fn visible(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_debug());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 impl fmt::Display for SweepError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SweepError::Plan { field, why } => write!(f, "{field}: {why}"),
+            SweepError::Plan { field, why } => write!(f, "{}: {}", visible(field), visible(why)),
             SweepError::Run {
                 run_id,
                 field,
                 values,
                 error,
-            } => match (field, values.is_empty()) {
-                (Some(field), true) => write!(f, "{field}: {error}"),
-                (None, true) => write!(f, "the plan's values: {error}"),
-                (Some(field), false) => write!(f, "{field}: run {run_id} ({values}): {error}"),
-                (None, false) => write!(f, "run {run_id} ({values}): {error}"),
-            },
+            } => {
+                let (values, error) = (visible(values), visible(&error.to_string()));
+                match (field.as_deref().map(visible), values.is_empty()) {
+                    (Some(field), true) => write!(f, "{field}: {error}"),
+                    (None, true) => write!(f, "the plan's values: {error}"),
+                    (Some(field), false) => write!(f, "{field}: run {run_id} ({values}): {error}"),
+                    (None, false) => write!(f, "run {run_id} ({values}): {error}"),
+                }
+            }
             SweepError::RunIds(e) | SweepError::Dataset(e) => f.write_str(e),
         }
     }
 }
 
 impl std::error::Error for SweepError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_in_a_plan_value_are_shown_escaped() {
+        let e = SweepError::plan("set.\"x\"", "'25\u{1b}[2J\nHz' is not a number");
+        assert_eq!(
+            e.to_string(),
+            "set.\"x\": '25\\u{1b}[2J\\nHz' is not a number"
+        );
+    }
+}

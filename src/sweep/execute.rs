@@ -5,7 +5,6 @@
 use super::dataset::{self, Dataset};
 use super::error::SweepError;
 use super::plan::{Dtype, Plan, Run};
-use crate::atomic_file::Output;
 use crate::model::driver::DriverError;
 use crate::model::variables::Access;
 use crate::model::{Inputs, OutputGroups, Simulation};
@@ -82,7 +81,7 @@ fn simulate_run(
 ) -> Result<Option<String>, SweepError> {
     let id = run.index.run_id;
     let path = data.signal_path(id);
-    let mut out = Output::create(&path).map_err(|e| SweepError::Dataset(e.to_string()))?;
+    let mut out = data.create_signal(id)?;
     let n = plan.samples();
     let groups = plan
         .outputs

@@ -59,8 +59,16 @@ pub fn parse_run_ids(text: &str, total: u64) -> Result<Vec<u64>, SweepError> {
 
 /// Checks every run of the plan (the first bad one is the error) and counts runs per label.
 pub fn check_runs(plan: &Plan) -> Result<BTreeMap<&'static str, u64>, SweepError> {
+    classes_of(plan, 0..plan.run_count())
+}
+
+/// Runs per label among the runs `ids` (each checked as [`check_runs`] does).
+pub fn classes_of(
+    plan: &Plan,
+    ids: impl IntoIterator<Item = u64>,
+) -> Result<BTreeMap<&'static str, u64>, SweepError> {
     let mut classes = BTreeMap::new();
-    for id in 0..plan.run_count() {
+    for id in ids {
         let run = plan.run(id)?;
         *classes
             .entry(dataset::label(run.spec.values.params.fault_location))

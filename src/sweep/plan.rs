@@ -7,6 +7,7 @@
 
 use super::error::SweepError;
 use super::seeds;
+use crate::bearing::geometry::BearingGeometry;
 use crate::cli::{bearings, units};
 use crate::model::Inputs;
 use crate::model::cases::{self, CASES, PRESETS};
@@ -17,6 +18,7 @@ use crate::model::variables::{self, Access, Causality, ModelKind, Values};
 use rand::RngExt;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
+use std::path::Path;
 
 /// Most runs one plan may have: a table of 10^7 rows is already far beyond a useful dataset
 /// on one machine, and the run list is held in memory.
@@ -166,6 +168,10 @@ pub struct Plan {
     pub case: Option<String>,
     /// The shaft speed over each run.
     pub speed_profile: SpeedProfile,
+    /// `speed_profile` as the plan writes it, when it gives a profile (not `constant`).
+    pub speed_profile_text: Option<String>,
+    /// The geometry `bearing` names, resolved once (a file relative to the plan's folder).
+    pub geometry: Option<BearingGeometry>,
     /// `[set]`, in file order: (table name, value text).
     pub set: Vec<(String, String)>,
     /// `[vary]`, in file order.
@@ -458,10 +464,69 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// A speed profile sets `shaft.speed` at every step, so a plan giving both would run the
+/// profile and record the other value: refused, as `simulate` refuses the pair.
+fn check_speed_profile(
+    profile: SpeedProfile,
+    set: &[(String, String)],
+    vary: &[Varied],
+) -> Result<(), SweepError> {
+    if profile == SpeedProfile::Constant {
+        return Ok(());
+    }
+    const SPEED: &str = "shaft.speed";
+    let field = if set.iter().any(|(n, _)| n == SPEED) {
+        format!("set.\"{SPEED}\"")
+    } else if vary.iter().any(|v| v.name == SPEED) {
+        format!("vary.\"{SPEED}\"")
+    } else {
+        return Ok(());
+    };
+    Err(field_error(
+        &field,
+        "the plan's speed_profile sets the shaft speed over each run: give one of them",
+    ))
+}
+
+/// The geometry the plan's `bearing` names: a preset, or a file relative to the plan's folder
+/// `dir`; `given` replaces the file (a cluster worker gets the client's geometry, not its own
+/// copy of the file).
+fn resolve_bearing(
+    bearing: Option<&str>,
+    dir: &Path,
+    given: Option<&Path>,
+) -> Result<Option<BearingGeometry>, SweepError> {
+    let Some(name) = bearing else {
+        return match given {
+            Some(g) => Err(field_error(
+                "bearing",
+                format!("--geometry {}: the plan names no bearing", g.display()),
+            )),
+            None => Ok(None),
+        };
+    };
+    let source = match given {
+        Some(g) => g.to_string_lossy().into_owned(),
+        None if bearings::PRESETS.iter().any(|p| p.name == name) => name.to_string(),
+        None => dir.join(name).to_string_lossy().into_owned(),
+    };
+    bearings::resolve(&source)
+        .map(Some)
+        .map_err(|e| field_error("bearing", e))
+}
+
 impl Plan {
+    /// Parses and checks a plan whose relative paths start in the working directory
+    /// ([`Plan::parse_at`]).
+    pub fn parse(text: &str) -> Result<Plan, SweepError> {
+        Plan::parse_at(text, Path::new(""), None)
+    }
+
     /// Parses and checks a plan: every field's form here, then every run's values against the
     /// variable table and the model's cross-checks ([`Plan::runs`]), before anything runs.
-    pub fn parse(text: &str) -> Result<Plan, SweepError> {
+    /// `dir` is the plan file's folder (a `bearing` file is read from there, once); `geometry`,
+    /// when given, is read instead of that file.
+    pub fn parse_at(text: &str, dir: &Path, geometry: Option<&Path>) -> Result<Plan, SweepError> {
         let file: PlanFile = toml::from_str(text).map_err(|e| {
             let msg = e.message().trim().replace('\n', " ");
             let at = e.span().map_or("the plan".to_string(), |span| {
@@ -481,8 +546,10 @@ impl Plan {
             return Err(field_error(
                 "duration",
                 format!(
-                    "{} s at {} Hz is {n} samples, not a whole number",
-                    file.duration, file.sample_rate
+                    "{} s at {} Hz is {} samples, not a whole number",
+                    file.duration,
+                    file.sample_rate,
+                    units::samples_text(n)
                 ),
             ));
         }
@@ -619,6 +686,7 @@ impl Plan {
             }
             vary.push(Varied { name, axis });
         }
+        check_speed_profile(speed_profile, &set, &vary)?;
         let random = vary.iter().any(|v| matches!(v.axis, Axis::Random { .. }));
         if file.draws > 1 && !random {
             return Err(field_error(
@@ -645,13 +713,14 @@ impl Plan {
             ));
         }
         // the bearing file or preset, read once here so that a bad one is a plan error
-        let bearing_assignments = match &file.bearing {
-            Some(b) => {
-                let geometry = bearings::resolve(b).map_err(|e| field_error("bearing", e))?;
-                bearings::assignments(&geometry).into_iter().collect()
-            }
+        let geometry = resolve_bearing(file.bearing.as_deref(), dir, geometry)?;
+        let bearing_assignments = match &geometry {
+            Some(g) => bearings::assignments(g).into_iter().collect(),
             None => Vec::new(),
         };
+        let speed_profile_text = file
+            .speed_profile
+            .filter(|_| speed_profile != SpeedProfile::Constant);
         let plan = Plan {
             text: text.to_string(),
             duration_s: file.duration,
@@ -665,12 +734,42 @@ impl Plan {
             bearing: file.bearing,
             case: file.case,
             speed_profile,
+            speed_profile_text,
+            geometry,
             set,
             vary,
             points,
             bearing_assignments,
         };
         Ok(plan)
+    }
+
+    /// The resolved geometry as a geometry file (`bearing.NAME = VALUE` lines at round-trip
+    /// precision), when the plan names a bearing: what the dataset records and a cluster
+    /// worker is given.
+    pub fn geometry_text(&self) -> Option<String> {
+        self.geometry.as_ref().map(|g| {
+            bearings::assignments(g)
+                .iter()
+                .map(|(name, value)| format!("{name} = {value}\n"))
+                .collect()
+        })
+    }
+
+    /// The shaft frequencies (Hz) a run's speed profile passes through, lowest and highest,
+    /// when the plan gives one.
+    pub fn profile_speed_range_hz(&self) -> Option<(f64, f64)> {
+        match self.speed_profile {
+            SpeedProfile::Constant => None,
+            SpeedProfile::Ramp {
+                f0_hz,
+                f1_hz,
+                duration_s,
+            } => {
+                let end = f0_hz + (f1_hz - f0_hz) * (self.duration_s / duration_s).min(1.0);
+                Some((f0_hz.min(end), f0_hz.max(end)))
+            }
+        }
     }
 
     /// Number of runs: points × draws × repeats.

@@ -294,3 +294,39 @@ def test_worker_killed_mid_shard_still_gives_a_complete_identical_dataset(tmp_pa
     assert victim[1], victim[0]
     assert (s.runs, s.incomplete, s.table) == (SLOW_RUNS, (), True), s
     assert_same_dataset(out, reference, SLOW_RUNS)
+
+
+@pytest.mark.parametrize("out", ["", "zip://x", "github://a:b@/", "/dev/null"])
+def test_an_out_that_cannot_hold_a_dataset_is_one_line_and_exit_2(tmp_path, bearing_exe, out):
+    plan = write_plan(tmp_path)
+    r = subprocess.run([sys.executable, "-m", "bearing_sweep_dask", str(plan), "--out", out,
+                        "--scheduler", "tcp://127.0.0.1:9", "--bearing", bearing_exe],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 2 and r.stdout == "", r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("bearing-sweep-dask: "), r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.toml"], "nothing written"
+
+
+NINE_BALLS = ("bearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n"
+              "bearing.pitch_diameter = 39.04e-3\n")
+
+
+def test_a_worker_uses_the_client_s_geometry_not_its_own_copy(tmp_path, bearing_exe):
+    # the plan names a bearing file beside it on the client; the worker has no such file (its
+    # plan is a copy in a temporary folder): the shard carries the client's geometry
+    client_dir = tmp_path / "client"
+    plan = write_plan(client_dir, "duration = 0.01\nrepeats = 2\nbearing = \"b.toml\"\n")
+    (client_dir / "b.toml").write_text(NINE_BALLS)
+    from bearing_sweep_dask.engine import Engine
+
+    engine = Engine(bearing_exe)
+    info = engine.dry_run(plan, tmp_path / "unused")
+    assert info["geometry"].startswith("bearing.n_balls = 9\n")
+    out = tmp_path / "dataset"
+    run_shard(Shard((0, 1), plan.read_bytes(), LocalDir(out), bearing_exe, engine.version(),
+                    info["geometry"]))
+    engine.write_table(plan, out)
+    with open(out / "runs.csv", newline="") as f:
+        assert {row["bearing.n_balls"] for row in csv.DictReader(f)} == {"9"}
+    assert (out / "bearing.toml").read_text() == info["geometry"]

@@ -36,3 +36,4 @@ mod readme_cli;
 mod simulate_cli;
 mod static_equilibrium;
 mod sweep_cli;
+mod sweep_trust;

@@ -13,11 +13,11 @@ fn bearing(args: &[&str]) -> Output {
         .expect("run bearing")
 }
 
-fn s(p: &Path) -> &str {
+pub fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-fn ok(out: &Output) {
+pub fn ok(out: &Output) {
     assert!(
         out.status.success(),
         "{}",

@@ -58,6 +58,9 @@ def main(argv=None) -> int:
     except SweepError as e:
         print(f"bearing-sweep-dask: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # the target's file system failing under us: one line, as the CLI
+        print(f"bearing-sweep-dask: {a.out}: {e.strerror or e}", file=sys.stderr)
+        return 2
     print(s)
     if s.incomplete:
         first = s.errors[0] if s.errors else "no shard reported an error"

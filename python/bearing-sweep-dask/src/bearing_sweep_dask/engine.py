@@ -97,27 +97,36 @@ class Engine:
         """`bearing --version`, compared between client and workers: one engine for all runs."""
         return self._call(["--version"]).stdout.strip()
 
-    def count_runs(self, plan: Path, out: Path) -> int:
-        """Validates the plan (and that `out` holds no other plan); the number of runs."""
+    def dry_run(self, plan: Path, out: Path) -> dict:
+        """Validates the plan; its summary (`runs`, and `geometry`: the bearing file's geometry
+        as the CLI read it here, relative to the plan, when the plan names one)."""
         r = self._call(["sweep", os.fspath(plan), "--out", os.fspath(out), "--dry-run", "--json"])
         try:
-            runs = json.loads(r.stdout)["runs"]
+            info = json.loads(r.stdout)
+            runs = info["runs"]
         except (ValueError, KeyError, TypeError):
             raise SweepError(f"{self.exe} sweep --dry-run --json printed no \"runs\": "
                              f"{r.stdout.strip()[:200]!r}") from None
         if not isinstance(runs, int) or runs < 0:
             raise SweepError(f"{self.exe} sweep --dry-run --json: \"runs\" is {runs!r}")
-        return runs
+        return info
 
-    def run(self, plan: Path, out: Path, ids: Iterable[int]) -> None:
+    def count_runs(self, plan: Path, out: Path) -> int:
+        """Validates the plan (and that `out` holds no other plan); the number of runs."""
+        return self.dry_run(plan, out)["runs"]
+
+    def run(self, plan: Path, out: Path, ids: Iterable[int],
+            geometry: Optional[Path] = None) -> None:
         """Executes these runs into `out`, no table, no progress bar.
 
         --jobs 1: the cluster's threads are the parallelism. Dask runs one shard per worker
         thread, so a worker of T threads already keeps T engines busy; --jobs T would start T²
         simulation threads on T cores, and the scheduler would no longer know what a worker
-        does. Runs already complete in `out` are skipped by the CLI itself."""
+        does. Runs already complete in `out` are skipped by the CLI itself. `geometry`: the
+        client's bearing geometry file, read instead of the plan's `bearing` path."""
+        extra = ["--geometry", os.fspath(geometry)] if geometry is not None else []
         self._call(["sweep", os.fspath(plan), "--out", os.fspath(out), "--runs", spec(ids),
-                    "--no-table", "--quiet", "--jobs", "1"])
+                    "--no-table", "--quiet", "--jobs", "1", *extra])
 
     def write_table(self, plan: Path, out: Path) -> None:
         """runs.csv, dataset.json and README.md from the rows in `out`/runs (runs nothing)."""

@@ -60,6 +60,12 @@ def _failed_in_row(text: str) -> bool:
     return json.loads(text).get("status") != "ok"
 
 
+def _one_line(e: BaseException) -> str:
+    """An exception as one line: its type when its text says nothing, its first line else."""
+    text = str(e).strip().splitlines()
+    return f"{type(e).__name__}: {text[0]}" if text else type(e).__name__
+
+
 class LocalDir:
     """DIR on a file system that the client and every worker see at the same path.
 
@@ -142,10 +148,26 @@ class Remote:
                 self._fs, root = fsspec.core.url_to_fs(self.url, **self.storage_options)
             except ImportError as e:  # the back end (s3fs, gcsfs, ...) is a separate package
                 raise SweepError(f"{self.url}: {e} (on the client and every worker)") from None
-            except ValueError as e:  # an unknown protocol
-                raise SweepError(f"{self.url}: {e}") from None
+            except Exception as e:  # noqa: BLE001 - an unknown protocol, a bad URL, no server
+                raise SweepError(f"{self.url}: {_one_line(e)}") from None
+            if getattr(self._fs, "read_only", False):
+                raise SweepError(f"{self.url}: the file system is read-only")
             self._root = root.rstrip("/")
+            if not self._root:
+                raise SweepError(f"{self.url}: names no folder in the store")
         return self._fs, self._root
+
+    def check(self) -> None:
+        """Opens the store and looks at the target once on the client, so that a URL that
+        cannot be reached or is not a folder is one line here, not a traceback later."""
+        fs, root = self._open()
+        try:
+            if fs.exists(root) and not fs.isdir(root):
+                raise SweepError(f"{self.url}: is not a folder; a dataset is a folder")
+        except SweepError:
+            raise
+        except Exception as e:  # noqa: BLE001 - the back end's own errors (auth, network)
+            raise SweepError(f"{self.url}: {_one_line(e)}") from None
 
     def _path(self, *parts: str) -> str:
         return "/".join([self._open()[1], *parts])
@@ -237,20 +259,46 @@ class Remote:
     def upload_table(self, local: Path) -> None:
         for name in TABLE_FILES:
             self._put(local / name, name)
+        # the geometry a plan's bearing file gave, recorded beside plan.toml by the CLI
+        if (local / "bearing.toml").is_file():
+            self._put(local / "bearing.toml", "bearing.toml")
+
+
+# fsspec protocols that cannot hold a dataset: read-only views of archives, repositories and web
+# servers, and in-memory or caching layers that vanish with the process
+NOT_WRITABLE = frozenset({"zip", "tar", "github", "git", "http", "https", "libarchive",
+                          "reference", "memory", "cached", "blockcache", "filecache",
+                          "simplecache", "data", "jlab", "jupyter", "dask"})
+
+
+def _local_folder(out: str, path: str) -> str:
+    """`path` if it can be the dataset folder: not empty, and a folder or not there yet."""
+    if not path:
+        raise SweepError(f"--out {out!r} names no folder: give a path or a URL")
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise SweepError(f"{path}: is not a folder; a dataset is a folder (give a new path)")
+    return path
 
 
 def open_target(out: str | os.PathLike, *, stage: Optional[bool] = None,
                 storage_options: Optional[dict] = None):
     """The target for `out`: a path or file:// URL is a LocalDir (the CLI writes it directly)
-    unless `stage` is true; any other URL is staged (there is no CLI that writes to s3)."""
+    unless `stage` is true; any other URL is staged (there is no CLI that writes to s3).
+    An empty `out`, a path that is not a folder (/dev/null) and a URL of a protocol that
+    cannot be written are refused here, as one line, before anything runs."""
     out = os.fspath(out)
     protocol = out.split("://", 1)[0] if "://" in out else None
     if protocol in (None, "file"):
-        path = out[len("file://"):] if protocol else out
+        path = _local_folder(out, out[len("file://"):] if protocol else out)
         if stage:
             return Remote("file://" + os.path.abspath(path), storage_options)
         return LocalDir(path)
+    if protocol.lower() in NOT_WRITABLE:
+        raise SweepError(f"{out}: a {protocol}:// target cannot be written; give a path or a "
+                         "writable store (s3://, gs://, abfs://, ...)")
     if stage is False:
         raise SweepError(f"{out}: the CLI writes only to a local path; a {protocol}:// target "
                          "is always staged")
-    return Remote(out, storage_options)
+    target = Remote(out, storage_options)
+    target.check()
+    return target

@@ -22,6 +22,9 @@ class Shard:
     target: Union[LocalDir, Remote]
     bearing: Optional[str]  # None: each worker resolves its own (BEARING_EXE, then PATH)
     version: str  # the client's `bearing --version`
+    # the geometry the plan's `bearing` file gave on the client (the CLI's geometry file text):
+    # every worker uses it, not its own copy of the file (None: the plan names no bearing file)
+    geometry: Optional[str] = None
 
 
 def run_shard(shard: Shard) -> dict:
@@ -39,13 +42,17 @@ def run_shard(shard: Shard) -> dict:
     with tempfile.TemporaryDirectory(prefix="bearing-shard-") as tmp:
         plan = Path(tmp) / "plan.toml"
         plan.write_bytes(shard.plan)
+        geometry = None
+        if shard.geometry is not None:
+            geometry = Path(tmp) / "client-bearing.toml"
+            geometry.write_text(shard.geometry, encoding="utf-8")
         if not shard.target.staged:
-            engine.run(plan, Path(shard.target.path), todo)
+            engine.run(plan, Path(shard.target.path), todo, geometry)
             return {"ran": todo}
         local = Path(tmp) / "dataset"
         error = None
         try:
-            engine.run(plan, local, todo)
+            engine.run(plan, local, todo, geometry)
         except SweepError as e:
             error = e
         shard.target.upload_runs(local, todo)
