@@ -13,6 +13,8 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
 # the one build (scripts/build.sh: setup-cross.sh, the CLI, fmu_build, the examples, both FMUs)
 bash scripts/build.sh
 cargo test --release --workspace
+# switching between the README's build commands compiles nothing (seconds when that holds)
+bash scripts/check-no-rebuild.sh
 # a bounded fuzz run (about 20 s per target) on the committed corpus: fuzz/README.md
 FUZZ_SECONDS="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
 # The declared minimum Rust (Cargo.toml's rust-version) must build every target: checked beside
