@@ -141,7 +141,7 @@ impl Dataset {
 
     /// Opens (creating) DIR for `plan`: writes `plan.toml` (and `bearing.toml`, the geometry
     /// a `bearing` gave), or checks that the ones there are this plan's byte for byte. DIR may
-    /// be a link (the user's choice); the names inside it must not be ([`refuse_link`]).
+    /// be a link (the user's choice); the names inside it must not be.
     pub fn open(dir: &Path, plan: &Plan) -> Result<Dataset, SweepError> {
         fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
         for d in [dir.join("signals"), dir.join("runs")] {
@@ -611,7 +611,8 @@ pub fn check_row(row: &Row, expected: &Row) -> Result<(), String> {
     };
     let status = get("status")?;
     let ok = status == "ok";
-    if !ok && !(status.starts_with("failed: ") && !status.contains(char::is_control)) {
+    let failed = status.starts_with("failed: ") && !status.contains(char::is_control);
+    if !(ok || failed) {
         return Err(format!(
             "status = '{}' is neither ok nor one line 'failed: ...'",
             shown(status)
