@@ -158,59 +158,90 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     })
 }
 
-/// A JSON object's members in file order, repeats kept (serde_json's map keeps the last).
-struct Members(Vec<(String, serde_json::Value)>);
+/// A JSON value as a geometry file needs it: an object's members in file order with repeats
+/// kept (serde_json's map keeps the last of a repeated key), a number, or anything else as the
+/// text a message shows.
+enum Json {
+    Object(Vec<(String, Json)>),
+    Number(f64),
+    Other(String),
+}
 
-impl<'de> serde::Deserialize<'de> for Members {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Members, D::Error> {
+impl<'de> serde::Deserialize<'de> for Json {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Json, D::Error> {
         struct Visit;
         impl<'de> serde::de::Visitor<'de> for Visit {
-            type Value = Members;
+            type Value = Json;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a JSON object")
+                f.write_str("a JSON value")
             }
-            fn visit_map<A: serde::de::MapAccess<'de>>(
-                self,
-                mut m: A,
-            ) -> Result<Members, A::Error> {
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut m: A) -> Result<Json, A::Error> {
                 let mut out = Vec::new();
                 while let Some(pair) = m.next_entry()? {
                     out.push(pair);
                 }
-                Ok(Members(out))
+                Ok(Json::Object(out))
+            }
+            fn visit_f64<E>(self, x: f64) -> Result<Json, E> {
+                Ok(Json::Number(x))
+            }
+            fn visit_i64<E>(self, x: i64) -> Result<Json, E> {
+                Ok(Json::Number(x as f64))
+            }
+            fn visit_u64<E>(self, x: u64) -> Result<Json, E> {
+                Ok(Json::Number(x as f64))
+            }
+            fn visit_str<E>(self, x: &str) -> Result<Json, E> {
+                Ok(Json::Other(format!("{x:?}")))
+            }
+            fn visit_bool<E>(self, x: bool) -> Result<Json, E> {
+                Ok(Json::Other(x.to_string()))
+            }
+            fn visit_unit<E>(self) -> Result<Json, E> {
+                Ok(Json::Other("null".into()))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut s: A) -> Result<Json, A::Error> {
+                while s.next_element::<serde::de::IgnoredAny>()?.is_some() {}
+                Ok(Json::Other("an array".into()))
             }
         }
-        d.deserialize_map(Visit)
+        d.deserialize_any(Visit)
     }
 }
 
 /// `{"bearing.n_balls": 9, ...}` or `{"bearing": {"n_balls": 9, ...}}`.
 fn json_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
-    let v: Members = serde_json::from_str(text)
+    let v: Json = serde_json::from_str(text)
         .map_err(|e| CliError::Usage(format!("--bearing {name}: not valid JSON: {e}")))?;
-    let mut out = Vec::new();
-    let object = |v: &serde_json::Value| {
-        serde_json::from_value::<Members>(v.clone())
-            .map(|m| m.0)
-            .map_err(|_| CliError::Usage(format!("--bearing {name}: expected a JSON object")))
+    let Json::Object(members) = v else {
+        return Err(CliError::Usage(format!(
+            "--bearing {name}: expected a JSON object"
+        )));
     };
-    for (key, value) in v.0 {
-        let mut put = |key: String, value: &serde_json::Value| {
-            let x = value.as_f64().ok_or_else(|| {
-                CliError::Usage(format!(
-                    "--bearing {name}: {} = {value} is not a number",
-                    key.escape_debug()
-                ))
-            })?;
+    let mut out = Vec::new();
+    let mut put = |key: String, value: Json| match value {
+        Json::Number(x) => {
             out.push((key, x));
-            Ok::<(), CliError>(())
-        };
-        if key == "bearing" && value.is_object() {
-            for (k, x) in object(&value)? {
-                put(format!("bearing.{k}"), &x)?;
+            Ok(())
+        }
+        Json::Object(_) => Err(CliError::Usage(format!(
+            "--bearing {name}: {} is an object, not a number",
+            key.escape_debug()
+        ))),
+        Json::Other(text) => Err(CliError::Usage(format!(
+            "--bearing {name}: {} = {} is not a number",
+            key.escape_debug(),
+            text.escape_debug()
+        ))),
+    };
+    for (key, value) in members {
+        match value {
+            Json::Object(inner) if key == "bearing" => {
+                for (k, x) in inner {
+                    put(format!("bearing.{k}"), x)?;
+                }
             }
-        } else {
-            put(key, &value)?;
+            value => put(key, value)?,
         }
     }
     Ok(out)
@@ -345,6 +376,11 @@ mod tests {
                 "twice.json",
                 r#"{"bearing.n_balls": 9, "bearing.ball_diameter": 7.94e-3,
                     "bearing.pitch_diameter": 39.04e-3, "bearing.n_balls": 12}"#,
+            ),
+            (
+                "nested.json",
+                r#"{"bearing": {"n_balls": 9, "ball_diameter": 7.94e-3,
+                    "pitch_diameter": 39.04e-3, "n_balls": 12}}"#,
             ),
             (
                 "both.json",
