@@ -52,7 +52,8 @@ pub type Row = BTreeMap<String, String>;
 pub struct Dataset {
     /// The folder.
     pub dir: PathBuf,
-    /// The shared lock every sweep writing the folder holds ([`lock`]), None for a probe.
+    /// The shared lock every sweep writing the folder holds ([`lock`]); None for a probe, or
+    /// on a file system without locks (temporaries are then never removed).
     lock: Option<fs::File>,
 }
 
@@ -177,7 +178,7 @@ impl Dataset {
         }
         Ok(Dataset {
             dir: dir.to_path_buf(),
-            lock: Some(lock),
+            lock,
         })
     }
 
@@ -376,8 +377,9 @@ mod lock {
     }
 
     /// Opens (creating, never through a link) and takes the shared lock, waiting for a sweep
-    /// that holds the exclusive one (only while it removes temporaries).
-    pub fn shared(path: &Path) -> Result<File, SweepError> {
+    /// that holds the exclusive one (only while it removes temporaries). None on a file system
+    /// without locks (ENOLCK, ENOTSUP): the sweep runs, and leaves temporaries alone.
+    pub fn shared(path: &Path) -> Result<Option<File>, SweepError> {
         let f = OpenOptions::new()
             .read(true)
             .write(true)
@@ -386,10 +388,16 @@ mod lock {
             .custom_flags(libc::O_NOFOLLOW)
             .open(path)
             .map_err(|e| io(path, e))?;
-        if !flock(&f, libc::LOCK_SH) {
-            return Err(io(path, std::io::Error::last_os_error()));
+        if flock(&f, libc::LOCK_SH) {
+            return Ok(Some(f));
         }
-        Ok(f)
+        let e = std::io::Error::last_os_error();
+        // (ENOTSUP and EOPNOTSUPP are one number on Linux, two on macOS)
+        let unsupported = [libc::ENOLCK, libc::EOPNOTSUPP, libc::ENOTSUP];
+        match e.raw_os_error() {
+            Some(code) if unsupported.contains(&code) => Ok(None),
+            _ => Err(io(path, e)),
+        }
     }
 
     /// Runs `f` when this process is the only sweep holding the folder (its shared lock made
@@ -409,13 +417,14 @@ mod lock {
     use std::fs::File;
     use std::path::Path;
 
-    pub fn shared(path: &Path) -> Result<File, SweepError> {
+    pub fn shared(path: &Path) -> Result<Option<File>, SweepError> {
         File::options()
             .read(true)
             .write(true)
             .create(true)
             .truncate(false)
             .open(path)
+            .map(Some)
             .map_err(|e| super::io(path, e))
     }
 
