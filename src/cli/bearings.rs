@@ -109,10 +109,12 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     let bytes = crate::analysis::limits::read_at_most(path, 1 << 20, "a geometry file is small")?;
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::Usage(format!("--bearing {name}: not a text file")))?;
+    // editors on Windows start UTF-8 files with a byte-order mark: not part of the text
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let entries = if text.trim_start().starts_with('{') {
-        json_entries(&text, &name)?
+        json_entries(text, &name)?
     } else {
-        toml_entries(&text, &name)?
+        toml_entries(text, &name)?
     };
     let mut values: [Option<f64>; 4] = [None; 4];
     for (key, value) in entries {
@@ -121,10 +123,17 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
             .position(|v| *v == key)
             .ok_or_else(|| {
                 CliError::Usage(format!(
-                    "--bearing {name}: '{key}' is not a geometry value (give {})",
+                    "--bearing {name}: '{}' is not a geometry value (give {})",
+                    key.escape_debug(),
                     GEOMETRY_VARIABLES.join(", ")
                 ))
             })?;
+        if values[i].is_some() {
+            // as the plan parser does: a second value is a mistake, not an override
+            return Err(CliError::Usage(format!(
+                "--bearing {name}: {key} is given twice"
+            )));
+        }
         values[i] = Some(value);
     }
     let need = |i: usize| {
@@ -149,30 +158,90 @@ fn from_file(path: &Path) -> CliResult<BearingGeometry> {
     })
 }
 
+/// A JSON value as a geometry file needs it: an object's members in file order with repeats
+/// kept (serde_json's map keeps the last of a repeated key), a number, or anything else as the
+/// text a message shows.
+enum Json {
+    Object(Vec<(String, Json)>),
+    Number(f64),
+    Other(String),
+}
+
+impl<'de> serde::Deserialize<'de> for Json {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Json, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Json;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON value")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut m: A) -> Result<Json, A::Error> {
+                let mut out = Vec::new();
+                while let Some(pair) = m.next_entry()? {
+                    out.push(pair);
+                }
+                Ok(Json::Object(out))
+            }
+            fn visit_f64<E>(self, x: f64) -> Result<Json, E> {
+                Ok(Json::Number(x))
+            }
+            fn visit_i64<E>(self, x: i64) -> Result<Json, E> {
+                Ok(Json::Number(x as f64))
+            }
+            fn visit_u64<E>(self, x: u64) -> Result<Json, E> {
+                Ok(Json::Number(x as f64))
+            }
+            fn visit_str<E>(self, x: &str) -> Result<Json, E> {
+                Ok(Json::Other(format!("{x:?}")))
+            }
+            fn visit_bool<E>(self, x: bool) -> Result<Json, E> {
+                Ok(Json::Other(x.to_string()))
+            }
+            fn visit_unit<E>(self) -> Result<Json, E> {
+                Ok(Json::Other("null".into()))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut s: A) -> Result<Json, A::Error> {
+                while s.next_element::<serde::de::IgnoredAny>()?.is_some() {}
+                Ok(Json::Other("an array".into()))
+            }
+        }
+        d.deserialize_any(Visit)
+    }
+}
+
 /// `{"bearing.n_balls": 9, ...}` or `{"bearing": {"n_balls": 9, ...}}`.
 fn json_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
-    let v: serde_json::Value = serde_json::from_str(text)
+    let v: Json = serde_json::from_str(text)
         .map_err(|e| CliError::Usage(format!("--bearing {name}: not valid JSON: {e}")))?;
-    let mut out = Vec::new();
-    let object = |v: &serde_json::Value| {
-        v.as_object()
-            .cloned()
-            .ok_or_else(|| CliError::Usage(format!("--bearing {name}: expected a JSON object")))
+    let Json::Object(members) = v else {
+        return Err(CliError::Usage(format!(
+            "--bearing {name}: expected a JSON object"
+        )));
     };
-    for (key, value) in object(&v)? {
-        let mut put = |key: String, value: &serde_json::Value| {
-            let x = value.as_f64().ok_or_else(|| {
-                CliError::Usage(format!("--bearing {name}: {key} = {value} is not a number"))
-            })?;
+    let mut out = Vec::new();
+    let mut put = |key: String, value: Json| match value {
+        Json::Number(x) => {
             out.push((key, x));
-            Ok::<(), CliError>(())
-        };
-        if key == "bearing" && value.is_object() {
-            for (k, x) in object(&value)? {
-                put(format!("bearing.{k}"), &x)?;
+            Ok(())
+        }
+        Json::Object(_) => Err(CliError::Usage(format!(
+            "--bearing {name}: {} is an object, not a number",
+            key.escape_debug()
+        ))),
+        Json::Other(text) => Err(CliError::Usage(format!(
+            "--bearing {name}: {} = {} is not a number",
+            key.escape_debug(),
+            text.escape_debug()
+        ))),
+    };
+    for (key, value) in members {
+        match value {
+            Json::Object(inner) if key == "bearing" => {
+                for (k, x) in inner {
+                    put(format!("bearing.{k}"), x)?;
+                }
             }
-        } else {
-            put(key, &value)?;
+            value => put(key, value)?,
         }
     }
     Ok(out)
@@ -190,8 +259,9 @@ fn toml_entries(text: &str, name: &str) -> CliResult<Vec<(String, f64)>> {
         }
         let bad = || {
             CliError::Usage(format!(
-                "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{line}'",
-                i + 1
+                "--bearing {name}:{}: expected bearing.NAME = NUMBER (or [bearing] then NAME = NUMBER), found '{}'",
+                i + 1,
+                line.escape_debug()
             ))
         };
         if let Some(t) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
@@ -291,6 +361,65 @@ mod tests {
             assert!(e.contains(needle), "{text:?}: {e}");
             assert!(!e.contains('\n'), "{e}");
         }
+    }
+
+    #[test]
+    fn a_value_given_twice_in_a_geometry_file_is_refused() {
+        let d = tempfile::tempdir().unwrap();
+        for (file, text) in [
+            (
+                "twice.toml",
+                "bearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n\
+                 bearing.pitch_diameter = 39.04e-3\nbearing.n_balls = 12\n",
+            ),
+            (
+                "twice.json",
+                r#"{"bearing.n_balls": 9, "bearing.ball_diameter": 7.94e-3,
+                    "bearing.pitch_diameter": 39.04e-3, "bearing.n_balls": 12}"#,
+            ),
+            (
+                "nested.json",
+                r#"{"bearing": {"n_balls": 9, "ball_diameter": 7.94e-3,
+                    "pitch_diameter": 39.04e-3, "n_balls": 12}}"#,
+            ),
+            (
+                "both.json",
+                r#"{"bearing.n_balls": 9, "bearing": {"n_balls": 12, "ball_diameter": 7.94e-3,
+                    "pitch_diameter": 39.04e-3}}"#,
+            ),
+        ] {
+            let e = resolve(&write(d.path(), file, text))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("bearing.n_balls is given twice"), "{file}: {e}");
+        }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_a_geometry_file() {
+        let d = tempfile::tempdir().unwrap();
+        let body = "bearing.n_balls = 9\nbearing.ball_diameter = 7.94e-3\n\
+                    bearing.pitch_diameter = 39.04e-3\n";
+        let plain = resolve(&write(d.path(), "plain.toml", body)).unwrap();
+        let bom = resolve(&write(d.path(), "bom.toml", &format!("\u{feff}{body}"))).unwrap();
+        assert_eq!(plain, bom);
+        let json = "\u{feff}{\"bearing.n_balls\": 9, \"bearing.ball_diameter\": 7.94e-3, \
+                    \"bearing.pitch_diameter\": 39.04e-3}";
+        assert_eq!(resolve(&write(d.path(), "bom.json", json)).unwrap(), plain);
+    }
+
+    #[test]
+    fn invisible_characters_in_a_geometry_file_are_shown_escaped() {
+        let d = tempfile::tempdir().unwrap();
+        let e = resolve(&write(
+            d.path(),
+            "g.toml",
+            "bearing.n_balls\u{200b}\u{1b}[2J = 9\n",
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("\\u{200b}\\u{1b}"), "{e}");
+        assert!(!e.contains('\u{1b}') && !e.contains('\u{200b}'), "{e:?}");
     }
 
     #[test]
