@@ -176,7 +176,8 @@ impl Setting {
                 option: "--duration",
                 value: format!("{} s", opts.duration_s),
                 why: format!(
-                    "on {workers} threads would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
+                    "on {} would hold about {:.1} GB in memory (40 MB per simulated second and thread), more than the {:.1} GB the case study allows ({MAX_SECONDS_IN_MEMORY} s × threads): use a shorter --duration or fewer --threads",
+                    crate::cli::units::count_text(workers as u64, "thread", "threads"),
                     opts.duration_s * workers * 0.04,
                     MAX_SECONDS_IN_MEMORY * 0.04
                 ),
@@ -812,6 +813,20 @@ mod tests {
         m.iter()
             .filter(|m| m.label.split_whitespace().next() == Some(family))
             .count()
+    }
+
+    #[test]
+    fn a_study_too_large_for_memory_on_one_thread_says_one_thread() {
+        let opts = StudyOptions {
+            duration_s: 2.0 * MAX_SECONDS_IN_MEMORY,
+            threads: 1,
+            ..StudyOptions::default()
+        };
+        let Err(StudyError::Option { option, why, .. }) = Setting::new(&opts) else {
+            panic!("a study of {} s was accepted", opts.duration_s);
+        };
+        assert_eq!(option, "--duration");
+        assert!(why.starts_with("on 1 thread would hold"), "{why}");
     }
 
     #[test]

@@ -6,7 +6,7 @@ use super::logger::Logger;
 use super::machine::{Function, ModelState};
 use super::state::{self, Snapshot};
 use super::types::fmi2Status;
-use crate::fmu::core::{Core, Dialect, Phase, reject};
+use crate::fmu::core::{Core, Dialect, Phase, check_finite_sensitivity, reject};
 pub use crate::fmu::core::{Fail, Outcome};
 use crate::fmu::states::OwnedStates;
 use crate::model::ModelKind;
@@ -192,7 +192,7 @@ impl Instance {
                 .zip(dv_known)
                 .fold(0.0, |sum, (d, dv)| sum + d * dv);
         }
-        Ok(())
+        check_finite_sensitivity("dvUnknown", dv_unknown)
     }
 
     // ----- FMU states ------------------------------------------------------------------------

@@ -8,7 +8,7 @@ use super::machine::{Function, ModelState};
 use super::types::fmi3Status;
 use super::variables::{Fmi3Type, TIME_VALUE_REFERENCE, Target, target};
 use crate::fmi2::state::{self, Snapshot};
-use crate::fmu::core::{Core, Dialect, reject};
+use crate::fmu::core::{Core, Dialect, check_finite_sensitivity, reject};
 pub use crate::fmu::core::{Fail, Outcome};
 use crate::fmu::states::OwnedStates;
 use crate::model::ModelKind;
@@ -333,7 +333,7 @@ impl Instance {
         for (slot, row) in sensitivity.iter_mut().zip(&j) {
             *slot = row.iter().zip(seed).fold(0.0, |sum, (d, s)| sum + d * s);
         }
-        check_finite_sensitivity(sensitivity)
+        check_finite_sensitivity("sensitivity", sensitivity)
     }
 
     /// fmi3GetAdjointDerivative: sensitivity = seedᵀ·J.
@@ -352,7 +352,7 @@ impl Instance {
                 .zip(seed)
                 .fold(0.0, |sum, (row, s)| sum + row[k] * s);
         }
-        check_finite_sensitivity(sensitivity)
+        check_finite_sensitivity("sensitivity", sensitivity)
     }
 
     /// The inputs `vr` depends on directly: one (element of vr, input) pair per dependency,
@@ -445,19 +445,6 @@ fn in_bounds(target: Target, v: i32) -> bool {
             var.range.contains(f64::from(v))
         }
         _ => true,
-    }
-}
-
-/// Every value of a sensitivity is finite: a product that overflows (a seed of 1e308 times a
-/// stiffness) is an error, as a non-finite output is, not an infinity handed to the host.
-fn check_finite_sensitivity(sensitivity: &[f64]) -> Outcome {
-    match sensitivity.iter().position(|x| !x.is_finite()) {
-        Some(k) => Err(Fail::Reject(format!(
-            "sensitivity[{k}] = {} is not finite: the seed is too large for the derivatives \
-             (scale it down)",
-            sensitivity[k]
-        ))),
-        None => Ok(()),
     }
 }
 

@@ -31,6 +31,20 @@ pub fn reject<T>(msg: impl Into<String>) -> Result<T, Fail> {
     Err(Fail::Reject(msg.into()))
 }
 
+/// Every value of a sensitivity is finite: a product that overflows (a seed of 1e308 times a
+/// stiffness) is an error, as a non-finite output is, not an infinity handed to the host
+/// (fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative).
+pub fn check_finite_sensitivity(name: &str, sensitivity: &[f64]) -> Result<(), Fail> {
+    match sensitivity.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(Fail::Reject(format!(
+            "{name}[{k}] = {} is not finite: the seed is too large for the derivatives \
+             (scale it down)",
+            sensitivity[k]
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// Where an instance is, as far as the shared logic cares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Phase {

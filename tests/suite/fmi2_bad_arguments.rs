@@ -614,6 +614,50 @@ fn feedthrough_outputs_and_derivatives_of_a_journal_beyond_validity_are_fmi2_err
 }
 
 #[test]
+fn a_directional_derivative_that_overflows_is_fmi2_error_not_infinity() {
+    // A seed of 1e308 m times a contact stiffness of order 1e8 N/m overflowed to -inf and was
+    // handed to the host with fmi2OK (FMI 3 refuses it the same way).
+    let api = api();
+    let h = Host::new(&api, ModelKind::BearingElement, "overflow");
+    assert_eq!(h.set_real(&["journal.y"], &[-3e-6]), fmi2Status::fmi2OK);
+    h.initialize();
+    let (fy, jy) = (h.vr("journal.fy"), h.vr("journal.y"));
+    let mut d = [0.0];
+    h.clear_log();
+    let st = unsafe {
+        (api.fmi2GetDirectionalDerivative)(
+            h.c,
+            [fy].as_ptr(),
+            1,
+            [jy].as_ptr(),
+            1,
+            [1e308].as_ptr(),
+            d.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, fmi2Status::fmi2Error, "dvUnknown {d:?}");
+    let msg = h.last_message();
+    assert!(
+        msg.contains("dvUnknown[0]") && msg.contains("not finite"),
+        "{msg}"
+    );
+    // An ordinary seed still works afterwards.
+    let st = unsafe {
+        (api.fmi2GetDirectionalDerivative)(
+            h.c,
+            [fy].as_ptr(),
+            1,
+            [jy].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            d.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, fmi2Status::fmi2OK);
+    assert!(d[0].is_finite() && d[0] != 0.0, "{d:?}");
+}
+
+#[test]
 fn a_misaligned_fmu_state_pointer_is_called_misaligned() {
     // It was reported as "FMUstate is NULL".
     let api = api();
