@@ -7,6 +7,7 @@
 //! - [`wavelet`]: the continuous wavelet transform with `sym12` (cascade algorithm + the
 //!   integrate-then-differentiate CWT of PyWavelets / MATLAB's legacy `cwt`) and `morl`.
 //! - [`diagnose`]: fault frequencies, line search, verdict with evidence.
+//! - [`severity`]: the spall's width from the entry–exit interval of the ball passes.
 //! - [`indicators`]: RMS, peak, crest factor, kurtosis, band energies.
 //! - [`limits`]: the input and work sizes the analysis accepts.
 //! - [`plot`]: PNG/SVG figures with an embedded font (no system fonts needed).
@@ -25,6 +26,7 @@ pub mod limits;
 pub mod npy;
 pub mod plot;
 pub mod recordings;
+pub mod severity;
 pub mod spectrum;
 pub mod wavelet;
 

@@ -1106,6 +1106,7 @@ pub fn plot_diagnosis(
     k: &Kurtogram,
     fs: f64,
     band: (f64, f64),
+    passes: Option<&PassPanel>,
 ) -> AnalysisResult<()> {
     check_spectrum(out, s)?;
     let style = SpectrumStyle::default();
@@ -1118,11 +1119,68 @@ pub fn plot_diagnosis(
         style: &style,
         peaks,
     };
-    render!(out, (SIZE.0, 2 * SIZE.1), root => {
-        let (top, bottom) = root.split_vertically(SIZE.1);
+    let panels = if passes.is_some() { 3 } else { 2 };
+    render!(out, (SIZE.0, panels * SIZE.1), root => {
+        let (top, rest) = root.split_vertically(SIZE.1);
+        let (middle, bottom) = rest.split_vertically(SIZE.1);
         draw_spectrum_figure(&top, &f, f.y_range())
-            .and_then(|_| draw_kurtogram_band(&bottom, k, fs, "Kurtogram, chosen band outlined", Some(band)))
+            .and_then(|_| draw_kurtogram_band(&middle, k, fs, "Kurtogram, chosen band outlined", Some(band)))
+            .and_then(|_| match passes {
+                Some(p) => draw_passes(&bottom, p),
+                None => Ok(()),
+            })
     })
+}
+
+/// A stretch of the signal with the entry and exit of each ball pass over the spall marked
+/// (`bearing diagnose --plot` when the spall width was read).
+#[derive(Debug, Clone)]
+pub struct PassPanel<'a> {
+    /// The signal over the stretch.
+    pub samples: &'a [f64],
+    /// Its sampling rate (Hz).
+    pub fs: f64,
+    /// The time of its first sample (s).
+    pub t0_s: f64,
+    /// (entry, exit) times (s) within the stretch.
+    pub pairs_s: Vec<(f64, f64)>,
+    /// The panel's title.
+    pub title: String,
+}
+
+fn draw_passes<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &PassPanel) -> R
+where
+    DB::ErrorType: 'static,
+{
+    draw_signal(root, p.samples, p.fs, p.t0_s, &p.title, "signal")?;
+    let (lo, hi) = p
+        .samples
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let (lo, hi) = span(lo, hi);
+    let t_end = p.t0_s + p.samples.len() as f64 / p.fs;
+    // The same plotting area as draw_signal's chart, so that the lines fall on its time axis.
+    let mut chart = ChartBuilder::on(root)
+        .caption(&p.title, ("sans-serif", TITLE_PX))
+        .margin(12)
+        .x_label_area_size(55)
+        .y_label_area_size(120)
+        .build_cartesian_2d(p.t0_s..t_end, lo..hi)?;
+    let entry = ShapeStyle::from(RGBColor(44, 160, 44)).stroke_width(2);
+    let exit = ShapeStyle::from(RGBColor(214, 39, 40)).stroke_width(2);
+    for &(a, b) in &p.pairs_s {
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(a, lo), (a, hi)],
+            entry,
+        )))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(b, lo), (b, hi)],
+            exit,
+        )))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! `bearing diagnose`: fault frequencies, envelope evidence and a verdict.
 
 use crate::analysis::diagnose::{DiagnoseOptions, Diagnosis, FaultEvidence, diagnose};
-use crate::analysis::plot::{FoundPeak, Marker, plot_diagnosis};
+use crate::analysis::plot::{FoundPeak, Marker, PassPanel, plot_diagnosis};
+use crate::analysis::severity::{Severity, estimate_severity};
 use crate::cli::signal_input::{BearingArgs, SignalArgs, parse_pair};
 use crate::cli::{CliError, CliResult, commit, open_plot, print};
 use clap::Args;
@@ -110,6 +111,60 @@ fn describe(name: &str, e: &FaultEvidence) -> String {
     )
 }
 
+/// The severity line of the text output: the width in mm with its interval and method.
+fn severity_text(s: &Severity) -> String {
+    let mm = |m: f64| 1e3 * m;
+    match (s.width_m, s.low_m, s.high_m) {
+        (Some(w), Some(lo), Some(hi)) => format!(
+            "severity: spall width {:.2} mm ({:.2}-{:.2} mm, {}, {} passes): {}\n",
+            mm(w),
+            mm(lo),
+            mm(hi),
+            s.method,
+            s.events,
+            s.why
+        ),
+        (_, _, Some(hi)) => format!(
+            "severity: spall width not estimated (below {:.2} mm): {}\n",
+            mm(hi),
+            s.why
+        ),
+        _ => format!("severity: spall width not estimated: {}\n", s.why),
+    }
+}
+
+/// The signal around the clearest passes with their entry and exit marked, when the width was
+/// read: four fault periods from the first pass read.
+fn pass_panel<'a>(x: &'a [f64], fs: f64, s: &Severity) -> Option<PassPanel<'a>> {
+    let (first, _) = *s.pairs_s.first()?;
+    let span_s = 4.0
+        * s.pairs_s
+            .windows(2)
+            .map(|w| w[1].1 - w[0].1)
+            .fold(f64::INFINITY, f64::min)
+            .min(0.05);
+    let a = ((first - 0.2 * span_s).max(0.0) * fs) as usize;
+    let b = (((first + span_s) * fs) as usize).min(x.len());
+    let t0 = a as f64 / fs;
+    let t1 = b as f64 / fs;
+    Some(PassPanel {
+        samples: &x[a..b],
+        fs,
+        t0_s: t0,
+        pairs_s: s
+            .pairs_s
+            .iter()
+            .copied()
+            .filter(|p| p.0 >= t0 && p.1 <= t1)
+            .collect(),
+        title: format!(
+            "Ball passes: entry (green) and exit (red), {}",
+            s.width_m
+                .map_or(String::new(), |w| format!("width {:.2} mm", 1e3 * w))
+        ),
+    })
+}
+
 /// `bearing diagnose`: the verdict with its evidence, as text or JSON.
 pub fn run(args: DiagnoseArgs) -> CliResult {
     let (g, shaft) = args.bearing.require()?;
@@ -129,6 +184,8 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
         )));
     }
     let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
+        .map_err(|e| CliError::in_file(&args.signal.file, e))?;
+    let severity = estimate_severity(&sig.samples, sig.fs, &g, &d)
         .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut plot {
         let fmax = (4.0 * d.frequencies_hz.bpfi.max(d.frequencies_hz.two_bsf)).min(sig.fs / 2.0);
@@ -152,12 +209,15 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
             kurtogram,
             sig.fs,
             (d.band_hz[0], d.band_hz[1]),
+            pass_panel(&sig.samples, sig.fs, &severity).as_ref(),
         )?;
     }
     commit([plot])?;
     if args.json {
-        let json =
-            serde_json::to_string_pretty(&d).map_err(|e| CliError::Usage(format!("JSON: {e}")))?;
+        let json_err = |e: serde_json::Error| CliError::Usage(format!("JSON: {e}"));
+        let mut v = serde_json::to_value(&d).map_err(json_err)?;
+        v["severity"] = serde_json::to_value(&severity).map_err(json_err)?;
+        let json = serde_json::to_string_pretty(&v).map_err(json_err)?;
         return print(&(json + "\n"));
     }
     let mut text = format!("verdict: {}\n", d.verdict.as_str());
@@ -183,6 +243,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     text += &format!("{}\n", describe("outer_race", &d.faults.outer_race));
     text += &format!("{}\n", describe("inner_race", &d.faults.inner_race));
     text += &format!("{}\n", describe("ball", &d.faults.ball));
+    text += &severity_text(&severity);
     let i = &d.indicators;
     text += &format!(
         "indicators: rms {:.6}, peak {:.6}, crest factor {:.3}, kurtosis {:.3}, spectral kurtosis {:.3}\n",
