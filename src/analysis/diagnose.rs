@@ -30,7 +30,12 @@
 //!    spall meets one particular ball) is that family's line, not evidence of another fault.
 //! 5. **Verdict.** One family, or one that dominates every other (family strength at least
 //!    twice the next: two faults of comparable severity give comparable lines) → that fault.
-//!    Two unrelated families of comparable strength → inconclusive. A fault whose kinematic
+//!    Two unrelated families of comparable strength → inconclusive. A fault is named only on
+//!    corroborated evidence: three significant lines of its family or a fundamental at twice
+//!    the detection strength (a fundamental with one supporting line → inconclusive), and a
+//!    signal above the vibration floor (RMS 1e-3 in its unit: quieter is a noise-free model's
+//!    varying compliance, below any accelerometer's noise → inconclusive). The measured speed
+//!    must lie within the window its 1× line was searched in, or the nominal one is used. A fault whose kinematic
 //!    line lies within its search window of a shaft harmonic needs a clear pattern (fundamental
 //!    at twice the detection strength and its 2nd harmonic). No family → healthy, unless a band
 //!    with energy is impulsive (spectral kurtosis ≥ 2 in a band at least fs/16 wide), a fault
@@ -80,6 +85,17 @@ pub struct DiagnoseOptions {
     pub candidate_bands: usize,
     /// Deepest kurtogram level.
     pub kurtogram_max_level: usize,
+    /// A fault is named only on corroborated evidence: at least this many significant lines
+    /// of its family, or a fundamental at twice the detection strength. A fundamental with a
+    /// single supporting line is what noise and rig lines give now and then (the probability
+    /// of two chance lines is small per band, but the search covers three families in five
+    /// bands): inconclusive.
+    pub corroborating_lines: usize,
+    /// The vibration floor (RMS, the signal's unit): a signal quieter than this is below any
+    /// accelerometer's noise (≈ 1e-4 g, 1e-3 m/s² broadband), so its lines are a noise-free
+    /// model's (a healthy model bearing's varying-compliance ring is ≈ 5e-5 m/s²), not a
+    /// measured fault: no fault is named below it.
+    pub vibration_floor_rms: f64,
 }
 
 impl Default for DiagnoseOptions {
@@ -97,6 +113,8 @@ impl Default for DiagnoseOptions {
             dominance: 2.0,
             candidate_bands: 4,
             kurtogram_max_level: 6,
+            corroborating_lines: 3,
+            vibration_floor_rms: 1e-3,
         }
     }
 }
@@ -710,7 +728,10 @@ fn estimate_speed(
         let omax = used.iter().map(|l| l.order).max().unwrap_or(1) as f64;
         sigma = 0.5 * df / omax;
     }
-    if used.len() < 2 {
+    // The harmonics may pull the fit away from the 1x line (a strong line near one of them
+    // that is no shaft harmonic): a speed outside the window the 1x line was searched in is no
+    // measurement.
+    if used.len() < 2 || (est - nominal).abs() > r {
         return Ok(fallback);
     }
     let scatter = if used.len() > 2 {
@@ -931,6 +952,12 @@ fn clear(e: &FaultEvidence, opts: &DiagnoseOptions) -> bool {
         && e.harmonics.get(1).is_some_and(|l| l.significant)
 }
 
+/// A found family carries enough to name a fault: [`DiagnoseOptions::corroborating_lines`]
+/// significant lines, or a fundamental at twice the detection strength.
+fn corroborated(e: &FaultEvidence, opts: &DiagnoseOptions) -> bool {
+    e.lines_significant >= opts.corroborating_lines || e.strength >= 2.0 * opts.detect_strength
+}
+
 /// Diagnoses a bearing from a vibration signal `x` sampled at `fs`; `shaft_hz` is the nominal
 /// speed (the diagnosis measures the actual one when the signal shows it).
 pub fn diagnose(
@@ -980,6 +1007,8 @@ pub fn diagnose(
     };
     let f = kin.f;
     let ind: Indicators = indicators(x);
+    // The vibration's RMS about its mean (an accelerometer's offset is no vibration).
+    let ac_rms = (x0.iter().map(|v| v * v).sum::<f64>() / x0.len() as f64).sqrt();
     taper(&mut x0);
     let power = PowerProfile::new(&x0, fs);
     let lo_min = (h + 1.0) * fmax;
@@ -1109,6 +1138,44 @@ pub fn diagnose(
                 e.family_strength,
                 e.expected_hz,
                 order as f64 * kin.shaft_hz
+            ));
+            Verdict::Inconclusive
+        } else if !corroborated(e, opts) {
+            status[top] = (
+                "set_aside",
+                format!(
+                    "a weak family: {} significant lines and a fundamental of strength {:.1}; a fault needs {} lines or a fundamental of {:.1}",
+                    e.lines_significant,
+                    e.strength,
+                    opts.corroborating_lines,
+                    2.0 * opts.detect_strength
+                ),
+            );
+            reasons.push(format!(
+                "{} pattern at {:.2} Hz in {} rests on a fundamental (strength {:.1}) and {} supporting line{}: not enough to name a fault",
+                names[top],
+                e.detected_hz,
+                band_txt(best[top].0),
+                e.strength,
+                e.lines_significant.saturating_sub(1),
+                if e.lines_significant == 2 { "" } else { "s" }
+            ));
+            Verdict::Inconclusive
+        } else if ac_rms < opts.vibration_floor_rms {
+            status[top] = (
+                "set_aside",
+                format!(
+                    "the signal's RMS {ac_rms:.2e} is below the vibration floor {:.0e}",
+                    opts.vibration_floor_rms
+                ),
+            );
+            reasons.push(format!(
+                "{} pattern at {:.2} Hz (strength {:.1}), but the whole signal's RMS is {:.2e}, below the {:.0e} floor of a measured vibration: a noise-free model's lines (a healthy bearing's varying compliance rings at this level), not a fault to act on",
+                names[top],
+                e.detected_hz,
+                e.family_strength,
+                ac_rms,
+                opts.vibration_floor_rms
             ));
             Verdict::Inconclusive
         } else {
