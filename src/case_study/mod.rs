@@ -23,6 +23,8 @@ use crate::analysis::plot::{
     Marker, ScalogramStyle, SpectrumStyle, plot_scalogram_styled, plot_signal_from,
     plot_spectrum_styled, save_plot,
 };
+pub use crate::analysis::severity::Severity as SpallSize;
+use crate::analysis::severity::estimate_severity;
 use crate::analysis::wavelet::{Cwt, CwtOptions, Wavelet, cwt};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
@@ -314,6 +316,9 @@ pub struct CaseResult {
     /// `bearing diagnose`'s verdict on the same window (`None` when the window is shorter than
     /// the 8 cage periods it needs).
     pub verdict: Option<&'static str>,
+    /// The spall width `bearing diagnose` estimates from sensor.ay alone (its `"severity"`),
+    /// beside the true `width_m`; `None` with the verdict.
+    pub width_estimate: Option<SpallSize>,
     /// The FFT (up to [`SPECTRUM_F_MAX_HZ`]), envelope spectrum and scalogram of the figures,
     /// kept for the report's side-by-side figures; not part of summary.json.
     #[serde(skip)]
@@ -346,6 +351,8 @@ pub struct NoisyResult {
     pub severity: Severity,
     /// `bearing diagnose`'s verdict with the noise.
     pub verdict: Option<&'static str>,
+    /// The spall width estimated from the noisy signal.
+    pub width_estimate: Option<SpallSize>,
 }
 
 fn fault_line(setting: &Setting, case: &Case) -> (&'static str, f64) {
@@ -367,12 +374,16 @@ fn severity(x: &[f64]) -> Severity {
     }
 }
 
-/// `bearing diagnose` on the window, when it is long enough (8 cage periods for the FTF
-/// sidebands); `None` otherwise.
-fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static str>, StudyError> {
+/// `bearing diagnose` on the window and the spall width it estimates, when the window is long
+/// enough (8 cage periods for the FTF sidebands); `None` otherwise.
+fn verdict(
+    setting: &Setting,
+    case: &Case,
+    x: &[f64],
+) -> Result<(Option<&'static str>, Option<SpallSize>), StudyError> {
     let fs = setting.sample_rate_hz;
     if (x.len() as f64 / fs) * setting.frequencies_hz.ftf < 8.0 {
-        return Ok(None);
+        return Ok((None, None));
     }
     let d = diagnose(
         x,
@@ -382,7 +393,9 @@ fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static 
         &DiagnoseOptions::default(),
     )
     .map_err(|e| StudyError::in_case(case.name, e))?;
-    Ok(Some(d.verdict.as_str()))
+    let size = estimate_severity(x, fs, &setting.geometry, &d)
+        .map_err(|e| StudyError::in_case(case.name, e))?;
+    Ok((Some(d.verdict.as_str()), Some(size)))
 }
 
 /// The noisy variant's readings: the fault line, the indicators and the verdict.
@@ -395,13 +408,15 @@ pub fn analyse_noisy(
     let x = &sig.ay;
     let env = measure::envelope(x, fs, (setting.band_hz[0], setting.band_hz[1]))?;
     let (label, base) = fault_line(setting, case);
+    let (verdict, width_estimate) = verdict(setting, case, x)?;
     Ok(NoisyResult {
         name: case.name,
         noise_rms_m_s2: setting.noise_variant_rms_m_s2,
         fault_line_label: label,
         envelope_line: measure::line(&env, base, fs / x.len() as f64),
         severity: severity(x),
-        verdict: verdict(setting, case, x)?,
+        verdict,
+        width_estimate,
     })
 }
 
@@ -593,7 +608,7 @@ pub fn analyse(
             measure::entry_exit(&runs, fs, theory)
         }
     };
-    let verdict = verdict(setting, case, x)?;
+    let (verdict, width_estimate) = verdict(setting, case, x)?;
     let plots = draw_case(setting, case, x, &fft, &env, dir)?;
     Ok(CaseResult {
         name: case.name,
@@ -609,6 +624,7 @@ pub fn analyse(
         burst_interval,
         entry_exit,
         verdict,
+        width_estimate,
         plots: Some(Box::new(plots)),
     })
 }

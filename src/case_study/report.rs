@@ -3,7 +3,9 @@
 
 use super::chapter::{self, CwtReading, Table33, Table34Row};
 use super::measure::LineReading;
-use super::{CaseResult, DETECTION_STRENGTH, NoisyResult, Setting, StudyError, figure_names};
+use super::{
+    CaseResult, DETECTION_STRENGTH, NoisyResult, Setting, SpallSize, StudyError, figure_names,
+};
 use crate::analysis::io::write_atomic;
 use crate::analysis::plot::{
     ScalogramStyle, Series, SpectrumStyle, plot_scalogram_panels, plot_spectrum_panels, plot_xy,
@@ -1018,6 +1020,37 @@ fn document_text(s: &Summary, version: &str) -> Vec<Block> {
         ),
         Para("The entry–exit interval is read from the per-ball loads: a ball unloads as it enters the spall and is loaded again when it leaves; the unloaded samples of each passage are counted and averaged over passages. For BALL the comparison is W/(R_b ω_spin), the spall's passage over a race.".into()),
         Figures(TREND_FIGURES.map(String::from).to_vec(), "Severity against spall width (OR1–OR3, IR1–IR3)".into()),
+        Heading(2, "Spall width from the signal".into()),
+        Table(
+            ["case", "true W (mm)", "estimated (mm)", "interval (mm)", "error", "passes", "with noise (mm)", "error with noise"]
+                .map(String::from)
+                .to_vec(),
+            s.cases
+                .iter()
+                .filter(|c| c.entry_exit.is_some())
+                .map(|c| {
+                    let noisy = s.noisy_variant.iter().find(|n| n.name == c.name);
+                    let est = |e: Option<&SpallSize>| e.and_then(|e| e.width_m);
+                    let mm = |w: Option<f64>| w.map_or("—".to_string(), |w| format!("{:.3}", 1e3 * w));
+                    let err = |w: Option<f64>| w.map_or("—".to_string(), |w| pct(w / c.width_m - 1.0));
+                    let e = c.width_estimate.as_ref();
+                    let n = noisy.and_then(|n| n.width_estimate.as_ref());
+                    vec![
+                        c.name.into(),
+                        format!("{}", c.width_m * 1e3),
+                        mm(est(e)),
+                        e.and_then(|e| e.low_m.zip(e.high_m))
+                            .filter(|_| est(e).is_some())
+                            .map_or("—".into(), |(a, b)| format!("{:.3}–{:.3}", 1e3 * a, 1e3 * b)),
+                        err(est(e)),
+                        e.map_or("—".into(), |e| e.events.to_string()),
+                        mm(est(n)),
+                        err(est(n)),
+                    ]
+                })
+                .collect(),
+        ),
+        Para("`bearing diagnose` reads the width from sensor.ay alone (its `\"severity\"`, docs/severity.md): the entry and exit events of each ball pass in the envelope of its demodulation band, averaged over the passes aligned on the exit impact, their interval times the contact's rolling speed. No width is given where no fault is named (the healthy bearing, and a verdict that is not conclusive).".into()),
         Heading(2, "Differences from the chapter".into()),
         Table(
             ["topic", "chapter", "used here", "consequence"].map(String::from).to_vec(),

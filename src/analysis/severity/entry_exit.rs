@@ -91,9 +91,10 @@ pub fn read(e: &[f64], passes: &[Pass], max_lead: usize) -> Result<Interval, NoI
         rise += 1;
     }
     let min_lead = rise + 2;
-    // The strongest local maximum in [lead − max_lead, lead − min_lead], by its height over
-    // the valley between it and the exit.
-    let mut best: Option<(usize, f64)> = None;
+    // The highest local maximum in [lead − max_lead, lead − min_lead] over the valley between
+    // it and the exit; it must then stand out of the averaged noise (a wiggle of a noise-free
+    // signal has a tiny standard error: ranking by it would pick the wiggle).
+    let mut best: Option<(usize, f64, f64)> = None;
     if min_lead < lead {
         for j in 1..=(lead - min_lead) {
             if j + 1 >= len || mean[j] < mean[j - 1] || mean[j] < mean[j + 1] {
@@ -103,16 +104,16 @@ pub fn read(e: &[f64], passes: &[Pass], max_lead: usize) -> Result<Interval, NoI
                 .iter()
                 .copied()
                 .fold(f64::INFINITY, f64::min);
-            let height = (mean[j] - valley.max(floor)) / se[j].max(f64::MIN_POSITIVE);
+            let height = mean[j] - valley.max(floor);
             if best.is_none_or(|b| height > b.1) {
-                best = Some((j, height));
+                best = Some((j, height, height / se[j].max(f64::MIN_POSITIVE)));
             }
         }
     }
-    let Some((j, _)) = best.filter(|b| b.1 >= MIN_BUMP_SNR) else {
+    let Some((j, _, _)) = best.filter(|b| b.2 >= MIN_BUMP_SNR) else {
         return Err(NoInterval::NotResolved {
             resolution: rise as f64,
-            snr: best.map_or(0.0, |b| b.1),
+            snr: best.map_or(0.0, |b| b.2),
         });
     };
     // Parabolic refinement of the bump's position.
@@ -143,7 +144,7 @@ pub fn read(e: &[f64], passes: &[Pass], max_lead: usize) -> Result<Interval, NoI
             .map(|k| (k, e[k]))
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .expect("non-empty window");
-        if v > floor + 3.0 * se[j] * n.sqrt() / 3.0 {
+        if v > floor + se[j] * n.sqrt() {
             single.push((i - k) as f64);
             pairs.push((k, i));
         }
