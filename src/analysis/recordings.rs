@@ -31,6 +31,10 @@ pub struct Recording {
     pub shaft_hz: f64,
     /// "normal", "inner", "outer", "ball".
     pub label: String,
+    /// The true spall width where the sidecar gives the fault's size (m): HIT-SM's
+    /// `fault_size_deg` of raceway arc at the contact radius (r_o for the outer race, r_i for
+    /// the inner), CWRU's `fault_diameter_in` (the EDM pit's diameter).
+    pub fault_width_m: Option<f64>,
 }
 
 /// The names of all recordings in `dir` (sidecars `*.json`), sorted.
@@ -102,6 +106,20 @@ pub fn load(dir: &Path, name: &str) -> AnalysisResult<Recording> {
         geometry,
         shaft_hz: num(&meta["shaft_hz"], "shaft_hz")?,
         label: meta["label"].as_str().unwrap_or("?").to_string(),
+        fault_width_m: match (
+            meta["fault_size_deg"].as_f64(),
+            meta["fault_diameter_in"].as_f64(),
+            meta["label"].as_str(),
+        ) {
+            (Some(deg), _, Some("outer")) => {
+                Some(deg.to_radians() * geometry.outer_race_radius_m())
+            }
+            (Some(deg), _, Some("inner")) => {
+                Some(deg.to_radians() * geometry.inner_race_radius_m())
+            }
+            (_, Some(d_in), _) => Some(d_in * inch),
+            _ => None,
+        },
     })
 }
 
@@ -225,4 +243,43 @@ pub fn splice_table(doc: &str, table: &str) -> AnalysisResult<String> {
         .find(TABLE_END)
         .ok_or_else(|| AnalysisError::Failed("no table end marker".into()))?;
     Ok(format!("{}{TABLE_BEGIN}\n{table}{}", &doc[..a], &doc[b..]))
+}
+
+/// The spall-width table of docs/analysis-usage.md: every recording with a known fault size,
+/// true width against `bearing diagnose`'s estimate.
+pub fn severity_table(dir: &Path) -> AnalysisResult<String> {
+    use super::severity::estimate_severity;
+    let mut t = String::from(
+        "| recording | verdict | true width (mm) | estimated (mm) | interval (mm) | CWT (mm) | passes | note |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for name in names(dir)? {
+        let r = load(dir, &name)?;
+        let Some(w) = r.fault_width_m.filter(|w| *w > 0.0) else {
+            continue;
+        };
+        let d = diagnose_recording(&r)?;
+        let s = estimate_severity(&r.samples, r.fs, &r.geometry, &d)?;
+        let mm = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{:.2}", 1e3 * v));
+        let interval = match (s.width_m, s.low_m, s.high_m) {
+            (Some(_), Some(a), Some(b)) => format!("{:.2}–{:.2}", 1e3 * a, 1e3 * b),
+            (None, _, Some(b)) => format!("< {:.2}", 1e3 * b),
+            _ => "—".into(),
+        };
+        let note = if s.width_m.is_some() {
+            format!("{:+.0} %", 100.0 * (s.width_m.unwrap_or(0.0) / w - 1.0))
+        } else if d.verdict.as_str().contains("race") || d.verdict.as_str() == "ball" {
+            "entry not resolved".to_string()
+        } else {
+            "no fault named".to_string()
+        };
+        t += &format!(
+            "| {name} | {} | {:.2} | {} | {interval} | {} | {} | {note} |\n",
+            d.verdict.as_str(),
+            1e3 * w,
+            mm(s.width_m),
+            mm(s.estimates.get(1).and_then(|e| e.width_m)),
+            s.events
+        );
+    }
+    Ok(t)
 }

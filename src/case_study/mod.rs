@@ -15,6 +15,7 @@ pub mod chapter;
 pub mod error;
 pub mod measure;
 pub mod report;
+pub mod width_sweep;
 
 use crate::analysis::Spectrum;
 use crate::analysis::diagnose::{DiagnoseOptions, diagnose};
