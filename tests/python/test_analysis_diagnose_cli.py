@@ -68,3 +68,31 @@ def test_plot_draws_the_evidence(tmp_path):
     text = svg.read_text()
     # The envelope spectrum with found peaks, and the kurtogram below it.
     assert "found peak" in text and "Kurtogram" in text and "BPFI" in text
+
+
+@needs_data
+def test_diagnose_json_carries_the_spall_width_with_its_method_and_interval():
+    # HIT-SM OR8_900: an 8° outer-race fault, 3.28 mm of raceway at r_o = 23.49 mm; the
+    # entry-exit reading is 17 % low (docs/severity.md), the ±25 % here.
+    meta, d = diagnose("HITMFS_OR8_900")
+    s = d["severity"]
+    for key in ("width_m", "low_m", "high_m", "method", "events", "why"):
+        assert key in s
+    assert s["method"] == "entry_exit_average" and s["events"] >= 10
+    assert s["low_m"] <= s["width_m"] <= s["high_m"]
+    true = 8 * 3.141592653589793 / 180 * 23.49e-3
+    assert abs(s["width_m"] / true - 1) < 0.25, s
+
+
+@needs_data
+def test_no_width_without_a_named_fault():
+    meta, d = diagnose("1797_Normal_0_DE12")
+    s = d["severity"]
+    assert s["width_m"] is None and s["method"] == "none" and "no fault named" in s["why"]
+
+
+@needs_data
+def test_plot_marks_the_entry_and_exit_of_the_ball_passes(tmp_path):
+    svg = tmp_path / "passes.svg"
+    diagnose("HITMFS_OR8_900", "--plot", svg)
+    assert "Ball passes: entry (green) and exit (red)" in svg.read_text()

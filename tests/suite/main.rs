@@ -11,6 +11,7 @@ mod common;
 mod fmu_host;
 
 mod analysis_recordings;
+mod analysis_severity;
 mod analysis_simulated;
 mod c_example;
 mod c_host;

@@ -233,3 +233,23 @@ pub fn estimate_severity(
         pairs_s,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_contact_rolls_at_one_speed_over_both_races_and_the_ball() {
+        // Pure rolling: v = ω_s D_p (1 − γ²)/4 on every surface (module docs).
+        let g = BearingGeometry::CHAPTER_1204;
+        let ws = 2.0 * PI * 25.0;
+        let v = ws * g.pitch_diameter_m * (1.0 - g.gamma().powi(2)) / 4.0;
+        for loc in [Verdict::OuterRace, Verdict::InnerRace, Verdict::Ball] {
+            let got = rolling_speed_m_s(&g, 25.0, loc).unwrap();
+            assert!((got / v - 1.0).abs() < 1e-12, "{loc:?}: {got} vs {v}");
+        }
+        // docs/model.md §4: a 1 mm spall takes 0.772 ms at 25 Hz.
+        assert!((1e-3 / v - 0.772e-3).abs() < 1e-6);
+        assert!(rolling_speed_m_s(&g, 25.0, Verdict::Healthy).is_none());
+    }
+}
