@@ -568,3 +568,31 @@ fn a_too_short_duration_is_one_line_and_exit_2() {
     assert!(err.contains("--duration"), "{err}");
     assert!(!out.exists(), "left a folder behind");
 }
+
+#[test]
+fn the_spall_width_read_from_sensor_ay_matches_the_true_width_for_every_race_case() {
+    // The model's entry and exit are W/v apart exactly; slip jitter and 20 µs samples leave a
+    // few per cent (docs/severity.md).
+    let s = &study().summary;
+    for name in ["OR1", "OR2", "OR3", "IR1", "IR2", "IR3"] {
+        let c = case(s, name);
+        let est = &c["width_estimate"];
+        let w = est["width_m"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{name}: {est}"));
+        let truth = f(&c["width_m"]);
+        assert!((w / truth - 1.0).abs() < 0.05, "{name}: {w} vs {truth}");
+        assert_eq!(est["method"], "entry_exit_average", "{name}");
+    }
+}
+
+#[test]
+fn the_noise_free_healthy_and_ball_runs_carry_no_wrong_verdict() {
+    // Healthy: a clean BPFO family of varying compliance at 5e-5 m/s² RMS, below the vibration
+    // floor; BALL: its 2·BSF line lies 2.8 % from BPFO. Neither may be called a race fault.
+    let s = &study().summary;
+    let healthy = case(s, "healthy")["verdict"].as_str().unwrap();
+    assert!(matches!(healthy, "healthy" | "inconclusive"), "{healthy}");
+    let ball = case(s, "BALL")["verdict"].as_str().unwrap();
+    assert!(matches!(ball, "ball" | "inconclusive"), "{ball}");
+}
