@@ -730,7 +730,7 @@ fn draw_case(
 /// What the workers produce.
 enum Outcome {
     Clean(Box<CaseResult>),
-    Noisy(NoisyResult),
+    Noisy(Box<NoisyResult>),
 }
 
 /// The simulations of the study: every case of Table 3.2 noise-free, then (when set) every case
@@ -777,7 +777,7 @@ pub fn run_cases(
                     };
                     let r = simulate(setting, case, noise, tick).and_then(|sig| {
                         let r = if noisy {
-                            analyse_noisy(setting, case, &sig).map(Outcome::Noisy)
+                            analyse_noisy(setting, case, &sig).map(|n| Outcome::Noisy(Box::new(n)))
                         } else {
                             analyse(setting, case, &sig, dir).map(|c| Outcome::Clean(Box::new(c)))
                         };
@@ -804,7 +804,7 @@ pub fn run_cases(
     for r in all {
         match r {
             Some(Ok(Outcome::Clean(c))) => clean.push(*c),
-            Some(Ok(Outcome::Noisy(n))) => noisy.push(n),
+            Some(Ok(Outcome::Noisy(n))) => noisy.push(*n),
             _ => return Err(StudyError::Internal("a case was not run".into())),
         }
     }

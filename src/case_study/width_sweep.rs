@@ -110,20 +110,22 @@ pub fn plan() -> Vec<WidthCase> {
 /// Simulates one run and diagnoses it.
 pub fn run(c: &WidthCase) -> Result<WidthRow, String> {
     let g = geometry(c.bearing);
-    let mut p = Params::default();
-    p.n_balls = g.n_balls as i32;
-    p.pitch_diameter_m = g.pitch_diameter_m;
-    p.ball_diameter_m = g.ball_diameter_m;
-    p.fault_location = if c.location == Verdict::OuterRace {
-        1
-    } else {
-        2
+    let p = Params {
+        n_balls: g.n_balls as i32,
+        pitch_diameter_m: g.pitch_diameter_m,
+        ball_diameter_m: g.ball_diameter_m,
+        fault_location: if c.location == Verdict::OuterRace {
+            1
+        } else {
+            2
+        },
+        fault_width_m: c.width_m,
+        fault_depth_m: DEPTH_M,
+        noise_rms_m_per_s2: c.noise_rms,
+        slip_seed: c.seed,
+        noise_seed: c.seed,
+        ..Params::default()
     };
-    p.fault_width_m = c.width_m;
-    p.fault_depth_m = DEPTH_M;
-    p.noise_rms_m_per_s2 = c.noise_rms;
-    p.slip_seed = c.seed;
-    p.noise_seed = c.seed;
     let inputs = Inputs {
         shaft_speed_rad_s: 2.0 * PI * c.shaft_hz,
         load_y_n: c.load_n,
