@@ -15,6 +15,7 @@ pub mod chapter;
 pub mod error;
 pub mod measure;
 pub mod report;
+pub mod width_sweep;
 
 use crate::analysis::Spectrum;
 use crate::analysis::diagnose::{DiagnoseOptions, diagnose};
@@ -23,6 +24,8 @@ use crate::analysis::plot::{
     Marker, ScalogramStyle, SpectrumStyle, plot_scalogram_styled, plot_signal_from,
     plot_spectrum_styled, save_plot,
 };
+pub use crate::analysis::severity::Severity as SpallSize;
+use crate::analysis::severity::estimate_severity;
 use crate::analysis::wavelet::{Cwt, CwtOptions, Wavelet, cwt};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::model::cases::{CASES, Case, preset};
@@ -315,6 +318,9 @@ pub struct CaseResult {
     /// `bearing diagnose`'s verdict on the same window (`None` when the window is shorter than
     /// the 8 cage periods it needs).
     pub verdict: Option<&'static str>,
+    /// The spall width `bearing diagnose` estimates from sensor.ay alone (its `"severity"`),
+    /// beside the true `width_m`; `None` with the verdict.
+    pub width_estimate: Option<SpallSize>,
     /// The FFT (up to [`SPECTRUM_F_MAX_HZ`]), envelope spectrum and scalogram of the figures,
     /// kept for the report's side-by-side figures; not part of summary.json.
     #[serde(skip)]
@@ -347,6 +353,8 @@ pub struct NoisyResult {
     pub severity: Severity,
     /// `bearing diagnose`'s verdict with the noise.
     pub verdict: Option<&'static str>,
+    /// The spall width estimated from the noisy signal.
+    pub width_estimate: Option<SpallSize>,
 }
 
 fn fault_line(setting: &Setting, case: &Case) -> (&'static str, f64) {
@@ -368,12 +376,16 @@ fn severity(x: &[f64]) -> Severity {
     }
 }
 
-/// `bearing diagnose` on the window, when it is long enough (8 cage periods for the FTF
-/// sidebands); `None` otherwise.
-fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static str>, StudyError> {
+/// `bearing diagnose` on the window and the spall width it estimates, when the window is long
+/// enough (8 cage periods for the FTF sidebands); `None` otherwise.
+fn verdict(
+    setting: &Setting,
+    case: &Case,
+    x: &[f64],
+) -> Result<(Option<&'static str>, Option<SpallSize>), StudyError> {
     let fs = setting.sample_rate_hz;
     if (x.len() as f64 / fs) * setting.frequencies_hz.ftf < 8.0 {
-        return Ok(None);
+        return Ok((None, None));
     }
     let d = diagnose(
         x,
@@ -383,7 +395,9 @@ fn verdict(setting: &Setting, case: &Case, x: &[f64]) -> Result<Option<&'static 
         &DiagnoseOptions::default(),
     )
     .map_err(|e| StudyError::in_case(case.name, e))?;
-    Ok(Some(d.verdict.as_str()))
+    let size = estimate_severity(x, fs, &setting.geometry, &d)
+        .map_err(|e| StudyError::in_case(case.name, e))?;
+    Ok((Some(d.verdict.as_str()), Some(size)))
 }
 
 /// The noisy variant's readings: the fault line, the indicators and the verdict.
@@ -396,13 +410,15 @@ pub fn analyse_noisy(
     let x = &sig.ay;
     let env = measure::envelope(x, fs, (setting.band_hz[0], setting.band_hz[1]))?;
     let (label, base) = fault_line(setting, case);
+    let (verdict, width_estimate) = verdict(setting, case, x)?;
     Ok(NoisyResult {
         name: case.name,
         noise_rms_m_s2: setting.noise_variant_rms_m_s2,
         fault_line_label: label,
         envelope_line: measure::line(&env, base, fs / x.len() as f64),
         severity: severity(x),
-        verdict: verdict(setting, case, x)?,
+        verdict,
+        width_estimate,
     })
 }
 
@@ -594,7 +610,7 @@ pub fn analyse(
             measure::entry_exit(&runs, fs, theory)
         }
     };
-    let verdict = verdict(setting, case, x)?;
+    let (verdict, width_estimate) = verdict(setting, case, x)?;
     let plots = draw_case(setting, case, x, &fft, &env, dir)?;
     Ok(CaseResult {
         name: case.name,
@@ -610,6 +626,7 @@ pub fn analyse(
         burst_interval,
         entry_exit,
         verdict,
+        width_estimate,
         plots: Some(Box::new(plots)),
     })
 }
@@ -714,7 +731,7 @@ fn draw_case(
 /// What the workers produce.
 enum Outcome {
     Clean(Box<CaseResult>),
-    Noisy(NoisyResult),
+    Noisy(Box<NoisyResult>),
 }
 
 /// The simulations of the study: every case of Table 3.2 noise-free, then (when set) every case
@@ -761,7 +778,7 @@ pub fn run_cases(
                     };
                     let r = simulate(setting, case, noise, tick).and_then(|sig| {
                         let r = if noisy {
-                            analyse_noisy(setting, case, &sig).map(Outcome::Noisy)
+                            analyse_noisy(setting, case, &sig).map(|n| Outcome::Noisy(Box::new(n)))
                         } else {
                             analyse(setting, case, &sig, dir).map(|c| Outcome::Clean(Box::new(c)))
                         };
@@ -788,7 +805,7 @@ pub fn run_cases(
     for r in all {
         match r {
             Some(Ok(Outcome::Clean(c))) => clean.push(*c),
-            Some(Ok(Outcome::Noisy(n))) => noisy.push(n),
+            Some(Ok(Outcome::Noisy(n))) => noisy.push(*n),
             _ => return Err(StudyError::Internal("a case was not run".into())),
         }
     }
