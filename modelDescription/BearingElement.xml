@@ -40,12 +40,21 @@
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
       <DisplayUnit name="ms" factor="1000"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/kg">
+      <BaseUnit kg="-1"/>
+    </Unit>
+    <Unit name="N2/Hz">
+      <BaseUnit kg="2" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -171,6 +180,81 @@
     <ScalarVariable name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
+    <ScalarVariable name="rig.resonator.gain" valueReference="36" description="factor on the resonator's acceleration in the sensor signal (1: the bare model)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode1.frequency" valueReference="37" description="natural frequency of the transfer path's mode 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode1.damping" valueReference="38" description="damping ratio of mode 1 (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode1.gain" valueReference="39" description="accelerance of mode 1 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode2.frequency" valueReference="40" description="natural frequency of the transfer path's mode 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="3500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode2.damping" valueReference="41" description="damping ratio of mode 2 (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode2.gain" valueReference="42" description="accelerance of mode 2 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode3.frequency" valueReference="43" description="natural frequency of the transfer path's mode 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="6000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode3.damping" valueReference="44" description="damping ratio of mode 3 (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode3.gain" valueReference="45" description="accelerance of mode 3 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode4.frequency" valueReference="46" description="natural frequency of the transfer path's mode 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="11000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode4.damping" valueReference="47" description="damping ratio of mode 4 (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mode4.gain" valueReference="48" description="accelerance of mode 4 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.shaft.unbalance" valueReference="49" description="rotor unbalance m_u e: a force m_u e omega_s^2 at 1x on the transfer path" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.shaft.misalignment" valueReference="51" description="amplitude of the 2x misalignment force on the transfer path" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.shaft.looseness" valueReference="52" description="amplitude of the 1x term of the looseness series (k x along the load, each decay times the last)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.shaft.looseness_decay" valueReference="53" description="ratio of successive looseness harmonics" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.background.force_psd" valueReference="54" description="one-sided PSD of white force noise on the transfer path (coloured by the modes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N2/Hz" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.background.lowfreq_rms" valueReference="55" description="RMS of the first-order low-pass background acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.background.lowfreq_corner" valueReference="56" description="corner frequency of the low-pass background" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.speed.fluctuation_rms" valueReference="57" description="RMS of the relative shaft-speed fluctuation (applied at each communication point)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="0.1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.speed.fluctuation_frequency" valueReference="58" description="highest frequency of the shaft-speed fluctuation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.ball.wander" valueReference="59" description="RMS change of the ball's spin-axis angle per spall pass (0: fixed axis, every pass strikes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.ball.strike_halfangle" valueReference="60" description="how far off the contact track a ball spall still strikes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.seed" valueReference="61" description="seed of the rig's random draws (background, phases, spin-axis walk)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m^n"/>
     </ScalarVariable>
@@ -249,47 +333,47 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies="" dependenciesKind=""/>
-      <Unknown index="39" dependencies="" dependenciesKind=""/>
-      <Unknown index="40" dependencies="" dependenciesKind=""/>
-      <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
-      <Unknown index="43" dependencies="" dependenciesKind=""/>
-      <Unknown index="44" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="45" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="46" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="47" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="48" dependencies="" dependenciesKind=""/>
-      <Unknown index="49" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="50" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="51" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="53" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="54" dependencies="34 35" dependenciesKind="dependent dependent"/>
-      <Unknown index="55" dependencies="" dependenciesKind=""/>
-      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="69" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="78" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="79" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -94,6 +94,7 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod fmu;
 pub mod model;
+pub mod rig;
 pub mod simd;
 pub mod solver;
 #[cfg(feature = "cli")]

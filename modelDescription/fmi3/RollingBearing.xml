@@ -46,6 +46,12 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="1/kg">
+      <BaseUnit kg="-1"/>
+    </Unit>
+    <Unit name="N2/Hz">
+      <BaseUnit kg="2" m="2" s="-3"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <EnumerationType name="OuterRaceway">
@@ -106,6 +112,31 @@
     <Float64 name="inner.stiffness" valueReference="32" description="shaft centring stiffness k_i" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="147000.0"/>
     <Float64 name="inner.damping" valueReference="33" description="shaft damping c_i" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="1376.8"/>
     <Float64 name="unbalance.mass_eccentricity" valueReference="34" description="rotating unbalance m_u e on the shaft" causality="parameter" variability="fixed" initial="exact" unit="kg.m" min="0.0" start="0.0"/>
+    <Float64 name="rig.resonator.gain" valueReference="36" description="factor on the resonator's acceleration in the sensor signal (1: the bare model)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
+    <Float64 name="rig.mode1.frequency" valueReference="37" description="natural frequency of the transfer path's mode 1" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="1500.0"/>
+    <Float64 name="rig.mode1.damping" valueReference="38" description="damping ratio of mode 1 (fraction of critical)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.03"/>
+    <Float64 name="rig.mode1.gain" valueReference="39" description="accelerance of mode 1 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1/kg" min="0.0" start="0.0"/>
+    <Float64 name="rig.mode2.frequency" valueReference="40" description="natural frequency of the transfer path's mode 2" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="3500.0"/>
+    <Float64 name="rig.mode2.damping" valueReference="41" description="damping ratio of mode 2 (fraction of critical)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.03"/>
+    <Float64 name="rig.mode2.gain" valueReference="42" description="accelerance of mode 2 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1/kg" min="0.0" start="0.0"/>
+    <Float64 name="rig.mode3.frequency" valueReference="43" description="natural frequency of the transfer path's mode 3" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="6000.0"/>
+    <Float64 name="rig.mode3.damping" valueReference="44" description="damping ratio of mode 3 (fraction of critical)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.03"/>
+    <Float64 name="rig.mode3.gain" valueReference="45" description="accelerance of mode 3 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1/kg" min="0.0" start="0.0"/>
+    <Float64 name="rig.mode4.frequency" valueReference="46" description="natural frequency of the transfer path's mode 4" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="11000.0"/>
+    <Float64 name="rig.mode4.damping" valueReference="47" description="damping ratio of mode 4 (fraction of critical)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.03"/>
+    <Float64 name="rig.mode4.gain" valueReference="48" description="accelerance of mode 4 above resonance, m/s2 per N on the housing (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1/kg" min="0.0" start="0.0"/>
+    <Float64 name="rig.shaft.unbalance" valueReference="49" description="rotor unbalance m_u e: a force m_u e omega_s^2 at 1x on the transfer path" causality="parameter" variability="fixed" initial="exact" unit="kg.m" min="0.0" start="0.0"/>
+    <Float64 name="rig.shaft.misalignment" valueReference="51" description="amplitude of the 2x misalignment force on the transfer path" causality="parameter" variability="fixed" initial="exact" unit="N" min="0.0" start="0.0"/>
+    <Float64 name="rig.shaft.looseness" valueReference="52" description="amplitude of the 1x term of the looseness series (k x along the load, each decay times the last)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0.0" start="0.0"/>
+    <Float64 name="rig.shaft.looseness_decay" valueReference="53" description="ratio of successive looseness harmonics" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.5"/>
+    <Float64 name="rig.background.force_psd" valueReference="54" description="one-sided PSD of white force noise on the transfer path (coloured by the modes)" causality="parameter" variability="fixed" initial="exact" unit="N2/Hz" min="0.0" start="0.0"/>
+    <Float64 name="rig.background.lowfreq_rms" valueReference="55" description="RMS of the first-order low-pass background acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0.0" start="0.0"/>
+    <Float64 name="rig.background.lowfreq_corner" valueReference="56" description="corner frequency of the low-pass background" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="20.0"/>
+    <Float64 name="rig.speed.fluctuation_rms" valueReference="57" description="RMS of the relative shaft-speed fluctuation (applied at each communication point)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="0.1" start="0.0"/>
+    <Float64 name="rig.speed.fluctuation_frequency" valueReference="58" description="highest frequency of the shaft-speed fluctuation" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="1.0"/>
+    <Float64 name="rig.ball.wander" valueReference="59" description="RMS change of the ball's spin-axis angle per spall pass (0: fixed axis, every pass strikes)" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" start="0.0"/>
+    <Float64 name="rig.ball.strike_halfangle" valueReference="60" description="how far off the contact track a ball spall still strikes" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0.0" max="1.5707963267948966" start="0.3"/>
+    <Int32 name="rig.seed" valueReference="61" description="seed of the rig's random draws (background, phases, spin-axis walk)" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m^n"/>
     <Float64 name="shaft.speed" valueReference="100" description="shaft angular speed omega_s" causality="input" variability="continuous" unit="rad/s" start="157.07963267948966"/>
     <Float64 name="load.x" valueReference="101" description="external load on the inner race, x" causality="input" variability="continuous" unit="N" start="0.0"/>

@@ -143,6 +143,18 @@ impl BallSet {
         Ok(())
     }
 
+    /// Whether ball `j` (0-based) is over the spall in the current segment.
+    pub fn is_windowed(&self, j: usize) -> bool {
+        self.windowed.iter().any(|w| w.0 == j)
+    }
+
+    /// Takes ball `j` off the spall for the current segment: it rolls as a healthy ball (a
+    /// ball spall whose track misses the contact, docs/model.md "The rig around the bearing").
+    pub fn release(&mut self, j: usize) {
+        self.windowed.retain(|w| w.0 != j);
+        self.set_depth(j, 0.0);
+    }
+
     /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
     /// (the segment's midpoint: never ambiguous at an edge).
     pub fn classify(&mut self, spall: Option<&Spall>, kin: &Kinematics, t_probe: f64) {

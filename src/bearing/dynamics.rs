@@ -216,20 +216,72 @@ impl RigRhs<'_> {
         y: &[f64; RIG_STATES],
         dy: &mut [f64; RIG_STATES],
     ) {
-        let s = &self.0;
-        let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
-        let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
-        let d = pos_i - pos_o;
-        let f = s.contact().force_with_cage(isa, t, cage, d.0[0], d.0[1]);
-        let f = Xy([f.0, f.1]);
-        let load = s.shaft_load(t);
-        let i = &s.structure.inner;
-        // the contact force last, fused on (see `housing`)
-        let own = (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness) * s.inv_mass[0];
-        let acc_i = f.mul_add(-s.inv_mass[0], own);
-        let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
-        let pairs = [vel_i.0, vel_o.0, vel_r.0, acc_i.0, acc_o.0, acc_r.0];
-        isa.put_pairs(dy, pairs);
+        rig_rhs(&self.0, isa, t, cage, y, dy);
+    }
+}
+
+/// The rig's right-hand side on the first [`RIG_STATES`] components of `y` and `dy`; returns
+/// the contact force on the outer race (N).
+#[inline(always)]
+fn rig_rhs<const N: usize>(
+    s: &Rhs<'_>,
+    isa: Isa,
+    t: f64,
+    cage: (f64, f64),
+    y: &[f64; N],
+    dy: &mut [f64; N],
+) -> Xy {
+    let (pos_i, pos_o, pos_r) = (Xy::at(y, 0), Xy::at(y, 2), Xy::at(y, 4));
+    let (vel_i, vel_o, vel_r) = (Xy::at(y, 6), Xy::at(y, 8), Xy::at(y, 10));
+    let d = pos_i - pos_o;
+    let f = s.contact().force_with_cage(isa, t, cage, d.0[0], d.0[1]);
+    let f = Xy([f.0, f.1]);
+    let load = s.shaft_load(t);
+    let i = &s.structure.inner;
+    // the contact force last, fused on (see `housing`)
+    let own = (Xy([load.0, load.1]) - vel_i * i.damping - pos_i * i.stiffness) * s.inv_mass[0];
+    let acc_i = f.mul_add(-s.inv_mass[0], own);
+    let [acc_o, acc_r] = s.housing([pos_o, pos_r], [vel_o, vel_r], f);
+    let pairs = [vel_i.0, vel_o.0, vel_r.0, acc_i.0, acc_o.0, acc_r.0];
+    isa.put_pairs(&mut dy[..RIG_STATES], pairs);
+    f
+}
+
+/// The rig's quadratures when the rig around the bearing has a transfer path: the impulse of
+/// the balls on the outer race, ∫ contact.fx dt and ∫ contact.fy dt (N s), whose mean over a
+/// communication step drives the path's modes (src/rig).
+pub const RIG_QUADRATURES: usize = 2;
+/// The rig integrator's components with the transfer path: the states, then the quadratures.
+pub const RIG_INTEGRATED: usize = RIG_STATES + RIG_QUADRATURES;
+
+/// The 6-DOF rig with the contact force's impulse as quadratures (the same states, steps and
+/// bits as [`RigRhs`]: quadratures stay outside the error control).
+pub struct RigPathRhs<'a>(pub Rhs<'a>);
+
+impl System<RIG_INTEGRATED> for RigPathRhs<'_> {
+    #[inline(always)]
+    fn rhs(&self, isa: Isa, t: f64, y: &[f64; RIG_INTEGRATED], dy: &mut [f64; RIG_INTEGRATED]) {
+        let f = rig_rhs(&self.0, isa, t, self.0.contact().cage_sin_cos(t), y, dy);
+        (dy[RIG_STATES], dy[RIG_STATES + 1]) = (f.0[0], f.0[1]);
+    }
+
+    #[inline(always)]
+    fn begin_step(&self, stage_times: &[f64; STAGES]) {
+        self.0.begin_step(stage_times);
+    }
+
+    #[inline(always)]
+    fn rhs_stage(
+        &self,
+        isa: Isa,
+        stage: usize,
+        t: f64,
+        y: &[f64; RIG_INTEGRATED],
+        dy: &mut [f64; RIG_INTEGRATED],
+    ) {
+        let cage = self.0.cage_at_stages.get()[stage];
+        let f = rig_rhs(&self.0, isa, t, cage, y, dy);
+        (dy[RIG_STATES], dy[RIG_STATES + 1]) = (f.0[0], f.0[1]);
     }
 }
 

@@ -96,6 +96,16 @@ static UNITS: &[UnitSpec] = &[
         base: base(0, 0, -1, 0),
         display: &[],
     },
+    UnitSpec {
+        name: "1/kg",
+        base: base(-1, 0, 0, 0),
+        display: &[],
+    },
+    UnitSpec {
+        name: "N2/Hz",
+        base: base(2, 2, -3, 0),
+        display: &[],
+    },
 ];
 
 /// The root element `<fmiModelDescription>`: everything a host reads before it loads the binary.

@@ -29,8 +29,10 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// into the wrong fields; it is refused instead. 3: the simulation counts its time from an
 /// epoch (its start time), stored after the communication time. 4: BearingElement's integrator
 /// carries the journal's impulse (ten components, was eight) and the simulation the last step's
-/// mean journal force.
-pub const FORMAT_VERSION: u16 = 4;
+/// mean journal force. 5: the parameters hold the rig around the bearing (`rig.*`) and the
+/// simulation its running state (modes, background, spin-axis walk, speed factor), and the
+/// rig's integrator may carry the contact force's impulse.
+pub const FORMAT_VERSION: u16 = 5;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 

@@ -43,6 +43,8 @@ pub struct Config {
     pub max_step_s: f64,
     /// The validity limits on deflection, load and speed for this bearing.
     pub limits: Limits,
+    /// `rig.*`: the rig around the bearing.
+    pub rig: crate::rig::RigParams,
 }
 
 /// A value as a message shows it: short even when it is 1e300 (Rust's `Display` for f64 writes
@@ -288,6 +290,7 @@ impl Config {
             rel_tol: effective_rel_tol(p.rel_tol, tolerance),
             max_step_s: p.max_step_s,
             limits,
+            rig: p.rig,
         })
     }
 }

@@ -80,6 +80,9 @@ pub struct Params {
     /// `load.angle`: nominal load direction psi_W (the load-zone centre; slip redrawn opposite it),
     /// rad; BearingElement only.
     pub load_angle_rad: f64,
+    /// `rig.*`: the rig around the bearing (transfer path, shaft forces, background, speed
+    /// fluctuation, ball spin axis); every feature off by default.
+    pub rig: crate::rig::RigParams,
 }
 
 /// Default relative tolerance of the integrator (docs/model.md §7: absolute tolerances scale with it,
@@ -133,6 +136,7 @@ impl Default for Params {
             rel_tol: DEFAULT_REL_TOL,
             max_step_s: DEFAULT_MAX_STEP_S,
             load_angle_rad: PI / 2.0,
+            rig: crate::rig::RigParams::default(),
         }
     }
 }

@@ -9,13 +9,14 @@ use super::validity::Limits;
 use super::variables::ModelKind;
 use crate::bearing::contact::{BallSet, ContactModel};
 use crate::bearing::dynamics::{
-    Drive, ELEMENT_INTEGRATED, ELEMENT_QUADRATURES, ElementRhs, RIG_STATES, Rhs, RigRhs, Structure,
-    resonator_acceleration,
+    Drive, ELEMENT_INTEGRATED, ELEMENT_QUADRATURES, ElementRhs, RIG_INTEGRATED, RIG_QUADRATURES,
+    RIG_STATES, Rhs, RigPathRhs, RigRhs, Structure, resonator_acceleration,
 };
 use crate::bearing::equilibrium::{element_equilibrium, rig_equilibrium};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::bearing::kinematics::Kinematics;
 use crate::bearing::slip::SlipJitter;
+use crate::rig::Rig;
 use crate::simd::{ForIsa, Isa};
 use crate::solver::{Dopri5, SolverStats, StepFailure};
 use rand::SeedableRng;
@@ -48,6 +49,9 @@ impl std::error::Error for StepError {}
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum Integrator {
     Rig(Dopri5<RIG_STATES>),
+    /// The rig's states, then the contact force's impulse (the rig around the bearing has a
+    /// transfer path whose modes the step's mean force drives).
+    RigPath(Dopri5<RIG_INTEGRATED, RIG_QUADRATURES>),
     /// The housing's states, then the journal's impulse (quadratures).
     Element(Dopri5<ELEMENT_INTEGRATED, ELEMENT_QUADRATURES>),
 }
@@ -156,6 +160,12 @@ pub struct Simulation {
     /// BearingElement: the force on the journal averaged over the last communication step,
     /// ∫ journal.f dt / h (N); before the first step, the force at the start.
     step_mean_force: (f64, f64),
+    /// The rig around the bearing (`rig.*`): transfer path, shaft forces, background, speed
+    /// fluctuation, ball spin axis.
+    rig: Rig,
+    /// The factor on `shaft.speed` in force since the kinematics were last re-referenced
+    /// (exactly 1 without `rig.speed.fluctuation_rms`).
+    speed_factor: f64,
     /// The instruction set, chosen once when the simulation is made. Not saved: a restored
     /// state (which a host may have forged) detects the CPU afresh.
     #[serde(skip, default = "Isa::detect")]
@@ -188,6 +198,14 @@ fn element_abs_tolerances(rtol: f64) -> [f64; ELEMENT_INTEGRATED] {
     let (atol_x, atol_v) = abs_tolerances(rtol);
     let mut atol = [atol_v; ELEMENT_INTEGRATED];
     atol[..4].fill(atol_x);
+    atol
+}
+
+/// The rig integrator's absolute tolerances (the quadratures' value is never used).
+fn rig_abs_tolerances<const N: usize>(rtol: f64) -> [f64; N] {
+    let (atol_x, atol_v) = abs_tolerances(rtol);
+    let mut atol = [atol_v; N];
+    atol[..6].fill(atol_x);
     atol
 }
 
@@ -246,7 +264,6 @@ impl Simulation {
         let n = cfg.geometry.n_balls;
         let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
-        let (atol_x, atol_v) = abs_tolerances(rtol);
         let placeholder = Integrator::Element(Dopri5::with_quadratures(
             local_start,
             [0.0; ELEMENT_INTEGRATED],
@@ -282,8 +299,11 @@ impl Simulation {
             defect_per_hz: cfg.geometry.defect_frequencies(1.0),
             limits: cfg.limits,
             step_mean_force: (0.0, 0.0),
+            speed_factor: 1.0,
+            rig: Rig::new(&cfg.rig),
             isa,
         };
+        sim.speed_factor = sim.rig.speed_factor(local_start);
         sim.apply_inputs(local_start, inputs);
         let contact = ContactModel::new(
             &sim.structure.law,
@@ -305,9 +325,21 @@ impl Simulation {
                 y[..6].copy_from_slice(&[
                     eq.inner.0, eq.inner.1, eq.outer.0, eq.outer.1, eq.outer.0, eq.outer.1,
                 ]);
-                let mut atol = [atol_v; RIG_STATES];
-                atol[..6].fill(atol_x);
-                Integrator::Rig(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
+                if sim.rig.has_modes() {
+                    let mut yq = [0.0; RIG_INTEGRATED];
+                    yq[..RIG_STATES].copy_from_slice(&y);
+                    let atol = rig_abs_tolerances(rtol);
+                    Integrator::RigPath(Dopri5::with_quadratures(
+                        local_start,
+                        yq,
+                        rtol,
+                        atol,
+                        cfg.max_step_s,
+                    ))
+                } else {
+                    let atol = rig_abs_tolerances(rtol);
+                    Integrator::Rig(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
+                }
             }
             ModelKind::BearingElement => {
                 let o = element_equilibrium(
@@ -337,6 +369,12 @@ impl Simulation {
             sim.update_outputs(inputs, OutputGroups::CONTACT, &mut start);
             sim.step_mean_force = (start.journal_fx, start.journal_fy);
         }
+        if sim.rig.has_modes() {
+            // the transfer path starts at rest under the force at the start
+            let mut start = Outputs::default();
+            sim.update_outputs(inputs, OutputGroups::CONTACT, &mut start);
+            sim.rig.settle((start.contact_fx, start.contact_fy));
+        }
         sim.check_deflection()?;
         sim.noise.draw();
         Ok(sim)
@@ -364,22 +402,35 @@ impl Simulation {
             && self.limits == cfg.limits
             && self.defect_per_hz == cfg.geometry.defect_frequencies(1.0)
             && self.noise.rms == cfg.noise_rms
-            && self.epoch == start_time;
+            && self.epoch == start_time
+            && (self.rig.speed_fluctuates() || self.speed_factor == 1.0)
+            && self.speed_factor.is_finite()
+            && self.speed_factor > 0.0;
         if !derived {
             return Err(
                 "the simulation's bearing, structure, limits or start differ from its parameters"
                     .into(),
             );
         }
+        self.rig.check_restored(&cfg.rig, usable)?;
         self.balls
             .check_restored(n, self.structure.spall.as_ref())?;
-        self.kin
-            .check_restored(&cfg.geometry, self.inputs.shaft_speed_rad_s)?;
-        let (atol_x, atol_v) = abs_tolerances(cfg.rel_tol);
+        self.kin.check_restored(
+            &cfg.geometry,
+            self.inputs.shaft_speed_rad_s * self.speed_factor,
+        )?;
         let t_int = match &self.integrator {
-            Integrator::Rig(s) if self.kind == ModelKind::RollingBearing => {
-                let mut atol = [atol_v; RIG_STATES];
-                atol[..6].fill(atol_x);
+            Integrator::Rig(s)
+                if self.kind == ModelKind::RollingBearing && !self.rig.has_modes() =>
+            {
+                let atol = rig_abs_tolerances(cfg.rel_tol);
+                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.time()
+            }
+            Integrator::RigPath(s)
+                if self.kind == ModelKind::RollingBearing && self.rig.has_modes() =>
+            {
+                let atol = rig_abs_tolerances(cfg.rel_tol);
                 s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
                 s.time()
             }
@@ -422,6 +473,7 @@ impl Simulation {
         let now = self.now();
         let (t_prev, t_int) = match &self.integrator {
             Integrator::Rig(s) => (s.last_step_start(), s.time()),
+            Integrator::RigPath(s) => (s.last_step_start(), s.time()),
             Integrator::Element(s) => (s.last_step_start(), s.time()),
         };
         let ordered = self.time.is_finite()
@@ -451,6 +503,7 @@ impl Simulation {
     fn housing(&self) -> (f64, f64) {
         match &self.integrator {
             Integrator::Rig(s) => (s.state()[2], s.state()[3]),
+            Integrator::RigPath(s) => (s.state()[2], s.state()[3]),
             Integrator::Element(s) => (s.state()[0], s.state()[1]),
         }
     }
@@ -459,6 +512,10 @@ impl Simulation {
     fn check_deflection(&self) -> Result<(), ModelError> {
         let (t, inner, outer) = match &self.integrator {
             Integrator::Rig(s) => {
+                let y = s.state();
+                (s.time(), (y[0], y[1]), (y[2], y[3]))
+            }
+            Integrator::RigPath(s) => {
                 let y = s.state();
                 (s.time(), (y[0], y[1]), (y[2], y[3]))
             }
@@ -506,13 +563,15 @@ impl Simulation {
     pub fn solver_stats(&self) -> SolverStats {
         match &self.integrator {
             Integrator::Rig(s) => s.stats(),
+            Integrator::RigPath(s) => s.stats(),
             Integrator::Element(s) => s.stats(),
         }
     }
 
     /// Re-references the kinematics and the drive at `t` for new inputs, and reschedules events.
     fn apply_inputs(&mut self, t: f64, inputs: &Inputs) {
-        self.kin.rebase(t, inputs.shaft_speed_rad_s);
+        self.kin
+            .rebase(t, inputs.shaft_speed_rad_s * self.speed_factor);
         self.drive = Drive {
             load_x: inputs.load_x_n,
             load_y: inputs.load_y_n,
@@ -566,9 +625,35 @@ impl Simulation {
         };
         self.balls
             .classify(self.structure.spall.as_ref(), &self.kin, probe);
+        self.wander_ball_spall(probe);
         match &mut self.integrator {
             Integrator::Rig(s) => s.invalidate_derivative(),
+            Integrator::RigPath(s) => s.invalidate_derivative(),
             Integrator::Element(s) => s.invalidate_derivative(),
+        }
+    }
+
+    /// With a wandering spin axis (`rig.ball.wander`), a ball spall's pass strikes only when
+    /// the walk puts the spall on the contact track: otherwise the ball rolls over this pass
+    /// as a healthy ball. The pass is the spin angle at the probe over π, rounded (the windows
+    /// are centred at 0, facing the inner race, and π, facing the outer).
+    fn wander_ball_spall(&mut self, probe: f64) {
+        let Some(sp) = &self.structure.spall else {
+            return;
+        };
+        let crate::bearing::fault::FaultLocation::Ball(k) = sp.location else {
+            return;
+        };
+        if !self.balls.is_windowed(k) {
+            return;
+        }
+        let Some(w) = self.rig.wander_mut() else {
+            return;
+        };
+        let pass = 2 * self.kin.spin.turns
+            + (self.kin.spin_at(probe) / std::f64::consts::PI).round() as i64;
+        if !w.strikes(pass) {
+            self.balls.release(k);
         }
     }
 
@@ -602,6 +687,7 @@ impl Simulation {
     fn integrator_time(&self) -> f64 {
         match &self.integrator {
             Integrator::Rig(s) => s.time(),
+            Integrator::RigPath(s) => s.time(),
             Integrator::Element(s) => s.time(),
         }
     }
@@ -613,6 +699,7 @@ impl Simulation {
         let rhs = Rhs::new(&self.structure, &self.kin, &self.balls, &self.drive);
         match &mut self.integrator {
             Integrator::Rig(s) => s.advance(isa, &RigRhs(rhs), t_target, t_stop),
+            Integrator::RigPath(s) => s.advance(isa, &RigPathRhs(rhs), t_target, t_stop),
             Integrator::Element(s) => s.advance(isa, &ElementRhs(rhs), t_target, t_stop),
         }
         .map_err(|e: StepFailure| e.after(self.epoch).to_string())
@@ -665,18 +752,32 @@ impl Simulation {
         }
         let moving_journal = self.kind == ModelKind::BearingElement
             && (inputs.journal_vx_m_s != 0.0 || inputs.journal_vy_m_s != 0.0);
-        if inputs_changed || moving_journal {
+        // A fluctuating speed (rig.speed) changes the speed in force at every step, like a
+        // host that sets shaft.speed at every communication point.
+        let speed_factor = self.rig.speed_factor(t0);
+        let speed_changed = speed_factor != self.speed_factor;
+        if inputs_changed || moving_journal || speed_changed {
             // The integrator may have stepped past t0 with the old inputs: go back to t0.
             match &mut self.integrator {
                 Integrator::Rig(s) => s.rewind_to(t0),
+                Integrator::RigPath(s) => s.rewind_to(t0),
                 Integrator::Element(s) => s.rewind_to(t0),
             }
+            self.speed_factor = speed_factor;
             self.apply_inputs(t0, inputs);
         }
-        // The journal's impulse counts from t0 (the integrator stands at or past it).
-        if let Integrator::Element(s) = &mut self.integrator {
-            let at_t0 = s.quadratures_at(t0);
-            s.shift_quadratures(&at_t0);
+        // The journal's (the contact's) impulse counts from t0 (the integrator stands at or
+        // past it).
+        match &mut self.integrator {
+            Integrator::Element(s) => {
+                let at_t0 = s.quadratures_at(t0);
+                s.shift_quadratures(&at_t0);
+            }
+            Integrator::RigPath(s) => {
+                let at_t0 = s.quadratures_at(t0);
+                s.shift_quadratures(&at_t0);
+            }
+            Integrator::Rig(_) => {}
         }
         // An absurd but finite input (a shaft speed of 5e303 rad/s, found by fuzzing) puts the
         // events (spall edges, slip redraws) closer than time can resolve: without a limit one
@@ -709,6 +810,20 @@ impl Simulation {
             let impulse = s.quadratures_at(t1);
             self.step_mean_force = (impulse[0] / (t1 - t0), impulse[1] / (t1 - t0));
         }
+        if self.rig.changes_sensor() {
+            let h = t1 - t0;
+            let contact_mean = match &self.integrator {
+                Integrator::RigPath(s) => {
+                    let impulse = s.quadratures_at(t1);
+                    (impulse[0] / h, impulse[1] / h)
+                }
+                // the journal's force is the contact force's reaction
+                Integrator::Element(_) => (-self.step_mean_force.0, -self.step_mean_force.1),
+                Integrator::Rig(_) => (0.0, 0.0),
+            };
+            let theta0 = self.kin.shaft_at(t0);
+            self.rig.step(h, contact_mean, theta0, self.kin.shaft_speed);
+        }
         self.time = t_end;
         self.noise.draw();
         Ok(())
@@ -720,6 +835,13 @@ impl Simulation {
     fn bodies(&self, inputs: &Inputs) -> (BodyPairs, BodyPairs) {
         match &self.integrator {
             Integrator::Rig(s) => {
+                let y = s.interpolate(self.now());
+                (
+                    [(y[0], y[1]), (y[2], y[3]), (y[4], y[5])],
+                    [(y[6], y[7]), (y[8], y[9]), (y[10], y[11])],
+                )
+            }
+            Integrator::RigPath(s) => {
                 let y = s.interpolate(self.now());
                 (
                     [(y[0], y[1]), (y[2], y[3]), (y[4], y[5])],
@@ -801,6 +923,11 @@ impl Simulation {
                 (out.inner_x, out.inner_y) = pos[0];
                 (out.outer_x, out.outer_y) = pos[1];
                 (out.resonator_x, out.resonator_y) = pos[2];
+                let (ax, ay) = if self.rig.changes_sensor() {
+                    self.rig.sensor((ax, ay))
+                } else {
+                    (ax, ay)
+                };
                 out.sensor_ax = ax + self.noise.ax;
                 out.sensor_ay = ay + self.noise.ay;
             }
@@ -1015,7 +1142,7 @@ mod tests {
                     v["h"] = serde_json::json!(-1.0);
                     *d = serde_json::from_value(v).unwrap();
                 }
-                Integrator::Element(_) => unreachable!(),
+                _ => unreachable!(),
             }),
             ("a NaN communication time", |s| s.time = f64::NAN),
             ("a communication time after the integrator", |s| {

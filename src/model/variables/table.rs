@@ -91,6 +91,8 @@ const KG: Option<&str> = Some("kg");
 const N_PER_M: Option<&str> = Some("N/m");
 const NS_PER_M: Option<&str> = Some("N.s/m");
 const NONE: Option<&str> = None;
+const HZ: Option<&str> = Some("Hz");
+const PER_KG: Option<&str> = Some("1/kg");
 use Feedthrough::{JournalPosition as JOURNAL, None as NO_FEED, ShaftSpeed as SPEED};
 
 /// The table. Value references: parameters 1–99, inputs 100–199, outputs 200–299; unique across types.
@@ -418,6 +420,230 @@ pub static VARIABLES: &[Variable] = &[
         Range::FINITE,
         ELEMENT,
         load_angle_rad
+    ),
+    real_param!(
+        "rig.resonator.gain",
+        36,
+        NONE,
+        "factor on the resonator's acceleration in the sensor signal (1: the bare model)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.resonator_gain
+    ),
+    real_param!(
+        "rig.mode1.frequency",
+        37,
+        HZ,
+        "natural frequency of the transfer path's mode 1",
+        Range::POSITIVE,
+        BOTH,
+        rig.modes[0].frequency_hz
+    ),
+    real_param!(
+        "rig.mode1.damping",
+        38,
+        NONE,
+        "damping ratio of mode 1 (fraction of critical)",
+        Range::open(0.0, 1.0),
+        BOTH,
+        rig.modes[0].damping_ratio
+    ),
+    real_param!(
+        "rig.mode1.gain",
+        39,
+        PER_KG,
+        "accelerance of mode 1 above resonance, m/s2 per N on the housing (0: off)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.modes[0].gain_per_kg
+    ),
+    real_param!(
+        "rig.mode2.frequency",
+        40,
+        HZ,
+        "natural frequency of the transfer path's mode 2",
+        Range::POSITIVE,
+        BOTH,
+        rig.modes[1].frequency_hz
+    ),
+    real_param!(
+        "rig.mode2.damping",
+        41,
+        NONE,
+        "damping ratio of mode 2 (fraction of critical)",
+        Range::open(0.0, 1.0),
+        BOTH,
+        rig.modes[1].damping_ratio
+    ),
+    real_param!(
+        "rig.mode2.gain",
+        42,
+        PER_KG,
+        "accelerance of mode 2 above resonance, m/s2 per N on the housing (0: off)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.modes[1].gain_per_kg
+    ),
+    real_param!(
+        "rig.mode3.frequency",
+        43,
+        HZ,
+        "natural frequency of the transfer path's mode 3",
+        Range::POSITIVE,
+        BOTH,
+        rig.modes[2].frequency_hz
+    ),
+    real_param!(
+        "rig.mode3.damping",
+        44,
+        NONE,
+        "damping ratio of mode 3 (fraction of critical)",
+        Range::open(0.0, 1.0),
+        BOTH,
+        rig.modes[2].damping_ratio
+    ),
+    real_param!(
+        "rig.mode3.gain",
+        45,
+        PER_KG,
+        "accelerance of mode 3 above resonance, m/s2 per N on the housing (0: off)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.modes[2].gain_per_kg
+    ),
+    real_param!(
+        "rig.mode4.frequency",
+        46,
+        HZ,
+        "natural frequency of the transfer path's mode 4",
+        Range::POSITIVE,
+        BOTH,
+        rig.modes[3].frequency_hz
+    ),
+    real_param!(
+        "rig.mode4.damping",
+        47,
+        NONE,
+        "damping ratio of mode 4 (fraction of critical)",
+        Range::open(0.0, 1.0),
+        BOTH,
+        rig.modes[3].damping_ratio
+    ),
+    real_param!(
+        "rig.mode4.gain",
+        48,
+        PER_KG,
+        "accelerance of mode 4 above resonance, m/s2 per N on the housing (0: off)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.modes[3].gain_per_kg
+    ),
+    real_param!(
+        "rig.shaft.unbalance",
+        49,
+        Some("kg.m"),
+        "rotor unbalance m_u e: a force m_u e omega_s^2 at 1x on the transfer path",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.unbalance_kg_m
+    ),
+    real_param!(
+        "rig.shaft.misalignment",
+        51,
+        Some("N"),
+        "amplitude of the 2x misalignment force on the transfer path",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.misalignment_n
+    ),
+    real_param!(
+        "rig.shaft.looseness",
+        52,
+        Some("N"),
+        "amplitude of the 1x term of the looseness series (k x along the load, each decay times the last)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.looseness_n
+    ),
+    real_param!(
+        "rig.shaft.looseness_decay",
+        53,
+        NONE,
+        "ratio of successive looseness harmonics",
+        Range::closed_open(0.0, 1.0),
+        BOTH,
+        rig.looseness_decay
+    ),
+    real_param!(
+        "rig.background.force_psd",
+        54,
+        Some("N2/Hz"),
+        "one-sided PSD of white force noise on the transfer path (coloured by the modes)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.force_psd_n2_per_hz
+    ),
+    real_param!(
+        "rig.background.lowfreq_rms",
+        55,
+        Some("m/s2"),
+        "RMS of the first-order low-pass background acceleration",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.lowfreq_rms_m_per_s2
+    ),
+    real_param!(
+        "rig.background.lowfreq_corner",
+        56,
+        HZ,
+        "corner frequency of the low-pass background",
+        Range::POSITIVE,
+        BOTH,
+        rig.lowfreq_corner_hz
+    ),
+    real_param!(
+        "rig.speed.fluctuation_rms",
+        57,
+        NONE,
+        "RMS of the relative shaft-speed fluctuation (applied at each communication point)",
+        Range::closed_open(0.0, 0.1),
+        BOTH,
+        rig.speed_fluctuation_rms
+    ),
+    real_param!(
+        "rig.speed.fluctuation_frequency",
+        58,
+        HZ,
+        "highest frequency of the shaft-speed fluctuation",
+        Range::POSITIVE,
+        BOTH,
+        rig.speed_fluctuation_hz
+    ),
+    real_param!(
+        "rig.ball.wander",
+        59,
+        RAD,
+        "RMS change of the ball's spin-axis angle per spall pass (0: fixed axis, every pass strikes)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.ball_wander_rad
+    ),
+    real_param!(
+        "rig.ball.strike_halfangle",
+        60,
+        RAD,
+        "how far off the contact track a ball spall still strikes",
+        Range::open(0.0, FRAC_PI_2),
+        BOTH,
+        rig.ball_strike_halfangle_rad
+    ),
+    int_param!(
+        "rig.seed",
+        61,
+        None,
+        "seed of the rig's random draws (background, phases, spin-axis walk)",
+        Range::FINITE,
+        rig.seed
     ),
     Variable {
         name: "contact.stiffness_used",
