@@ -16,6 +16,7 @@
 
 // Every public item is documented; keep it so (issue 15).
 
+pub mod calibration;
 pub mod diagnose;
 pub mod envelope;
 pub mod indicators;

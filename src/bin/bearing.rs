@@ -32,6 +32,8 @@ enum Command {
     Variables(cli::variables::VariablesArgs),
     /// A dataset from a plan file: many runs on all cores, resumable, with a run table.
     Sweep(cli::sweep::Args),
+    /// Fit the rig around the bearing (transfer path, shaft lines, background) to a recording; writes a rig file for --rig.
+    Calibrate(cli::calibrate::Args),
     /// The chapter's case study: eight cases simulated, analysed and reported (HTML, Markdown, JSON).
     CaseStudy(cli::case_study::Args),
 }
@@ -47,6 +49,7 @@ fn run(command: Command) -> CliResult {
         Command::Diagnose(a) => diagnose::run(a),
         Command::CaseStudy(a) => cli::case_study::run(a),
         Command::Variables(a) => cli::variables::run(a),
+        Command::Calibrate(a) => cli::calibrate::run(a),
     }
 }
 

@@ -2,11 +2,13 @@
 //! a `run` function. Errors are one line on stderr and exit code 2 (see `CliError`).
 
 pub mod bearings;
+pub mod calibrate;
 pub mod case_study;
 pub mod cwt;
 pub mod diagnose;
 pub mod envelope;
 pub mod kurtogram;
+pub mod rig_file;
 pub mod signal_input;
 pub mod simulate;
 pub mod spectrum;

@@ -29,6 +29,10 @@ pub struct Args {
     /// [, bearing.contact_angle] (m, rad); --set overrides it
     #[arg(long, value_name = "PRESET|FILE")]
     pub bearing: Option<String>,
+    /// Rig file: a TOML table of rig.* (and sensor.*) values with an optional [meta] table, as
+    /// `bearing calibrate` writes it (examples/rigs/); applied after --bearing, before --set
+    #[arg(long, value_name = "FILE")]
+    pub rig: Option<PathBuf>,
     /// Set a parameter or input: NAME=VALUE in the variable's unit (`bearing variables` lists
     /// them; shaft.speed in rad/s), or with a unit: shaft.speed=25Hz, =1500rpm, =157rad/s
     /// (repeatable; enumerations by number or item name)
@@ -63,7 +67,8 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// Builds the run from the arguments: preset, then case, then `--bearing`, then `--set` in order.
+/// Builds the run from the arguments: preset, then case, then `--bearing`, then `--rig`, then
+/// `--set` in order.
 pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     let params = cases::preset(&args.preset).ok_or_else(|| {
         CliError::Usage(format!(
@@ -88,6 +93,12 @@ pub fn run_spec(args: &Args) -> CliResult<RunSpec> {
     if let Some(b) = &args.bearing {
         for (name, value) in bearings::assignments(&bearings::resolve(b)?) {
             variables::assign(ModelKind::RollingBearing, &mut values, name, &value)?;
+        }
+    }
+    if let Some(path) = &args.rig {
+        for (name, value) in super::rig_file::read(path)? {
+            variables::assign(ModelKind::RollingBearing, &mut values, &name, &value)
+                .map_err(|e| CliError::Usage(format!("--rig {}: {e}", path.display())))?;
         }
     }
     for item in &args.set {

@@ -57,7 +57,12 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::in_file(&args.plan, "not a text (TOML) file"))?;
-    let plan = Plan::parse(&text).map_err(|e| CliError::in_file(&args.plan, e))?;
+    let dir = args
+        .plan
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let plan = Plan::parse_in(&text, dir).map_err(|e| CliError::in_file(&args.plan, e))?;
     // every run is checked before any starts, so a bad value deep in a grid costs nothing
     let classes = sweep::check_runs(&plan).map_err(|e| CliError::in_file(&args.plan, e))?;
     let total = plan.run_count();

@@ -1042,6 +1042,11 @@ impl Simulation {
         crate::bearing::equilibrium::rig_modes(&s.inner, &s.outer, &s.resonator, k)
     }
 
+    /// The rig around the bearing as it stands at the communication time.
+    pub fn rig(&self) -> &Rig {
+        &self.rig
+    }
+
     /// Slip jitter currently applied to each ball (rad).
     pub fn slip_jitter(&self) -> &[f64] {
         self.slip.jitter()

@@ -4,7 +4,10 @@
 //! hold of the step's mean force, so an impact shorter than a sample keeps its impulse). The
 //! exact solution over a step of length h is x(t + h) = x_ss + Φ(h) (x(t) − x_ss) with the
 //! static deflection x_ss = (g F / ω², 0) and the state-transition matrix Φ of the damped
-//! oscillator; the mode's acceleration at the end of the step is ü = g F − 2ζω u̇ − ω² u.
+//! oscillator. The sample is the mode's mean acceleration over the step, (u̇(t + h) − u̇(t))/h,
+//! as an averaging acquisition takes it: the end-of-step ü = g F − 2ζω u̇ − ω² u would pair the
+//! step's mean force with a state that lags it by half a step, an error g·Ḟ·h/2 that swamps
+//! the quasi-static response far below resonance (5× the 1× line at 12.8 kHz).
 
 use super::params::ModeParams;
 use serde::{Deserialize, Serialize};
@@ -86,8 +89,9 @@ impl Mode {
     }
 
     /// Advances `x` over a step of `h` seconds under the step's mean force `f` (N); returns
-    /// the mode's acceleration at the end of the step (m/s²).
+    /// the mode's mean acceleration over the step (m/s²).
     pub fn step(&mut self, x: &mut ModeState, h: f64, f: f64) -> f64 {
+        let v0 = x.v;
         let phi = self.transition(h);
         let u_ss = self.gain * f / (self.omega * self.omega);
         let du = x.u - u_ss;
@@ -96,12 +100,7 @@ impl Mode {
             phi[1][0] * du + phi[1][1] * x.v,
         );
         *x = ModeState { u, v };
-        self.acceleration(x, f)
-    }
-
-    /// ü = g F − 2ζω u̇ − ω² u.
-    pub fn acceleration(&self, x: &ModeState, f: f64) -> f64 {
-        self.gain * f - 2.0 * self.zeta * self.omega * x.v - self.omega * self.omega * x.u
+        (v - v0) / h
     }
 
     /// |ü / F| for a sinusoidal force of frequency `f_hz` in steady state: the accelerance

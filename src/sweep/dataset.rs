@@ -284,8 +284,23 @@ pub fn columns(plan: &Plan) -> Vec<String> {
             cols.push(v.name.clone());
         }
     }
+    for name in rig_columns(plan) {
+        if !cols.iter().any(|c| c == name) {
+            cols.push(name.to_string());
+        }
+    }
     cols.extend(TRAILING.iter().map(|s| s.to_string()));
     cols
+}
+
+/// The rig's columns: with `rig = "FILE"` or `randomize = "field"`, every field variable, so the
+/// table says what each run's rig was.
+fn rig_columns(plan: &Plan) -> Vec<&'static str> {
+    if plan.rig.is_some() || plan.randomize_field {
+        super::field::field_variables()
+    } else {
+        Vec::new()
+    }
 }
 
 /// A variable's value in the run, in its table unit, as a cell (integers as integers).
@@ -345,6 +360,9 @@ pub fn row(plan: &Plan, run: &Run, failure: Option<&str>) -> Row {
         if v.name != CASE {
             put(&v.name, value_of(run, &v.name).unwrap_or_default());
         }
+    }
+    for name in rig_columns(plan) {
+        put(name, value_of(run, name).unwrap_or_default());
     }
     match failure {
         None => {

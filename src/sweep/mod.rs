@@ -10,6 +10,7 @@ pub mod card;
 pub mod dataset;
 pub mod error;
 pub mod execute;
+pub mod field;
 pub mod plan;
 pub mod seeds;
 

@@ -44,6 +44,8 @@ struct PlanFile {
     bearing: Option<String>,
     case: Option<String>,
     speed_profile: Option<String>,
+    rig: Option<String>,
+    randomize: Option<String>,
     #[serde(default)]
     set: toml::Table,
     #[serde(default)]
@@ -175,6 +177,11 @@ pub struct Plan {
     bearing_assignments: Vec<(&'static str, String)>,
     /// Grid points (the product of the grid axes' lengths).
     pub points: u64,
+    /// `rig = "FILE"` as written, and its assignments (read once, relative to the plan).
+    pub rig: Option<String>,
+    rig_assignments: Vec<(String, String)>,
+    /// `randomize = "field"`: every run draws the rig's parameters (`super::field`).
+    pub randomize_field: bool,
 }
 
 /// Where a run sits in the plan.
@@ -462,6 +469,12 @@ impl Plan {
     /// Parses and checks a plan: every field's form here, then every run's values against the
     /// variable table and the model's cross-checks ([`Plan::runs`]), before anything runs.
     pub fn parse(text: &str) -> Result<Plan, SweepError> {
+        Self::parse_in(text, std::path::Path::new("."))
+    }
+
+    /// As [`Plan::parse`] for a plan file in folder `dir`: a relative `rig = "FILE"` is found
+    /// there.
+    pub fn parse_in(text: &str, dir: &std::path::Path) -> Result<Plan, SweepError> {
         let file: PlanFile = toml::from_str(text).map_err(|e| {
             let msg = e.message().trim().replace('\n', " ");
             let at = e.span().map_or("the plan".to_string(), |span| {
@@ -652,7 +665,12 @@ impl Plan {
             }
             None => Vec::new(),
         };
+        let (rig_assignments, randomize_field) =
+            rig_and_randomize(file.rig.as_deref(), file.randomize.as_deref(), dir)?;
         let plan = Plan {
+            rig: file.rig,
+            rig_assignments,
+            randomize_field,
             text: text.to_string(),
             duration_s: file.duration,
             sample_rate_hz: file.sample_rate,
@@ -767,6 +785,9 @@ impl Plan {
                 .expect("case names are checked in parse")
                 .apply(&mut values.params);
         }
+        for (name, value) in &self.rig_assignments {
+            variables::assign(kind, &mut values, name, value).map_err(|e| field_error("rig", e))?;
+        }
         let assign = |values: &mut Values, field: String, name: &str, text: &str| {
             let unit = variables::by_name(kind, name).and_then(|v| v.unit);
             let text =
@@ -794,6 +815,12 @@ impl Plan {
         }
         if !given(seeds::NOISE) {
             values.params.noise_seed = seeds::run_seed(self.seed, run_id, seeds::NOISE);
+        }
+        if self.rig.is_some() && !given(seeds::RIG) {
+            values.params.rig.seed = seeds::run_seed(self.seed, run_id, seeds::RIG);
+        }
+        if self.randomize_field {
+            self.apply_field_draw(run_id, &mut values, &given)?;
         }
         let spec = RunSpec {
             values,
@@ -850,6 +877,66 @@ impl Plan {
     /// Every run, checked (the first bad one is the error).
     pub fn runs(&self) -> Result<Vec<Run>, SweepError> {
         (0..self.run_count()).map(|id| self.run(id)).collect()
+    }
+}
+
+/// The `rig` file's assignments (relative to the plan's folder `dir`) and whether
+/// `randomize = "field"` is on.
+fn rig_and_randomize(
+    rig: Option<&str>,
+    randomize: Option<&str>,
+    dir: &std::path::Path,
+) -> Result<(Vec<(String, String)>, bool), SweepError> {
+    let assignments = match rig {
+        None => Vec::new(),
+        Some(file) => {
+            let path = dir.join(file);
+            crate::cli::rig_file::read(&path).map_err(|e| field_error("rig", e))?
+        }
+    };
+    let field = match randomize {
+        None => false,
+        Some("field") => true,
+        Some(other) => {
+            return Err(field_error(
+                "randomize",
+                format!(
+                    "'{other}' is not a randomisation (valid: {})",
+                    super::field::RANDOMIZE_VALUES.join(", ")
+                ),
+            ));
+        }
+    };
+    Ok((assignments, field))
+}
+
+impl Plan {
+    /// Applies run `run_id`'s `randomize = "field"` draw to `values` (the variables `given`
+    /// by `[set]` or `[vary]` keep the plan's values).
+    fn apply_field_draw(
+        &self,
+        run_id: u64,
+        values: &mut Values,
+        given: &dyn Fn(&str) -> bool,
+    ) -> Result<(), SweepError> {
+        let draw = super::field::draw(
+            self.seed,
+            run_id,
+            values,
+            self.rig.is_some(),
+            self.sample_rate_hz,
+            given,
+        );
+        for (name, v) in draw {
+            let text = if name == seeds::RIG {
+                format!("{}", v as i64)
+            } else {
+                number_text(v)
+            };
+            variables::assign(ModelKind::RollingBearing, values, &name, &text)
+                .map_err(|e| field_error("randomize", format!("{e} (run {run_id})")))?;
+        }
+        Ok(())
     }
 }
 

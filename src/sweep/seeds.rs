@@ -35,6 +35,15 @@ pub fn run_seed(plan_seed: u64, run_id: u64, stream: &str) -> i32 {
     (key(plan_seed, stream, run_id, 0) >> 33) as i32
 }
 
+/// The rig generator's seed parameter (`rig.seed`), derived per run like the others.
+pub const RIG: &str = "rig.seed";
+
+/// The generator of run `run_id`'s `randomize = "field"` draws (a stream of its own: a plan
+/// that adds the key leaves every other draw and seed as it was).
+pub fn field_rng(plan_seed: u64, run_id: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(key(plan_seed, "field", run_id, 0))
+}
+
 /// The generator of draw `draw_id` (point × draws + draw) of the `axis`-th `[vary]` entry.
 pub fn draw_rng(plan_seed: u64, draw_id: u64, axis: u64) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(key(plan_seed, "draw", draw_id, axis))

@@ -1,0 +1,25 @@
+//! `bearing calibrate` on a real recording: the fitted rig, simulated with the healthy
+//! bearing, reproduces the recording's spectral envelope (1/3-octave band levels).
+
+use bearing_fmu::analysis::recordings::{default_dir, load};
+use bearing_fmu::cli::calibrate::fit;
+
+#[test]
+fn a_rig_fitted_to_the_cwru_healthy_record_reproduces_its_band_levels_within_3_db() {
+    let r = load(&default_dir(), "1797_Normal_0_DE12").unwrap();
+    // the CWRU records are in g
+    let x: Vec<f64> = r.samples.iter().map(|v| v * 9.80665).collect();
+    let f = fit(&x, r.fs, &r.geometry, r.shaft_hz, 2.0).unwrap();
+    // the stated accuracy: median |simulated − recorded| over the 1/3-octave bands ≤ 3 dB
+    let median = f.median_abs_error_db();
+    assert!(f.centres.len() >= 15, "{} bands", f.centres.len());
+    assert!(
+        median <= 3.0,
+        "median |error| {median} dB: {:?}",
+        f.errors_db
+    );
+    // the rig found the record's structure: modes on, shaft lines, a sensor floor
+    assert!(f.rig.has_modes());
+    assert!(f.noise_rms > 0.0);
+    assert!(f.rig.unbalance_kg_m > 0.0 || f.rig.looseness_n > 0.0);
+}

@@ -1,0 +1,97 @@
+//! The sweep plan keys `rig = "FILE"` and `randomize = "field"` (docs/sweep.md).
+
+use bearing_fmu::sweep::Plan;
+use bearing_fmu::sweep::dataset::{columns, row};
+use bearing_fmu::sweep::field::field_variables;
+
+const FIELD_PLAN: &str = "duration = 0.01\nseed = 5\nrandomize = \"field\"\nrepeats = 4\n[set]\n\"rig.mode2.frequency\" = 2500.0\n";
+
+#[test]
+fn randomize_field_draws_every_rig_parameter_per_run_deterministically() {
+    let plan = Plan::parse(FIELD_PLAN).unwrap();
+    let a = plan.run(1).unwrap().spec.values.params;
+    let b = plan.run(2).unwrap().spec.values.params;
+    assert_eq!(
+        plan.run(1).unwrap().spec.values.params,
+        a,
+        "the same run, the same draw"
+    );
+    assert_ne!(a.rig, b.rig, "each run its own draw");
+    // what the plan fixes stays fixed
+    assert_eq!(a.rig.modes[1].frequency_hz, 2500.0);
+    assert_eq!(b.rig.modes[1].frequency_hz, 2500.0);
+    // at 51.2 kHz every mode lies below 0.4 fs and the resonator's 15 kHz is kept
+    for p in [&a, &b] {
+        assert!(p.rig.modes.iter().all(|m| m.frequency_hz <= 20_480.0));
+        assert!(p.rig.has_modes() && p.rig.resonator_gain > 0.0);
+        assert!(p.rig.ball_wander_rad > 0.0 && p.noise_rms_m_per_s2 > 0.0);
+    }
+}
+
+#[test]
+fn a_field_run_records_its_rig_in_its_row() {
+    let plan = Plan::parse(FIELD_PLAN).unwrap();
+    let cols = columns(&plan);
+    for name in field_variables() {
+        assert!(cols.iter().any(|c| c == name), "{name} not a column");
+    }
+    let run = plan.run(3).unwrap();
+    let r = row(&plan, &run, None);
+    let gain: f64 = r["rig.mode1.gain"].parse().unwrap();
+    assert_eq!(gain, run.spec.values.params.rig.modes[0].gain_per_kg);
+}
+
+#[test]
+fn below_30_khz_the_15_khz_resonator_is_off_and_modes_stay_under_the_anti_alias_corner() {
+    let plan =
+        Plan::parse(&FIELD_PLAN.replace("duration = 0.01", "duration = 0.01\nsample_rate = 12000"))
+            .unwrap();
+    for id in 0..4 {
+        let p = plan.run(id).unwrap().spec.values.params;
+        assert_eq!(p.rig.resonator_gain, 0.0);
+        for (k, m) in p.rig.modes.iter().enumerate() {
+            assert!(
+                k == 1 || m.frequency_hz <= 4800.0,
+                "mode {} at {}",
+                k + 1,
+                m.frequency_hz
+            );
+        }
+    }
+}
+
+#[test]
+fn a_rig_file_is_found_beside_the_plan_and_randomize_draws_around_it() {
+    let dir = std::env::temp_dir().join(format!("rig_sweep_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("machine.toml"),
+        "\"rig.mode1.frequency\" = 3000.0\n\"rig.mode1.gain\" = 1.0\n\"rig.mode1.damping\" = 0.03\n\"sensor.noise_rms\" = 0.02\n[meta]\nsource = \"test\"\n",
+    )
+    .unwrap();
+    let fixed = Plan::parse_in("duration = 0.01\nrig = \"machine.toml\"\n", &dir).unwrap();
+    let p = fixed.run(0).unwrap().spec.values.params;
+    assert_eq!(p.rig.modes[0].frequency_hz, 3000.0);
+    assert_eq!(p.noise_rms_m_per_s2, 0.02);
+    let around = Plan::parse_in(
+        "duration = 0.01\nrig = \"machine.toml\"\nrandomize = \"field\"\n",
+        &dir,
+    )
+    .unwrap();
+    for id in 0..8 {
+        let p = around.run(id).unwrap().spec.values.params;
+        // ±10 % in frequency, a factor 1.5 in gain; the unfitted modes stay off
+        assert!((2727.0..=3300.0).contains(&p.rig.modes[0].frequency_hz));
+        assert!((0.66..=1.5).contains(&p.rig.modes[0].gain_per_kg));
+        assert_eq!(p.rig.modes[2].gain_per_kg, 0.0);
+    }
+    let e = Plan::parse_in("duration = 0.01\nrig = \"missing.toml\"\n", &dir)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("rig"), "{e}");
+    let e = Plan::parse("duration = 0.01\nrandomize = \"lab\"\n")
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("field"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
