@@ -161,7 +161,8 @@ fn fit_analytic(x: &[f64], fs: f64, shaft_hz: f64) -> CliResult<(RigParams, f64,
             .map(|m| m.gain_per_kg)
             .fold(0.0, f64::max)
             .max(1e-3);
-    p.lowfreq_rms_m_per_s2 = 0.01;
+    // a low-frequency background at the floor's level to start from
+    p.lowfreq_rms_m_per_s2 = (floor_psd * shaft_hz).sqrt().max(1e-6);
     p.lowfreq_corner_hz = (0.5 * shaft_hz).max(2.0);
     // shaft lines: 1×, 2×, 3× above their local floor (flat-top window: amplitude-true off a
     // bin)
@@ -238,13 +239,14 @@ fn analytic_levels(
         .collect()
 }
 
-/// The misfit of analytic band levels: squared dB errors, capped at 10 dB so that one band the
-/// model cannot shape does not pull the rest.
+/// The misfit of analytic band levels: a Cauchy loss of the dB errors (scale 6 dB), which grows
+/// for every error (so a band far off still pulls) but only logarithmically (so one band the
+/// model cannot shape does not dominate the rest).
 fn misfit(model: &[f64], recorded: &[f64]) -> f64 {
     model
         .iter()
         .zip(recorded)
-        .map(|(m, r)| (m - r).powi(2).min(100.0))
+        .map(|(m, r)| (1.0 + ((m - r) / 6.0).powi(2)).ln())
         .sum()
 }
 
@@ -400,9 +402,34 @@ pub fn fit(
             .map(|(s, r)| s - r)
             .collect())
     };
+    // The healthy bearing's own vibration through the path is not in the analytic levels: where
+    // it alone comes near the recording, the path is weaker than the 1 m/s² per N scale assumed.
+    // Then every gain comes down (the force PSD up, the background unchanged; the shaft forces
+    // refitted) until the bearing's own part is 6 dB under the recording in the median band.
+    let analytic = analytic_levels(&rig, floor_psd, &centres, &line_powers);
     let first = errors(&rig, noise)?;
-    // Per mode: its band's error scales its gain; then the median of the rest scales the
-    // force and the floor together.
+    let mut own: Vec<f64> = first
+        .iter()
+        .zip(&recorded)
+        .zip(&analytic)
+        .map(|((e, r), a)| {
+            let sim = 10f64.powf((e + r) / 10.0);
+            (sim - 10f64.powf(a / 10.0)).max(0.0) / 10f64.powf(r / 10.0)
+        })
+        .collect();
+    own.sort_by(f64::total_cmp);
+    let own_median = own.get(own.len() / 2).copied().unwrap_or(0.0);
+    if own_median > 0.25 {
+        let c = 0.25 / own_median;
+        for m in rig.modes.iter_mut() {
+            m.gain_per_kg *= c.sqrt();
+        }
+        rig.force_psd_n2_per_hz /= c;
+        fit_shaft_forces(&mut rig, lines, shaft_hz);
+    }
+    let second = errors(&rig, noise)?;
+    // Per mode: its band's error scales its gain; then the median error scales the force and
+    // the floor together.
     let band_of = |f: f64| {
         centres
             .iter()
@@ -418,10 +445,10 @@ pub fn fit(
         if m.gain_per_kg > 0.0
             && let Some(i) = band_of(m.frequency_hz)
         {
-            m.gain_per_kg *= 10f64.powf(-first[i] / 20.0).clamp(0.1, 10.0);
+            m.gain_per_kg *= 10f64.powf(-second[i] / 20.0).clamp(0.3, 3.0);
         }
     }
-    let mut sorted = first.clone();
+    let mut sorted = second.clone();
     sorted.sort_by(f64::total_cmp);
     let median = sorted.get(sorted.len() / 2).copied().unwrap_or(0.0);
     let k = 10f64.powf(-median / 10.0).clamp(0.01, 100.0);

@@ -132,8 +132,8 @@ mod tests {
             sum.0 += u * th.cos() + 3.0 * (2.0 * th + 0.3).cos();
             sum.1 += u * th.sin() + 3.0 * (2.0 * th + 0.3).sin();
             let mut a = 2.0;
-            for k in 1..=LOOSENESS_HARMONICS {
-                sum.1 += a * (k as f64 * th + phases[k]).cos();
+            for (k, phase) in phases.iter().enumerate().skip(1) {
+                sum.1 += a * (k as f64 * th + phase).cos();
                 a *= 0.5;
             }
         }
