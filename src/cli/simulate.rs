@@ -29,7 +29,7 @@ pub struct Args {
     /// [, bearing.contact_angle] (m, rad); --set overrides it
     #[arg(long, value_name = "PRESET|FILE")]
     pub bearing: Option<String>,
-    /// Rig file: a TOML table of rig.* (and sensor.*) values with an optional [meta] table, as
+    /// Rig file: a TOML table of rig.* (and sensor.*) values with an optional `[meta]` table, as
     /// `bearing calibrate` writes it (examples/rigs/); applied after --bearing, before --set
     #[arg(long, value_name = "FILE")]
     pub rig: Option<PathBuf>,
