@@ -287,6 +287,18 @@ fn refine_shape(
         p.lowfreq_corner_hz = v[15].exp().clamp(1.0, 2000.0);
     };
     let mut v = get(p, *floor_psd);
+    // Each mode stays within a factor 1.25 of where the spectrum's peak put it (the frame mode
+    // within 30–500 Hz): the band levels alone would let a housing mode slide down into the
+    // low bands, where an impact would then ring.
+    let start = v;
+    let keep = move |v: &mut [f64; N]| {
+        for k in 0..MAX_MODES - 1 {
+            let f0 = start[3 * k];
+            v[3 * k] = v[3 * k].clamp(f0 - 1.25f64.ln(), f0 + 1.25f64.ln());
+        }
+        let frame = 3 * (MAX_MODES - 1);
+        v[frame] = v[frame].clamp(30f64.ln(), 500f64.ln());
+    };
     let mut step = [0.3; N];
     for k in 0..4 {
         step[3 * k] = 0.05;
@@ -303,6 +315,7 @@ fn refine_shape(
             for dir in [1.0, -1.0] {
                 let mut t = v;
                 t[i] += dir * step[i];
+                keep(&mut t);
                 let c = cost(&t);
                 if c < best {
                     best = c;
