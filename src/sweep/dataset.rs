@@ -469,6 +469,11 @@ pub fn columns(plan: &Plan) -> Vec<String> {
             cols.push(v.name.clone());
         }
     }
+    for name in rig_columns(plan) {
+        if !cols.iter().any(|c| c == name) {
+            cols.push(name.to_string());
+        }
+    }
     cols.extend(TRAILING.iter().map(|s| s.to_string()));
     cols
 }
@@ -507,6 +512,16 @@ fn recorded_cells(plan: &Plan, run: &Run, put: &mut impl FnMut(&str, String)) {
         put(PROFILE_COLUMNS[0], text.clone());
         put(PROFILE_COLUMNS[1], cell(lo));
         put(PROFILE_COLUMNS[2], cell(hi));
+    }
+}
+
+/// The rig's columns: with `rig = "FILE"` or `randomize = "field"`, every field variable, so the
+/// table says what each run's rig was.
+fn rig_columns(plan: &Plan) -> Vec<&'static str> {
+    if plan.rig.is_some() || plan.randomize_field {
+        super::field::field_variables()
+    } else {
+        Vec::new()
     }
 }
 
@@ -578,6 +593,9 @@ pub fn row(plan: &Plan, run: &Run, failure: Option<&str>) -> Row {
         if v.name != CASE {
             put(&v.name, value_of(run, &v.name).unwrap_or_default());
         }
+    }
+    for name in rig_columns(plan) {
+        put(name, value_of(run, name).unwrap_or_default());
     }
     match failure {
         None => {
