@@ -260,6 +260,90 @@
     <ScalarVariable name="rig.seed" valueReference="61" description="seed of the rig's random draws (background, phases, spin-axis walk)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="fault2.location" valueReference="72" description="where spall 2 is (as fault.location)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FaultLocation" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.width" valueReference="73" description="circumferential width of spall 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.depth" valueReference="74" description="depth of spall 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.00075"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.angle" valueReference="75" description="angle of the centre of spall 2 (as fault.angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.ball" valueReference="76" description="the ball that carries spall 2 if it is on a ball (1-based)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.profile" valueReference="77" description="depth profile across spall 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SpallProfile" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.location" valueReference="78" description="where spall 3 is (as fault.location)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FaultLocation" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.width" valueReference="79" description="circumferential width of spall 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.depth" valueReference="80" description="depth of spall 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.00075"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.angle" valueReference="81" description="angle of the centre of spall 3 (as fault.angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.ball" valueReference="82" description="the ball that carries spall 3 if it is on a ball (1-based)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.profile" valueReference="83" description="depth profile across spall 3" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SpallProfile" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.location" valueReference="84" description="where spall 4 is (as fault.location)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FaultLocation" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.width" valueReference="85" description="circumferential width of spall 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.depth" valueReference="86" description="depth of spall 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.00075"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.angle" valueReference="87" description="angle of the centre of spall 4 (as fault.angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.ball" valueReference="88" description="the ball that carries spall 4 if it is on a ball (1-based)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.profile" valueReference="89" description="depth profile across spall 4" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SpallProfile" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.outer.order" valueReference="90" description="number of waves p around the outer race (fixed in the housing)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="500" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.outer.amplitude" valueReference="91" description="radius amplitude of the waviness of the outer race (fixed in the housing) (0: round)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1e-5" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.outer.phase" valueReference="92" description="phase psi of the waviness of the outer race (fixed in the housing): radius excess A cos(p theta + psi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.inner.order" valueReference="93" description="number of waves p around the inner race (on the shaft)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="500" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.inner.amplitude" valueReference="94" description="radius amplitude of the waviness of the inner race (on the shaft) (0: round)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1e-5" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.inner.phase" valueReference="95" description="phase psi of the waviness of the inner race (on the shaft): radius excess A cos(p theta + psi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.ball.order" valueReference="96" description="number of waves p around each ball (0 with a phase step: a spread of ball diameters)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="500" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.ball.amplitude" valueReference="97" description="radius amplitude of the balls' waviness (0: round balls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1e-5" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.ball.phase" valueReference="98" description="phase of ball 1's waviness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="waviness.ball.phase_step" valueReference="99" description="phase increment of the waviness from one ball to the next (0: all balls in phase)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m^n"/>
     </ScalarVariable>
@@ -326,43 +410,43 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="64" dependencies="" dependenciesKind=""/>
-      <Unknown index="65" dependencies="" dependenciesKind=""/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="" dependenciesKind=""/>
-      <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="" dependenciesKind=""/>
-      <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="73" dependencies="" dependenciesKind=""/>
-      <Unknown index="74" dependencies="" dependenciesKind=""/>
-      <Unknown index="75" dependencies="" dependenciesKind=""/>
-      <Unknown index="76" dependencies="" dependenciesKind=""/>
-      <Unknown index="77" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="106" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="107" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="108" dependencies="89" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
+      <Unknown index="88"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

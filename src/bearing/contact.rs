@@ -3,9 +3,10 @@
 //! This is the hot path of every right-hand side: one sin/cos of the cage angle per call, each
 //! ball's direction by rotating its stored offset, and δ·√δ instead of powf for n = 3/2.
 
-use super::fault::{Facing, Spall, SpallProfile};
+use super::fault::{Facing, FaultLocation, Spall, SpallProfile};
 use super::kinematics::Kinematics;
 use super::trig;
+use super::waviness::Waviness;
 use crate::simd::{BallQuad, HertzSums, Isa};
 use serde::{Deserialize, Serialize};
 
@@ -45,15 +46,28 @@ impl ContactLaw {
 /// Depth of the padding ball: it never reaches the race.
 const NEVER_TOUCHES: f64 = 1.0;
 
+/// A ball inside a spall's window during the current segment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Windowed {
+    /// The ball (0-based).
+    ball: usize,
+    /// The spall (its index in the bearing's list of spalls).
+    spall: usize,
+    /// The race the spall faces the ball against.
+    facing: Facing,
+    /// The depth felt at the segment's probe (the ball's segment depth sums these).
+    depth: f64,
+}
+
 /// Every ball's angular offset from the cage angle, φ_j − θ_c = 2π(j−1)/N + ε_j, with its
-/// cosine and sine, and what the spall does to it in the current integration segment.
+/// cosine and sine, and what the spalls do to it in the current integration segment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BallSet {
     /// φ_j − θ_c (rad) of each ball, ball 1 first: the even spacing plus the slip jitter.
     pub offset: Vec<f64>,
     quads: Vec<BallQuad>,
-    /// Balls inside the spall window during the current segment, and what they face.
-    windowed: Vec<(usize, Facing)>,
+    /// Balls inside a spall window during the current segment, and what they face.
+    windowed: Vec<Windowed>,
 }
 
 impl BallSet {
@@ -107,29 +121,49 @@ impl BallSet {
 
     /// Checks a ball set restored from bytes: `n` balls with finite offsets, the quads holding
     /// their sines and cosines (and never-touching padding), depths only where a ball is over
-    /// the spall, none deeper than it. The reason when not.
-    pub fn check_restored(&self, n: usize, spall: Option<&Spall>) -> Result<(), String> {
-        if self.offset.len() != n || self.quads.len() != n.div_ceil(4) || self.windowed.len() > n {
+    /// a spall of `spalls`, none deeper than they are together. The reason when not.
+    pub fn check_restored(&self, n: usize, spalls: &[Spall]) -> Result<(), String> {
+        if self.offset.len() != n
+            || self.quads.len() != n.div_ceil(4)
+            || self.windowed.len() > n * spalls.len()
+        {
             return Err(format!(
                 "the ball set has {} offsets and {} quads, for {n} balls",
                 self.offset.len(),
                 self.quads.len()
             ));
         }
-        let deepest = spall.map_or(0.0, |s| s.depth_inner_m.max(s.depth_outer_m));
+        for w in &self.windowed {
+            let sp = spalls
+                .get(w.spall)
+                .ok_or("the ball set has a ball over a spall the bearing does not have")?;
+            let right_ball = match sp.location {
+                FaultLocation::Ball(k) => k == w.ball,
+                _ => w.ball < n,
+            };
+            let deepest = sp.depth_inner_m.max(sp.depth_outer_m);
+            let twice = self
+                .windowed
+                .iter()
+                .filter(|o| o.ball == w.ball && o.spall == w.spall)
+                .count()
+                > 1;
+            if !right_ball || twice || !(0.0..=deepest).contains(&w.depth) {
+                return Err(format!(
+                    "ball {} of the ball set is over spall {} inconsistently",
+                    w.ball + 1,
+                    w.spall + 1
+                ));
+            }
+        }
         for j in 0..4 * self.quads.len() {
             let (c, s, depth) = self.ball(j);
             let ok = if j < n {
                 let (sin, cos) = self.offset[j].sin_cos();
-                let windowed = self.windowed.iter().any(|w| w.0 == j);
                 self.offset[j].is_finite()
                     && c == cos
                     && s == sin
-                    && if windowed {
-                        (0.0..=deepest).contains(&depth)
-                    } else {
-                        depth == 0.0
-                    }
+                    && depth == self.windowed_depth(j)
             } else {
                 c == 0.0 && s == 0.0 && depth == NEVER_TOUCHES
             };
@@ -137,42 +171,60 @@ impl BallSet {
                 return Err(format!("ball {} of the ball set is inconsistent", j + 1));
             }
         }
-        if spall.is_none() && !self.windowed.is_empty() {
-            return Err("the ball set has balls over a spall the bearing does not have".into());
-        }
         Ok(())
     }
 
-    /// Whether ball `j` (0-based) is over the spall in the current segment.
-    pub fn is_windowed(&self, j: usize) -> bool {
-        self.windowed.iter().any(|w| w.0 == j)
+    /// The segment depth of ball `j`: the sum of the depths of the spalls it is over (in the
+    /// order they were found, from 0: one spall's depth exactly).
+    fn windowed_depth(&self, j: usize) -> f64 {
+        self.windowed
+            .iter()
+            .filter(|w| w.ball == j)
+            .fold(0.0, |d, w| d + w.depth)
     }
 
-    /// Takes ball `j` off the spall for the current segment: it rolls as a healthy ball (a
-    /// ball spall whose track misses the contact, docs/model.md "The rig around the bearing").
-    pub fn release(&mut self, j: usize) {
-        self.windowed.retain(|w| w.0 != j);
-        self.set_depth(j, 0.0);
+    /// Whether ball `j` (0-based) is over spall `spall` (its index) in the current segment.
+    pub fn is_windowed(&self, j: usize, spall: usize) -> bool {
+        self.windowed
+            .iter()
+            .any(|w| w.ball == j && w.spall == spall)
     }
 
-    /// Decides which balls are over the spall for a segment by looking at its time `t_probe`
-    /// (the segment's midpoint: never ambiguous at an edge).
-    pub fn classify(&mut self, spall: Option<&Spall>, kin: &Kinematics, t_probe: f64) {
+    /// Takes ball `j` off spall `spall` for the current segment: it rolls as a healthy ball
+    /// there (a ball spall whose track misses the contact, docs/model.md "The rig around the
+    /// bearing").
+    pub fn release(&mut self, j: usize, spall: usize) {
+        self.windowed.retain(|w| w.ball != j || w.spall != spall);
+        let depth = self.windowed_depth(j);
+        self.set_depth(j, depth);
+    }
+
+    /// Decides which balls are over which spall for a segment by looking at its time
+    /// `t_probe` (the segment's midpoint: never ambiguous at an edge).
+    pub fn classify(&mut self, spalls: &[Spall], kin: &Kinematics, t_probe: f64) {
         self.windowed.clear();
         for j in 0..self.len() {
             self.set_depth(j, 0.0);
         }
-        let Some(sp) = spall else { return };
-        for j in 0..self.len() {
-            if let super::fault::FaultLocation::Ball(k) = sp.location
-                && k != j
-            {
-                continue;
-            }
-            let rel = sp.relative_angle(kin, self.offset[j], t_probe);
-            if let Some(facing) = sp.window(rel) {
-                self.windowed.push((j, facing));
-                self.set_depth(j, sp.depth(facing, rel));
+        for (i, sp) in spalls.iter().enumerate() {
+            for j in 0..self.len() {
+                if let FaultLocation::Ball(k) = sp.location
+                    && k != j
+                {
+                    continue;
+                }
+                let rel = sp.relative_angle(kin, self.offset[j], t_probe);
+                if let Some(facing) = sp.window(rel) {
+                    let depth = sp.depth(facing, rel);
+                    self.windowed.push(Windowed {
+                        ball: j,
+                        spall: i,
+                        facing,
+                        depth,
+                    });
+                    let q = &mut self.quads[j / 4];
+                    q.depth[j % 4] += depth;
+                }
             }
         }
     }
@@ -242,18 +294,21 @@ enum ForceSum {
     Hertz,
     /// Any other exponent, depths constant over the segment.
     Law,
-    /// The ball-path profile with a ball inside its window: depth varies along the path.
-    BallPath,
+    /// Depth varying along the path: the ball-path profile with a ball inside its window, or
+    /// a wavy race or ball.
+    Varying,
 }
 
 /// The ball set with the law: computes forces for a relative displacement (dx, dy) = inner − outer.
 pub struct ContactModel<'a> {
     /// The load–deflection law of every ball.
     pub law: &'a ContactLaw,
-    /// The balls' offsets and the spall window of the current segment.
+    /// The balls' offsets and the spall windows of the current segment.
     pub balls: &'a BallSet,
-    /// The spall, if the bearing has one.
-    pub spall: Option<&'a Spall>,
+    /// The bearing's spalls (none for a healthy bearing).
+    pub spalls: &'a [Spall],
+    /// The waviness of races and balls.
+    pub waviness: &'a Waviness,
     /// The cage and ball-spin angles in time.
     pub kin: &'a Kinematics,
     sum: ForceSum,
@@ -261,19 +316,23 @@ pub struct ContactModel<'a> {
 
 impl<'a> ContactModel<'a> {
     /// Borrows the parts and decides once how the force is summed (Hertz n = 3/2, another
-    /// exponent, or the ball-path profile with a ball in the spall window).
+    /// exponent, or depths varying along the path: the ball-path profile with a ball in a
+    /// spall window, or waviness).
     // Built at every communication step: inlined, so the model is built in place, not copied.
     #[inline(always)]
     pub fn new(
         law: &'a ContactLaw,
         balls: &'a BallSet,
-        spall: Option<&'a Spall>,
+        spalls: &'a [Spall],
+        waviness: &'a Waviness,
         kin: &'a Kinematics,
     ) -> ContactModel<'a> {
-        let path = matches!(spall, Some(sp) if sp.profile == SpallProfile::BallPath)
-            && !balls.windowed.is_empty();
-        let sum = if path {
-            ForceSum::BallPath
+        let path = balls
+            .windowed
+            .iter()
+            .any(|w| spalls[w.spall].profile == SpallProfile::BallPath);
+        let sum = if path || !waviness.is_round() {
+            ForceSum::Varying
         } else if law.exponent == 1.5 {
             ForceSum::Hertz
         } else {
@@ -282,7 +341,8 @@ impl<'a> ContactModel<'a> {
         ContactModel {
             law,
             balls,
-            spall,
+            spalls,
+            waviness,
             kin,
             sum,
         }
@@ -308,7 +368,7 @@ impl ContactModel<'_> {
         dx: f64,
         dy: f64,
     ) -> (f64, f64) {
-        if self.sum == ForceSum::BallPath {
+        if self.sum == ForceSum::Varying {
             let c = self.detail(t, dx, dy);
             return (c.fx, c.fy);
         }
@@ -326,7 +386,7 @@ impl ContactModel<'_> {
     /// right-hand side computes the force, so contact.fx/fy are the force that was integrated.
     #[inline(always)]
     pub fn loads(&self, isa: Isa, t: f64, dx: f64, dy: f64) -> BallLoads {
-        if self.sum == ForceSum::BallPath {
+        if self.sum == ForceSum::Varying {
             let c = self.detail(t, dx, dy);
             return BallLoads {
                 fx: c.fx,
@@ -339,7 +399,7 @@ impl ContactModel<'_> {
     }
 
     /// The sum over the balls with depths constant over the segment (all but the ball-path
-    /// profile inside its window).
+    /// profile inside its window and waviness).
     #[inline(always)]
     fn cage_frame_loads<const STATS: bool>(
         &self,
@@ -407,19 +467,32 @@ impl ContactModel<'_> {
         }
     }
 
-    /// Depth felt by ball j at time t: the segment's constant, or the ball-path profile.
+    /// Depth felt by ball j at time t: the segment's constant, or the ball-path profile, plus
+    /// the relief of waviness.
     #[inline]
     fn depth_at(&self, j: usize, t: f64) -> f64 {
-        match self.spall {
-            Some(sp) if sp.profile == SpallProfile::BallPath => {
-                match self.balls.windowed.iter().find(|(k, _)| *k == j) {
-                    Some(&(_, facing)) => {
-                        sp.depth(facing, sp.relative_angle(self.kin, self.balls.offset[j], t))
-                    }
-                    None => 0.0,
-                }
-            }
-            _ => self.balls.ball(j).2,
+        if self.sum != ForceSum::Varying {
+            return self.balls.ball(j).2;
         }
+        let spalls = self
+            .balls
+            .windowed
+            .iter()
+            .filter(|w| w.ball == j)
+            .fold(0.0, |d, w| {
+                let sp = &self.spalls[w.spall];
+                d + match sp.profile {
+                    SpallProfile::BallPath => sp.depth(
+                        w.facing,
+                        sp.relative_angle(self.kin, self.balls.offset[j], t),
+                    ),
+                    SpallProfile::Rectangular => w.depth,
+                }
+            });
+        if self.waviness.is_round() {
+            return spalls;
+        }
+        let phi = self.kin.cage_at(t) + self.balls.offset[j];
+        spalls + self.waviness.relief(self.kin, j, phi, t)
     }
 }

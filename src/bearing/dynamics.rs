@@ -4,6 +4,7 @@
 use super::contact::{BallSet, ContactLaw, ContactModel};
 use super::fault::Spall;
 use super::kinematics::Kinematics;
+use super::waviness::Waviness;
 use super::xy::Xy;
 use crate::simd::Isa;
 use crate::solver::{STAGES, System};
@@ -42,8 +43,10 @@ pub struct Structure {
     pub resonator: BodyProps,
     /// Every ball's load–deflection law.
     pub law: ContactLaw,
-    /// The localized fault, if any.
-    pub spall: Option<Spall>,
+    /// The localized faults: `fault.*` first (if it is one), then `fault2.*` … `fault4.*`.
+    pub spalls: Vec<Spall>,
+    /// The waviness of races and balls (round by default).
+    pub waviness: Waviness,
     /// m_u e of the rotating unbalance on the shaft (kg·m).
     pub unbalance_kg_m: f64,
 }
@@ -118,7 +121,13 @@ impl<'a> Rhs<'a> {
             balls,
             drive,
             inv_mass,
-            contact: ContactModel::new(&structure.law, balls, structure.spall.as_ref(), kin),
+            contact: ContactModel::new(
+                &structure.law,
+                balls,
+                &structure.spalls,
+                &structure.waviness,
+                kin,
+            ),
             cage_at_stages: Cell::new([(0.0, 0.0); STAGES]),
         }
     }

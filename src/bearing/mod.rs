@@ -11,4 +11,5 @@ pub mod hertz;
 pub mod kinematics;
 pub mod slip;
 pub mod trig;
+pub mod waviness;
 mod xy;

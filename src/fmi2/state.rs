@@ -31,8 +31,10 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// carries the journal's impulse (ten components, was eight) and the simulation the last step's
 /// mean journal force. 5: the parameters hold the rig around the bearing (`rig.*`) and the
 /// simulation its running state (modes, background, spin-axis walk, speed factor), and the
-/// rig's integrator may carry the contact force's impulse.
-pub const FORMAT_VERSION: u16 = 5;
+/// rig's integrator may carry the contact force's impulse. 6: the parameters hold three more
+/// spalls (`fault2.*` … `fault4.*`) and the waviness (`waviness.*`), the simulation a list of
+/// spalls (was: at most one), the waviness, and which spall each windowed ball is over.
+pub const FORMAT_VERSION: u16 = 6;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 
@@ -433,6 +435,57 @@ mod tests {
             let bytes = serialize(ModelKind::RollingBearing, &s).unwrap();
             let e = decode(ModelKind::RollingBearing, &bytes).unwrap_err();
             assert_eq!(e, StateError::MachineState(machine));
+        }
+    }
+
+    #[test]
+    fn a_format_5_state_from_before_several_spalls_is_refused() {
+        // Format 5 held one spall and no waviness: its payload would decode into the wrong
+        // fields, so the header's version turns it away before the payload is read.
+        let mut bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
+        bytes[8..10].copy_from_slice(&5u16.to_le_bytes());
+        assert_eq!(
+            decode(ModelKind::RollingBearing, &bytes).unwrap_err(),
+            StateError::FormatVersion { found: 5 }
+        );
+    }
+
+    #[test]
+    fn a_state_with_several_spalls_and_waviness_continues_bit_for_bit() {
+        let mut p = Params {
+            fault_location: 1,
+            ..Params::default()
+        };
+        p.more_faults[0].location = 2;
+        p.more_faults[1].location = 3;
+        p.more_faults[1].ball = 4;
+        p.waviness.outer.order = 13;
+        p.waviness.outer.amplitude_m = 0.2e-6;
+        p.waviness.ball.order = 2;
+        p.waviness.ball.amplitude_m = 0.1e-6;
+        p.waviness.ball.phase_step_rad = 2.4;
+        let inputs = Inputs::default();
+        let mut sim = Simulation::new(ModelKind::RollingBearing, &p, &inputs, 0.0, None).unwrap();
+        for _ in 0..200 {
+            sim.do_step(&inputs, 1.0 / 51200.0).unwrap();
+        }
+        let s = Snapshot {
+            machine: ModelState::StepComplete,
+            values: Values {
+                params: p,
+                ..Values::default()
+            },
+            experiment: Experiment::default(),
+            simulation: Some(sim),
+        };
+        let bytes = serialize(ModelKind::RollingBearing, &s).unwrap();
+        let back = deserialize(ModelKind::RollingBearing, &bytes).unwrap();
+        let (mut a, mut b) = (s.simulation.unwrap(), back.simulation.unwrap());
+        for _ in 0..2000 {
+            a.do_step(&inputs, 1.0 / 51200.0).unwrap();
+            b.do_step(&inputs, 1.0 / 51200.0).unwrap();
+            let (oa, ob) = (a.outputs(&inputs), b.outputs(&inputs));
+            assert_eq!(oa.sensor_ay.to_bits(), ob.sensor_ay.to_bits());
         }
     }
 

@@ -2,6 +2,7 @@
 //! and its valid range, and the derived quantities (K from geometry, spall windows).
 
 use super::error::{ModelError, OutOfRange};
+use super::params::{FaultParams, RaceWavinessParams, WavinessParams};
 use super::params::{Inputs, Params};
 use super::range::Relation;
 use super::validity::Limits;
@@ -11,6 +12,7 @@ use crate::bearing::dynamics::{BodyProps, Structure};
 use crate::bearing::fault::{FaultLocation, Spall, SpallSpec};
 use crate::bearing::geometry::BearingGeometry;
 use crate::bearing::hertz::{EllipticMethod, Material, Raceways, bearing_hertz_constants};
+use crate::bearing::waviness::{BallWaves, Wave, Waviness};
 use std::f64::consts::FRAC_PI_2;
 
 /// The smallest relative tolerance the integrator works to: 100·ε (as MATLAB's ode45); smaller
@@ -45,6 +47,52 @@ pub struct Config {
     pub limits: Limits,
     /// `rig.*`: the rig around the bearing.
     pub rig: crate::rig::RigParams,
+}
+
+/// The spall one `fault*.` group of variables describes, or none (`location` 0).
+fn spall(geometry: &BearingGeometry, f: &FaultParams) -> Result<Option<Spall>, ModelError> {
+    // The enumerations are within their items (check_table_ranges).
+    let location = enum_value(variables::fault_location(f.location))?;
+    let location = location((f.ball - 1).max(0) as usize);
+    if location == FaultLocation::None {
+        return Ok(None);
+    }
+    let profile = enum_value(variables::spall_profile(f.profile))?;
+    let spec = SpallSpec {
+        location,
+        width_m: f.width_m,
+        depth_m: f.depth_m,
+        angle_rad: f.angle_rad,
+        profile,
+    };
+    Ok(Spall::new(geometry, &spec))
+}
+
+/// One race's waviness, none when its amplitude is 0.
+fn race_wave(w: &RaceWavinessParams) -> Option<Wave> {
+    (w.amplitude_m != 0.0).then_some(Wave {
+        order: f64::from(w.order),
+        amplitude_m: w.amplitude_m,
+        phase_rad: w.phase_rad,
+    })
+}
+
+/// The waviness of races and balls `w` describes for `n_balls` balls.
+fn waviness(w: &WavinessParams, n_balls: usize) -> Waviness {
+    let b = &w.ball;
+    Waviness {
+        outer: race_wave(&w.outer),
+        inner: race_wave(&w.inner),
+        ball: (b.amplitude_m != 0.0).then(|| {
+            BallWaves::new(
+                f64::from(b.order),
+                b.amplitude_m,
+                b.phase_rad,
+                b.phase_step_rad,
+                n_balls,
+            )
+        }),
+    }
 }
 
 /// A value as a message shows it: short even when it is 1e300 (Rust's `Display` for f64 writes
@@ -224,22 +272,21 @@ impl Config {
         };
         let outer_body = body(&p.outer);
         let resonator = body(&p.resonator);
-        // The enumerations are within their items (check_table_ranges).
-        let location = enum_value(variables::fault_location(p.fault_location))?;
-        let location = location((p.fault_ball - 1).max(0) as usize);
-        let profile = enum_value(variables::spall_profile(p.fault_profile))?;
-        let spall = (location != FaultLocation::None)
-            .then_some(())
-            .and_then(|()| {
-                let spec = SpallSpec {
-                    location,
-                    width_m: p.fault_width_m,
-                    depth_m: p.fault_depth_m,
-                    angle_rad: p.fault_angle_rad,
-                    profile,
-                };
-                Spall::new(&geometry, &spec)
-            });
+        let first = FaultParams {
+            location: p.fault_location,
+            width_m: p.fault_width_m,
+            depth_m: p.fault_depth_m,
+            angle_rad: p.fault_angle_rad,
+            ball: p.fault_ball,
+            profile: p.fault_profile,
+        };
+        let mut spalls = Vec::new();
+        for f in std::iter::once(&first).chain(&p.more_faults) {
+            if let Some(sp) = spall(&geometry, f)? {
+                spalls.push(sp);
+            }
+        }
+        let waviness = waviness(&p.waviness, geometry.n_balls);
         if let Some(tol) = tolerance {
             check(
                 tol > 0.0 && tol < 1.0,
@@ -275,7 +322,8 @@ impl Config {
                 outer: outer_body,
                 resonator,
                 law,
-                spall,
+                spalls,
+                waviness,
                 unbalance_kg_m: if kind == ModelKind::RollingBearing {
                     p.unbalance_kg_m
                 } else {

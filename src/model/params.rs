@@ -83,6 +83,82 @@ pub struct Params {
     /// `rig.*`: the rig around the bearing (transfer path, shaft forces, background, speed
     /// fluctuation, ball spin axis); every feature off by default.
     pub rig: crate::rig::RigParams,
+    /// `fault2.*`, `fault3.*`, `fault4.*`: further localized defects beside `fault.*`, each with
+    /// the same fields; none by default.
+    pub more_faults: [FaultParams; MORE_FAULTS],
+    /// `waviness.*`: the distributed defects of the races and the balls; none by default.
+    pub waviness: WavinessParams,
+}
+
+/// How many localized defects the model carries beside `fault.*` (`fault2.*` … `fault4.*`).
+pub const MORE_FAULTS: usize = 3;
+
+/// One localized defect as its `faultN.*` variables give it (the fields of `fault.*`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FaultParams {
+    /// `faultN.location`, `FaultLocation`: 0 none, 1 outer race, 2 inner race, 3 ball.
+    pub location: i32,
+    /// `faultN.width`: circumferential spall width W, m.
+    pub width_m: f64,
+    /// `faultN.depth`: spall depth D, m.
+    pub depth_m: f64,
+    /// `faultN.angle`: angle of the outer spall centre / of the inner spall centre at t = 0, rad.
+    pub angle_rad: f64,
+    /// `faultN.ball`: the ball that carries a ball spall, 1-based.
+    pub ball: i32,
+    /// `faultN.profile`, `SpallProfile`: 1 rectangular, 2 ball_path.
+    pub profile: i32,
+}
+
+impl Default for FaultParams {
+    /// No defect; the other fields as `fault.*`'s defaults.
+    fn default() -> Self {
+        FaultParams {
+            location: 0,
+            width_m: 1.0e-3,
+            depth_m: 0.75e-3,
+            angle_rad: PI / 2.0,
+            ball: 1,
+            profile: 1,
+        }
+    }
+}
+
+/// Waviness of one race: its radius deviates by A·cos(p·θ + ψ) at the angle θ on the race.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct RaceWavinessParams {
+    /// `waviness.<race>.order`: number of waves p around the race.
+    pub order: i32,
+    /// `waviness.<race>.amplitude`: radius amplitude A, m (0: a round race).
+    pub amplitude_m: f64,
+    /// `waviness.<race>.phase`: phase ψ, rad.
+    pub phase_rad: f64,
+}
+
+/// Waviness of the balls: ball j's radius deviates by A·cos(p·θ_b + ψ + (j−1)·Δψ) at the spin
+/// angle θ_b on its surface.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct BallWavinessParams {
+    /// `waviness.ball.order`: number of waves p around each ball.
+    pub order: i32,
+    /// `waviness.ball.amplitude`: radius amplitude A, m (0: round balls).
+    pub amplitude_m: f64,
+    /// `waviness.ball.phase`: phase ψ of ball 1, rad.
+    pub phase_rad: f64,
+    /// `waviness.ball.phase_step`: phase increment Δψ from one ball to the next, rad (0: all in
+    /// phase).
+    pub phase_step_rad: f64,
+}
+
+/// `waviness.*`: the races' and the balls' waviness.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct WavinessParams {
+    /// `waviness.outer.*`: the outer race (fixed in the housing).
+    pub outer: RaceWavinessParams,
+    /// `waviness.inner.*`: the inner race (turning with the shaft).
+    pub inner: RaceWavinessParams,
+    /// `waviness.ball.*`: the balls.
+    pub ball: BallWavinessParams,
 }
 
 /// Default relative tolerance of the integrator (docs/model.md §7: absolute tolerances scale with it,
@@ -137,6 +213,8 @@ impl Default for Params {
             max_step_s: DEFAULT_MAX_STEP_S,
             load_angle_rad: PI / 2.0,
             rig: crate::rig::RigParams::default(),
+            more_faults: [FaultParams::default(); MORE_FAULTS],
+            waviness: WavinessParams::default(),
         }
     }
 }

@@ -308,7 +308,8 @@ impl Simulation {
         let contact = ContactModel::new(
             &sim.structure.law,
             &sim.balls,
-            sim.structure.spall.as_ref(),
+            &sim.structure.spalls,
+            &sim.structure.waviness,
             &sim.kin,
         );
         sim.integrator = match kind {
@@ -413,8 +414,7 @@ impl Simulation {
             );
         }
         self.rig.check_restored(&cfg.rig, usable)?;
-        self.balls
-            .check_restored(n, self.structure.spall.as_ref())?;
+        self.balls.check_restored(n, &self.structure.spalls)?;
         self.kin.check_restored(
             &cfg.geometry,
             self.inputs.shaft_speed_rad_s * self.speed_factor,
@@ -524,8 +524,12 @@ impl Simulation {
                 (s.time(), self.drive.journal_at(s.time()), (y[0], y[1]))
             }
         };
-        self.limits
-            .check_deflection(self.epoch + t, inner, outer, self.structure.law.clearance_m)
+        self.limits.check_deflection(
+            self.epoch + t,
+            inner,
+            outer,
+            self.structure.law.clearance_m - self.structure.waviness.max_interference_m(),
+        )
     }
 
     /// The communication time on the model's clock (counted from the start time).
@@ -603,9 +607,11 @@ impl Simulation {
     /// Starts an integration segment at `t`: finds the next spall edge and decides which balls
     /// are over the spall until the next event, looking at the segment's midpoint.
     fn begin_segment(&mut self, t: f64) {
-        self.next_edge = match &self.structure.spall {
-            None => f64::INFINITY,
-            Some(sp) => match sp.location {
+        self.next_edge = self
+            .structure
+            .spalls
+            .iter()
+            .map(|sp| match sp.location {
                 crate::bearing::fault::FaultLocation::Ball(k) => {
                     sp.next_edge(&self.kin, self.balls.offset[k], t)
                 }
@@ -615,8 +621,8 @@ impl Simulation {
                     .iter()
                     .map(|&o| sp.next_edge(&self.kin, o, t))
                     .fold(f64::INFINITY, f64::min),
-            },
-        };
+            })
+            .fold(f64::INFINITY, f64::min);
         let t_next = self.next_event();
         let probe = if t_next.is_finite() {
             0.5 * (t + t_next)
@@ -624,7 +630,7 @@ impl Simulation {
             t
         };
         self.balls
-            .classify(self.structure.spall.as_ref(), &self.kin, probe);
+            .classify(&self.structure.spalls, &self.kin, probe);
         self.wander_ball_spall(probe);
         match &mut self.integrator {
             Integrator::Rig(s) => s.invalidate_derivative(),
@@ -638,13 +644,14 @@ impl Simulation {
     /// as a healthy ball. The pass is the spin angle at the probe over π, rounded (the windows
     /// are centred at 0, facing the inner race, and π, facing the outer).
     fn wander_ball_spall(&mut self, probe: f64) {
-        let Some(sp) = &self.structure.spall else {
+        // The walk is the first spall's (`fault.*`'s), when that is on a ball.
+        let Some(sp) = self.structure.spalls.first() else {
             return;
         };
         let crate::bearing::fault::FaultLocation::Ball(k) = sp.location else {
             return;
         };
-        if !self.balls.is_windowed(k) {
+        if !self.balls.is_windowed(k, 0) {
             return;
         }
         let Some(w) = self.rig.wander_mut() else {
@@ -653,7 +660,7 @@ impl Simulation {
         let pass = 2 * self.kin.spin.turns
             + (self.kin.spin_at(probe) / std::f64::consts::PI).round() as i64;
         if !w.strikes(pass) {
-            self.balls.release(k);
+            self.balls.release(k, 0);
         }
     }
 
@@ -874,7 +881,8 @@ impl Simulation {
         ContactModel::new(
             &self.structure.law,
             &self.balls,
-            self.structure.spall.as_ref(),
+            &self.structure.spalls,
+            &self.structure.waviness,
             &self.kin,
         )
     }

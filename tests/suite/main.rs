@@ -36,6 +36,8 @@ mod readme_cli;
 mod rig_calibration;
 mod rig_physics;
 mod rig_sweep;
+mod several_defects;
 mod simulate_cli;
 mod static_equilibrium;
 mod sweep_cli;
+mod waviness;

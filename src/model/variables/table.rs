@@ -95,6 +95,15 @@ const HZ: Option<&str> = Some("Hz");
 const PER_KG: Option<&str> = Some("1/kg");
 use Feedthrough::{JournalPosition as JOURNAL, None as NO_FEED, ShaftSpeed as SPEED};
 
+/// The highest waviness order accepted: beyond a few hundred waves the lines leave the
+/// resonator's band and waviness becomes roughness, which a contact model of whole balls does
+/// not resolve.
+pub const MAX_WAVINESS_ORDER: f64 = 500.0;
+/// The largest waviness amplitude accepted (m): 10 µm, beyond the fractions of a micrometre to
+/// a few micrometres of real waviness (Sopanen & Mikkola 2003, Part 2) and still a small part
+/// of a ball's deflection limit (the deflection check counts it, src/bearing/waviness.rs).
+pub const MAX_WAVINESS_AMPLITUDE_M: f64 = 1e-5;
+
 /// The table. Value references: parameters 1–99, inputs 100–199, outputs 200–299; unique across types.
 pub static VARIABLES: &[Variable] = &[
     int_param!(
@@ -644,6 +653,247 @@ pub static VARIABLES: &[Variable] = &[
         "seed of the rig's random draws (background, phases, spin-axis walk)",
         Range::FINITE,
         rig.seed
+    ),
+    // Several localized defects and waviness (issue 30): value references 72–99.
+    int_param!(
+        "fault2.location",
+        72,
+        Some(&FAULT_LOCATION),
+        "where spall 2 is (as fault.location)",
+        Range::closed(0.0, 3.0),
+        more_faults[0].location
+    ),
+    real_param!(
+        "fault2.width",
+        73,
+        M,
+        "circumferential width of spall 2",
+        Range::POSITIVE.and(Relation::less_than("bearing.ball_diameter")),
+        BOTH,
+        more_faults[0].width_m
+    ),
+    real_param!(
+        "fault2.depth",
+        74,
+        M,
+        "depth of spall 2",
+        Range::POSITIVE,
+        BOTH,
+        more_faults[0].depth_m
+    ),
+    real_param!(
+        "fault2.angle",
+        75,
+        RAD,
+        "angle of the centre of spall 2 (as fault.angle)",
+        Range::FINITE,
+        BOTH,
+        more_faults[0].angle_rad
+    ),
+    int_param!(
+        "fault2.ball",
+        76,
+        None,
+        "the ball that carries spall 2 if it is on a ball (1-based)",
+        Range::at_least(1.0).and(Relation::at_most("bearing.n_balls")),
+        more_faults[0].ball
+    ),
+    int_param!(
+        "fault2.profile",
+        77,
+        Some(&SPALL_PROFILE),
+        "depth profile across spall 2",
+        Range::closed(1.0, 2.0),
+        more_faults[0].profile
+    ),
+    int_param!(
+        "fault3.location",
+        78,
+        Some(&FAULT_LOCATION),
+        "where spall 3 is (as fault.location)",
+        Range::closed(0.0, 3.0),
+        more_faults[1].location
+    ),
+    real_param!(
+        "fault3.width",
+        79,
+        M,
+        "circumferential width of spall 3",
+        Range::POSITIVE.and(Relation::less_than("bearing.ball_diameter")),
+        BOTH,
+        more_faults[1].width_m
+    ),
+    real_param!(
+        "fault3.depth",
+        80,
+        M,
+        "depth of spall 3",
+        Range::POSITIVE,
+        BOTH,
+        more_faults[1].depth_m
+    ),
+    real_param!(
+        "fault3.angle",
+        81,
+        RAD,
+        "angle of the centre of spall 3 (as fault.angle)",
+        Range::FINITE,
+        BOTH,
+        more_faults[1].angle_rad
+    ),
+    int_param!(
+        "fault3.ball",
+        82,
+        None,
+        "the ball that carries spall 3 if it is on a ball (1-based)",
+        Range::at_least(1.0).and(Relation::at_most("bearing.n_balls")),
+        more_faults[1].ball
+    ),
+    int_param!(
+        "fault3.profile",
+        83,
+        Some(&SPALL_PROFILE),
+        "depth profile across spall 3",
+        Range::closed(1.0, 2.0),
+        more_faults[1].profile
+    ),
+    int_param!(
+        "fault4.location",
+        84,
+        Some(&FAULT_LOCATION),
+        "where spall 4 is (as fault.location)",
+        Range::closed(0.0, 3.0),
+        more_faults[2].location
+    ),
+    real_param!(
+        "fault4.width",
+        85,
+        M,
+        "circumferential width of spall 4",
+        Range::POSITIVE.and(Relation::less_than("bearing.ball_diameter")),
+        BOTH,
+        more_faults[2].width_m
+    ),
+    real_param!(
+        "fault4.depth",
+        86,
+        M,
+        "depth of spall 4",
+        Range::POSITIVE,
+        BOTH,
+        more_faults[2].depth_m
+    ),
+    real_param!(
+        "fault4.angle",
+        87,
+        RAD,
+        "angle of the centre of spall 4 (as fault.angle)",
+        Range::FINITE,
+        BOTH,
+        more_faults[2].angle_rad
+    ),
+    int_param!(
+        "fault4.ball",
+        88,
+        None,
+        "the ball that carries spall 4 if it is on a ball (1-based)",
+        Range::at_least(1.0).and(Relation::at_most("bearing.n_balls")),
+        more_faults[2].ball
+    ),
+    int_param!(
+        "fault4.profile",
+        89,
+        Some(&SPALL_PROFILE),
+        "depth profile across spall 4",
+        Range::closed(1.0, 2.0),
+        more_faults[2].profile
+    ),
+    int_param!(
+        "waviness.outer.order",
+        90,
+        None,
+        "number of waves p around the outer race (fixed in the housing)",
+        Range::closed(0.0, MAX_WAVINESS_ORDER),
+        waviness.outer.order
+    ),
+    real_param!(
+        "waviness.outer.amplitude",
+        91,
+        M,
+        "radius amplitude of the waviness of the outer race (fixed in the housing) (0: round)",
+        Range::closed(0.0, MAX_WAVINESS_AMPLITUDE_M),
+        BOTH,
+        waviness.outer.amplitude_m
+    ),
+    real_param!(
+        "waviness.outer.phase",
+        92,
+        RAD,
+        "phase psi of the waviness of the outer race (fixed in the housing): radius excess A cos(p theta + psi)",
+        Range::FINITE,
+        BOTH,
+        waviness.outer.phase_rad
+    ),
+    int_param!(
+        "waviness.inner.order",
+        93,
+        None,
+        "number of waves p around the inner race (on the shaft)",
+        Range::closed(0.0, MAX_WAVINESS_ORDER),
+        waviness.inner.order
+    ),
+    real_param!(
+        "waviness.inner.amplitude",
+        94,
+        M,
+        "radius amplitude of the waviness of the inner race (on the shaft) (0: round)",
+        Range::closed(0.0, MAX_WAVINESS_AMPLITUDE_M),
+        BOTH,
+        waviness.inner.amplitude_m
+    ),
+    real_param!(
+        "waviness.inner.phase",
+        95,
+        RAD,
+        "phase psi of the waviness of the inner race (on the shaft): radius excess A cos(p theta + psi)",
+        Range::FINITE,
+        BOTH,
+        waviness.inner.phase_rad
+    ),
+    int_param!(
+        "waviness.ball.order",
+        96,
+        None,
+        "number of waves p around each ball (0 with a phase step: a spread of ball diameters)",
+        Range::closed(0.0, MAX_WAVINESS_ORDER),
+        waviness.ball.order
+    ),
+    real_param!(
+        "waviness.ball.amplitude",
+        97,
+        M,
+        "radius amplitude of the balls' waviness (0: round balls)",
+        Range::closed(0.0, MAX_WAVINESS_AMPLITUDE_M),
+        BOTH,
+        waviness.ball.amplitude_m
+    ),
+    real_param!(
+        "waviness.ball.phase",
+        98,
+        RAD,
+        "phase of ball 1's waviness",
+        Range::FINITE,
+        BOTH,
+        waviness.ball.phase_rad
+    ),
+    real_param!(
+        "waviness.ball.phase_step",
+        99,
+        RAD,
+        "phase increment of the waviness from one ball to the next (0: all balls in phase)",
+        Range::FINITE,
+        BOTH,
+        waviness.ball.phase_step_rad
     ),
     Variable {
         name: "contact.stiffness_used",
