@@ -1,0 +1,65 @@
+"""examples/sim2real (docs/sim2real.md) in a reduced form: two set-ups with healthy recordings
+(CWRU 48 kHz drive end and HIT-SM at 900 rpm: nine recordings), a few simulated runs per class,
+two candidate classifiers. End to end: plans, `bearing sweep`, features, model choice on
+simulated runs, the recordings scored, the domain classifier, the report files."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+RECORDINGS = Path(os.environ.get("BEARING_RECORDINGS", ROOT.parent / "shared" / "data" / "recordings"))
+SETUPS = "CWRU-DE-48k,HITMFS-51.2k-900"
+N_RECORDINGS = 9  # 6 CWRU 48 kHz drive end (with the normal baseline) + 3 HIT-SM at 900 rpm
+
+
+@pytest.fixture(scope="module")
+def bearing_exe(request):
+    env = os.environ.get("BEARING_EXE")
+    return env if env else str(request.getfixturevalue("built")["bearing"])
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory, bearing_exe):
+    assert RECORDINGS.is_dir(), f"the development recordings are not at {RECORDINGS} (set BEARING_RECORDINGS)"
+    out = tmp_path_factory.mktemp("sim2real")
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "sim2real" / "benchmark.py"),
+                        "--bearing", bearing_exe, "--recordings", str(RECORDINGS), "--out", str(out),
+                        "--setups", SETUPS, "--runs-per-class", "9", "--models", "logreg-C0.1,forest"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return out, json.loads((out / "results.json").read_text()), r.stdout
+
+
+def test_the_classifier_chosen_on_simulated_runs_is_far_above_chance_on_an_unseen_resonance(results):
+    _, res, _ = results
+    v = res["variants"]["today"]
+    # four classes: chance is 0.25. The folds leave one sensor-resonance band out, so this is a
+    # transfer to an unseen band within the simulation; envelope lines at the fault orders do not
+    # depend on where the resonance is, and a classifier that had learnt the band would fail here.
+    assert v["sim_cv"][v["model"]]["mean"] >= 0.7, v["sim_cv"]
+
+
+def test_every_recording_is_called_once_and_the_metrics_are_proportions(results):
+    _, res, _ = results
+    v = res["variants"]["today"]
+    assert sum(map(sum, v["confusion"]["matrix"])) == N_RECORDINGS
+    assert len(v["records"]) == N_RECORDINGS
+    assert {r["call"] for r in v["records"]} <= set(v["confusion"]["labels"])
+    for key in ("balanced_accuracy", "accuracy", "window_balanced_accuracy"):
+        assert 0.0 <= v[key] <= 1.0, key
+    # both set-ups hold a healthy recording, so the healthy domain AUC exists
+    for auc in (*v["domain_auc_healthy"].values(), *v["domain_auc_all"].values()):
+        assert auc is not None and 0.0 <= auc <= 1.0
+
+
+def test_the_report_is_written_as_markdown_json_and_a_figure(results):
+    out, res, stdout = results
+    md = (out / "results.md").read_text()
+    assert "| true \\ called |" in md and "CWRU-DE-48k-1796rpm" in md
+    assert (out / "confusion.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "| today |" in stdout
