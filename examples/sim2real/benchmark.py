@@ -26,6 +26,7 @@ import sys
 import time
 from pathlib import Path
 
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # 2 cores shared: no thread pools fighting
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -39,7 +40,7 @@ import report  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 SKIP_S = 0.1  # the model's start-up transient (the analysis skips 0.05 s)
 
-FULL = dict(runs_per_class=60, revs=12, hop_revs=6, setups=None)
+FULL = dict(runs_per_class=90, revs=12, hop_revs=6, setups=None)
 QUICK = dict(runs_per_class=12, revs=12, hop_revs=6, setups=None)
 
 
@@ -117,7 +118,7 @@ def main(argv=None):
     p.add_argument("--variants", default="today", help=f"comma-separated, of {', '.join(variants_mod.NAMES)}")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--seed", type=int, default=2026)
-    p.add_argument("--models", default=",".join(models.CANDIDATES), help="candidate classifiers")
+    p.add_argument("--models", default=",".join(models.DEFAULT), help="candidate classifiers")
     args = p.parse_args(argv)
     if args.full:
         args.runs_per_class, args.revs, args.hop_revs = FULL["runs_per_class"], FULL["revs"], FULL["hop_revs"]
@@ -140,7 +141,7 @@ def main(argv=None):
                "config": {k: getattr(args, k) for k in ("runs_per_class", "revs", "hop_revs", "seed")},
                "variants": {}}
     sims_by_variant = {v: run_variant(setups, variants_mod.get(v), args, work) for v in args.variants.split(",")}
-    choice = {v: models.select(sims, args.models.split(","), args.seed) for v, sims in sims_by_variant.items()}
+    choice = {v: models.select(sims, args.models.split(","), args.seed, log=lambda m: print(f"sim2real: {v}: {m}", file=sys.stderr)) for v, sims in sims_by_variant.items()}
     real = {s.key: real_setup(s, args) for s in setups}
     for v, sims in sims_by_variant.items():
         results["variants"][v] = models.score(setups, sims, real, choice[v], args.seed)

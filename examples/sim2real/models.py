@@ -20,11 +20,15 @@ def _logreg(c):
 CANDIDATES = {  # in order of preference on a tie: the simpler first
     "logreg-C0.1": _logreg(0.1),
     "logreg-C1": _logreg(1.0),
-    "forest": lambda seed: RandomForestClassifier(n_estimators=300, min_samples_leaf=2,
+    "forest": lambda seed: RandomForestClassifier(n_estimators=200, min_samples_leaf=2,
                                                   random_state=seed, n_jobs=1),
+}
+EXTRA = {  # slower; only on request (--models)
     "boosting": lambda seed: HistGradientBoostingClassifier(max_iter=150, learning_rate=0.1,
                                                             random_state=seed),
 }
+CANDIDATES.update(EXTRA)
+DEFAULT = ["logreg-C0.1", "logreg-C1", "forest"]
 
 
 def sim_cv(model, X, y, sub):
@@ -35,9 +39,11 @@ def sim_cv(model, X, y, sub):
     return float(balanced_accuracy_score(y, pred))
 
 
-def select(sims, candidates, seed):
+def select(sims, candidates, seed, log=None):
     scores = {}
     for name in candidates:
+        if log:
+            log(f"cross-validating {name} on simulated runs")
         per = {k: sim_cv(CANDIDATES[name](seed), X, y, sub) for k, (X, _D, y, _g, sub) in sims.items()}
         scores[name] = {"mean": float(np.mean(list(per.values()))), "per_setup": per}
     best = max(s["mean"] for s in scores.values())
