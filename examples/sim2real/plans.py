@@ -82,7 +82,8 @@ def write_plan(setup, path: Path, *, subband, runs_per_class, revs, skip_s, seed
     vary.update({k: v for k, v in BASELINE_RANGES.items() if k not in drop_vary})
     vary.update({k: v for k, v in resonator_ranges(setup.fs_hz, subband).items() if k not in drop_vary})
     vary["fault.ball"] = {"choice": list(range(1, setup.geometry["bearing.n_balls"] + 1))}
-    vary["sensor.noise_rms"] = {"loguniform": list(noise_rms)}
+    if noise_rms is not None:  # None: the plan's randomize = "field" draws the sensor floor
+        vary["sensor.noise_rms"] = {"loguniform": list(noise_rms)}
     vary.update(extra_vary or {})
     top = {"duration": duration_s(setup, revs, skip_s), "sample_rate": int(setup.fs_hz) if setup.fs_hz == int(setup.fs_hz) else setup.fs_hz,
            "outputs": ["sensor.ay"], "dtype": "float32", "seed": seed, "draws": runs_per_class,

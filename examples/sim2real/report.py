@@ -43,6 +43,26 @@ def summary(results):
     return "\n".join(rows)
 
 
+def ablation(results):
+    """Each rig-no-X variant against the full rig: what the feature is worth."""
+    vs = results["variants"]
+    full = next((n for n in ("field", "rig") if n in vs), None)
+    offs = [n for n in vs if full and n.startswith(full + "-no-")]
+    if not offs:
+        return ""
+    base = vs[full]
+    rows = [f"Ablation: each realism feature switched off, against `{full}` "
+            f"(balanced accuracy {_f(base['balanced_accuracy'])}, healthy AUC "
+            f"{_f(base['domain_auc_healthy']['features'])}).", "",
+            "| switched off | balanced accuracy | change | healthy AUC | sim CV |", "|---|---|---|---|---|"]
+    for n in offs:
+        v = vs[n]
+        d = v["balanced_accuracy"] - base["balanced_accuracy"]
+        rows.append(f"| {n[len(full) + 4:]} | {_f(v['balanced_accuracy'])} | {d:+.3f} | "
+                    f"{_f(v['domain_auc_healthy']['features'])} | {_f(v['sim_cv'][v['model']]['mean'])} |")
+    return "\n".join(rows)
+
+
 def confusion_figure(results, path: Path):
     import matplotlib
     matplotlib.use("Agg")
@@ -70,7 +90,13 @@ def write(results, out: Path):
     (out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
     md = ["# Sim-to-real benchmark", "", f"Set-ups: {', '.join(results['setups'])}; "
           f"configuration {results['config']}; {results['features']} features; {results['wall_s']} s.", "",
-          summary(results), ""]
+          summary(results), "", ablation(results), ""]
     md += [variant_markdown(n, v) + "\n" for n, v in results["variants"].items()]
     (out / "results.md").write_text("\n".join(md))
     confusion_figure(results, out / "confusion.png")
+
+
+if __name__ == "__main__":  # rewrite results.md and confusion.png from a results.json
+    import sys
+    p = Path(sys.argv[1])
+    write(json.loads(p.read_text()), p.parent)
