@@ -46,7 +46,7 @@ def summary(results):
 def ablation(results):
     """Each rig-no-X variant against the full rig: what the feature is worth."""
     vs = results["variants"]
-    full = next((n for n in ("field", "rig") if n in vs), None)
+    full = "field" if "field" in vs else None
     offs = [n for n in vs if full and n.startswith(full + "-no-")]
     if not offs:
         return ""

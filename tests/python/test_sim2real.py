@@ -1,6 +1,6 @@
 """examples/sim2real (docs/sim2real.md) in a reduced form: two set-ups with healthy recordings
 (CWRU 48 kHz drive end and HIT-SM at 900 rpm: nine recordings), a few simulated runs per class,
-two candidate classifiers. End to end: plans, `bearing sweep`, features, model choice on
+two candidate classifiers, today's model and `randomize = "field"`. End to end: plans, `bearing sweep`, features, model choice on
 simulated runs, the recordings scored, the domain classifier, the report files."""
 
 import json
@@ -29,7 +29,8 @@ def results(tmp_path_factory, bearing_exe):
     out = tmp_path_factory.mktemp("sim2real")
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "sim2real" / "benchmark.py"),
                         "--bearing", bearing_exe, "--recordings", str(RECORDINGS), "--out", str(out),
-                        "--setups", SETUPS, "--runs-per-class", "9", "--models", "logreg-C0.1,forest"],
+                        "--setups", SETUPS, "--runs-per-class", "9", "--models", "logreg-C0.1,forest",
+                        "--variants", "today,field"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return out, json.loads((out / "results.json").read_text()), r.stdout
@@ -63,3 +64,13 @@ def test_the_report_is_written_as_markdown_json_and_a_figure(results):
     assert "| true \\ called |" in md and "CWRU-DE-48k-1796rpm" in md
     assert (out / "confusion.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "| today |" in stdout
+
+
+def test_the_field_rig_brings_simulated_healthy_windows_closer_to_the_real_ones(results):
+    _, res, _ = results
+    today = res["variants"]["today"]["domain_auc_healthy"]["features"]
+    field = res["variants"]["field"]["domain_auc_healthy"]["features"]
+    # today's healthy run is white sensor noise with a varying-compliance line: a forest tells it
+    # from a real healthy machine in every window (AUC ~1). The field rig adds shaft lines, modes
+    # and a coloured background, so some simulated windows look like the real ones.
+    assert field < today - 0.05, (today, field)
