@@ -39,3 +39,11 @@ def built():
     for p in paths.values():
         assert p.exists(), p
     return paths
+
+
+@pytest.fixture(scope="session")
+def bearing_cli(request):
+    """The `bearing` CLI: $BEARING_EXE when set (a binary built elsewhere), else the one `built`
+    builds."""
+    env = os.environ.get("BEARING_EXE")
+    return env if env else str(request.getfixturevalue("built")["bearing"])

@@ -18,17 +18,11 @@ N_RECORDINGS = 9  # 6 CWRU 48 kHz drive end (with the normal baseline) + 3 HIT-S
 
 
 @pytest.fixture(scope="module")
-def bearing_exe(request):
-    env = os.environ.get("BEARING_EXE")
-    return env if env else str(request.getfixturevalue("built")["bearing"])
-
-
-@pytest.fixture(scope="module")
-def results(tmp_path_factory, bearing_exe):
+def results(tmp_path_factory, bearing_cli):
     assert RECORDINGS.is_dir(), f"the development recordings are not at {RECORDINGS} (set BEARING_RECORDINGS)"
     out = tmp_path_factory.mktemp("sim2real")
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "sim2real" / "benchmark.py"),
-                        "--bearing", bearing_exe, "--recordings", str(RECORDINGS), "--out", str(out),
+                        "--bearing", bearing_cli, "--recordings", str(RECORDINGS), "--out", str(out),
                         "--setups", SETUPS, "--runs-per-class", "9", "--models", "logreg-C0.1,forest",
                         "--variants", "today,field"],
                        capture_output=True, text=True)
