@@ -72,9 +72,10 @@ def confusion_figure(results, path: Path):
     for ax, (name, v) in zip(axes[0], vs.items()):
         labels, m = v["confusion"]["labels"], v["confusion"]["matrix"]
         ax.imshow(m, cmap="Blues")
+        top = max(max(row) for row in m) or 1
         for i, row in enumerate(m):
             for j, c in enumerate(row):
-                ax.text(j, i, str(c), ha="center", va="center")
+                ax.text(j, i, str(c), ha="center", va="center", color="white" if c > top / 2 else "black")
         ax.set_xticks(range(len(labels)), labels, rotation=30)
         ax.set_yticks(range(len(labels)), labels)
         ax.set_xlabel("called")

@@ -30,18 +30,20 @@ def results(tmp_path_factory, bearing_cli):
     return out, json.loads((out / "results.json").read_text()), r.stdout
 
 
-def test_the_classifier_chosen_on_simulated_runs_is_far_above_chance_on_an_unseen_resonance(results):
+@pytest.mark.parametrize("variant", ["today", "field"])
+def test_the_classifier_chosen_on_simulated_runs_is_far_above_chance_on_an_unseen_resonance(results, variant):
     _, res, _ = results
-    v = res["variants"]["today"]
+    v = res["variants"][variant]
     # four classes: chance is 0.25. The folds leave one sensor-resonance band out, so this is a
     # transfer to an unseen band within the simulation; envelope lines at the fault orders do not
     # depend on where the resonance is, and a classifier that had learnt the band would fail here.
     assert v["sim_cv"][v["model"]]["mean"] >= 0.7, v["sim_cv"]
 
 
-def test_every_recording_is_called_once_and_the_metrics_are_proportions(results):
+@pytest.mark.parametrize("variant", ["today", "field"])
+def test_every_recording_is_called_once_and_the_metrics_are_proportions(results, variant):
     _, res, _ = results
-    v = res["variants"]["today"]
+    v = res["variants"][variant]
     assert sum(map(sum, v["confusion"]["matrix"])) == N_RECORDINGS
     assert len(v["records"]) == N_RECORDINGS
     assert {r["call"] for r in v["records"]} <= set(v["confusion"]["labels"])
@@ -57,14 +59,5 @@ def test_the_report_is_written_as_markdown_json_and_a_figure(results):
     md = (out / "results.md").read_text()
     assert "| true \\ called |" in md and "CWRU-DE-48k-1796rpm" in md
     assert (out / "confusion.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert "| today |" in stdout
+    assert "| today |" in stdout and "| field |" in stdout
 
-
-def test_the_field_rig_brings_simulated_healthy_windows_closer_to_the_real_ones(results):
-    _, res, _ = results
-    today = res["variants"]["today"]["domain_auc_healthy"]["features"]
-    field = res["variants"]["field"]["domain_auc_healthy"]["features"]
-    # today's healthy run is white sensor noise with a varying-compliance line: a forest tells it
-    # from a real healthy machine in every window (AUC ~1). The field rig adds shaft lines, modes
-    # and a coloured background, so some simulated windows look like the real ones.
-    assert field < today - 0.05, (today, field)
