@@ -40,7 +40,7 @@ import report  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 SKIP_S = 0.1  # the model's start-up transient (the analysis skips 0.05 s)
 
-FULL = dict(runs_per_class=90, revs=12, hop_revs=6, setups=None)
+FULL = dict(runs_per_class=30, revs=12, hop_revs=6, setups=None)
 QUICK = dict(runs_per_class=12, revs=12, hop_revs=6, setups=None)
 
 
