@@ -19,7 +19,6 @@ training; their labels are read in `score` only. See docs/sim2real.md."""
 
 import argparse
 import csv
-import json
 import os
 import subprocess
 import sys
@@ -32,7 +31,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from features import feature_names, spectral_shape, window_features, windows  # noqa: E402
 from plans import RESONATOR_SUBBANDS, write_plan  # noqa: E402
-from setups import CLASSES, load_setups  # noqa: E402
+from setups import load_setups  # noqa: E402
 import variants as variants_mod  # noqa: E402
 import models  # noqa: E402
 import report  # noqa: E402
@@ -40,8 +39,8 @@ import report  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 SKIP_S = 0.1  # the model's start-up transient (the analysis skips 0.05 s)
 
-FULL = dict(runs_per_class=30, revs=12, hop_revs=6, setups=None)
-QUICK = dict(runs_per_class=12, revs=12, hop_revs=6, setups=None)
+FULL = dict(runs_per_class=30, revs=12, hop_revs=6)  # run.sh; the docs' field figures
+QUICK = dict(runs_per_class=12, revs=12, hop_revs=6)
 
 
 def default_recordings():
@@ -112,20 +111,22 @@ def main(argv=None):
     p.add_argument("--bearing", type=Path, default=default_bearing(), help="the bearing CLI")
     p.add_argument("--out", type=Path, default=ROOT / "out" / "sim2real")
     p.add_argument("--setups", help="comma-separated prefixes of set-up keys (default: all)")
-    p.add_argument("--runs-per-class", type=int, default=QUICK["runs_per_class"])
-    p.add_argument("--revs", type=float, default=QUICK["revs"], help="window length, shaft revolutions")
-    p.add_argument("--hop-revs", type=float, default=QUICK["hop_revs"])
-    p.add_argument("--variants", default="today", help=f"comma-separated, of {', '.join(variants_mod.NAMES)}")
+    p.add_argument("--runs-per-class", type=int, help="simulated runs per class and set-up [12; --full 30]")
+    p.add_argument("--revs", type=float, help="window length, shaft revolutions [12]")
+    p.add_argument("--hop-revs", type=float, help="hop between a recording's windows, revolutions [6]")
+    p.add_argument("--variants", help=f"comma-separated, of {', '.join(variants_mod.NAMES)} "
+                   "[today; --full: every one the binary supports]")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--seed", type=int, default=2026)
     p.add_argument("--models", default=",".join(models.DEFAULT), help="candidate classifiers")
     args = p.parse_args(argv)
-    if args.full:
-        args.runs_per_class, args.revs, args.hop_revs = FULL["runs_per_class"], FULL["revs"], FULL["hop_revs"]
-        if args.variants == "today":
-            args.variants = ",".join(variants_mod.available(args.bearing))
+    for k, v in (FULL if args.full else QUICK).items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
     if not args.bearing.exists():
         raise SystemExit(f"sim2real: the bearing CLI {args.bearing} does not exist (cargo build --release, or --bearing)")
+    if args.variants is None:
+        args.variants = ",".join(variants_mod.available(args.bearing)) if args.full else "today"
     setups = load_setups(args.recordings)
     if args.setups:
         want = args.setups.split(",")
