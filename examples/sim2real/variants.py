@@ -1,0 +1,86 @@
+"""What the simulation is asked for: today's model with its parameters randomised (`today`);
+with `randomize = "field"` in the sweep, its draws of every rig parameter on top (`field`), and
+`field-no-X` with one realism feature switched off by [set] values (the ablation).
+
+A variant adds keys to the plan of every set-up (plans.write_plan): top-level keys, [set] values,
+[vary] ranges, and baseline ranges it leaves out. `available` lists the variants the given
+`bearing` binary can run (the rig's variables are in `bearing variables` or they are not)."""
+
+import subprocess
+from dataclasses import dataclass, field
+
+
+@dataclass
+class Variant:
+    name: str
+    description: str
+    # sensor noise RMS (m/s2), log-uniform: today's healthy rig gives ~0.1-3 m/s2 RMS at the sensor
+    # (varying compliance and the resonator), a fault several times that; SNR from clean to buried
+    noise_rms: tuple = (0.05, 5.0)
+    top_keys: dict = field(default_factory=dict)
+    set_keys: dict = field(default_factory=dict)
+    vary_keys: dict = field(default_factory=dict)
+    drop_vary: tuple = ()
+    needs: tuple = ()  # variable names the binary must know
+
+    def top(self, setup):
+        return dict(self.top_keys)
+
+    def set(self, setup):
+        return dict(self.set_keys)
+
+    def vary(self, setup):
+        return dict(self.vary_keys)
+
+
+RIG_NEEDS = ("rig.mode1.gain", "rig.shaft.unbalance", "rig.background.force_psd",
+             "rig.speed.fluctuation_rms", "rig.ball.wander")
+
+
+VARIANTS = {
+    "today": Variant("today", "today's model (main), every parameter of the plan randomised"),
+}
+FIELD_OFF = {  # [set] values that switch one feature off under randomize = "field"
+    "shaft": {"rig.shaft.unbalance": 0.0, "rig.shaft.misalignment": 0.0, "rig.shaft.looseness": 0.0},
+    "modes": {**{f"rig.mode{k}.gain": 0.0 for k in range(1, 5)}, "rig.resonator.gain": 1.0},
+    "background": {"rig.background.force_psd": 0.0, "rig.background.lowfreq_rms": 0.0},
+    "speed": {"rig.speed.fluctuation_rms": 0.0},
+    "wander": {"rig.ball.wander": 0.0},
+}
+# randomize = "field" draws the sensor floor too (docs/sweep.md): the plan leaves it alone
+VARIANTS["field"] = Variant("field", 'today\'s ranges plus randomize = "field" (the sweep\'s own rig draws)',
+                            noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
+ABLATIONS = {"shaft": "shaft-synchronous lines", "modes": "transfer-path modes (and what they carry)",
+             "background": "coloured background", "speed": "speed fluctuation",
+             "wander": "ball spin-axis wander"}
+for _g, _what in ABLATIONS.items():
+    VARIANTS[f"field-no-{_g}"] = Variant(f"field-no-{_g}", f"field without the {_what}", noise_rms=None,
+                                         top_keys={"randomize": "field"}, set_keys=FIELD_OFF[_g],
+                                         needs=RIG_NEEDS)
+NAMES = list(VARIANTS)
+
+
+def get(name):
+    if name not in VARIANTS:
+        raise SystemExit(f"sim2real: unknown variant '{name}' (known: {', '.join(NAMES)})")
+    return VARIANTS[name]
+
+
+def _sweep_knows_field(bearing):
+    """Whether this binary's `bearing sweep` takes `randomize = "field"` (a dry run)."""
+    import tempfile
+    from pathlib import Path
+    with tempfile.TemporaryDirectory() as d:
+        plan = Path(d) / "plan.toml"
+        plan.write_text('duration = 0.01\nrandomize = "field"\n')
+        r = subprocess.run([str(bearing), "sweep", str(plan), "--out", str(Path(d) / "out"), "--dry-run"],
+                           capture_output=True, text=True)
+        return r.returncode == 0
+
+
+def available(bearing):
+    """The variants this binary can run."""
+    known = subprocess.run([str(bearing), "variables"], capture_output=True, text=True).stdout
+    field = _sweep_knows_field(bearing)
+    return [n for n, v in VARIANTS.items()
+            if all(x in known for x in v.needs) and (field or not n.startswith("field"))]
