@@ -374,6 +374,17 @@ impl Drop for Output {
     }
 }
 
+/// Leaves SIGINT, SIGTERM and SIGHUP to the process's own handlers: the output files of this
+/// module no longer install the handler that removes their temporaries and ends the process.
+/// For a host that is not the CLI (the Python package: Ctrl-C must stay Python's
+/// `KeyboardInterrupt`, not the end of the interpreter); call it before the first output is
+/// created. An output's temporary is still removed on every error and on drop, only not when
+/// a signal ends the process.
+pub fn leave_signal_handlers() {
+    #[cfg(unix)]
+    cleanup::LEAVE_HANDLERS.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
 /// The temporaries to unlink when a signal ends the process.
 #[cfg(unix)]
 mod cleanup {
@@ -407,7 +418,14 @@ mod cleanup {
         }
     }
 
+    /// Set by [`super::leave_signal_handlers`]: the process's handlers are not replaced.
+    pub static LEAVE_HANDLERS: std::sync::atomic::AtomicBool =
+        std::sync::atomic::AtomicBool::new(false);
+
     fn install() {
+        if LEAVE_HANDLERS.load(Ordering::SeqCst) {
+            return;
+        }
         static ONCE: Once = Once::new();
         ONCE.call_once(|| {
             for sig in SIGNALS {

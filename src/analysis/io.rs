@@ -81,6 +81,34 @@ pub fn read_signal_bytes(name: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Anal
     check_signal(name, signal, opts)
 }
 
+/// A signal already in memory (the Python package's NumPy arrays), given the checks a signal
+/// read from a file passes: `fs` positive, every sample finite and in range, at least `min_samples`
+/// samples; `name` is used in messages.
+pub fn signal_from_samples(
+    name: &str,
+    samples: Vec<f64>,
+    fs: f64,
+    min_samples: usize,
+) -> AnalysisResult<Signal> {
+    let opts = ReadOptions {
+        column: None,
+        fs: Some(fs),
+        min_samples,
+    };
+    check_fs(&opts)?;
+    // a file's cells are checked as they are parsed; an array's here
+    if let Some(i) = samples.iter().position(|v| !v.is_finite()) {
+        return Err(AnalysisError::input(
+            name,
+            format!(
+                "sample {i} is {}: every value must be a finite number",
+                samples[i]
+            ),
+        ));
+    }
+    check_signal(name, Signal::new(samples, fs), &opts)
+}
+
 /// The checks every signal read passes: sample values in range, enough samples.
 fn check_signal(name: &str, signal: Signal, opts: &ReadOptions) -> AnalysisResult<Signal> {
     super::limits::check_sample_range(name, &signal.samples)?;

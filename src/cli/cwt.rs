@@ -59,17 +59,110 @@ fn count(v: f64, what: &str) -> CliResult<usize> {
 }
 
 /// Fewest samples a CWT is computed for.
-const MIN_SAMPLES: usize = 16;
+pub const MIN_SAMPLES: usize = 16;
+
+/// The scales the options ask for: `--scales`, `--log-scales`, `--frequencies` or none of them
+/// (the default pseudo-frequencies), parsed and checked before the signal is read.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScaleChoice {
+    /// Scales given outright (`--scales`, `--log-scales`).
+    Scales(Vec<f64>),
+    /// `n` geometric pseudo-frequencies from `lo` to `hi` Hz, converted at the signal's rate.
+    Frequencies {
+        /// Lowest pseudo-frequency (Hz).
+        lo: f64,
+        /// Highest pseudo-frequency (Hz).
+        hi: f64,
+        /// How many.
+        n: usize,
+        /// No scale option was given: [`default_frequencies`].
+        default: bool,
+    },
+}
+
+impl ScaleChoice {
+    /// Parses the three scale options (at most one given; clap enforces it in the CLI).
+    pub fn parse(
+        scales: Option<&str>,
+        log: Option<&str>,
+        frequencies: Option<&str>,
+    ) -> CliResult<ScaleChoice> {
+        Ok(match (scales, log, frequencies) {
+            (Some(s), _, _) => ScaleChoice::Scales(match parse_numbers(s)?[..] {
+                [a, b] => linear_scales(a, b, 1.0)?,
+                [a, b, step] => linear_scales(a, b, step)?,
+                _ => {
+                    return Err(CliError::Usage(format!(
+                        "--scales {s:?}: expected A:B or A:B:STEP"
+                    )));
+                }
+            }),
+            (_, Some(s), _) => ScaleChoice::Scales(match parse_numbers(s)?[..] {
+                [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
+                _ => {
+                    return Err(CliError::Usage(format!(
+                        "--log-scales {s:?}: expected A:B:N"
+                    )));
+                }
+            }),
+            (_, _, Some(s)) => match parse_numbers(s)?[..] {
+                [lo, hi, n] => {
+                    if !(lo > 0.0 && hi > lo) {
+                        return Err(CliError::Usage(format!(
+                            "--frequencies {s:?}: need 0 < LO < HI"
+                        )));
+                    }
+                    ScaleChoice::Frequencies {
+                        lo,
+                        hi,
+                        n: count(n, "--frequencies")?,
+                        default: false,
+                    }
+                }
+                _ => {
+                    return Err(CliError::Usage(format!(
+                        "--frequencies {s:?}: expected LO:HI:N"
+                    )));
+                }
+            },
+            (None, None, None) => ScaleChoice::Frequencies {
+                lo: f64::NAN,
+                hi: f64::NAN,
+                n: DEFAULT_SCALES,
+                default: true,
+            },
+        })
+    }
+
+    /// The scales for a signal sampled at `fs`: pseudo-frequencies from the highest to the
+    /// lowest (the scales ascending).
+    pub fn scales(&self, wavelet: Wavelet, precision: u32, fs: f64) -> CliResult<Vec<f64>> {
+        let (lo, hi, n) = match *self {
+            ScaleChoice::Scales(ref s) => return Ok(s.clone()),
+            ScaleChoice::Frequencies { default: true, .. } => default_frequencies(fs),
+            ScaleChoice::Frequencies { lo, hi, n, .. } => (lo, hi, n),
+        };
+        let cf = central_frequency(wavelet, precision);
+        let mut scales = log_scales(cf * fs / hi, cf * fs / lo, n)?;
+        scales.reverse();
+        Ok(scales)
+    }
+}
+
+/// `--precision` must be 4..16.
+pub fn check_precision(precision: u32) -> CliResult {
+    if !(4..=16).contains(&precision) {
+        return Err(CliError::Usage(format!(
+            "--precision {precision}: must be 4..16"
+        )));
+    }
+    Ok(())
+}
 
 /// `bearing cwt`: the scalogram as CSV and/or a figure.
 pub fn run(args: CwtArgs) -> CliResult {
     let wavelet = Wavelet::parse(&args.wavelet)?;
-    if !(4..=16).contains(&args.precision) {
-        return Err(CliError::Usage(format!(
-            "--precision {}: must be 4..16",
-            args.precision
-        )));
-    }
+    check_precision(args.precision)?;
     if args.out.is_none() && args.plot.is_none() && args.wavefun.is_none() {
         return Err(CliError::Usage(
             "nothing to do: give --out FILE.csv and/or --plot FILE.png".into(),
@@ -97,61 +190,29 @@ pub fn run(args: CwtArgs) -> CliResult {
             Ok(())
         })?;
     }
-    let scales = match (&args.scales, &args.log_scales, &args.frequencies) {
-        (Some(s), _, _) => match parse_numbers(s)?[..] {
-            [a, b] => linear_scales(a, b, 1.0)?,
-            [a, b, step] => linear_scales(a, b, step)?,
-            _ => {
-                return Err(CliError::Usage(format!(
-                    "--scales {s:?}: expected A:B or A:B:STEP"
-                )));
-            }
-        },
-        (_, Some(s), _) => match parse_numbers(s)?[..] {
-            [a, b, n] => log_scales(a, b, count(n, "--log-scales")?)?,
-            _ => {
-                return Err(CliError::Usage(format!(
-                    "--log-scales {s:?}: expected A:B:N"
-                )));
-            }
-        },
-        (_, _, Some(s)) => match parse_numbers(s)?[..] {
-            [lo, hi, n] => {
-                if !(lo > 0.0 && hi > lo) {
-                    return Err(CliError::Usage(format!(
-                        "--frequencies {s:?}: need 0 < LO < HI"
-                    )));
-                }
-                let n = count(n, "--frequencies")?;
-                // Scales follow from the sampling rate, known only once the file is read.
-                let sig = args.signal.read(MIN_SAMPLES)?;
-                return run_with(sig, wavelet, &args, files, (lo, hi, n));
-            }
-            _ => {
-                return Err(CliError::Usage(format!(
-                    "--frequencies {s:?}: expected LO:HI:N"
-                )));
-            }
-        },
-        // --wavefun alone: the wavelet function was all that was asked for.
-        _ if args.out.is_none() && args.plot.is_none() => {
-            return commit([files.wavefun, files.out, files.plot]);
-        }
-        // no scales given: the default pseudo-frequencies
-        _ => {
-            let sig = args.signal.read(MIN_SAMPLES)?;
-            let (lo, hi, n) = default_frequencies(sig.fs);
-            run_with(sig, wavelet, &args, files, (lo, hi, n))?;
-            // said once the transform is done: an error stays one line
-            eprintln!(
-                "cwt: {n} scales, pseudo-frequencies {} log-spaced (the default; choose with --frequencies LO:HI:N)",
-                crate::analysis::band_text(lo, hi)
-            );
-            return Ok(());
-        }
-    };
+    let choice = ScaleChoice::parse(
+        args.scales.as_deref(),
+        args.log_scales.as_deref(),
+        args.frequencies.as_deref(),
+    )?;
+    let default = matches!(choice, ScaleChoice::Frequencies { default: true, .. });
+    // --wavefun alone: the wavelet function was all that was asked for.
+    if default && args.out.is_none() && args.plot.is_none() {
+        return commit([files.wavefun, files.out, files.plot]);
+    }
     let sig = args.signal.read(MIN_SAMPLES)?;
-    run_scales(sig, wavelet, &args, files, scales)
+    let scales = choice.scales(wavelet, args.precision, sig.fs)?;
+    let fs = sig.fs;
+    run_scales(sig, wavelet, &args, files, scales)?;
+    if default {
+        // said once the transform is done: an error stays one line
+        let (lo, hi, n) = default_frequencies(fs);
+        eprintln!(
+            "cwt: {n} scales, pseudo-frequencies {} log-spaced (the default; choose with --frequencies LO:HI:N)",
+            crate::analysis::band_text(lo, hi)
+        );
+    }
+    Ok(())
 }
 
 /// Default scales: 64 pseudo-frequencies log-spaced from 1 kHz (or fs/20, if lower) to fs/2,
@@ -164,20 +225,6 @@ pub fn default_frequencies(fs: f64) -> (f64, f64, usize) {
 const DEFAULT_LO_HZ: f64 = 1000.0;
 /// Number of default scales.
 const DEFAULT_SCALES: usize = 64;
-
-/// Runs on pseudo-frequencies `lo..hi` (Hz, `n` geometric), converted to scales at the file's rate.
-fn run_with(
-    sig: crate::analysis::Signal,
-    wavelet: Wavelet,
-    args: &CwtArgs,
-    files: Files,
-    (lo, hi, n): (f64, f64, usize),
-) -> CliResult {
-    let cf = central_frequency(wavelet, args.precision);
-    let mut scales = log_scales(cf * sig.fs / hi, cf * sig.fs / lo, n)?;
-    scales.reverse();
-    run_scales(sig, wavelet, args, files, scales)
-}
 
 /// The output files of a run, opened before the work.
 struct Files {

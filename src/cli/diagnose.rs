@@ -110,24 +110,48 @@ fn describe(name: &str, e: &FaultEvidence) -> String {
     )
 }
 
+/// Fewest samples `diagnose` reads.
+pub const MIN_SAMPLES: usize = 64;
+
+/// The analysis options of `diagnose --band --slip-tolerance [--no-prewhiten] [--no-squared]`,
+/// the slip tolerance checked; the Python package's `diagnose` builds them here too.
+pub fn options(
+    band: Option<(f64, f64)>,
+    slip_tolerance: f64,
+    prewhiten: bool,
+    squared: bool,
+) -> CliResult<DiagnoseOptions> {
+    if !(slip_tolerance > 0.0 && slip_tolerance < 0.2) {
+        return Err(CliError::Usage(format!(
+            "--slip-tolerance {slip_tolerance}: must be in (0, 0.2)"
+        )));
+    }
+    Ok(DiagnoseOptions {
+        band,
+        slip_tolerance,
+        prewhiten,
+        squared,
+        ..Default::default()
+    })
+}
+
+/// The diagnosis as `diagnose --json` prints it (without the closing newline): the one
+/// serialisation, which the Python package's `diagnose` parses too.
+pub fn to_json(d: &Diagnosis) -> CliResult<String> {
+    serde_json::to_string_pretty(d).map_err(|e| CliError::Usage(format!("JSON: {e}")))
+}
+
 /// `bearing diagnose`: the verdict with its evidence, as text or JSON.
 pub fn run(args: DiagnoseArgs) -> CliResult {
     let (g, shaft) = args.bearing.require()?;
     let mut plot = open_plot(args.plot.as_deref())?;
-    let sig = args.signal.read(64)?;
-    let opts = DiagnoseOptions {
-        band: args.band,
-        slip_tolerance: args.slip_tolerance,
-        prewhiten: !args.no_prewhiten,
-        squared: !args.no_squared,
-        ..Default::default()
-    };
-    if !(args.slip_tolerance > 0.0 && args.slip_tolerance < 0.2) {
-        return Err(CliError::Usage(format!(
-            "--slip-tolerance {}: must be in (0, 0.2)",
-            args.slip_tolerance
-        )));
-    }
+    let sig = args.signal.read(MIN_SAMPLES)?;
+    let opts = options(
+        args.band,
+        args.slip_tolerance,
+        !args.no_prewhiten,
+        !args.no_squared,
+    )?;
     let d = diagnose(&sig.samples, sig.fs, &g, shaft, &opts)
         .map_err(|e| CliError::in_file(&args.signal.file, e))?;
     if let Some(o) = &mut plot {
@@ -156,9 +180,7 @@ pub fn run(args: DiagnoseArgs) -> CliResult {
     }
     commit([plot])?;
     if args.json {
-        let json =
-            serde_json::to_string_pretty(&d).map_err(|e| CliError::Usage(format!("JSON: {e}")))?;
-        return print(&(json + "\n"));
+        return print(&(to_json(&d)? + "\n"));
     }
     let mut text = format!("verdict: {}\n", d.verdict.as_str());
     for r in &d.reasons {

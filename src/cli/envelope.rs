@@ -58,21 +58,27 @@ pub struct EnvelopeArgs {
     pub plot: Option<PathBuf>,
 }
 
+/// Fewest samples `envelope` reads.
+pub const MIN_SAMPLES: usize = 64;
+
+/// The band-pass filter `--filter` names: fft or butter4.
+pub fn parse_filter(name: &str) -> CliResult<BandFilter> {
+    match name {
+        "fft" => Ok(BandFilter::Fft),
+        "butter4" => Ok(BandFilter::Butterworth4),
+        f => Err(CliError::Usage(format!(
+            "--filter {f:?}: expected fft or butter4"
+        ))),
+    }
+}
+
 /// `bearing envelope`: the envelope spectrum as CSV (or a peak summary) and/or a figure.
 pub fn run(args: EnvelopeArgs) -> CliResult {
     let bearing = args.bearing.get()?;
-    let filter = match args.filter.as_str() {
-        "fft" => BandFilter::Fft,
-        "butter4" => BandFilter::Butterworth4,
-        f => {
-            return Err(CliError::Usage(format!(
-                "--filter {f:?}: expected fft or butter4"
-            )));
-        }
-    };
+    let filter = parse_filter(&args.filter)?;
     let mut plot = open_plot(args.plot.as_deref())?;
     let out = open_out(args.out.as_deref())?;
-    let sig = args.signal.read(64)?;
+    let sig = args.signal.read(MIN_SAMPLES)?;
     let opts = EnvelopeOptions {
         band: args.band,
         filter,

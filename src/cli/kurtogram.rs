@@ -31,11 +31,14 @@ pub struct KurtogramArgs {
     pub plot: Option<PathBuf>,
 }
 
+/// Fewest samples `kurtogram` reads.
+pub const MIN_SAMPLES: usize = 64;
+
 /// `bearing kurtogram`: the best band, the map as CSV and/or a figure.
 pub fn run(args: KurtogramArgs) -> CliResult {
     let mut plot = open_plot(args.plot.as_deref())?;
     let mut out = open_out(args.out.as_deref())?;
-    let sig = args.signal.read(64)?;
+    let sig = args.signal.read(MIN_SAMPLES)?;
     let opts = KurtogramOptions {
         max_level: args.max_level,
         min_bandwidth_hz: args.min_bandwidth,

@@ -195,7 +195,7 @@ fn check_samples(duration: f64, rate: f64) -> CliResult {
 }
 
 /// The output columns: every RollingBearing output in table order, or the chosen ones.
-fn output_columns(selected: Option<&[String]>) -> CliResult<Vec<&'static variables::Variable>> {
+pub fn output_columns(selected: Option<&[String]>) -> CliResult<Vec<&'static variables::Variable>> {
     let all: Vec<_> = variables::model_variables(ModelKind::RollingBearing)
         .filter(|v| v.causality == Causality::Output)
         .collect();

@@ -45,14 +45,18 @@ pub struct SpectrumArgs {
     pub fmax: Option<f64>,
 }
 
+/// Fewest samples `spectrum` reads: 16, or the Welch segment if longer.
+pub fn min_samples(segment: Option<usize>) -> usize {
+    segment.unwrap_or(16).max(16)
+}
+
 /// `bearing spectrum`: the amplitude spectrum as CSV (or a peak summary) and/or a figure.
 pub fn run(args: SpectrumArgs) -> CliResult {
     let bearing = args.bearing.get()?;
     let window = Window::parse(&args.window)?;
     let mut plot = open_plot(args.plot.as_deref())?;
     let out = open_out(args.out.as_deref())?;
-    let min = args.segment.unwrap_or(16).max(16);
-    let sig = args.signal.read(min)?;
+    let sig = args.signal.read(min_samples(args.segment))?;
     let opts = SpectrumOptions {
         window,
         nfft: args.nfft,

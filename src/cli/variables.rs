@@ -48,7 +48,8 @@ fn row(v: &Variable) -> [String; 7] {
     ]
 }
 
-const HEADER: [&str; 7] = [
+/// The columns of a row: name, causality, unit, default, valid range, model, description.
+pub const HEADER: [&str; 7] = [
     "name",
     "causality",
     "unit",
@@ -58,9 +59,10 @@ const HEADER: [&str; 7] = [
     "description",
 ];
 
-/// `bearing variables`: the variable table (one model or both) as a text table or JSON.
-pub fn run(args: VariablesArgs) -> CliResult {
-    let kind = match args.model.as_deref() {
+/// The rows `bearing variables [--model MODEL]` lists (`None`: both models), each in the order
+/// of [`HEADER`]; the Python package's `variables()` reads them here too.
+pub fn rows(model: Option<&str>) -> CliResult<Vec<[String; 7]>> {
+    let kind = match model {
         None => None,
         Some(m) => Some(
             crate::model::ModelKind::ALL
@@ -73,11 +75,16 @@ pub fn run(args: VariablesArgs) -> CliResult {
                 })?,
         ),
     };
-    let rows: Vec<[String; 7]> = VARIABLES
+    Ok(VARIABLES
         .iter()
         .filter(|v| kind.is_none_or(|k| v.models.contains(k)))
         .map(row)
-        .collect();
+        .collect())
+}
+
+/// `bearing variables`: the variable table (one model or both) as a text table or JSON.
+pub fn run(args: VariablesArgs) -> CliResult {
+    let rows = rows(args.model.as_deref())?;
     if args.json {
         let list: Vec<serde_json::Value> = rows
             .iter()
