@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Builds the Python package python/bearing-fmu (PyO3 + maturin) as wheels in target/wheels/:
-# abi3 (one wheel for CPython 3.9 and later), manylinux2014 (glibc 2.17, linked by zig), with
-# the packaged FMUs of target/fmu/ inside (bearing_fmu.fmu_path()).
-#   bash scripts/build-wheel.sh                    # x86-64 and aarch64 Linux
-#   bash scripts/build-wheel.sh x86_64             # only some: x86_64, aarch64, windows
-# The FMUs come from scripts/build.sh (run here if target/fmu/ lacks them). The x86-64 wheel
-# shares target/ and the feature set of the workspace build, so after scripts/build.sh it
-# compiles only PyO3, NumPy's bindings and the extension (docs/python.md: about a minute on 2
-# cores); aarch64 and Windows compile everything once for their target.
+# abi3 (one wheel for CPython 3.9 and later), with the packaged FMUs of target/fmu/ inside
+# (bearing_fmu.fmu_path()).
+#   bash scripts/build-wheel.sh                    # x86_64 and aarch64: manylinux2014 (glibc 2.17, linked by zig)
+#   bash scripts/build-wheel.sh x86_64             # only some: x86_64, aarch64, windows, host
+# `host` is what CI tests (scripts/test.sh): the x86-64 wheel linked by the machine's own linker
+# against its glibc (tag linux_x86_64, so it installs only on a glibc as new), built in
+# target/release beside the CLI, so that after scripts/build.sh it recompiles only PyO3 and the
+# crates whose features differ (about 3 CPU-minutes; docs/python.md). zig needs an explicit
+# --target, and cargo builds an explicit target in target/<triple>/, from scratch (6 CPU-minutes).
+# The FMUs come from scripts/build.sh (run here if target/fmu/ lacks them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 say() { echo "build-wheel: $*" >&2; }
@@ -54,9 +56,11 @@ for t in "${targets[@]}"; do
     aarch64) args=(--zig --compatibility manylinux2014 --target aarch64-unknown-linux-gnu) ;;
     # mingw-w64 links it; PyO3 needs no python3.lib (raw-dylib imports)
     windows) args=(--target x86_64-pc-windows-gnu) ;;
-    *) fail "unknown target '$t' (valid: x86_64, aarch64, windows)" ;;
+    host) args=(--compatibility linux) ;;
+    *) fail "unknown target '$t' (valid: x86_64, aarch64, windows, host)" ;;
   esac
   say "maturin build --release ${args[*]}"
-  maturin build --release --manifest-path python/bearing-fmu/Cargo.toml --out target/wheels "${args[@]}"
+  # --strip: the release profile's line tables are 30 MB of the library
+  maturin build --release --strip --manifest-path python/bearing-fmu/Cargo.toml --out target/wheels "${args[@]}"
 done
 say "done: $(ls target/wheels/*.whl | tr '\n' ' ')"

@@ -12,14 +12,15 @@ cargo clippy --release --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
 # the one build (scripts/build.sh: setup-cross.sh, the CLI, fmu_build, the examples, both FMUs)
 bash scripts/build.sh
-# The Python package (python/bearing-fmu): the x86-64 wheel (it reuses build.sh's compiled
-# dependencies and FMUs), installed with its test requirements into a fresh venv, never the
-# source tree, and tested against the CLI just built (tests/python_package, docs/python.md).
-bash scripts/build-wheel.sh x86_64
+# The Python package (python/bearing-fmu): the x86-64 wheel for this machine (`host`: built in
+# target/release beside the CLI, reusing build.sh's dependencies and FMUs), installed with its
+# test requirements into a fresh venv, never the source tree, and tested against the CLI just
+# built (tests/python_package, docs/python.md).
+bash scripts/build-wheel.sh host
 rm -rf target/wheel-test-venv
 python3 -m venv target/wheel-test-venv
 target/wheel-test-venv/bin/python -m pip install --quiet -r tests/python_package/requirements.txt \
-  target/wheels/bearing_fmu-*-manylinux*_x86_64.whl
+  target/wheels/bearing_fmu-*-linux_x86_64.whl
 target/wheel-test-venv/bin/python -m pytest -q -p no:cacheprovider tests/python_package
 cargo test --release --workspace
 # a bounded fuzz run (about 20 s per target) on the committed corpus: fuzz/README.md

@@ -34,9 +34,12 @@ print({name: round(float(v[-1]), 2) for name, v in r.outputs.items()})
 
 # %% [markdown]
 # ## Envelope spectrum: the band from the kurtogram, BPFO and its harmonics in it
+#
+# `min_bandwidth`: a demodulation band must be wider than the modulation it is to show (BPFO's
+# harmonics), or the kurtogram may pick a narrow low band.
 
 # %%
-k = bf.kurtogram(ay, FS)
+k = bf.kurtogram(ay, FS, min_bandwidth=1000)
 print(f"kurtogram's band {k.best_band_hz[0]:.0f}–{k.best_band_hz[1]:.0f} Hz, "
       f"spectral kurtosis {k.best_kurtosis:.1f}")
 e = bf.envelope(ay, FS, band=k.best_band_hz, squared=True, prewhiten=True)
