@@ -10,6 +10,8 @@
 //! Long calls release the GIL (`Python::detach`); the simulation takes the GIL back every
 //! `SIGNAL_CHECK_SAMPLES` samples to run Python's signal handlers, so Ctrl-C stops it.
 
+// Each function takes the options of one CLI command, as keyword arguments: as many as it has.
+#![allow(clippy::too_many_arguments)]
 use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};
 use bearing_fmu::analysis::io::signal_from_samples;
 use bearing_fmu::analysis::kurtogram::{KurtogramOptions, kurtogram as fast_kurtogram};
@@ -74,7 +76,6 @@ enum Column {
 /// `bearing simulate` without the CSV: the outputs as arrays.
 #[pyfunction]
 #[pyo3(signature = (*, case, preset, bearing, set, duration, sample_rate, input, speed_profile, per_ball, outputs))]
-#[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
     case: String,
@@ -103,15 +104,8 @@ fn simulate<'py>(
         quiet: true,
     };
     let spec = cli::simulate::run_spec(&args).map_err(bearing_error)?;
-    // The parameters checked before any work, as `bearing simulate` checks them.
-    Simulation::new(
-        ModelKind::RollingBearing,
-        &spec.values.params,
-        &spec.inputs_at(0, &spec.values),
-        0.0,
-        None,
-    )
-    .map_err(bearing_error)?;
+    // Parameters the model refuses fail in `spec.run`, with the message `bearing simulate`
+    // gives when it checks them before creating its file (there is no file here).
     let columns = cli::simulate::output_columns(args.outputs.as_deref()).map_err(bearing_error)?;
     let n_balls = spec.values.params.n_balls.max(0) as usize;
     let rows = spec.samples() as usize + 1;
@@ -262,7 +256,6 @@ type EnvelopeArrays<'py> = (
 /// `bearing envelope`: (frequency_hz, amplitude, band_hz, envelope, envelope_fs).
 #[pyfunction]
 #[pyo3(signature = (x, fs, *, band, squared, prewhiten, filter, max_level, min_bandwidth, nfft))]
-#[allow(clippy::too_many_arguments)]
 fn envelope<'py>(
     py: Python<'py>,
     x: PyReadonlyArray1<'py, f64>,
@@ -339,10 +332,10 @@ type CwtArrays<'py> = (
     Bound<'py, PyArray1<f64>>,
 );
 
-/// `bearing cwt`: (coefficients [scale, sample], scales, frequencies_hz).
+/// `bearing cwt`: (coefficients, one row per scale and one column per sample; scales;
+/// frequencies_hz).
 #[pyfunction]
 #[pyo3(signature = (x, fs, *, wavelet, scales, log_scales, frequencies, precision))]
-#[allow(clippy::too_many_arguments)]
 fn cwt<'py>(
     py: Python<'py>,
     x: PyReadonlyArray1<'py, f64>,
@@ -388,7 +381,6 @@ fn cwt<'py>(
 /// `bearing diagnose --json`: the JSON text, for `json.loads`.
 #[pyfunction]
 #[pyo3(signature = (x, fs, *, bearing, balls, ball_diameter, pitch_diameter, contact_angle, shaft_hz, band, slip_tolerance, no_prewhiten, no_squared))]
-#[allow(clippy::too_many_arguments)]
 fn diagnose_json(
     py: Python<'_>,
     x: PyReadonlyArray1<'_, f64>,
