@@ -28,20 +28,6 @@ fn rig_variable(name: &str) -> bool {
     name.starts_with("rig.") || name.starts_with("sensor.")
 }
 
-fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
-    for (k, v) in table {
-        let name = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
-        match v {
-            toml::Value::Table(t) => flatten(&name, t, out),
-            other => out.push((name, other.clone())),
-        }
-    }
-}
-
 /// The assignments of a rig file's text, in file order (`name`, value text as `--set` takes
 /// it); `what` names the file in errors.
 pub fn parse(text: &str, what: &str) -> CliResult<Vec<(String, String)>> {
@@ -50,7 +36,8 @@ pub fn parse(text: &str, what: &str) -> CliResult<Vec<(String, String)>> {
         .map_err(|e: toml::de::Error| CliError::Usage(format!("{what}: {}", e.message().trim())))?;
     table.remove("meta");
     let mut flat = Vec::new();
-    flatten("", &table, &mut flat);
+    // every value is a number: no table is a value
+    crate::sweep::plan::flatten_dotted("", &table, |_| false, &mut flat);
     let mut out = Vec::new();
     for (name, value) in flat {
         if !rig_variable(&name) {

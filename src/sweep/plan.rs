@@ -271,9 +271,15 @@ const AXIS_KEYS: [&str; 10] = [
     "choice",
 ];
 
-/// `[vary]` and `[set]` accept `"shaft.speed" = ...` and `shaft.speed = ...` (a nested table):
-/// flattens the latter to dotted names, keeping file order.
-fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+/// Flattens nested TOML tables to dotted names, keeping file order: `shaft.speed = ...` (a
+/// nested table) reads as `"shaft.speed" = ...`. A table for which `is_value` holds is kept
+/// whole (a `[vary]` axis such as `{ start, stop, num }`).
+pub fn flatten_dotted(
+    prefix: &str,
+    table: &toml::Table,
+    is_value: fn(&toml::Table) -> bool,
+    out: &mut Vec<(String, toml::Value)>,
+) {
     for (k, v) in table {
         let name = if prefix.is_empty() {
             k.clone()
@@ -281,12 +287,21 @@ fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value
             format!("{prefix}.{k}")
         };
         match v {
-            toml::Value::Table(t) if !t.keys().any(|k| AXIS_KEYS.contains(&k.as_str())) => {
-                flatten(&name, t, out)
-            }
+            toml::Value::Table(t) if !is_value(t) => flatten_dotted(&name, t, is_value, out),
             _ => out.push((name, v.clone())),
         }
     }
+}
+
+/// `[vary]` and `[set]` accept `"shaft.speed" = ...` and `shaft.speed = ...`; a table with an
+/// axis key is a value.
+fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+    flatten_dotted(
+        prefix,
+        table,
+        |t| t.keys().any(|k| AXIS_KEYS.contains(&k.as_str())),
+        out,
+    )
 }
 
 fn parse_axis(field: &str, v: &toml::Value) -> Result<Axis, SweepError> {

@@ -31,3 +31,23 @@ pub fn sensor_signal(p: &Params, duration_s: f64, fs: f64) -> Vec<f64> {
 pub fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
 }
+
+/// The communication rate of the envelope checks (Hz).
+pub const ENVELOPE_FS: f64 = 51200.0;
+
+/// Envelope spectrum of 1 s of `sensor.ay` of `p` at [`ENVELOPE_FS`], demodulated around the
+/// 15 kHz resonance that carries the impacts and judged after 50 ms (the start's transient).
+/// Zero-padding to 2^19 interpolates the 1.05 Hz bins to 0.1 Hz: 0.5 % of BPFO is 0.6 Hz.
+pub fn resonance_envelope(p: &Params) -> bearing_fmu::analysis::Spectrum {
+    use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};
+    let fs = ENVELOPE_FS;
+    let x = sensor_signal(p, 1.0, fs);
+    let opts = EnvelopeOptions {
+        band: Some((11_000.0, 19_000.0)),
+        nfft: Some(1 << 19),
+        ..EnvelopeOptions::default()
+    };
+    envelope_spectrum(&x[(0.05 * fs) as usize..], fs, &opts)
+        .unwrap()
+        .spectrum
+}

@@ -5,25 +5,12 @@
 use crate::common;
 
 use bearing_fmu::analysis::Spectrum;
-use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};
 use bearing_fmu::bearing::geometry::BearingGeometry;
-use common::{case_params, sensor_signal};
-
-const FS: f64 = 51200.0;
-/// The 15 kHz resonance carries the impacts: demodulate around it.
-const RESONANCE_BAND_HZ: (f64, f64) = (11_000.0, 19_000.0);
+use common::case_params;
 
 /// Envelope spectrum of 1 s of `sensor.ay` (slip on, as a real bearing), judged after 50 ms.
 fn envelope_of(case: &str) -> Spectrum {
-    let x = sensor_signal(&case_params(case, true), 1.0, FS);
-    let x = &x[(0.05 * FS) as usize..];
-    // Zero-padding to 2^19 interpolates the 1.05 Hz bins to 0.1 Hz: 0.5 % of BPFO is 0.6 Hz.
-    let opts = EnvelopeOptions {
-        band: Some(RESONANCE_BAND_HZ),
-        nfft: Some(1 << 19),
-        ..EnvelopeOptions::default()
-    };
-    envelope_spectrum(x, FS, &opts).unwrap().spectrum
+    common::resonance_envelope(&case_params(case, true))
 }
 
 /// Candidate lines at 25 Hz: BPFO, BPFI, 2·BSF.

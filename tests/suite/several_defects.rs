@@ -5,27 +5,16 @@
 use crate::common;
 
 use bearing_fmu::analysis::Spectrum;
-use bearing_fmu::analysis::envelope::{EnvelopeOptions, envelope_spectrum};
 use bearing_fmu::bearing::geometry::BearingGeometry;
 use bearing_fmu::model::params::FaultParams;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
 use common::{case_params, sensor_signal};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-const FS: f64 = 51200.0;
-/// The 15 kHz resonance carries the impacts: demodulate around it.
-const RESONANCE_BAND_HZ: (f64, f64) = (11_000.0, 19_000.0);
-
+const FS: f64 = common::ENVELOPE_FS;
 /// Envelope spectrum of 1 s of `sensor.ay`, judged after 50 ms (the start's transient).
 fn envelope_of(p: &Params) -> Spectrum {
-    let x = sensor_signal(p, 1.0, FS);
-    let x = &x[(0.05 * FS) as usize..];
-    let opts = EnvelopeOptions {
-        band: Some(RESONANCE_BAND_HZ),
-        nfft: Some(1 << 19),
-        ..EnvelopeOptions::default()
-    };
-    envelope_spectrum(x, FS, &opts).unwrap().spectrum
+    common::resonance_envelope(p)
 }
 
 /// The envelope line within ±1 % of `f`.
