@@ -4,7 +4,7 @@ same steps, the same outputs."""
 import numpy as np
 
 import bearing_fmu as bf
-from conftest import read_csv
+from conftest import ROOT, read_csv
 
 
 def test_simulate_equals_the_cli_csv_bit_for_bit(cli, tmp_path):
@@ -65,3 +65,20 @@ def test_the_result_unpacks_indexes_and_becomes_a_dataframe():
 def test_the_default_outputs_are_the_sensor_acceleration_alone():
     t, y = bf.simulate(duration=0.00125)
     assert list(y) == ["sensor.ay"] and y["sensor.ay"].dtype == np.float64
+
+
+def test_a_rig_file_is_the_cli_rig_option(cli, tmp_path):
+    # A fitted rig (transfer-path modes, shaft lines, background) changes the sensor: the package
+    # applies it where --rig does (after the bearing, before set), to the same bits.
+    rig = ROOT / "examples" / "rigs" / "cwru_de48.toml"
+    out = tmp_path / "rig.csv"
+    cli("simulate", "--case", "OR2", "--duration", "0.02", "--sample-rate", "48000",
+        "--bearing", "6205", "--rig", rig, "--set", "shaft.speed=1796rpm", "--out", out, "--quiet")
+    want = read_csv(out)
+    t, y = bf.simulate(case="OR2", duration=0.02, sample_rate=48000, bearing="6205", rig=rig,
+                       set={"shaft.speed": "1796rpm"})
+    assert np.array_equal(y["sensor.ay"], want["sensor.ay"])
+    _, bare = bf.simulate(case="OR2", duration=0.02, sample_rate=48000, bearing="6205",
+                          set={"shaft.speed": "1796rpm"})
+    assert not np.array_equal(bare["sensor.ay"], want["sensor.ay"]), "the rig changed nothing"
+
