@@ -366,6 +366,24 @@
     <ScalarVariable name="bearing.roller_length" valueReference="108" description="effective roller length l of the line contact (cylindrical rollers only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.00712"/>
     </ScalarVariable>
+    <ScalarVariable name="bearing.rows" valueReference="110" description="rows of bearing.n_balls balls between the same two races (2: a double-row bearing)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing.row_stagger" valueReference="111" description="offset of the second row's balls in the cage from the first row's, as a fraction of the ball pitch 2 pi/bearing.n_balls (0: side by side)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault.row" valueReference="112" description="the row the spall is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault2.row" valueReference="113" description="the row spall 2 is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault3.row" valueReference="114" description="the row spall 3 is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault4.row" valueReference="115" description="the row spall 4 is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="contact.stiffness_used" valueReference="50" description="the load-deflection constant K actually used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m^n"/>
     </ScalarVariable>
@@ -444,34 +462,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="98" dependencies="" dependenciesKind=""/>
-      <Unknown index="99" dependencies="" dependenciesKind=""/>
-      <Unknown index="100" dependencies="" dependenciesKind=""/>
-      <Unknown index="101" dependencies="" dependenciesKind=""/>
-      <Unknown index="102" dependencies="" dependenciesKind=""/>
-      <Unknown index="103" dependencies="" dependenciesKind=""/>
-      <Unknown index="104" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="105" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="106" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="107" dependencies="94 95" dependenciesKind="dependent dependent"/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
       <Unknown index="108" dependencies="" dependenciesKind=""/>
-      <Unknown index="109" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="110" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="111" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="112" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="113" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="114" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="115" dependencies="" dependenciesKind=""/>
-      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="111" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="112" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="113" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="117" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="100 101" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="92"/>
       <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
@@ -485,6 +497,12 @@
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,6 +5,7 @@
 
 use super::fault::{Facing, FaultLocation, Spall, SpallProfile};
 use super::kinematics::Kinematics;
+use super::rows::RowLayout;
 use super::trig;
 use super::waviness::Waviness;
 use crate::simd::{BallQuad, HertzSums, Isa};
@@ -60,19 +61,28 @@ struct Windowed {
 }
 
 /// Every ball's angular offset from the cage angle, φ_j − θ_c = 2π(j−1)/N + ε_j, with its
-/// cosine and sine, and what the spalls do to it in the current integration segment.
+/// cosine and sine, and what the spalls do to it in the current integration segment. A
+/// double-row bearing's balls are one set, row 1's first ([`RowLayout`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BallSet {
     /// φ_j − θ_c (rad) of each ball, ball 1 first: the even spacing plus the slip jitter.
     pub offset: Vec<f64>,
+    /// The rows the balls are in.
+    layout: RowLayout,
     quads: Vec<BallQuad>,
     /// Balls inside a spall window during the current segment, and what they face.
     windowed: Vec<Windowed>,
 }
 
 impl BallSet {
-    /// `n_balls` evenly spaced balls (no jitter), none in a spall.
+    /// `n_balls` evenly spaced balls in one row (no jitter), none in a spall.
     pub fn new(n_balls: usize) -> BallSet {
+        BallSet::in_rows(RowLayout::single(n_balls))
+    }
+
+    /// The balls of every row of `layout`, evenly spaced in each (no jitter), none in a spall.
+    pub fn in_rows(layout: RowLayout) -> BallSet {
+        let n_balls = layout.len();
         let pad = BallQuad {
             cos: [0.0; 4],
             sin: [0.0; 4],
@@ -80,19 +90,36 @@ impl BallSet {
         };
         let mut b = BallSet {
             offset: vec![0.0; n_balls],
+            layout,
             quads: vec![pad; n_balls.div_ceil(4)],
             windowed: Vec::with_capacity(4),
         };
         for j in 0..n_balls {
-            b.set_offset(j, std::f64::consts::TAU * j as f64 / n_balls as f64);
+            b.set_offset(j, layout.pitch_offset(j));
             b.set_depth(j, 0.0);
         }
         b
     }
 
-    /// The number of balls.
+    /// The number of balls (of every row).
     pub fn len(&self) -> usize {
         self.offset.len()
+    }
+
+    /// The rows the balls are in.
+    pub fn layout(&self) -> &RowLayout {
+        &self.layout
+    }
+
+    /// The balls a spall can meet: the one that carries a ball spall, or every ball of the
+    /// row a race spall is on.
+    pub fn balls_meeting(&self, spall: &Spall) -> std::ops::Range<usize> {
+        let n = self.len();
+        let balls = match spall.location {
+            FaultLocation::Ball(k) => k..k + 1,
+            _ => self.layout.balls_of_row(spall.row),
+        };
+        balls.start.min(n)..balls.end.min(n)
     }
 
     /// Whether the set has no balls (never, for a validated model: N ≥ 3).
@@ -119,10 +146,15 @@ impl BallSet {
         (q.cos[j % 4], q.sin[j % 4], q.depth[j % 4])
     }
 
-    /// Checks a ball set restored from bytes: `n` balls with finite offsets, the quads holding
-    /// their sines and cosines (and never-touching padding), depths only where a ball is over
-    /// a spall of `spalls`, none deeper than they are together. The reason when not.
-    pub fn check_restored(&self, n: usize, spalls: &[Spall]) -> Result<(), String> {
+    /// Checks a ball set restored from bytes: the balls of `layout` with finite offsets, the
+    /// quads holding their sines and cosines (and never-touching padding), depths only where a
+    /// ball is over a spall of `spalls` (on the spall's row), none deeper than they are
+    /// together. The reason when not.
+    pub fn check_restored(&self, layout: &RowLayout, spalls: &[Spall]) -> Result<(), String> {
+        let n = layout.len();
+        if self.layout != *layout {
+            return Err("the ball set's rows differ from the parameters".into());
+        }
         if self.offset.len() != n
             || self.quads.len() != n.div_ceil(4)
             || self.windowed.len() > n * spalls.len()
@@ -137,10 +169,7 @@ impl BallSet {
             let sp = spalls
                 .get(w.spall)
                 .ok_or("the ball set has a ball over a spall the bearing does not have")?;
-            let right_ball = match sp.location {
-                FaultLocation::Ball(k) => k == w.ball,
-                _ => w.ball < n,
-            };
+            let right_ball = self.balls_meeting(sp).contains(&w.ball);
             let deepest = sp.depth_inner_m.max(sp.depth_outer_m);
             let twice = self
                 .windowed
@@ -207,12 +236,7 @@ impl BallSet {
             self.set_depth(j, 0.0);
         }
         for (i, sp) in spalls.iter().enumerate() {
-            for j in 0..self.len() {
-                if let FaultLocation::Ball(k) = sp.location
-                    && k != j
-                {
-                    continue;
-                }
+            for j in self.balls_meeting(sp) {
                 let rel = sp.relative_angle(kin, self.offset[j], t_probe);
                 if let Some(facing) = sp.window(rel) {
                     let depth = sp.depth(facing, rel);

@@ -77,6 +77,9 @@ pub struct Spall {
     /// The window's centre (rad, reduced): for an outer-race spall its angle in the housing,
     /// for an inner-race spall its angle on the shaft (where it is at t = 0).
     pub centre_rad: f64,
+    /// The row (0-based) whose raceway carries a race spall, or whose ball carries a ball
+    /// spall: only that row's balls meet it (docs/model.md §3b).
+    pub row: usize,
 }
 
 /// Sagitta of a circle of radius r over a half-chord x.
@@ -116,7 +119,13 @@ impl Spall {
             path_curvature_inner: 0.5 * (1.0 / rb + 1.0 / ri),
             path_curvature_outer: 0.5 * (1.0 / rb - 1.0 / ro),
             centre_rad: reduce_angle(spec.angle_rad),
+            row: 0,
         })
+    }
+
+    /// The same spall on row `row` (0-based) of a double-row bearing.
+    pub fn on_row(self, row: usize) -> Spall {
+        Spall { row, ..self }
     }
 
     /// The carrier angle (rad, not wrapped) at `t` of the ball with jittered offset `offset`,

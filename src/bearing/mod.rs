@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod hertz;
 pub mod kinematics;
 pub mod line_contact;
+pub mod rows;
 pub mod slip;
 pub mod trig;
 pub mod waviness;

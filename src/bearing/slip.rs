@@ -6,10 +6,11 @@
 use super::contact::BallSet;
 use super::geometry::reduce_angle;
 use super::kinematics::{Kinematics, next_crossing};
+use super::rows::RowLayout;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::PI;
 
 /// Angular gap below which a ball counts as exactly on the redraw line (no redraw at t = 0,
 /// no second redraw right after one).
@@ -28,18 +29,38 @@ pub struct SlipJitter {
     jitter: Vec<f64>,
     /// Next redraw time of each ball under the current speed.
     next_redraw: Vec<f64>,
+    /// The rows the balls are in (each ball's jitter-free place in the cage).
+    layout: RowLayout,
 }
 
 impl SlipJitter {
     /// No jitter yet (every ε_j = 0, no redraw scheduled): `amplitude_rad` peak to peak,
     /// redraws on the line opposite `load_zone_centre` (rad).
     pub fn new(amplitude_rad: f64, seed: i32, load_zone_centre: f64, n_balls: usize) -> SlipJitter {
+        SlipJitter::in_rows(
+            amplitude_rad,
+            seed,
+            load_zone_centre,
+            RowLayout::single(n_balls),
+        )
+    }
+
+    /// The same for the balls of every row of `layout`: each ball is redrawn when it crosses
+    /// the line, whatever its row (the rows' load zones lie under the same load).
+    pub fn in_rows(
+        amplitude_rad: f64,
+        seed: i32,
+        load_zone_centre: f64,
+        layout: RowLayout,
+    ) -> SlipJitter {
+        let n_balls = layout.len();
         SlipJitter {
             amplitude_rad,
             rng: ChaCha8Rng::seed_from_u64(seed as i64 as u64),
             redraw_angle: reduce_angle(load_zone_centre) + PI,
             jitter: vec![0.0; n_balls],
             next_redraw: vec![f64::INFINITY; n_balls],
+            layout,
         }
     }
 
@@ -49,8 +70,8 @@ impl SlipJitter {
     }
 
     /// The jitter-free angle of ball j at t.
-    fn jitter_free(kin: &Kinematics, j: usize, n: usize, t: f64) -> f64 {
-        kin.cage_at(t) + TAU * j as f64 / n as f64
+    fn jitter_free(&self, kin: &Kinematics, j: usize, t: f64) -> f64 {
+        kin.cage_at(t) + self.layout.pitch_offset(j)
     }
 
     /// Recomputes every ball's next redraw after the kinematics changed at `t`.
@@ -62,7 +83,7 @@ impl SlipJitter {
         for j in 0..n {
             self.next_redraw[j] = next_crossing(
                 t,
-                Self::jitter_free(kin, j, n, t),
+                self.jitter_free(kin, j, t),
                 kin.cage_speed,
                 self.redraw_angle,
                 ON_LINE_RAD,
@@ -86,11 +107,10 @@ impl SlipJitter {
     pub fn redraw(&mut self, j: usize, kin: &Kinematics, t: f64, balls: &mut BallSet) {
         let u: f64 = self.rng.random();
         self.jitter[j] = (u - 0.5) * self.amplitude_rad;
-        let n = self.jitter.len();
-        balls.set_offset(j, TAU * j as f64 / n as f64 + self.jitter[j]);
+        balls.set_offset(j, self.layout.pitch_offset(j) + self.jitter[j]);
         self.next_redraw[j] = next_crossing(
             t,
-            Self::jitter_free(kin, j, n, t),
+            self.jitter_free(kin, j, t),
             kin.cage_speed,
             self.redraw_angle,
             ON_LINE_RAD,
@@ -115,13 +135,14 @@ impl SlipJitter {
         if self.amplitude_rad != amplitude_rad
             || self.jitter.len() != n
             || self.next_redraw.len() != n
+            || self.layout != *balls.layout()
             || !self.redraw_angle.is_finite()
         {
             return Err("the slip state differs from the parameters or the ball count".into());
         }
         for j in 0..n {
             let e = self.jitter[j];
-            let offset = TAU * j as f64 / n as f64 + e;
+            let offset = self.layout.pitch_offset(j) + e;
             let t = self.next_redraw[j];
             let ok = e.abs() <= 0.5 * amplitude_rad
                 && balls.offset[j] == offset

@@ -249,7 +249,7 @@ pub fn run(args: Args) -> CliResult {
         None,
     )?;
     let columns = output_columns(args.outputs.as_deref())?;
-    let n_balls = spec.values.params.n_balls.max(0) as usize;
+    let n_balls = spec.values.params.rolling_elements();
     let arrays = variables::ball_arrays(ModelKind::RollingBearing).count();
     let per_row = 1 + columns.len() + if args.per_ball { arrays * n_balls } else { 0 };
     check_free_space(

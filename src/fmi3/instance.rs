@@ -453,7 +453,7 @@ fn in_bounds(target: Target, v: i32) -> bool {
 fn ball_count_of(snapshot: &Snapshot) -> usize {
     match &snapshot.simulation {
         Some(sim) => sim.n_balls(),
-        None => snapshot.values.params.n_balls.max(0) as usize,
+        None => snapshot.values.params.rolling_elements(),
     }
 }
 

@@ -303,7 +303,7 @@ impl Core {
     pub fn ball_count(&self) -> usize {
         match &self.simulation {
             Some(sim) => sim.n_balls(),
-            None => self.values.params.n_balls.max(0) as usize,
+            None => self.values.params.rolling_elements(),
         }
     }
 

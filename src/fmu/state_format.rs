@@ -35,8 +35,10 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// spalls (`fault2.*` … `fault4.*`) and the waviness (`waviness.*`), the simulation a list of
 /// spalls (was: at most one), the waviness, and which spall each windowed ball is over. 7: the
 /// parameters hold the electric drive's tones (`rig.drive.*`), the bearing type and the roller
-/// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones.
-pub const FORMAT_VERSION: u16 = 7;
+/// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones. 8: the
+/// parameters hold the rows (`bearing.rows`, `bearing.row_stagger`, `fault.row` …
+/// `fault4.row`), the ball set and the slip their row layout, and each spall its row.
+pub const FORMAT_VERSION: u16 = 8;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 
@@ -484,9 +486,10 @@ mod tests {
     #[test]
     fn states_of_earlier_formats_are_refused_by_their_version() {
         // Format 5 held one spall and no waviness; format 6's parameters end before the drive's
-        // tones, bearing.type and bearing.roller_length. Their payloads would decode into the
-        // wrong fields, so the header's version turns them away before the payload is read.
-        for old in [5u16, 6] {
+        // tones, bearing.type and bearing.roller_length; format 7's before the rows. Their
+        // payloads would decode into the wrong fields, so the header's version turns them away
+        // before the payload is read.
+        for old in [5u16, 6, 7] {
             let mut bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
             bytes[8..10].copy_from_slice(&old.to_le_bytes());
             assert_eq!(
@@ -527,6 +530,23 @@ mod tests {
         p.waviness.ball.amplitude_m = 0.1e-6;
         p.waviness.ball.phase_step_rad = 2.4;
         continues_bit_for_bit_after_a_round_trip(&p, 2000);
+    }
+
+    #[test]
+    fn a_double_row_state_with_a_spall_on_row_2_continues_bit_for_bit() {
+        // staggered rows, an outer spall on row 2 and a ball spall on row 1, with slip: every
+        // part of the state the rows enter (the ball set, the redraw schedule, the spalls' rows)
+        let mut p = Params {
+            rows: 2,
+            row_stagger: 0.5,
+            fault_location: 1,
+            ..Params::default()
+        };
+        p.fault_rows[0] = 2;
+        p.more_faults[0].location = 3;
+        p.more_faults[0].ball = 5;
+        let restored = continues_bit_for_bit_after_a_round_trip(&p, 2000);
+        assert_eq!(restored, p);
     }
 
     /// Runs 200 steps with `p`, serializes and restores the state, and checks that the two

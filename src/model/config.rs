@@ -13,8 +13,9 @@ use crate::bearing::fault::{FaultLocation, Spall, SpallSpec};
 use crate::bearing::geometry::{BearingGeometry, BearingType};
 use crate::bearing::hertz::{EllipticMethod, Material, Raceways, bearing_hertz_constants};
 use crate::bearing::line_contact::{LINE_CONTACT_EXPONENT, roller_constant};
+use crate::bearing::rows::RowLayout;
 use crate::bearing::waviness::{BallWaves, Wave, Waviness};
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// The smallest relative tolerance the integrator works to: 100·ε (as MATLAB's ode45); smaller
 /// requested tolerances (solver.rel_tol, fmi2SetupExperiment) are raised to it.
@@ -23,8 +24,10 @@ pub const MIN_REL_TOL: f64 = 100.0 * f64::EPSILON;
 /// Everything a simulation needs, checked.
 #[derive(Debug, Clone)]
 pub struct Config {
-    /// Ball count, pitch and ball diameters, contact angle.
+    /// Ball count, pitch and ball diameters, contact angle (of one row).
     pub geometry: BearingGeometry,
+    /// The rows of balls: how many, and the second row's stagger.
+    pub rows: RowLayout,
     /// The bodies, the contact law (K from geometry and material when `contact.stiffness` is
     /// 0), the spall and the unbalance (0 for BearingElement).
     pub structure: Structure,
@@ -50,11 +53,18 @@ pub struct Config {
     pub rig: crate::rig::RigParams,
 }
 
-/// The spall one `fault*.` group of variables describes, or none (`location` 0).
-fn spall(geometry: &BearingGeometry, f: &FaultParams) -> Result<Option<Spall>, ModelError> {
+/// The spall one `fault*.` group of variables describes on row `row` (1-based) of a bearing of
+/// `geometry` (one row's), or none (`location` 0). A ball spall's ball is ball `f.ball` of
+/// that row: element (row − 1)·Z + ball − 1 of the ball set.
+fn spall(
+    geometry: &BearingGeometry,
+    f: &FaultParams,
+    row: i32,
+) -> Result<Option<Spall>, ModelError> {
     // The enumerations are within their items (check_table_ranges).
     let location = enum_value(variables::fault_location(f.location))?;
-    let location = location((f.ball - 1).max(0) as usize);
+    let row = (row - 1).max(0) as usize;
+    let location = location(row * geometry.n_balls + (f.ball - 1).max(0) as usize);
     if location == FaultLocation::None {
         return Ok(None);
     }
@@ -66,7 +76,7 @@ fn spall(geometry: &BearingGeometry, f: &FaultParams) -> Result<Option<Spall>, M
         angle_rad: f.angle_rad,
         profile,
     };
-    Ok(Spall::new(geometry, &spec))
+    Ok(Spall::new(geometry, &spec).map(|sp| sp.on_row(row)))
 }
 
 /// One race's waviness, none when its amplitude is 0.
@@ -296,13 +306,21 @@ impl Config {
             ball: p.fault_ball,
             profile: p.fault_profile,
         };
+        let rows = RowLayout {
+            balls_per_row: geometry.n_balls,
+            rows: p.rows.max(1) as usize,
+            stagger_rad: p.row_stagger * TAU / geometry.n_balls.max(1) as f64,
+        };
         let mut spalls = Vec::new();
-        for f in std::iter::once(&first).chain(&p.more_faults) {
-            if let Some(sp) = spall(&geometry, f)? {
+        for (f, &row) in std::iter::once(&first)
+            .chain(&p.more_faults)
+            .zip(&p.fault_rows)
+        {
+            if let Some(sp) = spall(&geometry, f, row)? {
                 spalls.push(sp);
             }
         }
-        let waviness = waviness(&p.waviness, geometry.n_balls);
+        let waviness = waviness(&p.waviness, rows.len());
         if let Some(tol) = tolerance {
             check(
                 tol > 0.0 && tol < 1.0,
@@ -316,7 +334,7 @@ impl Config {
             exponent,
             clearance_m: p.radial_clearance_m,
         };
-        let limits = Limits::new(&geometry, &law);
+        let limits = Limits::new(&geometry, &law, rows.rows);
         // At t = 0 the housing is in equilibrium with the journal, so only the journal's
         // offset from it matters, and that is checked on the equilibrium (Simulation::new).
         let housing = (inputs.journal_x_m, inputs.journal_y_m);
@@ -333,6 +351,7 @@ impl Config {
         };
         Ok(Config {
             geometry,
+            rows,
             structure: Structure {
                 inner,
                 outer: outer_body,

@@ -93,6 +93,23 @@ pub struct Params {
     /// `bearing.roller_length`: effective roller length l (the line contact's length), m;
     /// cylindrical rollers only.
     pub roller_length_m: f64,
+    /// `bearing.rows`: rows of `bearing.n_balls` balls between the same two races (1 or 2).
+    pub rows: i32,
+    /// `bearing.row_stagger`: the second row's balls' offset in the cage from the first row's,
+    /// as a fraction of the ball pitch 2π/N_b (0: side by side, 0.5: half a pitch).
+    pub row_stagger: f64,
+    /// `fault.row`, `fault2.row` … `fault4.row`: the row (1-based) each spall is on: the row
+    /// whose raceway carries a race spall, the row of the ball that carries a ball spall.
+    pub fault_rows: [i32; 1 + MORE_FAULTS],
+}
+
+impl Params {
+    /// The rolling elements of every row, `bearing.n_balls` · `bearing.rows`: the length of
+    /// the per-ball outputs (row 1's balls first). Negative counts, which validation refuses,
+    /// count as none (one row).
+    pub fn rolling_elements(&self) -> usize {
+        self.n_balls.max(0) as usize * self.rows.max(1) as usize
+    }
 }
 
 /// How many localized defects the model carries beside `fault.*` (`fault2.*` … `fault4.*`).
@@ -223,6 +240,9 @@ impl Default for Params {
             bearing_type: 1,
             // unused by the default ball bearing; a roller as long as the default ball is wide
             roller_length_m: 7.12e-3,
+            rows: 1,
+            row_stagger: 0.0,
+            fault_rows: [1; 1 + MORE_FAULTS],
         }
     }
 }

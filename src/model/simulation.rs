@@ -289,7 +289,6 @@ impl Simulation {
             )));
         }
         let cfg = Config::new(kind, params, inputs, tolerance)?;
-        let n = cfg.geometry.n_balls;
         let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
         let placeholder = Integrator::Element(Dopri5::with_quadratures(
@@ -304,12 +303,12 @@ impl Simulation {
             geometry: cfg.geometry,
             structure: cfg.structure,
             kin,
-            balls: BallSet::new(n),
-            slip: SlipJitter::new(
+            balls: BallSet::in_rows(cfg.rows),
+            slip: SlipJitter::in_rows(
                 cfg.slip_amplitude_rad,
                 cfg.slip_seed,
                 cfg.load_zone_centre,
-                n,
+                cfg.rows,
             ),
             drive: Drive::default(),
             integrator: placeholder,
@@ -426,7 +425,6 @@ impl Simulation {
     ) -> Result<(), String> {
         let cfg = Config::new(self.kind, params, &self.inputs, tolerance)
             .map_err(|e| format!("its parameters or inputs are invalid: {e}"))?;
-        let n = cfg.geometry.n_balls;
         let derived = self.geometry == cfg.geometry
             && self.structure == cfg.structure
             && self.limits == cfg.limits
@@ -443,7 +441,8 @@ impl Simulation {
             );
         }
         self.rig.check_restored(&cfg.rig, usable)?;
-        self.balls.check_restored(n, &self.structure.spalls)?;
+        self.balls
+            .check_restored(&cfg.rows, &self.structure.spalls)?;
         self.kin.check_restored(
             &cfg.geometry,
             self.inputs.shaft_speed_rad_s * self.speed_factor,
@@ -642,19 +641,10 @@ impl Simulation {
         let mut memo = std::mem::take(&mut self.segment_memo);
         memo.edges.clear();
         for (i, sp) in self.structure.spalls.iter().enumerate() {
-            match sp.location {
-                crate::bearing::fault::FaultLocation::Ball(k) => {
-                    memo.edges
-                        .push((sp.next_edge(&self.kin, self.balls.offset[k], t), i, k));
-                }
-                _ => memo.edges.extend(
-                    self.balls
-                        .offset
-                        .iter()
-                        .enumerate()
-                        .map(|(j, &o)| (sp.next_edge(&self.kin, o, t), i, j)),
-                ),
-            }
+            // a ball spall's ball, or every ball of a race spall's row
+            let balls = self.balls.balls_meeting(sp);
+            memo.edges
+                .extend(balls.map(|j| (sp.next_edge(&self.kin, self.balls.offset[j], t), i, j)));
         }
         // The minimum of all (f64::min returns one of its operands: the bits of that pair's
         // edge, whatever the order).
@@ -826,7 +816,7 @@ impl Simulation {
                 break;
             }
             redraws += 1;
-            if redraws > 2 * self.geometry.n_balls + 2 {
+            if redraws > 2 * self.balls.len() + 2 {
                 return Err(format!(
                     "the slip redraws at t = {} do not move on: the inputs are beyond what the model resolves",
                     self.epoch + t

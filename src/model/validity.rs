@@ -52,15 +52,16 @@ pub struct Limits {
 }
 
 impl Limits {
-    /// The limits of the bearing with this geometry and contact law.
-    pub fn new(geometry: &BearingGeometry, law: &ContactLaw) -> Limits {
+    /// The limits of the bearing with this geometry (of one row), `rows` rows of it, and this
+    /// contact law: the radial load is shared by the balls of every row.
+    pub fn new(geometry: &BearingGeometry, law: &ContactLaw, rows: usize) -> Limits {
         let max_deflection_m = MAX_DEFLECTION_PER_BALL_DIAMETER * geometry.ball_diameter_m;
         let max_ball_load_n = law.stiffness * max_deflection_m.powf(law.exponent);
         let pitch_mm = geometry.pitch_diameter_m * 1e3;
         Limits {
             max_deflection_m,
             max_ball_load_n,
-            max_radial_load_n: geometry.n_balls as f64 * max_ball_load_n / STRIBECK_FACTOR,
+            max_radial_load_n: (geometry.n_balls * rows) as f64 * max_ball_load_n / STRIBECK_FACTOR,
             max_shaft_speed_rad_s: MAX_SPEED_FACTOR_MM_PER_MIN / pitch_mm * 2.0 * PI / 60.0,
         }
     }
@@ -205,7 +206,7 @@ mod tests {
             exponent: 1.5,
             clearance_m: 0.0,
         };
-        Limits::new(&BearingGeometry::CHAPTER_1204, &law)
+        Limits::new(&BearingGeometry::CHAPTER_1204, &law, 1)
     }
 
     #[test]

@@ -67,3 +67,30 @@ pub fn resonance_envelope(p: &Params) -> bearing_fmu::analysis::Spectrum {
         .unwrap()
         .spectrum
 }
+
+/// Asserts that the envelope line of `s` nearest candidate `expected` of `candidates` (Hz;
+/// each searched within ±1 %: the chapter's 2·BSF and BPFO are only 2.8 % apart) lies within
+/// 0.5 % of it and beats the lines at the other candidates; `what` names the run.
+pub fn assert_line_dominates(
+    s: &bearing_fmu::analysis::Spectrum,
+    candidates: [f64; 3],
+    expected: usize,
+    what: &str,
+) {
+    let peaks = candidates.map(|f| {
+        let p = s.peak_in(0.99 * f, 1.01 * f).unwrap();
+        (p.frequency_hz, p.amplitude)
+    });
+    let want = candidates[expected];
+    let (found, amp) = peaks[expected];
+    assert!(
+        (found - want).abs() / want < 0.005,
+        "{what}: line at {found} Hz, expected {want} Hz ({peaks:?})"
+    );
+    for (i, q) in peaks.iter().enumerate() {
+        assert!(
+            i == expected || q.1 < amp,
+            "{what}: candidate {i} at {q:?} beats {amp} ({peaks:?})"
+        );
+    }
+}

@@ -19,28 +19,8 @@ fn candidates() -> [f64; 3] {
     [f.bpfo, f.bpfi, 2.0 * f.bsf]
 }
 
-/// Peak near each candidate, searched within ±1 % (2·BSF and BPFO are only 2.8 % apart).
-fn candidate_peaks(s: &Spectrum) -> [(f64, f64); 3] {
-    candidates().map(|f| {
-        let p = s.peak_in(0.99 * f, 1.01 * f).unwrap();
-        (p.frequency_hz, p.amplitude)
-    })
-}
-
 fn assert_line_dominates(case: &str, expected: usize) {
-    let peaks = candidate_peaks(&envelope_of(case));
-    let f = candidates()[expected];
-    let (found, amp) = peaks[expected];
-    assert!(
-        (found - f).abs() / f < 0.005,
-        "{case}: line at {found} Hz, expected {f} Hz ({peaks:?})"
-    );
-    for (i, p) in peaks.iter().enumerate() {
-        assert!(
-            i == expected || p.1 < amp,
-            "{case}: candidate {i} at {p:?} beats {amp} ({peaks:?})"
-        );
-    }
+    common::assert_line_dominates(&envelope_of(case), candidates(), expected, case);
 }
 
 #[test]

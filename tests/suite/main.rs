@@ -19,6 +19,7 @@ mod c_host_memory;
 mod case_study;
 mod cli_files;
 mod doc_links;
+mod double_row;
 mod dynamics;
 mod element_journal;
 mod fault_signatures;

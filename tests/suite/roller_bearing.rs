@@ -5,7 +5,6 @@
 
 use crate::common;
 
-use bearing_fmu::analysis::Spectrum;
 use bearing_fmu::model::bearings;
 use bearing_fmu::model::{Inputs, ModelKind, Params, Simulation};
 
@@ -79,33 +78,14 @@ fn the_contact_force_grows_as_the_deflection_to_the_power_10_9() {
     assert!((n - 10.0 / 9.0).abs() < 1e-6, "exponent {n}");
 }
 
-/// The envelope line within ±1 % of `f` (the candidates are ≥ 4.8 % apart for the NU 205).
-fn line(s: &Spectrum, f: f64) -> (f64, f64) {
-    let p = s.peak_in(0.99 * f, 1.01 * f).unwrap();
-    (p.frequency_hz, p.amplitude)
-}
-
 /// The chapter's case `case` (slip on) in the NU 205: its envelope line at candidate
 /// `expected` of (BPFO, BPFI, 2·BSF) lies within 0.5 % of the kinematic frequency and beats
-/// the other two.
+/// the other two (the candidates are ≥ 4.8 % apart for the NU 205).
 fn assert_roller_line_dominates(case: &str, expected: usize) {
     let p = nu205(common::case_params(case, true));
     let f = bearings::resolve("NU205").unwrap().defect_frequencies(25.0);
     let candidates = [f.bpfo, f.bpfi, 2.0 * f.bsf];
-    let s = common::resonance_envelope(&p);
-    let peaks = candidates.map(|c| line(&s, c));
-    let (found, amp) = peaks[expected];
-    let want = candidates[expected];
-    assert!(
-        (found - want).abs() / want < 0.005,
-        "{case}: line at {found} Hz, expected {want} Hz ({peaks:?})"
-    );
-    for (i, q) in peaks.iter().enumerate() {
-        assert!(
-            i == expected || q.1 < amp,
-            "{case}: candidate {i} at {q:?} beats {amp} ({peaks:?})"
-        );
-    }
+    common::assert_line_dominates(&common::resonance_envelope(&p), candidates, expected, case);
 }
 
 #[test]

@@ -110,7 +110,7 @@ fn simulate<'py>(
     // Parameters the model refuses fail in `spec.run`, with the message `bearing simulate`
     // gives when it checks them before creating its file (there is no file here).
     let columns = cli::simulate::output_columns(args.outputs.as_deref()).map_err(bearing_error)?;
-    let n_balls = spec.values.params.n_balls.max(0) as usize;
+    let n_balls = spec.values.params.rolling_elements();
     let rows = spec.samples() as usize + 1;
     let ball_arrays: Vec<_> = if args.per_ball {
         variables::ball_arrays(ModelKind::RollingBearing).collect()

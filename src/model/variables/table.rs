@@ -957,6 +957,55 @@ pub static VARIABLES: &[Variable] = &[
         BOTH,
         roller_length_m
     ),
+    int_param!(
+        "bearing.rows",
+        110,
+        None,
+        "rows of bearing.n_balls balls between the same two races (2: a double-row bearing)",
+        Range::closed(1.0, 2.0),
+        rows
+    ),
+    real_param!(
+        "bearing.row_stagger",
+        111,
+        NONE,
+        "offset of the second row's balls in the cage from the first row's, as a fraction of the ball pitch 2 pi/bearing.n_balls (0: side by side)",
+        Range::closed(0.0, 1.0),
+        BOTH,
+        row_stagger
+    ),
+    int_param!(
+        "fault.row",
+        112,
+        None,
+        "the row the spall is on (1-based): the row whose raceway carries it, or the row of its ball",
+        Range::closed(1.0, 2.0).and(Relation::at_most("bearing.rows")),
+        fault_rows[0]
+    ),
+    int_param!(
+        "fault2.row",
+        113,
+        None,
+        "the row spall 2 is on (1-based): the row whose raceway carries it, or the row of its ball",
+        Range::closed(1.0, 2.0).and(Relation::at_most("bearing.rows")),
+        fault_rows[1]
+    ),
+    int_param!(
+        "fault3.row",
+        114,
+        None,
+        "the row spall 3 is on (1-based): the row whose raceway carries it, or the row of its ball",
+        Range::closed(1.0, 2.0).and(Relation::at_most("bearing.rows")),
+        fault_rows[2]
+    ),
+    int_param!(
+        "fault4.row",
+        115,
+        None,
+        "the row spall 4 is on (1-based): the row whose raceway carries it, or the row of its ball",
+        Range::closed(1.0, 2.0).and(Relation::at_most("bearing.rows")),
+        fault_rows[3]
+    ),
     Variable {
         name: "contact.stiffness_used",
         value_reference: 50,
