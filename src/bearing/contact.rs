@@ -113,13 +113,11 @@ impl BallSet {
 
     /// The balls a spall can meet: the one that carries a ball spall, or every ball of the
     /// row a race spall is on.
-    pub fn balls_meeting(&self, spall: &Spall) -> std::ops::Range<usize> {
-        let n = self.len();
-        let balls = match spall.location {
-            FaultLocation::Ball(k) => k..k + 1,
+    pub fn balls_meeting(&self, spall: &Spall) -> std::iter::StepBy<std::ops::Range<usize>> {
+        match spall.location {
+            FaultLocation::Ball(k) => (k.min(self.len())..(k + 1).min(self.len())).step_by(1),
             _ => self.layout.balls_of_row(spall.row),
-        };
-        balls.start.min(n)..balls.end.min(n)
+        }
     }
 
     /// Whether the set has no balls (never, for a validated model: N ≥ 3).
@@ -169,7 +167,7 @@ impl BallSet {
             let sp = spalls
                 .get(w.spall)
                 .ok_or("the ball set has a ball over a spall the bearing does not have")?;
-            let right_ball = self.balls_meeting(sp).contains(&w.ball);
+            let right_ball = self.balls_meeting(sp).any(|j| j == w.ball);
             let deepest = sp.depth_inner_m.max(sp.depth_outer_m);
             let twice = self
                 .windowed

@@ -54,17 +54,18 @@ pub struct Config {
 }
 
 /// The spall one `fault*.` group of variables describes on row `row` (1-based) of a bearing of
-/// `geometry` (one row's), or none (`location` 0). A ball spall's ball is ball `f.ball` of
-/// that row: element (row − 1)·Z + ball − 1 of the ball set.
+/// `geometry` (one row's) in `rows`, or none (`location` 0). A ball spall's ball is ball
+/// `f.ball` of that row ([`RowLayout::element`]).
 fn spall(
     geometry: &BearingGeometry,
+    rows: &RowLayout,
     f: &FaultParams,
     row: i32,
 ) -> Result<Option<Spall>, ModelError> {
     // The enumerations are within their items (check_table_ranges).
     let location = enum_value(variables::fault_location(f.location))?;
     let row = (row - 1).max(0) as usize;
-    let location = location(row * geometry.n_balls + (f.ball - 1).max(0) as usize);
+    let location = location(rows.element((f.ball - 1).max(0) as usize, row));
     if location == FaultLocation::None {
         return Ok(None);
     }
@@ -316,7 +317,7 @@ impl Config {
             .chain(&p.more_faults)
             .zip(&p.fault_rows)
         {
-            if let Some(sp) = spall(&geometry, f, row)? {
+            if let Some(sp) = spall(&geometry, &rows, f, row)? {
                 spalls.push(sp);
             }
         }

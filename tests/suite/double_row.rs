@@ -115,7 +115,7 @@ fn passes(p: &Params, load_y: f64) -> Passes {
     };
     let mut sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
     let fs = 51200.0;
-    let z = p.n_balls as usize;
+    let rows = p.rows as usize;
     let mut history: Vec<Vec<f64>> = Vec::new();
     for _ in 0..(0.3 * fs) as usize {
         sim.do_step(&inputs, 1.0 / fs).unwrap();
@@ -134,7 +134,8 @@ fn passes(p: &Params, load_y: f64) -> Passes {
             // a ball of the load zone (> 5 N) that drops to nothing has entered the spall
             if was > 5.0 && is == 0.0 {
                 out.before_entry.push(was);
-                out.drops_per_row[j / z] += 1;
+                // ball k of row r is element k·rows + r (docs/model.md §3b)
+                out.drops_per_row[j % rows] += 1;
             }
             if was == 0.0 && is > 0.0 && history[k + 1][j] > 5.0 {
                 let peak = (k..k + 40).map(|i| history[i][j]).fold(0.0, f64::max);
