@@ -214,3 +214,36 @@ fn the_stagger_of_a_single_row_bearing_changes_nothing() {
     let b = common::sensor_signal(&staggered, 0.05, 51200.0);
     assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
 }
+
+/// The line of the healthy bearing's raw `sensor.ay` spectrum (1 s, slip off, after 0.2 s)
+/// within ±1 % of `f`.
+fn healthy_line(p: &Params, f: f64) -> f64 {
+    use bearing_fmu::analysis::spectrum::{SpectrumOptions, amplitude_spectrum};
+    let fs = 51200.0;
+    let x = common::sensor_signal(p, 1.2, fs);
+    let opts = SpectrumOptions {
+        detrend_mean: true,
+        ..SpectrumOptions::default()
+    };
+    let s = amplitude_spectrum(&x[(0.2 * fs) as usize..], fs, &opts).unwrap();
+    s.peak_in(0.99 * f, 1.01 * f).unwrap().amplitude
+}
+
+#[test]
+fn half_a_pitch_of_stagger_cancels_the_healthy_bearings_bpfo_line() {
+    // A healthy bearing vibrates at BPFO through its varying compliance (the balls' pattern
+    // repeats every ball pitch of cage turn). Staggered by half a pitch, the two rows are one
+    // evenly spaced set of 2Z balls, whose pattern repeats every half pitch: the BPFO line
+    // goes (to the integration's rounding: 8.5e-14 against 2.4e-6 m/s² measured) and 2·BPFO
+    // stays, while rows side by side keep both.
+    let f = BearingGeometry::CHAPTER_1204.defect_frequencies(25.0).bpfo;
+    let p = Params {
+        slip_amplitude_rad: 0.0,
+        ..Params::default()
+    };
+    let (side_by_side, staggered) = (double(&p, 0.0), double(&p, 0.5));
+    let bpfo = healthy_line(&side_by_side, f);
+    assert!(healthy_line(&staggered, f) < 1e-4 * bpfo);
+    let twice = healthy_line(&side_by_side, 2.0 * f);
+    assert!(healthy_line(&staggered, 2.0 * f) > 0.5 * twice);
+}
