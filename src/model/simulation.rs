@@ -1406,6 +1406,27 @@ mod tests {
     }
 
     #[test]
+    fn a_state_whose_balls_or_spalls_are_on_other_rows_is_refused() {
+        // A forged double row in a single-row model (balls and slip agreeing with each other)
+        // and a spall moved to a row the bearing does not have: neither is what the
+        // parameters give.
+        use crate::bearing::rows::RowLayout;
+        let genuine = running_snapshot();
+        let mut snapshot = genuine.clone();
+        let s = snapshot.simulation.as_mut().unwrap();
+        let layout = RowLayout {
+            rows: 2,
+            ..*s.balls.layout()
+        };
+        s.balls = BallSet::in_rows(layout);
+        s.slip = SlipJitter::in_rows(0.01, 0, 1.0, layout);
+        assert!(reread(&snapshot).unwrap_err().contains("inconsistent"));
+        let mut snapshot = genuine;
+        snapshot.simulation.as_mut().unwrap().structure.spalls[0].row = 1;
+        assert!(reread(&snapshot).unwrap_err().contains("inconsistent"));
+    }
+
+    #[test]
     fn a_state_taken_in_the_error_state_may_hold_what_made_the_step_fail() {
         // A step that failed (a non-finite state) leaves the instance in the Error state with
         // that simulation, and fmi2GetFMUstate may be called there: such a state is genuine.
