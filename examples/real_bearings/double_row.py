@@ -20,7 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from scipy.signal import butter, hilbert, sosfiltfilt  # noqa: E402
+from rollers import envelope_spectrum  # noqa: E402  (the 11–19 kHz envelope; this folder)
 
 HERE = Path(__file__).resolve().parent
 FS = 51200.0
@@ -42,15 +42,6 @@ def simulate(cli, args):
     return data[:, 0], data[:, 1], loads
 
 
-def envelope_spectrum(x):
-    x = x[int(0.05 * FS):]
-    sos = butter(4, [11000, 19000], btype="bandpass", fs=FS, output="sos")
-    e = np.abs(hilbert(sosfiltfilt(sos, x)))
-    w = np.hanning(len(e))
-    a = 2 * np.abs(np.fft.rfft((e - e.mean()) * w)) / w.sum()
-    return np.fft.rfftfreq(len(e), 1 / FS), a
-
-
 def main():
     cli = sys.argv[1] if len(sys.argv) > 1 else "target/release/bearing"
     two = ["--set", "bearing.rows=2", "--set", "load.y=100"]
@@ -63,7 +54,7 @@ def main():
     results = {name: simulate(cli, a) for name, a in runs.items()}
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for name, (_, x, _) in results.items():
-        f, s = envelope_spectrum(x)
+        f, s = envelope_spectrum(x[int(0.05 * FS):])
         keep = f < 450
         ax[0].semilogy(f[keep], s[keep], lw=0.8, label=name)
     for h in (1, 2, 3):
