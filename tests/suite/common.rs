@@ -94,3 +94,15 @@ pub fn assert_line_dominates(
         );
     }
 }
+
+/// RollingBearing's outputs at rest (the start's static equilibrium) under `load_x` N along
+/// +x, where ball 1 sits at t = 0 (the cage angle starts at 0).
+pub fn at_rest_under_x(p: &Params, load_x: f64) -> bearing_fmu::model::Outputs {
+    let inputs = Inputs {
+        load_x_n: load_x,
+        load_y_n: 0.0,
+        ..Inputs::default()
+    };
+    let sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
+    sim.outputs(&inputs)
+}

@@ -20,13 +20,7 @@ fn double(p: &Params, stagger: f64) -> Params {
 /// At rest under `load_x` N along +x (ball 1 of row 1 on the load line at t = 0): the peak ball
 /// load and the force the balls carry.
 fn at_rest(p: &Params, load_x: f64) -> (f64, f64) {
-    let inputs = Inputs {
-        load_x_n: load_x,
-        load_y_n: 0.0,
-        ..Inputs::default()
-    };
-    let sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
-    let o = sim.outputs(&inputs);
+    let o = common::at_rest_under_x(p, load_x);
     (o.max_ball_load, o.contact_fx)
 }
 
@@ -52,6 +46,28 @@ fn two_identical_rows_halve_each_rows_static_peak_load() {
     let per_row = two * z / (0.5 * carried);
     assert!(
         (per_row - 4.37).abs() < 0.01 * 4.37,
+        "Z·Q_max/F_row = {per_row}"
+    );
+}
+
+#[test]
+fn a_double_row_roller_bearing_shares_its_load_as_stribeck_says_for_line_contact() {
+    // Two rows of the NU 205's 13 rollers: each row carries F/2 with Stribeck's line-contact
+    // peak Z·Q_max/(F/2) = 4.08 (the discrete sum 4.093 with a roller on the load line, 1 %).
+    let b = bearing_fmu::model::bearings::resolve("NU205").unwrap();
+    let p = Params {
+        bearing_type: 2,
+        n_balls: b.n_balls as i32,
+        ball_diameter_m: b.ball_diameter_m,
+        pitch_diameter_m: b.pitch_diameter_m,
+        roller_length_m: b.roller_length_m.unwrap(),
+        slip_amplitude_rad: 0.0,
+        ..Params::default()
+    };
+    let (peak, carried) = at_rest(&double(&p, 0.0), 500.0);
+    let per_row = peak * f64::from(p.n_balls) / (0.5 * carried);
+    assert!(
+        (per_row - 4.08).abs() < 0.01 * 4.08,
         "Z·Q_max/F_row = {per_row}"
     );
 }

@@ -22,13 +22,7 @@ fn nu205(mut p: Params) -> Params {
 /// At rest under `load_x` N along +x, where roller 1 sits at t = 0 (the cage angle starts at
 /// 0): the peak roller load over the load the rollers carry, times Z.
 fn peak_load_ratio(p: &Params, load_x: f64) -> f64 {
-    let inputs = Inputs {
-        load_x_n: load_x,
-        load_y_n: 0.0,
-        ..Inputs::default()
-    };
-    let sim = Simulation::new(ModelKind::RollingBearing, p, &inputs, 0.0, None).unwrap();
-    let o = sim.outputs(&inputs);
+    let o = common::at_rest_under_x(p, load_x);
     o.max_ball_load * f64::from(p.n_balls) / o.contact_fx
 }
 
