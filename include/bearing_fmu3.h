@@ -135,7 +135,7 @@ fmi3Status fmi3GetInt64(fmi3Instance instance,
                         size_t nValues);
 
 /*
- The structural parameter bearing.n_balls.
+ The structural parameters bearing.n_balls and bearing.rows.
  */
 fmi3Status fmi3GetUInt64(fmi3Instance instance,
                          const fmi3ValueReference *valueReferences,
@@ -171,7 +171,8 @@ fmi3Status fmi3SetInt64(fmi3Instance instance,
                         size_t nValues);
 
 /*
- bearing.n_balls, in Configuration Mode only (fmi3EnterConfigurationMode after instantiation).
+ bearing.n_balls and bearing.rows, in Configuration Mode only (fmi3EnterConfigurationMode after
+ instantiation).
  */
 fmi3Status fmi3SetUInt64(fmi3Instance instance,
                          const fmi3ValueReference *valueReferences,
@@ -445,7 +446,7 @@ fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,
                                     size_t nSensitivity);
 
 /*
- From Instantiated: bearing.n_balls (the structural parameter) may be set until
+ From Instantiated: bearing.n_balls and bearing.rows (the structural parameters) may be set until
  fmi3ExitConfigurationMode.
  */
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance);

@@ -176,7 +176,7 @@
     <Float64 name="waviness.ball.phase_step" valueReference="99" description="phase increment of the waviness from one ball to the next (0: all balls in phase)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.0"/>
     <Enumeration name="bearing.type" valueReference="107" description="what rolls between the races: balls (point contact) or cylindrical rollers (line contact)" causality="parameter" variability="fixed" initial="exact" declaredType="BearingType" start="1"/>
     <Float64 name="bearing.roller_length" valueReference="108" description="effective roller length l of the line contact (cylindrical rollers only)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.0" start="0.00712"/>
-    <Int32 name="bearing.rows" valueReference="110" description="rows of bearing.n_balls balls between the same two races (2: a double-row bearing)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <UInt64 name="bearing.rows" valueReference="110" description="rows of bearing.n_balls balls between the same two races (2: a double-row bearing)" causality="structuralParameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Float64 name="bearing.row_stagger" valueReference="111" description="offset of the second row's balls in the cage from the first row's, as a fraction of the ball pitch 2 pi/bearing.n_balls (0: side by side)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.0"/>
     <Int32 name="fault.row" valueReference="112" description="the row the spall is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Int32 name="fault2.row" valueReference="113" description="the row spall 2 is on (1-based): the row whose raceway carries it, or the row of its ball" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
@@ -205,12 +205,15 @@
     <Float64 name="freq.bsf" valueReference="216" description="ball spin frequency at the current speed" causality="output" variability="continuous" unit="Hz"/>
     <Float64 name="ball.load" valueReference="219" description="contact load Q_j of each ball" causality="output" variability="continuous" unit="N">
       <Dimension valueReference="1"/>
+      <Dimension valueReference="110"/>
     </Float64>
     <Float64 name="ball.deflection" valueReference="220" description="contact deflection delta_j of each ball (negative: the gap of an unloaded ball)" causality="output" variability="continuous" unit="m">
       <Dimension valueReference="1"/>
+      <Dimension valueReference="110"/>
     </Float64>
     <Float64 name="ball.angle" valueReference="221" description="angular position of each ball (cage angle plus its place in the cage), wrapped to [0, 2 pi)" causality="output" variability="continuous" unit="rad">
       <Dimension valueReference="1"/>
+      <Dimension valueReference="110"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>

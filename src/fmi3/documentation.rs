@@ -4,7 +4,7 @@
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, is_structural, type_of};
 use crate::fmu::documentation::{Row, enumeration_text, page, row};
 use crate::fmu::model_description::causality_attr;
-use crate::model::variables::{self, BALL_COUNT, ModelKind};
+use crate::model::variables::{self, BALL_COUNT, ModelKind, ROW_COUNT};
 
 /// The documentation page of `kind`.
 pub fn index_html(kind: ModelKind) -> String {
@@ -37,7 +37,7 @@ pub fn index_html(kind: ModelKind) -> String {
             a.value_reference.to_string(),
             "output".into(),
             "continuous".into(),
-            format!("{}[{BALL_COUNT}]", Fmi3Type::Float64.name()),
+            format!("{}[{BALL_COUNT}][{ROW_COUNT}]", Fmi3Type::Float64.name()),
             a.unit.unwrap_or("").into(),
             String::new(),
             String::new(),
@@ -46,8 +46,8 @@ pub fn index_html(kind: ModelKind) -> String {
     }
     let intro = format!(
         "FMI 3.0 Co-Simulation, instantiation token <code>{token}</code> (the FMI 2 FMU's GUID), \
-bearing-fmu {version}. The structural parameter {BALL_COUNT} (UInt64) sets the length of the per-ball arrays; \
-it can only be set in Configuration Mode (fmi3EnterConfigurationMode right after instantiation). The other \
+bearing-fmu {version}. The structural parameters {BALL_COUNT} and {ROW_COUNT} (UInt64) set the sizes of the \
+per-ball arrays (balls × rows, row-major: element k·rows + r is ball k of row r); they can only be set in Configuration Mode (fmi3EnterConfigurationMode right after instantiation). The other \
 parameters are fixed: set them before fmi3ExitInitializationMode; invalid values make \
 fmi3ExitInitializationMode return fmi3Error with a message naming the variable and its valid range. \
 Enumerations are read and written with fmi3GetInt64/fmi3SetInt64. Inputs are held over each communication \
@@ -66,7 +66,7 @@ mod tests {
     fn lists_time_the_arrays_and_the_structural_parameter() {
         let html = index_html(ModelKind::BearingElement);
         assert!(html.contains("<tr><td><code>time</code></td><td>0</td><td>independent</td>"));
-        assert!(html.contains("<td>Float64[bearing.n_balls]</td>"));
+        assert!(html.contains("<td>Float64[bearing.n_balls][bearing.rows]</td>"));
         assert!(html.contains(
             "<tr><td><code>bearing.n_balls</code></td><td>1</td><td>structuralParameter</td><td>fixed</td><td>UInt64</td>"
         ));

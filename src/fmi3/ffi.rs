@@ -336,7 +336,7 @@ pub unsafe extern "C" fn fmi3GetInt64(
     })
 }
 
-/// The structural parameter bearing.n_balls.
+/// The structural parameters bearing.n_balls and bearing.rows.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetUInt64(
     instance: fmi3Instance,
@@ -400,7 +400,8 @@ pub unsafe extern "C" fn fmi3SetInt64(
     })
 }
 
-/// bearing.n_balls, in Configuration Mode only (fmi3EnterConfigurationMode after instantiation).
+/// bearing.n_balls and bearing.rows, in Configuration Mode only (fmi3EnterConfigurationMode after
+/// instantiation).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetUInt64(
     instance: fmi3Instance,
@@ -1045,7 +1046,7 @@ fn check_seed(seed: &[f64]) -> Outcome {
 
 // ----- configuration --------------------------------------------------------------------------
 
-/// From Instantiated: bearing.n_balls (the structural parameter) may be set until
+/// From Instantiated: bearing.n_balls and bearing.rows (the structural parameters) may be set until
 /// fmi3ExitConfigurationMode.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
@@ -1540,6 +1541,42 @@ mod tests {
             assert_eq!(get(12), fmi3Status::fmi3Error);
             assert_eq!(get(9), fmi3Status::fmi3OK);
             assert!(loads[..9].iter().all(|q| q.is_finite()));
+            fmi3FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn the_row_count_is_structural_and_a_double_row_array_holds_both_rows_ball_by_ball() {
+        // SAFETY: every pointer handed to the exports below is NULL, a live local of the
+        // length passed with it, or an instance this test made, used by this thread only.
+        unsafe {
+            let c = instance(ModelKind::RollingBearing);
+            let (rows, load) = ([vr("bearing.rows")], [vr("ball.load")]);
+            let two = [2u64];
+            let set = |c, v: &[u64; 1]| fmi3SetUInt64(c, rows.as_ptr(), 1, v.as_ptr(), 1);
+            assert_eq!(set(c, &two), fmi3Status::fmi3Error, "Instantiated");
+            assert_eq!(fmi3EnterConfigurationMode(c), fmi3Status::fmi3OK);
+            assert_eq!(set(c, &[3]), fmi3Status::fmi3Error, "three rows");
+            assert_eq!(set(c, &two), fmi3Status::fmi3OK);
+            assert_eq!(fmi3ExitConfigurationMode(c), fmi3Status::fmi3OK);
+            initialize(c);
+            let mut got = [0u64];
+            assert_eq!(
+                fmi3GetUInt64(c, rows.as_ptr(), 1, got.as_mut_ptr(), 1),
+                fmi3Status::fmi3OK
+            );
+            assert_eq!(got, two);
+            let mut loads = [f64::NAN; 24];
+            let p = loads.as_mut_ptr();
+            let get = |n| fmi3GetFloat64(c, load.as_ptr(), 1, p, n);
+            assert_eq!(get(12), fmi3Status::fmi3Error, "one row's worth");
+            assert_eq!(get(24), fmi3Status::fmi3OK);
+            // Two identical rows side by side, no stagger: element 2k and 2k + 1 are ball k
+            // of rows 1 and 2, which sit at the same angle and carry the same load.
+            for k in 0..12 {
+                assert_eq!(loads[2 * k], loads[2 * k + 1], "ball {}", k + 1);
+            }
+            assert!(loads.iter().any(|&q| q > 1.0), "{loads:?}");
             fmi3FreeInstance(c);
         }
     }

@@ -74,7 +74,8 @@ impl Instance {
 
     // ----- lifecycle -------------------------------------------------------------------------
 
-    /// fmi3EnterConfigurationMode: the structural parameter `bearing.n_balls` may be set.
+    /// fmi3EnterConfigurationMode: the structural parameters `bearing.n_balls` and `bearing.rows`
+    /// may be set.
     pub fn enter_configuration_mode(&mut self) -> Outcome {
         self.state = ModelState::ConfigurationMode;
         Ok(())
@@ -404,9 +405,9 @@ impl Instance {
         let (held, here) = (ball_count_of(snapshot), self.core.ball_count());
         if held != here {
             return reject(format!(
-                "the FMU state holds bearing.n_balls = {held}, this instance has {here}: \
-                 a state sets only an instance of the same structure (set the structural \
-                 parameter in Configuration Mode first)"
+                "the FMU state holds {held} rolling elements (bearing.n_balls × bearing.rows), \
+                 this instance has {here}: a state sets only an instance of the same structure \
+                 (set the structural parameters in Configuration Mode first)"
             ));
         }
         self.state = state;
@@ -434,7 +435,8 @@ impl Instance {
     }
 }
 
-/// Is `v` within the bounds of the structural parameter `target` (`bearing.n_balls` >= 3)?
+/// Is `v` within the bounds of the structural parameter `target` (`bearing.n_balls` >= 3,
+/// `bearing.rows` 1 or 2)?
 /// Checked when it is set, in Configuration Mode, so that the host hears of a bad count at
 /// the call that gave it. Only the bounds: the condition on the diameters (the balls fit the
 /// pitch circle) waits for fmi3ExitInitializationMode, since the diameters may be set after
@@ -448,7 +450,7 @@ fn in_bounds(target: Target, v: i32) -> bool {
     }
 }
 
-/// The structural parameter `bearing.n_balls` a snapshot holds (the simulation's count once
+/// The rolling elements (`bearing.n_balls` × `bearing.rows`) a snapshot holds (the simulation's count once
 /// there is one, as [`Core::ball_count`]).
 fn ball_count_of(snapshot: &Snapshot) -> usize {
     match &snapshot.simulation {

@@ -3,8 +3,8 @@
 //! default experiment are FMI 2's (the elements are the same in both schemas).
 //!
 //! What FMI 3 adds: the independent variable `time`, typed elements (Float64, Int32, UInt64,
-//! Enumeration), bearing.n_balls as a structural parameter, the per-ball arrays dimensioned by
-//! it, and a ModelStructure addressed by value reference.
+//! Enumeration), bearing.n_balls and bearing.rows as structural parameters, the per-ball arrays
+//! dimensioned by them (balls × rows), and a ModelStructure addressed by value reference.
 
 use super::variables::{Fmi3Type, TIME_DESCRIPTION, TIME_VALUE_REFERENCE, is_structural, type_of};
 use crate::fmu::model_description::{
@@ -222,7 +222,8 @@ pub struct Attributes {
     /// `start`: the default, for parameters and inputs.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
-    /// `<Dimension>` elements: the array's sizes (per-ball arrays: one, `bearing.n_balls`).
+    /// `<Dimension>` elements: the array's sizes (per-ball arrays: `bearing.n_balls`, then
+    /// `bearing.rows`).
     #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
     pub dimensions: Vec<Dimension>,
 }
@@ -299,7 +300,8 @@ fn scalar(v: &'static Variable) -> ModelVariable {
     }
 }
 
-fn array(a: &'static BallArray, dimension: u32) -> ModelVariable {
+/// A per-ball array, dimensioned by the structural parameters `dimensions` (in order).
+fn array(a: &'static BallArray, dimensions: &[u32]) -> ModelVariable {
     ModelVariable::Float64(Attributes {
         name: a.name,
         value_reference: a.value_reference,
@@ -307,9 +309,10 @@ fn array(a: &'static BallArray, dimension: u32) -> ModelVariable {
         causality: "output",
         variability: "continuous",
         unit: a.unit,
-        dimensions: vec![Dimension {
-            value_reference: dimension,
-        }],
+        dimensions: dimensions
+            .iter()
+            .map(|&value_reference| Dimension { value_reference })
+            .collect(),
         ..Attributes::default()
     })
 }
@@ -365,12 +368,14 @@ fn initial_unknown(vr: u32) -> Unknown {
 pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, DescriptionError> {
     let vars: Vec<&'static Variable> = variables::model_variables(kind).collect();
     let arrays: Vec<&'static BallArray> = variables::ball_arrays(kind).collect();
-    let dimension = by_name(kind, variables::BALL_COUNT)
-        .ok_or(DescriptionError::MissingVariable {
-            kind,
-            name: variables::BALL_COUNT,
-        })?
-        .value_reference;
+    let dimensions = [variables::BALL_COUNT, variables::ROW_COUNT]
+        .into_iter()
+        .map(|name| {
+            by_name(kind, name)
+                .map(|v| v.value_reference)
+                .ok_or(DescriptionError::MissingVariable { kind, name })
+        })
+        .collect::<Result<Vec<u32>, _>>()?;
     let mut model_variables = vec![ModelVariable::Float64(Attributes {
         name: "time",
         value_reference: TIME_VALUE_REFERENCE,
@@ -381,7 +386,7 @@ pub fn model_description(kind: ModelKind) -> Result<FmiModelDescription, Descrip
         ..Attributes::default()
     })];
     model_variables.extend(vars.iter().map(|v| scalar(v)));
-    model_variables.extend(arrays.iter().map(|a| array(a, dimension)));
+    model_variables.extend(arrays.iter().map(|a| array(a, &dimensions)));
     let mut outputs = Vec::new();
     let mut initial_unknowns = Vec::new();
     for v in &vars {
@@ -498,12 +503,26 @@ mod tests {
     }
 
     #[test]
-    fn arrays_are_dimensioned_by_the_structural_ball_count() {
+    fn arrays_are_dimensioned_by_the_structural_ball_and_row_counts() {
         let xml = to_xml(ModelKind::RollingBearing).unwrap();
         assert!(xml.contains(
             "<UInt64 name=\"bearing.n_balls\" valueReference=\"1\" description=\"number of balls N_b\" causality=\"structuralParameter\" variability=\"fixed\" initial=\"exact\" min=\"3\" start=\"12\"/>"
         ), "{xml}");
-        assert!(xml.contains("<Dimension valueReference=\"1\"/>"));
+        assert!(
+            xml.contains("<UInt64 name=\"bearing.rows\" valueReference=\"110\""),
+            "{xml}"
+        );
+        // Row-major order (FMI 3.0 §2.2.6.2): the rows are the last, fastest index, as the
+        // simulation numbers a double row's balls (element k·rows + r).
+        let load = &xml[xml.find("<Float64 name=\"ball.load\"").unwrap()..];
+        let load = &load[..load.find("</Float64>").unwrap()];
+        let dimensions: Vec<&str> = load.split("<Dimension ").skip(1).collect();
+        assert_eq!(dimensions.len(), 2, "{load}");
+        assert!(dimensions[0].starts_with("valueReference=\"1\""), "{load}");
+        assert!(
+            dimensions[1].starts_with("valueReference=\"110\""),
+            "{load}"
+        );
     }
 
     #[test]

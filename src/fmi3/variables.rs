@@ -3,7 +3,7 @@
 //! requires (value reference 0, which the table leaves free).
 
 use crate::model::variables::{
-    self, Access, BALL_COUNT, BallArray, Causality, ModelKind, Variable,
+    self, Access, BALL_COUNT, BallArray, Causality, ModelKind, ROW_COUNT, Variable,
 };
 
 /// The value reference of `time`.
@@ -18,7 +18,7 @@ pub enum Fmi3Type {
     Float64,
     /// The integer parameters and outputs that are neither enumerations nor structural.
     Int32,
-    /// The structural parameter (FMI 3 dimensions arrays by UInt64 variables).
+    /// The structural parameters (FMI 3 dimensions arrays by UInt64 variables).
     UInt64,
     /// Read and written through fmi3GetInt64/fmi3SetInt64.
     Enumeration,
@@ -36,13 +36,14 @@ impl Fmi3Type {
     }
 }
 
-/// Whether `v` is a structural parameter: the ball count, which dimensions the arrays.
+/// Whether `v` is a structural parameter: the ball count or the row count, which dimension the
+/// per-ball arrays.
 pub fn is_structural(v: &Variable) -> bool {
-    v.name == BALL_COUNT
+    v.name == BALL_COUNT || v.name == ROW_COUNT
 }
 
 /// The FMI 3 type of a row of the table: Real → Float64, an enumeration → Enumeration, the
-/// ball count → UInt64, any other integer → Int32.
+/// ball and row counts → UInt64, any other integer → Int32.
 pub fn type_of(v: &Variable) -> Fmi3Type {
     match (v.access, v.enum_type) {
         (Access::Real { .. }, _) => Fmi3Type::Float64,
@@ -132,11 +133,11 @@ mod tests {
     }
 
     #[test]
-    fn the_ball_count_is_the_only_uint64_and_enumerations_are_not_int32() {
+    fn the_ball_and_row_counts_are_the_only_uint64_and_enumerations_are_not_int32() {
         for v in variables::VARIABLES {
             assert_eq!(
                 type_of(v) == Fmi3Type::UInt64,
-                v.name == BALL_COUNT,
+                v.name == BALL_COUNT || v.name == ROW_COUNT,
                 "{}",
                 v.name
             );

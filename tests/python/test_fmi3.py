@@ -41,11 +41,15 @@ def test_the_model_description_is_fmi3_with_the_fmi2_guid_as_token(built, model)
     md2 = read_model_description(str(built[model]))
     assert md3.fmiVersion == "3.0"
     assert md3.instantiationToken == md2.guid
-    n_balls = next(v for v in md3.modelVariables if v.name == "bearing.n_balls")
-    assert (n_balls.type, n_balls.causality) == ("UInt64", "structuralParameter")
+    n_balls, rows = (next(v for v in md3.modelVariables if v.name == name)
+                     for name in ("bearing.n_balls", "bearing.rows"))
+    for count in (n_balls, rows):
+        assert (count.type, count.causality) == ("UInt64", "structuralParameter")
     for name in ARRAYS:
         array = next(v for v in md3.modelVariables if v.name == name)
-        assert array.dimensions[0].valueReference == n_balls.valueReference
+        # balls × rows, row-major: the order of the simulation's elements (k·rows + r)
+        assert [d.valueReference for d in array.dimensions] == [n_balls.valueReference,
+                                                                 rows.valueReference]
 
 
 def test_fmpy_gives_the_fmi2_bits_of_or3_sensor_ay_over_half_a_second(built):

@@ -34,6 +34,11 @@ pub struct BallArray {
 /// structural parameter).
 pub const BALL_COUNT: &str = "bearing.n_balls";
 
+/// The parameter that counts the rows: the second dimension of every [`BallArray`] (an FMI 3
+/// structural parameter). Element `k·rows + r` is ball k of row r (both 0-based), FMI 3's
+/// row-major order for the dimensions (`bearing.n_balls`, `bearing.rows`).
+pub const ROW_COUNT: &str = "bearing.rows";
+
 /// The per-ball outputs (value references in the outputs' range, after the scalar ones).
 pub static BALL_ARRAYS: &[BallArray] = &[
     BallArray {

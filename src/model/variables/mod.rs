@@ -20,7 +20,9 @@ pub mod types;
 
 pub use super::range::{Bound, Range};
 pub use assign::{AssignError, assign};
-pub use ball_arrays::{BALL_ARRAYS, BALL_COUNT, BallArray, array_dependencies, ball_arrays};
+pub use ball_arrays::{
+    BALL_ARRAYS, BALL_COUNT, BallArray, ROW_COUNT, array_dependencies, ball_arrays,
+};
 pub use enums::{
     BEARING_TYPE, ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE, bearing_type,
     fault_location, outer_raceway, spall_profile,
