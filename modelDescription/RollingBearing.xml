@@ -281,6 +281,15 @@
     <ScalarVariable name="rig.drive.carrier_decay" valueReference="66" description="ratio of successive harmonics of the drive's tone series" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
+    <ScalarVariable name="rig.mount.frequency" valueReference="130" description="natural frequency of the machine on its mounts (the housing's rigid-body mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mount.damping" valueReference="131" description="damping ratio of the mount mode (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mount.gain" valueReference="132" description="1/mass of the machine on its mounts: m/s2 per N on the housing above the mount frequency (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="fault2.location" valueReference="72" description="where spall 2 is (as fault.location)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FaultLocation" start="0"/>
     </ScalarVariable>
@@ -437,9 +446,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="99" dependencies="" dependenciesKind=""/>
-      <Unknown index="100" dependencies="" dependenciesKind=""/>
-      <Unknown index="101" dependencies="" dependenciesKind=""/>
       <Unknown index="102" dependencies="" dependenciesKind=""/>
       <Unknown index="103" dependencies="" dependenciesKind=""/>
       <Unknown index="104" dependencies="" dependenciesKind=""/>
@@ -450,16 +456,16 @@
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
-      <Unknown index="112" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="113" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="114" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="115" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="117" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="99" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="95"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
+      <Unknown index="98"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
@@ -474,6 +480,9 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -37,6 +37,7 @@ class Variant:
 RIG_NEEDS = ("rig.mode1.gain", "rig.shaft.unbalance", "rig.background.force_psd",
              "rig.speed.fluctuation_rms", "rig.ball.wander")
 DRIVE_NEEDS = RIG_NEEDS + ("rig.drive.carrier_level",)
+MOUNT_NEEDS = DRIVE_NEEDS + ("rig.mount.gain",)
 
 
 VARIANTS = {
@@ -48,18 +49,22 @@ FIELD_OFF = {  # [set] values that switch one feature off under randomize = "fie
     "background": {"rig.background.force_psd": 0.0, "rig.background.lowfreq_rms": 0.0},
     "speed": {"rig.speed.fluctuation_rms": 0.0},
     "wander": {"rig.ball.wander": 0.0},
-    "drive": {"rig.drive.carrier_level": 0.0},
+    # the drive and the mount are drawn last, in that order: with both off the runs are the
+    # field's before the drive, bit for bit, and without the mount those before the mount
+    "drive": {"rig.drive.carrier_level": 0.0, "rig.mount.gain": 0.0},
+    "mount": {"rig.mount.gain": 0.0},
 }
 # randomize = "field" draws the sensor floor too (docs/sweep.md): the plan leaves it alone
 VARIANTS["field"] = Variant("field", 'today\'s ranges plus randomize = "field" (the sweep\'s own rig draws)',
                             noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
 ABLATIONS = {"shaft": "shaft-synchronous lines", "modes": "transfer-path modes (and what they carry)",
              "background": "coloured background", "speed": "speed fluctuation",
-             "wander": "ball spin-axis wander", "drive": "electric drive's tones"}
+             "wander": "ball spin-axis wander", "drive": "electric drive's tones (and the mount)",
+             "mount": "flexible mount (the direct path)"}
 for _g, _what in ABLATIONS.items():
     VARIANTS[f"field-no-{_g}"] = Variant(f"field-no-{_g}", f"field without the {_what}", noise_rms=None,
                                          top_keys={"randomize": "field"}, set_keys=FIELD_OFF[_g],
-                                         needs=DRIVE_NEEDS if _g == "drive" else RIG_NEEDS)
+                                         needs=MOUNT_NEEDS if _g in ("drive", "mount") else RIG_NEEDS)
 
 
 # The fitted rigs of examples/rigs (bearing calibrate on one record of each machine, no label):

@@ -1,6 +1,6 @@
 //! The rig around the bearing (docs/model.md "The rig around the bearing"): what a real machine
-//! adds between the bearing and the accelerometer. A transfer path of structural modes driven
-//! by the force on the housing, shaft-synchronous forces (unbalance, misalignment, looseness),
+//! adds between the bearing and the accelerometer. A transfer path of structural modes and
+//! the machine's mount driven by the force on the housing, shaft-synchronous forces (unbalance, misalignment, looseness),
 //! a coloured background, a fluctuating shaft speed and a ball spall that strikes only when the
 //! ball's wandering spin axis brings it round. Plain physics, no I/O; every feature is off at
 //! its default, and then nothing here runs.
@@ -40,14 +40,19 @@ fn generator(seed: i32, stream: u64) -> ChaCha8Rng {
     rng
 }
 
+/// How many oscillators the transfer path has: the structural modes, then the mount.
+const PATH_MODES: usize = MAX_MODES + 1;
+
 /// The running rig: the modes' states on both axes, the background's generators and state,
 /// and what the rig adds to the sensor at the communication time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rig {
     params: RigParams,
-    modes: [Mode; MAX_MODES],
+    /// `rig.mode1` … `rig.mode4`, then `rig.mount` (the housing's rigid-body mode: added
+    /// last, so a rig without it sums the modes as before).
+    modes: [Mode; PATH_MODES],
     /// Each mode's state on x, then y.
-    states: [[ModeState; 2]; MAX_MODES],
+    states: [[ModeState; 2]; PATH_MODES],
     shaft: ShaftForces,
     speed: SpeedFluctuation,
     force_rng: ChaCha8Rng,
@@ -87,8 +92,8 @@ impl Rig {
         };
         Rig {
             params: *p,
-            modes: p.modes.each_ref().map(Mode::new),
-            states: [[ModeState::default(); 2]; MAX_MODES],
+            modes: std::array::from_fn(|k| Mode::new(p.modes.get(k).unwrap_or(&p.mount))),
+            states: [[ModeState::default(); 2]; PATH_MODES],
             shaft: ShaftForces::new(p, &shaft_phases),
             speed: SpeedFluctuation::new(
                 p.speed_fluctuation_rms,

@@ -29,6 +29,10 @@ pub struct RigParams {
     pub resonator_gain: f64,
     /// `rig.mode1.*` … `rig.mode4.*`.
     pub modes: [ModeParams; MAX_MODES],
+    /// `rig.mount.*`: the machine on its mounts, the housing's rigid-body mode. Driven by the
+    /// same force on the housing as the modes; on a flexible support (its frequency below the
+    /// shaft speed) the housing moves as a mass at the shaft lines, g F: the direct path.
+    pub mount: ModeParams,
     /// `rig.shaft.unbalance`: m_u e of the rotor's unbalance, kg·m: a force m_u e ω_s² rotating
     /// at 1× on the housing's transfer path.
     pub unbalance_kg_m: f64,
@@ -98,11 +102,20 @@ const DEFAULT_MODES: [ModeParams; MAX_MODES] = [
     },
 ];
 
+/// Default mount: a machine on elastomer isolators (10 Hz, 10 % of critical), switched off by
+/// a gain of 0.
+const DEFAULT_MOUNT: ModeParams = ModeParams {
+    frequency_hz: 10.0,
+    damping_ratio: 0.1,
+    gain_per_kg: 0.0,
+};
+
 impl Default for RigParams {
     fn default() -> Self {
         RigParams {
             resonator_gain: 1.0,
             modes: DEFAULT_MODES,
+            mount: DEFAULT_MOUNT,
             unbalance_kg_m: 0.0,
             misalignment_n: 0.0,
             looseness_n: 0.0,
@@ -125,9 +138,9 @@ impl Default for RigParams {
 }
 
 impl RigParams {
-    /// Whether any mode of the transfer path is on.
+    /// Whether any mode of the transfer path is on (the mount's included).
     pub fn has_modes(&self) -> bool {
-        self.modes.iter().any(|m| m.gain_per_kg > 0.0)
+        self.modes.iter().any(|m| m.gain_per_kg > 0.0) || self.mount.gain_per_kg > 0.0
     }
 
     /// Whether the sensor signal differs from the bare model's: a resonator gain other than 1,

@@ -241,6 +241,30 @@ pub fn draw(
         put("rig.drive.carrier_level", if on { level } else { 0.0 });
         put("rig.drive.carrier_decay", decay);
     }
+    // The machine's mount (drawn after the drive, so that every draw above is what it was
+    // before it). ISO 20816-1 tells a flexible support, the lowest natural frequency of the
+    // machine on its support below the main excitation (1×), from a rigid one: half the
+    // machines stand on flexible mounts, f_n 0.2–0.7 f_s (isolators isolate above √2 f_n), ζ
+    // 0.05–0.2 (elastomer mounts), g = 1/M of a 10–300 kg machine, so above f_n the housing
+    // moves as that mass at the shaft lines; on a rigid support the gain is 0 and the frame
+    // mode carries them. A fitted mount (gain > 0) is spread around, otherwise the field draw.
+    let mount_f = shaft_hz * log_uniform(&mut rng, 0.2, 0.7);
+    let mount_z = log_uniform(&mut rng, 0.05, 0.2);
+    let mount_g = 1.0 / log_uniform(&mut rng, 10.0, 300.0);
+    let flexible = rng.random_bool(0.5);
+    let fitted_mount = get(values, "rig.mount.gain");
+    let (f, z, g) = if fitted && fitted_mount > 0.0 {
+        (
+            around(&mut rng, get(values, "rig.mount.frequency"), 1.1),
+            around(&mut rng, get(values, "rig.mount.damping"), 1.5).clamp(0.005, 0.5),
+            around(&mut rng, fitted_mount, 1.5),
+        )
+    } else {
+        (mount_f, mount_z, if flexible { mount_g } else { 0.0 })
+    };
+    put("rig.mount.frequency", f);
+    put("rig.mount.damping", z);
+    put("rig.mount.gain", g);
     out.retain(|(n, _)| !given(n));
     out
 }

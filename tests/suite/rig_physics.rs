@@ -211,6 +211,38 @@ fn the_shaft_lines_have_the_amplitudes_the_transfer_path_predicts() {
 }
 
 #[test]
+fn on_a_flexible_mount_the_housing_moves_as_a_mass_at_the_shaft_line() {
+    // No structural mode: the unbalance reaches the sensor only through the mount, a machine
+    // of 50 kg (g = 0.02 per kg) on isolators at 5 Hz, driven at 25 Hz. A single-degree-of-
+    // freedom base of frequency ratio r = 5 has accelerance g r² / |1 − r² + 2jζr| (Ewins,
+    // Modal Testing, §2): 1.038 g, within 4 % of the mass line g that holds far above f_n.
+    let (fs, f_s, zeta, g) = (12800.0, 25.0, 0.2, 0.02);
+    let rig = RigParams {
+        mount: ModeParams {
+            frequency_hz: 5.0,
+            damping_ratio: zeta,
+            gain_per_kg: g,
+        },
+        unbalance_kg_m: 2e-3,
+        ..bare_rig()
+    };
+    // the start's free vibration at 5 Hz decays as e^(−ζω_n t): 1 s is 6 time constants
+    let x = sensor("healthy", rig, fs, 2.0, 1.0);
+    let s = amplitude_spectrum(&x, fs, &SpectrumOptions::default()).unwrap();
+    let r: f64 = f_s / 5.0;
+    let accelerance = g * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+    let force = 2e-3 * (TAU * f_s).powi(2);
+    let got = s.amplitude[s.bin_of(f_s)];
+    // 2 %: the step mean's sinc (1 − 1e-5 at 25 Hz) and the bearing's own small 1× force on the
+    // same path, as for the modes' shaft lines
+    assert!(
+        (got / (accelerance * force) - 1.0).abs() < 0.02,
+        "{got} vs {}",
+        accelerance * force
+    );
+}
+
+#[test]
 fn the_low_frequency_background_has_its_rms_and_falls_as_a_first_order_low_pass() {
     let (fs, corner, level) = (5120.0, 20.0, 0.3);
     let rig = RigParams {
@@ -322,6 +354,11 @@ fn a_restored_state_of_a_running_rig_repeats_the_run_bit_for_bit() {
         speed_fluctuation_rms: 0.005,
         ball_wander_rad: 0.5,
         drive_carrier_level_m_per_s2: 0.05,
+        mount: ModeParams {
+            frequency_hz: 8.0,
+            damping_ratio: 0.1,
+            gain_per_kg: 0.02,
+        },
         ..RigParams::default()
     };
     let inputs = Inputs::default();
@@ -353,8 +390,8 @@ fn a_restored_state_of_a_running_rig_repeats_the_run_bit_for_bit() {
         );
     }
     // A state of format 4 (before the rig) is refused, not misread; so is one of format 6
-    // (before the drive's tones).
-    for version in [4u16, 6] {
+    // (before the drive's tones) and one of format 7 (before the mount).
+    for version in [4u16, 6, 7] {
         let mut old = bytes.clone();
         old[8..10].copy_from_slice(&version.to_le_bytes());
         assert!(state::deserialize(ModelKind::RollingBearing, &old).is_err());

@@ -96,3 +96,26 @@ fn a_rig_file_is_found_beside_the_plan_and_randomize_draws_around_it() {
     assert!(e.to_string().contains("field"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_field_draw_stands_about_half_the_machines_on_a_flexible_mount_below_the_shaft_speed() {
+    let plan = Plan::parse(
+        "duration = 0.01\nrandomize = \"field\"\nrepeats = 90\n[set]\n\"shaft.speed\" = \"30Hz\"\n",
+    )
+    .unwrap();
+    let mut flexible = 0;
+    for id in 0..90 {
+        let m = plan.run(id).unwrap().spec.values.params.rig.mount;
+        // a flexible support (ISO 20816-1): the machine-on-mount frequency 0.2–0.7 × 1×, so
+        // the shaft lines see the mass line; 10–300 kg of machine
+        assert!((6.0..=21.0).contains(&m.frequency_hz), "run {id}: {m:?}");
+        assert!((0.05..=0.2).contains(&m.damping_ratio), "run {id}: {m:?}");
+        assert!(
+            m.gain_per_kg == 0.0 || (1.0 / 300.0..=0.1).contains(&m.gain_per_kg),
+            "run {id}: {m:?}"
+        );
+        flexible += usize::from(m.gain_per_kg > 0.0);
+    }
+    // binomial(90, 1/2): 45 ± 4.7; ±3.5 σ
+    assert!((29..=61).contains(&flexible), "{flexible} of 90 on mounts");
+}

@@ -699,6 +699,35 @@ pub static VARIABLES: &[Variable] = &[
         BOTH,
         rig.drive_carrier_decay
     ),
+    // The machine on its mounts, the housing's rigid-body mode (docs/model.md "The rig around
+    // the bearing"): 130–132.
+    real_param!(
+        "rig.mount.frequency",
+        130,
+        HZ,
+        "natural frequency of the machine on its mounts (the housing's rigid-body mode)",
+        Range::POSITIVE,
+        BOTH,
+        rig.mount.frequency_hz
+    ),
+    real_param!(
+        "rig.mount.damping",
+        131,
+        NONE,
+        "damping ratio of the mount mode (fraction of critical)",
+        Range::open(0.0, 1.0),
+        BOTH,
+        rig.mount.damping_ratio
+    ),
+    real_param!(
+        "rig.mount.gain",
+        132,
+        PER_KG,
+        "1/mass of the machine on its mounts: m/s2 per N on the housing above the mount frequency (0: off)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.mount.gain_per_kg
+    ),
     // Several localized defects and waviness (issue 30): value references 72–99.
     int_param!(
         "fault2.location",
