@@ -61,3 +61,40 @@ def test_the_report_is_written_as_markdown_json_and_a_figure(results):
     assert (out / "confusion.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "| today |" in stdout and "| field |" in stdout
 
+
+
+def _field_rows(bearing_cli, tmp_path, variant_name):
+    """The run table of a one-draw, half-revolution sweep of the HIT-SM set-up's plan for a
+    variant (only the draws matter here, not the signals)."""
+    sys.path.insert(0, str(ROOT / "examples" / "sim2real"))
+    import csv
+    import plans
+    import variants
+    from setups import load_setups
+    setup = next(s for s in load_setups(RECORDINGS) if s.key.startswith("HITMFS-51.2k-900"))
+    v = variants.get(variant_name)
+    plan = plans.write_plan(setup, tmp_path / variant_name / "plan.toml", subband=0, runs_per_class=1,
+                            revs=0.5, skip_s=0.0, seed=7, noise_rms=v.noise_rms, extra_top=v.top(setup),
+                            extra_set=v.set(setup), extra_vary=v.vary(setup), drop_vary=v.drop_vary)
+    out = plan.with_name("data")
+    subprocess.run([bearing_cli, "sweep", str(plan), "--out", str(out), "--quiet"], check=True)
+    with open(out / "runs.csv", newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_each_ablation_switches_off_its_feature_and_leaves_every_other_draw_as_it_was(bearing_cli, tmp_path):
+    # The ablation (docs/sim2real.md) measures one feature's worth only if everything else in the
+    # training set stays: the field draws every variable whether or not the plan fixes it, and
+    # the drive and the mount are drawn last.
+    sys.path.insert(0, str(ROOT / "examples" / "sim2real"))
+    import variants
+    base = _field_rows(bearing_cli, tmp_path, "field")
+    for group, off in variants.FIELD_OFF.items():
+        rows = _field_rows(bearing_cli, tmp_path, f"field-no-{group}")
+        assert len(rows) == len(base) == 4
+        for b, r in zip(base, rows):
+            for col, value in b.items():
+                if col in off:
+                    assert float(r[col]) == off[col], (group, col)
+                elif col not in ("signal", "wall_s", "elapsed_s"):
+                    assert r[col] == value, (group, col)
