@@ -6,6 +6,7 @@ A variant adds keys to the plan of every set-up (plans.write_plan): top-level ke
 [vary] ranges, and baseline ranges it leaves out. `available` lists the variants the given
 `bearing` binary can run (the rig's variables are in `bearing variables` or they are not)."""
 
+import math
 import subprocess
 from pathlib import Path
 from dataclasses import dataclass, field
@@ -65,6 +66,27 @@ for _g, _what in ABLATIONS.items():
     VARIANTS[f"field-no-{_g}"] = Variant(f"field-no-{_g}", f"field without the {_what}", noise_rms=None,
                                          top_keys={"randomize": "field"}, set_keys=FIELD_OFF[_g],
                                          needs=MOUNT_NEEDS if _g in ("drive", "mount") else RIG_NEEDS)
+
+
+# The rotor's unbalance carried by the bearing. The field's `rig.shaft.unbalance` (ISO 21940-11
+# grades G 1-16 on a 2-50 kg rotor) acts on the housing only; the baseline's own
+# `unbalance.mass_eccentricity`, which the bearing carries as a load rotating at 1x, stays at
+# 1e-6-1e-4 kg m, a rotating force of at most 3.5 N at 30 Hz against 20-1500 N of radial load.
+# On a machine both are one unbalance: the housing feels it because the bearings carry it, so
+# every spall's impacts (an outer race's too) are amplitude-modulated at 1x. Here the bearing
+# carries half the rotor's (two bearings) from the same grades and masses as the field's:
+# m_u e = (M/2) G / omega, M 2-50 kg, G 1-16 mm/s, log-uniform between the extremes.
+@dataclass
+class RotorLoadVariant(Variant):
+    def vary(self, setup):
+        omega = 2 * math.pi * setup.shaft_hz
+        return {**self.vary_keys,
+                "unbalance.mass_eccentricity": {"loguniform": [1.0 * 1e-3 / omega, 25.0 * 16e-3 / omega]}}
+
+
+VARIANTS["field-rotor-load"] = RotorLoadVariant(
+    "field-rotor-load", "field with the rotor's unbalance carried by the bearing (a load rotating at 1x)",
+    noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
 
 
 # The fitted rigs of examples/rigs (bearing calibrate on one record of each machine, no label):
