@@ -281,6 +281,15 @@
     <ScalarVariable name="rig.drive.carrier_decay" valueReference="66" description="ratio of successive harmonics of the drive's tone series" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
+    <ScalarVariable name="rig.mount.frequency" valueReference="130" description="natural frequency of the machine on its mounts (the housing's rigid-body mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mount.damping" valueReference="131" description="damping ratio of the mount mode (fraction of critical)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rig.mount.gain" valueReference="132" description="1/mass of the machine on its mounts: m/s2 per N on the housing above the mount frequency (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="0.0" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="fault2.location" valueReference="72" description="where spall 2 is (as fault.location)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FaultLocation" start="0"/>
     </ScalarVariable>
@@ -455,9 +464,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="105" dependencies="" dependenciesKind=""/>
-      <Unknown index="106" dependencies="" dependenciesKind=""/>
-      <Unknown index="107" dependencies="" dependenciesKind=""/>
       <Unknown index="108" dependencies="" dependenciesKind=""/>
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
@@ -468,16 +474,16 @@
       <Unknown index="115" dependencies="" dependenciesKind=""/>
       <Unknown index="116" dependencies="" dependenciesKind=""/>
       <Unknown index="117" dependencies="" dependenciesKind=""/>
-      <Unknown index="118" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="105" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="101"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
+      <Unknown index="104"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
@@ -492,6 +498,9 @@
       <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -37,7 +37,8 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// parameters hold the electric drive's tones (`rig.drive.*`), the bearing type and the roller
 /// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones. 8: the
 /// parameters hold the rows (`bearing.rows`, `bearing.row_stagger`, `fault.row` …
-/// `fault4.row`), the ball set and the slip their row layout, and each spall its row.
+/// `fault4.row`), the ball set and the slip their row layout, each spall its row; the machine's
+/// mount (`rig.mount.*`) and the rig a fifth oscillator for it.
 pub const FORMAT_VERSION: u16 = 8;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
@@ -486,7 +487,7 @@ mod tests {
     #[test]
     fn states_of_earlier_formats_are_refused_by_their_version() {
         // Format 5 held one spall and no waviness; format 6's parameters end before the drive's
-        // tones, bearing.type and bearing.roller_length; format 7's before the rows. Their
+        // tones, bearing.type and bearing.roller_length; format 7's before the rows and the mount. Their
         // payloads would decode into the wrong fields, so the header's version turns them away
         // before the payload is read.
         for old in [5u16, 6, 7] {
