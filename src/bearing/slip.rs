@@ -10,7 +10,7 @@ use super::rows::RowLayout;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
+use std::f64::consts::{PI, TAU};
 
 /// Angular gap below which a ball counts as exactly on the redraw line (no redraw at t = 0,
 /// no second redraw right after one).
@@ -31,6 +31,11 @@ pub struct SlipJitter {
     next_redraw: Vec<f64>,
     /// The rows the balls are in (each ball's jitter-free place in the cage).
     layout: RowLayout,
+    /// The earliest of `next_redraw` as [`SlipJitter::next`] finds it, while known. Not saved:
+    /// found again after a restore. Asked before every integration segment, and a rotor host
+    /// reschedules at every step (BENCHMARKS.md, issue 29).
+    #[serde(skip)]
+    earliest: Option<(f64, usize)>,
 }
 
 impl SlipJitter {
@@ -61,6 +66,7 @@ impl SlipJitter {
             jitter: vec![0.0; n_balls],
             next_redraw: vec![f64::INFINITY; n_balls],
             layout,
+            earliest: None,
         }
     }
 
@@ -74,33 +80,52 @@ impl SlipJitter {
         kin.cage_at(t) + self.layout.pitch_offset(j)
     }
 
-    /// Recomputes every ball's next redraw after the kinematics changed at `t`.
+    /// Recomputes every ball's next redraw after the kinematics changed at `t`, each with the
+    /// bits of [`next_crossing`] from the ball's jitter-free angle at `t`.
+    ///
+    /// A rotor host moves BearingElement's journal at every step, and every new input
+    /// reschedules all balls: through `next_crossing` one at a time that was ≈ 690 instructions
+    /// per input, nearly half of what a new input cost (BENCHMARKS.md, issue 29). Here the
+    /// balls take the same operations without branches or calls (`short_path`); should any
+    /// ball fall outside that path, all are computed again by `next_crossing` itself.
     pub fn schedule_all(&mut self, kin: &Kinematics, t: f64) {
         if !self.enabled() {
             return;
         }
-        let n = self.jitter.len();
-        for j in 0..n {
-            self.next_redraw[j] = next_crossing(
-                t,
-                self.jitter_free(kin, j, t),
-                kin.cage_speed,
-                self.redraw_angle,
-                ON_LINE_RAD,
-            );
+        // The cage's angle at t, once for all balls (the same bits as per ball).
+        let cage = kin.cage_at(t);
+        let rate = kin.cage_speed;
+        let line = self.redraw_angle;
+        let layout = &self.layout;
+        if !(rate != 0.0 && short_path(&mut self.next_redraw, layout, cage, rate, line, t)) {
+            for (j, next) in self.next_redraw.iter_mut().enumerate() {
+                *next = next_crossing(t, cage + layout.pitch_offset(j), rate, line, ON_LINE_RAD);
+            }
+        }
+        self.earliest = None;
+        self.earliest = Some(self.next());
+    }
+
+    /// The earlier of two (time, ball), the first on a tie.
+    #[inline(always)]
+    fn earlier(best: (f64, usize), candidate: (f64, usize)) -> (f64, usize) {
+        if candidate.0 < best.0 {
+            candidate
+        } else {
+            best
         }
     }
 
-    /// The earliest pending redraw: (time, ball).
+    /// The earliest pending redraw: (time, ball), the lowest ball on a tie.
     pub fn next(&self) -> (f64, usize) {
-        self.next_redraw
-            .iter()
-            .copied()
-            .enumerate()
-            .fold(
-                (f64::INFINITY, 0),
-                |best, (j, t)| if t < best.0 { (t, j) } else { best },
-            )
+        self.earliest.unwrap_or_else(|| {
+            self.next_redraw
+                .iter()
+                .copied()
+                .enumerate()
+                .map(|(j, t)| (t, j))
+                .fold((f64::INFINITY, 0), Self::earlier)
+        })
     }
 
     /// Performs ball j's redraw at time t (= its scheduled time) and schedules its next one.
@@ -115,6 +140,8 @@ impl SlipJitter {
             self.redraw_angle,
             ON_LINE_RAD,
         );
+        self.earliest = None;
+        self.earliest = Some(self.next());
     }
 
     /// ε_j of every ball (rad), ball 1 first.
@@ -156,5 +183,135 @@ impl SlipJitter {
             }
         }
         Ok(())
+    }
+}
+
+/// Every ball's next redraw from the cage angle `cage` at `t` (ball j at cage plus its place
+/// in `layout`, the line at `line`, the cage turning at `rate` ≠ 0) into `next`, by the IEEE operations of
+/// [`next_crossing`] (and of `wrap_2pi` within two turns: fmod's remainder, then rem_euclid's
+/// correction) without its branches and calls. True when every ball took that short path:
+/// its angle to the line within two turns (always, after a rebase) and the crossing after
+/// `t`; otherwise `next` is to be computed again.
+fn short_path(
+    next: &mut [f64],
+    layout: &RowLayout,
+    cage: f64,
+    rate: f64,
+    line: f64,
+    t: f64,
+) -> bool {
+    let speed = rate.abs();
+    let mut short = true;
+    for (j, next) in next.iter_mut().enumerate() {
+        let angle = cage + layout.pitch_offset(j);
+        let to_line = if rate > 0.0 {
+            line - angle
+        } else {
+            angle - line
+        };
+        let magnitude = to_line.abs();
+        let rem = if magnitude >= TAU {
+            magnitude - TAU
+        } else {
+            magnitude
+        };
+        let fmod = rem.copysign(to_line);
+        let wrapped = if fmod < 0.0 { fmod + TAU } else { fmod };
+        let ahead = if wrapped >= TAU { 0.0 } else { wrapped };
+        let ahead = if ahead < ON_LINE_RAD {
+            ahead + TAU
+        } else {
+            ahead
+        };
+        *next = t + ahead / speed;
+        short &= magnitude < 2.0 * TAU && *next > t;
+    }
+    short
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bearing::geometry::BearingGeometry;
+
+    /// What `schedule_all` must give: each ball's redraw from `next_crossing`, one at a time.
+    fn one_at_a_time(slip: &SlipJitter, kin: &Kinematics, t: f64) -> Vec<f64> {
+        let n = slip.jitter.len();
+        (0..n)
+            .map(|j| {
+                next_crossing(
+                    t,
+                    slip.jitter_free(kin, j, t),
+                    kin.cage_speed,
+                    slip.redraw_angle,
+                    ON_LINE_RAD,
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_schedule_of_all_balls_has_the_bits_of_next_crossing() {
+        let g = BearingGeometry::CHAPTER_1204;
+        let mut rng = ChaCha8Rng::seed_from_u64(29);
+        let (mut cases, mut short) = (0, 0);
+        // Load-zone centres on either side of a turn (the redraw line then spans [−π, 3π)),
+        // speeds either way and none, start times from 0 to late in a long run (where a
+        // crossing can round onto t), and cage angles right on and next to the line.
+        for &centre in &[0.0, 1.0, -3.0, PI, -PI, 6.0, 1e3] {
+            for &speed in &[TAU * 25.0, -TAU * 25.0, 0.0, 1e-3, 3e4, -7.7] {
+                for &t in &[0.0, 0.37, 4096.0, 1e6, 9.9e6] {
+                    for k in 0..40 {
+                        // one row of 9 to 12 balls, or two of 8 staggered by half a pitch
+                        let layout = if k % 5 == 4 {
+                            RowLayout {
+                                balls_per_row: 8,
+                                rows: 2,
+                                stagger_rad: PI / 8.0,
+                            }
+                        } else {
+                            RowLayout::single(9 + k % 4)
+                        };
+                        let mut slip = SlipJitter::in_rows(0.01, 7, centre, layout);
+                        let mut kin = Kinematics::new(&g, 0.0, speed);
+                        let frac: f64 = if k < 4 {
+                            // the line itself, a hair either side of it, and 2π before it
+                            let line = slip.redraw_angle.rem_euclid(TAU);
+                            [line, line + 1e-10, line - 2e-9, line - 1e-15][k]
+                        } else {
+                            rng.random::<f64>() * TAU
+                        };
+                        kin.cage.frac = frac.rem_euclid(TAU);
+                        kin.rebase(t, speed);
+                        slip.schedule_all(&kin, t);
+                        let want = one_at_a_time(&slip, &kin, t);
+                        for (got, want) in slip.next_redraw.iter().zip(&want) {
+                            assert_eq!(got.to_bits(), want.to_bits(), "{centre} {speed} {t} {k}");
+                        }
+                        // the short path itself, where it claims to apply
+                        let cage = kin.cage_at(t);
+                        let (rate, line) = (kin.cage_speed, slip.redraw_angle);
+                        let mut next = vec![0.0; want.len()];
+                        if rate != 0.0 && short_path(&mut next, &slip.layout, cage, rate, line, t) {
+                            let bits =
+                                |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                            assert_eq!(bits(&next), bits(&want), "{centre} {speed} {t} {k}");
+                            short += 1;
+                        }
+                        cases += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(cases, 7 * 6 * 5 * 40);
+        // the short path is the one taken (in every case but the still cage's, 1 in 6)
+        assert!(short > cases * 4 / 5, "{short} of {cases}");
+    }
+
+    #[test]
+    fn the_earliest_redraw_is_the_lowest_ball_on_a_tie() {
+        let mut slip = SlipJitter::new(0.01, 7, 0.0, 4);
+        slip.next_redraw = vec![3.0, 1.0, 2.0, 1.0];
+        assert_eq!(slip.next(), (1.0, 1));
     }
 }

@@ -198,6 +198,10 @@ struct SegmentMemo {
     /// depend on the probe) and no spin-axis walk acting on it.
     probe: f64,
     classes_reusable: bool,
+    /// The slowest spall's relative rate (rad/s) and the longest crossing a set-up skips as the
+    /// one just processed (s), at the set-up's speeds: a resumed segment has the same speeds.
+    slowest_rate: f64,
+    skipped_s: f64,
 }
 
 /// The smallest number of events (spall edges, slip redraws) one communication step may hold
@@ -662,6 +666,16 @@ impl Simulation {
             .map(|(_, e)| e.0)
             .fold(f64::INFINITY, f64::min);
         memo.start = Some((t, self.kin));
+        let spalls = &self.structure.spalls;
+        memo.slowest_rate = spalls
+            .iter()
+            .map(|sp| sp.relative_rate(&self.kin).abs())
+            .fold(f64::INFINITY, f64::min);
+        // The crossing a set-up skips as the one just processed, as time.
+        memo.skipped_s = spalls
+            .iter()
+            .map(|sp| 1e-9 * sp.half_angle / sp.relative_rate(&self.kin).abs())
+            .fold(0.0, f64::max);
         self.segment_memo = memo;
         let probe = self.probe(t);
         self.classify_balls(probe);
@@ -751,15 +765,8 @@ impl Simulation {
             + angle_drift(kin_start.cage, kin.cage, kin.cage_speed)
             + angle_drift(kin_start.spin, kin.spin, kin.spin_speed);
         let spalls = &self.structure.spalls;
-        let slowest = spalls
-            .iter()
-            .map(|sp| sp.relative_rate(kin).abs())
-            .fold(f64::INFINITY, f64::min);
-        // The crossing a set-up skips as the one just processed, as time.
-        let skipped = spalls
-            .iter()
-            .map(|sp| 1e-9 * sp.half_angle / sp.relative_rate(kin).abs())
-            .fold(0.0, f64::max);
+        // The rates are the speeds', which are the set-up's.
+        let (slowest, skipped) = (memo.slowest_rate, memo.skipped_s);
         if !(drift < 1e-9 && slowest > 0.0 && slowest.is_finite() && skipped.is_finite()) {
             return false;
         }
