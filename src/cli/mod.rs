@@ -3,6 +3,7 @@
 
 pub mod calibrate;
 pub mod case_study;
+pub mod csv_row;
 pub mod cwt;
 pub mod diagnose;
 pub mod envelope;

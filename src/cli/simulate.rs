@@ -1,8 +1,9 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
+use super::csv_row::CsvRow;
 use super::{CliError, CliResult};
 use crate::analysis::limits::read_at_most;
-use crate::atomic_file::{Output, OutputError, OutputProblem, write_f64};
+use crate::atomic_file::{Output, OutputError, OutputProblem};
 use crate::model::cases::{self, CASES, PRESETS};
 use crate::model::driver::{InputTable, RunSpec, SpeedProfile};
 use crate::model::variables::{self, Access, Causality, ModelKind, Values};
@@ -287,7 +288,7 @@ pub fn run(args: Args) -> CliResult {
             file.writer().write_all(header.as_bytes()).map_err(io_err)?;
             Sink::Csv(file.writer())
         };
-        let mut buf = ryu::Buffer::new();
+        let mut row = CsvRow::new();
         let mut values = spec.values.clone();
         let groups = columns
             .iter()
@@ -296,27 +297,25 @@ pub fn run(args: Args) -> CliResult {
             sim.update_outputs(inputs, groups, &mut values.outputs);
             match &mut sink {
                 Sink::Csv(w) => {
-                    write_f64(w, t, &mut buf).map_err(io_err)?;
+                    row.clear();
+                    row.push_f64(t);
                     for c in &columns {
-                        w.write_all(b",").map_err(io_err)?;
+                        row.push(b",");
                         match c.access {
-                            Access::Real { get, .. } => {
-                                write_f64(w, get(&values), &mut buf).map_err(io_err)?
-                            }
-                            Access::Integer { get, .. } => {
-                                write!(w, "{}", get(&values)).map_err(io_err)?
-                            }
+                            Access::Real { get, .. } => row.push_f64(get(&values)),
+                            Access::Integer { get, .. } => row.push_i32(get(&values)),
                         }
                     }
                     if args.per_ball {
                         for a in variables::ball_arrays(ModelKind::RollingBearing) {
                             for x in (a.values)(sim, inputs) {
-                                w.write_all(b",").map_err(io_err)?;
-                                write_f64(w, x, &mut buf).map_err(io_err)?;
+                                row.push(b",");
+                                row.push_f64(x);
                             }
                         }
                     }
-                    w.write_all(b"\n").map_err(io_err)?;
+                    row.push(b"\n");
+                    row.write_to(w).map_err(io_err)?;
                 }
                 Sink::Npy(w) => {
                     w.push(&t).map_err(io_err)?;
