@@ -1,6 +1,7 @@
 """bearing simulate against the C/SUNDIALS peer and the SciPy reference model, in one run.
 
     python benches/c_peer.py --peer DIR [--rounds 7] [--bearing target/release/bearing]
+                             [--bearing-before OTHER/bearing]
 
 DIR holds the peer (peer.c and its SUNDIALS build: see its README; the lead's checkout has it
 at ../shared/benchmarks/c_peer, also read from $BEARING_C_PEER). The peer is compiled into
@@ -16,7 +17,9 @@ bearing simulate runs twice per round, writing CSV and writing `--out .npy` (bin
 the peer writes; the same values, checked): the CSV's text formatting is a fifth of its work.
 The SciPy reference model (tests/python/reference_model.py, DOP853 at bearing's default
 tolerances, OR3 with its default slip) runs 0.05 s and 0.15 s per round: the difference is its
-cost per simulated second; --no-scipy leaves it out.
+cost per simulated second; --no-scipy leaves it out. --bearing-before runs a second build of
+bearing simulate (CSV) in the same rounds, to compare two builds within one run; its CSV must
+be byte-equal to the first's.
 """
 import argparse
 import os
@@ -75,6 +78,8 @@ def main():
     ap.add_argument("--peer", default=os.environ.get("BEARING_C_PEER"))
     ap.add_argument("--rounds", type=int, default=7)
     ap.add_argument("--bearing", default=os.path.join(ROOT, "target", "release", "bearing"))
+    ap.add_argument("--bearing-before", default=None,
+                    help="another build of bearing, alternated in the same rounds (CSV)")
     ap.add_argument("--python", default=os.environ.get("BEARING_PYTHON") or sys.executable)
     ap.add_argument("--no-scipy", action="store_true")
     ap.add_argument("--set", action="append", default=[],
@@ -95,6 +100,8 @@ def main():
         # the same run written as binary float64, as the peer writes (no text to format)
         "bearing .npy": rust + [out("rust.npy")],
     }
+    if a.bearing_before:
+        contenders["bearing before"] = [a.bearing_before, *rust[1:], out("before.csv")]
     if not a.no_scipy:
         for d in SCIPY_DURATIONS:
             contenders[f"scipy {d} s"] = [
@@ -114,6 +121,9 @@ def main():
     err_rust = relative_rms(csv_signal(out("rust.csv")), tight)
     npy = np.load(out("rust.npy"))
     assert np.array_equal(npy[:, 1], csv_signal(out("rust.csv"))), ".npy and CSV differ"
+    if a.bearing_before:
+        with open(out("before.csv"), "rb") as f, open(out("rust.csv"), "rb") as g:
+            assert f.read() == g.read(), "the two builds' CSVs differ"
     med = {name: statistics.median(v) for name, v in cpu.items()}
     print(f"OR3, slip 0, 1 s at 51.2 kHz; {a.rounds} alternating rounds, CPU time medians")
     print(f"  c_peer  {med['c_peer'] * 1e3:8.1f} ms   a_ry error vs rtol 1e-10: {err_peer:.2e}")
@@ -121,6 +131,9 @@ def main():
     print(f"  bearing {med['bearing .npy'] * 1e3:8.1f} ms   the same run, --out .npy (same values)")
     print(f"  c_peer / bearing = {med['c_peer'] / med['bearing']:.2f} (CSV),"
           f" {med['c_peer'] / med['bearing .npy']:.2f} (.npy)")
+    if a.bearing_before:
+        print(f"  bearing {med['bearing before'] * 1e3:8.1f} ms   --bearing-before (CSV, the same bytes):"
+              f" c_peer / it = {med['c_peer'] / med['bearing before']:.2f}")
     if not a.no_scipy:
         short, long = (med[f"scipy {d} s"] for d in SCIPY_DURATIONS)
         span = SCIPY_DURATIONS[1] - SCIPY_DURATIONS[0]
