@@ -84,6 +84,12 @@
         <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+        <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -182,6 +188,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" start="1.953125e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
@@ -444,29 +453,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="98" dependencies="" dependenciesKind=""/>
       <Unknown index="99" dependencies="" dependenciesKind=""/>
       <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
       <Unknown index="102" dependencies="" dependenciesKind=""/>
       <Unknown index="103" dependencies="" dependenciesKind=""/>
-      <Unknown index="104" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="105" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="106" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="107" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="108" dependencies="" dependenciesKind=""/>
-      <Unknown index="109" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="110" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="111" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="112" dependencies="93" dependenciesKind="dependent"/>
-      <Unknown index="113" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="114" dependencies="94 95" dependenciesKind="dependent dependent"/>
-      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="95 96" dependenciesKind="dependent dependent"/>
+      <Unknown index="106" dependencies="95 96" dependenciesKind="dependent dependent"/>
+      <Unknown index="107" dependencies="95 96" dependenciesKind="dependent dependent"/>
+      <Unknown index="108" dependencies="95 96" dependenciesKind="dependent dependent"/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="94" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="94" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="94" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="94" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="95 96" dependenciesKind="dependent dependent"/>
+      <Unknown index="115" dependencies="95 96" dependenciesKind="dependent dependent"/>
       <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="92"/>
-      <Unknown index="98"/>
+      <Unknown index="93"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
@@ -485,6 +493,7 @@
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="117"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

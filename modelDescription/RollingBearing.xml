@@ -80,6 +80,12 @@
         <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+        <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -178,6 +184,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" start="1.953125e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="1.507"/>
@@ -437,7 +446,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="99" dependencies="" dependenciesKind=""/>
       <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
       <Unknown index="102" dependencies="" dependenciesKind=""/>
@@ -450,14 +458,14 @@
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
-      <Unknown index="112" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="113" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="114" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="115" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="97" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="95"/>
-      <Unknown index="99"/>
+      <Unknown index="96"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
       <Unknown index="102"/>
@@ -474,6 +482,7 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

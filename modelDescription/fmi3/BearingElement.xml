@@ -76,6 +76,10 @@
       <Item name="deep_groove_ball" value="1" description="ball bearing, point contact (Hertz, n = 3/2; outer raceway from bearing.outer_raceway)"/>
       <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
     </EnumerationType>
+    <EnumerationType name="SolverMethod">
+      <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+      <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -116,6 +120,7 @@
     <Int32 name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
     <Float64 name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" start="1.953125e-5"/>
+    <Enumeration name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact" declaredType="SolverMethod" start="1"/>
     <Float64 name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="1.5707963267948966"/>
     <Float64 name="rig.resonator.gain" valueReference="36" description="factor on the resonator's acceleration in the sensor signal (1: the bare model)" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.0"/>
     <Float64 name="rig.mode1.frequency" valueReference="37" description="natural frequency of the transfer path's mode 1" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="0.0" start="1500.0"/>

@@ -72,6 +72,10 @@
       <Item name="deep_groove_ball" value="1" description="ball bearing, point contact (Hertz, n = 3/2; outer raceway from bearing.outer_raceway)"/>
       <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
     </EnumerationType>
+    <EnumerationType name="SolverMethod">
+      <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+      <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -112,6 +116,7 @@
     <Int32 name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact" start="0"/>
     <Float64 name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="5e-7"/>
     <Float64 name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" start="1.953125e-5"/>
+    <Enumeration name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact" declaredType="SolverMethod" start="1"/>
     <Float64 name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" start="1.507"/>
     <Float64 name="inner.stiffness" valueReference="32" description="shaft centring stiffness k_i" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0.0" start="147000.0"/>
     <Float64 name="inner.damping" valueReference="33" description="shaft damping c_i" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0.0" start="1376.8"/>

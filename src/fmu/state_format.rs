@@ -35,8 +35,10 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// spalls (`fault2.*` … `fault4.*`) and the waviness (`waviness.*`), the simulation a list of
 /// spalls (was: at most one), the waviness, and which spall each windowed ball is over. 7: the
 /// parameters hold the electric drive's tones (`rig.drive.*`), the bearing type and the roller
-/// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones.
-pub const FORMAT_VERSION: u16 = 7;
+/// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones. 8: the
+/// parameters hold `solver.method`, and the integrator is tagged with its method (Dormand–Prince
+/// or the exponential one, which carries its linear part).
+pub const FORMAT_VERSION: u16 = 8;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 

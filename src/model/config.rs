@@ -44,6 +44,8 @@ pub struct Config {
     pub rel_tol: f64,
     /// `solver.max_step`, s.
     pub max_step_s: f64,
+    /// `solver.method`.
+    pub method: crate::solver::Method,
     /// The validity limits on deflection, load and speed for this bearing.
     pub limits: Limits,
     /// `rig.*`: the rig around the bearing.
@@ -353,6 +355,7 @@ impl Config {
             noise_seed: p.noise_seed,
             rel_tol: effective_rel_tol(p.rel_tol, tolerance),
             max_step_s: p.max_step_s,
+            method: enum_value(variables::solver_method(p.solver_method))?,
             limits,
             rig: p.rig,
         })

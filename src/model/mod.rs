@@ -8,6 +8,7 @@ pub mod config;
 pub mod dotted_names;
 pub mod driver;
 pub mod error;
+pub mod linear_part;
 pub mod params;
 pub mod range;
 #[cfg(feature = "cli")]

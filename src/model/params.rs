@@ -77,6 +77,8 @@ pub struct Params {
     pub rel_tol: f64,
     /// `solver.max_step`: largest integrator step, s.
     pub max_step_s: f64,
+    /// `solver.method`: 1 Dormand–Prince (the default), 2 exponential (ETDRK4).
+    pub solver_method: i32,
     /// `load.angle`: nominal load direction psi_W (the load-zone centre; slip redrawn opposite it),
     /// rad; BearingElement only.
     pub load_angle_rad: f64,
@@ -216,6 +218,7 @@ impl Default for Params {
             noise_seed: 0,
             rel_tol: DEFAULT_REL_TOL,
             max_step_s: DEFAULT_MAX_STEP_S,
+            solver_method: 1,
             load_angle_rad: PI / 2.0,
             rig: crate::rig::RigParams::default(),
             more_faults: [FaultParams::default(); MORE_FAULTS],

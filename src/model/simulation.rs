@@ -4,6 +4,7 @@
 
 use super::config::Config;
 use super::error::ModelError;
+use super::linear_part;
 use super::params::{Inputs, OutputGroups, Outputs, Params};
 use super::validity::Limits;
 use super::variables::ModelKind;
@@ -18,7 +19,7 @@ use crate::bearing::kinematics::Kinematics;
 use crate::bearing::slip::SlipJitter;
 use crate::rig::Rig;
 use crate::simd::{ForIsa, Isa};
-use crate::solver::{Dopri5, SolverStats, StepFailure};
+use crate::solver::{SolverStats, StepFailure, Stepper};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -48,12 +49,12 @@ impl std::error::Error for StepError {}
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum Integrator {
-    Rig(Dopri5<RIG_STATES>),
+    Rig(Stepper<RIG_STATES>),
     /// The rig's states, then the contact force's impulse (the rig around the bearing has a
     /// transfer path whose modes the step's mean force drives).
-    RigPath(Dopri5<RIG_INTEGRATED, RIG_QUADRATURES>),
+    RigPath(Stepper<RIG_INTEGRATED, RIG_QUADRATURES>),
     /// The housing's states, then the journal's impulse (quadratures).
-    Element(Dopri5<ELEMENT_INTEGRATED, ELEMENT_QUADRATURES>),
+    Element(Stepper<ELEMENT_INTEGRATED, ELEMENT_QUADRATURES>),
 }
 
 /// Gaussian measurement noise on the sensor outputs, drawn once per communication point.
@@ -292,13 +293,16 @@ impl Simulation {
         let n = cfg.geometry.n_balls;
         let kin = Kinematics::new(&cfg.geometry, local_start, inputs.shaft_speed_rad_s);
         let rtol = cfg.rel_tol;
-        let placeholder = Integrator::Element(Dopri5::with_quadratures(
-            local_start,
-            [0.0; ELEMENT_INTEGRATED],
-            rtol,
-            element_abs_tolerances(rtol),
-            cfg.max_step_s,
+        let placeholder = Integrator::Element(Stepper::DormandPrince(
+            crate::solver::Dopri5::with_quadratures(
+                local_start,
+                [0.0; ELEMENT_INTEGRATED],
+                rtol,
+                element_abs_tolerances(rtol),
+                cfg.max_step_s,
+            ),
         ));
+        let method = cfg.method;
         let mut sim = Simulation {
             kind,
             geometry: cfg.geometry,
@@ -359,16 +363,26 @@ impl Simulation {
                     let mut yq = [0.0; RIG_INTEGRATED];
                     yq[..RIG_STATES].copy_from_slice(&y);
                     let atol = rig_abs_tolerances(rtol);
-                    Integrator::RigPath(Dopri5::with_quadratures(
+                    Integrator::RigPath(Stepper::new(
+                        method,
                         local_start,
                         yq,
                         rtol,
                         atol,
                         cfg.max_step_s,
+                        || linear_part::rig(&sim.structure, rtol),
                     ))
                 } else {
                     let atol = rig_abs_tolerances(rtol);
-                    Integrator::Rig(Dopri5::new(local_start, y, rtol, atol, cfg.max_step_s))
+                    Integrator::Rig(Stepper::new(
+                        method,
+                        local_start,
+                        y,
+                        rtol,
+                        atol,
+                        cfg.max_step_s,
+                        || linear_part::rig(&sim.structure, rtol),
+                    ))
                 }
             }
             ModelKind::BearingElement => {
@@ -383,12 +397,14 @@ impl Simulation {
                 let mut y = [0.0; ELEMENT_INTEGRATED];
                 y[..4].copy_from_slice(&[o.0, o.1, o.0, o.1]);
                 let atol = element_abs_tolerances(rtol);
-                Integrator::Element(Dopri5::with_quadratures(
+                Integrator::Element(Stepper::new(
+                    method,
                     local_start,
                     y,
                     rtol,
                     atol,
                     cfg.max_step_s,
+                    || linear_part::element(&sim.structure, rtol),
                 ))
             }
         };
@@ -453,19 +469,40 @@ impl Simulation {
                 if self.kind == ModelKind::RollingBearing && !self.rig.has_modes() =>
             {
                 let atol = rig_abs_tolerances(cfg.rel_tol);
-                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.check_restored(
+                    cfg.method,
+                    cfg.rel_tol,
+                    &atol,
+                    cfg.max_step_s,
+                    || linear_part::rig(&cfg.structure, cfg.rel_tol),
+                    usable,
+                )?;
                 s.time()
             }
             Integrator::RigPath(s)
                 if self.kind == ModelKind::RollingBearing && self.rig.has_modes() =>
             {
                 let atol = rig_abs_tolerances(cfg.rel_tol);
-                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.check_restored(
+                    cfg.method,
+                    cfg.rel_tol,
+                    &atol,
+                    cfg.max_step_s,
+                    || linear_part::rig(&cfg.structure, cfg.rel_tol),
+                    usable,
+                )?;
                 s.time()
             }
             Integrator::Element(s) if self.kind == ModelKind::BearingElement => {
                 let atol = element_abs_tolerances(cfg.rel_tol);
-                s.check_restored(cfg.rel_tol, &atol, cfg.max_step_s, usable)?;
+                s.check_restored(
+                    cfg.method,
+                    cfg.rel_tol,
+                    &atol,
+                    cfg.max_step_s,
+                    || linear_part::element(&cfg.structure, cfg.rel_tol),
+                    usable,
+                )?;
                 s.time()
             }
             _ => return Err("the integrator is of the other model".into()),

@@ -6,8 +6,12 @@ use crate::simd::Isa;
 
 mod control;
 pub mod dopri5;
+pub mod exponential;
+mod stepper;
 
 pub use dopri5::{Dopri5, SolverStats, StepFailure};
+pub use exponential::{Etdrk4, LinearPart, Watched};
+pub use stepper::{EXPONENTIAL_MAX_STEP_S, Method, Stepper};
 
 /// A first-order ODE system ẏ = f(t, y) of fixed size N.
 ///

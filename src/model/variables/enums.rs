@@ -6,6 +6,7 @@
 use super::types::EnumType;
 use crate::bearing::fault::{FaultLocation, SpallProfile};
 use crate::bearing::geometry::{BearingType, OuterRaceway};
+use crate::solver::Method;
 
 /// `enumeration! { STATIC: Type, "FmiName", fn convert; value "item" "description" => meaning, ... }`:
 /// the [`EnumType`] `STATIC` and `convert(value) -> Option<Type>`, from one list of items.
@@ -61,12 +62,20 @@ enumeration! {
     2 "ball_path" "depth follows the ball over the edges" => SpallProfile::BallPath,
 }
 
+enumeration! {
+    /// `solver.method`.
+    SOLVER_METHOD: Method, "SolverMethod", fn solver_method;
+    1 "dopri5" "Dormand-Prince 5(4) under the step cap solver.max_step" => Method::DormandPrince,
+    2 "exponential" "exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)" => Method::Exponential,
+}
+
 /// Every enumeration type of the table, in the order the model descriptions declare them.
-pub static ENUM_TYPES: [&EnumType; 4] = [
+pub static ENUM_TYPES: [&EnumType; 5] = [
     &OUTER_RACEWAY,
     &FAULT_LOCATION,
     &SPALL_PROFILE,
     &BEARING_TYPE,
+    &SOLVER_METHOD,
 ];
 
 #[cfg(test)]

@@ -22,8 +22,8 @@ pub use super::range::{Bound, Range};
 pub use assign::{AssignError, assign};
 pub use ball_arrays::{BALL_ARRAYS, BALL_COUNT, BallArray, array_dependencies, ball_arrays};
 pub use enums::{
-    BEARING_TYPE, ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE, bearing_type,
-    fault_location, outer_raceway, spall_profile,
+    BEARING_TYPE, ENUM_TYPES, FAULT_LOCATION, OUTER_RACEWAY, SOLVER_METHOD, SPALL_PROFILE,
+    bearing_type, fault_location, outer_raceway, solver_method, spall_profile,
 };
 pub use lookup::{by_name, by_value_reference, direct_dependencies, model_variables};
 pub use table::{MIN_MAX_STEP_S, VARIABLES};

@@ -2,7 +2,7 @@
 //! variability, unit, description, valid range and where its value lives in [`Values`](super::Values).
 
 use super::Range;
-use super::enums::{BEARING_TYPE, FAULT_LOCATION, OUTER_RACEWAY, SPALL_PROFILE};
+use super::enums::{BEARING_TYPE, FAULT_LOCATION, OUTER_RACEWAY, SOLVER_METHOD, SPALL_PROFILE};
 use super::types::{Access, Causality, Feedthrough, ModelKind, Models, Variability, Variable};
 use crate::model::params::OutputGroups;
 use crate::model::range::{Factor, Relation};
@@ -383,6 +383,14 @@ pub static VARIABLES: &[Variable] = &[
         Range::at_least(MIN_MAX_STEP_S),
         BOTH,
         max_step_s
+    ),
+    int_param!(
+        "solver.method",
+        120,
+        Some(&SOLVER_METHOD),
+        "integration scheme (the exponential one ignores solver.max_step)",
+        Range::closed(1.0, 2.0),
+        solver_method
     ),
     real_param!(
         "inner.mass",
