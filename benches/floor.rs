@@ -65,7 +65,7 @@ fn main() {
             1,
         )];
         // solver.method = exponential (ETDRK4, the step cap does not apply)
-        for rtol in [5e-7, 1e-7, 2e-8] {
+        for rtol in [5e-7, 3e-7, 1e-7] {
             c.push((format!("exponential rtol {rtol:e}"), rtol, 1.0 / 51200.0, 2));
         }
         if exponential_only {

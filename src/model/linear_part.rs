@@ -14,7 +14,7 @@ use crate::solver::{LinearPart, Watched};
 /// tolerance per step is 100 rtol (5e-5 at the default): the resonator forgets an error within
 /// ≈ 1/(ζω) = 0.2 ms, a few steps, so the per-step error is about the signal's (100 gave
 /// 2.0e-4 healthy, 300 3.2e-4, 1000 7.8e-4 at rtol 5e-7, 0.2 s).
-const SENSOR_REL_TOL_PER_RTOL: f64 = 100.0;
+const SENSOR_REL_TOL_PER_RTOL: f64 = 50.0;
 /// ...and their absolute tolerance per unit of rtol (m/s²), as the velocities' 1e-2 m/s: a floor
 /// for the instants both ends of a step are near a zero of the signal.
 const SENSOR_ABS_TOL_PER_RTOL: f64 = 1e-2;

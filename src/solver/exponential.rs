@@ -356,21 +356,28 @@ fn diagonalise(a: &DMatrix<f64>) -> Option<(Vec<C>, DMatrix<C>, DMatrix<C>)> {
     Some((lambda, v, vinv))
 }
 
+/// 1/(m + 3)! for m < 25: the coefficients of φ₃'s series.
+const PHI3_SERIES: [f64; 25] = {
+    let mut c = [0.0; 25];
+    let mut f = 6.0; // 3!
+    let mut m = 0;
+    while m < 25 {
+        c[m] = 1.0 / f;
+        f *= (m + 4) as f64;
+        m += 1;
+    }
+    c
+};
+
 /// e^z and φ₁(z), φ₂(z), φ₃(z) (φ_k(z) = Σ_m z^m / (m + k)!): by the series where |z| is small
 /// (the recurrences φ_{k+1} = (φ_k − 1/k!)/z would cancel), by the recurrences elsewhere.
 #[inline(always)]
 fn phis(z: C) -> [C; 4] {
     if z.norm_sqr() < 2.25 {
         // φ₃ by its series to 1/27! (|z| < 1.5: the rest is below 1e-17 of φ₃), then upwards
-        let mut term_inv = [0.0; 25];
-        let mut f = 6.0; // 3!
-        for (m, t) in term_inv.iter_mut().enumerate() {
-            *t = 1.0 / f;
-            f *= (m + 4) as f64;
-        }
-        let mut p3 = C::new(term_inv[24], 0.0);
+        let mut p3 = C::new(PHI3_SERIES[24], 0.0);
         for m in (0..24).rev() {
-            p3 = p3 * z + term_inv[m];
+            p3 = p3 * z + PHI3_SERIES[m];
         }
         let p2 = p3 * z + 0.5;
         let p1 = p2 * z + 1.0;
@@ -689,12 +696,10 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         }
         let h = s.h_prev;
         let theta = if h > 0.0 { (t - s.t_prev) / h } else { 0.0 };
-        let table: Vec<[C; 4]> = self
-            .modal
-            .distinct
-            .iter()
-            .map(|&l| phis(l * (theta * h)))
-            .collect();
+        let mut table = [[C::new(0.0, 0.0); 4]; N];
+        for (t, &l) in table.iter_mut().zip(&self.modal.distinct) {
+            *t = phis(l * (theta * h));
+        }
         let mut z = [C::new(0.0, 0.0); N];
         let th = theta * h;
         for m in 0..N {
@@ -886,13 +891,14 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
     #[inline(always)]
     fn try_step<S: System<N>>(&mut self, isa: Isa, sys: &S, h: f64) -> (Trial<N>, f64) {
         let (t, u, nu) = (self.saved.t, self.saved.z, self.saved.n_start);
-        let table: Vec<[C; 6]> = self
-            .modal
-            .distinct
-            .iter()
-            .map(|&l| step_coefficients(l, h))
-            .collect();
-        let coef: Vec<[C; 6]> = (0..N).map(|m| self.modal.coef(&table, m)).collect();
+        let mut table = [[C::new(0.0, 0.0); 6]; N];
+        for (t, &l) in table.iter_mut().zip(&self.modal.distinct) {
+            *t = step_coefficients(l, h);
+        }
+        let mut coef = [[C::new(0.0, 0.0); 6]; N];
+        for (m, c) in coef.iter_mut().enumerate() {
+            *c = self.modal.coef(&table, m);
+        }
         let mut times = [t + h; STAGES];
         times[0] = t + 0.5 * h;
         times[1] = t + 0.5 * h;

@@ -21,6 +21,7 @@ mod cli_files;
 mod doc_links;
 mod dynamics;
 mod element_journal;
+mod exponential_method;
 mod fault_signatures;
 mod fmi2_bad_arguments;
 mod fmi2_fork;
