@@ -40,8 +40,8 @@ pub const EXP_STAGES: usize = 4;
 
 const SAFETY: f64 = 0.9;
 const MAX_SHRINK: f64 = 0.2;
-/// Growth per accepted step. The error swings with the phase of the contacts' forcing while a
-/// ball crosses a spall; 1.5 follows it without a rejection every few steps.
+/// Growth per accepted step (not after a rejection). Not tuned: with it about one step in
+/// ten is rejected in the fault cases (docs/model.md §7).
 const MAX_GROW: f64 = 1.5;
 /// The step of the first attempt, and the scale of a step for the underflow and work limits,
 /// is at most this (s): the error control, not a cap, sets the step.
