@@ -11,10 +11,12 @@
 //!
 //! In modal coordinates z = V⁻¹ y and n = V⁻¹ g, with E = e^{hλ}, E½ = e^{hλ/2}, φ_k = φ_k(hλ):
 //!
-//!     a  = E½ u + (h/2) φ₁(hλ/2) n(u)
-//!     b  = E½ u + (h/2) φ₁(hλ/2) n(a)
-//!     c  = E½ a + (h/2) φ₁(hλ/2) (2 n(b) − n(u))
-//!     u⁺ = E u + h [(φ₁ − 3φ₂ + 4φ₃) n(u) + 2 (φ₂ − 2φ₃)(n(a) + n(b)) + (4φ₃ − φ₂) n(c)]
+//! ```text
+//! a  = E½ u + (h/2) φ₁(hλ/2) n(u)
+//! b  = E½ u + (h/2) φ₁(hλ/2) n(a)
+//! c  = E½ a + (h/2) φ₁(hλ/2) (2 n(b) − n(u))
+//! u⁺ = E u + h [(φ₁ − 3φ₂ + 4φ₃) n(u) + 2 (φ₂ − 2φ₃)(n(a) + n(b)) + (4φ₃ − φ₂) n(c)]
+//! ```
 //!
 //! The weights are those of the quadratic through n(u), ½(n(a) + n(b)), n(c) at 0, ½, 1;
 //! putting n(u⁺) in the place of n(c) gives a third-order solution (with A = 0 it is Kutta's
@@ -1076,12 +1078,12 @@ mod tests {
             let mut s =
                 Etdrk4::<2>::new(0.0, [1.0, 0.0], rtol, [rtol; 2], 1.0, &LinearPart::plain(a));
             s.advance(Isa::detect(), &Hardening, 10.0, 10.0).unwrap();
-            (s.state()[0], s.stats().accepted_steps)
+            s.state()[0]
         };
-        let (reference, _) = run(1e-12);
+        let reference = run(1e-12);
         let mut last = f64::INFINITY;
         for rtol in [1e-5, 1e-7, 1e-9] {
-            let (x, steps) = run(rtol);
+            let x = run(rtol);
             let err = (x - reference).abs();
             assert!(
                 err < 100.0 * rtol && err < last,
