@@ -1416,7 +1416,7 @@ mod tests {
             ("a negative step size", |s| match &mut s.integrator {
                 Integrator::Rig(d) => {
                     let mut v = serde_json::to_value(&*d).unwrap();
-                    v["h"] = serde_json::json!(-1.0);
+                    v["DormandPrince"]["h"] = serde_json::json!(-1.0);
                     *d = serde_json::from_value(v).unwrap();
                 }
                 _ => unreachable!(),

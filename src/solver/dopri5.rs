@@ -106,6 +106,40 @@ pub fn work_limit(span: f64, max_step: f64) -> u64 {
     }
 }
 
+/// The step to try from `t` with `remaining` to the stop, the controller proposing `h` under
+/// the cap `max_step`, and whether it was shortened: land exactly on the stop, and avoid a
+/// sliver step just before it (unless half the way is below the time's resolution: then the
+/// whole way).
+#[inline(always)]
+pub(super) fn step_towards(t: f64, remaining: f64, h: f64, max_step: f64) -> (f64, bool) {
+    let proposed = h.min(max_step);
+    if proposed >= remaining * (1.0 - 1e-9) {
+        (remaining, true)
+    } else if proposed > 0.5 * remaining && remaining <= max_step {
+        if t + 0.5 * remaining > t {
+            (0.5 * remaining, true)
+        } else {
+            (remaining, true)
+        }
+    } else {
+        (proposed, false)
+    }
+}
+
+/// Checks a restored integrator's last step [t_prev, t] and step size h: finite, ordered,
+/// non-negative. The reason when not.
+pub(super) fn check_restored_step(t_prev: f64, t: f64, h: f64) -> Result<(), String> {
+    if !(t.is_finite() && t_prev.is_finite() && t_prev <= t) {
+        return Err(format!(
+            "the integrator's last step [{t_prev}, {t}] is not an ordered finite interval"
+        ));
+    }
+    if !(h.is_finite() && h >= 0.0) {
+        return Err(format!("the integrator's step size {h} is invalid"));
+    }
+    Ok(())
+}
+
 /// The smallest [`work_limit`].
 const WORK_LIMIT_FLOOR: u64 = 100_000;
 
@@ -324,15 +358,7 @@ impl<const N: usize, const Q: usize> Dopri5<N, Q> {
             return Ok(());
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(self.t.is_finite() && self.t_prev.is_finite() && self.t_prev <= self.t) {
-            return Err(format!(
-                "the integrator's last step [{}, {}] is not an ordered finite interval",
-                self.t_prev, self.t
-            ));
-        }
-        if !(self.h.is_finite() && self.h >= 0.0) {
-            return Err(format!("the integrator's step size {} is invalid", self.h));
-        }
+        check_restored_step(self.t_prev, self.t, self.h)?;
         if !(self.err_prev.is_finite() && self.err_prev >= ERR_PREV_FLOOR) {
             return Err(format!(
                 "the integrator's previous error {} is invalid",
@@ -468,20 +494,7 @@ impl<const N: usize, const Q: usize> Dopri5<N, Q> {
                 }
             }
             let remaining = t_stop - self.t;
-            let proposed = self.h.min(self.max_step);
-            // Land exactly on the stop, and avoid a sliver step just before it (unless half
-            // the way is below the time's resolution: then the whole way).
-            let (h, clipped) = if proposed >= remaining * (1.0 - 1e-9) {
-                (remaining, true)
-            } else if proposed > 0.5 * remaining && remaining <= self.max_step {
-                if self.t + 0.5 * remaining > self.t {
-                    (0.5 * remaining, true)
-                } else {
-                    (remaining, true)
-                }
-            } else {
-                (proposed, false)
-            };
+            let (h, clipped) = step_towards(self.t, remaining, self.h, self.max_step);
             // A step the controller chose that is a few ulps of t has collapsed. Near t = 0 the
             // time itself gives no scale: the step cap does (up to STEP_SCALE_CAP: a cap beyond
             // any step the error control allows, even 1e300 s, means no cap). A step shortened to

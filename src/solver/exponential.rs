@@ -29,7 +29,7 @@
 // Index loops over modes and components read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
-use super::dopri5::{StepFailure, work_limit};
+use super::dopri5::{StepFailure, check_restored_step, step_towards, work_limit};
 use super::{STAGES, SolverStats, System, array_serde};
 use crate::simd::{ForIsa, Isa};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -650,15 +650,8 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         let cfinite = |v: &[C]| v.iter().all(|x| x.re.is_finite() && x.im.is_finite());
-        if !(s.t.is_finite() && s.t_prev.is_finite() && s.t_prev <= s.t) {
-            return Err(format!(
-                "the integrator's last step [{}, {}] is not an ordered finite interval",
-                s.t_prev, s.t
-            ));
-        }
-        if !(s.h.is_finite() && s.h >= 0.0 && s.h_prev.is_finite() && s.h_prev >= 0.0) {
-            return Err(format!("the integrator's step size {} is invalid", s.h));
-        }
+        check_restored_step(s.t_prev, s.t, s.h)?;
+        check_restored_step(s.t_prev, s.t_prev + s.h_prev, s.h_prev)?;
         let all_c = [&s.z, &s.n_start, &s.z_prev, &s.p0, &s.p1, &s.p2];
         if !(finite(&s.y) && all_c.iter().all(|v| cfinite(&v[..]))) {
             return Err("the integrator's state is not finite".into());
@@ -821,19 +814,7 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
             }
             let t = self.saved.t;
             let remaining = t_stop - t;
-            let proposed = self.saved.h.min(self.saved.max_step);
-            // as Dopri5: land exactly on the stop, no sliver step just before it
-            let (h, clipped) = if proposed >= remaining * (1.0 - 1e-9) {
-                (remaining, true)
-            } else if proposed > 0.5 * remaining && remaining <= self.saved.max_step {
-                if t + 0.5 * remaining > t {
-                    (0.5 * remaining, true)
-                } else {
-                    (remaining, true)
-                }
-            } else {
-                (proposed, false)
-            };
+            let (h, clipped) = step_towards(t, remaining, self.saved.h, self.saved.max_step);
             let scale = t.abs().max(scale_step);
             if h.is_nan() || (!clipped && h <= f64::EPSILON * 8.0 * scale) {
                 return Err(StepFailure::StepSizeUnderflow { t, h });

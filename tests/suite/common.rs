@@ -48,6 +48,28 @@ pub fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
 }
 
+/// The relative RMS error of `p`'s sensor signal sampled at `fs` against the same case at
+/// rtol 1e-10 with slip (the reference of tests/suite/dynamics.rs and benches/floor.rs), after
+/// the 50 ms start, and `p`'s counts.
+pub fn error_against_tight(
+    case: &str,
+    p: &Params,
+    duration_s: f64,
+    fs: f64,
+) -> (f64, bearing_fmu::solver::SolverStats) {
+    let mut tight = case_params(case, true);
+    tight.rel_tol = 1e-10;
+    let (reference, _) = sensor_signal_and_stats(&tight, duration_s, fs);
+    let (signal, stats) = sensor_signal_and_stats(p, duration_s, fs);
+    let skip = (0.05 * fs) as usize;
+    let diff: Vec<f64> = signal[skip..]
+        .iter()
+        .zip(&reference[skip..])
+        .map(|(a, b)| a - b)
+        .collect();
+    (rms(&diff) / rms(&reference[skip..]), stats)
+}
+
 /// The communication rate of the envelope checks (Hz).
 pub const ENVELOPE_FS: f64 = 51200.0;
 

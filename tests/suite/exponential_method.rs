@@ -21,20 +21,8 @@ fn exponential(case: &str) -> Params {
     p
 }
 
-/// The relative RMS error of `p`'s sensor signal against the case's Dormand–Prince run at
-/// rtol 1e-10 after the 50 ms start, and `p`'s counts.
 fn error_against_tight(case: &str, p: &Params, duration_s: f64) -> (f64, SolverStats) {
-    let mut tight = case_params(case, true);
-    tight.rel_tol = 1e-10;
-    let (reference, _) = sensor_signal_and_stats(&tight, duration_s, FS);
-    let (signal, stats) = sensor_signal_and_stats(p, duration_s, FS);
-    let skip = (0.05 * FS) as usize;
-    let diff: Vec<f64> = signal[skip..]
-        .iter()
-        .zip(&reference[skip..])
-        .map(|(a, b)| a - b)
-        .collect();
-    (rms(&diff) / rms(&reference[skip..]), stats)
+    common::error_against_tight(case, p, duration_s, FS)
 }
 
 #[test]

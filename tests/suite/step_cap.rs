@@ -5,7 +5,7 @@ use crate::common;
 
 use bearing_fmu::model::Params;
 use bearing_fmu::solver::SolverStats;
-use common::{case_params, rms, sensor_signal_and_stats};
+use common::{case_params, sensor_signal_and_stats};
 
 const FS: f64 = 51200.0;
 
@@ -13,20 +13,8 @@ fn run(p: &Params, duration_s: f64) -> (Vec<f64>, SolverStats) {
     sensor_signal_and_stats(p, duration_s, FS)
 }
 
-/// The relative RMS error of `p`'s sensor signal against the same case at rtol 1e-10 (the
-/// reference of tests/suite/dynamics.rs), after the 50 ms start, and `p`'s counts.
 fn error_against_tight(case: &str, p: &Params, duration_s: f64) -> (f64, SolverStats) {
-    let mut tight = case_params(case, true);
-    tight.rel_tol = 1e-10;
-    let (reference, _) = run(&tight, duration_s);
-    let (signal, stats) = run(p, duration_s);
-    let skip = (0.05 * FS) as usize;
-    let diff: Vec<f64> = signal[skip..]
-        .iter()
-        .zip(&reference[skip..])
-        .map(|(a, b)| a - b)
-        .collect();
-    (rms(&diff) / rms(&reference[skip..]), stats)
+    common::error_against_tight(case, p, duration_s, FS)
 }
 
 #[test]
