@@ -555,8 +555,8 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
     };
 
     /// Starts at `y0` at `t0` for ẏ = `linear` y + g(t, y), with the tolerances as
-    /// [`super::Dopri5::new`]'s and no step longer than `max_step` (s). The rows of the
-    /// quadratures in `linear` must be zero.
+    /// [`super::Dopri5::new`]'s and no step longer than `max_step` (s). The quadratures'
+    /// columns of `linear` must be zero (no derivative depends on a quadrature).
     pub fn new(
         t0: f64,
         y0: [f64; N],
@@ -723,8 +723,9 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
     }
 
     /// Subtracts `offset` from the quadratures everywhere (see
-    /// [`super::Dopri5::shift_quadratures`]). A quadrature's row and column of A are zero, so
-    /// it is a mode of its own with V = 1: its modal coordinate is itself.
+    /// [`super::Dopri5::shift_quadratures`]). A quadrature's column of A is zero, so its unit
+    /// vector e_k is an eigenvector of eigenvalue 0: subtracting V⁻¹e_k·offset moves only
+    /// modes that e^{θhλ} = 1 leaves alone, in the state and in the last step's dense output.
     pub fn shift_quadratures(&mut self, offset: &[f64; Q]) {
         let s = &mut self.saved;
         for (i, o) in offset.iter().enumerate() {
