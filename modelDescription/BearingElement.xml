@@ -84,6 +84,12 @@
         <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+        <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -182,6 +188,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" start="1.953125e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
@@ -471,29 +480,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="107" dependencies="" dependenciesKind=""/>
       <Unknown index="108" dependencies="" dependenciesKind=""/>
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
-      <Unknown index="113" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="114" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="115" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="116" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="" dependenciesKind=""/>
-      <Unknown index="118" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="123" dependencies="103 104" dependenciesKind="dependent dependent"/>
-      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="104 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="115" dependencies="104 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="116" dependencies="104 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="104 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="104 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="124" dependencies="104 105" dependenciesKind="dependent dependent"/>
       <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="101"/>
-      <Unknown index="107"/>
+      <Unknown index="102"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
@@ -512,6 +520,7 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

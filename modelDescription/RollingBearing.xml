@@ -80,6 +80,12 @@
         <Item name="cylindrical_roller" value="2" description="cylindrical roller bearing, line contact (Palmgren, n = 10/9; contact angle 0)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4) under the step cap solver.max_step"/>
+        <Item name="exponential" value="2" description="exponential Runge-Kutta (ETDRK4): springs and dampers exact, no step cap (docs/model.md section 7)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="informational messages: initialization results, resets"/>
@@ -178,6 +184,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="30" description="largest integrator step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" start="1.953125e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="1.507"/>
@@ -464,7 +473,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="108" dependencies="" dependenciesKind=""/>
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
@@ -477,14 +485,14 @@
       <Unknown index="118" dependencies="" dependenciesKind=""/>
       <Unknown index="119" dependencies="" dependenciesKind=""/>
       <Unknown index="120" dependencies="" dependenciesKind=""/>
-      <Unknown index="121" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="106" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="104"/>
-      <Unknown index="108"/>
+      <Unknown index="105"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
@@ -501,6 +509,7 @@
       <Unknown index="122"/>
       <Unknown index="123"/>
       <Unknown index="124"/>
+      <Unknown index="125"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

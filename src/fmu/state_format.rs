@@ -38,7 +38,9 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// length (`bearing.type`, `bearing.roller_length`), and the rig its clock and tones. 8: the
 /// parameters hold the rows (`bearing.rows`, `bearing.row_stagger`, `fault.row` …
 /// `fault4.row`), the ball set and the slip their row layout, each spall its row; the machine's
-/// mount (`rig.mount.*`) and the rig a fifth oscillator for it.
+/// mount (`rig.mount.*`) and the rig a fifth oscillator for it; `solver.method`, and the
+/// integrator tagged with its method (Dormand–Prince or the exponential one, which carries its
+/// linear part).
 pub const FORMAT_VERSION: u16 = 8;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;

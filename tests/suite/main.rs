@@ -22,6 +22,7 @@ mod doc_links;
 mod double_row;
 mod dynamics;
 mod element_journal;
+mod exponential_method;
 mod fault_signatures;
 mod fmi2_bad_arguments;
 mod fmi2_fork;
