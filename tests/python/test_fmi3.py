@@ -116,4 +116,6 @@ def test_the_per_ball_arrays_are_the_clis_per_ball_columns(built, tmp_path):
     for name in ARRAYS:
         suffix = name.split(".")[1]
         columns = [header.index(f"ball{j}.{suffix}") for j in range(1, 13)]
-        assert np.array_equal(bits(res[name]), bits(cli[:, columns])), name
+        # fmpy shapes the array by its dimensions, (bearing.n_balls, bearing.rows) = (12, 1)
+        assert res[name].shape == (len(cli), 12, 1), name
+        assert np.array_equal(bits(res[name][:, :, 0]), bits(cli[:, columns])), name
