@@ -183,6 +183,12 @@
     <ScalarVariable name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="sensor.antialias_hz" valueReference="140" description="-3 dB corner of the acquisition's Butterworth anti-alias low-pass on sensor.ax, sensor.ay as sampled at the communication points, below half the sample rate 1/h (0: no filter)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.antialias_order" valueReference="141" description="Butterworth order of the anti-alias low-pass (1-8; each pair of orders is a second-order section)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="5e-7"/>
     </ScalarVariable>
@@ -480,30 +486,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="108" dependencies="" dependenciesKind=""/>
-      <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
       <Unknown index="113" dependencies="" dependenciesKind=""/>
-      <Unknown index="114" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="115" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="116" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="" dependenciesKind=""/>
-      <Unknown index="119" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="124" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="125" dependencies="" dependenciesKind=""/>
-      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="126" dependencies="106 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="102"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
+      <Unknown index="104"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
@@ -521,6 +525,8 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -179,6 +179,12 @@
     <ScalarVariable name="sensor.noise_seed" valueReference="28" description="seed of the sensor-noise generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="sensor.antialias_hz" valueReference="140" description="-3 dB corner of the acquisition's Butterworth anti-alias low-pass on sensor.ax, sensor.ay as sampled at the communication points, below half the sample rate 1/h (0: no filter)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.antialias_order" valueReference="141" description="Butterworth order of the anti-alias low-pass (1-8; each pair of orders is a second-order section)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.rel_tol" valueReference="29" description="integrator relative tolerance (a tighter fmi2SetupExperiment tolerance is used instead)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="5e-7"/>
     </ScalarVariable>
@@ -473,8 +479,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="109" dependencies="" dependenciesKind=""/>
-      <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
       <Unknown index="113" dependencies="" dependenciesKind=""/>
@@ -486,15 +490,15 @@
       <Unknown index="119" dependencies="" dependenciesKind=""/>
       <Unknown index="120" dependencies="" dependenciesKind=""/>
       <Unknown index="121" dependencies="" dependenciesKind=""/>
-      <Unknown index="122" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="125" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="127" dependencies="108" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="105"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
+      <Unknown index="107"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
       <Unknown index="113"/>
@@ -510,6 +514,8 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

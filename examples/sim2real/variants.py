@@ -6,7 +6,6 @@ A variant adds keys to the plan of every set-up (plans.write_plan): top-level ke
 [vary] ranges, and baseline ranges it leaves out. `available` lists the variants the given
 `bearing` binary can run (the rig's variables are in `bearing variables` or they are not)."""
 
-import math
 import subprocess
 from pathlib import Path
 from dataclasses import dataclass, field
@@ -39,6 +38,11 @@ RIG_NEEDS = ("rig.mode1.gain", "rig.shaft.unbalance", "rig.background.force_psd"
              "rig.speed.fluctuation_rms", "rig.ball.wander")
 DRIVE_NEEDS = RIG_NEEDS + ("rig.drive.carrier_level",)
 MOUNT_NEEDS = DRIVE_NEEDS + ("rig.mount.gain",)
+# the field that draws the acquisition's filter and the unbalance the bearing carries
+FIELD_NEEDS = MOUNT_NEEDS + ("sensor.antialias_hz",)
+# The unbalance the bearing carries is the field's own draw (docs/sweep.md): the baseline's
+# range of it (plans.py) is left out of every field plan but `field-no-rotor-load`'s.
+ROTOR_LOAD = "unbalance.mass_eccentricity"
 
 
 VARIANTS = {
@@ -54,39 +58,34 @@ FIELD_OFF = {  # [set] values that switch one feature off under randomize = "fie
     # field's before the drive, bit for bit, and without the mount those before the mount
     "drive": {"rig.drive.carrier_level": 0.0, "rig.mount.gain": 0.0},
     "mount": {"rig.mount.gain": 0.0},
+    # the filter is drawn after the mount and before the rotor load: off, every other draw stays
+    "antialias": {"sensor.antialias_hz": 0.0},
 }
 # randomize = "field" draws the sensor floor too (docs/sweep.md): the plan leaves it alone
 VARIANTS["field"] = Variant("field", 'today\'s ranges plus randomize = "field" (the sweep\'s own rig draws)',
-                            noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
+                            noise_rms=None, top_keys={"randomize": "field"}, drop_vary=(ROTOR_LOAD,),
+                            needs=FIELD_NEEDS)
 ABLATIONS = {"shaft": "shaft-synchronous lines", "modes": "transfer-path modes (and what they carry)",
              "background": "coloured background", "speed": "speed fluctuation",
              "wander": "ball spin-axis wander", "drive": "electric drive's tones (and the mount)",
-             "mount": "flexible mount (the direct path)"}
+             "mount": "flexible mount (the direct path)", "antialias": "acquisition's anti-alias filter"}
 for _g, _what in ABLATIONS.items():
     VARIANTS[f"field-no-{_g}"] = Variant(f"field-no-{_g}", f"field without the {_what}", noise_rms=None,
                                          top_keys={"randomize": "field"}, set_keys=FIELD_OFF[_g],
-                                         needs=MOUNT_NEEDS if _g in ("drive", "mount") else RIG_NEEDS)
+                                         drop_vary=(ROTOR_LOAD,), needs=FIELD_NEEDS)
 
 
-# The rotor's unbalance carried by the bearing. The field's `rig.shaft.unbalance` (ISO 21940-11
-# grades G 1-16 on a 2-50 kg rotor) acts on the housing only; the baseline's own
-# `unbalance.mass_eccentricity`, which the bearing carries as a load rotating at 1x, stays at
-# 1e-6-1e-4 kg m, a rotating force of at most 3.5 N at 30 Hz against 20-1500 N of radial load.
-# On a machine both are one unbalance: the housing feels it because the bearings carry it, so
-# every spall's impacts (an outer race's too) are amplitude-modulated at 1x. Here the bearing
-# carries half the rotor's (two bearings) from the same grades and masses as the field's:
-# m_u e = (M/2) G / omega, M 2-50 kg, G 1-16 mm/s, log-uniform between the extremes.
-@dataclass
-class RotorLoadVariant(Variant):
-    def vary(self, setup):
-        omega = 2 * math.pi * setup.shaft_hz
-        return {**self.vary_keys,
-                "unbalance.mass_eccentricity": {"loguniform": [1.0 * 1e-3 / omega, 25.0 * 16e-3 / omega]}}
-
-
-VARIANTS["field-rotor-load"] = RotorLoadVariant(
-    "field-rotor-load", "field with the rotor's unbalance carried by the bearing (a load rotating at 1x)",
-    noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
+# The rotor's unbalance carried by the bearing: `randomize = "field"` draws it (half a 2-50 kg
+# rotor's at ISO 21940-11 grades G 1-16 mm/s; docs/sweep.md) where the plan leaves it alone.
+# `field-no-rotor-load` keeps the baseline's 1e-6-1e-4 kg m (a rotating force of at most 3.5 N
+# at 30 Hz against 20-1500 N of radial load), the field's before the draw; `field-previous`
+# also switches the filter off: the runs of `field` before both, bit for bit.
+VARIANTS["field-no-rotor-load"] = Variant(
+    "field-no-rotor-load", "field with the baseline's unbalance on the bearing (no rotating load at 1x)",
+    noise_rms=None, top_keys={"randomize": "field"}, needs=FIELD_NEEDS)
+VARIANTS["field-previous"] = Variant(
+    "field-previous", "the field before the anti-alias filter and the rotor load (its runs bit for bit)",
+    noise_rms=None, top_keys={"randomize": "field"}, set_keys=FIELD_OFF["antialias"], needs=FIELD_NEEDS)
 
 
 # The fitted rigs of examples/rigs (bearing calibrate on one record of each machine, no label):
@@ -113,7 +112,7 @@ class FittedVariant(Variant):
 
 VARIANTS["field-fitted"] = FittedVariant(
     "field-fitted", 'randomize = "field" around the machine\'s fitted rig (examples/rigs; domain adaptation)',
-    noise_rms=None, top_keys={"randomize": "field"}, needs=RIG_NEEDS)
+    noise_rms=None, top_keys={"randomize": "field"}, drop_vary=(ROTOR_LOAD,), needs=FIELD_NEEDS)
 NAMES = list(VARIANTS)
 
 

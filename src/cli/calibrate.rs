@@ -481,7 +481,7 @@ pub fn assignments(f: &Fit) -> Vec<(String, f64)> {
     let mut values = crate::model::Values::default();
     values.params.rig = f.rig;
     values.params.noise_rms_m_per_s2 = f.noise_rms;
-    crate::sweep::field::field_variables()
+    crate::sweep::field::rig_variables()
         .into_iter()
         .filter(|n| *n != "rig.seed")
         .filter_map(|n| {

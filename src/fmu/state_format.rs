@@ -40,8 +40,9 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// `fault4.row`), the ball set and the slip their row layout, each spall its row; the machine's
 /// mount (`rig.mount.*`) and the rig a fifth oscillator for it; `solver.method`, and the
 /// integrator tagged with its method (Dormand–Prince or the exponential one, which carries its
-/// linear part).
-pub const FORMAT_VERSION: u16 = 8;
+/// linear part). 9: the parameters hold the acquisition's anti-alias filter
+/// (`sensor.antialias_hz`, `sensor.antialias_order`) and the simulation its sections and state.
+pub const FORMAT_VERSION: u16 = 9;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 
@@ -489,10 +490,11 @@ mod tests {
     #[test]
     fn states_of_earlier_formats_are_refused_by_their_version() {
         // Format 5 held one spall and no waviness; format 6's parameters end before the drive's
-        // tones, bearing.type and bearing.roller_length; format 7's before the rows and the mount. Their
+        // tones, bearing.type and bearing.roller_length; format 7's before the rows and the mount, format 8's before the
+        // anti-alias filter. Their
         // payloads would decode into the wrong fields, so the header's version turns them away
         // before the payload is read.
-        for old in [5u16, 6, 7] {
+        for old in [5u16, 6, 7, 8] {
             let mut bytes = serialize(ModelKind::RollingBearing, &snapshot()).unwrap();
             bytes[8..10].copy_from_slice(&old.to_le_bytes());
             assert_eq!(

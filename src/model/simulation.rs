@@ -17,7 +17,7 @@ use crate::bearing::equilibrium::{element_equilibrium, rig_equilibrium};
 use crate::bearing::geometry::{BearingGeometry, DefectFrequencies};
 use crate::bearing::kinematics::Kinematics;
 use crate::bearing::slip::SlipJitter;
-use crate::rig::Rig;
+use crate::rig::{AntiAlias, Rig};
 use crate::simd::{ForIsa, Isa};
 use crate::solver::{SolverStats, StepFailure, Stepper};
 use rand::SeedableRng;
@@ -164,6 +164,8 @@ pub struct Simulation {
     /// The rig around the bearing (`rig.*`): transfer path, shaft forces, background, speed
     /// fluctuation, ball spin axis.
     rig: Rig,
+    /// The acquisition's anti-alias filter on the sensor signal (`sensor.antialias_hz` > 0).
+    antialias: Option<AntiAlias>,
     /// The factor on `shaft.speed` in force since the kinematics were last re-referenced
     /// (exactly 1 without `rig.speed.fluctuation_rms`).
     speed_factor: f64,
@@ -336,6 +338,7 @@ impl Simulation {
             step_mean_force: (0.0, 0.0),
             speed_factor: 1.0,
             rig: Rig::new(&cfg.rig),
+            antialias: None,
             isa,
             segment_memo: SegmentMemo::default(),
         };
@@ -426,6 +429,11 @@ impl Simulation {
         }
         sim.check_deflection()?;
         sim.noise.draw();
+        sim.antialias = AntiAlias::new(
+            cfg.rig.antialias_hz,
+            cfg.rig.antialias_order,
+            sim.raw_sensor(),
+        );
         Ok(sim)
     }
 
@@ -461,6 +469,12 @@ impl Simulation {
             );
         }
         self.rig.check_restored(&cfg.rig, usable)?;
+        AntiAlias::check_restored(
+            self.antialias.as_ref(),
+            cfg.rig.antialias_hz,
+            cfg.rig.antialias_order,
+            usable,
+        )?;
         self.balls
             .check_restored(&cfg.rows, &self.structure.spalls)?;
         self.kin.check_restored(
@@ -925,6 +939,9 @@ impl Simulation {
                 "communication step size {step_size} is invalid: must be > 0 and finite"
             )));
         }
+        if let Some(f) = &self.antialias {
+            f.check_step(step_size).map_err(StepError::Rejected)?;
+        }
         let t_end = self.time + step_size;
         // On the model's clock: counted from the start time.
         let (t0, t1) = (self.now(), t_end - self.epoch);
@@ -1018,6 +1035,12 @@ impl Simulation {
         }
         self.time = t_end;
         self.noise.draw();
+        if self.antialias.is_some() {
+            let raw = self.raw_sensor();
+            if let Some(f) = &mut self.antialias {
+                f.push(raw, step_size);
+            }
+        }
         Ok(())
     }
 
@@ -1060,6 +1083,27 @@ impl Simulation {
                 )
             }
         }
+    }
+
+    /// The sensor signal as sampled, before the acquisition's filter: the resonator's
+    /// acceleration, what the rig adds, and the sensor noise.
+    #[inline(always)]
+    fn sensor_sample(&self, pos: &BodyPairs, vel: &BodyPairs) -> (f64, f64) {
+        let (ax, ay) =
+            resonator_acceleration(&self.structure.resonator, pos[1], pos[2], vel[1], vel[2]);
+        let (ax, ay) = if self.rig.changes_sensor() {
+            self.rig.sensor((ax, ay))
+        } else {
+            (ax, ay)
+        };
+        (ax + self.noise.ax, ay + self.noise.ay)
+    }
+
+    /// [`Simulation::sensor_sample`] at the communication time (the sensor does not depend on
+    /// the journal's inputs).
+    fn raw_sensor(&self) -> (f64, f64) {
+        let (pos, vel) = self.bodies(&self.inputs);
+        self.sensor_sample(&pos, &vel)
     }
 
     fn contact(&self) -> ContactModel<'_> {
@@ -1106,23 +1150,13 @@ impl Simulation {
         if groups.intersects(OutputGroups::MOTION.union(OutputGroups::CONTACT)) {
             let (pos, vel) = self.bodies(inputs);
             if groups.intersects(OutputGroups::MOTION) {
-                let (ax, ay) = resonator_acceleration(
-                    &self.structure.resonator,
-                    pos[1],
-                    pos[2],
-                    vel[1],
-                    vel[2],
-                );
                 (out.inner_x, out.inner_y) = pos[0];
                 (out.outer_x, out.outer_y) = pos[1];
                 (out.resonator_x, out.resonator_y) = pos[2];
-                let (ax, ay) = if self.rig.changes_sensor() {
-                    self.rig.sensor((ax, ay))
-                } else {
-                    (ax, ay)
+                (out.sensor_ax, out.sensor_ay) = match &self.antialias {
+                    Some(f) => f.output(),
+                    None => self.sensor_sample(&pos, &vel),
                 };
-                out.sensor_ax = ax + self.noise.ax;
-                out.sensor_ay = ay + self.noise.ay;
             }
             if groups.intersects(OutputGroups::CONTACT) {
                 let c =

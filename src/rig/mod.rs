@@ -5,6 +5,7 @@
 //! ball's wandering spin axis brings it round. Plain physics, no I/O; every feature is off at
 //! its default, and then nothing here runs.
 
+pub mod antialias;
 pub mod ball_spin;
 pub mod drive;
 pub mod modes;
@@ -12,6 +13,7 @@ pub mod params;
 pub mod shaft;
 pub mod speed;
 
+pub use antialias::AntiAlias;
 pub use ball_spin::BallWander;
 pub use drive::DriveTones;
 pub use modes::{Mode, ModeState};

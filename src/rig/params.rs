@@ -75,6 +75,11 @@ pub struct RigParams {
     /// `rig.seed`: seed of the rig's random draws (its own streams, none shared with slip or
     /// sensor noise).
     pub seed: i32,
+    /// `sensor.antialias_hz`: the acquisition's anti-alias low-pass, its −3 dB corner, Hz;
+    /// 0 switches it off (the sensor signal as sampled, unfiltered).
+    pub antialias_hz: f64,
+    /// `sensor.antialias_order`: the low-pass's Butterworth order, 1–8.
+    pub antialias_order: i32,
 }
 
 /// Default modes: plausible housing modes of a small machine (1.5–11 kHz, 3 % of critical),
@@ -133,6 +138,8 @@ impl Default for RigParams {
             drive_carrier_level_m_per_s2: 0.0,
             drive_carrier_decay: 0.5,
             seed: 0,
+            antialias_hz: 0.0,
+            antialias_order: 4,
         }
     }
 }

@@ -12,11 +12,29 @@ use std::f64::consts::TAU;
 /// What `randomize` may name (the key's values are the contract).
 pub const RANDOMIZE_VALUES: [&str; 1] = ["field"];
 
+/// The acquisition's filter and the unbalance the bearing carries: drawn by the field, but
+/// not part of a machine's fitted rig (`bearing calibrate` writes [`rig_variables`]).
+const ACQUISITION_AND_ROTOR: [&str; 3] = [
+    "sensor.antialias_hz",
+    "sensor.antialias_order",
+    "unbalance.mass_eccentricity",
+];
+
+/// The variables of a rig file that `bearing calibrate` fits, in table order.
+pub fn rig_variables() -> Vec<&'static str> {
+    variables::model_variables(ModelKind::RollingBearing)
+        .map(|v| v.name)
+        .filter(|n| n.starts_with("rig.") || *n == "sensor.noise_rms")
+        .collect()
+}
+
 /// The variables a field draw sets, in table order: they are recorded in every run's row.
 pub fn field_variables() -> Vec<&'static str> {
     variables::model_variables(ModelKind::RollingBearing)
         .map(|v| v.name)
-        .filter(|n| n.starts_with("rig.") || *n == "sensor.noise_rms")
+        .filter(|n| {
+            n.starts_with("rig.") || *n == "sensor.noise_rms" || ACQUISITION_AND_ROTOR.contains(n)
+        })
         .collect()
 }
 
@@ -265,6 +283,35 @@ pub fn draw(
     put("rig.mount.frequency", f);
     put("rig.mount.damping", z);
     put("rig.mount.gain", g);
+    // The acquisition's anti-alias filter (drawn after the mount, so that every draw above is
+    // what it was before it): every machine's acquisition has one. A sigma-delta converter's
+    // decimation filter passes 0.45 f_s (IEPE cards), an FFT analyser's anti-alias filter
+    // f_s/2.56 = 0.39 f_s (docs/model.md): the −3 dB corner uniform in 0.39–0.45 f_s, the
+    // Butterworth order 4–8 (flat to 0.01 dB below 0.3 f_s, as the cards' pass bands are). A
+    // rig file's corner (the machine's known acquisition) is kept.
+    let corner = fs * rng.random_range(0.39..0.45);
+    let order = f64::from(rng.random_range(4..=8u8));
+    let file_corner = get(values, "sensor.antialias_hz");
+    if fitted && file_corner > 0.0 {
+        put("sensor.antialias_hz", file_corner);
+        put(
+            "sensor.antialias_order",
+            get(values, "sensor.antialias_order"),
+        );
+    } else {
+        put("sensor.antialias_hz", corner);
+        put("sensor.antialias_order", order);
+    }
+    // The rotor's unbalance carried by the bearing (drawn last): the rotating load at 1× that
+    // amplitude-modulates every spall's impacts, an outer race's too. Half a 2–50 kg rotor's
+    // (two bearings) at ISO 21940-11 grades G 1–16 mm/s, m_u e = (M/2) G / ω, log-uniform
+    // between the extremes: the same unbalance whose force on the housing is
+    // `rig.shaft.unbalance` above. A plan that sets or varies `unbalance.mass_eccentricity`
+    // keeps its own (and so the field's runs before this draw).
+    put(
+        "unbalance.mass_eccentricity",
+        log_uniform(&mut rng, 1.0 * 1e-3 / omega, 25.0 * 16e-3 / omega),
+    );
     out.retain(|(n, _)| !given(n));
     out
 }

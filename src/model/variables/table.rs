@@ -366,6 +366,25 @@ pub static VARIABLES: &[Variable] = &[
         Range::FINITE,
         noise_seed
     ),
+    // The acquisition's anti-alias filter (docs/model.md "The acquisition's anti-alias
+    // filter"): 140–141.
+    real_param!(
+        "sensor.antialias_hz",
+        140,
+        HZ,
+        "-3 dB corner of the acquisition's Butterworth anti-alias low-pass on sensor.ax, sensor.ay as sampled at the communication points, below half the sample rate 1/h (0: no filter)",
+        Range::NON_NEGATIVE,
+        BOTH,
+        rig.antialias_hz
+    ),
+    int_param!(
+        "sensor.antialias_order",
+        141,
+        None,
+        "Butterworth order of the anti-alias low-pass (1-8; each pair of orders is a second-order section)",
+        Range::closed(1.0, 8.0),
+        rig.antialias_order
+    ),
     real_param!(
         "solver.rel_tol",
         29,
