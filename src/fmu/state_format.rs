@@ -554,6 +554,21 @@ mod tests {
         assert_eq!(restored, p);
     }
 
+    #[test]
+    fn a_state_with_the_anti_alias_filter_continues_bit_for_bit() {
+        // the sections' state carries the last samples: a restored filter that lost it would
+        // differ at once (noise makes every sample new)
+        let mut p = Params {
+            fault_location: 1,
+            noise_rms_m_per_s2: 0.5,
+            ..Params::default()
+        };
+        p.rig.antialias_hz = 20_000.0;
+        p.rig.antialias_order = 5;
+        let restored = continues_bit_for_bit_after_a_round_trip(&p, 1000);
+        assert_eq!(restored, p);
+    }
+
     /// Runs 200 steps with `p`, serializes and restores the state, and checks that the two
     /// simulations give the same sensor bits for `steps` more; returns the restored parameters.
     fn continues_bit_for_bit_after_a_round_trip(p: &Params, steps: usize) -> Params {

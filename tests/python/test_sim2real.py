@@ -63,9 +63,10 @@ def test_the_report_is_written_as_markdown_json_and_a_figure(results):
 
 
 
-def _field_rows(bearing_cli, tmp_path, variant_name):
+def _field_rows(bearing_cli, tmp_path, variant_name, signals=False):
     """The run table of a one-draw, half-revolution sweep of the HIT-SM set-up's plan for a
-    variant (only the draws matter here, not the signals)."""
+    variant (only the draws matter here, not the signals; with `signals`, also each run's
+    signal's SHA-256 by run id)."""
     sys.path.insert(0, str(ROOT / "examples" / "sim2real"))
     import csv
     import plans
@@ -79,7 +80,11 @@ def _field_rows(bearing_cli, tmp_path, variant_name):
     out = plan.with_name("data")
     subprocess.run([bearing_cli, "sweep", str(plan), "--out", str(out), "--quiet"], check=True)
     with open(out / "runs.csv", newline="") as fh:
-        return list(csv.DictReader(fh))
+        rows = list(csv.DictReader(fh))
+    if signals:
+        import hashlib
+        return rows, {r["run_id"]: hashlib.sha256((out / r["signal"]).read_bytes()).hexdigest() for r in rows}
+    return rows
 
 
 def test_each_ablation_switches_off_its_feature_and_leaves_every_other_draw_as_it_was(bearing_cli, tmp_path):
@@ -98,3 +103,30 @@ def test_each_ablation_switches_off_its_feature_and_leaves_every_other_draw_as_i
                     assert float(r[col]) == off[col], (group, col)
                 elif col not in ("signal", "wall_s", "elapsed_s"):
                     assert r[col] == value, (group, col)
+
+
+def test_the_field_draws_the_rotor_load_and_changes_nothing_else_against_the_baselines(bearing_cli, tmp_path):
+    # `field` leaves the unbalance the bearing carries to the sweep's field draw (drawn last);
+    # `field-no-rotor-load` keeps the baseline's range of it: every other value the same
+    sys.path.insert(0, str(ROOT / "examples" / "sim2real"))
+    import variants
+    base = _field_rows(bearing_cli, tmp_path, "field")
+    rows = _field_rows(bearing_cli, tmp_path, "field-no-rotor-load")
+    for b, r in zip(base, rows):
+        for col, value in b.items():
+            if col == variants.ROTOR_LOAD:
+                # half a 2-50 kg rotor at G 1-16 mm/s against the baseline's 1e-6-1e-4 kg m
+                assert 1e-6 <= float(r[col]) <= 1e-4 and float(value) != float(r[col])
+            elif col not in ("signal", "wall_s", "elapsed_s"):
+                assert r[col] == value, col
+
+
+def test_field_previous_gives_the_signals_of_the_field_before_the_filter_and_the_rotor_load(bearing_cli, tmp_path):
+    # The field's draws are appended (docs/sweep.md): with the filter off and the baseline's
+    # rotor load, the runs are those of the field before either existed, byte for byte. The
+    # fixture holds the SHA-256 of each run's signal from main's binary at commit 4de94d9 (the
+    # `field` variant of then: the same plan).
+    import json
+    want = json.loads((ROOT / "tests" / "python" / "fixtures" / "field_previous_signals.json").read_text())
+    _, got = _field_rows(bearing_cli, tmp_path, "field-previous", signals=True)
+    assert got == want

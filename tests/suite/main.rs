@@ -13,6 +13,7 @@ mod fmu_host;
 mod analysis_recordings;
 mod analysis_severity;
 mod analysis_simulated;
+mod antialias;
 mod c_example;
 mod c_host;
 mod c_host_memory;

@@ -3,6 +3,7 @@
 use bearing_fmu::sweep::Plan;
 use bearing_fmu::sweep::dataset::{columns, row};
 use bearing_fmu::sweep::field::field_variables;
+use std::f64::consts::TAU;
 
 const FIELD_PLAN: &str = "duration = 0.01\nseed = 5\nrandomize = \"field\"\nrepeats = 4\n[set]\n\"rig.mode2.frequency\" = 2500.0\n";
 
@@ -118,4 +119,60 @@ fn the_field_draw_stands_about_half_the_machines_on_a_flexible_mount_below_the_s
     }
     // binomial(90, 1/2): 45 ± 4.7; ±3.5 σ
     assert!((29..=61).contains(&flexible), "{flexible} of 90 on mounts");
+}
+
+#[test]
+fn every_field_machine_has_an_anti_alias_filter_below_half_its_sample_rate() {
+    let plan = Plan::parse(&FIELD_PLAN.replace("repeats = 4", "repeats = 40")).unwrap();
+    let mut orders = std::collections::BTreeSet::new();
+    for id in 0..40 {
+        let r = plan.run(id).unwrap().spec.values.params.rig;
+        // 0.39–0.45 f_s at the default 51.2 kHz (docs/sweep.md), Butterworth order 4–8
+        assert!(
+            (0.39 * 51_200.0..0.45 * 51_200.0).contains(&r.antialias_hz),
+            "run {id}: {}",
+            r.antialias_hz
+        );
+        assert!((4..=8).contains(&r.antialias_order), "run {id}");
+        orders.insert(r.antialias_order);
+    }
+    // five orders equally likely: forty runs miss one with probability 5 · 0.8^40 = 7e-4
+    assert_eq!(orders.len(), 5, "{orders:?}");
+}
+
+#[test]
+fn the_field_draws_the_unbalance_the_bearing_carries_unless_the_plan_gives_it() {
+    // half a 2–50 kg rotor's at grades G 1–16 mm/s: m_u e = (M/2) G / ω
+    let plan = Plan::parse(
+        "duration = 0.01\nrandomize = \"field\"\nrepeats = 20\n[set]\n\"shaft.speed\" = \"30Hz\"\n",
+    )
+    .unwrap();
+    let omega = TAU * 30.0;
+    for id in 0..20 {
+        let u = plan.run(id).unwrap().spec.values.params.unbalance_kg_m;
+        assert!((1e-3 / omega..=0.4 / omega).contains(&u), "run {id}: {u}");
+    }
+    let varied = Plan::parse(
+        "duration = 0.01\nrandomize = \"field\"\nrepeats = 2\n[vary]\n\"unbalance.mass_eccentricity\" = [1e-6, 2e-6]\n",
+    )
+    .unwrap();
+    let given: Vec<f64> = (0..4)
+        .map(|id| varied.run(id).unwrap().spec.values.params.unbalance_kg_m)
+        .collect();
+    assert_eq!(given, [1e-6, 1e-6, 2e-6, 2e-6]);
+}
+
+#[test]
+fn switching_the_filter_off_leaves_every_other_field_draw_as_it_was() {
+    // the filter is drawn after every rig draw and before the rotor load only: [set] of its
+    // corner to 0 changes nothing else (docs/sweep.md: the earlier field bit for bit)
+    let on = Plan::parse(FIELD_PLAN).unwrap();
+    let off = Plan::parse(&format!("{FIELD_PLAN}\"sensor.antialias_hz\" = 0.0\n")).unwrap();
+    for id in 0..4 {
+        let a = on.run(id).unwrap().spec.values.params;
+        let mut b = off.run(id).unwrap().spec.values.params;
+        assert_eq!(b.rig.antialias_hz, 0.0);
+        b.rig.antialias_hz = a.rig.antialias_hz;
+        assert_eq!(a, b, "run {id}");
+    }
 }
