@@ -147,11 +147,10 @@ impl AntiAlias {
     /// [`AntiAlias::check_step`]).
     pub fn push(&mut self, raw: (f64, f64), step_s: f64) {
         let first = self.step_s == 0.0;
-        if first || (step_s / self.step_s - 1.0).abs() > SAME_STEP_REL {
-            if let Some(s) = design(self.corner_hz, self.order, step_s) {
-                self.sections = s;
-                self.step_s = step_s;
-            }
+        let new_rate = first || (step_s / self.step_s - 1.0).abs() > SAME_STEP_REL;
+        if new_rate && let Some(s) = design(self.corner_hz, self.order, step_s) {
+            self.sections = s;
+            self.step_s = step_s;
         }
         let (sections, states) = (&self.sections, &mut self.states);
         let run = |z: &mut [[f64; 2]; MAX_SECTIONS + 1], x0: f64, settle: bool| {

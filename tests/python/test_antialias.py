@@ -51,7 +51,7 @@ def test_without_a_corner_the_fmu_gives_the_bits_of_no_filter(built):
 
 def test_a_corner_at_half_the_sample_rate_is_an_fmu_error_with_the_reason(built):
     # fmi2DoStep returns fmi2Error (fmpy raises) and the logger says why
-    from fmpy.fmi2 import FMICallException
+    from fmpy.fmi1 import FMICallException  # fmpy raises it for every FMI version
     messages = []
 
     def logger(env, instance, status, category, message):
