@@ -105,19 +105,23 @@ def test_each_ablation_switches_off_its_feature_and_leaves_every_other_draw_as_i
                     assert r[col] == value, (group, col)
 
 
-def test_the_field_draws_the_rotor_load_and_changes_nothing_else_against_the_baselines(bearing_cli, tmp_path):
-    # `field` leaves the unbalance the bearing carries to the sweep's field draw (drawn last);
-    # `field-no-rotor-load` keeps the baseline's range of it: every other value the same
+def test_the_field_draws_the_rotor_load_and_leaves_the_field_draws_as_they_were(bearing_cli, tmp_path):
+    # `field` leaves the unbalance the bearing carries to the sweep's field draw (drawn last,
+    # a stream of its own); `field-no-rotor-load` keeps the baseline's range of it. Leaving a
+    # range out of [vary] redraws the plan's other ranges (one stream in the plan's order), so
+    # only the field's own columns must agree.
     sys.path.insert(0, str(ROOT / "examples" / "sim2real"))
+    import math
     import variants
     base = _field_rows(bearing_cli, tmp_path, "field")
     rows = _field_rows(bearing_cli, tmp_path, "field-no-rotor-load")
     for b, r in zip(base, rows):
+        omega = 2 * math.pi * float(b["shaft_speed_hz"])
+        # half a 2-50 kg rotor at G 1-16 mm/s against the baseline's 1e-6-1e-4 kg m
+        assert 1e-3 / omega <= float(b[variants.ROTOR_LOAD]) <= 0.4 / omega
+        assert 1e-6 <= float(r[variants.ROTOR_LOAD]) <= 1e-4
         for col, value in b.items():
-            if col == variants.ROTOR_LOAD:
-                # half a 2-50 kg rotor at G 1-16 mm/s against the baseline's 1e-6-1e-4 kg m
-                assert 1e-6 <= float(r[col]) <= 1e-4 and float(value) != float(r[col])
-            elif col not in ("signal", "wall_s", "elapsed_s"):
+            if col.startswith(("rig.", "sensor.")) and col != "sensor.noise_seed":
                 assert r[col] == value, col
 
 
