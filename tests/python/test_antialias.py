@@ -49,15 +49,17 @@ def test_without_a_corner_the_fmu_gives_the_bits_of_no_filter(built):
         assert x.tobytes() == y.tobytes()
 
 
-def test_a_corner_at_half_the_sample_rate_is_an_fmu_error_with_the_reason(built):
-    # fmi2DoStep returns fmi2Error (fmpy raises) and the logger says why
+@pytest.mark.parametrize("model", ["RollingBearing", "fmi3/RollingBearing", "BearingElement"])
+def test_a_corner_at_half_the_sample_rate_is_an_fmu_error_with_the_reason(built, model):
+    # the step returns fmi2Error / fmi3Error (fmpy raises) and the logger says why
     from fmpy.fmi1 import FMICallException  # fmpy raises it for every FMI version
     messages = []
 
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode() if isinstance(message, bytes) else message)
+    def logger(*args):  # FMI 2: (env, instance, status, category, message); FMI 3: (env, status, category, message)
+        m = args[-1]
+        messages.append(m.decode() if isinstance(m, bytes) else str(m))
 
     with pytest.raises(FMICallException):
-        simulate_fmu(str(built["RollingBearing"]), start_time=0.0, stop_time=4 * H, output_interval=H,
+        simulate_fmu(str(built[model]), start_time=0.0, stop_time=4 * H, output_interval=H,
                      start_values={"sensor.antialias_hz": FS / 2}, logger=logger)
     assert any("sensor.antialias_hz" in m and "f_s/2" in m for m in messages), messages
