@@ -203,14 +203,92 @@ fn fit_shaft_forces(p: &mut RigParams, a: [f64; 3], shaft_hz: f64) {
     p.misalignment_n = (f2 * f2 - (loose * d).powi(2)).max(0.0).sqrt();
 }
 
+/// The healthy bearing's own force on the housing (its ball-pass lines and their harmonics:
+/// the varying compliance of the balls passing the load zone), as a force PSD on the Welch
+/// grid of the fit's band. The path carries it to the sensor like the background, so it is what
+/// makes the path's absolute scale identifiable: the background's force and the path's gain
+/// trade off against each other, but the bearing's own force at the model's load is fixed.
+struct OwnForce {
+    frequency_hz: Vec<f64>,
+    density_n2_per_hz: Vec<f64>,
+    df: f64,
+}
+
+impl OwnForce {
+    /// Simulates the healthy bearing through `rig`'s path with every other source off (no
+    /// background, shaft forces or floor) and divides the sensor's PSD by the path's
+    /// accelerance squared.
+    fn estimate(
+        geometry: &BearingGeometry,
+        shaft_hz: f64,
+        rig: &RigParams,
+        fs: f64,
+        duration: f64,
+        segment: usize,
+    ) -> CliResult<OwnForce> {
+        let quiet = RigParams {
+            force_psd_n2_per_hz: 0.0,
+            lowfreq_rms_m_per_s2: 0.0,
+            unbalance_kg_m: 0.0,
+            misalignment_n: 0.0,
+            looseness_n: 0.0,
+            ..*rig
+        };
+        let y = simulate_healthy(geometry, shaft_hz, &quiet, 0.0, fs, duration)?;
+        let psd = welch_psd(&y, fs, segment)?;
+        let path = Rig::new(&quiet);
+        let (lo, hi) = band(fs);
+        let edge = 2f64.powf(1.0 / 6.0);
+        let (frequency_hz, density_n2_per_hz) = psd
+            .frequency_hz
+            .iter()
+            .zip(&psd.density)
+            .filter(|(f, _)| **f >= lo / edge && **f < hi * edge)
+            .map(|(&f, &d)| {
+                let a = path.accelerance(f);
+                (f, if a > 0.0 { d / (a * a) } else { 0.0 })
+            })
+            .unzip();
+        Ok(OwnForce {
+            frequency_hz,
+            density_n2_per_hz,
+            df: psd.df(),
+        })
+    }
+
+    /// Whether through `p`'s path it alone exceeds the recorded power in some band: a healthy
+    /// bearing's own vibration cannot be more than the sensor recorded, so the path is too
+    /// strong for the model's load.
+    fn exceeds_the_recording(&self, p: &RigParams, centres: &[f64], recorded_db: &[f64]) -> bool {
+        let rig = Rig::new(p);
+        let edge = 2f64.powf(1.0 / 6.0);
+        centres
+            .iter()
+            .zip(recorded_db)
+            .any(|(&c, &r)| self.band_power(&rig, c / edge, c * edge) > 10f64.powf(r / 10.0))
+    }
+
+    /// Its power through `rig`'s path between `lo` and `hi` (m²/s⁴).
+    fn band_power(&self, rig: &Rig, lo: f64, hi: f64) -> f64 {
+        self.frequency_hz
+            .iter()
+            .zip(&self.density_n2_per_hz)
+            .filter(|(f, d)| **f >= lo && **f < hi && **d > 0.0)
+            .map(|(&f, &d)| rig.accelerance(f).powi(2) * d * self.df)
+            .sum()
+    }
+}
+
 /// The analytic band levels (dB) of the rig's background through its path, the white floor
-/// `floor_psd` and the recorded shaft lines (`lines`: (frequency, power)), each band's PSD
-/// averaged over 16 log-spaced points.
+/// `floor_psd`, the recorded shaft lines (`lines`: (frequency, power)) and, once estimated, the
+/// bearing's own force through the path; each band's background PSD averaged over 16
+/// log-spaced points.
 fn analytic_levels(
     p: &RigParams,
     floor_psd: f64,
     centres: &[f64],
     lines: &[(f64, f64)],
+    own: Option<&OwnForce>,
 ) -> Vec<f64> {
     let rig = Rig::new(p);
     let edge = 2f64.powf(1.0 / 6.0);
@@ -218,6 +296,7 @@ fn analytic_levels(
         .iter()
         .map(|&c| {
             let (lo, hi) = (c / edge, c * edge);
+            let own_power = own.map_or(0.0, |o| o.band_power(&rig, lo, hi));
             let mean: f64 = (0..16)
                 .map(|i| {
                     model_psd(
@@ -234,9 +313,18 @@ fn analytic_levels(
                 .filter(|(f, _)| *f >= lo && *f < hi)
                 .map(|(_, w)| w)
                 .sum();
-            10.0 * (mean * (hi - lo) + line).max(1e-300).log10()
+            10.0 * (mean * (hi - lo) + line + own_power).max(1e-300).log10()
         })
         .collect()
+}
+
+/// What the descent fits: the recording's band levels, its shaft lines (frequency, power) and
+/// the highest frequency a mode may take.
+struct Target {
+    centres: Vec<f64>,
+    recorded: Vec<f64>,
+    lines: Vec<(f64, f64)>,
+    top_hz: f64,
 }
 
 /// The misfit of analytic band levels: a Cauchy loss of the dB errors (scale 6 dB), which grows
@@ -256,11 +344,16 @@ fn misfit(model: &[f64], recorded: &[f64]) -> f64 {
 fn refine_shape(
     p: &mut RigParams,
     floor_psd: &mut f64,
-    centres: &[f64],
-    recorded: &[f64],
-    lines: &[(f64, f64)],
-    top_hz: f64,
+    target: &Target,
+    peaks_hz: &[f64; MAX_MODES],
+    own: Option<&OwnForce>,
 ) {
+    let (centres, recorded, lines, top_hz) = (
+        &target.centres,
+        &target.recorded,
+        &target.lines,
+        target.top_hz,
+    );
     const N: usize = 4 * 3 + 4;
     let get = |p: &RigParams, floor: f64| -> [f64; N] {
         let mut v = [0.0; N];
@@ -290,10 +383,10 @@ fn refine_shape(
     // Each mode stays within a factor 1.25 of where the spectrum's peak put it (the frame mode
     // within 30–500 Hz): the band levels alone would let a housing mode slide down into the
     // low bands, where an impact would then ring.
-    let start = v;
+    let anchors = peaks_hz.map(f64::ln);
     let keep = move |v: &mut [f64; N]| {
         for k in 0..MAX_MODES - 1 {
-            let f0 = start[3 * k];
+            let f0 = anchors[k];
             v[3 * k] = v[3 * k].clamp(f0 - 1.25f64.ln(), f0 + 1.25f64.ln());
         }
         let frame = 3 * (MAX_MODES - 1);
@@ -307,7 +400,7 @@ fn refine_shape(
         let mut q = *p;
         let mut f = 0.0;
         put(v, &mut q, &mut f);
-        misfit(&analytic_levels(&q, f, centres, lines), recorded)
+        misfit(&analytic_levels(&q, f, centres, lines, own), recorded)
     };
     let mut best = cost(&v);
     for _ in 0..60 {
@@ -386,60 +479,42 @@ pub fn fit(
     let (mut rig, mut floor_psd, lines) = fit_analytic(x, fs, shaft_hz)?;
     let (lo, hi) = band(fs);
     // bands at least ≈ 3 bins wide: a 1/3 octave is 0.23 of its centre
-    let df = fs / segment(fs, x.len()) as f64;
+    let seg = segment(fs, x.len());
+    let df = fs / seg as f64;
     let centres = third_octave_centres(lo.max(13.0 * df), hi);
-    let recorded = levels(x, fs, &centres)?;
-    let line_powers: Vec<(f64, f64)> = lines
-        .iter()
-        .enumerate()
-        .map(|(k, a)| ((k + 1) as f64 * shaft_hz, 0.5 * a * a))
-        .collect();
-    refine_shape(
-        &mut rig,
-        &mut floor_psd,
-        &centres,
-        &recorded,
-        &line_powers,
-        hi,
-    );
+    let target = Target {
+        recorded: levels(x, fs, &centres)?,
+        centres,
+        lines: lines
+            .iter()
+            .enumerate()
+            .map(|(k, a)| ((k + 1) as f64 * shaft_hz, 0.5 * a * a))
+            .collect(),
+        top_hz: hi,
+    };
+    let (centres, recorded) = (&target.centres, &target.recorded);
+    let peaks_hz = rig.modes.map(|m| m.frequency_hz);
+    refine_shape(&mut rig, &mut floor_psd, &target, &peaks_hz, None);
     normalise(&mut rig);
     fit_shaft_forces(&mut rig, lines, shaft_hz);
-    let mut noise = (floor_psd * fs / 2.0).sqrt();
     let duration = check_duration.min(x.len() as f64 / fs).max(0.5);
-    let errors = |rig: &RigParams, noise: f64| -> CliResult<Vec<f64>> {
-        let y = simulate_healthy(geometry, shaft_hz, rig, noise, fs, duration)?;
-        let simulated = levels(&y, fs, &centres)?;
-        Ok(simulated
-            .iter()
-            .zip(&recorded)
-            .map(|(s, r)| s - r)
-            .collect())
-    };
-    // The healthy bearing's own vibration through the path is not in the analytic levels: where
-    // it alone comes near the recording, the path is weaker than the 1 m/s² per N scale assumed.
-    // Then every gain comes down (the force PSD up, the background unchanged; the shaft forces
-    // refitted) until the bearing's own part is 6 dB under the recording in the median band.
-    let analytic = analytic_levels(&rig, floor_psd, &centres, &line_powers);
-    let first = errors(&rig, noise)?;
-    let mut own: Vec<f64> = first
-        .iter()
-        .zip(&recorded)
-        .zip(&analytic)
-        .map(|((e, r), a)| {
-            let sim = 10f64.powf((e + r) / 10.0);
-            (sim - 10f64.powf(a / 10.0)).max(0.0) / 10f64.powf(r / 10.0)
-        })
-        .collect();
-    own.sort_by(f64::total_cmp);
-    let own_median = own.get(own.len() / 2).copied().unwrap_or(0.0);
-    if own_median > 0.25 {
-        let c = 0.25 / own_median;
-        for m in rig.modes.iter_mut() {
-            m.gain_per_kg *= c.sqrt();
-        }
-        rig.force_psd_n2_per_hz /= c;
+    // The healthy bearing's own vibration through the path. Where its ball-pass lines alone
+    // exceed the recording in some band, the path is weaker than the 1 m/s² per N `normalise`
+    // assumed (and the background's force stronger): the descent runs again with them in the
+    // analytic levels, which sets the path's scale too. The scale is the one at the model's
+    // load (`load.*`'s defaults): a heavier bearing load and a weaker path give the same
+    // spectrum.
+    let own = OwnForce::estimate(geometry, shaft_hz, &rig, fs, duration, seg)?;
+    if own.exceeds_the_recording(&rig, centres, recorded) {
+        refine_shape(&mut rig, &mut floor_psd, &target, &peaks_hz, Some(&own));
         fit_shaft_forces(&mut rig, lines, shaft_hz);
     }
+    let mut noise = (floor_psd * fs / 2.0).sqrt();
+    let errors = |rig: &RigParams, noise: f64| -> CliResult<Vec<f64>> {
+        let y = simulate_healthy(geometry, shaft_hz, rig, noise, fs, duration)?;
+        let simulated = levels(&y, fs, centres)?;
+        Ok(simulated.iter().zip(recorded).map(|(s, r)| s - r).collect())
+    };
     let second = errors(&rig, noise)?;
     // Per mode: its band's error scales its gain; then the median error scales the force and
     // the floor together.
@@ -471,7 +546,7 @@ pub fn fit(
     Ok(Fit {
         rig,
         noise_rms: noise,
-        centres,
+        centres: target.centres,
         errors_db: last,
     })
 }
