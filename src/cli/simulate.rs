@@ -1,6 +1,6 @@
 //! `bearing simulate`: runs RollingBearing through the same `Simulation` as the FMU and writes CSV.
 
-use super::csv_row::CsvRow;
+use super::csv_row::{CsvRow, SampleClock};
 use super::{CliError, CliResult};
 use crate::analysis::limits::read_at_most;
 use crate::atomic_file::{Output, OutputError, OutputProblem};
@@ -11,7 +11,6 @@ use crate::model::{Inputs, OutputGroups, Simulation};
 use crate::model::{bearings, units};
 use clap::Args as ClapArgs;
 use std::f64::consts::TAU;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 // One paragraph only: clap takes it for `about` (which the attribute overrides), and a second
@@ -282,13 +281,16 @@ pub fn run(args: Args) -> CliResult {
     progress.set_message(speed.clone());
     // The sink borrows the file until the last row is written.
     {
+        let mut row = CsvRow::new();
         let mut sink = if npy {
             Sink::Npy(begin_npy(file.writer(), total + 1, per_row as u64).map_err(io_err)?)
         } else {
-            file.writer().write_all(header.as_bytes()).map_err(io_err)?;
-            Sink::Csv(file.writer())
+            // CsvRow buffers the text itself: it goes to the file past the BufWriter, whose
+            // buffer stays empty.
+            row.push(header.as_bytes());
+            Sink::Csv(file.writer().get_mut())
         };
-        let mut row = CsvRow::new();
+        let mut clock = SampleClock::new(spec.sample_rate_hz);
         let mut values = spec.values.clone();
         let groups = columns
             .iter()
@@ -297,8 +299,7 @@ pub fn run(args: Args) -> CliResult {
             sim.update_outputs(inputs, groups, &mut values.outputs);
             match &mut sink {
                 Sink::Csv(w) => {
-                    row.clear();
-                    row.push_f64(t);
+                    row.push_time(&mut clock, k, t);
                     for c in &columns {
                         row.push(b",");
                         match c.access {
@@ -314,8 +315,7 @@ pub fn run(args: Args) -> CliResult {
                             }
                         }
                     }
-                    row.push(b"\n");
-                    row.write_to(w).map_err(io_err)?;
+                    row.end_row(w).map_err(io_err)?;
                 }
                 Sink::Npy(w) => {
                     w.push(&t).map_err(io_err)?;
@@ -343,8 +343,8 @@ pub fn run(args: Args) -> CliResult {
         })?;
         match sink {
             Sink::Npy(w) => w.finish().map_err(io_err)?,
-            // (commit flushes again; this ends the sink's borrow of the file)
-            Sink::Csv(w) => w.flush().map_err(io_err)?,
+            // (commit flushes and syncs; this ends the sink's borrow of the file)
+            Sink::Csv(w) => row.write_to(w).map_err(io_err)?,
         }
     }
     progress.finish_and_clear();
@@ -367,7 +367,7 @@ pub fn run(args: Args) -> CliResult {
 
 /// Where the rows go: CSV text, or a `.npy` array of float64 (little-endian, C order).
 enum Sink<'a> {
-    Csv(&'a mut std::io::BufWriter<std::fs::File>),
+    Csv(&'a mut std::fs::File),
     Npy(npyz::NpyWriter<f64, &'a mut std::io::BufWriter<std::fs::File>>),
 }
 
