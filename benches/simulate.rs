@@ -3,7 +3,8 @@
 //! (the floor: ≥ 6 evaluations per 1/51200 s step), all measured in the same run. The host
 //! records the sensor at every communication point (the outputs group `MOTION`: what an FMU
 //! host reading `sensor.ay` makes the FMU compute); `OR3-all` reads every output; `OR3-elem` is
-//! BearingElement driven by a rotor host (a whirling journal, new inputs at every step).
+//! BearingElement driven by a rotor host (a whirling journal, new inputs at every step), and
+//! `OR3-elem-keep` the same with `solver.keep_angles` on.
 //!
 //! Baseline in the same run: the independent SciPy implementation of the same model
 //! (tests/python/reference_model.py, DOP853) at the same default tolerances, timed as a child
@@ -177,18 +178,21 @@ fn main() {
         ("OR3-all", "OR3", OutputGroups::ALL),
         // BearingElement on a whirling journal (`run_element_once`); the groups are its own
         ("OR3-elem", "OR3", OutputGroups::NONE),
+        // the same with `solver.keep_angles` = 1: no re-referencing at each journal input
+        ("OR3-elem-keep", "OR3", OutputGroups::NONE),
     ];
     for (label, case, groups) in runs {
         if !only.is_empty() && !only.iter().any(|o| o == label) {
             continue;
         }
-        let p = params(case);
+        let mut p = params(case);
+        p.keep_angles = i32::from(label == "OR3-elem-keep");
         let mut best = f64::INFINITY;
         let mut stats = (0, 0, 0);
         // Not with --quick: one repetition is for profilers (callgrind would count the loop).
         let clock_before = if quick { None } else { reference_clock_hz() };
         for _ in 0..reps {
-            let (cpu, e, a, r) = if label == "OR3-elem" {
+            let (cpu, e, a, r) = if label.starts_with("OR3-elem") {
                 run_element_once(&p)
             } else {
                 run_once(&p, groups)

@@ -192,6 +192,9 @@
     <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.keep_angles" valueReference="125" description="1: a new input at an unchanged shaft speed keeps the angles and the events scheduled from them (no re-referencing: faster for a host that sets inputs at every step, last bits differ); 0: re-reference at every new input" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
@@ -480,29 +483,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="108" dependencies="" dependenciesKind=""/>
       <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
       <Unknown index="113" dependencies="" dependenciesKind=""/>
-      <Unknown index="114" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="115" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="116" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="" dependenciesKind=""/>
-      <Unknown index="119" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="124" dependencies="104 105" dependenciesKind="dependent dependent"/>
-      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="105 106" dependenciesKind="dependent dependent"/>
+      <Unknown index="116" dependencies="105 106" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="105 106" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="105 106" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="105 106" dependenciesKind="dependent dependent"/>
+      <Unknown index="125" dependencies="105 106" dependenciesKind="dependent dependent"/>
       <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="102"/>
-      <Unknown index="108"/>
+      <Unknown index="103"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
@@ -521,6 +523,7 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

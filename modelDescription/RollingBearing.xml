@@ -188,6 +188,9 @@
     <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.keep_angles" valueReference="125" description="1: a new input at an unchanged shaft speed keeps the angles and the events scheduled from them (no re-referencing: faster for a host that sets inputs at every step, last bits differ); 0: re-reference at every new input" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="1.507"/>
     </ScalarVariable>
@@ -473,7 +476,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="109" dependencies="" dependenciesKind=""/>
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
@@ -486,14 +488,14 @@
       <Unknown index="119" dependencies="" dependenciesKind=""/>
       <Unknown index="120" dependencies="" dependenciesKind=""/>
       <Unknown index="121" dependencies="" dependenciesKind=""/>
-      <Unknown index="122" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="125" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="107" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="105"/>
-      <Unknown index="109"/>
+      <Unknown index="106"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
@@ -510,6 +512,7 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

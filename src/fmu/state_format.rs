@@ -40,8 +40,9 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// `fault4.row`), the ball set and the slip their row layout, each spall its row; the machine's
 /// mount (`rig.mount.*`) and the rig a fifth oscillator for it; `solver.method`, and the
 /// integrator tagged with its method (Dormand–Prince or the exponential one, which carries its
-/// linear part).
-pub const FORMAT_VERSION: u16 = 8;
+/// linear part). 9: the parameters hold `solver.keep_angles`, the simulation whether it keeps
+/// the angles across a new input.
+pub const FORMAT_VERSION: u16 = 9;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
 

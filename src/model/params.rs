@@ -79,6 +79,11 @@ pub struct Params {
     pub max_step_s: f64,
     /// `solver.method`: 1 Dormand–Prince (the default), 2 exponential (ETDRK4).
     pub solver_method: i32,
+    /// `solver.keep_angles`: 1 keeps the ball, cage and shaft angles and the events scheduled
+    /// from them across a new input at an unchanged shaft speed (no re-referencing; the last
+    /// bits of the angles differ from a re-referenced run's); 0 (the default) re-references
+    /// them at every new input.
+    pub keep_angles: i32,
     /// `load.angle`: nominal load direction psi_W (the load-zone centre; slip redrawn opposite it),
     /// rad; BearingElement only.
     pub load_angle_rad: f64,
@@ -236,6 +241,7 @@ impl Default for Params {
             rel_tol: DEFAULT_REL_TOL,
             max_step_s: DEFAULT_MAX_STEP_S,
             solver_method: 1,
+            keep_angles: 0,
             load_angle_rad: PI / 2.0,
             rig: crate::rig::RigParams::default(),
             more_faults: [FaultParams::default(); MORE_FAULTS],

@@ -167,6 +167,9 @@ pub struct Simulation {
     /// The factor on `shaft.speed` in force since the kinematics were last re-referenced
     /// (exactly 1 without `rig.speed.fluctuation_rms`).
     speed_factor: f64,
+    /// `solver.keep_angles`: a new input at an unchanged shaft speed leaves the kinematics,
+    /// the slip schedule and the segment as they are (see [`Simulation::apply_inputs`]).
+    keep_angles: bool,
     /// The instruction set, chosen once when the simulation is made. Not saved: a restored
     /// state (which a host may have forged) detects the CPU afresh.
     #[serde(skip, default = "Isa::detect")]
@@ -335,12 +338,15 @@ impl Simulation {
             limits: cfg.limits,
             step_mean_force: (0.0, 0.0),
             speed_factor: 1.0,
+            // set after the first set-up below, which must run in full
+            keep_angles: false,
             rig: Rig::new(&cfg.rig),
             isa,
             segment_memo: SegmentMemo::default(),
         };
         sim.speed_factor = sim.rig.speed_factor(local_start);
         sim.apply_inputs(local_start, inputs);
+        sim.keep_angles = params.keep_angles == 1;
         let contact = ContactModel::new(
             &sim.structure.law,
             &sim.balls,
@@ -453,7 +459,8 @@ impl Simulation {
             && self.epoch == start_time
             && (self.rig.speed_fluctuates() || self.speed_factor == 1.0)
             && self.speed_factor.is_finite()
-            && self.speed_factor > 0.0;
+            && self.speed_factor > 0.0
+            && self.keep_angles == (params.keep_angles == 1);
         if !derived {
             return Err(
                 "the simulation's bearing, structure, limits or start differ from its parameters"
@@ -642,9 +649,31 @@ impl Simulation {
     }
 
     /// Re-references the kinematics and the drive at `t` for new inputs, and reschedules events.
+    /// With `solver.keep_angles` at an unchanged shaft speed only the drive moves: the angles
+    /// run on from their last reference, as between inputs, and every event scheduled from
+    /// them (spall edges, slip redraws, the next re-referencing) and the balls' classes stay
+    /// what they are. Re-referencing at the same speed changes nothing but the angles' last
+    /// bits; under a rotor host that sets the journal at every step it is most of the cost of
+    /// an input (issue 29: the element 1.85× RollingBearing's CPU time re-referencing, 1.25×
+    /// keeping).
     fn apply_inputs(&mut self, t: f64, inputs: &Inputs) {
-        self.kin
-            .rebase(t, inputs.shaft_speed_rad_s * self.speed_factor);
+        let shaft_speed = inputs.shaft_speed_rad_s * self.speed_factor;
+        let keep = self.keep_angles && shaft_speed == self.kin.shaft_speed;
+        self.set_drive(t, inputs);
+        if keep {
+            self.invalidate_derivative();
+            return;
+        }
+        self.kin.rebase(t, shaft_speed);
+        self.slip.schedule_all(&self.kin, t);
+        self.schedule_rebase(t);
+        if !self.resume_segment(t) {
+            self.begin_segment(t);
+        }
+    }
+
+    /// The drive (loads, journal motion from `t`) and the inputs in force.
+    fn set_drive(&mut self, t: f64, inputs: &Inputs) {
         self.drive = Drive {
             load_x: inputs.load_x_n,
             load_y: inputs.load_y_n,
@@ -655,11 +684,6 @@ impl Simulation {
             journal_vy: inputs.journal_vy_m_s,
         };
         self.inputs = *inputs;
-        self.slip.schedule_all(&self.kin, t);
-        self.schedule_rebase(t);
-        if !self.resume_segment(t) {
-            self.begin_segment(t);
-        }
     }
 
     fn schedule_rebase(&mut self, t: f64) {

@@ -34,6 +34,7 @@ mod fmi2_state_machine;
 mod fmi3_host;
 mod fmi3_state_machine;
 mod generated_files;
+mod keep_angles;
 mod long_runs;
 mod platforms;
 mod readme_cli;

@@ -390,8 +390,9 @@ fn a_restored_state_of_a_running_rig_repeats_the_run_bit_for_bit() {
         );
     }
     // A state of format 4 (before the rig) is refused, not misread; so is one of format 6
-    // (before the drive's tones) and one of format 7 (before the mount).
-    for version in [4u16, 6, 7] {
+    // (before the drive's tones), one of format 7 (before the mount) and one of format 8
+    // (before solver.keep_angles).
+    for version in [4u16, 6, 7, 8] {
         let mut old = bytes.clone();
         old[8..10].copy_from_slice(&version.to_le_bytes());
         assert!(state::deserialize(ModelKind::RollingBearing, &old).is_err());

@@ -392,6 +392,14 @@ pub static VARIABLES: &[Variable] = &[
         Range::closed(1.0, 2.0),
         solver_method
     ),
+    int_param!(
+        "solver.keep_angles",
+        125,
+        None,
+        "1: a new input at an unchanged shaft speed keeps the angles and the events scheduled from them (no re-referencing: faster for a host that sets inputs at every step, last bits differ); 0: re-reference at every new input",
+        Range::closed(0.0, 1.0),
+        keep_angles
+    ),
     real_param!(
         "inner.mass",
         31,
