@@ -7,7 +7,7 @@
 use std::io::Write;
 
 /// Rows being built: values and separators appended to one buffer, which goes to the writer
-/// in chunks of about [`CHUNK_BYTES`] ([`CsvRow::end_row`]), so that neither a per-row copy
+/// in whole chunks of [`CHUNK_BYTES`] ([`CsvRow::end_row`]), so that neither a per-row copy
 /// nor a large buffer that the kernel would have to fault in page by page is needed.
 pub struct CsvRow {
     text: Vec<u8>,
@@ -24,9 +24,11 @@ impl Default for CsvRow {
 /// write the digits in place below 1e16; a double just under 1e16 may round up to `1e16`).
 const EXPONENT_FROM: f64 = 9e15;
 
-/// What [`CsvRow::end_row`] lets the text grow to before it writes it out: small enough to
-/// stay in the cache, large enough that the write calls cost nothing (a 1 MB buffer had the
-/// kernel fault in 256 fresh pages per run).
+/// The unit [`CsvRow::end_row`] writes the text in: small enough to stay in the cache, large
+/// enough that the write calls cost nothing (a 1 MB buffer had the kernel fault in 256 fresh
+/// pages per run). Whole chunks keep every write at a multiple of 64 KiB in the file, where the
+/// page cache takes it in large folios: writing 1.65 MB so took 2.5 ms of CPU, in chunks of
+/// 64 KiB + 37 bytes 2.9 ms (BENCHMARKS.md, issue 29).
 pub const CHUNK_BYTES: usize = 1 << 16;
 
 impl CsvRow {
@@ -124,12 +126,15 @@ impl CsvRow {
         self.text.extend_from_slice(bytes);
     }
 
-    /// Ends a row: once the text holds [`CHUNK_BYTES`], writes it out.
+    /// Ends a row: once the text holds [`CHUNK_BYTES`], writes out its whole chunks and keeps
+    /// the rest (part of a row) for the next.
     #[inline]
     pub fn end_row(&mut self, w: &mut impl Write) -> std::io::Result<()> {
         self.text.push(b'\n');
         if self.text.len() >= CHUNK_BYTES {
-            self.write_to(w)?;
+            let whole = self.text.len() / CHUNK_BYTES * CHUNK_BYTES;
+            w.write_all(&self.text[..whole])?;
+            self.text.drain(..whole);
         }
         Ok(())
     }
@@ -334,18 +339,29 @@ mod tests {
     }
 
     #[test]
-    fn rows_go_out_in_chunks_of_whole_rows() {
+    fn the_text_goes_out_in_whole_chunks_and_all_of_it_at_the_end() {
         let mut row = CsvRow::new();
         let mut out = Vec::new();
         let mut rows = 0;
-        while out.is_empty() {
-            row.push(b"0.25,1e-7");
+        let mut sizes = Vec::new();
+        while sizes.len() < 3 {
+            // 7 bytes a row: the chunks end inside rows
+            row.push(b"0.25,1");
             row.end_row(&mut out).unwrap();
             rows += 1;
+            if sizes.last() != Some(&out.len()) && !out.is_empty() {
+                sizes.push(out.len());
+            }
         }
-        assert!(out.len() >= CHUNK_BYTES && out.len() < CHUNK_BYTES + 10);
-        assert_eq!(out.len(), rows * 10);
-        assert!(out.ends_with(b"\n"));
+        assert_eq!(sizes, [CHUNK_BYTES, 2 * CHUNK_BYTES, 3 * CHUNK_BYTES]);
+        row.write_to(&mut out).unwrap();
+        assert_eq!(out, b"0.25,1\n".repeat(rows));
+        // a row longer than a chunk leaves less than a chunk behind
+        let mut out = Vec::new();
+        row.push(&[b'7'; 3 * CHUNK_BYTES + 5]);
+        row.end_row(&mut out).unwrap();
+        assert_eq!(out.len(), 3 * CHUNK_BYTES);
+        assert_eq!(row.text.len(), 6);
     }
 
     fn time_text(clock: &mut SampleClock, k: u64, t: f64) -> String {
