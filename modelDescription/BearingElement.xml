@@ -198,6 +198,9 @@
     <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.keep_angles" valueReference="125" description="1: a new input at an unchanged shaft speed keeps the angles and the events scheduled from them (no re-referencing: faster for a host that sets inputs at every step, last bits differ); 0: re-reference at every new input" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="load.angle" valueReference="35" description="nominal load direction psi_W (load-zone centre; slip redrawn opposite it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
@@ -486,29 +489,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
       <Unknown index="113" dependencies="" dependenciesKind=""/>
       <Unknown index="114" dependencies="" dependenciesKind=""/>
       <Unknown index="115" dependencies="" dependenciesKind=""/>
-      <Unknown index="116" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="119" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="120" dependencies="" dependenciesKind=""/>
-      <Unknown index="121" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="105" dependenciesKind="dependent"/>
-      <Unknown index="125" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="126" dependencies="106 107" dependenciesKind="dependent dependent"/>
-      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="107 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="107 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="107 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="107 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="107 108" dependenciesKind="dependent dependent"/>
+      <Unknown index="127" dependencies="107 108" dependenciesKind="dependent dependent"/>
       <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="104"/>
-      <Unknown index="110"/>
+      <Unknown index="105"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
       <Unknown index="113"/>
@@ -527,6 +529,7 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
+      <Unknown index="129"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -194,6 +194,9 @@
     <ScalarVariable name="solver.method" valueReference="120" description="integration scheme (the exponential one ignores solver.max_step)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.keep_angles" valueReference="125" description="1: a new input at an unchanged shaft speed keeps the angles and the events scheduled from them (no re-referencing: faster for a host that sets inputs at every step, last bits differ); 0: re-reference at every new input" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="inner.mass" valueReference="31" description="mass of shaft and inner race m_i" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="1.507"/>
     </ScalarVariable>
@@ -479,7 +482,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
       <Unknown index="113" dependencies="" dependenciesKind=""/>
       <Unknown index="114" dependencies="" dependenciesKind=""/>
@@ -492,14 +494,14 @@
       <Unknown index="121" dependencies="" dependenciesKind=""/>
       <Unknown index="122" dependencies="" dependenciesKind=""/>
       <Unknown index="123" dependencies="" dependenciesKind=""/>
-      <Unknown index="124" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="125" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="126" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="127" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="127" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="128" dependencies="109" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="107"/>
-      <Unknown index="111"/>
+      <Unknown index="108"/>
       <Unknown index="112"/>
       <Unknown index="113"/>
       <Unknown index="114"/>
@@ -516,6 +518,7 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -41,7 +41,9 @@ pub const MAGIC: [u8; 8] = *b"BRGFMUST";
 /// mount (`rig.mount.*`) and the rig a fifth oscillator for it; `solver.method`, and the
 /// integrator tagged with its method (Dormand–Prince or the exponential one, which carries its
 /// linear part). 9: the parameters hold the acquisition's anti-alias filter
-/// (`sensor.antialias_hz`, `sensor.antialias_order`) and the simulation its sections and state.
+/// (`sensor.antialias_hz`, `sensor.antialias_order`) and the simulation its sections and state;
+/// the parameters hold `solver.keep_angles`, the simulation whether it keeps the angles across
+/// a new input.
 pub const FORMAT_VERSION: u16 = 9;
 /// The bytes before the payload (see the layout above).
 pub const HEADER_LEN: usize = 32;
