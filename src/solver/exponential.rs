@@ -43,8 +43,10 @@ pub const EXP_STAGES: usize = 4;
 const SAFETY: f64 = 0.9;
 const MAX_SHRINK: f64 = 0.2;
 /// Growth per accepted step (not after a rejection). Not tuned: with it about one step in
-/// ten is rejected in the fault cases (docs/model.md §7).
+/// ten is rejected in the fault cases without the step-size ladder, one in fourteen with it
+/// (docs/model.md §7; 1.15–2 change the counts by under 2 %).
 const MAX_GROW: f64 = 1.5;
+
 /// The step of the first attempt, and the scale of a step for the underflow and work limits,
 /// is at most this (s): the error control, not a cap, sets the step.
 const FIRST_STEP: f64 = 1e-6;
@@ -82,27 +84,32 @@ impl<const N: usize> LinearPart<N> {
     }
 }
 
-/// The modal decomposition of the linear part, by connected blocks of A.
+/// The modal decomposition of the linear part, by connected blocks of A, kept to one mode of
+/// each conjugate pair. A real y has conjugate coordinates on conjugate modes, so a pair's
+/// share of y is twice the real part of one of them: every per-mode operation (the stages'
+/// combinations, the coefficients, the transforms) is done once per pair, half the complex
+/// arithmetic of the full set. The modal arrays hold the kept modes in their first `kept`
+/// entries and zeros after them.
 #[derive(Debug, Clone, PartialEq)]
 struct Modal {
     /// The entries of A kept in the linear part (row, column, value): g = f − A y.
     entries: Vec<(usize, usize, f64)>,
-    blocks: Vec<Block>,
-    /// The distinct eigenvalues; a mode's coefficients are those of one of them, conjugated
-    /// where its eigenvalue is the other's conjugate.
+    /// How many modes are kept: one of each conjugate pair and every real mode.
+    kept: usize,
+    /// The kept modes' distinct eigenvalues (the axes' blocks are alike: their coefficients
+    /// are computed once for both).
     distinct: Vec<C>,
-    /// Per mode: (index into `distinct`, conjugated).
-    mode_coef: Vec<(usize, bool)>,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-struct Block {
-    /// The block's components (physical indices); its modes are first_mode.. in order.
-    comps: Vec<usize>,
-    first_mode: usize,
-    /// V (row-major: component i, mode j at i·b + j) and V⁻¹ (mode j, component i at j·b + i).
-    v: Vec<C>,
-    vinv: Vec<C>,
+    /// Per kept mode: its eigenvalue's index into `distinct`.
+    eigenvalue_of: Vec<usize>,
+    /// V⁻¹'s rows of the kept modes, its non-zero entries as (mode, component, entry):
+    /// z_r = Σ entry · x_component.
+    rows: Vec<(usize, usize, C)>,
+    /// V's columns of the kept modes as (component, mode, entry), doubled for a pair (its
+    /// partner adds the conjugate): y_i = Σ Re(entry · z_r).
+    columns: Vec<(usize, usize, C)>,
+    /// Per mode of the full set, in the saved layout (the blocks in order, each block's modes
+    /// in the decomposition's order): its kept mode, and whether it is that mode's conjugate.
+    full: Vec<(usize, bool)>,
 }
 
 impl Modal {
@@ -140,9 +147,12 @@ impl Modal {
         }
         let mut modal = Modal {
             entries: vec![],
-            blocks: vec![],
+            kept: 0,
             distinct: vec![],
-            mode_coef: vec![],
+            eigenvalue_of: vec![],
+            rows: vec![],
+            columns: vec![],
+            full: vec![],
         };
         for comps in groups {
             let b = comps.len();
@@ -164,76 +174,95 @@ impl Modal {
                     (vec![C::new(0.0, 0.0); b], id.clone(), id)
                 }
             };
-            let first_mode = modal.mode_coef.len();
-            for l in lambda {
-                let found = modal.distinct.iter().position(|&d| d == l);
-                let conj = modal.distinct.iter().position(|&d| d == l.conj());
-                let coef = match (found, conj) {
-                    (Some(k), _) => (k, false),
-                    (None, Some(k)) => (k, true),
-                    (None, None) => {
+            // a mode whose eigenvalue and vector are an earlier unpaired mode's conjugates
+            // is that mode's partner (`diagonalise` gives conjugate eigenvalues conjugate
+            // vectors)
+            let mut partner_of: Vec<Option<usize>> = vec![None; b];
+            let mut paired = vec![false; b];
+            for j in 0..b {
+                let conjugate = |k: usize| {
+                    lambda[j].im != 0.0
+                        && lambda[k] == lambda[j].conj()
+                        && (0..b).all(|i| v[(i, k)].conj() == v[(i, j)])
+                };
+                if let Some(k) =
+                    (0..j).find(|&k| partner_of[k].is_none() && !paired[k] && conjugate(k))
+                {
+                    partner_of[j] = Some(k);
+                    paired[k] = true;
+                }
+            }
+            let mut kept_of = vec![usize::MAX; b];
+            for j in 0..b {
+                if let Some(k) = partner_of[j] {
+                    modal.full.push((kept_of[k], true));
+                    continue;
+                }
+                let r = modal.kept;
+                modal.kept += 1;
+                kept_of[j] = r;
+                modal.full.push((r, false));
+                let l = lambda[j];
+                let d = match modal.distinct.iter().position(|&d| d == l) {
+                    Some(d) => d,
+                    None => {
                         modal.distinct.push(l);
-                        (modal.distinct.len() - 1, false)
+                        modal.distinct.len() - 1
                     }
                 };
-                modal.mode_coef.push(coef);
+                modal.eigenvalue_of.push(d);
+                let share = if paired[j] { 2.0 } else { 1.0 };
+                for (i, &ci) in comps.iter().enumerate() {
+                    if vinv[(j, i)] != C::new(0.0, 0.0) {
+                        modal.rows.push((r, ci, vinv[(j, i)]));
+                    }
+                    if v[(i, j)] != C::new(0.0, 0.0) {
+                        modal.columns.push((ci, r, v[(i, j)] * share));
+                    }
+                }
             }
-            modal.blocks.push(Block {
-                comps,
-                first_mode,
-                v: (0..b * b).map(|k| v[(k / b, k % b)]).collect(),
-                vinv: (0..b * b).map(|k| vinv[(k / b, k % b)]).collect(),
-            });
         }
         modal
     }
 
-    /// z = V⁻¹ x.
+    /// z = V⁻¹ x (the kept modes).
     #[inline(always)]
     fn to_modal<const N: usize>(&self, x: &[f64; N]) -> [C; N] {
         let mut z = [C::new(0.0, 0.0); N];
-        for blk in &self.blocks {
-            let b = blk.comps.len();
-            for j in 0..b {
-                let mut s = C::new(0.0, 0.0);
-                for (i, &ci) in blk.comps.iter().enumerate() {
-                    s += blk.vinv[j * b + i] * x[ci];
-                }
-                z[blk.first_mode + j] = s;
-            }
+        for &(r, i, w) in &self.rows {
+            z[r] += w * x[i];
         }
         z
     }
 
-    /// y = Re(V z) (a real y has conjugate coordinates on conjugate modes: V z is real).
+    /// y = Re(V z) over the full set of modes, from the kept ones.
     #[inline(always)]
     fn to_physical<const N: usize>(&self, z: &[C; N]) -> [f64; N] {
         let mut y = [0.0; N];
-        for blk in &self.blocks {
-            let b = blk.comps.len();
-            for (i, &ci) in blk.comps.iter().enumerate() {
-                let mut s = 0.0;
-                for j in 0..b {
-                    let (v, w) = (blk.v[i * b + j], z[blk.first_mode + j]);
-                    s += v.re * w.re - v.im * w.im;
-                }
-                y[ci] = s;
-            }
+        for &(i, r, v) in &self.columns {
+            y[i] += v.re * z[r].re - v.im * z[r].im;
         }
         y
     }
 
-    /// The coefficients of mode m from those of the distinct eigenvalues.
-    #[inline(always)]
-    fn coef<const K: usize>(&self, table: &[[C; K]], m: usize) -> [C; K] {
-        let (k, conj) = self.mode_coef[m];
-        let mut c = table[k];
-        if conj {
-            for x in &mut c {
-                *x = x.conj();
+    /// The coordinates of the full set of modes (the saved layout) from the kept ones.
+    fn expand<const N: usize>(&self, z: &[C; N]) -> [C; N] {
+        let mut full = [C::new(0.0, 0.0); N];
+        for (m, &(r, conjugate)) in self.full.iter().enumerate() {
+            full[m] = if conjugate { z[r].conj() } else { z[r] };
+        }
+        full
+    }
+
+    /// The kept modes' coordinates from the full set's (the inverse of [`Modal::expand`]).
+    fn compress<const N: usize>(&self, full: &[C; N]) -> [C; N] {
+        let mut z = [C::new(0.0, 0.0); N];
+        for (m, &(r, conjugate)) in self.full.iter().enumerate() {
+            if !conjugate {
+                z[r] = full[m];
             }
         }
-        c
+        z
     }
 }
 
@@ -358,12 +387,12 @@ fn diagonalise(a: &DMatrix<f64>) -> Option<(Vec<C>, DMatrix<C>, DMatrix<C>)> {
     Some((lambda, v, vinv))
 }
 
-/// 1/(m + 3)! for m < 25: the coefficients of φ₃'s series.
-const PHI3_SERIES: [f64; 25] = {
-    let mut c = [0.0; 25];
+/// 1/(m + 3)! for m < 20: the coefficients of φ₃'s series.
+const PHI3_SERIES: [f64; 20] = {
+    let mut c = [0.0; 20];
     let mut f = 6.0; // 3!
     let mut m = 0;
-    while m < 25 {
+    while m < 20 {
         c[m] = 1.0 / f;
         f *= (m + 4) as f64;
         m += 1;
@@ -371,14 +400,32 @@ const PHI3_SERIES: [f64; 25] = {
     c
 };
 
-/// e^z and φ₁(z), φ₂(z), φ₃(z) (φ_k(z) = Σ_m z^m / (m + k)!): by the series where |z| is small
+/// The series' tiers: (|z|² below, terms of φ₃'s series). The first term left out,
+/// |z|^M / (M + 3)!, is below 1e-18 (≈ 1e-17 of φ₃) at each tier's edge: a short series where
+/// |z| is small (the dense output's θh|λ| and the housing's h|λ| mostly are).
+const PHI3_TIERS: [(f64, usize); 4] = [(0.01, 10), (0.09, 12), (0.5625, 16), (2.25, 20)];
+
+/// e^z and φ₁(z), φ₂(z), φ₃(z) (φ_k(z) = Σ_m z^m / (m + k)!): by the series where |z| < 1.5
 /// (the recurrences φ_{k+1} = (φ_k − 1/k!)/z would cancel), by the recurrences elsewhere.
 #[inline(always)]
 fn phis(z: C) -> [C; 4] {
-    if z.norm_sqr() < 2.25 {
-        // φ₃ by its series to 1/27! (|z| < 1.5: the rest is below 1e-17 of φ₃), then upwards
-        let mut p3 = C::new(PHI3_SERIES[24], 0.0);
-        for m in (0..24).rev() {
+    let r2 = z.norm_sqr();
+    if r2 == 0.0 {
+        // a quadrature's mode, or a block left to g
+        [
+            C::new(1.0, 0.0),
+            C::new(1.0, 0.0),
+            C::new(0.5, 0.0),
+            C::new(PHI3_SERIES[0], 0.0),
+        ]
+    } else if r2 < PHI3_TIERS[3].0 {
+        let terms = PHI3_TIERS
+            .iter()
+            .find(|&&(below, _)| r2 < below)
+            .map_or(PHI3_SERIES.len(), |&(_, terms)| terms);
+        // φ₃ by its series (Horner), then upwards
+        let mut p3 = C::new(PHI3_SERIES[terms - 1], 0.0);
+        for m in (0..terms - 1).rev() {
             p3 = p3 * z + PHI3_SERIES[m];
         }
         let p2 = p3 * z + 0.5;
@@ -418,9 +465,64 @@ fn step_coefficients(lambda: C, h: f64) -> [C; 6] {
 pub struct Etdrk4<const N: usize, const Q: usize = 0> {
     saved: Saved<N, Q>,
     modal: Modal,
+    coefficients: CoefficientCache,
+}
+
+/// Leading mantissa bits a tried step size keeps ([`on_ladder`]): 3, rungs 2^e (1 + k/8).
+const LADDER_SHIFT: u32 = f64::MANTISSA_DIGITS - 1 - 3;
+/// Slots of the [`CoefficientCache`]: 8 rungs an octave, four octaves.
+const CACHE_SLOTS: usize = 32;
+
+/// The step size the error control asks for, rounded down to a geometric ladder of 8 rungs an
+/// octave (at most 12.5 % smaller; ≈ 4 % on average), so that step sizes repeat and their
+/// coefficients come from the [`CoefficientCache`]. Exact (a bit mask): the same on every
+/// machine.
+#[inline(always)]
+fn on_ladder(h: f64) -> f64 {
+    if h.is_finite() && h > 0.0 {
+        f64::from_bits(h.to_bits() & !((1u64 << LADDER_SHIFT) - 1))
+    } else {
+        h
+    }
+}
+
+/// The step coefficients ([`step_coefficients`]) of recent step sizes per distinct eigenvalue,
+/// direct-mapped by the step size's exponent and leading mantissa bits. They are a function of
+/// h alone, so a hit gives the bits a computation would: the cache is not part of the state.
+#[derive(Debug, Clone)]
+struct CoefficientCache {
+    /// The step size each slot holds (NaN: none).
+    keys: [f64; CACHE_SLOTS],
+    /// The coefficients, slot · (distinct eigenvalues) + eigenvalue.
+    table: Vec<[C; 6]>,
+}
+
+impl CoefficientCache {
+    fn new(distinct: usize) -> Self {
+        CoefficientCache {
+            keys: [f64::NAN; CACHE_SLOTS],
+            table: vec![[C::new(0.0, 0.0); 6]; CACHE_SLOTS * distinct],
+        }
+    }
+
+    /// The coefficients of a step of size h, per eigenvalue of `distinct`.
+    #[inline(always)]
+    fn get(&mut self, h: f64, distinct: &[C]) -> &[[C; 6]] {
+        let slot = (h.to_bits() >> LADDER_SHIFT) as usize % CACHE_SLOTS;
+        let rows = slot * distinct.len()..(slot + 1) * distinct.len();
+        if self.keys[slot] != h {
+            for (c, &l) in self.table[rows.clone()].iter_mut().zip(distinct) {
+                *c = step_coefficients(l, h);
+            }
+            self.keys[slot] = h;
+        }
+        &self.table[rows]
+    }
 }
 
 /// What a snapshot holds: everything but the decomposition, which is rebuilt from `linear`.
+/// The modal arrays are saved over the full set of modes (a pair's partner as the conjugate):
+/// [`Etdrk4`] keeps the kept modes' in their first entries and converts.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct Saved<const N: usize, const Q: usize> {
     t: f64,
@@ -462,8 +564,14 @@ impl<const N: usize, const Q: usize> TryFrom<Saved<N, Q>> for Etdrk4<N, Q> {
     type Error = String;
     fn try_from(saved: Saved<N, Q>) -> Result<Self, String> {
         let a = linear_from_slice::<N>(&saved.linear)?;
+        let modal = Modal::new(&a);
+        let mut saved = saved;
+        for z in saved.modal_arrays() {
+            *z = modal.compress(z);
+        }
         Ok(Etdrk4 {
-            modal: Modal::new(&a),
+            coefficients: CoefficientCache::new(modal.distinct.len()),
+            modal,
             saved,
         })
     }
@@ -471,7 +579,25 @@ impl<const N: usize, const Q: usize> TryFrom<Saved<N, Q>> for Etdrk4<N, Q> {
 
 impl<const N: usize, const Q: usize> From<Etdrk4<N, Q>> for Saved<N, Q> {
     fn from(e: Etdrk4<N, Q>) -> Self {
-        e.saved
+        let mut saved = e.saved;
+        for z in saved.modal_arrays() {
+            *z = e.modal.expand(z);
+        }
+        saved
+    }
+}
+
+impl<const N: usize, const Q: usize> Saved<N, Q> {
+    /// The arrays in modal coordinates.
+    fn modal_arrays(&mut self) -> [&mut [C; N]; 6] {
+        [
+            &mut self.z,
+            &mut self.n_start,
+            &mut self.z_prev,
+            &mut self.p0,
+            &mut self.p1,
+            &mut self.p2,
+        ]
     }
 }
 
@@ -594,6 +720,7 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
                 p2: zero,
                 stats: SolverStats::default(),
             },
+            coefficients: CoefficientCache::new(modal.distinct.len()),
             modal,
         }
     }
@@ -691,16 +818,18 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         }
         let h = s.h_prev;
         let theta = if h > 0.0 { (t - s.t_prev) / h } else { 0.0 };
+        let th = theta * h;
         let mut table = [[C::new(0.0, 0.0); 4]; N];
         for (t, &l) in table.iter_mut().zip(&self.modal.distinct) {
-            *t = phis(l * (theta * h));
+            *t = phis(l * th);
         }
         let mut z = [C::new(0.0, 0.0); N];
-        let th = theta * h;
-        for m in 0..N {
-            let [e, p1, p2, p3] = self.modal.coef(&table, m);
-            z[m] = e * s.z_prev[m]
-                + (p1 * s.p0[m] + p2 * s.p1[m] * theta + p3 * s.p2[m] * (2.0 * theta * theta)) * th;
+        let (w1, w2) = (th, th * theta);
+        let w3 = 2.0 * w2 * theta;
+        for (m, &d) in self.modal.eigenvalue_of.iter().enumerate() {
+            let [e, p1, p2, p3] = table[d];
+            z[m] =
+                e * s.z_prev[m] + p1 * (s.p0[m] * w1) + p2 * (s.p1[m] * w2) + p3 * (s.p2[m] * w3);
         }
         z
     }
@@ -815,7 +944,8 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
             }
             let t = self.saved.t;
             let remaining = t_stop - t;
-            let (h, clipped) = step_towards(t, remaining, self.saved.h, self.saved.max_step);
+            let proposed = on_ladder(self.saved.h);
+            let (h, clipped) = step_towards(t, remaining, proposed, self.saved.max_step);
             let scale = t.abs().max(scale_step);
             if h.is_nan() || (!clipped && h <= f64::EPSILON * 8.0 * scale) {
                 return Err(StepFailure::StepSizeUnderflow { t, h });
@@ -875,36 +1005,37 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
     #[inline(always)]
     fn try_step<S: System<N>>(&mut self, isa: Isa, sys: &S, h: f64) -> (Trial<N>, f64) {
         let (t, u, nu) = (self.saved.t, self.saved.z, self.saved.n_start);
-        let mut table = [[C::new(0.0, 0.0); 6]; N];
-        for (t, &l) in table.iter_mut().zip(&self.modal.distinct) {
-            *t = step_coefficients(l, h);
-        }
-        let mut coef = [[C::new(0.0, 0.0); 6]; N];
-        for (m, c) in coef.iter_mut().enumerate() {
-            *c = self.modal.coef(&table, m);
+        let kept = self.modal.kept;
+        let zero = C::new(0.0, 0.0);
+        // the kept modes' coefficients, in the order of the modes
+        let mut coef = [[zero; 6]; N];
+        {
+            let table = self.coefficients.get(h, &self.modal.distinct);
+            for (c, &d) in coef.iter_mut().zip(&self.modal.eigenvalue_of) {
+                *c = table[d];
+            }
         }
         let mut times = [t + h; STAGES];
         times[0] = t + 0.5 * h;
         times[1] = t + 0.5 * h;
         sys.begin_step(&times);
-        let zero = C::new(0.0, 0.0);
         let mut a = [zero; N];
-        for m in 0..N {
+        for m in 0..kept {
             a[m] = coef[m][0] * u[m] + coef[m][1] * nu[m];
         }
         let na = self.forcing(isa, sys, Some(0), times[0], &self.modal.to_physical(&a));
         let mut b = [zero; N];
-        for m in 0..N {
+        for m in 0..kept {
             b[m] = coef[m][0] * u[m] + coef[m][1] * na[m];
         }
         let nb = self.forcing(isa, sys, Some(1), times[1], &self.modal.to_physical(&b));
         let mut c = [zero; N];
-        for m in 0..N {
+        for m in 0..kept {
             c[m] = coef[m][0] * a[m] + coef[m][1] * (nb[m] * 2.0 - nu[m]);
         }
         let nc = self.forcing(isa, sys, Some(2), times[2], &self.modal.to_physical(&c));
         let mut z_new = [zero; N];
-        for m in 0..N {
+        for m in 0..kept {
             let [_, _, e, w0, w_half, w1] = coef[m];
             z_new[m] = e * u[m] + w0 * nu[m] + w_half * (na[m] + nb[m]) * 2.0 + w1 * nc[m];
         }
@@ -913,7 +1044,7 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         self.saved.stats.rhs_evaluations += EXP_STAGES as u64;
         let mut err = [zero; N];
         let mut p = [[zero; N]; 3];
-        for m in 0..N {
+        for m in 0..kept {
             err[m] = coef[m][5] * (nc[m] - n_new[m]);
             let mid = (na[m] + nb[m]) * 0.5;
             p[0][m] = nu[m];
@@ -1088,6 +1219,108 @@ mod tests {
                 assert!((p3 * z + 0.5 - p2).norm() < 1e-14);
             }
         }
+    }
+
+    #[test]
+    fn each_tier_of_the_phi_series_leaves_out_less_than_1e_18() {
+        // The first term a tier leaves out, |z|^M / (M + 3)!, at the tier's edge, computed
+        // here directly; the later ones are smaller still (|z| < 1.5 < M + 4).
+        let mut f = 6.0; // 3!
+        let mut factorial = vec![];
+        for m in 0..=PHI3_SERIES.len() {
+            factorial.push(f);
+            f *= (m + 4) as f64;
+        }
+        for &(below, terms) in &PHI3_TIERS {
+            let first_left_out = below.sqrt().powi(terms as i32) / factorial[terms];
+            assert!(first_left_out < 1e-18, "|z|² < {below}: {first_left_out:e}");
+        }
+    }
+
+    #[test]
+    fn each_tier_of_the_phi_series_agrees_with_the_long_series_to_rounding() {
+        // At each tier's edge, in every direction, against 40 terms summed directly: a few
+        // units in the last place of φ₃ (≈ 0.17–0.26 here).
+        for &(below, _) in &PHI3_TIERS {
+            for k in 0..16 {
+                let z = C::from_polar(0.9999 * below.sqrt(), k as f64 * 0.39);
+                let (mut long, mut term, mut f) = (C::new(0.0, 0.0), C::new(1.0, 0.0), 6.0);
+                for m in 0..40 {
+                    long += term / f;
+                    term *= z;
+                    f *= (m + 4) as f64;
+                }
+                let p3 = phis(z)[3];
+                assert!(
+                    (p3 - long).norm() < 2e-15 * long.norm(),
+                    "|z|² {below}: {p3} vs {long}"
+                );
+            }
+        }
+        assert_eq!(phis(C::new(0.0, 0.0))[3], C::new(1.0 / 6.0, 0.0));
+    }
+
+    #[test]
+    fn the_step_size_ladder_rounds_down_by_at_most_an_eighth() {
+        for h in [1e-6, 2.1e-5, 2.34567e-5, 0.2, 1.0, 1.99999] {
+            let r = on_ladder(h);
+            assert!(r <= h && r * 1.125 > h, "{h}: {r}");
+            assert_eq!(on_ladder(r), r, "a rung is its own rung");
+        }
+        // powers of two and the rungs between them are kept as they are
+        for r in [0.5, 0.5625, 0.9375, 1.0, 1.125] {
+            assert_eq!(on_ladder(r), r);
+        }
+    }
+
+    #[test]
+    fn the_kept_modes_reconstruct_a_state_and_its_derivative() {
+        // The rig's housing and resonator per axis with a shaft block (underdamped pairs) and
+        // a quadrature (a real mode, λ = 0): one mode of each pair kept, the state back from
+        // its modal coordinates, and A x from Λ z (the eigen-decomposition's content).
+        let (ko, kr, mo, mr, co, cr) = (2e8, 1e7, 5.0, 0.1, 2e3, 60.0);
+        let mut a = [[0.0; 7]; 7];
+        a[0][3] = 1.0;
+        a[1][4] = 1.0;
+        a[2][5] = 1.0;
+        a[3][0] = -5e7;
+        a[3][3] = -300.0;
+        a[4][1] = -(ko + kr) / mo;
+        a[4][2] = kr / mo;
+        a[4][4] = -(co + cr) / mo;
+        a[4][5] = cr / mo;
+        a[5][1] = kr / mr;
+        a[5][2] = -kr / mr;
+        a[5][4] = cr / mr;
+        a[5][5] = -cr / mr;
+        let modal = Modal::new(&a);
+        assert_eq!(
+            modal.kept, 4,
+            "three pairs and the quadrature: {:?}",
+            modal.distinct
+        );
+        let x = [1e-6, -2e-6, 3e-7, 4e-3, -5e-3, 6e-2, 7.0];
+        let back = modal.to_physical(&modal.to_modal(&x));
+        for i in 0..7 {
+            assert!((back[i] - x[i]).abs() < 1e-10 * x[i].abs(), "{i}: {back:?}");
+        }
+        let mut lz = modal.to_modal(&x);
+        for (z, &d) in lz.iter_mut().zip(&modal.eigenvalue_of) {
+            *z *= modal.distinct[d];
+        }
+        let ax = modal.to_physical(&lz);
+        for i in 0..7 {
+            let exact: f64 = (0..7).map(|j| a[i][j] * x[j]).sum();
+            let size: f64 = (0..7).map(|j| (a[i][j] * x[j]).abs()).sum();
+            assert!(
+                (ax[i] - exact).abs() <= 1e-9 * size,
+                "{i}: {} vs {exact}",
+                ax[i]
+            );
+        }
+        // the saved layout holds every mode, and gives the kept ones back
+        let z = modal.to_modal(&x);
+        assert_eq!(modal.compress(&modal.expand(&z)), z);
     }
 
     #[test]
