@@ -19,7 +19,9 @@ The SciPy reference model (tests/python/reference_model.py, DOP853 at bearing's 
 tolerances, OR3 with its default slip) runs 0.05 s and 0.15 s per round: the difference is its
 cost per simulated second; --no-scipy leaves it out. --bearing-before runs a second build of
 bearing simulate (CSV) in the same rounds, to compare two builds within one run; its CSV must
-be byte-equal to the first's.
+be byte-equal to the first's. --exponential adds bearing simulate with solver.method =
+exponential (CSV and .npy) at the loosest of EXPONENTIAL_RTOLS whose a_ry error is at most the
+peer's (one run of each, before the rounds), so that it is timed at the peer's accuracy.
 """
 import argparse
 import os
@@ -37,6 +39,8 @@ FS = 51200.0
 # The SciPy model's durations (s): their difference is its cost per simulated second without
 # the interpreter's and NumPy's start-up, which a 0.1 s run scaled to 1 s counts ten times.
 SCIPY_DURATIONS = (0.05, 0.15)
+# --exponential: the tolerances tried for solver.method = exponential, loosest first.
+EXPONENTIAL_RTOLS = (3e-6, 2e-6, 1.5e-6, 1e-6, 7e-7, 5e-7, 3e-7, 2e-7, 1e-7)
 
 
 def build_peer(peer_dir):
@@ -73,6 +77,18 @@ def relative_rms(a, reference):
     return float(np.sqrt(np.mean((a - b) ** 2) / np.mean(b ** 2)))
 
 
+def exponential_at_accuracy(base, tight, target, out):
+    """The loosest rtol of EXPONENTIAL_RTOLS at which bearing simulate's solver.method =
+    exponential has an a_ry error at most `target`: (its --set arguments, rtol, error)."""
+    for rtol in EXPONENTIAL_RTOLS:
+        sets = ["--set", "solver.method=exponential", "--set", f"solver.rel_tol={rtol:g}"]
+        subprocess.run(base + sets + ["--out", out("exp-search.csv")], check=True)
+        err = relative_rms(csv_signal(out("exp-search.csv")), tight)
+        if err <= target:
+            return sets, rtol, err
+    sys.exit(f"solver.method = exponential misses the peer's accuracy {target:.2e} at every rtol")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--peer", default=os.environ.get("BEARING_C_PEER"))
@@ -84,6 +100,8 @@ def main():
     ap.add_argument("--no-scipy", action="store_true")
     ap.add_argument("--set", action="append", default=[],
                     help="extra --set NAME=VALUE for bearing simulate (e.g. a solver scheme)")
+    ap.add_argument("--exponential", action="store_true",
+                    help="also time solver.method = exponential at the peer's accuracy")
     a = ap.parse_args()
     if not a.peer:
         sys.exit("give --peer DIR (or $BEARING_C_PEER): the C peer's folder")
@@ -113,6 +131,12 @@ def main():
     subprocess.run(base + ["--set", "solver.rel_tol=1e-10", "--out", out("tight.csv")],
                    check=True)
     tight = csv_signal(out("tight.csv"))
+    if a.exponential:
+        subprocess.run(contenders["c_peer"], check=True, stdout=subprocess.DEVNULL)
+        target = relative_rms(np.fromfile(out("peer.f64"), dtype="<f8"), tight)
+        exp_sets, exp_rtol, _ = exponential_at_accuracy(base, tight, target, out)
+        contenders["bearing exp"] = base + exp_sets + ["--out", out("exp.csv")]
+        contenders["bearing exp .npy"] = base + exp_sets + ["--out", out("exp.npy")]
     cpu = {name: [] for name in contenders}
     for _ in range(a.rounds):
         for name, argv in contenders.items():
@@ -134,6 +158,14 @@ def main():
     if a.bearing_before:
         print(f"  bearing {med['bearing before'] * 1e3:8.1f} ms   --bearing-before (CSV, the same bytes):"
               f" c_peer / it = {med['c_peer'] / med['bearing before']:.2f}")
+    if a.exponential:
+        err_exp = relative_rms(csv_signal(out("exp.csv")), tight)
+        assert np.array_equal(np.load(out("exp.npy"))[:, 1], csv_signal(out("exp.csv")))
+        print(f"  bearing {med['bearing exp'] * 1e3:8.1f} ms   solver.method = exponential, rtol"
+              f" {exp_rtol:g} (the loosest at the peer's accuracy): a_ry error {err_exp:.2e}")
+        print(f"  bearing {med['bearing exp .npy'] * 1e3:8.1f} ms   the same, --out .npy")
+        print(f"  c_peer / bearing exponential = {med['c_peer'] / med['bearing exp']:.2f} (CSV),"
+              f" {med['c_peer'] / med['bearing exp .npy']:.2f} (.npy)")
     if not a.no_scipy:
         short, long = (med[f"scipy {d} s"] for d in SCIPY_DURATIONS)
         span = SCIPY_DURATIONS[1] - SCIPY_DURATIONS[0]

@@ -387,12 +387,12 @@ fn diagonalise(a: &DMatrix<f64>) -> Option<(Vec<C>, DMatrix<C>, DMatrix<C>)> {
     Some((lambda, v, vinv))
 }
 
-/// 1/(m + 3)! for m < 20: the coefficients of φ₃'s series.
-const PHI3_SERIES: [f64; 20] = {
-    let mut c = [0.0; 20];
+/// 1/(m + 3)! for m < 24: the coefficients of φ₃'s series.
+const PHI3_SERIES: [f64; 24] = {
+    let mut c = [0.0; 24];
     let mut f = 6.0; // 3!
     let mut m = 0;
-    while m < 20 {
+    while m < 24 {
         c[m] = 1.0 / f;
         f *= (m + 4) as f64;
         m += 1;
@@ -404,6 +404,12 @@ const PHI3_SERIES: [f64; 20] = {
 /// |z|^M / (M + 3)!, is below 1e-18 (≈ 1e-17 of φ₃) at each tier's edge: a short series where
 /// |z| is small (the dense output's θh|λ| and the housing's h|λ| mostly are).
 const PHI3_TIERS: [(f64, usize); 4] = [(0.01, 10), (0.09, 12), (0.5625, 16), (2.25, 20)];
+/// ...and the tier [`phis_lanes`] adds: the series to |z| < 2.5, where a lane's recurrences
+/// would need a complex exponential of their own.
+const LANES_TIER: (f64, usize) = (6.25, 24);
+
+/// Arguments [`phis_lanes`] takes at once.
+const LANES: usize = 4;
 
 /// e^z and φ₁(z), φ₂(z), φ₃(z) (φ_k(z) = Σ_m z^m / (m + k)!): by the series where |z| < 1.5
 /// (the recurrences φ_{k+1} = (φ_k − 1/k!)/z would cancel), by the recurrences elsewhere.
@@ -439,6 +445,45 @@ fn phis(z: C) -> [C; 4] {
         let p3 = (p2 - 0.5) / z;
         [e, p1, p2, p3]
     }
+}
+
+/// [`phis`] of up to [`LANES`] arguments at once, for the dense output: φ₃'s series of all of
+/// them in one Horner loop over the lanes (which the compiler vectorises), to the tier of the
+/// largest; an argument past [`LANES_TIER`] by [`phis`].
+#[inline(always)]
+fn phis_lanes(z: &[C]) -> [[C; 4]; LANES] {
+    debug_assert!(z.len() <= LANES);
+    let (mut re, mut im) = ([0.0; LANES], [0.0; LANES]);
+    let mut r2_max = 0.0f64;
+    for (l, z) in z.iter().enumerate() {
+        (re[l], im[l]) = (z.re, z.im);
+        r2_max = r2_max.max(z.norm_sqr());
+    }
+    let terms = PHI3_TIERS
+        .iter()
+        .find(|&&(below, _)| r2_max < below)
+        .map_or(LANES_TIER.1, |&(_, terms)| terms);
+    let (mut pr, mut pi) = ([PHI3_SERIES[terms - 1]; LANES], [0.0; LANES]);
+    for m in (0..terms - 1).rev() {
+        let c = PHI3_SERIES[m];
+        for l in 0..LANES {
+            let r = pr[l] * re[l] - pi[l] * im[l] + c;
+            pi[l] = pr[l] * im[l] + pi[l] * re[l];
+            pr[l] = r;
+        }
+    }
+    let mut out = [[C::new(0.0, 0.0); 4]; LANES];
+    for (l, &z) in z.iter().enumerate() {
+        out[l] = if z.norm_sqr() < LANES_TIER.0 {
+            let p3 = C::new(pr[l], pi[l]);
+            let p2 = p3 * z + 0.5;
+            let p1 = p2 * z + 1.0;
+            [p1 * z + 1.0, p1, p2, p3]
+        } else {
+            phis(z)
+        };
+    }
+    out
 }
 
 /// A step's coefficients per eigenvalue λ: E½ = e^{hλ/2}, P½ = (h/2) φ₁(hλ/2), E = e^{hλ},
@@ -820,8 +865,13 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         let theta = if h > 0.0 { (t - s.t_prev) / h } else { 0.0 };
         let th = theta * h;
         let mut table = [[C::new(0.0, 0.0); 4]; N];
-        for (t, &l) in table.iter_mut().zip(&self.modal.distinct) {
-            *t = phis(l * th);
+        let mut args = [C::new(0.0, 0.0); N];
+        for (a, &l) in args.iter_mut().zip(&self.modal.distinct) {
+            *a = l * th;
+        }
+        let d = self.modal.distinct.len();
+        for (t, a) in table[..d].chunks_mut(LANES).zip(args[..d].chunks(LANES)) {
+            t.copy_from_slice(&phis_lanes(a)[..a.len()]);
         }
         let mut z = [C::new(0.0, 0.0); N];
         let (w1, w2) = (th, th * theta);
@@ -1231,7 +1281,7 @@ mod tests {
             factorial.push(f);
             f *= (m + 4) as f64;
         }
-        for &(below, terms) in &PHI3_TIERS {
+        for &(below, terms) in PHI3_TIERS.iter().chain([&LANES_TIER]) {
             let first_left_out = below.sqrt().powi(terms as i32) / factorial[terms];
             assert!(first_left_out < 1e-18, "|z|² < {below}: {first_left_out:e}");
         }
@@ -1258,6 +1308,32 @@ mod tests {
             }
         }
         assert_eq!(phis(C::new(0.0, 0.0))[3], C::new(1.0 / 6.0, 0.0));
+    }
+
+    #[test]
+    fn the_dense_outputs_lanes_agree_with_one_argument_at_a_time() {
+        // Four arguments of a step's sizes (a quadrature's 0, the shaft's, the housing's and
+        // the resonator's θhλ), and one past the lanes' series: the same functions to rounding.
+        for scale in [0.01, 0.3, 0.9, 1.2] {
+            let z = [
+                C::new(0.0, 0.0),
+                C::new(-0.004, 0.16) * scale,
+                C::new(-0.02, 0.4) * scale,
+                C::new(-0.11, 2.2) * scale,
+            ];
+            let lanes = phis_lanes(&z);
+            for l in 0..4 {
+                for k in 0..4 {
+                    let (a, b) = (lanes[l][k], phis(z[l])[k]);
+                    assert!(
+                        (a - b).norm() < 4e-16 * b.norm().max(1.0),
+                        "{z:?}[{l}] φ{k}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+        let far = [C::new(-0.3, 3.0)];
+        assert_eq!(phis_lanes(&far)[0], phis(far[0]));
     }
 
     #[test]
