@@ -92,8 +92,6 @@ impl<const N: usize> LinearPart<N> {
 /// entries and zeros after them.
 #[derive(Debug, Clone, PartialEq)]
 struct Modal {
-    /// The entries of A kept in the linear part (row, column, value): g = f − A y.
-    entries: Vec<(usize, usize, f64)>,
     /// How many modes are kept: one of each conjugate pair and every real mode.
     kept: usize,
     /// The kept modes' distinct eigenvalues (the axes' blocks are alike: their coefficients
@@ -101,6 +99,8 @@ struct Modal {
     distinct: Vec<C>,
     /// Per kept mode: its eigenvalue's index into `distinct`.
     eigenvalue_of: Vec<usize>,
+    /// Per kept mode: its eigenvalue (0 for a block left to g: its modes are those of A = 0).
+    eigenvalues: Vec<C>,
     /// V⁻¹'s rows of the kept modes, its non-zero entries as (mode, component, entry):
     /// z_r = Σ entry · x_component.
     rows: Vec<(usize, usize, C)>,
@@ -146,10 +146,10 @@ impl Modal {
             groups[group_of[r]].push(i);
         }
         let mut modal = Modal {
-            entries: vec![],
             kept: 0,
             distinct: vec![],
             eigenvalue_of: vec![],
+            eigenvalues: vec![],
             rows: vec![],
             columns: vec![],
             full: vec![],
@@ -158,16 +158,7 @@ impl Modal {
             let b = comps.len();
             let sub = DMatrix::from_fn(b, b, |i, j| a[comps[i]][comps[j]]);
             let (lambda, v, vinv) = match diagonalise(&sub) {
-                Some(d) => {
-                    for (i, &ci) in comps.iter().enumerate() {
-                        for (j, &cj) in comps.iter().enumerate() {
-                            if sub[(i, j)] != 0.0 {
-                                modal.entries.push((ci, cj, sub[(i, j)]));
-                            }
-                        }
-                    }
-                    d
-                }
+                Some(d) => d,
                 // left to g: the block's modes are those of A = 0
                 None => {
                     let id = DMatrix::<C>::identity(b, b);
@@ -211,6 +202,7 @@ impl Modal {
                     }
                 };
                 modal.eigenvalue_of.push(d);
+                modal.eigenvalues.push(l);
                 let share = if paired[j] { 2.0 } else { 1.0 };
                 for (i, &ci) in comps.iter().enumerate() {
                     if vinv[(j, i)] != C::new(0.0, 0.0) {
@@ -938,7 +930,8 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         })
     }
 
-    /// g(t, y) = f(t, y) − A y in modal coordinates.
+    /// g(t, y) = f(t, y) − A y in modal coordinates, where y is the image of z: V⁻¹ f − Λ z
+    /// (V⁻¹ A y = Λ V⁻¹ y, a product per mode instead of A's entries and their transform).
     #[inline(always)]
     fn forcing<S: System<N>>(
         &self,
@@ -947,16 +940,18 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         stage: Option<usize>,
         t: f64,
         y: &[f64; N],
+        z: &[C; N],
     ) -> [C; N] {
         let mut f = [0.0; N];
         match stage {
             Some(k) => sys.rhs_stage(isa, k, t, y, &mut f),
             None => sys.rhs(isa, t, y, &mut f),
         }
-        for &(i, j, a) in &self.modal.entries {
-            f[i] -= a * y[j];
+        let mut n = self.modal.to_modal(&f);
+        for (n, (&l, z)) in n.iter_mut().zip(self.modal.eigenvalues.iter().zip(z)) {
+            *n -= l * z;
         }
-        self.modal.to_modal(&f)
+        n
     }
 
     #[inline(always)]
@@ -969,8 +964,8 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
     ) -> Result<(), StepFailure> {
         debug_assert!(t_stop >= t_target);
         if !self.saved.derivative_valid {
-            let (t, y) = (self.saved.t, self.saved.y);
-            self.saved.n_start = self.forcing(isa, sys, None, t, &y);
+            let (t, y, z) = (self.saved.t, self.saved.y, self.saved.z);
+            self.saved.n_start = self.forcing(isa, sys, None, t, &y, &z);
             self.saved.stats.rhs_evaluations += 1;
             self.saved.derivative_valid = true;
         }
@@ -1073,24 +1068,24 @@ impl<const N: usize, const Q: usize> Etdrk4<N, Q> {
         for m in 0..kept {
             a[m] = coef[m][0] * u[m] + coef[m][1] * nu[m];
         }
-        let na = self.forcing(isa, sys, Some(0), times[0], &self.modal.to_physical(&a));
+        let na = self.forcing(isa, sys, Some(0), times[0], &self.modal.to_physical(&a), &a);
         let mut b = [zero; N];
         for m in 0..kept {
             b[m] = coef[m][0] * u[m] + coef[m][1] * na[m];
         }
-        let nb = self.forcing(isa, sys, Some(1), times[1], &self.modal.to_physical(&b));
+        let nb = self.forcing(isa, sys, Some(1), times[1], &self.modal.to_physical(&b), &b);
         let mut c = [zero; N];
         for m in 0..kept {
             c[m] = coef[m][0] * a[m] + coef[m][1] * (nb[m] * 2.0 - nu[m]);
         }
-        let nc = self.forcing(isa, sys, Some(2), times[2], &self.modal.to_physical(&c));
+        let nc = self.forcing(isa, sys, Some(2), times[2], &self.modal.to_physical(&c), &c);
         let mut z_new = [zero; N];
         for m in 0..kept {
             let [_, _, e, w0, w_half, w1] = coef[m];
             z_new[m] = e * u[m] + w0 * nu[m] + w_half * (na[m] + nb[m]) * 2.0 + w1 * nc[m];
         }
         let y_new = self.modal.to_physical(&z_new);
-        let n_new = self.forcing(isa, sys, Some(3), times[3], &y_new);
+        let n_new = self.forcing(isa, sys, Some(3), times[3], &y_new, &z_new);
         self.saved.stats.rhs_evaluations += EXP_STAGES as u64;
         let mut err = [zero; N];
         let mut p = [[zero; N]; 3];
