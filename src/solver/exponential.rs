@@ -104,9 +104,11 @@ struct Modal {
     /// V⁻¹'s rows of the kept modes, its non-zero entries as (mode, component, entry):
     /// z_r = Σ entry · x_component.
     rows: Vec<(usize, usize, C)>,
-    /// V's columns of the kept modes as (component, mode, entry), doubled for a pair (its
-    /// partner adds the conjugate): y_i = Σ Re(entry · z_r).
-    columns: Vec<(usize, usize, C)>,
+    /// V's columns of the kept modes, doubled for a pair (its partner adds the conjugate):
+    /// their real and imaginary parts, N entries a mode, dense (y = Σ_r Re(column_r z_r) as
+    /// whole-length loops the compiler vectorises).
+    columns_re: Vec<f64>,
+    columns_im: Vec<f64>,
     /// Per mode of the full set, in the saved layout (the blocks in order, each block's modes
     /// in the decomposition's order): its kept mode, and whether it is that mode's conjugate.
     full: Vec<(usize, bool)>,
@@ -151,7 +153,8 @@ impl Modal {
             eigenvalue_of: vec![],
             eigenvalues: vec![],
             rows: vec![],
-            columns: vec![],
+            columns_re: vec![],
+            columns_im: vec![],
             full: vec![],
         };
         for comps in groups {
@@ -204,14 +207,15 @@ impl Modal {
                 modal.eigenvalue_of.push(d);
                 modal.eigenvalues.push(l);
                 let share = if paired[j] { 2.0 } else { 1.0 };
+                let (mut re, mut im) = ([0.0; N], [0.0; N]);
                 for (i, &ci) in comps.iter().enumerate() {
                     if vinv[(j, i)] != C::new(0.0, 0.0) {
                         modal.rows.push((r, ci, vinv[(j, i)]));
                     }
-                    if v[(i, j)] != C::new(0.0, 0.0) {
-                        modal.columns.push((ci, r, v[(i, j)] * share));
-                    }
+                    (re[ci], im[ci]) = (v[(i, j)].re * share, v[(i, j)].im * share);
                 }
+                modal.columns_re.extend(re);
+                modal.columns_im.extend(im);
             }
         }
         modal
@@ -231,8 +235,14 @@ impl Modal {
     #[inline(always)]
     fn to_physical<const N: usize>(&self, z: &[C; N]) -> [f64; N] {
         let mut y = [0.0; N];
-        for &(i, r, v) in &self.columns {
-            y[i] += v.re * z[r].re - v.im * z[r].im;
+        let columns = self
+            .columns_re
+            .chunks_exact(N)
+            .zip(self.columns_im.chunks_exact(N));
+        for ((re, im), z) in columns.zip(z) {
+            for ((y, re), im) in y.iter_mut().zip(re).zip(im) {
+                *y += re * z.re - im * z.im;
+            }
         }
         y
     }
