@@ -8,6 +8,8 @@
 //! linear motion is integrated exactly whatever the step, and only g — the Hertz forces in the
 //! bearing — is approximated (by the quadratic through its values at the stages, integrated
 //! against e^{(h−s)A}). A block that is not diagonalisable (a repeated eigenvalue) is left to g.
+//! One mode of each conjugate pair is kept (see `Modal`), and the step sizes are rounded down
+//! to a geometric ladder so that their coefficients repeat and are cached (see `on_ladder`).
 //!
 //! In modal coordinates z = V⁻¹ y and n = V⁻¹ g, with E = e^{hλ}, E½ = e^{hλ/2}, φ_k = φ_k(hλ):
 //!
@@ -44,7 +46,7 @@ const SAFETY: f64 = 0.9;
 const MAX_SHRINK: f64 = 0.2;
 /// Growth per accepted step (not after a rejection). Not tuned: with it about one step in
 /// ten is rejected in the fault cases without the step-size ladder, one in fourteen with it
-/// (docs/model.md §7; 1.15–2 change the counts by under 2 %).
+/// (docs/model.md §7; 1.15–2 change the evaluations by under 1 %).
 const MAX_GROW: f64 = 1.5;
 
 /// The step of the first attempt, and the scale of a step for the underflow and work limits,
