@@ -265,6 +265,16 @@ impl Output {
             .ok_or_else(|| OutputError::new(&shown, OutputProblem::NotAFilePath))?
             .to_string_lossy()
             .into_owned();
+        // From the temporary's creation to its registration no signal may end the process
+        // unseen: the file would be left behind (docs: only SIGKILL may).
+        let creating = cleanup::Creation::begin().ok_or_else(|| {
+            let dir = target.parent().unwrap_or(Path::new(".")).to_path_buf();
+            let error = std::io::Error::new(
+                std::io::ErrorKind::Interrupted,
+                "the process is ending on a signal",
+            );
+            OutputError::new(&shown, OutputProblem::CreateTemporary { dir, error })
+        })?;
         let (file, temp) = loop {
             let temp = target.with_file_name(format!(
                 ".{file_name}.partial-{}-{}",
@@ -285,6 +295,7 @@ impl Output {
             }
         };
         let slot = cleanup::register(&temp);
+        drop(creating);
         Ok(Output {
             shown,
             mode: Mode::Replace {
@@ -393,7 +404,7 @@ mod cleanup {
     use std::path::Path;
     use std::ptr::null_mut;
     use std::sync::Once;
-    use std::sync::atomic::{AtomicPtr, Ordering};
+    use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 
     /// Temporaries open at once (the case study writes a few per worker); beyond, a temporary is
     /// still removed on error, only not on a signal.
@@ -401,8 +412,76 @@ mod cleanup {
     static TEMPS: [AtomicPtr<libc::c_char>; SLOTS] = [const { AtomicPtr::new(null_mut()) }; SLOTS];
     const SIGNALS: [libc::c_int; 3] = [libc::SIGINT, libc::SIGTERM, libc::SIGHUP];
 
+    /// Set by the handler before it unlinks: no temporary is created after it.
+    static DYING: AtomicBool = AtomicBool::new(false);
+    /// Threads between creating a temporary and registering it (signals blocked there).
+    static CREATING: AtomicUsize = AtomicUsize::new(0);
+
+    /// A thread creating a temporary: the process's signals blocked on it, and counted, until
+    /// the temporary is registered. A signal then runs the handler on another thread, which
+    /// waits for the count to reach zero before it unlinks, or stays pending on this one until
+    /// the drop; a creation that begins after the handler has started is refused. So a
+    /// temporary is registered before any handler looks, or never created.
+    pub struct Creation {
+        blocked: Option<libc::sigset_t>,
+    }
+
+    impl Creation {
+        /// None: a signal is ending the process.
+        pub fn begin() -> Option<Creation> {
+            install();
+            if LEAVE_HANDLERS.load(Ordering::SeqCst) {
+                return Some(Creation { blocked: None });
+            }
+            // SAFETY: sigset_t is plain data, filled in by sigemptyset/sigaddset;
+            // pthread_sigmask changes this thread's mask only.
+            let blocked = unsafe {
+                let mut set: libc::sigset_t = std::mem::zeroed();
+                let mut old: libc::sigset_t = std::mem::zeroed();
+                libc::sigemptyset(&mut set);
+                for s in SIGNALS {
+                    libc::sigaddset(&mut set, s);
+                }
+                libc::pthread_sigmask(libc::SIG_BLOCK, &set, &mut old);
+                old
+            };
+            CREATING.fetch_add(1, Ordering::SeqCst);
+            let creation = Creation {
+                blocked: Some(blocked),
+            };
+            if DYING.load(Ordering::SeqCst) {
+                return None; // the drop undoes the count and the mask
+            }
+            Some(creation)
+        }
+    }
+
+    impl Drop for Creation {
+        fn drop(&mut self) {
+            if let Some(old) = self.blocked {
+                CREATING.fetch_sub(1, Ordering::SeqCst);
+                // SAFETY: restores the mask `begin` saved; a pending signal is delivered now.
+                unsafe { libc::pthread_sigmask(libc::SIG_SETMASK, &old, null_mut()) };
+            }
+        }
+    }
+
     extern "C" fn on_signal(sig: libc::c_int) {
-        // Only async-signal-safe calls: unlink, signal, raise.
+        // Only async-signal-safe calls: nanosleep, unlink, signal, raise.
+        DYING.store(true, Ordering::SeqCst);
+        // Wait for the threads between creating and registering a temporary (they block the
+        // signals, so this is never one of them), at most 0.1 s in case one is stuck in open.
+        for _ in 0..1000 {
+            if CREATING.load(Ordering::SeqCst) == 0 {
+                break;
+            }
+            let pause = libc::timespec {
+                tv_sec: 0,
+                tv_nsec: 100_000,
+            };
+            // SAFETY: nanosleep with a valid timespec and no remainder.
+            unsafe { libc::nanosleep(&pause, null_mut()) };
+        }
         for slot in &TEMPS {
             let p = slot.load(Ordering::SeqCst);
             if !p.is_null() {
@@ -419,8 +498,7 @@ mod cleanup {
     }
 
     /// Set by [`super::leave_signal_handlers`]: the process's handlers are not replaced.
-    pub static LEAVE_HANDLERS: std::sync::atomic::AtomicBool =
-        std::sync::atomic::AtomicBool::new(false);
+    pub static LEAVE_HANDLERS: AtomicBool = AtomicBool::new(false);
 
     fn install() {
         if LEAVE_HANDLERS.load(Ordering::SeqCst) {
@@ -475,6 +553,12 @@ mod cleanup {
 
 #[cfg(not(unix))]
 mod cleanup {
+    pub struct Creation;
+    impl Creation {
+        pub fn begin() -> Option<Creation> {
+            Some(Creation)
+        }
+    }
     pub fn register(_: &std::path::Path) -> Option<usize> {
         None
     }
